@@ -1,0 +1,10 @@
+//! Build script: hands the linker script to the linker, for the DOS target only.
+fn main() {
+    let target_os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
+    if target_os == "none" {
+        let dir = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
+        println!("cargo:rustc-link-arg-bins=-T{dir}/linker.ld");
+        println!("cargo:rustc-link-arg-bins=--gc-sections");
+    }
+    println!("cargo:rerun-if-changed=linker.ld");
+}

@@ -1,0 +1,26 @@
+//! Magic Rays: the platform-free core of a Wolfenstein 3D-style ray caster.
+//!
+//! Everything here is `no_std`, free of `unsafe`, floating point and allocation, so the very
+//! same code renders a frame into the DOS program's VGA buffer and into the host tests' mock
+//! VGA. The platform (DOS start-up, VGA, keyboard, timer) lives in the binary's `dos` module
+//! and talks to the core only through [`screen::Screen`], [`pack::ByteSource`] and
+//! the game's `Controls`.
+//!
+//! The stages of a frame, in order: [`render::clear`] (floor and ceiling), [`render::walls`]
+//! (one ray per column through [`raycast`]), then the platform presents it.
+#![no_std]
+#![forbid(unsafe_code)]
+
+pub mod camera;
+pub mod cli;
+pub mod fixed;
+pub mod hash;
+pub mod map;
+pub mod mock_vga;
+pub mod pack;
+pub mod raycast;
+pub mod render;
+pub mod scenes;
+pub mod screen;
+pub mod texture;
+pub mod trig;

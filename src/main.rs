@@ -1,0 +1,2 @@
+//! MAGICRAY.EXE: the DOS program. Placeholder until the platform lands.
+fn main() {}

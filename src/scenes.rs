@@ -1,0 +1,1 @@
+//! Placeholder: filled in by the ray-casting core work (issue 3).

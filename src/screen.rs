@@ -1,0 +1,65 @@
+//! The one narrow interface between the renderer and a display: [`Screen`].
+//!
+//! The renderer never sees memory, segments or ports. It asks a `Screen` to fill spans and to
+//! draw textured columns. Two implementations exist: the host's [`crate::mock_vga::MockVga`]
+//! (a plain 64000-byte array) and the DOS program's frame in far memory. The hot paths have
+//! their own methods so the DOS side can make them fast; their default bodies define the exact
+//! pixels every implementation must produce, so frames hash the same everywhere.
+
+/// Width of the mode 13h frame in pixels.
+pub const WIDTH: usize = 320;
+/// Height of the mode 13h frame in pixels.
+pub const HEIGHT: usize = 200;
+/// Bytes in one frame: one palette index per pixel.
+pub const FRAME_BYTES: usize = WIDTH * HEIGHT;
+/// Side of a square texture in texels (walls, doors and sprites).
+pub const TEXTURE_SIDE: usize = 64;
+
+/// One column of 64 texels, top to bottom, as stored in a pack.
+pub type TexelColumn = [u8; TEXTURE_SIDE];
+
+/// A 320x200 frame of 8-bit palette indices.
+///
+/// Coordinates are in pixels, x to the right, y down; ranges are half-open (`start..end`).
+/// Callers clip: every coordinate passed in is inside the frame, and implementations may
+/// rely on that (the DOS frame does not check again per pixel).
+pub trait Screen {
+    /// Sets one pixel.
+    fn put_pixel(&mut self, x: u16, y: u16, colour: u8);
+
+    /// Fills the pixels `y_start..y_end` of column `x` with `colour`.
+    fn fill_column(&mut self, x: u16, y_start: u16, y_end: u16, colour: u8) {
+        for y in y_start..y_end {
+            self.put_pixel(x, y, colour);
+        }
+    }
+
+    /// Fills whole rows `y_start..y_end` with `colour` (floor and ceiling).
+    fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
+        for y in y_start..y_end {
+            for x in 0..WIDTH as u16 {
+                self.put_pixel(x, y, colour);
+            }
+        }
+    }
+
+    /// Draws the pixels `y_start..y_end` of column `x` from a texture column.
+    ///
+    /// `v` is the texture row of the first pixel in 16.16 fixed point and grows by `v_step`
+    /// per pixel; each pixel takes the texel `texels[(v >> 16) & 63]`.
+    fn texture_column(
+        &mut self,
+        x: u16,
+        y_start: u16,
+        y_end: u16,
+        texels: &TexelColumn,
+        v: u32,
+        v_step: u32,
+    ) {
+        let mut v = v;
+        for y in y_start..y_end {
+            self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
+            v = v.wrapping_add(v_step);
+        }
+    }
+}

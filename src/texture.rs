@@ -1,0 +1,21 @@
+//! Where wall texels come from: [`TextureSource`].
+//!
+//! Textures are 64x64 and stored column by column, so one wall column on screen needs one
+//! 64-byte run. On the host the runs are read from a pack in memory; in DOS from the pack in
+//! far memory. The renderer copies one run to a near buffer per column and shades it there.
+
+use crate::screen::TexelColumn;
+
+/// A set of wall textures and the palette's shade table.
+pub trait TextureSource {
+    /// How many wall textures there are; map cell `n` (1-based) uses texture `n - 1`.
+    fn wall_count(&self) -> u16;
+
+    /// Copies column `column` (0..64, left to right) of wall texture `index` into `out`.
+    /// An `index` past `wall_count` reads as texture 0, so a bad map never reads outside.
+    fn wall_column(&self, index: u16, column: u8, out: &mut TexelColumn);
+
+    /// The shade table: for each palette index, a darker colour of the same hue. East and
+    /// west faces are drawn through it.
+    fn shade_table(&self) -> &[u8; 256];
+}

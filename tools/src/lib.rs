@@ -1,0 +1,16 @@
+//! Magic Rays tools: everything the host does for the game.
+//!
+//! Level designers use `pack`, `check` and `render`; the build uses `exe` (compile the DOS
+//! program, pack the data, wrap both in an MZ header); the tests use the DOSBox harnesses.
+#![forbid(unsafe_code)]
+
+pub mod art;
+pub mod dosbox;
+pub mod dosbox_x;
+pub mod exe;
+pub mod import;
+pub mod mz;
+pub mod packer;
+pub mod palette;
+pub mod textmap;
+pub mod tiled;
