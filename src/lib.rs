@@ -10,6 +10,7 @@
 //! (one ray per column through [`raycast`]), then the platform presents it.
 #![no_std]
 #![forbid(unsafe_code)]
+#![deny(clippy::float_arithmetic)]
 
 pub mod camera;
 pub mod cli;

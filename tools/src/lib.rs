@@ -12,5 +12,6 @@ pub mod import;
 pub mod mz;
 pub mod packer;
 pub mod palette;
+pub mod preview;
 pub mod textmap;
 pub mod tiled;
