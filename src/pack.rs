@@ -13,8 +13,109 @@
 //! 16  table        sections x { tag [u8; 4], offset u32, len u32 }
 //! ..  section data, each starting on a 16-byte boundary
 //! ```
+//!
+//! # Sections
+//!
+//! Offsets below are from the start of the section; reserved bytes are written as zero and
+//! must read as zero. Every decoder checks counts, sizes and coordinates and answers
+//! [`PackError::BadSection`] for anything out of place: a corrupted pack never crashes the
+//! game and never makes it read outside a section.
+//!
+//! `PAL ` ([`TAG_PALETTE`]): 256 colours x `[r, g, b]`, 8 bits a channel (768 bytes).
+//!
+//! `SHAD` ([`TAG_SHADE`]): 256 bytes, for each palette index a darker one (about 70%) of the
+//! same hue; east and west wall faces are drawn through it.
+//!
+//! `WALL` ([`TAG_WALLS`]): the wall textures.
+//!
+//! ```text
+//! 0   count        u16, 1..=MAX_WALL_TEXTURES_TOTAL
+//! 2   door         u16 texture index, or NO_TEXTURE
+//! 4   jamb         u16 (the side walls of a door's cell), or NO_TEXTURE
+//! 6   locked       u16 (a locked door), or NO_TEXTURE
+//! 8   exit         u16 (the exit switch), or NO_TEXTURE
+//! 10  reserved     6 bytes
+//! 16  textures     count x 4096 bytes, each 64x64 column-major: texel (col, row) at col*64+row
+//! ```
+//!
+//! A map cell `n` (1..=count) is a wall drawn with texture `n - 1`; the packer stores the
+//! level textures first and the door, jamb, locked and exit textures after them, so an exit
+//! switch is simply a cell whose value is `exit + 1`.
+//!
+//! `SPRT` ([`TAG_SPRITES`]): the sprites, 64x64 column-major like walls, palette index 255
+//! meaning transparent.
+//!
+//! ```text
+//! 0   count        u16, 0..=MAX_SPRITES
+//! 2   kinds        u16, must be SpriteKind::COUNT
+//! 4   table        kinds x { first u16, frames u16 }, in SpriteKind order
+//! ..  zero padding up to the next multiple of 16 (48 bytes for 11 kinds)
+//! ..  sprites      count x 4096 bytes
+//! ```
+//!
+//! A kind's frames are the sprites `first..first + frames`, in the order the packer lists
+//! them (the guard's are rotation-major: rotation `r`, frame `f` at `first + r * 6 + f`).
+//! A kind with no art has `frames` 0.
+//!
+//! `LEVL` ([`TAG_LEVELS`]): the levels, in playing order.
+//!
+//! ```text
+//! 0   count        u16, 1..=MAX_LEVELS
+//! 2   reserved     u16
+//! 4   offsets      count x u32: where each level record starts, from the section start;
+//!                  increasing, and each record ends where the next starts (the last at the
+//!                  section's end)
+//! ```
+//!
+//! A level record (also used by `BNCH`):
+//!
+//! ```text
+//! 0   name_len     u8, 0..=31
+//! 1   name         31 bytes of printable ASCII, zero padded
+//! 32  width        u8, 1..=64
+//! 33  height       u8, 1..=64
+//! 34  floor        u8 palette index
+//! 35  ceiling      u8 palette index
+//! 36  start_x      u8 (inside the map when the level has a start)
+//! 37  start_y      u8
+//! 38  start_angle  u16 in fine steps, 0..4096 (0 east, 1024 south, ...)
+//! 40  flags        u8: bit 0 set = the level has a start; other bits zero
+//! 41  reserved     u8
+//! 42  things       u16, at most 64 * 64
+//! 44  cells        width x height bytes, row by row, north first: 0 empty, n = wall texture
+//!                  n - 1 (n at most WALL's count)
+//! ..  things       things x 8 bytes (see [`Thing::encode`]); the record ends here
+//! ```
+//!
+//! A door's cell is empty in the grid (0): the door itself is the thing record. A push-wall's
+//! cell holds the wall it looks like.
+//!
+//! A thing record, 8 bytes: `category, x, y, a, b, c, 0, 0`, with `x, y` inside the map:
+//!
+//! ```text
+//! category 0  door      a = orientation (0 slab runs west-east, 1 north-south),
+//!                       b = lock (0 none, 1 gold key, 2 silver key), c = 0
+//! category 1  push-wall a = b = c = 0
+//! category 2  object    a = ObjectKind (0 pillar, 1 lamp, 2 plant, 3 barrel, 4 table)
+//! category 3  pickup    a = PickupKind (0 treasure, 1 chest, 2 health, 3 gold key,
+//!                       4 silver key)
+//! category 4  enemy     a = EnemyKind (0 guard), b = facing (0 east, 1 south, 2 west,
+//!                       3 north), c = 1 if it patrols, else 0
+//! ```
+//!
+//! `BNCH` ([`TAG_BENCH`]): the benchmark scene.
+//!
+//! ```text
+//! 0   cameras      u16, 1..=MAX_BENCH_CAMERAS
+//! 2   reserved     14 bytes
+//! 16  cameras      cameras x { x i32, y i32 (16.16 tiles), angle u16 (fine steps), 0 u16 }
+//! ..  the bench map, as one level record (no start needed), to the section's end
+//! ```
 
 use crate::hash::Fnv1a;
+use crate::map::{MAX_SIDE, Map, Start};
+use crate::screen::{TEXTURE_SIDE, TexelColumn};
+use crate::texture::TextureSource;
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
@@ -165,8 +266,7 @@ impl<S: ByteSource> Pack<S> {
         if total_len < HEADER_LEN || source.len() < total_len {
             return Err(PackError::Truncated);
         }
-        if section_count > MAX_SECTIONS
-            || HEADER_LEN + section_count as u32 * ENTRY_LEN > total_len
+        if section_count > MAX_SECTIONS || HEADER_LEN + section_count as u32 * ENTRY_LEN > total_len
         {
             return Err(PackError::BadSectionTable);
         }
@@ -239,5 +339,775 @@ impl<S: ByteSource + ?Sized> Pack<S> {
     /// The bytes underneath.
     pub fn source(&self) -> &S {
         &self.source
+    }
+}
+
+/// Tag of the palette section.
+pub const TAG_PALETTE: [u8; 4] = *b"PAL ";
+/// Tag of the shade table section.
+pub const TAG_SHADE: [u8; 4] = *b"SHAD";
+/// Tag of the wall texture section.
+pub const TAG_WALLS: [u8; 4] = *b"WALL";
+/// Tag of the sprite section.
+pub const TAG_SPRITES: [u8; 4] = *b"SPRT";
+/// Tag of the level section.
+pub const TAG_LEVELS: [u8; 4] = *b"LEVL";
+/// Tag of the benchmark scene section.
+pub const TAG_BENCH: [u8; 4] = *b"BNCH";
+
+/// Bytes of the palette section.
+pub const PALETTE_LEN: u32 = 768;
+/// Bytes of the shade table section.
+pub const SHADE_LEN: u32 = 256;
+/// Bytes of one 64x64 texture or sprite.
+pub const TEXTURE_BYTES: u32 = (TEXTURE_SIDE * TEXTURE_SIDE) as u32;
+/// Bytes before the first texture of the `WALL` section.
+pub const WALL_HEADER_LEN: u32 = 16;
+/// The most textures the `WALL` section may hold: a map cell is a byte, 0 meaning empty.
+pub const MAX_WALL_TEXTURES_TOTAL: u16 = 255;
+/// The value of a `WALL` header slot that names no texture.
+pub const NO_TEXTURE: u16 = 0xFFFF;
+/// The most sprites the `SPRT` section may hold.
+pub const MAX_SPRITES: u16 = 96;
+/// The most levels the `LEVL` section may hold.
+pub const MAX_LEVELS: u16 = 64;
+/// Bytes before a level record's cells.
+pub const LEVEL_HEADER_LEN: u32 = 44;
+/// The longest level name, in bytes.
+pub const MAX_NAME_LEN: usize = 31;
+/// The most things a level may hold: one a cell.
+pub const MAX_THINGS: u16 = (MAX_SIDE * MAX_SIDE) as u16;
+/// Bytes of one thing record.
+pub const THING_LEN: usize = 8;
+/// Bytes before the cameras of the `BNCH` section.
+pub const BENCH_HEADER_LEN: u32 = 16;
+/// Bytes of one bench camera.
+pub const BENCH_CAMERA_LEN: u32 = 12;
+/// The most cameras the bench path may have.
+pub const MAX_BENCH_CAMERAS: u16 = 1024;
+/// Fine angle steps in a full turn.
+pub const FINE_TURN: u16 = 4096;
+
+/// The four compass facings, in quarter turns clockwise from east (y grows south).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Facing {
+    /// Towards +x.
+    East,
+    /// Towards +y.
+    South,
+    /// Towards -x.
+    West,
+    /// Towards -y.
+    North,
+}
+
+impl Facing {
+    /// The facing from its code: quarter turns clockwise from east.
+    pub const fn from_code(code: u8) -> Option<Self> {
+        match code {
+            0 => Some(Self::East),
+            1 => Some(Self::South),
+            2 => Some(Self::West),
+            3 => Some(Self::North),
+            _ => None,
+        }
+    }
+
+    /// Quarter turns clockwise from east.
+    pub const fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The facing as an angle in fine steps (0 east, 1024 south).
+    pub const fn angle(self) -> u16 {
+        self as u16 * (FINE_TURN / 4)
+    }
+}
+
+/// Which way a door's slab runs across its cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DoorOrientation {
+    /// The slab runs west-east: walls east and west of it, passage north-south.
+    WestEast,
+    /// The slab runs north-south: walls north and south of it, passage west-east.
+    NorthSouth,
+}
+
+/// The keys that open locked doors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// The gold key.
+    Gold,
+    /// The silver key.
+    Silver,
+}
+
+/// Scenery that stands in a cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ObjectKind {
+    /// A stone pillar.
+    Pillar,
+    /// A ceiling lamp.
+    Lamp,
+    /// A potted plant.
+    Plant,
+    /// A barrel.
+    Barrel,
+    /// A table.
+    Table,
+}
+
+/// Things the player picks up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PickupKind {
+    /// Treasure (a cross or a cup).
+    Treasure,
+    /// A treasure chest.
+    Chest,
+    /// A first-aid kit.
+    Health,
+    /// The gold key.
+    KeyGold,
+    /// The silver key.
+    KeySilver,
+}
+
+/// Enemies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnemyKind {
+    /// The guard.
+    Guard,
+}
+
+/// What a thing is, with what each kind needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ThingKind {
+    /// A sliding door, optionally locked.
+    Door {
+        /// Which way the slab runs.
+        orientation: DoorOrientation,
+        /// The key that opens it, if any.
+        lock: Option<Key>,
+    },
+    /// A wall that slides away when pushed; its cell holds the wall it looks like.
+    PushWall,
+    /// Scenery.
+    Object(ObjectKind),
+    /// Something to pick up.
+    Pickup(PickupKind),
+    /// An enemy.
+    Enemy {
+        /// Which enemy.
+        kind: EnemyKind,
+        /// Where it looks at the start.
+        facing: Facing,
+        /// Whether it walks a patrol (starting in its facing) rather than standing.
+        patrol: bool,
+    },
+}
+
+/// One thing of a level: a kind in a cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Thing {
+    /// Cell column.
+    pub x: u8,
+    /// Cell row.
+    pub y: u8,
+    /// What it is.
+    pub kind: ThingKind,
+}
+
+const fn object_from_code(code: u8) -> Option<ObjectKind> {
+    match code {
+        0 => Some(ObjectKind::Pillar),
+        1 => Some(ObjectKind::Lamp),
+        2 => Some(ObjectKind::Plant),
+        3 => Some(ObjectKind::Barrel),
+        4 => Some(ObjectKind::Table),
+        _ => None,
+    }
+}
+
+const fn pickup_from_code(code: u8) -> Option<PickupKind> {
+    match code {
+        0 => Some(PickupKind::Treasure),
+        1 => Some(PickupKind::Chest),
+        2 => Some(PickupKind::Health),
+        3 => Some(PickupKind::KeyGold),
+        4 => Some(PickupKind::KeySilver),
+        _ => None,
+    }
+}
+
+impl Thing {
+    /// The thing's 8-byte record (layout in the module documentation).
+    pub const fn encode(&self) -> [u8; THING_LEN] {
+        let (category, a, b, c) = match self.kind {
+            ThingKind::Door { orientation, lock } => {
+                let lock = match lock {
+                    None => 0,
+                    Some(Key::Gold) => 1,
+                    Some(Key::Silver) => 2,
+                };
+                (0, orientation as u8, lock, 0)
+            }
+            ThingKind::PushWall => (1, 0, 0, 0),
+            ThingKind::Object(kind) => (2, kind as u8, 0, 0),
+            ThingKind::Pickup(kind) => (3, kind as u8, 0, 0),
+            ThingKind::Enemy {
+                kind,
+                facing,
+                patrol,
+            } => (4, kind as u8, facing.code(), patrol as u8),
+        };
+        [category, self.x, self.y, a, b, c, 0, 0]
+    }
+
+    /// Reads a record written by [`Thing::encode`]; `None` for any unknown code or a
+    /// reserved byte that is not zero.
+    pub const fn decode(record: &[u8; THING_LEN]) -> Option<Self> {
+        let [category, x, y, a, b, c, reserved0, reserved1] = *record;
+        if reserved0 != 0 || reserved1 != 0 {
+            return None;
+        }
+        let kind = match (category, a, b, c) {
+            (0, _, _, 0) => {
+                let orientation = match a {
+                    0 => DoorOrientation::WestEast,
+                    1 => DoorOrientation::NorthSouth,
+                    _ => return None,
+                };
+                let lock = match b {
+                    0 => None,
+                    1 => Some(Key::Gold),
+                    2 => Some(Key::Silver),
+                    _ => return None,
+                };
+                ThingKind::Door { orientation, lock }
+            }
+            (1, 0, 0, 0) => ThingKind::PushWall,
+            (2, _, 0, 0) => match object_from_code(a) {
+                Some(kind) => ThingKind::Object(kind),
+                None => return None,
+            },
+            (3, _, 0, 0) => match pickup_from_code(a) {
+                Some(kind) => ThingKind::Pickup(kind),
+                None => return None,
+            },
+            (4, 0, _, 0 | 1) => match Facing::from_code(b) {
+                Some(facing) => ThingKind::Enemy {
+                    kind: EnemyKind::Guard,
+                    facing,
+                    patrol: c == 1,
+                },
+                None => return None,
+            },
+            _ => return None,
+        };
+        Some(Self { x, y, kind })
+    }
+
+    /// The sprite kind that draws this thing; `None` for doors and push-walls, which are
+    /// drawn from wall textures.
+    pub const fn sprite(&self) -> Option<SpriteKind> {
+        match self.kind {
+            ThingKind::Door { .. } | ThingKind::PushWall => None,
+            ThingKind::Object(kind) => Some(match kind {
+                ObjectKind::Pillar => SpriteKind::Pillar,
+                ObjectKind::Lamp => SpriteKind::Lamp,
+                ObjectKind::Plant => SpriteKind::Plant,
+                ObjectKind::Barrel => SpriteKind::Barrel,
+                ObjectKind::Table => SpriteKind::Table,
+            }),
+            ThingKind::Pickup(kind) => Some(match kind {
+                PickupKind::Treasure => SpriteKind::Treasure,
+                PickupKind::Chest => SpriteKind::Chest,
+                PickupKind::Health => SpriteKind::Health,
+                PickupKind::KeyGold => SpriteKind::KeyGold,
+                PickupKind::KeySilver => SpriteKind::KeySilver,
+            }),
+            ThingKind::Enemy { .. } => Some(SpriteKind::Guard),
+        }
+    }
+}
+
+/// The named groups of sprites in the `SPRT` section, in table order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpriteKind {
+    /// `pillar.png`.
+    Pillar,
+    /// `lamp.png`.
+    Lamp,
+    /// `plant.png`.
+    Plant,
+    /// `barrel.png`.
+    Barrel,
+    /// `table.png`.
+    Table,
+    /// `treasure.png`.
+    Treasure,
+    /// `chest.png`.
+    Chest,
+    /// `health.png`.
+    Health,
+    /// `key_gold.png`.
+    KeyGold,
+    /// `key_silver.png`.
+    KeySilver,
+    /// `guard_r{0..8}_f{0..5}.png`, rotation-major.
+    Guard,
+}
+
+impl SpriteKind {
+    /// How many kinds there are.
+    pub const COUNT: usize = 11;
+
+    /// Every kind, in table order.
+    pub const ALL: [Self; Self::COUNT] = [
+        Self::Pillar,
+        Self::Lamp,
+        Self::Plant,
+        Self::Barrel,
+        Self::Table,
+        Self::Treasure,
+        Self::Chest,
+        Self::Health,
+        Self::KeyGold,
+        Self::KeySilver,
+        Self::Guard,
+    ];
+
+    /// The kind's name, which is also the stem of its art's file names.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Pillar => "pillar",
+            Self::Lamp => "lamp",
+            Self::Plant => "plant",
+            Self::Barrel => "barrel",
+            Self::Table => "table",
+            Self::Treasure => "treasure",
+            Self::Chest => "chest",
+            Self::Health => "health",
+            Self::KeyGold => "key_gold",
+            Self::KeySilver => "key_silver",
+            Self::Guard => "guard",
+        }
+    }
+}
+
+/// The `WALL` section's header: how many textures, and which are the special ones.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WallInfo {
+    /// Textures in the section; map cells may be 1..=count.
+    pub count: u16,
+    /// The door's texture.
+    pub door: Option<u16>,
+    /// The texture of a door cell's side walls.
+    pub jamb: Option<u16>,
+    /// The locked door's texture.
+    pub locked: Option<u16>,
+    /// The exit switch's texture (a cell of value `exit + 1` is the exit).
+    pub exit: Option<u16>,
+}
+
+/// What [`Pack::load_level`] says about a level besides its grid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LevelInfo {
+    name: [u8; MAX_NAME_LEN],
+    name_len: u8,
+    /// Whether the record has a start (every playable level has; the bench need not).
+    pub has_start: bool,
+    /// How many things [`Pack::thing`] can read.
+    pub thing_count: u16,
+}
+
+impl LevelInfo {
+    /// The level's name: printable ASCII.
+    pub fn name(&self) -> &str {
+        core::str::from_utf8(&self.name[..usize::from(self.name_len)]).unwrap_or("")
+    }
+}
+
+/// Where a level record lies and what its header says.
+#[derive(Clone, Copy)]
+struct LevelRecord {
+    section: Section,
+    offset: u32,
+    width: u8,
+    height: u8,
+    header: [u8; LEVEL_HEADER_LEN as usize],
+}
+
+impl LevelRecord {
+    fn thing_count(&self) -> u16 {
+        read_u16(&self.header, 42)
+    }
+
+    fn things_offset(&self) -> u32 {
+        self.offset + LEVEL_HEADER_LEN + u32::from(self.width) * u32::from(self.height)
+    }
+}
+
+fn optional_texture(value: u16, count: u16) -> Result<Option<u16>, ()> {
+    match value {
+        NO_TEXTURE => Ok(None),
+        index if index < count => Ok(Some(index)),
+        _ => Err(()),
+    }
+}
+
+impl<S: ByteSource + ?Sized> Pack<S> {
+    /// A section that must be exactly `len` bytes long.
+    fn fixed_section(&self, tag: [u8; 4], len: u32) -> Result<Section, PackError> {
+        let section = self.section(tag)?;
+        if section.len != len {
+            return Err(PackError::BadSection(tag));
+        }
+        Ok(section)
+    }
+
+    /// Copies the palette (`PAL `): 256 x RGB, 8 bits a channel.
+    pub fn palette(&self, out: &mut [u8; 768]) -> Result<(), PackError> {
+        let section = self.fixed_section(TAG_PALETTE, PALETTE_LEN)?;
+        self.read_section(section, 0, out)
+    }
+
+    /// Copies the shade table (`SHAD`).
+    pub fn shade_table(&self, out: &mut [u8; 256]) -> Result<(), PackError> {
+        let section = self.fixed_section(TAG_SHADE, SHADE_LEN)?;
+        self.read_section(section, 0, out)
+    }
+
+    /// Reads and checks the `WALL` header against the section's length.
+    pub fn wall_info(&self) -> Result<WallInfo, PackError> {
+        let section = self.section(TAG_WALLS)?;
+        let bad = PackError::BadSection(TAG_WALLS);
+        let mut header = [0u8; WALL_HEADER_LEN as usize];
+        self.read_section(section, 0, &mut header)?;
+        let count = read_u16(&header, 0);
+        if count == 0
+            || count > MAX_WALL_TEXTURES_TOTAL
+            || header[10..].iter().any(|&byte| byte != 0)
+            || section.len != WALL_HEADER_LEN + u32::from(count) * TEXTURE_BYTES
+        {
+            return Err(bad);
+        }
+        let slot = |at: usize| optional_texture(read_u16(&header, at), count).map_err(|()| bad);
+        Ok(WallInfo {
+            count,
+            door: slot(2)?,
+            jamb: slot(4)?,
+            locked: slot(6)?,
+            exit: slot(8)?,
+        })
+    }
+
+    /// How many sprites the `SPRT` section holds and where its sprites start.
+    fn sprite_layout(&self) -> Result<(Section, u16, u32), PackError> {
+        let section = self.section(TAG_SPRITES)?;
+        let bad = PackError::BadSection(TAG_SPRITES);
+        let mut head = [0u8; 4];
+        self.read_section(section, 0, &mut head)?;
+        let count = read_u16(&head, 0);
+        if count > MAX_SPRITES || usize::from(read_u16(&head, 2)) != SpriteKind::COUNT {
+            return Err(bad);
+        }
+        let data_offset = sprite_header_len();
+        if section.len != data_offset + u32::from(count) * TEXTURE_BYTES {
+            return Err(bad);
+        }
+        Ok((section, count, data_offset))
+    }
+
+    /// How many sprites the pack holds.
+    pub fn sprite_count(&self) -> Result<u16, PackError> {
+        self.sprite_layout().map(|(_, count, _)| count)
+    }
+
+    /// The sprites of one kind: `(first, frames)`, checked to lie inside the section.
+    pub fn sprite_frames(&self, kind: SpriteKind) -> Result<(u16, u16), PackError> {
+        let (section, count, _) = self.sprite_layout()?;
+        let mut entry = [0u8; 4];
+        self.read_section(section, 4 + 4 * kind as u32, &mut entry)?;
+        let first = read_u16(&entry, 0);
+        let frames = read_u16(&entry, 2);
+        if u32::from(first) + u32::from(frames) > u32::from(count) {
+            return Err(PackError::BadSection(TAG_SPRITES));
+        }
+        Ok((first, frames))
+    }
+
+    /// Copies column `column` (0..64) of sprite `index`; 255 marks a transparent texel.
+    pub fn sprite_column(
+        &self,
+        index: u16,
+        column: u8,
+        out: &mut TexelColumn,
+    ) -> Result<(), PackError> {
+        let (section, count, data_offset) = self.sprite_layout()?;
+        if index >= count || usize::from(column) >= TEXTURE_SIDE {
+            return Err(PackError::BadSection(TAG_SPRITES));
+        }
+        let offset = data_offset
+            + u32::from(index) * TEXTURE_BYTES
+            + u32::from(column) * TEXTURE_SIDE as u32;
+        self.read_section(section, offset, out)
+    }
+
+    /// How many levels the pack holds; 0 if its `LEVL` section is missing or malformed.
+    pub fn level_count(&self) -> u16 {
+        self.level_table().map_or(0, |(_, count)| count)
+    }
+
+    fn level_table(&self) -> Result<(Section, u16), PackError> {
+        let section = self.section(TAG_LEVELS)?;
+        let mut head = [0u8; 4];
+        self.read_section(section, 0, &mut head)?;
+        let count = read_u16(&head, 0);
+        if count == 0 || count > MAX_LEVELS || read_u16(&head, 2) != 0 {
+            return Err(PackError::BadSection(TAG_LEVELS));
+        }
+        if 4 + 4 * u32::from(count) > section.len {
+            return Err(PackError::BadSection(TAG_LEVELS));
+        }
+        Ok((section, count))
+    }
+
+    /// Finds level `index`'s record and checks its header and length.
+    fn level_record(&self, index: u16) -> Result<LevelRecord, PackError> {
+        let (section, count) = self.level_table()?;
+        let bad = PackError::BadSection(TAG_LEVELS);
+        if index >= count {
+            return Err(bad);
+        }
+        let table_end = 4 + 4 * u32::from(count);
+        let mut word = [0u8; 4];
+        self.read_section(section, 4 + 4 * u32::from(index), &mut word)?;
+        let start = read_u32(&word, 0);
+        let end = if index + 1 < count {
+            self.read_section(section, 4 + 4 * u32::from(index + 1), &mut word)?;
+            read_u32(&word, 0)
+        } else {
+            section.len
+        };
+        if start < table_end || end < start || end > section.len {
+            return Err(bad);
+        }
+        self.record_at(section, start, end - start, true)
+    }
+
+    /// Reads and checks a level record of `len` bytes at `offset` in `section`.
+    fn record_at(
+        &self,
+        section: Section,
+        offset: u32,
+        len: u32,
+        needs_start: bool,
+    ) -> Result<LevelRecord, PackError> {
+        let bad = PackError::BadSection(section.tag);
+        if len < LEVEL_HEADER_LEN {
+            return Err(bad);
+        }
+        let mut header = [0u8; LEVEL_HEADER_LEN as usize];
+        self.read_section(section, offset, &mut header)?;
+        let name_len = usize::from(header[0]);
+        let width = header[32];
+        let height = header[33];
+        let flags = header[40];
+        let has_start = flags & 1 != 0;
+        let things = read_u16(&header, 42);
+        let name_ok = name_len <= MAX_NAME_LEN
+            && header[1..1 + name_len]
+                .iter()
+                .all(|&byte| (0x20..0x7f).contains(&byte))
+            && header[1 + name_len..32].iter().all(|&byte| byte == 0);
+        let size_ok =
+            (1..=MAX_SIDE as u8).contains(&width) && (1..=MAX_SIDE as u8).contains(&height);
+        let start_ok = if has_start {
+            header[36] < width && header[37] < height && read_u16(&header, 38) < FINE_TURN
+        } else {
+            !needs_start && header[36..40].iter().all(|&byte| byte == 0)
+        };
+        let expected_len = LEVEL_HEADER_LEN
+            + u32::from(width) * u32::from(height)
+            + u32::from(things) * THING_LEN as u32;
+        if !name_ok
+            || !size_ok
+            || !start_ok
+            || flags & !1 != 0
+            || header[41] != 0
+            || things > MAX_THINGS
+            || len != expected_len
+        {
+            return Err(bad);
+        }
+        Ok(LevelRecord {
+            section,
+            offset,
+            width,
+            height,
+            header,
+        })
+    }
+
+    /// Fills `map` from a checked record; cells must name textures of the `WALL` section.
+    fn fill_map(&self, record: &LevelRecord, map: &mut Map) -> Result<LevelInfo, PackError> {
+        let bad = PackError::BadSection(record.section.tag);
+        let wall_count = self.wall_info()?.count;
+        let width = usize::from(record.width);
+        let height = usize::from(record.height);
+        *map = Map::empty(width, height).map_err(|_| bad)?;
+        let mut row = [0u8; MAX_SIDE];
+        for y in 0..height {
+            let offset = record.offset + LEVEL_HEADER_LEN + (y * width) as u32;
+            self.read_section(record.section, offset, &mut row[..width])?;
+            for (x, &cell) in row[..width].iter().enumerate() {
+                if u16::from(cell) > wall_count {
+                    return Err(bad);
+                }
+                map.set(x, y, cell);
+            }
+        }
+        let header = &record.header;
+        map.floor = header[34];
+        map.ceiling = header[35];
+        map.start = Start {
+            x: header[36],
+            y: header[37],
+            angle: read_u16(header, 38),
+        };
+        let mut name = [0u8; MAX_NAME_LEN];
+        name.copy_from_slice(&header[1..32]);
+        Ok(LevelInfo {
+            name,
+            name_len: header[0],
+            has_start: header[40] & 1 != 0,
+            thing_count: record.thing_count(),
+        })
+    }
+
+    /// Fills `map` with level `index` (0-based, in playing order) and describes it.
+    pub fn load_level(&self, index: u16, map: &mut Map) -> Result<LevelInfo, PackError> {
+        let record = self.level_record(index)?;
+        self.fill_map(&record, map)
+    }
+
+    /// Thing `index` of level `level`, checked to lie inside the level's map.
+    pub fn thing(&self, level: u16, index: u16) -> Result<Thing, PackError> {
+        let record = self.level_record(level)?;
+        self.thing_of(&record, index)
+    }
+
+    fn thing_of(&self, record: &LevelRecord, index: u16) -> Result<Thing, PackError> {
+        let bad = PackError::BadSection(record.section.tag);
+        if index >= record.thing_count() {
+            return Err(bad);
+        }
+        let mut bytes = [0u8; THING_LEN];
+        let offset = record.things_offset() + u32::from(index) * THING_LEN as u32;
+        self.read_section(record.section, offset, &mut bytes)?;
+        match Thing::decode(&bytes) {
+            Some(thing) if thing.x < record.width && thing.y < record.height => Ok(thing),
+            _ => Err(bad),
+        }
+    }
+
+    fn bench_layout(&self) -> Result<(Section, u16), PackError> {
+        let section = self.section(TAG_BENCH)?;
+        let bad = PackError::BadSection(TAG_BENCH);
+        let mut header = [0u8; BENCH_HEADER_LEN as usize];
+        self.read_section(section, 0, &mut header)?;
+        let cameras = read_u16(&header, 0);
+        if cameras == 0 || cameras > MAX_BENCH_CAMERAS || header[2..].iter().any(|&b| b != 0) {
+            return Err(bad);
+        }
+        if BENCH_HEADER_LEN + u32::from(cameras) * BENCH_CAMERA_LEN > section.len {
+            return Err(bad);
+        }
+        Ok((section, cameras))
+    }
+
+    /// How many cameras the bench path has.
+    pub fn bench_camera_count(&self) -> Result<u16, PackError> {
+        self.bench_layout().map(|(_, cameras)| cameras)
+    }
+
+    /// Fills `map` with the bench scene's map (it has no start).
+    pub fn load_bench_map(&self, map: &mut Map) -> Result<LevelInfo, PackError> {
+        let (section, cameras) = self.bench_layout()?;
+        let offset = BENCH_HEADER_LEN + u32::from(cameras) * BENCH_CAMERA_LEN;
+        let record = self.record_at(section, offset, section.len - offset, false)?;
+        self.fill_map(&record, map)
+    }
+
+    /// Camera `frame` of the bench path: x and y in 16.16 tiles, angle in fine steps.
+    pub fn bench_camera(&self, frame: u16) -> Result<(i32, i32, u16), PackError> {
+        let (section, cameras) = self.bench_layout()?;
+        if frame >= cameras {
+            return Err(PackError::BadSection(TAG_BENCH));
+        }
+        let mut bytes = [0u8; BENCH_CAMERA_LEN as usize];
+        let offset = BENCH_HEADER_LEN + u32::from(frame) * BENCH_CAMERA_LEN;
+        self.read_section(section, offset, &mut bytes)?;
+        let angle = read_u16(&bytes, 8);
+        if angle >= FINE_TURN || read_u16(&bytes, 10) != 0 {
+            return Err(PackError::BadSection(TAG_BENCH));
+        }
+        Ok((
+            read_u32(&bytes, 0) as i32,
+            read_u32(&bytes, 4) as i32,
+            angle,
+        ))
+    }
+}
+
+/// Bytes before the first sprite of the `SPRT` section: its table, rounded up to 16.
+pub const fn sprite_header_len() -> u32 {
+    (4 + 4 * SpriteKind::COUNT as u32).next_multiple_of(16)
+}
+
+/// The wall textures of a pack, as the renderer's [`TextureSource`].
+///
+/// Keeps the shade table in a near copy (the renderer reads it for every shaded texel) and
+/// reads texture columns from the pack on demand.
+pub struct PackTextures<'a, S: ByteSource + ?Sized> {
+    pack: &'a Pack<S>,
+    walls: Section,
+    wall_count: u16,
+    shade: [u8; 256],
+}
+
+impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
+    /// Checks the `WALL` and `SHAD` sections and copies the shade table.
+    pub fn new(pack: &'a Pack<S>) -> Result<Self, PackError> {
+        let info = pack.wall_info()?;
+        let mut shade = [0u8; 256];
+        pack.shade_table(&mut shade)?;
+        Ok(Self {
+            pack,
+            walls: pack.section(TAG_WALLS)?,
+            wall_count: info.count,
+            shade,
+        })
+    }
+}
+
+impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
+    fn wall_count(&self) -> u16 {
+        self.wall_count
+    }
+
+    fn wall_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
+        let index = if index < self.wall_count { index } else { 0 };
+        let offset = WALL_HEADER_LEN
+            + u32::from(index) * TEXTURE_BYTES
+            + u32::from(column & 63) * TEXTURE_SIDE as u32;
+        if self.pack.read_section(self.walls, offset, out).is_err() {
+            out.fill(0);
+        }
+    }
+
+    fn shade_table(&self) -> &[u8; 256] {
+        &self.shade
     }
 }
