@@ -15,6 +15,7 @@
 pub mod camera;
 pub mod cli;
 pub mod fixed;
+pub mod hardware;
 pub mod hash;
 pub mod map;
 pub mod mock_vga;

@@ -1,2 +1,21 @@
-//! MAGICRAY.EXE: the DOS program. Placeholder until the platform lands.
-fn main() {}
+//! MAGICRAY.EXE: the DOS program.
+//!
+//! For the DOS target (`i386-dos.json`, `target_os = "none"`) this is a `no_std`, `no_main`
+//! real-mode program whose entry point is in [`dos::start`]; all hardware access and every
+//! `unsafe` block of the project live under `src/dos/`. On the host the binary is only a
+//! pointer to the real build, so that `cargo build` and `cargo test` work on the workspace.
+#![cfg_attr(target_os = "none", no_std)]
+#![cfg_attr(target_os = "none", no_main)]
+#![deny(clippy::float_arithmetic)]
+
+#[cfg(target_os = "none")]
+mod dos;
+
+#[cfg(not(target_os = "none"))]
+fn main() {
+    eprintln!(
+        "magicray is a DOS program: build it with `cargo exe` (target/dos/MAGICRAY.EXE) \
+         and start it in DOSBox with `cargo play`."
+    );
+    std::process::exit(1);
+}

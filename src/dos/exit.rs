@@ -1,0 +1,59 @@
+//! Every way out of the program: put back what was changed, then return to DOS.
+//!
+//! Normal exit, Esc, a refused pack and a panic all end in [`exit`], so the video mode (and
+//! whatever else gets hooked) is restored on each of them, and DOS gets a meaningful code.
+
+use core::sync::atomic::{AtomicU8, Ordering};
+
+use super::{bios, int21};
+
+/// Exit codes, as a batch file sees them in ERRORLEVEL.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum ExitCode {
+    /// Everything went well.
+    Ok = 0,
+    /// A bad command line: the usage was printed.
+    Usage = 1,
+    /// No VGA: the game cannot show anything.
+    NoVga = 2,
+    /// A panic: the message and source location were printed.
+    Panic = 3,
+    /// The packed data failed its checks.
+    BadPack = 4,
+    /// The self-test ran and a check failed.
+    SelfTestFailed = 5,
+    /// DOS could not give the memory the program needs.
+    NoMemory = 6,
+    /// DOS is older than 3.0.
+    OldDos = 7,
+    /// A file could not be written.
+    WriteFailed = 8,
+}
+
+/// No mode saved: the program has not left the mode it started in.
+const MODE_UNCHANGED: u8 = 0xFF;
+static SAVED_VIDEO_MODE: AtomicU8 = AtomicU8::new(MODE_UNCHANGED);
+
+/// Switches to mode 13h, remembering the mode to go back to.
+pub fn enter_mode_13h() {
+    if SAVED_VIDEO_MODE.load(Ordering::Relaxed) == MODE_UNCHANGED {
+        SAVED_VIDEO_MODE.store(bios::mode(), Ordering::Relaxed);
+    }
+    bios::set_mode(bios::MODE_13H);
+}
+
+/// Puts back everything the program changed. Safe to call more than once.
+pub fn restore() {
+    let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
+    if saved != MODE_UNCHANGED {
+        bios::set_mode(saved);
+        SAVED_VIDEO_MODE.store(MODE_UNCHANGED, Ordering::Relaxed);
+    }
+}
+
+/// Restores everything and ends the program with `code`.
+pub fn exit(code: ExitCode) -> ! {
+    restore();
+    int21::terminate(code as u8)
+}

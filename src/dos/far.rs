@@ -1,0 +1,128 @@
+//! Far memory: blocks outside the near segment, reached only through FS.
+//!
+//! Rust code can only address the near segment (through DS). The pack, the PSP, the back
+//! buffer and VGA memory lie elsewhere; a [`FarBlock`] names one of them by its segment and
+//! length and copies bytes in and out. Offsets are 32 bits, so a block may be larger than
+//! 64 KiB: each access picks the segment `base + offset / 16`, which keeps the offset inside
+//! the segment below 16 and every chunk far from the 64 KiB limit that real hardware enforces.
+//! An access past the block's end is refused, never wrapped.
+
+use core::arch::asm;
+
+use magic_rays::pack::ByteSource;
+
+/// A chunk copied by one `rep movsb`: well below 64 KiB minus the in-segment offset (< 16).
+const CHUNK: usize = 0x8000;
+
+/// A block of memory at a paragraph boundary outside the near segment.
+#[derive(Clone, Copy, Debug)]
+pub struct FarBlock {
+    segment: u16,
+    len: u32,
+}
+
+/// An access outside a far block.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OutOfBlock;
+
+impl FarBlock {
+    /// The block of `len` bytes at `segment`:0.
+    ///
+    /// # Safety
+    /// The memory must exist and belong to this program (or be device memory it may read and
+    /// write, like VGA memory) for all of `len` bytes.
+    pub const unsafe fn new(segment: u16, len: u32) -> Self {
+        Self { segment, len }
+    }
+
+    /// The block's segment.
+    pub const fn segment(&self) -> u16 {
+        self.segment
+    }
+
+    /// Where a chunk starting at `offset` is: (segment, offset in that segment).
+    fn locate(&self, offset: u32) -> (u16, u16) {
+        (
+            self.segment.wrapping_add((offset >> 4) as u16),
+            (offset & 0xF) as u16,
+        )
+    }
+
+    /// Checks that `offset..offset + n` lies inside the block.
+    fn check(&self, offset: u32, n: usize) -> Result<(), OutOfBlock> {
+        match offset.checked_add(n as u32) {
+            Some(end) if end <= self.len => Ok(()),
+            _ => Err(OutOfBlock),
+        }
+    }
+
+    /// Copies bytes from the block at `offset` into `out`.
+    pub fn copy_out(&self, offset: u32, out: &mut [u8]) -> Result<(), OutOfBlock> {
+        self.check(offset, out.len())?;
+        let mut done = 0;
+        for chunk in out.chunks_mut(CHUNK) {
+            let (segment, source) = self.locate(offset + done as u32);
+            // SAFETY: the source range lies inside the block (checked above), which the
+            // constructor's caller vouched for; the destination is `chunk`, a near slice in
+            // ES = DS. FS is free for this use; DF is clear as the ABI requires.
+            unsafe {
+                asm!(
+                    "push si",
+                    "mov fs, {segment:x}",
+                    "mov si, {source:x}",
+                    "rep movsb byte ptr es:[di], byte ptr fs:[si]",
+                    "pop si",
+                    segment = in(reg) segment,
+                    source = in(reg) source,
+                    inout("di") chunk.as_mut_ptr() as usize as u16 => _,
+                    inout("cx") chunk.len() as u16 => _,
+                    options(preserves_flags),
+                );
+            }
+            done += chunk.len();
+        }
+        Ok(())
+    }
+
+    /// Copies `bytes` into the block at `offset`.
+    pub fn copy_in(&self, offset: u32, bytes: &[u8]) -> Result<(), OutOfBlock> {
+        self.check(offset, bytes.len())?;
+        let mut done = 0;
+        for chunk in bytes.chunks(CHUNK) {
+            let (segment, target) = self.locate(offset + done as u32);
+            // SAFETY: the target range lies inside the block (checked above); ES is pointed
+            // at it for the copy and restored before the block ends, so compiled code never
+            // sees it changed. The source is `chunk`, near, in DS.
+            unsafe {
+                asm!(
+                    "push si",
+                    "push es",
+                    "mov si, {source:x}",
+                    "mov es, {segment:x}",
+                    "rep movsb",
+                    "pop es",
+                    "pop si",
+                    segment = in(reg) segment,
+                    source = in(reg) chunk.as_ptr() as usize as u16,
+                    inout("di") target => _,
+                    inout("cx") chunk.len() as u16 => _,
+                    options(preserves_flags),
+                );
+            }
+            done += chunk.len();
+        }
+        Ok(())
+    }
+}
+
+impl ByteSource for FarBlock {
+    fn len(&self) -> u32 {
+        self.len
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        if self.copy_out(offset, out).is_err() {
+            out.fill(0);
+        }
+    }
+}

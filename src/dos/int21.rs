@@ -1,0 +1,137 @@
+//! DOS services through INT 21h: files, memory blocks, the DOS version, vectors, exit.
+//!
+//! Each function wraps one DOS call. Buffers are near: their 32-bit Rust addresses are below
+//! 64 KiB, so the low 16 bits are the offset DOS wants in DS:DX (DS is the near segment).
+
+use core::arch::asm;
+
+/// A DOS error code (the value in AX when DOS sets the carry flag).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DosError(pub u16);
+
+/// Calls INT 21h with AX, BX, CX, DX and DS:DX, returning AX, or the error in AX when DOS
+/// sets the carry flag.
+///
+/// # Safety
+/// The caller must pass a DOS function whose buffers (through DS:DX) are valid for it.
+unsafe fn call(ax: u16, bx: u16, cx: u16, dx: u16) -> Result<u16, DosError> {
+    let result: u16;
+    let carry: u8;
+    // SAFETY: INT 21h with DS = the near segment; the caller vouches for the function and its
+    // buffers. DOS preserves the registers not listed as outputs except those we clobber.
+    unsafe {
+        asm!(
+            "int 0x21",
+            "setc {carry}",
+            carry = out(reg_byte) carry,
+            inout("ax") ax => result,
+            inout("bx") bx => _,
+            inout("cx") cx => _,
+            inout("dx") dx => _,
+        );
+    }
+    if carry != 0 { Err(DosError(result)) } else { Ok(result) }
+}
+
+/// The low 16 bits of a near pointer: its offset in DS.
+fn near_offset<T: ?Sized>(pointer: *const T) -> u16 {
+    pointer as *const u8 as usize as u16
+}
+
+/// Writes `bytes` to a file handle (1 is standard output, 2 standard error).
+pub fn write(handle: u16, bytes: &[u8]) -> Result<u16, DosError> {
+    let len = u16::try_from(bytes.len()).unwrap_or(u16::MAX);
+    // SAFETY: AH=40h reads `len` bytes at DS:DX, which is `bytes`.
+    unsafe { call(0x4000, handle, len, near_offset(bytes.as_ptr())) }
+}
+
+/// Creates (or truncates) the file named by the NUL-terminated `name` and returns its handle.
+pub fn create(name: &[u8]) -> Result<u16, DosError> {
+    if name.last() != Some(&0) {
+        return Err(DosError(2));
+    }
+    // SAFETY: AH=3Ch reads the ASCIIZ name at DS:DX, which ends in NUL inside `name`.
+    unsafe { call(0x3C00, 0, 0, near_offset(name.as_ptr())) }
+}
+
+/// Closes a file handle.
+pub fn close(handle: u16) -> Result<(), DosError> {
+    // SAFETY: AH=3Eh takes only the handle in BX.
+    unsafe { call(0x3E00, handle, 0, 0) }.map(|_| ())
+}
+
+/// Writes a whole file: creates it, writes `bytes`, closes it.
+pub fn write_file(name: &[u8], bytes: &[u8]) -> Result<(), DosError> {
+    let handle = create(name)?;
+    let written = write(handle, bytes);
+    close(handle)?;
+    match written {
+        Ok(n) if usize::from(n) == bytes.len() => Ok(()),
+        Ok(_) => Err(DosError(0x1D)),
+        Err(error) => Err(error),
+    }
+}
+
+/// The DOS version as (major, minor).
+pub fn version() -> (u8, u8) {
+    // SAFETY: AH=30h only returns the version in AX (BX and CX are clobbered).
+    let ax = unsafe { call(0x3000, 0, 0, 0) }.unwrap_or(0);
+    (ax as u8, (ax >> 8) as u8)
+}
+
+/// Resizes the memory block at `segment` to `paragraphs` (AH=4Ah).
+///
+/// # Safety
+/// `segment` must be a block this program owns (its PSP), and nothing the program uses may
+/// lie past the new size.
+pub unsafe fn resize_block(segment: u16, paragraphs: u16) -> Result<(), DosError> {
+    let ax: u16;
+    let carry: u8;
+    // SAFETY: AH=4Ah takes the block in ES; ES is saved and restored around the call, so
+    // compiled code sees ES = DS again afterwards.
+    unsafe {
+        asm!(
+            "push es",
+            "mov es, {segment:x}",
+            "int 0x21",
+            "setc {carry}",
+            "pop es",
+            segment = in(reg) segment,
+            carry = out(reg_byte) carry,
+            inout("ax") 0x4A00u16 => ax,
+            inout("bx") paragraphs => _,
+        );
+    }
+    if carry != 0 { Err(DosError(ax)) } else { Ok(()) }
+}
+
+/// Allocates `paragraphs` of conventional memory and returns the block's segment (AH=48h).
+pub fn allocate(paragraphs: u16) -> Result<u16, DosError> {
+    // SAFETY: AH=48h takes the size in BX and returns a segment in AX; no buffers.
+    unsafe { call(0x4800, paragraphs, 0, 0) }
+}
+
+/// An interrupt vector as (segment, offset), read with AH=35h.
+pub fn vector(number: u8) -> (u16, u16) {
+    let segment: u16;
+    let offset: u16;
+    // SAFETY: AH=35h returns the vector in ES:BX; ES is read and put back before the block ends.
+    unsafe {
+        asm!(
+            "push es",
+            "int 0x21",
+            "mov {segment:x}, es",
+            "pop es",
+            segment = out(reg) segment,
+            inout("ax") 0x3500u16 | u16::from(number) => _,
+            out("bx") offset,
+        );
+    }
+    (segment, offset)
+}
+
+/// Ends the program with `code` (AH=4Ch). Everything hooked must have been put back.
+pub fn terminate(code: u8) -> ! {
+    // SAFETY: AH=4Ch returns to DOS and never comes back.
+    unsafe { asm!("int 0x21", in("ax") 0x4C00u16 | u16::from(code), options(noreturn)) }
+}

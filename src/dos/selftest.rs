@@ -1,0 +1,105 @@
+//! `/selftest` and `/probe`: checks run inside DOS, written to a file the host tests read.
+//!
+//! `SELFTEST.TXT` has one `key=value` line per fact or check (and `scene NAME hash=HEX`
+//! lines for rendered scenes), then `result=pass` or `result=fail`. `PROBE.TXT` records the
+//! video mode and the interrupt vectors this program hooks, so a test can run the probe after
+//! another run and see that everything was put back.
+
+use core::fmt::Write;
+
+use magic_rays::hash::Fnv1a;
+use magic_rays::pack::{ByteSource, Pack};
+
+use super::app::{self, MIN_DOS_MAJOR};
+use super::exit::{ExitCode, exit};
+use super::far::FarBlock;
+use super::start::{NearLayout, Startup};
+use super::text::TextBuffer;
+use super::{bios, int21};
+
+/// The report's capacity: far more than the lines it has.
+const REPORT_BYTES: usize = 2048;
+/// The interrupt vectors the program hooks: the timer (IRQ 0) and the keyboard (IRQ 1).
+pub const HOOKED_VECTORS: [u8; 2] = [0x08, 0x09];
+
+/// Hashes `len` bytes of a far block from its start, in chunks.
+fn far_hash(block: &FarBlock, len: u32) -> u32 {
+    let mut hasher = Fnv1a::new();
+    let mut chunk = [0u8; 512];
+    let mut offset = 0;
+    while offset < len {
+        let n = (len - offset).min(chunk.len() as u32) as usize;
+        block.read(offset, &mut chunk[..n]);
+        hasher.update(&chunk[..n]);
+        offset += n as u32;
+    }
+    hasher.finish()
+}
+
+/// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed).
+pub fn run(startup: &Startup) -> ! {
+    let mut report = TextBuffer::<REPORT_BYTES>::new();
+    let mut pass = true;
+
+    let (major, minor) = int21::version();
+    pass &= major >= MIN_DOS_MAJOR;
+    let _ = writeln!(report, "dos_version={major}.{minor:02}");
+
+    let vga = bios::has_vga();
+    pass &= vga;
+    let _ = writeln!(report, "vga={}", if vga { "present" } else { "missing" });
+
+    let near = NearLayout::current();
+    let near_fits = near.total < 0x10000;
+    pass &= near_fits;
+    let _ = writeln!(report, "near_code={}", near.code);
+    let _ = writeln!(report, "near_data={}", near.data);
+    let _ = writeln!(report, "near_bss={}", near.bss);
+    let _ = writeln!(report, "near_stack={}", near.stack);
+    let _ = writeln!(report, "near_total={}", near.total);
+    let _ = writeln!(report, "near_fits={}", if near_fits { "yes" } else { "no" });
+    let _ = writeln!(report, "psp_segment={:04X}", startup.psp);
+    let _ = writeln!(report, "near_segment={:04X}", startup.near);
+
+    let far_len = startup.far_data.len();
+    let _ = writeln!(report, "far_block={far_len}");
+    match Pack::open(startup.far_data) {
+        Ok(pack) => {
+            let _ = writeln!(report, "pack=ok");
+            let _ = writeln!(report, "far_bytes={}", pack.total_len());
+            let far = far_hash(&startup.far_data, pack.total_len());
+            let _ = writeln!(report, "far_checksum={far:08x}");
+            let _ = writeln!(report, "pack_checksum={:08x}", pack.checksum());
+            let _ = writeln!(report, "pack_sections={}", pack.sections().len());
+            for section in pack.sections() {
+                let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
+                let _ = writeln!(report, "pack_section {} len={}", tag.trim_end(), section.len);
+            }
+        }
+        Err(error) => {
+            pass = false;
+            let _ = writeln!(report, "pack=bad ({})", error.message());
+        }
+    }
+
+    pass &= !report.overflowed();
+    let _ = writeln!(report, "result={}", if pass { "pass" } else { "fail" });
+    if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
+        app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
+    }
+    exit(if pass { ExitCode::Ok } else { ExitCode::SelfTestFailed })
+}
+
+/// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
+pub fn probe() -> ! {
+    let mut report = TextBuffer::<256>::new();
+    let _ = writeln!(report, "video_mode={:02X}", bios::mode());
+    for number in HOOKED_VECTORS {
+        let (segment, offset) = int21::vector(number);
+        let _ = writeln!(report, "vector_{number:02X}={segment:04X}:{offset:04X}");
+    }
+    if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
+        app::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
+    }
+    exit(ExitCode::Ok)
+}

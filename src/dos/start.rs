@@ -1,0 +1,132 @@
+//! Start-up: the entry point, the near segment's layout, the PSP and the memory block.
+//!
+//! The MZ header (written by `tools exe`) starts the program with CS = SS = the near
+//! segment, SP at the top of the stack, and DS = ES = the PSP. The load module holds the
+//! packed far data first and the near image after it:
+//!
+//! ```text
+//! PSP (256 bytes) | far data (the pack) | near segment: code, rodata, data | bss | stack
+//! ^psp            ^psp + 0x10           ^CS = DS = ES = SS
+//! ```
+//!
+//! `_start` points DS, ES and SS at the near segment, clears the high half of ESP, zeroes
+//! the bss and calls [`dos_main`] with the PSP segment.
+
+use core::arch::{asm, global_asm};
+
+use super::app;
+use super::far::FarBlock;
+use super::int21;
+
+global_asm!(
+    ".section .text.start, \"ax\"",
+    ".globl _start",
+    "_start:",
+    "movw %cs, %ax",
+    "movw %ds, %bx",
+    "movw %ax, %ds",
+    "movw %ax, %es",
+    "cli",
+    "movw %ax, %ss",
+    "movl $__stack_top, %esp",
+    "sti",
+    "cld",
+    "movw $__bss_start, %di",
+    "movw $__bss_end, %cx",
+    "subw %di, %cx",
+    "xorb %al, %al",
+    "rep stosb",
+    "movzwl %bx, %ebx",
+    "pushl %ebx",
+    "calll {main}",
+    "2:",
+    "hlt",
+    "jmp 2b",
+    main = sym dos_main,
+    options(att_syntax),
+);
+
+unsafe extern "C" {
+    static __text_end: u8;
+    static __image_end: u8;
+    static __bss_start: u8;
+    static __bss_end: u8;
+    static __stack_bottom: u8;
+    static __stack_top: u8;
+}
+
+/// The sizes of the near segment's parts, from the linker script's symbols.
+#[derive(Clone, Copy, Debug)]
+pub struct NearLayout {
+    /// Bytes of code.
+    pub code: u32,
+    /// Bytes of read-only and initialised data.
+    pub data: u32,
+    /// Bytes of zeroed data.
+    pub bss: u32,
+    /// Bytes of stack.
+    pub stack: u32,
+    /// Offset of the stack's lowest byte.
+    pub stack_bottom: u32,
+    /// Offset just past the stack: the whole near segment's size.
+    pub total: u32,
+}
+
+impl NearLayout {
+    /// The layout this program was linked with.
+    pub fn current() -> Self {
+        let text_end = (&raw const __text_end) as u32;
+        let image_end = (&raw const __image_end) as u32;
+        let bss_start = (&raw const __bss_start) as u32;
+        let bss_end = (&raw const __bss_end) as u32;
+        let stack_bottom = (&raw const __stack_bottom) as u32;
+        let stack_top = (&raw const __stack_top) as u32;
+        Self {
+            code: text_end,
+            data: image_end - text_end,
+            bss: bss_end - bss_start,
+            stack: stack_top - stack_bottom,
+            stack_bottom,
+            total: stack_top,
+        }
+    }
+}
+
+/// What start-up learnt about where the program is.
+#[derive(Clone, Copy, Debug)]
+pub struct Startup {
+    /// The PSP's segment.
+    pub psp: u16,
+    /// The near segment (CS = DS = ES = SS).
+    pub near: u16,
+    /// The far data packed into the load module: from PSP + 0x10 up to the near segment.
+    pub far_data: FarBlock,
+}
+
+fn code_segment() -> u16 {
+    let cs: u16;
+    // SAFETY: reading CS has no effect.
+    unsafe { asm!("mov {0:x}, cs", out(reg) cs, options(nomem, nostack, preserves_flags)) };
+    cs
+}
+
+/// The Rust entry point, called by `_start` with the PSP's segment.
+extern "C" fn dos_main(psp: u32) -> ! {
+    let psp = psp as u16;
+    let near = code_segment();
+    let layout = NearLayout::current();
+    let near_paragraphs = layout.total.div_ceil(16) as u16;
+    // SAFETY: the program's block starts at the PSP and the near segment, bss and stack are
+    // its last part; shrinking it to end right after the stack frees only memory we never use.
+    let shrunk = unsafe { int21::resize_block(psp, near + near_paragraphs - psp) };
+    let far_start = psp + 0x10;
+    // SAFETY: DOS loaded the whole load module from PSP + 0x10 on; the far data is the part
+    // of it below the near segment.
+    let far_data = unsafe { FarBlock::new(far_start, u32::from(near - far_start) * 16) };
+    let startup = Startup {
+        psp,
+        near,
+        far_data,
+    };
+    app::run(&startup, shrunk.is_ok())
+}
