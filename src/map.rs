@@ -59,6 +59,22 @@ impl Map {
         })
     }
 
+    /// Turns this map into `width` x `height` empty cells (both 1..=64) with default colours
+    /// and start, in place: [`Map::empty`] without a 4 KiB temporary, for small stacks.
+    /// On an error the map is left as it was.
+    pub fn reset(&mut self, width: usize, height: usize) -> Result<(), MapError> {
+        if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+            return Err(MapError::BadSize);
+        }
+        self.width = width as u8;
+        self.height = height as u8;
+        self.cells.fill(EMPTY);
+        self.floor = 0;
+        self.ceiling = 0;
+        self.start = Start::default();
+        Ok(())
+    }
+
     /// A map from its cells, row by row (north first), `width` cells a row.
     pub fn from_cells(width: usize, height: usize, cells: &[u8]) -> Result<Self, MapError> {
         let mut map = Self::empty(width, height)?;

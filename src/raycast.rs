@@ -1,1 +1,219 @@
-//! Placeholder: filled in by the ray-casting core work (issue 3).
+//! Casting one ray through the grid: a digital differential analyser (DDA).
+//!
+//! # The technique
+//! A ray starts at the camera's position `p` and runs along a direction `r`; its points are
+//! `p + t r` for `t >= 0`. A wall can only begin where the ray crosses a grid line, so
+//! instead of marching in small steps (which can jump over the corner of a cell) the DDA
+//! visits the grid lines the ray crosses, in the order it crosses them, and looks at the cell
+//! behind each one.
+//!
+//! Crossing from one vertical grid line (x = whole number) to the next costs the same `t`
+//! every time: `delta_x = 1 / |r.x|`; likewise `delta_y = 1 / |r.y|` for horizontal lines.
+//! `side_x` and `side_y` hold the `t` of the next vertical and the next horizontal crossing.
+//! Each step takes whichever is nearer, moves one cell east/west or north/south, and
+//! advances that side's `t` by its delta. Because one cell is entered per crossing, every
+//! cell the ray passes through is looked at, corners included: it cannot slip through a
+//! wall. When the ray goes exactly through a corner (both crossings at the same `t`) the
+//! horizontal crossing is taken first, which makes the choice the same for every ray.
+//!
+//! The `t` of the crossing where the wall is found is the distance along `r`. For a camera
+//! ray `r = dir + c * plane` (with `plane` perpendicular to the unit `dir`) that `t` is
+//! the distance from the camera plane, not from the eye: the perpendicular distance, which
+//! is what keeps a flat wall flat on screen (no fisheye bulge).
+//!
+//! # Always ending
+//! - A ray parallel to an axis never crosses that axis's lines: its side distance is set to
+//!   "never" (`i64::MAX`) instead of dividing by zero, and the other axis carries the ray.
+//! - A ray that leaves the grid ends with `None` (outside the grid is open space), as does a
+//!   ray whose next crossing is beyond the maximum distance.
+//! - A ray inside a grid of w x h cells crosses at most w + h grid lines before it leaves, so
+//!   the loop is bounded by `w + h + 2` steps whatever happens.
+//! - A camera exactly on a grid line starts with a crossing at `t = 0` on the side it moves
+//!   toward, which is correct: the next cell is entered at once.
+//!
+//! # Precision
+//! Positions and directions are 16.16, but the side distances are kept in `i64` with 24
+//! fraction bits, so the deltas of nearly axis-parallel rays (up to 65536 tiles) neither
+//! overflow nor lose the precision that a long walk of additions would otherwise pile up.
+
+use crate::camera::Vector;
+use crate::fixed::{FRACTION_BITS, Fixed};
+use crate::map::Map;
+use crate::screen::TEXTURE_SIDE;
+
+/// How far a ray looks, in units of its direction's length (tiles for a unit direction).
+/// A 64x64 map's diagonal is about 90.5 tiles, so inside any map this never cuts a ray short.
+pub const MAX_DISTANCE: Fixed = Fixed::from_int(128);
+
+/// Fraction bits of the side distances inside the DDA.
+const SIDE_BITS: u32 = 24;
+
+/// The face of a wall cell that a ray hit, named by the compass direction it faces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Face {
+    /// The cell's west face (x = cell_x), hit by a ray going east.
+    West,
+    /// The cell's east face (x = cell_x + 1), hit by a ray going west.
+    East,
+    /// The cell's north face (y = cell_y), hit by a ray going south.
+    North,
+    /// The cell's south face (y = cell_y + 1), hit by a ray going north.
+    South,
+}
+
+impl Face {
+    /// Whether this face lies on a vertical grid line (x = whole number): an east or west
+    /// face. Those are drawn darker.
+    pub const fn is_east_or_west(self) -> bool {
+        matches!(self, Self::West | Self::East)
+    }
+}
+
+/// Where a ray met a wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hit {
+    /// The wall cell's value (1..=255): its texture number.
+    pub cell: u8,
+    /// The wall cell's column.
+    pub cell_x: u8,
+    /// The wall cell's row.
+    pub cell_y: u8,
+    /// Which face of the cell was hit.
+    pub face: Face,
+    /// The distance along the ray, in units of the ray direction's length: for a camera ray,
+    /// the perpendicular distance from the camera plane.
+    pub distance: Fixed,
+    /// Where along the face the ray hit, in `0..1`: the hit point's y within the cell for
+    /// east and west faces, its x for north and south faces.
+    pub wall_x: Fixed,
+}
+
+impl Hit {
+    /// The texture column (0..64) for this hit, mirrored where needed so that a texture
+    /// reads left to right from whichever side the face is seen: on north and east faces
+    /// the viewer's left-to-right runs against the grid's x or y, so those are flipped.
+    pub const fn texture_column(&self) -> u8 {
+        let column = (self.wall_x.0 >> (FRACTION_BITS - 6)) as u8;
+        match self.face {
+            Face::West | Face::South => column,
+            Face::East | Face::North => (TEXTURE_SIDE as u8 - 1) - column,
+        }
+    }
+}
+
+/// The per-axis state of the DDA: which way the ray steps and when it next crosses.
+struct Axis {
+    /// The cell coordinate along this axis.
+    cell: i32,
+    /// +1 or -1: the direction of the steps.
+    step: i32,
+    /// The `t` of the next crossing, with [`SIDE_BITS`] fraction bits; `i64::MAX` if never.
+    side: i64,
+    /// The `t` between two crossings, with [`SIDE_BITS`] fraction bits.
+    delta: i64,
+}
+
+impl Axis {
+    /// The axis state for a ray starting at `position` with direction component `direction`.
+    fn new(position: Fixed, direction: Fixed) -> Self {
+        let cell = position.floor();
+        if direction.0 == 0 {
+            return Self {
+                cell,
+                step: 1,
+                side: i64::MAX,
+                delta: i64::MAX,
+            };
+        }
+        let delta = (1i64 << (SIDE_BITS + FRACTION_BITS)) / i64::from(direction.0.abs());
+        let to_first_line = if direction.0 < 0 {
+            i64::from(position.frac().0)
+        } else {
+            i64::from(Fixed::ONE.0 - position.frac().0)
+        };
+        Self {
+            cell,
+            step: if direction.0 < 0 { -1 } else { 1 },
+            side: (to_first_line * delta) >> FRACTION_BITS,
+            delta,
+        }
+    }
+
+    /// Crosses the next grid line of this axis; returns the `t` of the crossing.
+    fn advance(&mut self) -> i64 {
+        let t = self.side;
+        self.side = self.side.saturating_add(self.delta);
+        self.cell += self.step;
+        t
+    }
+}
+
+/// Where along a face the ray hit: `start + t * direction` (t with [`SIDE_BITS`] fraction
+/// bits) minus the cell's coordinate, kept inside `0..1` so that rounding at a corner can
+/// never pick the texel from the far edge of the face.
+fn offset_in_cell(start: Fixed, direction: Fixed, t: i64, cell: i32) -> Fixed {
+    let travelled = (t * i64::from(direction.0)) / (1i64 << SIDE_BITS);
+    let along = i64::from(start.0) + travelled - (i64::from(cell) << FRACTION_BITS);
+    Fixed(along.clamp(0, i64::from(Fixed::ONE.0 - 1)) as i32)
+}
+
+/// Casts a ray from `origin` along `direction` through `map`, up to `max_distance` (in units
+/// of the direction's length).
+///
+/// Returns the first wall cell the ray enters, or `None` if the ray leaves the grid, goes
+/// farther than `max_distance`, starts outside the grid, or has a zero direction. The cell
+/// the ray starts in is not looked at (a camera inside a wall sees out of it).
+pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixed) -> Option<Hit> {
+    if direction.x.0 == 0 && direction.y.0 == 0 {
+        return None;
+    }
+    let mut x_axis = Axis::new(origin.x, direction.x);
+    let mut y_axis = Axis::new(origin.y, direction.y);
+    map.cell(x_axis.cell, y_axis.cell)?;
+    let limit = i64::from(max_distance.0) << (SIDE_BITS - FRACTION_BITS);
+    let most_steps = map.width() + map.height() + 2;
+    for _ in 0..most_steps {
+        let crosses_vertical_line = x_axis.side < y_axis.side;
+        let (t, face) = if crosses_vertical_line {
+            let t = x_axis.advance();
+            (
+                t,
+                if x_axis.step > 0 {
+                    Face::West
+                } else {
+                    Face::East
+                },
+            )
+        } else {
+            let t = y_axis.advance();
+            (
+                t,
+                if y_axis.step > 0 {
+                    Face::North
+                } else {
+                    Face::South
+                },
+            )
+        };
+        if t > limit {
+            return None;
+        }
+        let cell = map.cell(x_axis.cell, y_axis.cell)?;
+        if cell != crate::map::EMPTY {
+            let wall_x = if crosses_vertical_line {
+                offset_in_cell(origin.y, direction.y, t, y_axis.cell)
+            } else {
+                offset_in_cell(origin.x, direction.x, t, x_axis.cell)
+            };
+            return Some(Hit {
+                cell,
+                cell_x: x_axis.cell as u8,
+                cell_y: y_axis.cell as u8,
+                face,
+                distance: Fixed((t >> (SIDE_BITS - FRACTION_BITS)) as i32),
+                wall_x,
+            });
+        }
+    }
+    None
+}

@@ -1,1 +1,49 @@
-//! Placeholder: filled in by the ray-casting core work (issue 3).
+//! Drawing a frame: the stages, in order, and the shape of the view.
+//!
+//! [`draw_frame`] clears the view to the map's ceiling and floor colours ([`clear`]) and then
+//! casts one ray per screen column and draws the wall it meets ([`walls`]). The 3D view is
+//! the top [`VIEW_HEIGHT`] rows of the 320x200 frame; the rows below it belong to the status
+//! bar, which the game draws itself: `draw_frame` never writes to them, so the bar need not
+//! be redrawn every frame.
+
+pub mod clear;
+pub mod walls;
+
+use crate::camera::Camera;
+use crate::fixed::Fixed;
+use crate::map::Map;
+use crate::screen::{Screen, WIDTH};
+use crate::texture::TextureSource;
+
+/// Rows of the 3D view, from the top of the frame. Rows `VIEW_HEIGHT..200` are the status bar.
+pub const VIEW_HEIGHT: u16 = 160;
+
+/// The row the horizon lies on: the eye is half a wall high, so the view's middle.
+pub const HORIZON: u16 = VIEW_HEIGHT / 2;
+
+/// Each screen column's perpendicular wall distance, left to right; [`Fixed::MAX`] where a
+/// column saw no wall. Sprites are clipped against it.
+pub type DepthBuffer = [Fixed; WIDTH];
+
+/// Draws the 3D view of `map` from `camera` into the top [`VIEW_HEIGHT`] rows of `screen`.
+pub fn draw_frame<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+    screen: &mut S,
+    map: &Map,
+    camera: &Camera,
+    textures: &T,
+) {
+    let mut depth = [Fixed::MAX; WIDTH];
+    draw_frame_with_depth(screen, map, camera, textures, &mut depth);
+}
+
+/// Draws like [`draw_frame`] and also fills `depth` with each column's wall distance.
+pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+    screen: &mut S,
+    map: &Map,
+    camera: &Camera,
+    textures: &T,
+    depth: &mut DepthBuffer,
+) {
+    clear::draw_ceiling_and_floor(screen, map);
+    walls::draw_walls(screen, map, camera, textures, depth);
+}

@@ -1,0 +1,152 @@
+//! The wall stage: one ray per screen column, one textured wall slice per ray.
+//!
+//! # Rays
+//! Column `x` (0..320) looks along `dir + c * plane` with `c = (2x + 1 - 320) / 320`: the
+//! centre of the pixel, from just above -1 at the left edge to just under +1 at the right.
+//! Using pixel centres makes column `319 - x` the exact mirror of column `x`. The ray is
+//! cast by [`crate::raycast::cast_ray`], which returns the perpendicular distance `d`.
+//!
+//! # Projection
+//! A wall one tile high at distance `d` is [`PROJECTION`]` / d` pixels tall, centred on the
+//! horizon (the eye is half a wall high). The constant comes from the horizontal scale and
+//! the shape of mode 13h's pixels:
+//! - across the screen, a tile at distance 1 spans `160 / 0.66 = 242.4` pixels (half the
+//!   width over the camera plane's half length);
+//! - on a 4:3 monitor, 320x200 pixels are 1.2 times taller than wide (`(3/200) / (4/320)`),
+//!   so a tile looks square when it is `242.4 / 1.2 = 202.02` pixels high.
+//!
+//! Hence `PROJECTION = 160 / (0.66 * 1.2) = 202.02`: walls look square on a real monitor (and
+//! in DOSBox with aspect correction), as they did in the games of the time.
+//!
+//! Very close walls would need huge heights: the distance is clamped to [`MIN_DISTANCE`]
+//! (1/256 tile, far inside the player's collision radius) and the height is computed in
+//! `i64`, then the span is clipped to the view. A pixel row belongs to the wall when its
+//! centre lies between the wall's top and bottom edges.
+//!
+//! # Texturing
+//! Textures are 64x64, stored column by column. The column comes from where the ray hit the
+//! face ([`crate::raycast::Hit::texture_column`], mirrored so a picture reads the right way
+//! from every side). The 64 texels of that column are copied to a buffer; east and west
+//! faces are passed through the shade table there, once per column rather than per pixel.
+//!
+//! Down the screen the texture row `v` grows by `v_step = 64 / height` texels a pixel, in
+//! 16.16. `v_step` is `d * 64 / PROJECTION`, a multiplication, not a division. `v` is
+//! anchored at the horizon, where it is exactly 32 (the middle of the texture), and measured
+//! from there to the first drawn row: so a wall taller than the view is centred and its
+//! texture stays put as the view clips it, whatever the rounding of its height.
+
+use super::{DepthBuffer, HORIZON, VIEW_HEIGHT};
+use crate::camera::{Camera, Vector};
+use crate::fixed::{FRACTION_BITS, Fixed};
+use crate::map::Map;
+use crate::raycast::{self, Hit};
+use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
+use crate::texture::TextureSource;
+
+/// Height in pixels of a wall at distance 1: `160 / (0.66 * 1.2)` (see the module docs).
+pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
+
+/// The nearest distance a wall is drawn at: 1/256 tile. Nearer walls are drawn as if there.
+pub const MIN_DISTANCE: Fixed = Fixed(1 << (FRACTION_BITS - 8));
+
+/// Texels per pixel per tile of distance (`64 / PROJECTION`), with 32 fraction bits.
+const V_STEP_PER_DISTANCE: i64 = ((TEXTURE_SIDE as i64 * 66 * 12) << 32) / (160 * 1000);
+
+/// The largest texture row position that still reads the last texel row, in 16.16.
+const LAST_V: i64 = ((TEXTURE_SIDE as i64) << FRACTION_BITS) - 1;
+
+/// The part of a column a wall covers, and how to walk its texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WallSpan {
+    /// First view row drawn.
+    pub y_start: u16,
+    /// One past the last view row drawn (`y_start..y_end`; empty if equal).
+    pub y_end: u16,
+    /// Texture row of the first drawn pixel, 16.16, in `0..64`.
+    pub v_start: u32,
+    /// Texture rows per pixel, 16.16.
+    pub v_step: u32,
+}
+
+/// The screen span and texture walk of a wall at perpendicular distance `distance`,
+/// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
+pub fn wall_span(distance: Fixed) -> WallSpan {
+    let distance = i64::from(distance.max(MIN_DISTANCE).0);
+    let height = (i64::from(PROJECTION.0) << FRACTION_BITS) / distance;
+    let half = height / 2;
+    let horizon = i64::from(HORIZON) << FRACTION_BITS;
+    let to_row = |edge: i64| (edge + (1 << (FRACTION_BITS - 1)) - 1) >> FRACTION_BITS;
+    let view = 0..=i64::from(VIEW_HEIGHT);
+    let y_start = to_row(horizon - half).clamp(*view.start(), *view.end());
+    let y_end = to_row(horizon + half).clamp(*view.start(), *view.end());
+    let v_step = (distance * V_STEP_PER_DISTANCE) >> 32;
+    let middle = (TEXTURE_SIDE as i64 / 2) << FRACTION_BITS;
+    let from_horizon_x2 = 2 * y_start + 1 - 2 * i64::from(HORIZON);
+    let rows_after_first = (y_end - y_start - 1).max(0);
+    let v_start = (middle + from_horizon_x2 * v_step / 2)
+        .min(LAST_V - rows_after_first * v_step)
+        .max(0);
+    WallSpan {
+        y_start: y_start as u16,
+        y_end: y_end as u16,
+        v_start: v_start as u32,
+        v_step: v_step as u32,
+    }
+}
+
+/// The direction of the ray for screen column `x`: `dir + plane * (2x + 1 - 320) / 320`.
+pub fn column_ray(dir: Vector, plane: Vector, x: u16) -> Vector {
+    let offset = 2 * i32::from(x) + 1 - WIDTH as i32;
+    let width = WIDTH as i32;
+    Vector {
+        x: dir.x + Fixed(plane.x.0 * offset / width),
+        y: dir.y + Fixed(plane.y.0 * offset / width),
+    }
+}
+
+/// Fetches the texture column a hit shows, shaded if it is an east or west face.
+fn shaded_column<T: TextureSource + ?Sized>(textures: &T, hit: &Hit, out: &mut TexelColumn) {
+    textures.wall_column(u16::from(hit.cell) - 1, hit.texture_column(), out);
+    if hit.face.is_east_or_west() {
+        let shade = textures.shade_table();
+        for texel in out.iter_mut() {
+            *texel = shade[usize::from(*texel)];
+        }
+    }
+}
+
+/// Casts a ray for every screen column and draws the wall it meets, writing each column's
+/// perpendicular distance (or [`Fixed::MAX`] where no wall was met) into `depth`.
+pub fn draw_walls<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+    screen: &mut S,
+    map: &Map,
+    camera: &Camera,
+    textures: &T,
+    depth: &mut DepthBuffer,
+) {
+    let dir = camera.dir();
+    let plane = camera.plane();
+    let origin = camera.position();
+    let mut texels: TexelColumn = [0; TEXTURE_SIDE];
+    for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
+        let ray = column_ray(dir, plane, x);
+        let Some(hit) = raycast::cast_ray(map, origin, ray, raycast::MAX_DISTANCE) else {
+            *column_depth = Fixed::MAX;
+            continue;
+        };
+        *column_depth = hit.distance.max(MIN_DISTANCE);
+        let span = wall_span(hit.distance);
+        if span.y_start >= span.y_end {
+            continue;
+        }
+        shaded_column(textures, &hit, &mut texels);
+        screen.texture_column(
+            x,
+            span.y_start,
+            span.y_end,
+            &texels,
+            span.v_start,
+            span.v_step,
+        );
+    }
+}
