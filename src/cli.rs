@@ -30,17 +30,22 @@ pub enum CliError<'a> {
 }
 
 /// The text printed by `/?` and after a bad switch. DOS line ends.
-pub const USAGE: &str = "Magic Rays - a ray-casting game for DOS\r\n\
-usage: MAGICRAY [switch]\r\n\
-  (none)     play\r\n\
-  /selftest  run the self-test, write SELFTEST.TXT\r\n\
-  /probe     write PROBE.TXT (video mode, vectors)\r\n\
-  /?         this text\r\n";
+pub const USAGE: &str = concat!(
+    "Magic Rays - a ray-casting game for DOS\r\n",
+    "usage: MAGICRAY [switch]\r\n",
+    "  (none)     play\r\n",
+    "  /selftest  run the self-test, write SELFTEST.TXT\r\n",
+    "  /probe     write PROBE.TXT (video mode, vectors)\r\n",
+    "  /?         this text\r\n",
+);
 
 /// Parses a DOS command tail (without its length byte or the closing carriage return).
 pub fn parse(tail: &[u8]) -> Result<Command, CliError<'_>> {
     let mut command = Command::Play;
-    for word in tail.split(|&b| b == b' ' || b == b'\t').filter(|w| !w.is_empty()) {
+    for word in tail
+        .split(|&b| b == b' ' || b == b'\t')
+        .filter(|w| !w.is_empty())
+    {
         let Some((&lead, name)) = word.split_first() else {
             continue;
         };

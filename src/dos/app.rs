@@ -35,7 +35,10 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         }
     };
     if !memory_shrunk {
-        fail(ExitCode::NoMemory, "DOS could not resize the program's memory block");
+        fail(
+            ExitCode::NoMemory,
+            "DOS could not resize the program's memory block",
+        );
     }
     if int21::version().0 < MIN_DOS_MAJOR {
         fail(ExitCode::OldDos, "DOS 3.0 or later is needed");

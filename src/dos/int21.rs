@@ -16,21 +16,25 @@ pub struct DosError(pub u16);
 /// The caller must pass a DOS function whose buffers (through DS:DX) are valid for it.
 unsafe fn call(ax: u16, bx: u16, cx: u16, dx: u16) -> Result<u16, DosError> {
     let result: u16;
-    let carry: u8;
+    let carry: u32;
     // SAFETY: INT 21h with DS = the near segment; the caller vouches for the function and its
     // buffers. DOS preserves the registers not listed as outputs except those we clobber.
     unsafe {
         asm!(
             "int 0x21",
-            "setc {carry}",
-            carry = out(reg_byte) carry,
+            "sbb {carry:e}, {carry:e}",
+            carry = out(reg) carry,
             inout("ax") ax => result,
             inout("bx") bx => _,
             inout("cx") cx => _,
             inout("dx") dx => _,
         );
     }
-    if carry != 0 { Err(DosError(result)) } else { Ok(result) }
+    if carry != 0 {
+        Err(DosError(result))
+    } else {
+        Ok(result)
+    }
 }
 
 /// The low 16 bits of a near pointer: its offset in DS.
@@ -102,7 +106,11 @@ pub unsafe fn resize_block(segment: u16, paragraphs: u16) -> Result<(), DosError
             inout("bx") paragraphs => _,
         );
     }
-    if carry != 0 { Err(DosError(ax)) } else { Ok(()) }
+    if carry != 0 {
+        Err(DosError(ax))
+    } else {
+        Ok(())
+    }
 }
 
 /// Allocates `paragraphs` of conventional memory and returns the block's segment (AH=48h).

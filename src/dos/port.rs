@@ -23,13 +23,17 @@ impl PortValue for u8 {
     unsafe fn read_from(port: u16) -> Self {
         let value: u8;
         // SAFETY: `in al, dx` only reads the port; the caller accepts its side effects.
-        unsafe { asm!("in al, dx", out("al") value, in("dx") port, options(nomem, nostack, preserves_flags)) };
+        unsafe {
+            asm!("in al, dx", out("al") value, in("dx") port, options(nomem, nostack, preserves_flags))
+        };
         value
     }
 
     unsafe fn write_to(port: u16, value: Self) {
         // SAFETY: `out dx, al` only writes the port; the caller knows the device.
-        unsafe { asm!("out dx, al", in("dx") port, in("al") value, options(nomem, nostack, preserves_flags)) };
+        unsafe {
+            asm!("out dx, al", in("dx") port, in("al") value, options(nomem, nostack, preserves_flags))
+        };
     }
 }
 

@@ -73,7 +73,12 @@ pub fn run(startup: &Startup) -> ! {
             let _ = writeln!(report, "pack_sections={}", pack.sections().len());
             for section in pack.sections() {
                 let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
-                let _ = writeln!(report, "pack_section {} len={}", tag.trim_end(), section.len);
+                let _ = writeln!(
+                    report,
+                    "pack_section {} len={}",
+                    tag.trim_end(),
+                    section.len
+                );
             }
         }
         Err(error) => {
@@ -87,7 +92,11 @@ pub fn run(startup: &Startup) -> ! {
     if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
     }
-    exit(if pass { ExitCode::Ok } else { ExitCode::SelfTestFailed })
+    exit(if pass {
+        ExitCode::Ok
+    } else {
+        ExitCode::SelfTestFailed
+    })
 }
 
 /// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.

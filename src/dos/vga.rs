@@ -49,6 +49,12 @@ pub fn wait_for_retrace() {
     }
 }
 
+/// Points GS at `segment` for the frame's writes.
+fn point_gs_at(segment: u16) {
+    // SAFETY: compiled code never uses GS, so loading it changes nothing else.
+    unsafe { asm!("mov gs, {0:x}", in(reg) segment, options(nomem, nostack, preserves_flags)) };
+}
+
 /// The off-screen frame: 64000 bytes in a far block of their own.
 pub struct BackBuffer {
     block: FarBlock,
@@ -57,8 +63,7 @@ pub struct BackBuffer {
 impl BackBuffer {
     /// A back buffer in `block`, which must hold at least a frame.
     pub fn new(block: FarBlock) -> Option<Self> {
-        (magic_rays::pack::ByteSource::len(&block) >= FRAME_BYTES as u32)
-            .then_some(Self { block })
+        (magic_rays::pack::ByteSource::len(&block) >= FRAME_BYTES as u32).then_some(Self { block })
     }
 
     /// Copies the frame to VGA memory, starting in the vertical retrace.
@@ -101,13 +106,12 @@ impl BackBuffer {
 
 impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
+        point_gs_at(self.block.segment());
         // SAFETY: callers keep (x, y) inside the frame (the `Screen` contract), so the
-        // offset is below 64000, inside the back buffer that GS is pointed at.
+        // offset is below 64000, inside the back buffer that GS holds.
         unsafe {
             asm!(
-                "mov gs, {segment:x}",
                 "mov byte ptr gs:[{offset:e}], {colour}",
-                segment = in(reg) self.block.segment(),
                 offset = in(reg) u32::from(Self::offset(x, y)),
                 colour = in(reg_byte) colour,
                 options(nostack, preserves_flags),
@@ -147,12 +151,15 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        // SAFETY: GS is pointed at the back buffer; the loop writes `count` pixels of column
-        // x from row y_start down, all inside the frame by the `Screen` contract. Texels are
-        // read from the near `texels` array with an index masked to 0..64.
+        point_gs_at(self.block.segment());
+        // SAFETY: GS holds the back buffer (just set; compiled code never changes GS); the
+        // loop writes `count` pixels of column x from row y_start down, all inside the frame
+        // by the `Screen` contract. Texels are read from the near `texels` array with an index
+        // masked to 0..64. ESI, which LLVM reserves, carries the step and is saved around it.
         unsafe {
             asm!(
-                "mov gs, {segment:x}",
+                "push esi",
+                "mov esi, eax",
                 "2:",
                 "mov eax, edx",
                 "shr eax, 16",
@@ -160,17 +167,15 @@ impl Screen for BackBuffer {
                 "mov al, byte ptr [{texels:e} + eax]",
                 "mov byte ptr gs:[edi], al",
                 "add edi, 320",
-                "add edx, ebx",
+                "add edx, esi",
                 "dec cx",
                 "jnz 2b",
-                segment = in(reg) self.block.segment(),
+                "pop esi",
                 texels = in(reg) texels.as_ptr(),
+                inout("eax") v_step => _,
                 inout("edi") u32::from(Self::offset(x, y_start)) => _,
                 inout("edx") v => _,
-                in("ebx") v_step,
                 inout("cx") count => _,
-                out("eax") _,
-                options(nostack),
             );
         }
     }

@@ -1,0 +1,80 @@
+//! Shared by the emulator tests: the game built once per test binary, and DOSBox runs of it.
+//!
+//! The tests need DOSBox 0.74 (the `dosbox` package). Without it they fail with a message
+//! that says so; they are never skipped.
+#![allow(dead_code)] // each test binary uses its own part of this module
+
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
+use std::time::Duration;
+
+use magic_rays_tools::dosbox::{self, Cycles, Outcome, Run};
+use magic_rays_tools::exe::{self, BuiltExe};
+
+/// The game, built once for all the tests of one test binary.
+pub fn built() -> &'static BuiltExe {
+    static BUILT: OnceLock<BuiltExe> = OnceLock::new();
+    BUILT.get_or_init(|| exe::build_exe().unwrap_or_else(|e| panic!("cannot build the EXE: {e}")))
+}
+
+/// Runs MAGICRAY.EXE with `args` in DOSBox (then the `after` commands in the same session).
+pub fn run_game(args: &str, after: &[&str]) -> Outcome {
+    let mut run = Run::new("MAGICRAY.EXE", built().bytes.clone(), args);
+    run.after = after.iter().map(|line| line.to_string()).collect();
+    run.cycles = Cycles::Max;
+    run.timeout = Duration::from_secs(90);
+    dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox run of `{args}` failed: {e}"))
+}
+
+/// The `key=value` lines of a report, and the `scene NAME hash=HEX` lines by name.
+pub struct Report {
+    /// `key=value` lines.
+    pub values: BTreeMap<String, String>,
+    /// `scene NAME hash=HEX` lines.
+    pub scenes: BTreeMap<String, u32>,
+    /// The whole text, for messages.
+    pub text: String,
+}
+
+impl Report {
+    /// Parses a report file the DOS program wrote.
+    pub fn parse(bytes: &[u8]) -> Self {
+        let text = String::from_utf8_lossy(bytes).into_owned();
+        let mut values = BTreeMap::new();
+        let mut scenes = BTreeMap::new();
+        for line in text.lines() {
+            if let Some(rest) = line.strip_prefix("scene ") {
+                let (name, hash) = rest.split_once(" hash=").expect("scene NAME hash=HEX");
+                scenes.insert(name.to_string(), u32::from_str_radix(hash, 16).expect("hex hash"));
+            } else if let Some((key, value)) = line.split_once('=') {
+                values.insert(key.to_string(), value.to_string());
+            }
+        }
+        Self { values, scenes, text }
+    }
+
+    /// The value of `key`, or a failure that shows the report.
+    pub fn get(&self, key: &str) -> &str {
+        self.values
+            .get(key)
+            .unwrap_or_else(|| panic!("no `{key}=` line in the report:\n{}", self.text))
+    }
+
+    /// The value of `key` as a number.
+    pub fn number(&self, key: &str) -> u64 {
+        self.get(key)
+            .parse()
+            .unwrap_or_else(|_| panic!("`{key}` is not a number in:\n{}", self.text))
+    }
+}
+
+/// The file `name` that a run wrote, or a failure that lists what it did write.
+pub fn file<'a>(outcome: &'a Outcome, name: &str) -> &'a [u8] {
+    outcome.files.get(name).unwrap_or_else(|| {
+        panic!(
+            "the program did not write {name}; files: {:?}; output: {:?}",
+            outcome.files.keys().collect::<Vec<_>>(),
+            outcome.stdout
+        )
+    })
+}

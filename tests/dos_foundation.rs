@@ -1,0 +1,113 @@
+//! The foundation, checked in DOSBox: the MZ file, the self-test, the panic path, the
+//! command line, and the 386-only instruction set.
+
+mod common;
+
+use common::{Report, built, file, run_game};
+use magic_rays::hash::fnv1a;
+use magic_rays_tools::mz::MzHeader;
+
+#[test]
+fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
+    let exe = &built().bytes;
+    assert_eq!(&exe[..2], b"MZ");
+    let header = MzHeader::parse(exe).expect("a valid MZ header");
+    assert_eq!(header.file_len as usize, exe.len());
+    assert!(exe.len() > 65536, "the packed data makes the file larger than a segment");
+    assert_eq!(header.cs, header.ss, "one near segment for code, data and stack");
+    assert!(u32::from(header.sp) == built().sizes.near_total);
+}
+
+#[test]
+fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
+    let outcome = run_game("/selftest", &[]);
+    let report = Report::parse(file(&outcome, "SELFTEST.TXT"));
+    assert_eq!(report.get("result"), "pass", "{}", report.text);
+    assert_eq!(outcome.exit_code, 0);
+
+    // The far data: more than 64 KiB, hashed in DOS through far segments.
+    let pack = &built().pack;
+    assert!(pack.len() > 65536, "the pack must span more than one segment");
+    assert_eq!(report.number("far_bytes"), pack.len() as u64);
+    assert_eq!(report.get("far_checksum"), format!("{:08x}", fnv1a(pack)));
+
+    // The machine checks.
+    assert_eq!(report.get("vga"), "present");
+    let (major, minor) = report.get("dos_version").split_once('.').expect("major.minor");
+    assert!(major.parse::<u8>().unwrap() >= 3, "DOS {major}.{minor}");
+
+    // The near segment: what DOS sees is what the build reported, and it fits.
+    let sizes = built().sizes;
+    assert_eq!(report.number("near_code"), u64::from(sizes.code));
+    assert_eq!(report.number("near_data"), u64::from(sizes.data));
+    assert_eq!(report.number("near_bss"), u64::from(sizes.bss));
+    assert_eq!(report.number("near_stack"), u64::from(sizes.stack));
+    assert_eq!(report.number("near_total"), u64::from(sizes.near_total));
+    assert!(report.number("near_total") < 65536);
+    assert_eq!(report.get("near_fits"), "yes");
+}
+
+#[test]
+fn a_panic_returns_to_text_mode_with_its_message_and_dos_still_works() {
+    let outcome = run_game("/panic", &["MAGICRAY.EXE /probe", "ECHO ALIVE >ALIVE.TXT"]);
+    assert_eq!(outcome.exit_code, 3, "output: {:?}", outcome.stdout);
+    assert!(
+        outcome.stdout.contains("MAGICRAY panic: forced by the /panic switch"),
+        "{:?}",
+        outcome.stdout
+    );
+    assert!(outcome.stdout.contains("src/dos/app.rs:"), "{:?}", outcome.stdout);
+    let probe = Report::parse(file(&outcome, "PROBE.TXT"));
+    assert_eq!(probe.get("video_mode"), "03", "back in 80x25 text mode");
+    assert_eq!(String::from_utf8_lossy(file(&outcome, "ALIVE.TXT")).trim(), "ALIVE");
+}
+
+#[test]
+fn an_unknown_switch_prints_the_usage_and_fails() {
+    let outcome = run_game("/warp", &[]);
+    assert_eq!(outcome.exit_code, 1);
+    assert!(outcome.stdout.contains("unknown switch /warp"), "{:?}", outcome.stdout);
+    assert!(outcome.stdout.contains("usage: MAGICRAY"), "{:?}", outcome.stdout);
+}
+
+/// Mnemonics of instructions that need a 486 or later (or an FPU, which a 386 may lack).
+const NOT_ON_A_386: &[&str] = &[
+    "bswap", "cmpxchg", "xadd", "invd", "wbinvd", "invlpg", "cpuid", "rdtsc", "rdmsr", "wrmsr",
+    "rdpmc", "rsm", "cmov", "fcomi", "fucomi", "sysenter", "sysexit", "syscall", "ud2", "movnti",
+    "prefetch", "fxsave", "fxrstor", "emms", "movd", "movq", "xmm", "popcnt", "lzcnt", "tzcnt",
+    "f2xm1", "fld", "fst", "fadd", "fmul", "fdiv", "fsub", "fild", "fist",
+];
+
+#[test]
+fn the_code_holds_no_instruction_a_386_lacks() {
+    let exe_path = magic_rays_tools::exe::exe_path();
+    let _ = built();
+    let (start, end) = built().code_range;
+    let output = std::process::Command::new("objdump")
+        .args(["-D", "-b", "binary", "-m", "i8086"])
+        .arg(format!("--start-address={start}"))
+        .arg(format!("--stop-address={end}"))
+        .arg(&exe_path)
+        .output()
+        .expect("objdump (binutils) is needed for this test");
+    assert!(output.status.success());
+    let listing = String::from_utf8_lossy(&output.stdout);
+    let mut instructions = 0;
+    for line in listing.lines() {
+        let mut columns = line.split('\t');
+        let (Some(_address), Some(_bytes), Some(text)) =
+            (columns.next(), columns.next(), columns.next())
+        else {
+            continue;
+        };
+        instructions += 1;
+        let mnemonic = text.split_whitespace().next().unwrap_or("");
+        for bad in NOT_ON_A_386 {
+            assert!(
+                !mnemonic.starts_with(bad),
+                "a 486-or-later instruction in the code: {line}"
+            );
+        }
+    }
+    assert!(instructions > 1000, "the listing has too few instructions: {instructions}");
+}
