@@ -1,1 +1,411 @@
-//! Placeholder module, to be written.
+//! DOSBox-X in Node: run a DOS program headless in a second emulator, for the tests.
+//!
+//! DOSBox 0.74 is the reference (the bench is measured there), but a program that works in
+//! one emulator only is a program with a bug one emulator forgives. This module runs a
+//! command in DOSBox-X (or the js-dos DOSBox core) through the Node script
+//! `tests/node/run-dosbox-x.mjs` and the npm package `emulators`, which need no display.
+//! It can press keys on a schedule, so a test can play the game, and save a screenshot.
+//!
+//! The script does the work inside the emulator and documents the details (the batch file,
+//! the exit-code trick, the key clock); this side finds `node` and the script, passes the
+//! request as arguments, enforces a hard timeout on the child and reads back the result line.
+
+use std::ffi::OsString;
+use std::fmt::Write as _;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::thread::{self, JoinHandle};
+use std::time::{Duration, Instant};
+
+/// The line the runner prints last, followed by its result as JSON.
+const RESULT_PREFIX: &str = "@@magic-rays-result ";
+/// The runner's exit status when the DOS program did not end in time.
+const RUNNER_TIMED_OUT: i32 = 3;
+/// Time the child gets beyond the request's timeout (Node's start, copying files back,
+/// shutting the emulator down) before it is killed.
+const CHILD_GRACE: Duration = Duration::from_secs(10);
+/// How often the child is polled while it runs.
+const POLL_INTERVAL: Duration = Duration::from_millis(20);
+
+/// GLFW key codes, which the emulator's `sendKeyEvent` takes and turns into PC scancodes.
+///
+/// Right, Left, Down and Up were seen to arrive as scancodes 0x4D, 0x4B, 0x50 and 0x48;
+/// Escape was seen working; the rest are GLFW's published numbers.
+pub mod glfw {
+    /// Space bar.
+    pub const SPACE: u16 = 32;
+    /// Escape.
+    pub const ESCAPE: u16 = 256;
+    /// Enter (main keyboard).
+    pub const ENTER: u16 = 257;
+    /// Tab.
+    pub const TAB: u16 = 258;
+    /// Right arrow.
+    pub const RIGHT: u16 = 262;
+    /// Left arrow.
+    pub const LEFT: u16 = 263;
+    /// Down arrow.
+    pub const DOWN: u16 = 264;
+    /// Up arrow.
+    pub const UP: u16 = 265;
+    /// Left Shift.
+    pub const LEFT_SHIFT: u16 = 340;
+    /// Left Control.
+    pub const LEFT_CONTROL: u16 = 341;
+    /// Left Alt.
+    pub const LEFT_ALT: u16 = 342;
+
+    /// The code of a letter or digit key: its uppercase ASCII code (`letter(b'w')` is 87).
+    pub const fn letter(ascii: u8) -> u16 {
+        ascii.to_ascii_uppercase() as u16
+    }
+}
+
+/// Which emulator core runs the program.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// DOSBox-X (js-dos build). Shows a BIOS logo for about a second before the shell.
+    DosboxX,
+    /// The js-dos DOSBox core (0.74-based), for comparison with the native DOSBox runs.
+    Dosbox,
+}
+
+impl Backend {
+    /// The name the runner's `--backend` takes.
+    pub fn runner_name(self) -> &'static str {
+        match self {
+            Backend::DosboxX => "dosboxx",
+            Backend::Dosbox => "dosbox",
+        }
+    }
+}
+
+/// How fast the emulated CPU runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cycles {
+    /// As fast as the host allows (tests).
+    Max,
+    /// About N instructions per emulated millisecond.
+    Fixed(u32),
+}
+
+impl Cycles {
+    /// The value of the `[cpu] cycles=` setting.
+    pub fn setting(self) -> String {
+        match self {
+            Cycles::Max => "max".to_owned(),
+            Cycles::Fixed(per_ms) => format!("fixed {per_ms}"),
+        }
+    }
+}
+
+/// What a scheduled key event does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KeyAction {
+    /// Press the key and hold it.
+    Down,
+    /// Release the key.
+    Up,
+    /// Press the key and release it 100 ms later.
+    Press,
+}
+
+impl KeyAction {
+    fn schedule_word(self) -> &'static str {
+        match self {
+            KeyAction::Down => "down",
+            KeyAction::Up => "up",
+            KeyAction::Press => "press",
+        }
+    }
+}
+
+/// One key event, timed from the program's start (the runner's start marker, which comes
+/// after DOSBox-X's BIOS logo and just before the program is loaded).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeyEvent {
+    /// Milliseconds (host wall clock) after the program started.
+    pub at_ms: u32,
+    /// GLFW key code, see [`glfw`].
+    pub key: u16,
+    /// Press, release or both.
+    pub action: KeyAction,
+}
+
+/// A screenshot to save: one frame as an RGB PNG, at the emulator's output size
+/// (mode 13h is 640x400 on DOSBox-X, 320x200 on DOSBox).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Screenshot {
+    /// Where the PNG goes.
+    pub path: PathBuf,
+    /// Milliseconds after the program started; `None` takes the last frame before the end
+    /// was seen, which is the DOS prompt if the program went back to text mode.
+    pub at_ms: Option<u32>,
+}
+
+/// One run of a DOS command line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Request {
+    /// Every file under this folder goes on drive C: (use DOS 8.3 names).
+    pub dir: PathBuf,
+    /// Where the files the program wrote go; `None` writes them back into `dir`.
+    pub out_dir: Option<PathBuf>,
+    /// The command line, run from `C:\`, e.g. `MAGICRAY.EXE /selftest`.
+    pub command: String,
+    /// Which emulator core.
+    pub backend: Backend,
+    /// Emulated speed.
+    pub cycles: Cycles,
+    /// How long the program may take, counted from the emulator's start (boot included).
+    pub timeout: Duration,
+    /// Keys to press while it runs.
+    pub keys: Vec<KeyEvent>,
+    /// A frame to save, if any.
+    pub screenshot: Option<Screenshot>,
+}
+
+impl Request {
+    /// A request with the defaults: DOSBox-X, cycles=max, a 30 s timeout, no keys, no
+    /// screenshot, written files going back into `dir`.
+    pub fn new(dir: impl Into<PathBuf>, command: impl Into<String>) -> Self {
+        Request {
+            dir: dir.into(),
+            out_dir: None,
+            command: command.into(),
+            backend: Backend::DosboxX,
+            cycles: Cycles::Max,
+            timeout: Duration::from_secs(30),
+            keys: Vec::new(),
+            screenshot: None,
+        }
+    }
+}
+
+/// What a finished run gave back.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RunOutcome {
+    /// The program's exit code (its ERRORLEVEL).
+    pub exit_code: u8,
+    /// The files the program created or changed, relative to the output folder.
+    pub files_written: Vec<PathBuf>,
+    /// What the program printed to the console, without ANSI colour codes.
+    pub stdout: String,
+    /// The saved screenshot, if one was asked for and a frame had been shown.
+    pub screenshot: Option<PathBuf>,
+    /// Wall time of the whole run, Node's start included.
+    pub elapsed: Duration,
+}
+
+/// The folder of the Node harness (package.json, the runner script).
+pub fn harness_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/node")
+}
+
+/// The runner script `run-dosbox-x.mjs`.
+pub fn runner_script() -> PathBuf {
+    harness_dir().join("run-dosbox-x.mjs")
+}
+
+/// The `--keys` argument for a list of events: `CODE:ACTION@MS`, comma-separated.
+pub fn key_schedule(events: &[KeyEvent]) -> String {
+    let mut schedule = String::new();
+    for (index, event) in events.iter().enumerate() {
+        if index > 0 {
+            schedule.push(',');
+        }
+        // Writing to a String cannot fail.
+        let _ = write!(
+            schedule,
+            "{}:{}@{}",
+            event.key,
+            event.action.schedule_word(),
+            event.at_ms
+        );
+    }
+    schedule
+}
+
+/// The runner's arguments for a request (after the script's path).
+pub fn runner_args(request: &Request) -> Vec<OsString> {
+    let mut args: Vec<OsString> = vec![
+        "--dir".into(),
+        request.dir.clone().into(),
+        "--cmd".into(),
+        request.command.clone().into(),
+        "--backend".into(),
+        request.backend.runner_name().into(),
+        "--cycles".into(),
+        request.cycles.setting().into(),
+        "--timeout-ms".into(),
+        request.timeout.as_millis().to_string().into(),
+    ];
+    if let Some(out_dir) = &request.out_dir {
+        args.extend(["--out".into(), out_dir.clone().into()]);
+    }
+    if !request.keys.is_empty() {
+        args.extend(["--keys".into(), key_schedule(&request.keys).into()]);
+    }
+    if let Some(shot) = &request.screenshot {
+        args.extend(["--screenshot".into(), shot.path.clone().into()]);
+        if let Some(at_ms) = shot.at_ms {
+            args.extend(["--screenshot-at".into(), at_ms.to_string().into()]);
+        }
+    }
+    args
+}
+
+/// Runs the request's command in the emulator and waits for it to end.
+///
+/// Errors: `node` or the npm package missing (the message says what to run), the program
+/// not ending within the timeout, or the runner failing; each error carries what the
+/// runner printed so far.
+pub fn run(request: &Request) -> Result<RunOutcome, String> {
+    let node = find_on_path("node").ok_or(
+        "`node` is not on PATH: the DOSBox-X harness needs Node 20 (and `npm ci --prefix tests/node`)",
+    )?;
+    let script = runner_script();
+    let package = harness_dir().join("node_modules/emulators/package.json");
+    if !package.is_file() {
+        return Err(format!(
+            "the npm package `emulators` is not installed in {}: run `npm ci --prefix tests/node`",
+            harness_dir().display()
+        ));
+    }
+    if !request.dir.is_dir() {
+        return Err(format!("{} is not a folder", request.dir.display()));
+    }
+
+    let started = Instant::now();
+    let mut child = Command::new(&node)
+        .arg(&script)
+        .args(runner_args(request))
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|error| format!("cannot start {}: {error}", node.display()))?;
+    let stdout = drain(child.stdout.take());
+    let stderr = drain(child.stderr.take());
+    let deadline = started + request.timeout + CHILD_GRACE;
+
+    let status = wait_until(&mut child, deadline)
+        .map_err(|error| format!("waiting for the runner: {error}"))?;
+    let stdout = collect(stdout);
+    let stderr = collect(stderr);
+    let Some(status) = status else {
+        return Err(format!(
+            "the runner was killed after {:?} (timeout {:?} plus {:?} grace)\n{}",
+            started.elapsed(),
+            request.timeout,
+            CHILD_GRACE,
+            runner_output(&stdout, &stderr)
+        ));
+    };
+    match status.code() {
+        Some(0) => {}
+        Some(RUNNER_TIMED_OUT) => {
+            return Err(format!(
+                "`{}` did not end within {:?}\n{}",
+                request.command,
+                request.timeout,
+                runner_output(&stdout, &stderr)
+            ));
+        }
+        _ => {
+            return Err(format!(
+                "the runner failed ({status})\n{}",
+                runner_output(&stdout, &stderr)
+            ));
+        }
+    }
+    let mut outcome = parse_runner_stdout(&stdout)
+        .map_err(|error| format!("{error}\n{}", runner_output(&stdout, &stderr)))?;
+    outcome.elapsed = started.elapsed();
+    Ok(outcome)
+}
+
+/// Splits the runner's stdout into the program's output and the result line's fields.
+/// `elapsed` is left at zero for the caller to fill in.
+pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
+    let start = stdout
+        .rfind(RESULT_PREFIX)
+        .ok_or("the runner printed no result line")?;
+    let program_output = &stdout[..start];
+    let json = stdout[start + RESULT_PREFIX.len()..].trim();
+    let result: serde_json::Value =
+        serde_json::from_str(json).map_err(|error| format!("bad result line: {error}"))?;
+    let exit_code = result["exitCode"]
+        .as_u64()
+        .and_then(|code| u8::try_from(code).ok())
+        .ok_or("the result line has no exit code from 0 to 255")?;
+    let files_written = result["files"]
+        .as_array()
+        .ok_or("the result line has no file list")?
+        .iter()
+        .map(|file| {
+            file.as_str()
+                .map(|name| name.split('/').collect::<PathBuf>())
+                .ok_or("a written file's name is not a string")
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let screenshot = result["screenshot"].as_str().map(PathBuf::from);
+    Ok(RunOutcome {
+        exit_code,
+        files_written,
+        stdout: program_output.to_owned(),
+        screenshot,
+        elapsed: Duration::ZERO,
+    })
+}
+
+/// The first file named `program` (with the platform's executable suffix) in a PATH folder.
+fn find_on_path(program: &str) -> Option<PathBuf> {
+    let name = format!("{program}{}", std::env::consts::EXE_SUFFIX);
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|folder| folder.join(&name))
+        .find(|candidate| candidate.is_file())
+}
+
+/// Reads a child's pipe to its end on a thread of its own, so neither pipe can fill up and
+/// stall the child while the other is being read.
+fn drain(pipe: Option<impl Read + Send + 'static>) -> Option<JoinHandle<Vec<u8>>> {
+    pipe.map(|mut pipe| {
+        thread::spawn(move || {
+            let mut bytes = Vec::new();
+            // A read error ends the capture; what was read so far is still worth showing.
+            let _ = pipe.read_to_end(&mut bytes);
+            bytes
+        })
+    })
+}
+
+fn collect(reader: Option<JoinHandle<Vec<u8>>>) -> String {
+    let bytes = reader
+        .and_then(|handle| handle.join().ok())
+        .unwrap_or_default();
+    String::from_utf8_lossy(&bytes).into_owned()
+}
+
+/// Waits for the child to exit; at the deadline kills it and returns `None`.
+fn wait_until(
+    child: &mut Child,
+    deadline: Instant,
+) -> std::io::Result<Option<std::process::ExitStatus>> {
+    loop {
+        if let Some(status) = child.try_wait()? {
+            return Ok(Some(status));
+        }
+        if Instant::now() >= deadline {
+            child.kill()?;
+            child.wait()?;
+            return Ok(None);
+        }
+        thread::sleep(POLL_INTERVAL);
+    }
+}
+
+fn runner_output(stdout: &str, stderr: &str) -> String {
+    format!("--- runner stdout ---\n{stdout}\n--- runner stderr ---\n{stderr}")
+}
