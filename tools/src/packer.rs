@@ -1,11 +1,559 @@
-//! Placeholder module, to be written.
+//! The pack writer: maps, art and the bench scene in, one checked pack file out.
+//!
+//! [`build_pack`] turns a [`PackSpec`] (file names) into the bytes the game reads with
+//! `magic_rays::pack` (whose module documentation is the format's reference).
+//! [`default_pack_bytes`] builds the game's own pack from `assets/`, wherever it is run from;
+//! the EXE build embeds it. [`write_atomically`] writes any output through a temporary file
+//! and a rename, so a failed run never leaves a half-written file behind.
+//!
+//! `tools pack [--out FILE] [LEVEL ...]` writes the default pack, or one with the given
+//! levels (in order) and the default art, to `target/dos/MAGICRAY.PAK` unless told otherwise.
+//! `tools check MAP...` reads each map as the packer would and prints every problem.
+//!
+//! The default assets:
+//! - `assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
+//! - `assets/textures/wall1.png`..`wall8.png`, `door.png`, `jamb.png`, `locked.png`,
+//!   `exit.png`;
+//! - `assets/sprites/<kind>.png` for each object and pickup kind, and
+//!   `guard_r{0..8}_f{0..5}.png` (rotation-major);
+//! - `assets/bench/bench.map` and `bench.path`.
 
-/// Placeholder.
-pub fn cli_pack(_args: &[String]) -> Result<(), String> {
-    Err("not yet written".into())
+use std::path::{Path, PathBuf};
+
+use magic_rays::hash::fnv1a;
+use magic_rays::pack::{
+    BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
+    MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
+    TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, VERSION, WALL_HEADER_LEN, sprite_header_len,
+};
+
+use crate::import::{ArtKind, Importer};
+use crate::palette::{game_palette, shade_table};
+use crate::textmap::{self, Cell, Level, MAX_MAP_WALLS, Problem, StartRule};
+use crate::tiled;
+
+/// The brightness of east and west wall faces, in percent of the lit faces.
+pub const SHADE_PERCENT: u8 = 70;
+/// Wall textures of the default pack, in `assets/textures/`, in map order (`1`..`8`).
+pub const DEFAULT_WALLS: [&str; 8] = [
+    "wall1.png",
+    "wall2.png",
+    "wall3.png",
+    "wall4.png",
+    "wall5.png",
+    "wall6.png",
+    "wall7.png",
+    "wall8.png",
+];
+/// Rotations of the guard's art.
+pub const GUARD_ROTATIONS: usize = 9;
+/// Frames of each guard rotation.
+pub const GUARD_FRAMES: usize = 6;
+
+/// The art of one sprite kind, its frames in order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SpriteSet {
+    /// Which kind the frames draw.
+    pub kind: SpriteKind,
+    /// The PNG files, in frame order.
+    pub frames: Vec<PathBuf>,
 }
 
-/// Placeholder.
-pub fn cli_check(_args: &[String]) -> Result<(), String> {
-    Err("not yet written".into())
+/// Everything a pack is made from, as file names.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct PackSpec {
+    /// The level maps in playing order: text maps (`.map`, `.txt`) or Tiled JSON (`.tmj`,
+    /// `.json`).
+    pub levels: Vec<PathBuf>,
+    /// The wall textures a map's `1`..`9`, `A`..`Z` name, in that order (at most 35).
+    pub walls: Vec<PathBuf>,
+    /// The door texture.
+    pub door: Option<PathBuf>,
+    /// The texture of a door cell's side walls.
+    pub jamb: Option<PathBuf>,
+    /// The locked door's texture.
+    pub locked: Option<PathBuf>,
+    /// The exit switch's texture (needed by any map with an exit).
+    pub exit: Option<PathBuf>,
+    /// Sprite art by kind; kinds not listed have no frames.
+    pub sprites: Vec<SpriteSet>,
+    /// The bench scene: its map and its camera path.
+    pub bench: Option<(PathBuf, PathBuf)>,
+}
+
+/// The repository's `assets/` directory, found from the tools crate's own location.
+pub fn assets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("assets")
+}
+
+/// Reads a list file: one entry a line, `#` comments and blank lines skipped.
+fn read_list(path: &Path) -> Result<Vec<String>, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|error| format!("{}: cannot read: {error}", path.display()))?;
+    Ok(text
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty() && !line.starts_with('#'))
+        .map(str::to_owned)
+        .collect())
+}
+
+/// The default pack's spec: everything under [`assets_dir`].
+pub fn default_spec() -> Result<PackSpec, String> {
+    let assets = assets_dir();
+    let levels_dir = assets.join("levels");
+    let levels = read_list(&levels_dir.join("LEVELS"))?
+        .into_iter()
+        .map(|name| levels_dir.join(name))
+        .collect();
+    let textures = assets.join("textures");
+    let sprites_dir = assets.join("sprites");
+    let sprites = SpriteKind::ALL
+        .iter()
+        .map(|&kind| {
+            let frames = if kind == SpriteKind::Guard {
+                (0..GUARD_ROTATIONS)
+                    .flat_map(|r| (0..GUARD_FRAMES).map(move |f| (r, f)))
+                    .map(|(r, f)| sprites_dir.join(format!("guard_r{r}_f{f}.png")))
+                    .collect()
+            } else {
+                vec![sprites_dir.join(format!("{}.png", kind.name()))]
+            };
+            SpriteSet { kind, frames }
+        })
+        .collect();
+    Ok(PackSpec {
+        levels,
+        walls: DEFAULT_WALLS
+            .iter()
+            .map(|name| textures.join(name))
+            .collect(),
+        door: Some(textures.join("door.png")),
+        jamb: Some(textures.join("jamb.png")),
+        locked: Some(textures.join("locked.png")),
+        exit: Some(textures.join("exit.png")),
+        sprites,
+        bench: Some((
+            assets.join("bench").join("bench.map"),
+            assets.join("bench").join("bench.path"),
+        )),
+    })
+}
+
+/// The game's default pack, built from `assets/`.
+pub fn default_pack_bytes() -> Result<Vec<u8>, String> {
+    build_pack(&default_spec()?)
+}
+
+/// Reads a map file of either format; problems name the file.
+pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
+    let file = path.display().to_string();
+    let extension = path
+        .extension()
+        .map(|extension| extension.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    let format_problem = |message: &str| vec![Problem::in_file(&file, message)];
+    let text = std::fs::read_to_string(path)
+        .map_err(|error| format_problem(&format!("cannot read: {error}")))?;
+    match extension.as_str() {
+        "map" | "txt" => textmap::parse(&text, &file, rule),
+        "tmj" | "json" => tiled::parse(&text, &file, rule),
+        "tmx" => Err(format_problem(
+            "TMX (XML) maps are not read; save the map in Tiled's JSON map format (.tmj)",
+        )),
+        _ => Err(format_problem(
+            "unknown map format (expected .map or .txt for text maps, .tmj or .json for Tiled)",
+        )),
+    }
+}
+
+/// Where the packed textures are, for turning [`Cell`]s into cell bytes.
+struct WallLayout {
+    level_walls: usize,
+    exit: Option<u16>,
+}
+
+/// The cells of a level as pack bytes, or what is wrong with them.
+fn cell_bytes(level: &Level, layout: &WallLayout, file: &str) -> Result<Vec<u8>, String> {
+    let mut bytes = Vec::with_capacity(level.cells.len());
+    for (i, &cell) in level.cells.iter().enumerate() {
+        let (x, y) = (i % level.width, i / level.width);
+        bytes.push(match cell {
+            Cell::Empty => 0,
+            Cell::Wall(texture) if usize::from(texture) <= layout.level_walls => texture,
+            Cell::Wall(texture) => {
+                return Err(format!(
+                    "{file}: cell ({x}, {y}) uses wall texture {texture}, but the pack has only {} wall textures",
+                    layout.level_walls
+                ));
+            }
+            Cell::Exit => match layout.exit {
+                Some(index) => (index + 1) as u8,
+                None => {
+                    return Err(format!(
+                        "{file}: cell ({x}, {y}) is an exit, but the pack has no exit texture"
+                    ));
+                }
+            },
+        });
+    }
+    Ok(bytes)
+}
+
+/// A level record (layout in `magic_rays::pack`).
+fn level_record(level: &Level, layout: &WallLayout, file: &str) -> Result<Vec<u8>, String> {
+    textmap::check_name(&level.name).map_err(|message| format!("{file}: {message}"))?;
+    if level.things.len() > usize::from(MAX_THINGS) {
+        return Err(format!("{file}: more than {MAX_THINGS} things"));
+    }
+    let mut record = vec![0u8; LEVEL_HEADER_LEN as usize];
+    record[0] = level.name.len() as u8;
+    record[1..1 + level.name.len()].copy_from_slice(level.name.as_bytes());
+    record[32] = level.width as u8;
+    record[33] = level.height as u8;
+    record[34] = level.floor;
+    record[35] = level.ceiling;
+    if let Some((x, y, facing)) = level.start {
+        record[36] = x;
+        record[37] = y;
+        record[38..40].copy_from_slice(&facing.angle().to_le_bytes());
+        record[40] = 1;
+    }
+    record[42..44].copy_from_slice(&(level.things.len() as u16).to_le_bytes());
+    record.extend(cell_bytes(level, layout, file)?);
+    for thing in &level.things {
+        record.extend(thing.encode());
+    }
+    Ok(record)
+}
+
+/// A decimal number such as `-12.5000` as an integer count of `10^-digits`.
+fn parse_decimal(text: &str) -> Option<(i128, u32)> {
+    let (negative, unsigned) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text.strip_prefix('+').unwrap_or(text)),
+    };
+    let (whole, fraction) = unsigned.split_once('.').unwrap_or((unsigned, ""));
+    let all_digits = |part: &str| part.bytes().all(|byte| byte.is_ascii_digit());
+    if whole.is_empty() || !all_digits(whole) || !all_digits(fraction) || fraction.len() > 9 {
+        return None;
+    }
+    let digits = format!("{whole}{fraction}");
+    if digits.len() > 30 {
+        return None;
+    }
+    let magnitude: i128 = digits.parse().ok()?;
+    Some((
+        if negative { -magnitude } else { magnitude },
+        fraction.len() as u32,
+    ))
+}
+
+/// `numerator / denominator` rounded to the nearest integer, halves away from zero
+/// (`denominator` > 0).
+fn divide_rounded(numerator: i128, denominator: i128) -> i128 {
+    let rounded = (2 * numerator.abs() + denominator) / (2 * denominator);
+    if numerator < 0 { -rounded } else { rounded }
+}
+
+/// Turns one `x y angle_degrees` line into 16.16 tiles and fine angle steps, exactly.
+fn bench_camera(line: &str) -> Result<(i32, i32, u16), String> {
+    let fields: Vec<&str> = line.split_whitespace().collect();
+    let [x, y, angle] = fields.as_slice() else {
+        return Err(format!(
+            "expected `x y angle_degrees`, found {} fields",
+            fields.len()
+        ));
+    };
+    let number =
+        |text: &str| parse_decimal(text).ok_or_else(|| format!("`{text}` is not a decimal number"));
+    let fixed = |text: &str| -> Result<i32, String> {
+        let (value, digits) = number(text)?;
+        let scaled = divide_rounded(value * 65536, 10i128.pow(digits));
+        i32::try_from(scaled).map_err(|_| format!("`{text}` is too far out for 16.16"))
+    };
+    let (degrees, digits) = number(angle)?;
+    let fine = divide_rounded(degrees * i128::from(FINE_TURN), 360 * 10i128.pow(digits))
+        .rem_euclid(i128::from(FINE_TURN));
+    Ok((fixed(x)?, fixed(y)?, fine as u16))
+}
+
+/// The `BNCH` section: cameras from `path_file`, then the bench map's record.
+fn bench_section(
+    map_file: &Path,
+    path_file: &Path,
+    layout: &WallLayout,
+) -> Result<Vec<u8>, String> {
+    let map_name = map_file.display().to_string();
+    let level = read_level(map_file, StartRule::Optional)
+        .map_err(|problems| textmap::describe(&problems))?;
+    let path_name = path_file.display().to_string();
+    let text = std::fs::read_to_string(path_file)
+        .map_err(|error| format!("{path_name}: cannot read: {error}"))?;
+    let mut cameras = Vec::new();
+    for (index, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let camera = bench_camera(line)
+            .map_err(|message| format!("{path_name}:{}: {message}", index + 1))?;
+        cameras.push(camera);
+    }
+    if cameras.is_empty() || cameras.len() > usize::from(MAX_BENCH_CAMERAS) {
+        return Err(format!(
+            "{path_name}: {} cameras; a bench path has 1 to {MAX_BENCH_CAMERAS}",
+            cameras.len()
+        ));
+    }
+    let mut section = vec![0u8; BENCH_HEADER_LEN as usize];
+    section[0..2].copy_from_slice(&(cameras.len() as u16).to_le_bytes());
+    for (x, y, angle) in cameras {
+        section.extend(x.to_le_bytes());
+        section.extend(y.to_le_bytes());
+        section.extend(angle.to_le_bytes());
+        section.extend([0, 0]);
+    }
+    section.extend(level_record(&level, layout, &map_name)?);
+    Ok(section)
+}
+
+/// Lays sections out after the header and table, 16-byte aligned, and seals the checksum.
+fn assemble(sections: &[([u8; 4], Vec<u8>)]) -> Vec<u8> {
+    let table_end = HEADER_LEN as usize + sections.len() * ENTRY_LEN as usize;
+    let mut pack = vec![0u8; table_end];
+    for (i, (tag, data)) in sections.iter().enumerate() {
+        pack.resize(pack.len().next_multiple_of(16), 0);
+        let entry = HEADER_LEN as usize + i * ENTRY_LEN as usize;
+        pack[entry..entry + 4].copy_from_slice(tag);
+        let offset = pack.len() as u32;
+        pack[entry + 4..entry + 8].copy_from_slice(&offset.to_le_bytes());
+        pack[entry + 8..entry + 12].copy_from_slice(&(data.len() as u32).to_le_bytes());
+        pack.extend_from_slice(data);
+    }
+    let total_len = pack.len() as u32;
+    pack[0..4].copy_from_slice(&MAGIC);
+    pack[4..6].copy_from_slice(&VERSION.to_le_bytes());
+    pack[6..8].copy_from_slice(&(sections.len() as u16).to_le_bytes());
+    pack[8..12].copy_from_slice(&total_len.to_le_bytes());
+    let checksum = fnv1a(&pack[HEADER_LEN as usize..]);
+    pack[12..16].copy_from_slice(&checksum.to_le_bytes());
+    pack
+}
+
+/// The `WALL` section and where its special textures went.
+fn wall_section(spec: &PackSpec, importer: &mut Importer) -> Result<(Vec<u8>, WallLayout), String> {
+    if spec.walls.is_empty() {
+        return Err("a pack needs at least one wall texture".into());
+    }
+    if spec.walls.len() > usize::from(MAX_MAP_WALLS) {
+        return Err(format!(
+            "too many wall textures: {} (maps can name at most {MAX_MAP_WALLS}: 1-9, A-Z); the first extra one is {}",
+            spec.walls.len(),
+            spec.walls[usize::from(MAX_MAP_WALLS)].display()
+        ));
+    }
+    let mut section = vec![0u8; WALL_HEADER_LEN as usize];
+    for path in &spec.walls {
+        section.extend(importer.import_file(path, ArtKind::Wall)?);
+    }
+    let mut count = spec.walls.len() as u16;
+    let specials = [&spec.door, &spec.jamb, &spec.locked, &spec.exit];
+    let mut indices = [NO_TEXTURE; 4];
+    for (slot, path) in indices.iter_mut().zip(specials) {
+        if let Some(path) = path {
+            section.extend(importer.import_file(path, ArtKind::Wall)?);
+            *slot = count;
+            count += 1;
+        }
+    }
+    section[0..2].copy_from_slice(&count.to_le_bytes());
+    for (i, index) in indices.iter().enumerate() {
+        section[2 + 2 * i..4 + 2 * i].copy_from_slice(&index.to_le_bytes());
+    }
+    let layout = WallLayout {
+        level_walls: spec.walls.len(),
+        exit: (indices[3] != NO_TEXTURE).then_some(indices[3]),
+    };
+    Ok((section, layout))
+}
+
+/// The `SPRT` section.
+fn sprite_section(spec: &PackSpec, importer: &mut Importer) -> Result<Vec<u8>, String> {
+    let total: usize = spec.sprites.iter().map(|set| set.frames.len()).sum();
+    if total > usize::from(MAX_SPRITES) {
+        return Err(format!(
+            "too many sprites: {total} (a pack holds at most {MAX_SPRITES})"
+        ));
+    }
+    let header_len = sprite_header_len() as usize;
+    let mut section = vec![0u8; header_len];
+    section[0..2].copy_from_slice(&(total as u16).to_le_bytes());
+    section[2..4].copy_from_slice(&(SpriteKind::COUNT as u16).to_le_bytes());
+    let mut next = 0u16;
+    for kind in SpriteKind::ALL {
+        let mut sets = spec.sprites.iter().filter(|set| set.kind == kind);
+        let frames = sets.next().map_or(&[][..], |set| set.frames.as_slice());
+        if sets.next().is_some() {
+            return Err(format!("sprite kind `{}` is given twice", kind.name()));
+        }
+        let entry = 4 + 4 * kind as usize;
+        section[entry..entry + 2].copy_from_slice(&next.to_le_bytes());
+        section[entry + 2..entry + 4].copy_from_slice(&(frames.len() as u16).to_le_bytes());
+        for path in frames {
+            section.extend(importer.import_file(path, ArtKind::Sprite)?);
+        }
+        next += frames.len() as u16;
+    }
+    Ok(section)
+}
+
+/// Builds a pack from `spec`. Every error names the file it is about.
+pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
+    let palette = game_palette();
+    let mut importer = Importer::new(palette);
+    let (walls, layout) = wall_section(spec, &mut importer)?;
+    let sprites = sprite_section(spec, &mut importer)?;
+    if spec.levels.is_empty() || spec.levels.len() > usize::from(MAX_LEVELS) {
+        return Err(format!(
+            "a pack holds 1 to {MAX_LEVELS} levels, not {}",
+            spec.levels.len()
+        ));
+    }
+    let mut records = Vec::new();
+    for path in &spec.levels {
+        let level = read_level(path, StartRule::Required)
+            .map_err(|problems| textmap::describe(&problems))?;
+        records.push(level_record(&level, &layout, &path.display().to_string())?);
+    }
+    let mut levels = Vec::new();
+    levels.extend((records.len() as u16).to_le_bytes());
+    levels.extend([0, 0]);
+    let mut offset = 4 + 4 * records.len();
+    for record in &records {
+        levels.extend((offset as u32).to_le_bytes());
+        offset += record.len();
+    }
+    for record in records {
+        levels.extend(record);
+    }
+    let mut sections = vec![
+        (TAG_PALETTE, palette.concat()),
+        (TAG_SHADE, shade_table(&palette, SHADE_PERCENT).to_vec()),
+        (TAG_WALLS, walls),
+        (TAG_SPRITES, sprites),
+        (TAG_LEVELS, levels),
+    ];
+    if let Some((map, path)) = &spec.bench {
+        sections.push((TAG_BENCH, bench_section(map, path, &layout)?));
+    }
+    Ok(assemble(&sections))
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory and a rename, so
+/// `path` is either left as it was or holds all of `bytes`. The temporary file is removed on
+/// any error.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let name = path.display();
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| format!("{name}: not a file name"))?;
+    let mut temporary_name = std::ffi::OsString::from(".");
+    temporary_name.push(file_name);
+    temporary_name.push(format!(".{}.tmp", std::process::id()));
+    let temporary = path.with_file_name(temporary_name);
+    let result = std::fs::write(&temporary, bytes)
+        .and_then(|()| std::fs::rename(&temporary, path))
+        .map_err(|error| format!("{name}: cannot write: {error}"));
+    if result.is_err() {
+        // The temporary file may not exist (the write itself failed); either way it must go.
+        let _ = std::fs::remove_file(&temporary);
+    }
+    result
+}
+
+/// Where `tools pack` writes by default: `target/dos/MAGICRAY.PAK` in the workspace.
+pub fn default_pack_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("target")
+        .join("dos")
+        .join("MAGICRAY.PAK")
+}
+
+/// `tools pack [--out FILE] [LEVEL ...]`.
+pub fn cli_pack(args: &[String]) -> Result<(), String> {
+    let mut out = None;
+    let mut levels = Vec::new();
+    let mut rest = args.iter();
+    while let Some(arg) = rest.next() {
+        match arg.as_str() {
+            "--out" | "-o" => {
+                let file = rest.next().ok_or("`--out` needs a file name")?;
+                out = Some(PathBuf::from(file));
+            }
+            option if option.starts_with('-') => {
+                return Err(format!(
+                    "unknown option `{option}` (usage: tools pack [--out FILE] [LEVEL ...])"
+                ));
+            }
+            level => levels.push(PathBuf::from(level)),
+        }
+    }
+    let mut spec = default_spec()?;
+    if !levels.is_empty() {
+        spec.levels = levels;
+    }
+    let bytes = build_pack(&spec)?;
+    let out = out.unwrap_or_else(default_pack_path);
+    if let Some(directory) = out.parent().filter(|parent| !parent.as_os_str().is_empty()) {
+        std::fs::create_dir_all(directory)
+            .map_err(|error| format!("{}: cannot create: {error}", directory.display()))?;
+    }
+    write_atomically(&out, &bytes)?;
+    println!(
+        "wrote {} ({} bytes, {} levels)",
+        out.display(),
+        bytes.len(),
+        spec.levels.len()
+    );
+    Ok(())
+}
+
+/// `tools check MAP...`: every problem of every map, against the default wall textures.
+pub fn cli_check(args: &[String]) -> Result<(), String> {
+    if args.is_empty() {
+        return Err("usage: tools check MAP...".into());
+    }
+    let layout = WallLayout {
+        level_walls: DEFAULT_WALLS.len(),
+        exit: Some(DEFAULT_WALLS.len() as u16 + 3),
+    };
+    let mut problem_count = 0;
+    for arg in args {
+        let path = Path::new(arg);
+        let checked = read_level(path, StartRule::Required)
+            .map_err(|problems| textmap::describe(&problems))
+            .and_then(|level| level_record(&level, &layout, arg).map(|_| level));
+        match checked {
+            Ok(level) => println!(
+                "{arg}: ok, `{}`, {}x{}, {} things",
+                level.name,
+                level.width,
+                level.height,
+                level.things.len()
+            ),
+            Err(message) => {
+                problem_count += message.lines().count();
+                eprintln!("{message}");
+            }
+        }
+    }
+    if problem_count == 0 {
+        Ok(())
+    } else {
+        Err(format!("{problem_count} problem(s) found"))
+    }
 }

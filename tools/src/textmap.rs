@@ -1,1 +1,521 @@
-//! Placeholder module, to be written.
+//! The plain-text map format, and [`Level`], the in-memory level every map source becomes.
+//!
+//! A text map is what a level designer writes in any editor, and what the benchmark scene
+//! (`assets/bench/bench.map`) already is. One file is one level:
+//!
+//! ```text
+//! # Lines starting with '#' are comments; blank lines are ignored.
+//! name: The Cellars          <- optional directives, before the grid
+//! floor: 90
+//! ceiling: 22
+//! pushwall: 3
+//! 1111111
+//! 1^..p.1                    <- the grid: one line a row, north first
+//! 1111111
+//! ```
+//!
+//! Directives (each at most once, all before the first grid row):
+//! - `name: TEXT`: the level's name, printable ASCII, at most 31 characters (default: the
+//!   file's stem);
+//! - `floor: N`, `ceiling: N`: palette indices 0..=255 (defaults [`DEFAULT_FLOOR`] and
+//!   [`DEFAULT_CEILING`], mid and dark grey);
+//! - `pushwall: M`: the wall mark (`1`..`9`, `A`..`Z`) that push-walls look like (default `1`).
+//!
+//! The grid: every row has the same length; at most 64 rows of at most 64 cells. Row 0 is
+//! the north edge, column 0 the west edge. Trailing spaces are ignored; any other character
+//! not listed here is an error.
+//!
+//! | mark | cell |
+//! |------|------|
+//! | `.` | empty |
+//! | `1`..`9`, `A`..`Z` | wall drawn with wall texture 1..35 |
+//! | `*` | the exit switch (a wall with the exit texture) |
+//! | `%` | push-wall (looks like the `pushwall:` texture) |
+//! | `^` `>` `v` `<` | the player's start, facing north, east, south, west |
+//! | `-` `|` | door; `-` slab runs west-east (walls west and east), `|` north-south |
+//! | `=` `!` | door locked with the gold key (`=` west-east, `!` north-south) |
+//! | `~` `;` | door locked with the silver key (`~` west-east, `;` north-south) |
+//! | `p` `o` `f` `b` `t` | object: pillar, lamp (overhead light), plant (fern), barrel, table |
+//! | `x` `c` `h` `g` `a` | pickup: treasure, chest, health, gold key, silver key (Ag) |
+//! | `n` `e` `s` `w` | guard standing, facing north, east, south, west |
+//! | `u` `r` `d` `l` | guard on patrol, setting off up (north), right, down, left |
+//!
+//! A playable level needs exactly one start; the bench scene needs none. Every problem is
+//! reported as `file:line:column: message` (columns count from 1), and the parser reports
+//! all of them, not only the first, so that `tools check` can list them in one go.
+
+use std::fmt;
+
+use magic_rays::map::MAX_SIDE;
+use magic_rays::pack::{
+    DoorOrientation, EnemyKind, Facing, Key, MAX_NAME_LEN, ObjectKind, PickupKind, Thing, ThingKind,
+};
+
+use crate::palette::{Ramp, ramp};
+
+/// The floor colour of a level that does not choose one: a mid grey.
+pub const DEFAULT_FLOOR: u8 = ramp(Ramp::Grey, 7);
+/// The ceiling colour of a level that does not choose one: a dark grey.
+pub const DEFAULT_CEILING: u8 = ramp(Ramp::Grey, 4);
+/// The most wall textures a map can name: `1`..`9` then `A`..`Z`.
+pub const MAX_MAP_WALLS: u8 = 35;
+
+/// One cell of a level's grid before the textures are known.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cell {
+    /// Open floor (doors, things and the start stand on open floor).
+    Empty,
+    /// A wall drawn with wall texture `n` (1-based, as written in the map).
+    Wall(u8),
+    /// The exit switch, drawn with the pack's exit texture.
+    Exit,
+}
+
+/// A level as read from any source, ready to be packed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Level {
+    /// Printable ASCII, at most 31 bytes.
+    pub name: String,
+    /// Width in cells, 1..=64.
+    pub width: usize,
+    /// Height in cells, 1..=64.
+    pub height: usize,
+    /// `width * height` cells, row by row, north first.
+    pub cells: Vec<Cell>,
+    /// Palette index of the floor.
+    pub floor: u8,
+    /// Palette index of the ceiling.
+    pub ceiling: u8,
+    /// The start cell and facing; `None` only for the bench scene.
+    pub start: Option<(u8, u8, Facing)>,
+    /// Doors, push-walls, objects, pickups and enemies, in reading order.
+    pub things: Vec<Thing>,
+}
+
+impl Level {
+    /// The cell at (x, y); callers stay inside the grid.
+    pub fn cell(&self, x: usize, y: usize) -> Cell {
+        self.cells[y * self.width + x]
+    }
+}
+
+/// One problem found in a map source: where (file, and line and column when known) and what.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problem {
+    /// The file, as the user named it.
+    pub file: String,
+    /// 1-based line and column, when the problem has a place in a text file.
+    pub at: Option<(usize, usize)>,
+    /// What is wrong, in words.
+    pub message: String,
+}
+
+impl Problem {
+    /// A problem at a line and column of `file`.
+    pub fn at(file: &str, line: usize, column: usize, message: impl Into<String>) -> Self {
+        Self {
+            file: file.to_owned(),
+            at: Some((line, column)),
+            message: message.into(),
+        }
+    }
+
+    /// A problem with the whole of `file`.
+    pub fn in_file(file: &str, message: impl Into<String>) -> Self {
+        Self {
+            file: file.to_owned(),
+            at: None,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.at {
+            Some((line, column)) => write!(f, "{}:{line}:{column}: {}", self.file, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+/// Joins problems into one message, one problem a line.
+pub fn describe(problems: &[Problem]) -> String {
+    problems
+        .iter()
+        .map(Problem::to_string)
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Whether a level must have a start.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartRule {
+    /// Exactly one start: a level the player plays.
+    Required,
+    /// At most one start: the bench scene, whose cameras come from its path.
+    Optional,
+}
+
+/// The wall texture number of a wall mark: `1`..`9` are 1..9, `A`..`Z` are 10..35.
+pub fn wall_mark(mark: char) -> Option<u8> {
+    match mark {
+        '1'..='9' => Some(mark as u8 - b'0'),
+        'A'..='Z' => Some(mark as u8 - b'A' + 10),
+        _ => None,
+    }
+}
+
+/// What a grid character stands for, apart from walls.
+enum Mark {
+    Empty,
+    Exit,
+    PushWall,
+    Start(Facing),
+    Thing(ThingKind),
+}
+
+fn door(orientation: DoorOrientation, lock: Option<Key>) -> Mark {
+    Mark::Thing(ThingKind::Door { orientation, lock })
+}
+
+fn guard(facing: Facing, patrol: bool) -> Mark {
+    Mark::Thing(ThingKind::Enemy {
+        kind: EnemyKind::Guard,
+        facing,
+        patrol,
+    })
+}
+
+fn mark(character: char) -> Option<Mark> {
+    use DoorOrientation::{NorthSouth, WestEast};
+    use Facing::{East, North, South, West};
+    Some(match character {
+        '.' => Mark::Empty,
+        '*' => Mark::Exit,
+        '%' => Mark::PushWall,
+        '^' => Mark::Start(North),
+        '>' => Mark::Start(East),
+        'v' => Mark::Start(South),
+        '<' => Mark::Start(West),
+        '-' => door(WestEast, None),
+        '|' => door(NorthSouth, None),
+        '=' => door(WestEast, Some(Key::Gold)),
+        '!' => door(NorthSouth, Some(Key::Gold)),
+        '~' => door(WestEast, Some(Key::Silver)),
+        ';' => door(NorthSouth, Some(Key::Silver)),
+        'p' => Mark::Thing(ThingKind::Object(ObjectKind::Pillar)),
+        'o' => Mark::Thing(ThingKind::Object(ObjectKind::Lamp)),
+        'f' => Mark::Thing(ThingKind::Object(ObjectKind::Plant)),
+        'b' => Mark::Thing(ThingKind::Object(ObjectKind::Barrel)),
+        't' => Mark::Thing(ThingKind::Object(ObjectKind::Table)),
+        'x' => Mark::Thing(ThingKind::Pickup(PickupKind::Treasure)),
+        'c' => Mark::Thing(ThingKind::Pickup(PickupKind::Chest)),
+        'h' => Mark::Thing(ThingKind::Pickup(PickupKind::Health)),
+        'g' => Mark::Thing(ThingKind::Pickup(PickupKind::KeyGold)),
+        'a' => Mark::Thing(ThingKind::Pickup(PickupKind::KeySilver)),
+        'n' => guard(North, false),
+        'e' => guard(East, false),
+        's' => guard(South, false),
+        'w' => guard(West, false),
+        'u' => guard(North, true),
+        'r' => guard(East, true),
+        'd' => guard(South, true),
+        'l' => guard(West, true),
+        _ => return None,
+    })
+}
+
+/// Checks a level name: printable ASCII, 1..=31 bytes.
+pub fn check_name(name: &str) -> Result<(), String> {
+    if name.is_empty() || name.len() > MAX_NAME_LEN {
+        return Err(format!(
+            "a level name must be 1 to {MAX_NAME_LEN} characters, not {}",
+            name.len()
+        ));
+    }
+    if !name.bytes().all(|byte| (0x20..0x7f).contains(&byte)) {
+        return Err("a level name must be printable ASCII".into());
+    }
+    Ok(())
+}
+
+/// The stem of a file name, as a default level name (cut to 31 bytes, non-ASCII replaced).
+pub fn name_from_file(file: &str) -> String {
+    let stem = std::path::Path::new(file).file_stem().map_or_else(
+        || file.to_owned(),
+        |stem| stem.to_string_lossy().into_owned(),
+    );
+    let printable: String = stem
+        .chars()
+        .map(|c| if (' '..='~').contains(&c) { c } else { '_' })
+        .take(MAX_NAME_LEN)
+        .collect();
+    if printable.is_empty() {
+        "level".into()
+    } else {
+        printable
+    }
+}
+
+/// The directives a map may set before its grid.
+struct Directives {
+    name: Option<String>,
+    floor: Option<u8>,
+    ceiling: Option<u8>,
+    pushwall: Option<u8>,
+}
+
+/// Reads one `key: value` directive into `directives`, or says what is wrong with it.
+fn directive(directives: &mut Directives, key: &str, value: &str) -> Result<(), String> {
+    let colour = |value: &str| {
+        value
+            .parse::<u8>()
+            .map_err(|_| format!("`{key}` wants a palette index 0..=255, not `{value}`"))
+    };
+    let twice = || format!("`{key}` is given twice");
+    match key {
+        "name" => {
+            check_name(value)?;
+            if directives.name.replace(value.to_owned()).is_some() {
+                return Err(twice());
+            }
+        }
+        "floor" => {
+            if directives.floor.replace(colour(value)?).is_some() {
+                return Err(twice());
+            }
+        }
+        "ceiling" => {
+            if directives.ceiling.replace(colour(value)?).is_some() {
+                return Err(twice());
+            }
+        }
+        "pushwall" => {
+            let mut chars = value.chars();
+            let texture = match (chars.next(), chars.next()) {
+                (Some(mark), None) => wall_mark(mark),
+                _ => None,
+            }
+            .ok_or_else(|| format!("`pushwall` wants one wall mark (1-9, A-Z), not `{value}`"))?;
+            if directives.pushwall.replace(texture).is_some() {
+                return Err(twice());
+            }
+        }
+        _ => {
+            return Err(format!(
+                "unknown directive `{key}` (known: name, floor, ceiling, pushwall)"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Whether a line before the grid is a directive: a lowercase word, a colon.
+fn split_directive(line: &str) -> Option<(&str, &str)> {
+    let (key, value) = line.split_once(':')?;
+    let is_word = !key.is_empty() && key.bytes().all(|byte| byte.is_ascii_lowercase());
+    is_word.then(|| (key, value.trim()))
+}
+
+/// Parses a text map. `file` is the name used in messages. Returns every problem found.
+pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Problem>> {
+    let mut problems = Vec::new();
+    let mut directives = Directives {
+        name: None,
+        floor: None,
+        ceiling: None,
+        pushwall: None,
+    };
+    let mut rows: Vec<(usize, Vec<char>)> = Vec::new();
+    for (index, raw) in text.lines().enumerate() {
+        let line_number = index + 1;
+        let line = raw.trim_end();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        if rows.is_empty() {
+            if let Some((key, value)) = split_directive(line) {
+                if let Err(message) = directive(&mut directives, key, value) {
+                    problems.push(Problem::at(file, line_number, 1, message));
+                }
+                continue;
+            }
+        } else if split_directive(line).is_some() {
+            problems.push(Problem::at(
+                file,
+                line_number,
+                1,
+                "a directive after the grid has started (directives go first)",
+            ));
+            continue;
+        }
+        rows.push((line_number, line.chars().collect()));
+    }
+    let Some((first_line, first_row)) = rows.first() else {
+        problems.push(Problem::in_file(file, "the map has no grid rows"));
+        return Err(problems);
+    };
+    let width = first_row.len();
+    let first_line = *first_line;
+    if width > MAX_SIDE {
+        problems.push(Problem::at(
+            file,
+            first_line,
+            MAX_SIDE + 1,
+            format!("the map is {width} cells wide; at most {MAX_SIDE} are allowed"),
+        ));
+    }
+    if rows.len() > MAX_SIDE {
+        problems.push(Problem::at(
+            file,
+            rows[MAX_SIDE].0,
+            1,
+            format!(
+                "the map has {} rows; at most {MAX_SIDE} are allowed",
+                rows.len()
+            ),
+        ));
+    }
+    let pushwall_texture = directives.pushwall.unwrap_or(1);
+    let mut cells = Vec::with_capacity(width * rows.len());
+    let mut things = Vec::new();
+    let mut starts: Vec<(usize, usize, u8, u8, Facing)> = Vec::new();
+    for (y, (line_number, row)) in rows.iter().enumerate() {
+        if row.len() != width {
+            problems.push(Problem::at(
+                file,
+                *line_number,
+                row.len().min(width) + 1,
+                format!(
+                    "this row has {} cells but the first row (line {first_line}) has {width}",
+                    row.len()
+                ),
+            ));
+        }
+        for x in 0..width {
+            let column = x + 1;
+            let Some(&character) = row.get(x) else {
+                cells.push(Cell::Empty);
+                continue;
+            };
+            // Coordinates only matter for maps that fit; oversized ones are already refused.
+            let (cell_x, cell_y) = (x.min(255) as u8, y.min(255) as u8);
+            if let Some(texture) = wall_mark(character) {
+                cells.push(Cell::Wall(texture));
+                continue;
+            }
+            match mark(character) {
+                Some(Mark::Empty) => cells.push(Cell::Empty),
+                Some(Mark::Exit) => cells.push(Cell::Exit),
+                Some(Mark::PushWall) => {
+                    cells.push(Cell::Wall(pushwall_texture));
+                    things.push(Thing {
+                        x: cell_x,
+                        y: cell_y,
+                        kind: ThingKind::PushWall,
+                    });
+                }
+                Some(Mark::Start(facing)) => {
+                    cells.push(Cell::Empty);
+                    if let Some(&(line, col, ..)) = starts.first() {
+                        problems.push(Problem::at(
+                            file,
+                            *line_number,
+                            column,
+                            format!("a second start (the first is at line {line}, column {col})"),
+                        ));
+                    }
+                    starts.push((*line_number, column, cell_x, cell_y, facing));
+                }
+                Some(Mark::Thing(kind)) => {
+                    cells.push(Cell::Empty);
+                    things.push(Thing {
+                        x: cell_x,
+                        y: cell_y,
+                        kind,
+                    });
+                }
+                None => problems.push(Problem::at(
+                    file,
+                    *line_number,
+                    column,
+                    format!("unknown map character `{}`", character.escape_debug()),
+                )),
+            }
+        }
+    }
+    if starts.is_empty() && rule == StartRule::Required {
+        problems.push(Problem::in_file(
+            file,
+            "the map has no start (mark it with ^ > v or <)",
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    Ok(Level {
+        name: directives.name.unwrap_or_else(|| name_from_file(file)),
+        width,
+        height: rows.len(),
+        cells,
+        floor: directives.floor.unwrap_or(DEFAULT_FLOOR),
+        ceiling: directives.ceiling.unwrap_or(DEFAULT_CEILING),
+        start: starts.first().map(|&(.., x, y, facing)| (x, y, facing)),
+        things,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wall_marks_cover_one_to_thirty_five() {
+        assert_eq!(wall_mark('1'), Some(1));
+        assert_eq!(wall_mark('9'), Some(9));
+        assert_eq!(wall_mark('A'), Some(10));
+        assert_eq!(wall_mark('Z'), Some(MAX_MAP_WALLS));
+        assert_eq!(wall_mark('0'), None);
+        assert_eq!(wall_mark('a'), None);
+    }
+
+    #[test]
+    fn a_small_map_reads_with_its_directives_and_marks() {
+        let text = "# test\nname: Hall\nfloor: 3\nceiling: 4\npushwall: B\n\
+                    1111\n1>%1\n1-g1\n1*11\n";
+        let level = parse(text, "hall.map", StartRule::Required).unwrap();
+        assert_eq!((level.width, level.height), (4, 4));
+        assert_eq!(level.name, "Hall");
+        assert_eq!((level.floor, level.ceiling), (3, 4));
+        assert_eq!(level.start, Some((1, 1, Facing::East)));
+        assert_eq!(level.cell(2, 1), Cell::Wall(11));
+        assert_eq!(level.cell(1, 3), Cell::Exit);
+        assert_eq!(level.cell(1, 2), Cell::Empty);
+        assert_eq!(level.things.len(), 3);
+        assert_eq!(level.things[0].kind, ThingKind::PushWall);
+        assert_eq!(
+            level.things[1].kind,
+            ThingKind::Door {
+                orientation: DoorOrientation::WestEast,
+                lock: None
+            }
+        );
+        assert_eq!(
+            (level.things[2].x, level.things[2].y),
+            (2, 2),
+            "the gold key stands where it was drawn"
+        );
+    }
+
+    #[test]
+    fn every_problem_is_reported_with_its_place() {
+        let text = "111\n1?1\n11\n1^^\n";
+        let problems = parse(text, "bad.map", StartRule::Required).unwrap_err();
+        let messages: Vec<String> = problems.iter().map(Problem::to_string).collect();
+        assert!(messages[0].starts_with("bad.map:2:2: unknown map character `?`"));
+        assert!(messages[1].starts_with("bad.map:3:3: this row has 2 cells"));
+        assert!(messages[2].starts_with("bad.map:4:3: a second start"));
+        assert_eq!(messages.len(), 3);
+    }
+}
