@@ -11,7 +11,8 @@
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
-// --cmd LINE        The DOS command line, run from C:\ inside a generated batch file.
+// --cmd LINE        The DOS command line, run from C:\ inside a generated batch file (so a
+//                   `%` in it starts a batch variable, and `>` redirections work).
 // --out OUTDIR      Where the files the program wrote go (default: DIR). A file counts as
 //                   written when it is new or its contents differ from the one given.
 // --timeout-ms N    How long to wait, from the emulator's start, for the program to end
@@ -36,8 +37,10 @@
 // GLFW key codes (what sendKeyEvent takes; the emulator turns them into PC scancodes):
 //   Right 262, Left 263, Down 264, Up 265, Escape 256, Enter 257, Tab 258, Space 32,
 //   Left Shift 340, Left Control 341, Left Alt 342, letters A-Z and digits 0-9 as their
-//   uppercase ASCII codes (A = 65). Right 262, Left 263, Down 264 and Up 265 were checked
-//   to arrive as scancodes 0x4D, 0x4B, 0x50 and 0x48 through INT 16h.
+//   uppercase ASCII codes (A = 65). Checked through INT 16h: Right, Left, Down, Up, Escape,
+//   Enter, Tab, Space, A, W and 0 arrive as scancodes 0x4D, 0x4B, 0x50, 0x48, 0x01, 0x1C,
+//   0x0F, 0x39, 0x1E, 0x11 and 0x0B; Left Shift held makes A an uppercase 'A'. Left Control
+//   and Left Alt are GLFW's numbers, not checked here.
 //
 // Clock: DOSBox-X first shows its BIOS logo for about a second, so times measured from the
 // emulator's start would drift with the host's speed. The generated batch file echoes a

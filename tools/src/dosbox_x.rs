@@ -30,8 +30,9 @@ const POLL_INTERVAL: Duration = Duration::from_millis(20);
 
 /// GLFW key codes, which the emulator's `sendKeyEvent` takes and turns into PC scancodes.
 ///
-/// Right, Left, Down and Up were seen to arrive as scancodes 0x4D, 0x4B, 0x50 and 0x48;
-/// Escape was seen working; the rest are GLFW's published numbers.
+/// Seen arriving through INT 16h with their PC scancodes: Space, Escape, Enter, Tab, the four
+/// arrows, letters and digits, and Left Shift as a modifier. Left Control and Left Alt are
+/// GLFW's published numbers, not checked.
 pub mod glfw {
     /// Space bar.
     pub const SPACE: u16 = 32;
