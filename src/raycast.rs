@@ -91,12 +91,19 @@ pub struct Hit {
 impl Hit {
     /// The texture column (0..64) for this hit, mirrored where needed so that a texture
     /// reads left to right from whichever side the face is seen: on north and east faces
-    /// the viewer's left-to-right runs against the grid's x or y, so those are flipped.
+    /// the viewer's left-to-right runs against the grid's x or y, so those read the column at
+    /// `1 - wall_x`. Mirroring the position, not the column number, keeps a point on the
+    /// face on the same texel from both sides even on a texel's edge.
     pub const fn texture_column(&self) -> u8 {
-        let column = (self.wall_x.0 >> (FRACTION_BITS - 6)) as u8;
-        match self.face {
-            Face::West | Face::South => column,
-            Face::East | Face::North => (TEXTURE_SIDE as u8 - 1) - column,
+        let along = match self.face {
+            Face::West | Face::South => self.wall_x.0,
+            Face::East | Face::North => Fixed::ONE.0 - self.wall_x.0,
+        };
+        let column = along >> (FRACTION_BITS - 6);
+        if column >= TEXTURE_SIDE as i32 {
+            TEXTURE_SIDE as u8 - 1
+        } else {
+            column as u8
         }
     }
 }
