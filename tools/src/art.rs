@@ -1,6 +1,249 @@
-//! Placeholder module, to be written.
+//! The default art: a deterministic generator of the game's textures and sprites as PNGs.
+//!
+//! `tools art` draws every image in palette indices (see [`canvas`]) and writes it as a
+//! true-colour PNG holding the exact palette colours, so importing maps each pixel back to
+//! the index it was drawn with. Sprites are RGBA with alpha 0 where [`TRANSPARENT`] was
+//! drawn; textures are RGB. Nothing is random at run time: each image has its own fixed
+//! seed, so regenerating gives byte-identical files (a test checks the committed ones).
+//!
+//! What is drawn where: [`walls`] has the wall, door and exit textures, [`objects`] the
+//! decorations and pickups, [`guard`] the enemy in 8 rotations and 5 frames. The rotation
+//! convention is documented in [`guard`] and in `assets/sprites/README.md`.
+//!
+//! `tools art --sheet FILE` also writes a contact sheet of the images, scaled up, to look at.
 
-/// Placeholder.
-pub fn cli(_args: &[String]) -> Result<(), String> {
-    Err("not yet written".into())
+pub mod canvas;
+pub mod guard;
+pub mod objects;
+pub mod walls;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use canvas::{Canvas, SIDE};
+
+use crate::palette::{Rgb, TRANSPARENT, game_palette};
+
+/// Whether an image is an opaque texture or a sprite with transparent pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A wall or door texture: written as RGB.
+    Texture,
+    /// A sprite: written as RGBA, alpha 0 for [`TRANSPARENT`] pixels.
+    Sprite,
+}
+
+/// One generated image and where it goes under the art directory.
+pub struct Artwork {
+    /// The path under the art directory, with `/` separators, e.g. `textures/wall1.png`.
+    pub path: String,
+    /// Texture or sprite.
+    pub kind: Kind,
+    /// The image in palette indices.
+    pub image: Canvas,
+}
+
+impl Artwork {
+    fn texture(name: &str, image: Canvas) -> Artwork {
+        Artwork {
+            path: format!("textures/{name}.png"),
+            kind: Kind::Texture,
+            image,
+        }
+    }
+
+    fn sprite(name: &str, image: Canvas) -> Artwork {
+        Artwork {
+            path: format!("sprites/{name}.png"),
+            kind: Kind::Sprite,
+            image,
+        }
+    }
+}
+
+/// Every image of the default art, textures first, in a fixed order.
+pub fn all_artwork() -> Vec<Artwork> {
+    let textures = [
+        ("wall1", walls::grey_stone()),
+        ("wall2", walls::red_brick()),
+        ("wall3", walls::blue_stone()),
+        ("wall4", walls::wood_panels()),
+        ("wall5", walls::mossy_stone()),
+        ("wall6", walls::metal_plates()),
+        ("wall7", walls::sandstone()),
+        ("wall8", walls::banner()),
+        ("door", walls::door()),
+        ("jamb", walls::door_jamb()),
+        ("locked", walls::locked_door()),
+        ("exit", walls::exit_switch()),
+    ];
+    let objects = [
+        ("pillar", objects::pillar()),
+        ("lamp", objects::lamp()),
+        ("plant", objects::plant()),
+        ("barrel", objects::barrel()),
+        ("table", objects::table()),
+        ("treasure", objects::treasure()),
+        ("chest", objects::chest()),
+        ("health", objects::health()),
+        ("key_gold", objects::key(objects::KeyMetal::Gold)),
+        ("key_silver", objects::key(objects::KeyMetal::Silver)),
+    ];
+    let mut artwork: Vec<Artwork> = textures
+        .into_iter()
+        .map(|(name, image)| Artwork::texture(name, image))
+        .collect();
+    artwork.extend(
+        objects
+            .into_iter()
+            .map(|(name, image)| Artwork::sprite(name, image)),
+    );
+    for rotation in 0..guard::ROTATIONS {
+        for frame in 0..guard::FRAMES {
+            let name = format!("guard_r{rotation}_f{frame}");
+            artwork.push(Artwork::sprite(&name, guard::guard(rotation, frame)));
+        }
+    }
+    artwork
+}
+
+/// The PNG file of one image: RGB for a texture, RGBA for a sprite, 64x64, 8 bits a channel.
+pub fn encode_png(artwork: &Artwork, palette: &[Rgb; 256]) -> Result<Vec<u8>, String> {
+    let with_alpha = artwork.kind == Kind::Sprite;
+    let mut data = Vec::new();
+    for &index in artwork.image.pixels() {
+        data.extend_from_slice(&palette[usize::from(index)]);
+        if with_alpha {
+            data.push(if index == TRANSPARENT { 0 } else { 255 });
+        }
+    }
+    let colour_type = if with_alpha {
+        png::ColorType::Rgba
+    } else {
+        png::ColorType::Rgb
+    };
+    encode(SIDE as u32, SIDE as u32, colour_type, &data)
+        .map_err(|error| format!("{}: {error}", artwork.path))
+}
+
+fn encode(
+    width: u32,
+    height: u32,
+    colour_type: png::ColorType,
+    data: &[u8],
+) -> Result<Vec<u8>, png::EncodingError> {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(colour_type);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(data)?;
+    writer.finish()?;
+    Ok(bytes)
+}
+
+/// Writes `bytes` to `path` through a temporary file beside it and a rename, so a reader
+/// never sees a half-written file.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(".tmp");
+    let temporary = PathBuf::from(temporary);
+    fs::write(&temporary, bytes).map_err(|error| format!("{}: {error}", temporary.display()))?;
+    fs::rename(&temporary, path).map_err(|error| format!("{}: {error}", path.display()))
+}
+
+/// Generates every image and writes it under `out_dir` (creating `textures/` and
+/// `sprites/`). Returns how many files were written.
+pub fn write_all(out_dir: &Path) -> Result<usize, String> {
+    let palette = game_palette();
+    let artwork = all_artwork();
+    for item in &artwork {
+        let path = out_dir.join(&item.path);
+        if let Some(parent) = path.parent() {
+            fs::create_dir_all(parent).map_err(|error| format!("{}: {error}", parent.display()))?;
+        }
+        write_atomically(&path, &encode_png(item, &palette)?)?;
+    }
+    Ok(artwork.len())
+}
+
+/// A contact sheet: the images whose path contains `filter`, eight to a row, each scaled
+/// up `scale` times on a dark checkerboard (so transparency shows), as an RGB PNG.
+pub fn contact_sheet(filter: &str, scale: u32) -> Result<Vec<u8>, String> {
+    const COLUMNS: u32 = 8;
+    const GAP: u32 = 4;
+    let palette = game_palette();
+    let chosen: Vec<Artwork> = all_artwork()
+        .into_iter()
+        .filter(|item| item.path.contains(filter))
+        .collect();
+    if chosen.is_empty() {
+        return Err(format!("no image matches `{filter}`"));
+    }
+    let cell = SIDE as u32 * scale + GAP;
+    let rows = (chosen.len() as u32).div_ceil(COLUMNS);
+    let width = COLUMNS.min(chosen.len() as u32) * cell + GAP;
+    let height = rows * cell + GAP;
+    let mut data = vec![24u8; (width * height * 3) as usize];
+    for (number, item) in chosen.iter().enumerate() {
+        let left = GAP + (number as u32 % COLUMNS) * cell;
+        let top = GAP + (number as u32 / COLUMNS) * cell;
+        for y in 0..SIDE as u32 * scale {
+            for x in 0..SIDE as u32 * scale {
+                let index = item.image.pixels()[((y / scale) * SIDE as u32 + x / scale) as usize];
+                let colour = if index == TRANSPARENT {
+                    let checker = ((x / 8) + (y / 8)) % 2 == 0;
+                    if checker { [56, 56, 64] } else { [80, 80, 88] }
+                } else {
+                    palette[usize::from(index)]
+                };
+                let offset = (((top + y) * width + left + x) * 3) as usize;
+                data[offset..offset + 3].copy_from_slice(&colour);
+            }
+        }
+    }
+    encode(width, height, png::ColorType::Rgb, &data).map_err(|error| error.to_string())
+}
+
+const USAGE: &str = "usage: tools art [--out DIR] [--sheet FILE [--match TEXT] [--scale N]]
+  --out DIR     where to write textures/ and sprites/ (default assets/)
+  --sheet FILE  instead, write a contact sheet PNG of the images to FILE
+  --match TEXT  only images whose path contains TEXT (with --sheet)
+  --scale N     scale each image N times (with --sheet; default 4)";
+
+/// The `tools art` command: regenerates the default art into `assets/` (or `--out DIR`),
+/// or writes a contact sheet with `--sheet FILE`.
+pub fn cli(args: &[String]) -> Result<(), String> {
+    let mut out_dir = PathBuf::from("assets");
+    let mut sheet = None;
+    let mut filter = String::new();
+    let mut scale = 4;
+    let mut rest = args.iter();
+    while let Some(flag) = rest.next() {
+        let mut value = || {
+            rest.next()
+                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
+        };
+        match flag.as_str() {
+            "--out" => out_dir = PathBuf::from(value()?),
+            "--sheet" => sheet = Some(PathBuf::from(value()?)),
+            "--match" => filter = value()?.clone(),
+            "--scale" => {
+                scale = value()?
+                    .parse::<u32>()
+                    .ok()
+                    .filter(|scale| (1..=16).contains(scale))
+                    .ok_or_else(|| format!("--scale wants a number from 1 to 16\n{USAGE}"))?;
+            }
+            _ => return Err(format!("unknown argument `{flag}`\n{USAGE}")),
+        }
+    }
+    if let Some(sheet) = sheet {
+        write_atomically(&sheet, &contact_sheet(&filter, scale)?)?;
+        println!("wrote {}", sheet.display());
+    } else {
+        let count = write_all(&out_dir)?;
+        println!("wrote {count} images under {}", out_dir.display());
+    }
+    Ok(())
 }

@@ -199,6 +199,14 @@ pub const fn ramp(ramp: Ramp, step: u8) -> u8 {
     FIRST_RAMP_INDEX + ramp as u8 * RAMP_STEPS + step
 }
 
+/// The ramp and step of a palette index, or `None` for black, the extras and
+/// [`TRANSPARENT`]: the inverse of [`ramp`].
+pub fn ramp_of(index: u8) -> Option<(Ramp, u8)> {
+    let offset = index.checked_sub(FIRST_RAMP_INDEX)?;
+    let ramp_kind = *Ramp::ALL.get(usize::from(offset / RAMP_STEPS))?;
+    Some((ramp_kind, offset % RAMP_STEPS))
+}
+
 /// The step of a ramp that holds its base colour.
 const BASE_STEP: u8 = 10;
 
@@ -385,6 +393,18 @@ mod tests {
             assert!(shaded < base, "{ramp_kind:?}");
             assert!(shaded >= ramp(ramp_kind, 0), "{ramp_kind:?} left its ramp");
         }
+    }
+
+    #[test]
+    fn ramp_of_inverts_ramp() {
+        for ramp_kind in Ramp::ALL {
+            for step in 0..RAMP_STEPS {
+                assert_eq!(ramp_of(ramp(ramp_kind, step)), Some((ramp_kind, step)));
+            }
+        }
+        assert_eq!(ramp_of(0), None);
+        assert_eq!(ramp_of(Extra::White.index()), None);
+        assert_eq!(ramp_of(TRANSPARENT), None);
     }
 
     #[test]
