@@ -54,8 +54,8 @@
 //! ```
 //!
 //! A kind's frames are the sprites `first..first + frames`, in the order the packer lists
-//! them (the guard's are rotation-major: rotation `r`, frame `f` at `first + r * 6 + f`).
-//! A kind with no art has `frames` 0.
+//! them. The guard's are rotation-major, 8 rotations of 5 frames: rotation `r`, frame `f` is
+//! sprite `first + r * 5 + f`. A kind with no art has `frames` 0.
 //!
 //! `LEVL` ([`TAG_LEVELS`]): the levels, in playing order.
 //!
@@ -154,6 +154,17 @@ impl ByteSource for [u8] {
         let n = available.len().min(out.len());
         out[..n].copy_from_slice(&available[..n]);
         out[n..].fill(0);
+    }
+}
+
+/// A borrowed source reads as what it borrows, so a host test can open `Pack<&[u8]>`.
+impl<T: ByteSource + ?Sized> ByteSource for &T {
+    fn len(&self) -> u32 {
+        (**self).len()
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        (**self).read(offset, out);
     }
 }
 
@@ -654,7 +665,7 @@ pub enum SpriteKind {
     KeyGold,
     /// `key_silver.png`.
     KeySilver,
-    /// `guard_r{0..8}_f{0..5}.png`, rotation-major.
+    /// `guard_r{R}_f{F}.png`, R in 0..8 and F in 0..5, rotation-major.
     Guard,
 }
 

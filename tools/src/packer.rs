@@ -15,7 +15,7 @@
 //! - `assets/textures/wall1.png`..`wall8.png`, `door.png`, `jamb.png`, `locked.png`,
 //!   `exit.png`;
 //! - `assets/sprites/<kind>.png` for each object and pickup kind, and
-//!   `guard_r{0..8}_f{0..5}.png` (rotation-major);
+//!   `guard_r{R}_f{F}.png` for R in 0..8, F in 0..5 (rotation-major);
 //! - `assets/bench/bench.map` and `bench.path`.
 
 use std::path::{Path, PathBuf};
@@ -46,9 +46,9 @@ pub const DEFAULT_WALLS: [&str; 8] = [
     "wall8.png",
 ];
 /// Rotations of the guard's art.
-pub const GUARD_ROTATIONS: usize = 9;
+pub const GUARD_ROTATIONS: usize = 8;
 /// Frames of each guard rotation.
-pub const GUARD_FRAMES: usize = 6;
+pub const GUARD_FRAMES: usize = 5;
 
 /// The art of one sprite kind, its frames in order.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -474,6 +474,14 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
     result
 }
 
+/// Builds the pack of `spec` and writes it to `out` atomically: on any error `out` is left
+/// as it was and no temporary file remains.
+pub fn pack_to_file(spec: &PackSpec, out: &Path) -> Result<usize, String> {
+    let bytes = build_pack(spec)?;
+    write_atomically(out, &bytes)?;
+    Ok(bytes.len())
+}
+
 /// Where `tools pack` writes by default: `target/dos/MAGICRAY.PAK` in the workspace.
 pub fn default_pack_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -506,17 +514,15 @@ pub fn cli_pack(args: &[String]) -> Result<(), String> {
     if !levels.is_empty() {
         spec.levels = levels;
     }
-    let bytes = build_pack(&spec)?;
     let out = out.unwrap_or_else(default_pack_path);
     if let Some(directory) = out.parent().filter(|parent| !parent.as_os_str().is_empty()) {
         std::fs::create_dir_all(directory)
             .map_err(|error| format!("{}: cannot create: {error}", directory.display()))?;
     }
-    write_atomically(&out, &bytes)?;
+    let written = pack_to_file(&spec, &out)?;
     println!(
-        "wrote {} ({} bytes, {} levels)",
+        "wrote {} ({written} bytes, {} levels)",
         out.display(),
-        bytes.len(),
         spec.levels.len()
     );
     Ok(())

@@ -1,0 +1,249 @@
+//! Bad inputs: each gets a clear message naming the file (and, for a text map, the line and
+//! column), a failed build, and no output file or temporary file left behind.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use magic_rays_tools::packer::{PackSpec, pack_to_file, write_atomically};
+
+use common::{fixture, leftovers, scratch, spec_with_art, write_png};
+
+/// Packs `spec` into `dir/out.pak`, expects failure, and returns the message after checking
+/// that nothing was written.
+fn pack_fails(dir: &Path, spec: &PackSpec) -> String {
+    let out = dir.join("out.pak");
+    let message = pack_to_file(spec, &out).expect_err("the pack should have been refused");
+    assert!(!out.exists(), "a refused pack left {}", out.display());
+    assert_eq!(leftovers(dir, "out"), Vec::<String>::new());
+    assert_eq!(leftovers(dir, ".out"), Vec::<String>::new());
+    message
+}
+
+fn level_fails(test: &str, level: &str) -> String {
+    let dir = scratch(test);
+    let spec = spec_with_art(&dir, vec![fixture(level)]);
+    pack_fails(&dir, &spec)
+}
+
+fn name(level: &str) -> String {
+    fixture(level).display().to_string()
+}
+
+#[test]
+fn an_unknown_map_character_is_named_with_its_line_and_column() {
+    let message = level_fails("bad_unknown_char", "unknown_char.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}:2:3: unknown map character `?`",
+            name("unknown_char.map")
+        )
+    );
+}
+
+#[test]
+fn a_map_without_a_start_is_refused() {
+    let message = level_fails("bad_no_start", "no_start.map");
+    assert!(message.starts_with(&format!("{}: the map has no start", name("no_start.map"))));
+}
+
+#[test]
+fn a_map_with_two_starts_is_refused_at_the_second() {
+    let message = level_fails("bad_two_starts", "two_starts.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}:2:3: a second start (the first is at line 2, column 2)",
+            name("two_starts.map")
+        )
+    );
+}
+
+#[test]
+fn a_map_over_64_cells_either_way_is_refused() {
+    let wide = level_fails("bad_too_wide", "too_wide.map");
+    assert!(
+        wide.starts_with(&format!(
+            "{}:2:65: the map is 65 cells wide",
+            name("too_wide.map")
+        )),
+        "{wide}"
+    );
+    let tall = level_fails("bad_too_tall", "too_tall.map");
+    // Line 1 is a comment, so the 65th row is on line 66.
+    assert!(
+        tall.starts_with(&format!(
+            "{}:66:1: the map has 65 rows",
+            name("too_tall.map")
+        )),
+        "{tall}"
+    );
+}
+
+#[test]
+fn rows_of_different_lengths_are_refused_where_they_differ() {
+    let message = level_fails("bad_rows", "rows_differ.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}:3:5: this row has 4 cells but the first row (line 1) has 5",
+            name("rows_differ.map")
+        )
+    );
+}
+
+#[test]
+fn a_wall_texture_the_pack_lacks_is_refused() {
+    let message = level_fails("bad_wall_nine", "wall_nine.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}: cell (3, 1) uses wall texture 9, but the pack has only 8 wall textures",
+            name("wall_nine.map")
+        )
+    );
+}
+
+#[test]
+fn a_texture_of_the_wrong_size_is_refused() {
+    let dir = scratch("bad_texture_size");
+    let mut spec = spec_with_art(&dir, vec![fixture("round.map")]);
+    let small = dir.join("small_wall.png");
+    write_png(&small, 0, 32, 64, false);
+    spec.walls[3] = small.clone();
+    let message = pack_fails(&dir, &spec);
+    assert_eq!(
+        message,
+        format!(
+            "{}: a wall texture must be 64x64 pixels, this one is 32x64",
+            small.display()
+        )
+    );
+    let sprite = dir.join("big_sprite.png");
+    write_png(&sprite, 0, 64, 128, true);
+    spec.walls[3] = dir.join("wall4.png");
+    spec.sprites[0].frames[0] = sprite.clone();
+    let message = pack_fails(&dir, &spec);
+    assert!(message.starts_with(&format!("{}: a sprite must be 64x64", sprite.display())));
+}
+
+#[test]
+fn a_file_that_is_not_a_png_is_refused() {
+    let dir = scratch("bad_not_png");
+    let mut spec = spec_with_art(&dir, vec![fixture("round.map")]);
+    spec.door = Some(fixture("not_a_png.png"));
+    let message = pack_fails(&dir, &spec);
+    assert!(
+        message.starts_with(&format!("{}: not a PNG file", name("not_a_png.png"))),
+        "{message}"
+    );
+}
+
+#[test]
+fn too_many_textures_are_refused() {
+    let dir = scratch("bad_too_many");
+    let mut spec = spec_with_art(&dir, vec![fixture("round.map")]);
+    let extra: Vec<PathBuf> = spec.walls.iter().cycle().take(36).cloned().collect();
+    spec.walls = extra;
+    let message = pack_fails(&dir, &spec);
+    assert!(message.starts_with("too many wall textures: 36 (maps can name at most 35"));
+    let mut spec = spec_with_art(&dir, vec![fixture("round.map")]);
+    spec.sprites[1].frames = vec![dir.join("guard_a.png"); 96];
+    let message = pack_fails(&dir, &spec);
+    assert_eq!(message, "too many sprites: 97 (a pack holds at most 96)");
+}
+
+#[test]
+fn a_missing_file_is_named() {
+    let dir = scratch("bad_missing");
+    let missing_map = dir.join("nowhere.map");
+    let mut spec = spec_with_art(&dir, vec![missing_map.clone()]);
+    let message = pack_fails(&dir, &spec);
+    assert!(
+        message.starts_with(&format!("{}: cannot read", missing_map.display())),
+        "{message}"
+    );
+    let missing_art = dir.join("wall99.png");
+    spec.levels = vec![fixture("round.map")];
+    spec.walls[0] = missing_art.clone();
+    let message = pack_fails(&dir, &spec);
+    assert!(message.starts_with(&format!("{}: cannot read", missing_art.display())));
+}
+
+#[test]
+fn a_tiled_map_without_its_layers_is_refused() {
+    let message = level_fails("bad_tiled_layers", "no_layers.tmj");
+    let file = name("no_layers.tmj");
+    assert_eq!(
+        message,
+        format!("{file}: no tile layer named `walls`\n{file}: no object layer named `things`")
+    );
+}
+
+#[test]
+fn a_tmx_map_is_refused_with_a_hint() {
+    let message = level_fails("bad_tmx", "level.tmx");
+    assert!(message.starts_with(&format!(
+        "{}: TMX (XML) maps are not read",
+        name("level.tmx")
+    )));
+}
+
+#[test]
+fn a_failed_write_leaves_nothing_behind_and_keeps_the_old_file() {
+    let dir = scratch("bad_write");
+    let out = dir.join("keep.pak");
+    std::fs::write(&out, b"old").unwrap();
+    write_atomically(&out, b"new").unwrap();
+    assert_eq!(std::fs::read(&out).unwrap(), b"new");
+    // A directory in the way: the rename fails, the temporary file must go.
+    let blocked = dir.join("blocked");
+    std::fs::create_dir(&blocked).unwrap();
+    std::fs::write(blocked.join("inside"), b"x").unwrap();
+    let message = write_atomically(&blocked, b"data").unwrap_err();
+    assert!(message.starts_with(&format!("{}: cannot write", blocked.display())));
+    assert_eq!(leftovers(&dir, ".blocked"), Vec::<String>::new());
+    assert!(write_atomically(&dir.join("no_such_dir").join("x.pak"), b"data").is_err());
+}
+
+#[test]
+fn check_prints_every_problem_and_exits_non_zero() {
+    let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(["check", &name("unknown_char.map"), &name("rows_differ.map")])
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    let errors = String::from_utf8_lossy(&output.stderr);
+    assert!(errors.contains(&format!(
+        "{}:2:3: unknown map character",
+        name("unknown_char.map")
+    )));
+    assert!(errors.contains(&format!(
+        "{}:3:5: this row has 4 cells",
+        name("rows_differ.map")
+    )));
+    assert!(errors.contains("2 problem(s) found"));
+    let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(["check", &name("round.map"), &name("small.tmj")])
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "{output:?}");
+}
+
+#[test]
+fn pack_with_a_bad_level_exits_non_zero_without_output() {
+    let dir = scratch("bad_cli_pack");
+    let out = dir.join("cli.pak");
+    let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(["pack", "--out"])
+        .arg(&out)
+        .arg(fixture("two_starts.map"))
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("a second start"));
+    assert!(!out.exists());
+    assert_eq!(leftovers(&dir, ""), Vec::<String>::new());
+}
