@@ -6,7 +6,7 @@
  */
 ENTRY(_start)
 
-STACK_SIZE = 0x2000;   /* 8 KiB: checked by the stack canary and the deepest-use report */
+STACK_SIZE = 0x5000;   /* 20 KiB: checked by the stack canary and the deepest-use report */
 NEAR_LIMIT = 0x10000;  /* one real-mode segment */
 
 SECTIONS

@@ -10,6 +10,23 @@ pub const fn paragraphs(bytes: u32) -> u32 {
     bytes.div_ceil(16)
 }
 
+/// The PIT's input clock in Hz (the 14.31818 MHz crystal divided by 12).
+pub const PIT_CLOCK_HZ: u32 = 1_193_182;
+
+/// The PIT channel 0 divisor for a rate of `hz` interrupts a second, rounded to nearest.
+/// 0 stands for 65536, the BIOS's own rate of about 18.2 Hz.
+pub const fn pit_divisor(hz: u32) -> u16 {
+    let divisor = (PIT_CLOCK_HZ + hz / 2) / hz;
+    if divisor >= 0x10000 {
+        0
+    } else {
+        divisor as u16
+    }
+}
+
+/// PIT counts between two BIOS timer ticks: the BIOS keeps time with a divisor of 65536.
+pub const PIT_COUNTS_PER_BIOS_TICK: u32 = 0x10000;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -19,6 +36,23 @@ mod tests {
         assert_eq!(dac_level(0), 0);
         assert_eq!(dac_level(255), 63);
         assert_eq!(dac_level(128), 32);
+    }
+
+    #[test]
+    fn pit_divisors() {
+        assert_eq!(pit_divisor(70), 17045);
+        assert_eq!(
+            pit_divisor(18),
+            0,
+            "below 18.2 Hz the divisor does not fit 16 bits"
+        );
+        assert_eq!(pit_divisor(1000), 1193);
+        // 70 Hz is within 0.01% of the rate asked for.
+        let actual_millihertz = PIT_CLOCK_HZ as u64 * 1000 / pit_divisor(70) as u64;
+        assert!(
+            actual_millihertz.abs_diff(70_000) < 7,
+            "{actual_millihertz}"
+        );
     }
 
     #[test]

@@ -13,8 +13,14 @@ fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
     assert_eq!(&exe[..2], b"MZ");
     let header = MzHeader::parse(exe).expect("a valid MZ header");
     assert_eq!(header.file_len as usize, exe.len());
-    assert!(exe.len() > 65536, "the packed data makes the file larger than a segment");
-    assert_eq!(header.cs, header.ss, "one near segment for code, data and stack");
+    assert!(
+        exe.len() > 65536,
+        "the packed data makes the file larger than a segment"
+    );
+    assert_eq!(
+        header.cs, header.ss,
+        "one near segment for code, data and stack"
+    );
     assert!(u32::from(header.sp) == built().sizes.near_total);
 }
 
@@ -27,13 +33,19 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
 
     // The far data: more than 64 KiB, hashed in DOS through far segments.
     let pack = &built().pack;
-    assert!(pack.len() > 65536, "the pack must span more than one segment");
+    assert!(
+        pack.len() > 65536,
+        "the pack must span more than one segment"
+    );
     assert_eq!(report.number("far_bytes"), pack.len() as u64);
     assert_eq!(report.get("far_checksum"), format!("{:08x}", fnv1a(pack)));
 
     // The machine checks.
     assert_eq!(report.get("vga"), "present");
-    let (major, minor) = report.get("dos_version").split_once('.').expect("major.minor");
+    let (major, minor) = report
+        .get("dos_version")
+        .split_once('.')
+        .expect("major.minor");
     assert!(major.parse::<u8>().unwrap() >= 3, "DOS {major}.{minor}");
 
     // The near segment: what DOS sees is what the build reported, and it fits.
@@ -52,28 +64,47 @@ fn a_panic_returns_to_text_mode_with_its_message_and_dos_still_works() {
     let outcome = run_game("/panic", &["MAGICRAY.EXE /probe", "ECHO ALIVE >ALIVE.TXT"]);
     assert_eq!(outcome.exit_code, 3, "output: {:?}", outcome.stdout);
     assert!(
-        outcome.stdout.contains("MAGICRAY panic: forced by the /panic switch"),
+        outcome
+            .stdout
+            .contains("MAGICRAY panic: forced by the /panic switch"),
         "{:?}",
         outcome.stdout
     );
-    assert!(outcome.stdout.contains("src/dos/app.rs:"), "{:?}", outcome.stdout);
+    assert!(
+        outcome.stdout.contains("src/dos/app.rs:"),
+        "{:?}",
+        outcome.stdout
+    );
     let probe = Report::parse(file(&outcome, "PROBE.TXT"));
     assert_eq!(probe.get("video_mode"), "03", "back in 80x25 text mode");
-    assert_eq!(String::from_utf8_lossy(file(&outcome, "ALIVE.TXT")).trim(), "ALIVE");
+    assert_eq!(
+        String::from_utf8_lossy(file(&outcome, "ALIVE.TXT")).trim(),
+        "ALIVE"
+    );
 }
 
 #[test]
 fn an_unknown_switch_prints_the_usage_and_fails() {
     let outcome = run_game("/warp", &[]);
     assert_eq!(outcome.exit_code, 1);
-    assert!(outcome.stdout.contains("unknown switch /warp"), "{:?}", outcome.stdout);
-    assert!(outcome.stdout.contains("usage: MAGICRAY"), "{:?}", outcome.stdout);
+    assert!(
+        outcome.stdout.contains("unknown switch /warp"),
+        "{:?}",
+        outcome.stdout
+    );
+    assert!(
+        outcome.stdout.contains("usage: MAGICRAY"),
+        "{:?}",
+        outcome.stdout
+    );
 }
 
 /// Mnemonics of instructions that need a 486 or later (or an FPU, which a 386 may lack).
+/// `ud2` is not among them: LLVM emits it as a trap on paths that cannot run, and on a 386
+/// its opcode raises the same invalid-opcode exception, which is all a trap needs.
 const NOT_ON_A_386: &[&str] = &[
     "bswap", "cmpxchg", "xadd", "invd", "wbinvd", "invlpg", "cpuid", "rdtsc", "rdmsr", "wrmsr",
-    "rdpmc", "rsm", "cmov", "fcomi", "fucomi", "sysenter", "sysexit", "syscall", "ud2", "movnti",
+    "rdpmc", "rsm", "cmov", "fcomi", "fucomi", "sysenter", "sysexit", "syscall", "movnti",
     "prefetch", "fxsave", "fxrstor", "emms", "movd", "movq", "xmm", "popcnt", "lzcnt", "tzcnt",
     "f2xm1", "fld", "fst", "fadd", "fmul", "fdiv", "fsub", "fild", "fist",
 ];
@@ -109,5 +140,8 @@ fn the_code_holds_no_instruction_a_386_lacks() {
             );
         }
     }
-    assert!(instructions > 1000, "the listing has too few instructions: {instructions}");
+    assert!(
+        instructions > 1000,
+        "the listing has too few instructions: {instructions}"
+    );
 }

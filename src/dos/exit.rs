@@ -5,7 +5,7 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use super::{bios, int21};
+use super::{bios, int21, keyboard, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +45,8 @@ pub fn enter_mode_13h() {
 
 /// Puts back everything the program changed. Safe to call more than once.
 pub fn restore() {
+    timer::unhook();
+    keyboard::unhook();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
     if saved != MODE_UNCHANGED {
         bios::set_mode(saved);

@@ -97,8 +97,8 @@ impl FarBlock {
                 asm!(
                     "push si",
                     "push es",
-                    "mov si, {source:x}",
                     "mov es, {segment:x}",
+                    "mov si, {source:x}",
                     "rep movsb",
                     "pop es",
                     "pop si",

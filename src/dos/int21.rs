@@ -143,3 +143,37 @@ pub fn terminate(code: u8) -> ! {
     // SAFETY: AH=4Ch returns to DOS and never comes back.
     unsafe { asm!("int 0x21", in("ax") 0x4C00u16 | u16::from(code), options(noreturn)) }
 }
+
+/// Sets an interrupt vector to `offset` in the near segment (AH=25h, DS:DX).
+///
+/// # Safety
+/// `offset` must be the entry of an interrupt handler in the near segment that keeps every
+/// register and ends with IRET (or chains to the old handler); the caller must put the old
+/// vector back before the program ends.
+pub unsafe fn set_vector_near(number: u8, offset: u16) {
+    // SAFETY: AH=25h with DS = the near segment; the caller vouches for the handler.
+    unsafe {
+        asm!("int 0x21", in("ax") 0x2500u16 | u16::from(number), in("dx") offset);
+    }
+}
+
+/// Sets an interrupt vector to `segment:offset` (AH=25h with DS = `segment`).
+///
+/// # Safety
+/// `segment:offset` must be a handler that was there before (a vector read with [`vector`]),
+/// being put back.
+pub unsafe fn set_vector_far(number: u8, segment: u16, offset: u16) {
+    // SAFETY: DS is set to the handler's segment only for the call and restored before the
+    // block ends; the caller vouches that the handler is the one that was there before.
+    unsafe {
+        asm!(
+            "push ds",
+            "mov ds, {segment:x}",
+            "int 0x21",
+            "pop ds",
+            segment = in(reg) segment,
+            in("ax") 0x2500u16 | u16::from(number),
+            in("dx") offset,
+        );
+    }
+}

@@ -8,13 +8,17 @@
 use core::fmt::Write;
 
 use magic_rays::hash::Fnv1a;
-use magic_rays::pack::{ByteSource, Pack};
+use magic_rays::map::Map;
+use magic_rays::pack::{ByteSource, Pack, PackTextures};
+use magic_rays::scenes::{self, SCENES};
+use magic_rays::screen::FRAME_BYTES;
 
 use super::app::{self, MIN_DOS_MAJOR};
-use super::exit::{ExitCode, exit};
+use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::start::{NearLayout, Startup};
 use super::text::TextBuffer;
+use super::vga::{self, BackBuffer};
 use super::{bios, int21};
 
 /// The report's capacity: far more than the lines it has.
@@ -73,12 +77,13 @@ pub fn run(startup: &Startup) -> ! {
             let _ = writeln!(report, "pack_sections={}", pack.sections().len());
             for section in pack.sections() {
                 let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
-                let _ = writeln!(
-                    report,
-                    "pack_section {} len={}",
-                    tag.trim_end(),
-                    section.len
-                );
+                let _ = writeln!(report, "pack_section_{}={}", tag.trim_end(), section.len);
+            }
+            if vga {
+                if let Err(error) = render_scenes(&pack, &mut report) {
+                    pass = false;
+                    let _ = writeln!(report, "scenes=failed ({error})");
+                }
             }
         }
         Err(error) => {
@@ -92,11 +97,36 @@ pub fn run(startup: &Startup) -> ! {
     if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
     }
-    exit(if pass {
+    exit::exit(if pass {
         ExitCode::Ok
     } else {
         ExitCode::SelfTestFailed
     })
+}
+
+/// Renders every named scene into the back buffer, shows it, reads it back from VGA memory
+/// and reports its hash (the host test renders the same scenes and compares).
+fn render_scenes<const N: usize>(
+    pack: &Pack<FarBlock>,
+    report: &mut TextBuffer<N>,
+) -> Result<(), &'static str> {
+    let textures = PackTextures::new(pack).map_err(|e| e.message())?;
+    let mut palette = [0u8; 768];
+    pack.palette(&mut palette).map_err(|e| e.message())?;
+    let mut bench = Map::empty(1, 1).map_err(|_| "no map")?;
+    pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
+    let mut map = bench.clone();
+    let mut frame = BackBuffer::allocate().map_err(|_| "no memory for the back buffer")?;
+    exit::enter_mode_13h();
+    vga::set_palette(&palette);
+    for scene in SCENES {
+        scenes::render_scene(scene, &bench, &mut map, &mut frame, &textures);
+        frame.copy_to_vga();
+        let hash = far_hash(&vga::vga_memory(), FRAME_BYTES as u32);
+        let _ = writeln!(report, "scene {} hash={hash:08x}", scene.name);
+    }
+    exit::restore();
+    Ok(())
 }
 
 /// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
@@ -110,5 +140,5 @@ pub fn probe() -> ! {
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
     }
-    exit(ExitCode::Ok)
+    exit::exit(ExitCode::Ok)
 }

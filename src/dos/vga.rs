@@ -6,10 +6,11 @@
 
 use core::arch::asm;
 
-use magic_rays::hardware::dac_level;
-use magic_rays::screen::{FRAME_BYTES, Screen, TexelColumn, WIDTH};
+use magic_rays::hardware::{dac_level, paragraphs};
+use magic_rays::screen::{FRAME_BYTES, HEIGHT, Screen, TexelColumn, WIDTH};
 
 use super::far::FarBlock;
+use super::int21::{self, DosError};
 use super::port::Port;
 
 /// The segment of mode 13h's frame buffer.
@@ -61,9 +62,14 @@ pub struct BackBuffer {
 }
 
 impl BackBuffer {
-    /// A back buffer in `block`, which must hold at least a frame.
-    pub fn new(block: FarBlock) -> Option<Self> {
-        (magic_rays::pack::ByteSource::len(&block) >= FRAME_BYTES as u32).then_some(Self { block })
+    /// A back buffer in a DOS memory block of its own, cleared to colour 0.
+    pub fn allocate() -> Result<Self, DosError> {
+        let segment = int21::allocate(paragraphs(FRAME_BYTES as u32) as u16)?;
+        // SAFETY: DOS just gave this program a block of 4000 paragraphs at `segment`.
+        let block = unsafe { FarBlock::new(segment, FRAME_BYTES as u32) };
+        let mut buffer = Self { block };
+        buffer.fill_rows(0, HEIGHT as u16, 0);
+        Ok(buffer)
     }
 
     /// Copies the frame to VGA memory, starting in the vertical retrace.
@@ -155,11 +161,10 @@ impl Screen for BackBuffer {
         // SAFETY: GS holds the back buffer (just set; compiled code never changes GS); the
         // loop writes `count` pixels of column x from row y_start down, all inside the frame
         // by the `Screen` contract. Texels are read from the near `texels` array with an index
-        // masked to 0..64. ESI, which LLVM reserves, carries the step and is saved around it.
+        // masked to 0..64. The step waits on the stack (SS = DS) and is popped at the end.
         unsafe {
             asm!(
-                "push esi",
-                "mov esi, eax",
+                "push eax",
                 "2:",
                 "mov eax, edx",
                 "shr eax, 16",
@@ -167,10 +172,10 @@ impl Screen for BackBuffer {
                 "mov al, byte ptr [{texels:e} + eax]",
                 "mov byte ptr gs:[edi], al",
                 "add edi, 320",
-                "add edx, esi",
+                "add edx, dword ptr [esp]",
                 "dec cx",
                 "jnz 2b",
-                "pop esi",
+                "pop eax",
                 texels = in(reg) texels.as_ptr(),
                 inout("eax") v_step => _,
                 inout("edi") u32::from(Self::offset(x, y_start)) => _,

@@ -135,7 +135,9 @@ fn batch_file(run: &Run) -> String {
         batch.push_str(&format!("IF ERRORLEVEL {code} GOTO RC{code}\r\n"));
     }
     for code in 0..=255 {
-        batch.push_str(&format!(":RC{code}\r\nECHO {code} >RC.TXT\r\nGOTO AFTER\r\n"));
+        batch.push_str(&format!(
+            ":RC{code}\r\nECHO {code} >RC.TXT\r\nGOTO AFTER\r\n"
+        ));
     }
     batch.push_str(":AFTER\r\n");
     for line in &run.after {
@@ -156,8 +158,11 @@ pub fn run(run: &Run) -> Result<Outcome, String> {
     }
     std::fs::write(drive.join("RUN.BAT"), batch_file(run)).map_err(|e| e.to_string())?;
     let config = dir.join("dosbox.conf");
-    std::fs::write(&config, config_text(&drive, run.cycles, &["RUN.BAT".into()]))
-        .map_err(|e| e.to_string())?;
+    std::fs::write(
+        &config,
+        config_text(&drive, run.cycles, &["RUN.BAT".into()]),
+    )
+    .map_err(|e| e.to_string())?;
 
     let mut child = spawn_dosbox(&config, true)?;
     let started = Instant::now();
@@ -209,8 +214,11 @@ pub fn play(exe: &Path, args: &[String]) -> Result<(), String> {
         .into_owned();
     let config = dir.join("play.conf");
     let command = format!("{name} {}", args.join(" "));
-    std::fs::write(&config, config_text(dir, Cycles::Fixed(8000), &[command, "exit".into()]))
-        .map_err(|e| e.to_string())?;
+    std::fs::write(
+        &config,
+        config_text(dir, Cycles::Fixed(8000), &[command, "exit".into()]),
+    )
+    .map_err(|e| e.to_string())?;
     let mut child = spawn_dosbox(&config, false)?;
     child.wait().map_err(|e| format!("DOSBox: {e}"))?;
     Ok(())

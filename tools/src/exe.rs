@@ -104,7 +104,10 @@ pub fn ensure_rust_src() -> Result<(), String> {
     }
     let copy = root.join("../shared/toolchain/rust-src-nightly-2026-05-19.tar.xz");
     if copy.exists() {
-        eprintln!("tools exe: rustup could not add it; unpacking {}", copy.display());
+        eprintln!(
+            "tools exe: rustup could not add it; unpacking {}",
+            copy.display()
+        );
         let unpacked = Command::new("tar")
             .arg("-C")
             .arg(sysroot.join("lib/rustlib"))
@@ -190,7 +193,10 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
     for section in file.sections() {
         let loaded = matches!(
             section.kind(),
-            SectionKind::Text | SectionKind::ReadOnlyData | SectionKind::Data | SectionKind::ReadOnlyString
+            SectionKind::Text
+                | SectionKind::ReadOnlyData
+                | SectionKind::Data
+                | SectionKind::ReadOnlyString
         );
         if !loaded || section.size() == 0 {
             continue;
@@ -227,11 +233,16 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
 /// Builds the game: compiles, packs, links, and writes `target/dos/MAGICRAY.EXE`.
 pub fn build_exe() -> Result<BuiltExe, String> {
     let elf_path = compile_dos_program()?;
-    let elf = std::fs::read(&elf_path)
-        .map_err(|e| format!("cannot read {}: {e}", elf_path.display()))?;
+    let elf =
+        std::fs::read(&elf_path).map_err(|e| format!("cannot read {}: {e}", elf_path.display()))?;
     let pack = packer::default_pack_bytes()?;
     let built = link(&elf, &pack)?;
-    packer::write_atomically(&exe_path(), &built.bytes)?;
+    let path = exe_path();
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    packer::write_atomically(&path, &built.bytes)?;
     Ok(built)
 }
 

@@ -1,0 +1,107 @@
+//! The timer: the PIT at 70 Hz, counted by an INT 8 handler that keeps the BIOS clock right.
+//!
+//! Movement is measured in tics of 1/70 s, whatever the frame rate. The handler adds one to a
+//! 32-bit tic count, and adds the PIT divisor to a 16-bit accumulator: each time that wraps,
+//! 65536 PIT counts have passed, which is one BIOS tick of 18.2 Hz, and the handler chains to
+//! the old handler (which counts the time of day and sends the end of interrupt itself).
+//! Otherwise it sends the end of interrupt. On exit the PIT gets its BIOS rate back.
+
+use core::arch::global_asm;
+use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
+
+const TICS_PER_SECOND: u32 = 70; // TEMP until game lands
+use magic_rays::hardware::pit_divisor;
+
+use super::int21;
+use super::port::Port;
+
+/// The timer's interrupt vector (IRQ 0).
+const TIMER_VECTOR: u8 = 0x08;
+/// PIT mode/command register.
+const PIT_COMMAND: Port<u8> = Port::new(0x43);
+/// PIT channel 0 data.
+const PIT_CHANNEL_0: Port<u8> = Port::new(0x40);
+/// Channel 0, low byte then high byte, mode 3 (square wave), binary.
+const CHANNEL_0_SQUARE_WAVE: u8 = 0x36;
+/// The divisor for the game's tic rate.
+const TIC_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
+
+/// Tics since the handler was installed.
+#[unsafe(no_mangle)]
+static TIMER_TICS: AtomicU32 = AtomicU32::new(0);
+/// PIT counts since the last BIOS tick, modulo 65536.
+#[unsafe(no_mangle)]
+static TIMER_BIOS_ACCUMULATOR: AtomicU16 = AtomicU16::new(0);
+/// The old handler, as offset then segment (the layout of a far jump's operand).
+#[unsafe(no_mangle)]
+static TIMER_OLD_VECTOR: [AtomicU16; 2] = [const { AtomicU16::new(0) }; 2];
+
+static HOOKED: AtomicBool = AtomicBool::new(false);
+
+global_asm!(
+    ".section .text.timer_isr, \"ax\"",
+    ".globl timer_isr",
+    "timer_isr:",
+    "addl $1, %cs:TIMER_TICS",
+    "addw ${divisor}, %cs:TIMER_BIOS_ACCUMULATOR",
+    "jc 2f",
+    "pushw %ax",
+    "movb $0x20, %al",
+    "outb %al, $0x20",
+    "popw %ax",
+    "iret",
+    "2:",
+    "ljmpw *%cs:TIMER_OLD_VECTOR",
+    divisor = const TIC_DIVISOR,
+    options(att_syntax),
+);
+
+unsafe extern "C" {
+    fn timer_isr();
+}
+
+fn program_pit(divisor: u16) {
+    let [low, high] = divisor.to_le_bytes();
+    // SAFETY: the documented sequence to load channel 0: command, low byte, high byte.
+    unsafe {
+        PIT_COMMAND.write(CHANNEL_0_SQUARE_WAVE);
+        PIT_CHANNEL_0.write(low);
+        PIT_CHANNEL_0.write(high);
+    }
+}
+
+/// Installs the handler and sets the PIT to 70 Hz (once).
+pub fn hook() {
+    if HOOKED.load(Ordering::Relaxed) {
+        return;
+    }
+    let (segment, offset) = int21::vector(TIMER_VECTOR);
+    TIMER_OLD_VECTOR[0].store(offset, Ordering::Relaxed);
+    TIMER_OLD_VECTOR[1].store(segment, Ordering::Relaxed);
+    HOOKED.store(true, Ordering::Relaxed);
+    // SAFETY: `timer_isr` keeps every register, ends with IRET or chains to the old handler
+    // (which ends with IRET), and lives in the near segment; `unhook` restores the vector.
+    unsafe { int21::set_vector_near(TIMER_VECTOR, timer_isr as usize as u16) };
+    program_pit(TIC_DIVISOR);
+}
+
+/// Gives the PIT its BIOS rate back and puts the old handler back.
+pub fn unhook() {
+    if HOOKED.load(Ordering::Relaxed) {
+        program_pit(0);
+        // SAFETY: the vector read by `hook` is put back.
+        unsafe {
+            int21::set_vector_far(
+                TIMER_VECTOR,
+                TIMER_OLD_VECTOR[1].load(Ordering::Relaxed),
+                TIMER_OLD_VECTOR[0].load(Ordering::Relaxed),
+            );
+        }
+        HOOKED.store(false, Ordering::Relaxed);
+    }
+}
+
+/// Tics of 1/70 s since [`hook`]; wraps after about 2 years.
+pub fn tics() -> u32 {
+    TIMER_TICS.load(Ordering::Acquire)
+}
