@@ -14,7 +14,9 @@
 
 pub mod camera;
 pub mod cli;
+pub mod controls;
 pub mod fixed;
+pub mod game;
 pub mod hardware;
 pub mod hash;
 pub mod map;

@@ -1,0 +1,457 @@
+//! The keyboard as the game sees it: scancodes, the table of keys held, and [`Controls`].
+//!
+//! The PC keyboard controller sends "set 1" scancodes through port 0x60: one byte per key
+//! press (the make code, bit 7 clear) and one per release (the same code with bit 7 set).
+//! Keys added with the 101-key keyboard (the grey arrows, right Alt and Ctrl, ...) send a
+//! 0xE0 byte first, and Pause sends a six-byte sequence starting with 0xE1 and no release.
+//!
+//! The platform's INT 9 handler feeds each byte to a [`ScancodeDecoder`] and records the
+//! resulting [`KeyEvent`] in a [`KeyTable`]; both are tiny `const fn`s so the handler stays
+//! short. Once a frame the main loop turns the table into [`Controls`], the only input the
+//! game's update sees. Keeping the decoding here, away from the hardware, lets host tests
+//! check it byte by byte.
+
+/// Scancode set 1 make codes of the keys the game knows, as the plain (unprefixed) key.
+///
+/// A key sent with the 0xE0 prefix has the table index [`extended`]`(code)`: the grey Up
+/// arrow is `extended(UP)`, the keypad's 8 is plain `UP`.
+pub mod scancode {
+    /// Esc.
+    pub const ESC: u8 = 0x01;
+    /// Tab.
+    pub const TAB: u8 = 0x0F;
+    /// W.
+    pub const W: u8 = 0x11;
+    /// Enter (with the 0xE0 prefix: keypad Enter).
+    pub const ENTER: u8 = 0x1C;
+    /// Left Ctrl (with the 0xE0 prefix: right Ctrl).
+    pub const CTRL: u8 = 0x1D;
+    /// A.
+    pub const A: u8 = 0x1E;
+    /// S.
+    pub const S: u8 = 0x1F;
+    /// D.
+    pub const D: u8 = 0x20;
+    /// Left Shift. With the 0xE0 prefix it is a "fake shift" the controller wraps around
+    /// grey keys, which is why only the plain code counts as Shift.
+    pub const LEFT_SHIFT: u8 = 0x2A;
+    /// `,` (and `<`).
+    pub const COMMA: u8 = 0x33;
+    /// `.` (and `>`).
+    pub const PERIOD: u8 = 0x34;
+    /// Right Shift (with the 0xE0 prefix: a fake shift, as for [`LEFT_SHIFT`]).
+    pub const RIGHT_SHIFT: u8 = 0x36;
+    /// Left Alt (with the 0xE0 prefix: right Alt, or AltGr).
+    pub const ALT: u8 = 0x38;
+    /// Space bar.
+    pub const SPACE: u8 = 0x39;
+    /// Up arrow: keypad 8, or with the 0xE0 prefix the grey arrow.
+    pub const UP: u8 = 0x48;
+    /// Left arrow: keypad 4, or with the 0xE0 prefix the grey arrow.
+    pub const LEFT: u8 = 0x4B;
+    /// Right arrow: keypad 6, or with the 0xE0 prefix the grey arrow.
+    pub const RIGHT: u8 = 0x4D;
+    /// Down arrow: keypad 2, or with the 0xE0 prefix the grey arrow.
+    pub const DOWN: u8 = 0x50;
+    /// F12 (the screenshot key of a later issue).
+    pub const F12: u8 = 0x58;
+}
+
+/// The byte the controller sends before the code of a 101-key keyboard's extra keys.
+pub const EXTENDED_PREFIX: u8 = 0xE0;
+/// The byte that starts the Pause key's sequence: 0xE1 0x1D 0x45 0xE1 0x9D 0xC5.
+pub const PAUSE_PREFIX: u8 = 0xE1;
+/// Bit 7 of a scancode: set on a key's release (its break code).
+pub const RELEASE_BIT: u8 = 0x80;
+/// Bytes that follow each [`PAUSE_PREFIX`] and belong to it.
+const PAUSE_TAIL_BYTES: u8 = 2;
+
+/// The [`KeyTable`] index of a key sent with the 0xE0 prefix: its code with bit 7 set.
+pub const fn extended(code: u8) -> u8 {
+    RELEASE_BIT | code
+}
+
+/// One key going down or up, as decoded from the controller's bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeyEvent {
+    /// The key's [`KeyTable`] index: the make code, with bit 7 set if it came after 0xE0.
+    pub index: u8,
+    /// `true` for a press (including the keyboard's auto-repeat), `false` for a release.
+    pub pressed: bool,
+}
+
+/// Turns the controller's byte stream into [`KeyEvent`]s, remembering a pending 0xE0 prefix
+/// and skipping the rest of a Pause sequence.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ScancodeDecoder {
+    /// The previous byte was 0xE0: the next code is an extended key.
+    extended: bool,
+    /// Bytes still to swallow after a 0xE1 (Pause) prefix.
+    pause_bytes_left: u8,
+}
+
+impl ScancodeDecoder {
+    /// A decoder at the start of the stream, with no prefix pending.
+    pub const fn new() -> Self {
+        Self {
+            extended: false,
+            pause_bytes_left: 0,
+        }
+    }
+
+    /// Takes the next byte from port 0x60 and returns the key event it completes, if any.
+    ///
+    /// 0xE0 marks the next code as extended; 0xE1 and the two bytes after it (Pause, which
+    /// never sends a release) are ignored; so are the controller's replies and errors
+    /// (0x00, 0xFA, 0xFE, 0xFF), which are not key codes.
+    pub const fn feed(&mut self, byte: u8) -> Option<KeyEvent> {
+        if self.pause_bytes_left > 0 {
+            self.pause_bytes_left -= 1;
+            return None;
+        }
+        match byte {
+            EXTENDED_PREFIX => {
+                self.extended = true;
+                None
+            }
+            PAUSE_PREFIX => {
+                self.extended = false;
+                self.pause_bytes_left = PAUSE_TAIL_BYTES;
+                None
+            }
+            0x00 | 0xFA | 0xFE | 0xFF => {
+                self.extended = false;
+                None
+            }
+            _ => {
+                let code = byte & !RELEASE_BIT;
+                let index = if self.extended { extended(code) } else { code };
+                self.extended = false;
+                Some(KeyEvent {
+                    index,
+                    pressed: byte & RELEASE_BIT == 0,
+                })
+            }
+        }
+    }
+}
+
+/// Which keys are held now: index `code` for a plain key, [`extended`]`(code)` for the same
+/// code sent after 0xE0. Several keys can be held at once (forward and turn together).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeyTable {
+    /// `held[index]` is true while that key is down.
+    held: [bool; 256],
+}
+
+impl Default for KeyTable {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl KeyTable {
+    /// A table with no key held.
+    pub const fn new() -> Self {
+        Self { held: [false; 256] }
+    }
+
+    /// Records a decoded key event.
+    pub const fn apply(&mut self, event: KeyEvent) {
+        self.held[event.index as usize] = event.pressed;
+    }
+
+    /// Marks the key at `index` held or released.
+    pub const fn set(&mut self, index: u8, held: bool) {
+        self.held[index as usize] = held;
+    }
+
+    /// Whether the key at `index` is held.
+    pub const fn is_held(&self, index: u8) -> bool {
+        self.held[index as usize]
+    }
+
+    /// Whether the key is held either plain or with the 0xE0 prefix (keypad or grey arrow,
+    /// left or right Alt).
+    pub const fn is_held_either(&self, code: u8) -> bool {
+        self.is_held(code) || self.is_held(extended(code))
+    }
+
+    /// Releases every key (for instance when the game regains the keyboard).
+    pub const fn clear(&mut self) {
+        self.held = [false; 256];
+    }
+}
+
+/// What the player asks for during one stretch of tics: the game's only input.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Controls {
+    /// Walk forward.
+    pub forward: bool,
+    /// Walk backward.
+    pub backward: bool,
+    /// Turn to the left (counter-clockwise on the map).
+    pub turn_left: bool,
+    /// Turn to the right (clockwise on the map, since y grows southward).
+    pub turn_right: bool,
+    /// Step sideways to the left.
+    pub strafe_left: bool,
+    /// Step sideways to the right.
+    pub strafe_right: bool,
+    /// Move and turn at running speed.
+    pub run: bool,
+    /// Use what is in front (doors, in a later issue).
+    pub use_action: bool,
+    /// Leave the game. Not part of [`Controls::to_byte`]: a recording simply ends.
+    pub quit: bool,
+}
+
+/// [`Controls::to_byte`]'s bit for each movement control, in field order.
+const FORWARD_BIT: u8 = 1 << 0;
+/// Bit of [`Controls::backward`].
+const BACKWARD_BIT: u8 = 1 << 1;
+/// Bit of [`Controls::turn_left`].
+const TURN_LEFT_BIT: u8 = 1 << 2;
+/// Bit of [`Controls::turn_right`].
+const TURN_RIGHT_BIT: u8 = 1 << 3;
+/// Bit of [`Controls::strafe_left`].
+const STRAFE_LEFT_BIT: u8 = 1 << 4;
+/// Bit of [`Controls::strafe_right`].
+const STRAFE_RIGHT_BIT: u8 = 1 << 5;
+/// Bit of [`Controls::run`].
+const RUN_BIT: u8 = 1 << 6;
+/// Bit of [`Controls::use_action`].
+const USE_BIT: u8 = 1 << 7;
+
+impl Controls {
+    /// The controls the held keys ask for.
+    ///
+    /// Up/W and Down/S walk; Left/A and Right/D turn, or strafe while either Alt is held;
+    /// `,` and `.` always strafe; either Shift runs; Space uses; Esc quits. Arrows count from
+    /// the keypad and from the grey block alike. The prefixed ("fake") shifts the controller
+    /// sends around grey keys do not count as Shift, or NumLock would make the arrows run.
+    pub const fn from_keys(keys: &KeyTable) -> Self {
+        use scancode::*;
+        let strafing = keys.is_held_either(ALT);
+        let left = keys.is_held_either(LEFT) || keys.is_held(A);
+        let right = keys.is_held_either(RIGHT) || keys.is_held(D);
+        Self {
+            forward: keys.is_held_either(UP) || keys.is_held(W),
+            backward: keys.is_held_either(DOWN) || keys.is_held(S),
+            turn_left: left && !strafing,
+            turn_right: right && !strafing,
+            strafe_left: (left && strafing) || keys.is_held(COMMA),
+            strafe_right: (right && strafing) || keys.is_held(PERIOD),
+            run: keys.is_held(LEFT_SHIFT) || keys.is_held(RIGHT_SHIFT),
+            use_action: keys.is_held(SPACE),
+            quit: keys.is_held(ESC),
+        }
+    }
+
+    /// The eight movement controls (everything but [`Controls::quit`]) as one byte, one bit
+    /// each, for recording a demo as one byte per tic.
+    pub const fn to_byte(&self) -> u8 {
+        let mut byte = 0;
+        if self.forward {
+            byte |= FORWARD_BIT;
+        }
+        if self.backward {
+            byte |= BACKWARD_BIT;
+        }
+        if self.turn_left {
+            byte |= TURN_LEFT_BIT;
+        }
+        if self.turn_right {
+            byte |= TURN_RIGHT_BIT;
+        }
+        if self.strafe_left {
+            byte |= STRAFE_LEFT_BIT;
+        }
+        if self.strafe_right {
+            byte |= STRAFE_RIGHT_BIT;
+        }
+        if self.run {
+            byte |= RUN_BIT;
+        }
+        if self.use_action {
+            byte |= USE_BIT;
+        }
+        byte
+    }
+
+    /// The controls a [`Controls::to_byte`] byte stands for, with `quit` false.
+    pub const fn from_byte(byte: u8) -> Self {
+        Self {
+            forward: byte & FORWARD_BIT != 0,
+            backward: byte & BACKWARD_BIT != 0,
+            turn_left: byte & TURN_LEFT_BIT != 0,
+            turn_right: byte & TURN_RIGHT_BIT != 0,
+            strafe_left: byte & STRAFE_LEFT_BIT != 0,
+            strafe_right: byte & STRAFE_RIGHT_BIT != 0,
+            run: byte & RUN_BIT != 0,
+            use_action: byte & USE_BIT != 0,
+            quit: false,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::scancode::*;
+    use super::*;
+
+    /// Feeds `bytes` through a fresh decoder into a fresh table.
+    fn table_after(bytes: &[u8]) -> KeyTable {
+        let mut decoder = ScancodeDecoder::new();
+        let mut keys = KeyTable::new();
+        for &byte in bytes {
+            if let Some(event) = decoder.feed(byte) {
+                keys.apply(event);
+            }
+        }
+        keys
+    }
+
+    #[test]
+    fn plain_press_and_release() {
+        let mut decoder = ScancodeDecoder::new();
+        assert_eq!(
+            decoder.feed(0x48),
+            Some(KeyEvent {
+                index: UP,
+                pressed: true
+            })
+        );
+        assert_eq!(
+            decoder.feed(0xC8),
+            Some(KeyEvent {
+                index: UP,
+                pressed: false
+            })
+        );
+    }
+
+    #[test]
+    fn prefix_marks_only_the_next_code() {
+        let mut decoder = ScancodeDecoder::new();
+        assert_eq!(decoder.feed(EXTENDED_PREFIX), None);
+        assert_eq!(
+            decoder.feed(0x4D),
+            Some(KeyEvent {
+                index: extended(RIGHT),
+                pressed: true
+            })
+        );
+        assert_eq!(
+            decoder.feed(0x4D),
+            Some(KeyEvent {
+                index: RIGHT,
+                pressed: true
+            })
+        );
+        assert_eq!(decoder.feed(EXTENDED_PREFIX), None);
+        assert_eq!(
+            decoder.feed(0xCD),
+            Some(KeyEvent {
+                index: extended(RIGHT),
+                pressed: false
+            })
+        );
+    }
+
+    #[test]
+    fn pause_sequence_is_swallowed_whole() {
+        let mut decoder = ScancodeDecoder::new();
+        for byte in [0xE1, 0x1D, 0x45, 0xE1, 0x9D, 0xC5] {
+            assert_eq!(decoder.feed(byte), None, "byte {byte:#04x}");
+        }
+        assert_eq!(
+            decoder.feed(0x01),
+            Some(KeyEvent {
+                index: ESC,
+                pressed: true
+            })
+        );
+    }
+
+    #[test]
+    fn controller_replies_are_not_keys_and_drop_a_prefix() {
+        let mut decoder = ScancodeDecoder::new();
+        for byte in [0x00, 0xFA, 0xFE, 0xFF] {
+            assert_eq!(decoder.feed(byte), None);
+        }
+        decoder.feed(EXTENDED_PREFIX);
+        decoder.feed(0xFA);
+        assert_eq!(decoder.feed(0x38).map(|event| event.index), Some(ALT));
+    }
+
+    #[test]
+    fn several_keys_are_held_at_once() {
+        let keys = table_after(&[0x11, 0xE0, 0x4B, 0x2A]);
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.forward && controls.turn_left && controls.run);
+        assert!(!controls.backward && !controls.turn_right && !controls.quit);
+        let released = table_after(&[0x11, 0xE0, 0x4B, 0x91, 0xE0, 0xCB]);
+        assert_eq!(Controls::from_keys(&released), Controls::default());
+    }
+
+    #[test]
+    fn grey_arrows_with_num_lock_do_not_run() {
+        // NumLock on: the controller wraps the grey Up arrow in a fake left Shift.
+        let keys = table_after(&[0xE0, 0x2A, 0xE0, 0x48]);
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.forward);
+        assert!(!controls.run);
+        assert!(keys.is_held(extended(LEFT_SHIFT)));
+    }
+
+    #[test]
+    fn alt_turns_turning_into_strafing() {
+        let mut keys = KeyTable::new();
+        keys.set(RIGHT, true);
+        keys.set(A, true);
+        let turning = Controls::from_keys(&keys);
+        assert!(turning.turn_right && turning.turn_left);
+        assert!(!turning.strafe_left && !turning.strafe_right);
+        keys.set(extended(ALT), true);
+        let strafing = Controls::from_keys(&keys);
+        assert!(strafing.strafe_right && strafing.strafe_left);
+        assert!(!strafing.turn_left && !strafing.turn_right);
+    }
+
+    #[test]
+    fn comma_period_space_and_escape() {
+        let mut keys = KeyTable::new();
+        keys.set(COMMA, true);
+        keys.set(SPACE, true);
+        keys.set(ESC, true);
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.strafe_left && controls.use_action && controls.quit);
+        assert!(!controls.strafe_right);
+        keys.clear();
+        keys.set(PERIOD, true);
+        keys.set(RIGHT_SHIFT, true);
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.strafe_right && controls.run && !controls.quit);
+    }
+
+    #[test]
+    fn every_byte_round_trips() {
+        for byte in 0..=u8::MAX {
+            assert_eq!(Controls::from_byte(byte).to_byte(), byte);
+        }
+        let all = Controls {
+            forward: true,
+            backward: true,
+            turn_left: true,
+            turn_right: true,
+            strafe_left: true,
+            strafe_right: true,
+            run: true,
+            use_action: true,
+            quit: true,
+        };
+        assert_eq!(all.to_byte(), 0xFF);
+        assert!(!Controls::from_byte(0xFF).quit);
+    }
+}

@@ -1,0 +1,279 @@
+//! The game state and its update: where the player is, which way they face, how many tics
+//! have passed, and how [`Controls`] move them through a [`Map`] without entering walls.
+//!
+//! Time is counted in tics of the 70 Hz timer, not in frames. [`Game::update`] applies a
+//! frame's tics one at a time, each with the same integer arithmetic, so seven tics in one
+//! call land exactly where seven calls of one tic do. That is what makes the movement the
+//! same at any frame rate, and what lets an emulator test predict the final position from
+//! the start and the tics each key was held.
+//!
+//! Collision treats the player as a square of side 2 x [`PLAYER_RADIUS`] around its
+//! position and moves it one axis at a time: first along x, stopping flush with the face of
+//! the first wall cell the square would overlap, then along y the same way. Blocking one
+//! axis leaves the other free, so walking into a wall at an angle slides along it, and since
+//! the square never overlaps a wall cell it cannot cut a corner either. Unlike the ray
+//! caster, which sees open space beyond the grid, collision counts everything outside the
+//! grid as wall, so the player cannot walk off a map that is not closed.
+
+use crate::camera::{Camera, Vector};
+use crate::controls::Controls;
+use crate::fixed::Fixed;
+use crate::map::{EMPTY, Map, Start};
+use crate::trig;
+
+/// Timer tics per second: the PIT is set to 70 Hz, the VGA's refresh rate.
+pub const TICS_PER_SECOND: u32 = 70;
+
+/// Walking speed, in tiles per second.
+pub const WALK_TILES_PER_SECOND: i32 = 3;
+/// Running speed (Shift held), in tiles per second.
+pub const RUN_TILES_PER_SECOND: i32 = 6;
+/// Turning speed while walking, in degrees per second.
+pub const WALK_TURN_DEGREES_PER_SECOND: i32 = 180;
+/// Turning speed while running, in degrees per second.
+pub const RUN_TURN_DEGREES_PER_SECOND: i32 = 270;
+
+/// Distance walked in one tic: [`WALK_TILES_PER_SECOND`] / 70, rounded to the nearest
+/// 1/65536 tile (2809, so 3.0003 tiles per second).
+pub const WALK_STEP: Fixed = step_per_tic(WALK_TILES_PER_SECOND);
+/// Distance run in one tic: [`RUN_TILES_PER_SECOND`] / 70, rounded to the nearest 1/65536
+/// tile (5617, so 5.9997 tiles per second).
+pub const RUN_STEP: Fixed = step_per_tic(RUN_TILES_PER_SECOND);
+/// Fine angle steps turned in one tic while walking: [`WALK_TURN_DEGREES_PER_SECOND`]
+/// rounded to a whole number of fine steps per tic (29, so 178.4 degrees per second). A
+/// whole number keeps turning exact: the angle never gathers rounding errors.
+pub const WALK_TURN_STEP: u16 = turn_per_tic(WALK_TURN_DEGREES_PER_SECOND);
+/// Fine angle steps turned in one tic while running: [`RUN_TURN_DEGREES_PER_SECOND`]
+/// rounded to a whole number of fine steps per tic (44, so 271.6 degrees per second).
+pub const RUN_TURN_STEP: u16 = turn_per_tic(RUN_TURN_DEGREES_PER_SECOND);
+
+/// Half the side of the square the player occupies: 0.3 tile (19660/65536), the bench's
+/// nose-to-wall distance. The eye is never nearer a wall than this, which keeps the wall
+/// columns' heights bounded.
+pub const PLAYER_RADIUS: Fixed = Fixed::from_ratio(3, 10);
+
+/// One tic's share of `tiles_per_second`, rounded to nearest.
+const fn step_per_tic(tiles_per_second: i32) -> Fixed {
+    let tics = TICS_PER_SECOND as i32;
+    Fixed((tiles_per_second * Fixed::ONE.0 + tics / 2) / tics)
+}
+
+/// One tic's share of `degrees_per_second`, in whole fine angle steps, rounded to nearest.
+const fn turn_per_tic(degrees_per_second: i32) -> u16 {
+    let steps_per_second_x360 = degrees_per_second * trig::ANGLES as i32;
+    let divisor = 360 * TICS_PER_SECOND as i32;
+    ((steps_per_second_x360 + divisor / 2) / divisor) as u16
+}
+
+/// The player: a position in tiles and a facing in fine angle steps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Player {
+    /// East position in tiles (the centre of the player's square).
+    pub x: Fixed,
+    /// South position in tiles.
+    pub y: Fixed,
+    /// Facing in fine angle steps, `0..trig::ANGLES`: 0 east, a quarter turn south.
+    pub angle: u16,
+}
+
+impl Player {
+    /// The player at the centre of the start cell, facing the start's angle.
+    pub const fn at_start(start: Start) -> Self {
+        Self {
+            x: Fixed(Fixed::from_int(start.x as i32).0 + Fixed::HALF.0),
+            y: Fixed(Fixed::from_int(start.y as i32).0 + Fixed::HALF.0),
+            angle: start.angle % trig::ANGLES,
+        }
+    }
+
+    /// The renderer's eye: at the player's position, looking the player's way.
+    pub const fn camera(&self) -> Camera {
+        Camera::new(self.x, self.y, self.angle)
+    }
+
+    /// Turns by `steps` fine angle steps, positive to the right; wraps around a full turn.
+    pub const fn turn(&mut self, steps: i16) {
+        self.angle = self.camera().turned(steps).angle;
+    }
+
+    /// Moves by `delta`, x first and then y, each stopped flush against the first wall
+    /// cell (or the edge of the grid) the player's square would overlap. Any delta is safe,
+    /// however long: every cell line the square sweeps over is checked.
+    pub fn slide(&mut self, map: &Map, delta: Vector) {
+        let (top, bottom) = (lowest_cell(self.y), highest_cell(self.y));
+        self.x = move_along_axis(self.x, delta.x, |column| {
+            (top..=bottom).any(|row| blocks(map, column, row))
+        });
+        let (left, right) = (lowest_cell(self.x), highest_cell(self.x));
+        self.y = move_along_axis(self.y, delta.y, |row| {
+            (left..=right).any(|column| blocks(map, column, row))
+        });
+    }
+
+    /// One tic of the controls: turn, then move along the new facing.
+    fn tic(&mut self, map: &Map, controls: &Controls) {
+        let (step, turn_step) = if controls.run {
+            (RUN_STEP, RUN_TURN_STEP as i16)
+        } else {
+            (WALK_STEP, WALK_TURN_STEP as i16)
+        };
+        let turning = i16::from(controls.turn_right) - i16::from(controls.turn_left);
+        self.turn(turning * turn_step);
+        if let Some(offset) = walking_offset(controls) {
+            let heading = self.angle.wrapping_add(offset) % trig::ANGLES;
+            let delta = Vector {
+                x: trig::cos(heading).mul(step),
+                y: trig::sin(heading).mul(step),
+            };
+            self.slide(map, delta);
+        }
+    }
+}
+
+/// Whether the cell blocks the player: a wall, or outside the grid.
+fn blocks(map: &Map, column: i32, row: i32) -> bool {
+    map.cell(column, row) != Some(EMPTY)
+}
+
+/// The first cell (along one axis) the player's square overlaps when centred at `centre`.
+/// A square whose edge lies exactly on a cell boundary does not overlap the cell beyond it.
+const fn lowest_cell(centre: Fixed) -> i32 {
+    Fixed(centre.0 - PLAYER_RADIUS.0).floor()
+}
+
+/// The last cell (along one axis) the player's square overlaps when centred at `centre`.
+const fn highest_cell(centre: Fixed) -> i32 {
+    Fixed(centre.0 + PLAYER_RADIUS.0 - 1).floor()
+}
+
+/// The 2D walking direction the controls ask for, relative to the facing, in fine steps:
+/// forward 0, right-forward an eighth turn, right a quarter turn, and so on around; `None`
+/// when they ask for no movement (nothing held, or opposite keys cancelling out). Diagonals
+/// move at the same speed as straight lines.
+fn walking_offset(controls: &Controls) -> Option<u16> {
+    let ahead = i8::from(controls.forward) - i8::from(controls.backward);
+    let right = i8::from(controls.strafe_right) - i8::from(controls.strafe_left);
+    let eighths = match (ahead, right) {
+        (0, 0) => return None,
+        (1, 0) => 0,
+        (1, 1) => 1,
+        (0, 1) => 2,
+        (-1, 1) => 3,
+        (-1, 0) => 4,
+        (-1, -1) => 5,
+        (0, -1) => 6,
+        _ => 7,
+    };
+    Some(eighths * (trig::ANGLES / 8))
+}
+
+/// The player's centre after moving from `position` by `delta` along one axis, stopped at
+/// the first line of cells across that axis for which `line_blocked(cell)` holds, with the
+/// square's edge flush against that line's face.
+fn move_along_axis(position: Fixed, delta: Fixed, line_blocked: impl Fn(i32) -> bool) -> Fixed {
+    let target = position + delta;
+    if delta > Fixed::ZERO {
+        for cell in highest_cell(position) + 1..=highest_cell(target) {
+            if line_blocked(cell) {
+                return Fixed::from_int(cell) - PLAYER_RADIUS;
+            }
+        }
+    } else if delta < Fixed::ZERO {
+        for cell in (lowest_cell(target)..lowest_cell(position)).rev() {
+            if line_blocked(cell) {
+                return Fixed::from_int(cell + 1) + PLAYER_RADIUS;
+            }
+        }
+    }
+    target
+}
+
+/// Everything that changes during play. The [`Map`] is not held but passed to
+/// [`Game::update`], so the platform keeps its one copy wherever it likes (the DOS program in
+/// static memory, away from its small stack).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Game {
+    /// The player.
+    pub player: Player,
+    /// Tics played since the start; wraps after about 700 days.
+    pub tics: u32,
+}
+
+impl Game {
+    /// A game at tic 0 with the player at the map's start.
+    pub const fn new(start: Start) -> Self {
+        Self {
+            player: Player::at_start(start),
+            tics: 0,
+        }
+    }
+
+    /// Plays `tics` tics of `controls`, one at a time: each tic turns the player, then moves
+    /// them (with collision) along the new facing.
+    pub fn update(&mut self, map: &Map, controls: &Controls, tics: u32) {
+        for _ in 0..tics {
+            self.player.tic(map, controls);
+            self.tics = self.tics.wrapping_add(1);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn per_tic_speeds_match_the_per_second_figures() {
+        // 3 tiles x 65536 / 70 = 2808.7; 6 x 65536 / 70 = 5617.4.
+        assert_eq!(WALK_STEP, Fixed(2809));
+        assert_eq!(RUN_STEP, Fixed(5617));
+        // 180 degrees = 2048 fine steps, / 70 = 29.3; 270 degrees = 3072, / 70 = 43.9.
+        assert_eq!(WALK_TURN_STEP, 29);
+        assert_eq!(RUN_TURN_STEP, 44);
+    }
+
+    #[test]
+    fn square_cells_exclude_the_boundary_beyond() {
+        let flush = Fixed::from_int(3) - PLAYER_RADIUS;
+        assert_eq!(highest_cell(flush), 2);
+        assert_eq!(highest_cell(Fixed(flush.0 + 1)), 3);
+        let flush_west = Fixed::from_int(3) + PLAYER_RADIUS;
+        assert_eq!(lowest_cell(flush_west), 3);
+        assert_eq!(lowest_cell(Fixed(flush_west.0 - 1)), 2);
+    }
+
+    #[test]
+    fn walking_offsets_go_around_the_compass() {
+        let mut controls = Controls::default();
+        assert_eq!(walking_offset(&controls), None);
+        controls.forward = true;
+        controls.backward = true;
+        assert_eq!(walking_offset(&controls), None);
+        controls.backward = false;
+        controls.strafe_left = true;
+        assert_eq!(walking_offset(&controls), Some(7 * 512));
+        controls.forward = false;
+        assert_eq!(walking_offset(&controls), Some(3 * trig::QUARTER_TURN));
+        controls.strafe_left = false;
+        controls.strafe_right = true;
+        assert_eq!(walking_offset(&controls), Some(trig::QUARTER_TURN));
+        controls.backward = true;
+        assert_eq!(walking_offset(&controls), Some(3 * 512));
+    }
+
+    #[test]
+    fn start_is_the_cell_centre() {
+        let player = Player::at_start(Start {
+            x: 2,
+            y: 5,
+            angle: trig::ANGLES + 7,
+        });
+        assert_eq!(player.x, Fixed::from_ratio(5, 2));
+        assert_eq!(player.y, Fixed::from_ratio(11, 2));
+        assert_eq!(player.angle, 7);
+        assert_eq!(
+            player.camera(),
+            Camera::new(player.x, player.y, player.angle)
+        );
+    }
+}
