@@ -13,15 +13,19 @@ use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::render;
-use crate::screen::Screen;
+use crate::screen::{HEIGHT, Screen};
 use crate::texture::TextureSource;
 use crate::trig;
 
 /// Where a scene's map comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layout {
-    /// The benchmark map (`bench.map`), passed in by the caller.
-    Bench,
+    /// The benchmark map (`bench.map`), passed in by the caller; the camera is the one of
+    /// this frame of `bench.path`.
+    Bench {
+        /// The frame of `bench.path` (0-based, comment lines not counted).
+        frame: u16,
+    },
     /// A small map written here, one text row per map row: `.` empty, a digit a wall.
     Inline(&'static [&'static [u8]]),
 }
@@ -38,13 +42,20 @@ pub struct Scene {
 }
 
 /// A camera at (x, y) tiles given with four decimals, facing `degrees` (four decimals):
-/// the bench path's notation, so its lines can be copied here as they are.
+/// the bench path's notation, so its lines can be copied here as they are. Coordinates are
+/// rounded to the nearest 1/65536 (halves away from zero), as the pack's bench path is.
 pub const fn camera_x10000(x: i32, y: i32, degrees: i64) -> Camera {
     Camera::new(
-        Fixed::from_ratio(x, 10_000),
-        Fixed::from_ratio(y, 10_000),
+        tiles_x10000(x),
+        tiles_x10000(y),
         trig::angle_from_degrees_x10000(degrees),
     )
+}
+
+/// `value / 10000` tiles, rounded to the nearest 1/65536, halves away from zero.
+const fn tiles_x10000(value: i32) -> Fixed {
+    let scaled = (value.unsigned_abs() as i64 * 65536 * 2 + 10_000) / 20_000;
+    Fixed(if value < 0 { -scaled } else { scaled } as i32)
 }
 
 /// A 12x12 room; the camera stands on the grid line y = 6, 2.5 tiles from the east wall.
@@ -107,25 +118,25 @@ pub const SCENES: &[Scene] = &[
     // bench.path frame 0: the start of the turn in the open.
     Scene {
         name: "bench_open",
-        layout: Layout::Bench,
+        layout: Layout::Bench { frame: 0 },
         camera: camera_x10000(12_5000, 10_5000, 0),
     },
     // bench.path frame 80: down the long corridor.
     Scene {
         name: "bench_corridor",
-        layout: Layout::Bench,
+        layout: Layout::Bench { frame: 80 },
         camera: camera_x10000(6_5794, 2_5000, 0),
     },
     // bench.path frame 140: nose to a wall, swinging.
     Scene {
         name: "bench_nose",
-        layout: Layout::Bench,
+        layout: Layout::Bench { frame: 140 },
         camera: camera_x10000(8_1000, 4_3000, 311_5746),
     },
     // bench.path frame 220: between the rows of pillars.
     Scene {
         name: "bench_pillars",
-        layout: Layout::Bench,
+        layout: Layout::Bench { frame: 220 },
         camera: camera_x10000(10_9444, 10_4444, 24_0000),
     },
 ];
@@ -150,7 +161,7 @@ impl Scene {
     /// floor and ceiling colours, so every scene is drawn in the game's colours.
     pub fn setup(&self, bench: &Map, map_out: &mut Map) -> Camera {
         let (width, height) = match self.layout {
-            Layout::Bench => (bench.width(), bench.height()),
+            Layout::Bench { .. } => (bench.width(), bench.height()),
             Layout::Inline(rows) => (rows.first().map_or(0, |row| row.len()), rows.len()),
         };
         let width = width.clamp(1, MAX_SIDE);
@@ -159,7 +170,7 @@ impl Scene {
             for y in 0..height {
                 for x in 0..width {
                     let cell = match self.layout {
-                        Layout::Bench => bench.row(y)[x],
+                        Layout::Bench { .. } => bench.row(y)[x],
                         Layout::Inline(rows) => rows[y].get(x).map_or(0, |&c| cell_from_text(c)),
                     };
                     map_out.set(x, y, cell);
@@ -177,7 +188,13 @@ impl Scene {
     }
 }
 
-/// Sets up `scene` in `map_buf` and draws it into `screen` with `textures`.
+/// The colour [`render_scene`] fills the status bar rows with, so a scene's frame does not
+/// depend on what the screen held before.
+pub const STATUS_BAR_COLOUR: u8 = 0;
+
+/// Sets up `scene` in `map_buf` and draws it into `screen` with `textures`: the 3D view, and
+/// the status bar rows below it filled with [`STATUS_BAR_COLOUR`], so every pixel of the
+/// frame is set and its hash is the same wherever it is drawn.
 pub fn render_scene<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     scene: &Scene,
     bench: &Map,
@@ -187,4 +204,5 @@ pub fn render_scene<S: Screen + ?Sized, T: TextureSource + ?Sized>(
 ) {
     let camera = scene.setup(bench, map_buf);
     render::draw_frame(screen, map_buf, &camera, textures);
+    screen.fill_rows(render::VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
 }

@@ -1,6 +1,302 @@
-//! Placeholder module, to be written.
+//! `tools render`: a view of a map through the game's own renderer, written as a PNG.
+//!
+//! Level designers see what the player will see without starting DOSBox: the map (a text
+//! map or a Tiled JSON map) is packed with the default art exactly as the game's pack is
+//! built, read back through the core's pack reader, and drawn by the core's `draw_frame`
+//! into a [`MockVga`]. The PNG helpers here are also what the golden-frame tests use to
+//! write the frames they keep for review.
+//!
+//! ```text
+//! tools render MAP --at X,Y,ANGLE -o view.png [--scale N]
+//! ```
+//! X and Y are in tiles (decimals allowed), ANGLE in degrees (0 east, 90 south, at most four
+//! decimals), turned into 16.16 and fine angle steps exactly as the bench path is.
 
-/// Placeholder.
-pub fn cli(_args: &[String]) -> Result<(), String> {
-    Err("not yet written".into())
+use std::path::{Path, PathBuf};
+
+use magic_rays::camera::Camera;
+use magic_rays::fixed::Fixed;
+use magic_rays::map::Map;
+use magic_rays::mock_vga::MockVga;
+use magic_rays::pack::{Pack, PackTextures};
+use magic_rays::render;
+use magic_rays::screen::{HEIGHT, WIDTH};
+use magic_rays::trig;
+
+use crate::packer;
+
+/// The largest `--scale`: 320x200 times 8 is already 2560x1600.
+pub const MAX_SCALE: u32 = 8;
+
+const USAGE: &str = "usage: tools render MAP --at X,Y,ANGLE -o view.png [--scale N]";
+
+/// The frame's pixels through its palette: RGB bytes, row by row, each pixel repeated
+/// `scale` times across and down.
+pub fn frame_rgb(vga: &MockVga, scale: u32) -> Vec<u8> {
+    let scale = scale as usize;
+    let mut rgb = Vec::with_capacity(WIDTH * HEIGHT * 3 * scale * scale);
+    for row in vga.pixels.chunks_exact(WIDTH) {
+        let mut line = Vec::with_capacity(WIDTH * 3 * scale);
+        for &index in row {
+            for _ in 0..scale {
+                line.extend_from_slice(&vga.palette[usize::from(index)]);
+            }
+        }
+        for _ in 0..scale {
+            rgb.extend_from_slice(&line);
+        }
+    }
+    rgb
+}
+
+/// The frame as an RGB PNG file's bytes, `320 * scale` x `200 * scale` pixels.
+pub fn encode_png(vga: &MockVga, scale: u32) -> Result<Vec<u8>, String> {
+    if !(1..=MAX_SCALE).contains(&scale) {
+        return Err(format!("the scale must be 1 to {MAX_SCALE}, not {scale}"));
+    }
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, WIDTH as u32 * scale, HEIGHT as u32 * scale);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder
+        .write_header()
+        .map_err(|error| format!("cannot encode the PNG: {error}"))?;
+    writer
+        .write_image_data(&frame_rgb(vga, scale))
+        .map_err(|error| format!("cannot encode the PNG: {error}"))?;
+    writer
+        .finish()
+        .map_err(|error| format!("cannot encode the PNG: {error}"))?;
+    Ok(bytes)
+}
+
+/// Writes the frame to `path` as a PNG, atomically (a temporary file, then a rename).
+pub fn write_png(vga: &MockVga, path: &Path, scale: u32) -> Result<(), String> {
+    packer::write_atomically(path, &encode_png(vga, scale)?)
+}
+
+/// Reads an 8-bit RGB PNG (as [`write_png`] writes them) back: its width, height and pixels.
+pub fn read_png_rgb(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+    let name = path.display();
+    let file = std::fs::File::open(path).map_err(|error| format!("{name}: {error}"))?;
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .map_err(|error| format!("{name}: {error}"))?;
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| format!("{name}: too large"))?;
+    let mut pixels = vec![0u8; size];
+    let info = reader
+        .next_frame(&mut pixels)
+        .map_err(|error| format!("{name}: {error}"))?;
+    if info.color_type != png::ColorType::Rgb || info.bit_depth != png::BitDepth::Eight {
+        return Err(format!("{name}: not an 8-bit RGB PNG"));
+    }
+    pixels.truncate(info.buffer_size());
+    Ok((info.width, info.height, pixels))
+}
+
+/// The palette of a pack, as the mock VGA holds it.
+pub fn pack_palette<S: magic_rays::pack::ByteSource + ?Sized>(
+    pack: &Pack<S>,
+) -> Result<[[u8; 3]; 256], String> {
+    let mut bytes = [0u8; 768];
+    pack.palette(&mut bytes)
+        .map_err(|error| format!("the pack's palette: {}", error.message()))?;
+    let mut palette = [[0u8; 3]; 256];
+    for (entry, rgb) in palette.iter_mut().zip(bytes.chunks_exact(3)) {
+        entry.copy_from_slice(rgb);
+    }
+    Ok(palette)
+}
+
+/// A decimal number (`-12.375`) as its digits and the count of digits after the point.
+fn parse_decimal(text: &str) -> Option<(i128, u32)> {
+    let (negative, digits) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let (whole, fraction) = digits.split_once('.').unwrap_or((digits, ""));
+    let all_digits = |part: &str| part.bytes().all(|byte| byte.is_ascii_digit());
+    if whole.is_empty() || !all_digits(whole) || !all_digits(fraction) || fraction.len() > 9 {
+        return None;
+    }
+    let value: i128 = format!("{whole}{fraction}").parse().ok()?;
+    Some((if negative { -value } else { value }, fraction.len() as u32))
+}
+
+/// A coordinate in tiles, rounded to the nearest 1/65536 (halves away from zero).
+fn parse_tiles(text: &str) -> Result<Fixed, String> {
+    let (value, digits) =
+        parse_decimal(text).ok_or_else(|| format!("`{text}` is not a decimal number"))?;
+    let denominator = 10i128.pow(digits);
+    let scaled = (2 * value.abs() * 65536 + denominator) / (2 * denominator);
+    let scaled = if value < 0 { -scaled } else { scaled };
+    i32::try_from(scaled)
+        .ok()
+        .filter(|raw| raw.abs() < 64 << 16)
+        .map(Fixed)
+        .ok_or_else(|| format!("`{text}` is too far outside any map"))
+}
+
+/// An angle in degrees with at most four decimals, as fine angle steps.
+fn parse_degrees(text: &str) -> Result<u16, String> {
+    let (value, digits) =
+        parse_decimal(text).ok_or_else(|| format!("`{text}` is not a decimal number"))?;
+    if digits > 4 {
+        return Err(format!("`{text}`: at most four decimals for an angle"));
+    }
+    let x10000 = i64::try_from(value * 10i128.pow(4 - digits))
+        .map_err(|_| format!("`{text}` is too large an angle"))?;
+    Ok(trig::angle_from_degrees_x10000(x10000))
+}
+
+/// Parses `X,Y,ANGLE` (tiles, tiles, degrees) into a camera.
+pub fn parse_camera(text: &str) -> Result<Camera, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [x, y, angle] = parts.as_slice() else {
+        return Err(format!("`{text}`: expected X,Y,ANGLE"));
+    };
+    Ok(Camera::new(
+        parse_tiles(x)?,
+        parse_tiles(y)?,
+        parse_degrees(angle)?,
+    ))
+}
+
+/// Packs `map_file` with the default art (in the pack's bench-map slot, which takes maps
+/// with or without a start) and renders it from `camera` into a mock VGA with the pack's
+/// palette.
+pub fn render_map_file(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>, String> {
+    let mut spec = packer::default_spec()?;
+    let path_file = packer::assets_dir().join("bench").join("bench.path");
+    spec.bench = Some((map_file.to_path_buf(), path_file));
+    let bytes = packer::build_pack(&spec)?;
+    let pack = Pack::open(bytes.as_slice())
+        .map_err(|error| format!("the pack built for the preview: {}", error.message()))?;
+    let mut map = Map::empty(1, 1).map_err(|_| "cannot make an empty map".to_string())?;
+    pack.load_bench_map(&mut map)
+        .map_err(|error| format!("{}: {}", map_file.display(), error.message()))?;
+    let textures = PackTextures::new(&pack)
+        .map_err(|error| format!("the pack's textures: {}", error.message()))?;
+    let mut vga = Box::new(MockVga::new());
+    vga.palette = pack_palette(&pack)?;
+    render::draw_frame(&mut *vga, &map, camera, &textures);
+    Ok(vga)
+}
+
+/// What the command line asked for.
+struct Request {
+    map: PathBuf,
+    camera: Camera,
+    out: PathBuf,
+    scale: u32,
+}
+
+fn parse_args(args: &[String]) -> Result<Request, String> {
+    let mut map = None;
+    let mut camera = None;
+    let mut out = None;
+    let mut scale = 1;
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let mut value = || {
+            args.next()
+                .ok_or_else(|| format!("`{arg}` needs a value\n{USAGE}"))
+        };
+        match arg.as_str() {
+            "--at" => camera = Some(parse_camera(value()?)?),
+            "-o" | "--out" => out = Some(PathBuf::from(value()?)),
+            "--scale" => {
+                let text = value()?;
+                scale = text
+                    .parse()
+                    .ok()
+                    .filter(|scale| (1..=MAX_SCALE).contains(scale))
+                    .ok_or_else(|| format!("--scale: 1 to {MAX_SCALE}, not `{text}`"))?;
+            }
+            flag if flag.starts_with('-') => {
+                return Err(format!("unknown option `{flag}`\n{USAGE}"));
+            }
+            path if map.is_none() => map = Some(PathBuf::from(path)),
+            extra => return Err(format!("unexpected argument `{extra}`\n{USAGE}")),
+        }
+    }
+    Ok(Request {
+        map: map.ok_or_else(|| format!("no map given\n{USAGE}"))?,
+        camera: camera.ok_or_else(|| format!("no --at X,Y,ANGLE given\n{USAGE}"))?,
+        out: out.ok_or_else(|| format!("no -o view.png given\n{USAGE}"))?,
+        scale,
+    })
+}
+
+/// `tools render MAP --at X,Y,ANGLE -o view.png [--scale N]`.
+pub fn cli(args: &[String]) -> Result<(), String> {
+    let request = parse_args(args)?;
+    let vga = render_map_file(&request.map, &request.camera)?;
+    write_png(&vga, &request.out, request.scale)?;
+    println!(
+        "{}: {}x{} view of {} written",
+        request.out.display(),
+        WIDTH as u32 * request.scale,
+        HEIGHT as u32 * request.scale,
+        request.map.display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cameras_parse_exactly() {
+        let camera = parse_camera("12.5,10.5,90").unwrap();
+        assert_eq!(camera.x, Fixed::from_ratio(25, 2));
+        assert_eq!(camera.y, Fixed::from_ratio(21, 2));
+        assert_eq!(camera.angle, trig::QUARTER_TURN);
+        // 6.5794 tiles is 431187.6 / 65536: rounded up.
+        assert_eq!(parse_tiles("6.5794").unwrap(), Fixed(431_188));
+        assert_eq!(parse_tiles("-0.5").unwrap(), -Fixed::HALF);
+        assert_eq!(parse_degrees("311.5746").unwrap(), 3545);
+        assert!(parse_camera("1,2").is_err());
+        assert!(parse_camera("1,x,3").is_err());
+        assert!(parse_degrees("1.23456").is_err());
+        assert!(parse_tiles("99").is_err());
+    }
+
+    #[test]
+    fn arguments_are_checked() {
+        let args = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let request = parse_args(&args(&[
+            "m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "2",
+        ]));
+        let request = request.unwrap();
+        assert_eq!(
+            (request.map, request.out, request.scale),
+            ("m.map".into(), "v.png".into(), 2)
+        );
+        assert!(parse_args(&args(&["m.map", "-o", "v.png"])).is_err());
+        assert!(
+            parse_args(&args(&[
+                "m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "9"
+            ]))
+            .is_err()
+        );
+        assert!(parse_args(&args(&["m.map", "--at", "1,2,3", "-o", "v.png", "--fly"])).is_err());
+    }
+
+    #[test]
+    fn png_pixels_go_through_the_palette_and_scale() {
+        let mut vga = MockVga::new();
+        vga.palette[7] = [10, 20, 30];
+        vga.pixels[0] = 7;
+        let rgb = frame_rgb(&vga, 2);
+        assert_eq!(rgb.len(), 640 * 400 * 3);
+        assert_eq!(&rgb[0..6], &[10, 20, 30, 10, 20, 30]);
+        assert_eq!(&rgb[640 * 3..640 * 3 + 3], &[10, 20, 30]);
+        assert_eq!(&rgb[6..9], &[0, 0, 0]);
+        assert!(encode_png(&vga, 0).is_err());
+        assert_eq!(&encode_png(&vga, 1).unwrap()[1..4], b"PNG");
+    }
 }

@@ -1,0 +1,108 @@
+//! Golden frames: every named scene rendered with the game's default pack (its textures,
+//! palette and bench map), checked by hash against the values below.
+//!
+//! The frames themselves are kept as PNGs in `tests/golden/` for review, and the test checks
+//! that each PNG shows exactly the frame that has the hash, so a hash is never accepted
+//! without a picture behind it. After a deliberate change to the renderer or the art, run
+//! `MAGIC_RAYS_BLESS=1 cargo test --test core_golden -- --nocapture`, look at the new PNGs
+//! and paste the printed hashes here. On a mismatch, the frame that came out is written
+//! next to the test's temporary files and its path printed.
+
+use std::path::{Path, PathBuf};
+
+use magic_rays::map::Map;
+use magic_rays::mock_vga::MockVga;
+use magic_rays::pack::{Pack, PackTextures};
+use magic_rays::scenes::{self, Layout, SCENES};
+use magic_rays_tools::{packer, preview};
+
+/// FNV-1a of each scene's 64000 pixels.
+const GOLDEN: &[(&str, u32)] = &[
+    ("flat_wall", 0x0c2a8843),
+    ("room_mirror", 0xecbc8fd0),
+    ("corner_seam", 0x93b51f8a),
+    ("bench_open", 0x630f37d4),
+    ("bench_corridor", 0x666c2a6c),
+    ("bench_nose", 0x05d2fc57),
+    ("bench_pillars", 0x36bc70f2),
+];
+
+fn golden_png(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("golden")
+        .join(format!("{name}.png"))
+}
+
+#[test]
+fn scenes_render_their_golden_frames() {
+    let bytes = packer::default_pack_bytes().expect("the default pack builds");
+    let pack = Pack::open(bytes.as_slice()).expect("the default pack opens");
+    let mut bench = Map::empty(1, 1).unwrap();
+    pack.load_bench_map(&mut bench)
+        .expect("the pack has the bench map");
+    let textures = PackTextures::new(&pack).expect("the pack has textures");
+    let palette = preview::pack_palette(&pack).expect("the pack has a palette");
+    let bless = std::env::var("MAGIC_RAYS_BLESS").is_ok_and(|value| value == "1");
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut failures = Vec::new();
+    for scene in SCENES {
+        if let Layout::Bench { frame } = scene.layout {
+            let (x, y, angle) = pack.bench_camera(frame).expect("the bench frame exists");
+            let camera = (scene.camera.x.0, scene.camera.y.0, scene.camera.angle);
+            assert_eq!(
+                camera,
+                (x, y, angle),
+                "{}: not bench.path frame {frame}",
+                scene.name
+            );
+        }
+        // Drawn over two different backgrounds: the scene must set every pixel.
+        let mut frames = [0x5a, 0xa5].map(|background| {
+            let mut vga = Box::new(MockVga::new());
+            vga.palette = palette;
+            vga.fill(background);
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &textures);
+            vga
+        });
+        assert!(
+            frames[0].pixels == frames[1].pixels,
+            "{}: pixels left unset",
+            scene.name
+        );
+        let vga = frames[0].as_mut();
+        let hash = vga.hash();
+        let png = golden_png(scene.name);
+        if bless {
+            preview::write_png(vga, &png, 1).expect("the golden PNG is written");
+            println!("    (\"{}\", 0x{hash:08x}),", scene.name);
+            continue;
+        }
+        let expected = GOLDEN
+            .iter()
+            .find(|(name, _)| *name == scene.name)
+            .map(|&(_, h)| h);
+        if expected != Some(hash) {
+            let actual = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{}.png", scene.name));
+            preview::write_png(vga, &actual, 1).expect("the actual frame is written");
+            failures.push(format!(
+                "{}: hash 0x{hash:08x}, expected {expected:08x?}; the frame is in {}",
+                scene.name,
+                actual.display()
+            ));
+            continue;
+        }
+        let (width, height, kept) = preview::read_png_rgb(&png).expect("the golden PNG is kept");
+        assert_eq!((width, height), (320, 200), "{}", png.display());
+        assert!(
+            kept == preview::frame_rgb(vga, 1),
+            "{} shows another frame",
+            png.display()
+        );
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(
+        bless || GOLDEN.len() == SCENES.len(),
+        "every scene has a golden hash"
+    );
+}
