@@ -4,7 +4,7 @@
 //! the camera back exactly where it started. Angle 0 faces east (+x) and [`QUARTER_TURN`]
 //! faces south (+y), because y grows southward on the map.
 //!
-//! Only a quarter wave (1025 entries of 16.16, 4 KiB) is stored; the other three quarters
+//! Only a quarter wave (1024 entries of 16 bits, 2 KiB) is stored; the other three quarters
 //! are read from it by symmetry, which also makes `sin(HALF_TURN - a) == sin(a)` and the
 //! other reflection identities hold exactly. The table is computed by a `const fn` with
 //! integer arithmetic only (a Taylor series at 2^-30 precision), so the host and the DOS
@@ -19,8 +19,8 @@ pub const QUARTER_TURN: u16 = ANGLES / 4;
 /// A half turn in fine steps: 180 degrees.
 pub const HALF_TURN: u16 = ANGLES / 2;
 
-/// Entries of the quarter-wave table: angles `0..=QUARTER_TURN`.
-const QUARTER_ENTRIES: usize = QUARTER_TURN as usize + 1;
+/// Entries of the quarter-wave table: angles `0..QUARTER_TURN` (the peak is not stored).
+const QUARTER_ENTRIES: usize = QUARTER_TURN as usize;
 /// Precision of the table's construction: values are computed in units of 2^-30.
 const WORK_BITS: u32 = 30;
 /// pi/2 in units of 2^-30, rounded to nearest.
@@ -43,32 +43,47 @@ const fn quarter_sine_work(angle: usize) -> i64 {
     sum
 }
 
-/// The quarter-wave sine table: `SINE_QUARTER[a]` is sin(a fine steps) in 16.16.
-const fn build_quarter_table() -> [i32; QUARTER_ENTRIES] {
-    let mut table = [0i32; QUARTER_ENTRIES];
+/// The quarter-wave sine table: `SINE_QUARTER[a]` is sin(a fine steps) in 16.16 for
+/// `a < QUARTER_TURN`. Entries are `u16` to halve the table (near memory is scarce in DOS);
+/// the two entries next to the peak, which would round to 65536, hold 65535 (off by less than
+/// 1/65536), and the peak itself, exactly 1, is not stored.
+const fn build_quarter_table() -> [u16; QUARTER_ENTRIES] {
+    let mut table = [0u16; QUARTER_ENTRIES];
     let round = 1 << (WORK_BITS - 16 - 1);
     let mut angle = 0;
     while angle < QUARTER_ENTRIES {
-        table[angle] = ((quarter_sine_work(angle) + round) >> (WORK_BITS - 16)) as i32;
+        let value = (quarter_sine_work(angle) + round) >> (WORK_BITS - 16);
+        table[angle] = if value > u16::MAX as i64 {
+            u16::MAX
+        } else {
+            value as u16
+        };
         angle += 1;
     }
     table
 }
 
-/// sin for fine angles `0..=QUARTER_TURN`, 16.16; built at compile time.
-static SINE_QUARTER: [i32; QUARTER_ENTRIES] = build_quarter_table();
+/// sin for fine angles `0..QUARTER_TURN`, 16.16; built at compile time.
+static SINE_QUARTER: [u16; QUARTER_ENTRIES] = build_quarter_table();
+
+/// sin for a fine angle in `0..=QUARTER_TURN`.
+fn quarter_sine(angle: u16) -> i32 {
+    match SINE_QUARTER.get(usize::from(angle)) {
+        Some(&value) => i32::from(value),
+        None => Fixed::ONE.0,
+    }
+}
 
 /// The sine of a fine angle (any value; taken modulo [`ANGLES`]).
 pub fn sin(angle: u16) -> Fixed {
     let angle = angle % ANGLES;
     let quadrant = angle / QUARTER_TURN;
-    let within = usize::from(angle % QUARTER_TURN);
-    let quarter = QUARTER_TURN as usize;
+    let within = angle % QUARTER_TURN;
     match quadrant {
-        0 => Fixed(SINE_QUARTER[within]),
-        1 => Fixed(SINE_QUARTER[quarter - within]),
-        2 => Fixed(-SINE_QUARTER[within]),
-        _ => Fixed(-SINE_QUARTER[quarter - within]),
+        0 => Fixed(quarter_sine(within)),
+        1 => Fixed(quarter_sine(QUARTER_TURN - within)),
+        2 => Fixed(-quarter_sine(within)),
+        _ => Fixed(-quarter_sine(QUARTER_TURN - within)),
     }
 }
 
@@ -103,6 +118,30 @@ mod tests {
         assert_eq!(sin(QUARTER_TURN / 2).0, 46341);
         // 341 fine steps are 29.97 degrees: sin = 0.49956..., times 65536 = 32738.97.
         assert_eq!(sin(341).0, 32739);
+    }
+
+    #[test]
+    fn the_table_rises_to_one_and_matches_the_sine() {
+        // sin(a * 2 pi / 4096) * 65536 from a floating-point sine, rounded; next to the peak
+        // the table saturates at 65535.
+        let expected = [
+            (1, 101),
+            (100, 10014),
+            (683, 56773),
+            (1000, 65492),
+            (1021, 65535),
+            (1022, 65535),
+            (1023, 65535),
+        ];
+        for (angle, value) in expected {
+            assert_eq!(sin(angle).0, value, "sin({angle})");
+        }
+        let mut last = -1;
+        for angle in 0..=QUARTER_TURN {
+            let value = sin(angle).0;
+            assert!(value >= last, "not rising at {angle}");
+            last = value;
+        }
     }
 
     #[test]
