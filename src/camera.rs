@@ -2,15 +2,15 @@
 //!
 //! A camera is a position in tile units and a fine angle (see [`crate::trig`]). From the angle
 //! come the direction vector (length 1) and the camera plane: the direction turned a quarter
-//! turn to the viewer's right, [`PLANE_LENGTH`] (0.66) long, so the view spans
-//! 2 x atan(0.66) = 66 degrees. A ray for screen column x goes along `dir + plane * c` with
+//! turn to the viewer's right, [`PLANE_LENGTH`] (0.66) long: the bench's "66-degree" field
+//! of view (exactly 2 x atan(0.66) = 66.8 degrees). A ray for screen column x goes along `dir + plane * c` with
 //! `c` running from -1 at the left edge to +1 at the right edge.
 
 use crate::fixed::Fixed;
 use crate::trig;
 
-/// Length of the camera plane for a direction of length 1: tan(33 degrees) = 0.66, so the
-/// horizontal field of view is 66 degrees (the bench's).
+/// Length of the camera plane for a direction of length 1: 0.66, the bench's definition of
+/// its 66-degree field of view (tan 33 degrees is 0.649; 2 x atan 0.66 is 66.8 degrees).
 pub const PLANE_LENGTH: Fixed = Fixed::from_ratio(66, 100);
 
 /// A two-dimensional vector in tile units.
