@@ -7,7 +7,6 @@
 ENTRY(_start)
 
 STACK_SIZE = 0x5000;   /* 20 KiB: checked by the stack canary and the deepest-use report */
-NEAR_LIMIT = 0x10000;  /* one real-mode segment */
 
 SECTIONS
 {
@@ -35,5 +34,4 @@ SECTIONS
     /DISCARD/ : { *(.eh_frame*) *(.comment) *(.note*) }
 }
 
-ASSERT(__stack_top <= NEAR_LIMIT - 16,
-       "near segment over 64 KiB: code + data + bss + stack must fit one segment (see the size report)")
+/* The 64 KiB limit is checked by `tools exe`, which names every size when it is exceeded. */

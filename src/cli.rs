@@ -6,7 +6,7 @@
 /// What the program was asked to do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Command {
-    /// No switch: play the game.
+    /// No command switch: play the game.
     Play,
     /// `/selftest`: run the checks, write `SELFTEST.TXT`, exit.
     SelfTest,
@@ -18,6 +18,18 @@ pub enum Command {
     Help,
 }
 
+/// Everything the command line asked for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options<'a> {
+    /// What to do.
+    pub command: Command,
+    /// `/record FILE`: while playing, record the input of every tic to FILE (and the final
+    /// state to `STATE.TXT`).
+    pub record: Option<&'a [u8]>,
+    /// `/level N`: start at level N (1-based) instead of the first.
+    pub level: u8,
+}
+
 /// Why a command tail was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CliError<'a> {
@@ -25,6 +37,10 @@ pub enum CliError<'a> {
     UnknownSwitch(&'a [u8]),
     /// A word that is not a switch at all.
     UnexpectedArgument(&'a [u8]),
+    /// A switch that needs a value came last.
+    MissingValue(&'a [u8]),
+    /// A value that is not what its switch needs (a file name too long for DOS, a bad number).
+    BadValue(&'a [u8]),
     /// Two switches that each choose what the program does.
     TwoCommands,
 }
@@ -32,36 +48,67 @@ pub enum CliError<'a> {
 /// The text printed by `/?` and after a bad switch. DOS line ends.
 pub const USAGE: &str = concat!(
     "Magic Rays - a ray-casting game for DOS\r\n",
-    "usage: MAGICRAY [switch]\r\n",
-    "  (none)     play\r\n",
-    "  /selftest  run the self-test, write SELFTEST.TXT\r\n",
-    "  /probe     write PROBE.TXT (video mode, vectors)\r\n",
-    "  /?         this text\r\n",
+    "usage: MAGICRAY [switches]\r\n",
+    "  (none)        play\r\n",
+    "  /level N      start at level N\r\n",
+    "  /record FILE  record the input of every tic to FILE\r\n",
+    "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
+    "  /probe        write PROBE.TXT (video mode, vectors)\r\n",
+    "  /?            this text\r\n",
 );
 
+/// The longest file name a switch takes: DOS's 8.3 names, with a drive and a short path.
+pub const MAX_FILE_NAME: usize = 63;
+
 /// Parses a DOS command tail (without its length byte or the closing carriage return).
-pub fn parse(tail: &[u8]) -> Result<Command, CliError<'_>> {
-    let mut command = Command::Play;
-    for word in tail
-        .split(|&b| b == b' ' || b == b'\t')
-        .filter(|w| !w.is_empty())
-    {
+pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
+    let mut options = Options {
+        command: Command::Play,
+        record: None,
+        level: 1,
+    };
+    let mut words = tail
+        .split(|&b| b == b' ' || b == b'\t' || b == b'\r')
+        .filter(|w| !w.is_empty());
+    while let Some(word) = words.next() {
         let Some((&lead, name)) = word.split_first() else {
             continue;
         };
         if lead != b'/' && lead != b'-' {
             return Err(CliError::UnexpectedArgument(word));
         }
-        let found = match_switch(name).ok_or(CliError::UnknownSwitch(word))?;
-        if command != Command::Play {
-            return Err(CliError::TwoCommands);
+        let is = |switch: &[u8]| switch.eq_ignore_ascii_case(name);
+        if is(b"record") {
+            let file = words.next().ok_or(CliError::MissingValue(word))?;
+            if file.len() > MAX_FILE_NAME {
+                return Err(CliError::BadValue(file));
+            }
+            options.record = Some(file);
+        } else if is(b"level") {
+            let value = words.next().ok_or(CliError::MissingValue(word))?;
+            options.level = parse_level(value).ok_or(CliError::BadValue(value))?;
+        } else {
+            let command = command_switch(name).ok_or(CliError::UnknownSwitch(word))?;
+            if options.command != Command::Play {
+                return Err(CliError::TwoCommands);
+            }
+            options.command = command;
         }
-        command = found;
     }
-    Ok(command)
+    Ok(options)
 }
 
-fn match_switch(name: &[u8]) -> Option<Command> {
+fn parse_level(digits: &[u8]) -> Option<u8> {
+    if digits.is_empty() || digits.len() > 3 || !digits.iter().all(u8::is_ascii_digit) {
+        return None;
+    }
+    let value = digits
+        .iter()
+        .fold(0u16, |n, &d| n * 10 + u16::from(d - b'0'));
+    u8::try_from(value).ok().filter(|&level| level >= 1)
+}
+
+fn command_switch(name: &[u8]) -> Option<Command> {
     const SWITCHES: [(&[u8], Command); 5] = [
         (b"selftest", Command::SelfTest),
         (b"probe", Command::Probe),
@@ -79,24 +126,50 @@ fn match_switch(name: &[u8]) -> Option<Command> {
 mod tests {
     use super::*;
 
+    fn command(tail: &[u8]) -> Result<Command, CliError<'_>> {
+        parse(tail).map(|options| options.command)
+    }
+
     #[test]
-    fn no_switch_plays() {
-        assert_eq!(parse(b""), Ok(Command::Play));
-        assert_eq!(parse(b"   "), Ok(Command::Play));
+    fn no_switch_plays_the_first_level() {
+        let options = parse(b"").unwrap();
+        assert_eq!(options.command, Command::Play);
+        assert_eq!(options.level, 1);
+        assert_eq!(options.record, None);
+        assert_eq!(command(b"   "), Ok(Command::Play));
     }
 
     #[test]
     fn switches_are_case_insensitive_with_either_lead() {
-        assert_eq!(parse(b" /SELFTEST"), Ok(Command::SelfTest));
-        assert_eq!(parse(b"-selftest"), Ok(Command::SelfTest));
-        assert_eq!(parse(b"/Probe"), Ok(Command::Probe));
-        assert_eq!(parse(b"/?"), Ok(Command::Help));
+        assert_eq!(command(b" /SELFTEST"), Ok(Command::SelfTest));
+        assert_eq!(command(b"-selftest"), Ok(Command::SelfTest));
+        assert_eq!(command(b"/Probe"), Ok(Command::Probe));
+        assert_eq!(command(b"/?"), Ok(Command::Help));
+    }
+
+    #[test]
+    fn switches_with_values() {
+        let options = parse(b"/record DEMO.BIN /LEVEL 2").unwrap();
+        assert_eq!(options.record, Some(&b"DEMO.BIN"[..]));
+        assert_eq!(options.level, 2);
+        assert_eq!(options.command, Command::Play);
+        assert_eq!(parse(b"/record"), Err(CliError::MissingValue(b"/record")));
+        assert_eq!(parse(b"/level 0"), Err(CliError::BadValue(b"0")));
+        assert_eq!(parse(b"/level x1"), Err(CliError::BadValue(b"x1")));
+        assert_eq!(parse(b"/level 300"), Err(CliError::BadValue(b"300")));
+        let long = [b'A'; 64];
+        let mut tail = b"/record ".to_vec();
+        tail.extend_from_slice(&long);
+        assert!(matches!(parse(&tail), Err(CliError::BadValue(_))));
     }
 
     #[test]
     fn unknown_switches_and_words_are_refused() {
-        assert_eq!(parse(b"/fly"), Err(CliError::UnknownSwitch(b"/fly")));
-        assert_eq!(parse(b"hello"), Err(CliError::UnexpectedArgument(b"hello")));
-        assert_eq!(parse(b"/selftest /probe"), Err(CliError::TwoCommands));
+        assert_eq!(command(b"/fly"), Err(CliError::UnknownSwitch(b"/fly")));
+        assert_eq!(
+            command(b"hello"),
+            Err(CliError::UnexpectedArgument(b"hello"))
+        );
+        assert_eq!(command(b"/selftest /probe"), Err(CliError::TwoCommands));
     }
 }

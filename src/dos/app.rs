@@ -26,8 +26,8 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     let length = usize::from(length[0]).min(127);
     let _ = psp.copy_out(COMMAND_TAIL + 1, &mut tail[..length]);
 
-    let command = match cli::parse(&tail[..length]) {
-        Ok(command) => command,
+    let options = match cli::parse(&tail[..length]) {
+        Ok(options) => options,
         Err(error) => {
             report_cli_error(&error);
             let _ = Console.write_str(cli::USAGE);
@@ -43,7 +43,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     if int21::version().0 < MIN_DOS_MAJOR {
         fail(ExitCode::OldDos, "DOS 3.0 or later is needed");
     }
-    match command {
+    match options.command {
         Command::Help => {
             let _ = Console.write_str(cli::USAGE);
             exit(ExitCode::Ok)
@@ -54,7 +54,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         Command::Play => {
             require_vga();
             let pack = open_pack(startup);
-            super::play::run(&pack)
+            super::play::run(&pack, options.level, options.record)
         }
     }
 }
@@ -63,6 +63,8 @@ fn report_cli_error(error: &cli::CliError<'_>) {
     let (what, word): (&[u8], &[u8]) = match error {
         cli::CliError::UnknownSwitch(word) => (b"unknown switch ", word),
         cli::CliError::UnexpectedArgument(word) => (b"unexpected argument ", word),
+        cli::CliError::MissingValue(word) => (b"a value is needed after ", word),
+        cli::CliError::BadValue(word) => (b"bad value ", word),
         cli::CliError::TwoCommands => (b"give only one switch", b""),
     };
     for part in [b"MAGICRAY: ".as_slice(), what, word, b"\r\n"] {

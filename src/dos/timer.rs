@@ -9,7 +9,7 @@
 use core::arch::global_asm;
 use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 
-const TICS_PER_SECOND: u32 = 70; // TEMP until game lands
+use magic_rays::game::TICS_PER_SECOND;
 use magic_rays::hardware::pit_divisor;
 
 use super::int21;

@@ -53,15 +53,14 @@ pub struct SizeReport {
 
 impl fmt::Display for SizeReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let room = match NEAR_LIMIT.checked_sub(self.near_total) {
+            Some(free) => format!("{free} free"),
+            None => format!("{} too many", self.near_total - NEAR_LIMIT),
+        };
         writeln!(
             f,
-            "near segment: code {} + data {} + bss {} + stack {} = {} of 65536 bytes ({} free)",
-            self.code,
-            self.data,
-            self.bss,
-            self.stack,
-            self.near_total,
-            NEAR_LIMIT - self.near_total
+            "near segment: code {} + data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({room})",
+            self.code, self.data, self.bss, self.stack, self.near_total
         )?;
         write!(f, "far data: {} bytes; file: {} bytes", self.far, self.file)
     }
@@ -141,7 +140,8 @@ pub fn compile_dos_program() -> Result<PathBuf, String> {
         .args([
             "build",
             "--quiet",
-            "--release",
+            "--profile",
+            "dos",
             "--bin",
             "magicray",
             "--target",
@@ -157,7 +157,7 @@ pub fn compile_dos_program() -> Result<PathBuf, String> {
     if !status.success() {
         return Err("the DOS program did not compile (see the errors above)".into());
     }
-    Ok(target_dir.join("i386-dos/release/magicray"))
+    Ok(target_dir.join("i386-dos/dos/magicray"))
 }
 
 /// Links the compiled program and the pack into an MZ executable.
