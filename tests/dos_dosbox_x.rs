@@ -19,7 +19,10 @@ fn selftest_passes_in_dosbox_x_too() {
     let text = std::fs::read(dir.join("SELFTEST.TXT")).expect("SELFTEST.TXT written");
     let report = Report::parse(&text);
     assert_eq!(report.get("result"), "pass", "{}", report.text);
-    assert_eq!(report.get("far_checksum"), format!("{:08x}", fnv1a(&built().pack)));
+    assert_eq!(
+        report.get("far_checksum"),
+        format!("{:08x}", fnv1a(&built().pack))
+    );
     assert_eq!(report.get("vga"), "present");
     assert!(!report.scenes.is_empty(), "{}", report.text);
     let _ = std::fs::remove_dir_all(&dir);

@@ -45,12 +45,19 @@ impl Report {
         for line in text.lines() {
             if let Some(rest) = line.strip_prefix("scene ") {
                 let (name, hash) = rest.split_once(" hash=").expect("scene NAME hash=HEX");
-                scenes.insert(name.to_string(), u32::from_str_radix(hash, 16).expect("hex hash"));
+                scenes.insert(
+                    name.to_string(),
+                    u32::from_str_radix(hash, 16).expect("hex hash"),
+                );
             } else if let Some((key, value)) = line.split_once('=') {
                 values.insert(key.to_string(), value.to_string());
             }
         }
-        Self { values, scenes, text }
+        Self {
+            values,
+            scenes,
+            text,
+        }
     }
 
     /// The value of `key`, or a failure that shows the report.

@@ -115,7 +115,13 @@ impl MzHeader {
 /// `near_image` starts at offset 0 of the near segment; `entry` is the offset of `_start`,
 /// `stack_top` the initial SP, and `near_total` the whole near segment's size (image, bss,
 /// stack), from which `min_alloc` follows.
-pub fn build(far_data: &[u8], near_image: &[u8], entry: u16, stack_top: u16, near_total: u32) -> Vec<u8> {
+pub fn build(
+    far_data: &[u8],
+    near_image: &[u8],
+    entry: u16,
+    stack_top: u16,
+    near_total: u32,
+) -> Vec<u8> {
     let far_len = far_data.len().div_ceil(16) * 16;
     let near_image_len = near_image.len().div_ceil(16) * 16;
     let file_len = HEADER_LEN + far_len + near_image_len;
@@ -162,7 +168,10 @@ mod tests {
     fn a_length_that_disagrees_is_refused() {
         let mut exe = build(&[], &[0x90; 600], 0, 0x1000, 0x1000);
         exe.push(0);
-        assert!(matches!(MzHeader::parse(&exe), Err(MzError::LengthMismatch { .. })));
+        assert!(matches!(
+            MzHeader::parse(&exe),
+            Err(MzError::LengthMismatch { .. })
+        ));
         assert_eq!(MzHeader::parse(b"ZM"), Err(MzError::Truncated));
         let mut bad = exe.clone();
         bad[0] = b'X';
