@@ -8,7 +8,7 @@
 //!
 //! What is drawn where: [`walls`] has the wall, door and exit textures, [`objects`] the
 //! decorations and pickups, [`guard`] the enemy in 8 rotations and 5 frames. The rotation
-//! convention is documented in [`guard`] and in `assets/sprites/README.md`.
+//! convention is documented in [`guard`] and in `tools/assets/sprites/README.md`.
 //!
 //! `tools art --sheet FILE` also writes a contact sheet of the images, scaled up, to look at.
 
@@ -206,15 +206,15 @@ pub fn contact_sheet(filter: &str, scale: u32) -> Result<Vec<u8>, String> {
 }
 
 const USAGE: &str = "usage: tools art [--out DIR] [--sheet FILE [--match TEXT] [--scale N]]
-  --out DIR     where to write textures/ and sprites/ (default assets/)
+  --out DIR     where to write textures/ and sprites/ (default tools/assets/)
   --sheet FILE  instead, write a contact sheet PNG of the images to FILE
   --match TEXT  only images whose path contains TEXT (with --sheet)
   --scale N     scale each image N times (with --sheet; default 4)";
 
-/// The `tools art` command: regenerates the default art into `assets/` (or `--out DIR`),
+/// The `tools art` command: regenerates the default art into `tools/assets/` (or `--out DIR`),
 /// or writes a contact sheet with `--sheet FILE`.
 pub fn cli(args: &[String]) -> Result<(), String> {
-    let mut out_dir = PathBuf::from("assets");
+    let mut out_dir = crate::packer::assets_dir();
     let mut sheet = None;
     let mut filter = String::new();
     let mut scale = 4;

@@ -3,7 +3,7 @@
 //! The build has three steps:
 //! 1. compile the DOS program for `i386-dos.json` with `-Zbuild-std` (core and
 //!    compiler_builtins built from the nightly's `rust-src`, which is added when missing);
-//! 2. build the pack from `assets/` ([`crate::packer::default_pack_bytes`]);
+//! 2. build the pack from `tools/assets/` ([`crate::packer::default_pack_bytes`]);
 //! 3. take the near image (code, rodata, data) out of the linked ELF file, and wrap far data
 //!    and near image in an MZ header ([`crate::mz`]), checking that the near segment fits
 //!    in 64 KiB.

@@ -13,7 +13,7 @@ const USAGE: &str = "usage: tools <command> [args]
   check MAP...        check maps and report every problem
   render MAP --at X,Y,ANGLE -o view.png
                       preview a view of a map with the game's own renderer
-  art                 regenerate the default art in assets/";
+  art                 regenerate the default art in tools/assets/";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

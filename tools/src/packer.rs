@@ -2,7 +2,7 @@
 //!
 //! [`build_pack`] turns a [`PackSpec`] (file names) into the bytes the game reads with
 //! `magic_rays::pack` (whose module documentation is the format's reference).
-//! [`default_pack_bytes`] builds the game's own pack from `assets/`, wherever it is run from;
+//! [`default_pack_bytes`] builds the game's own pack from `tools/assets/`, wherever it is run from;
 //! the EXE build embeds it. [`write_atomically`] writes any output through a temporary file
 //! and a rename, so a failed run never leaves a half-written file behind.
 //!
@@ -11,12 +11,12 @@
 //! `tools check MAP...` reads each map as the packer would and prints every problem.
 //!
 //! The default assets:
-//! - `assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
-//! - `assets/textures/wall1.png`..`wall8.png`, `door.png`, `jamb.png`, `locked.png`,
+//! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
+//! - `tools/assets/textures/wall1.png`..`wall8.png`, `door.png`, `jamb.png`, `locked.png`,
 //!   `exit.png`;
-//! - `assets/sprites/<kind>.png` for each object and pickup kind, and
+//! - `tools/assets/sprites/<kind>.png` for each object and pickup kind, and
 //!   `guard_r{R}_f{F}.png` for R in 0..8, F in 0..5 (rotation-major);
-//! - `assets/bench/bench.map` and `bench.path`.
+//! - `tools/assets/bench/bench.map` and `bench.path`.
 
 use std::path::{Path, PathBuf};
 
@@ -34,7 +34,7 @@ use crate::tiled;
 
 /// The brightness of east and west wall faces, in percent of the lit faces.
 pub const SHADE_PERCENT: u8 = 70;
-/// Wall textures of the default pack, in `assets/textures/`, in map order (`1`..`8`).
+/// Wall textures of the default pack, in `tools/assets/textures/`, in map order (`1`..`8`).
 pub const DEFAULT_WALLS: [&str; 8] = [
     "wall1.png",
     "wall2.png",
@@ -81,11 +81,9 @@ pub struct PackSpec {
     pub bench: Option<(PathBuf, PathBuf)>,
 }
 
-/// The repository's `assets/` directory, found from the tools crate's own location.
+/// The default assets, `tools/assets/`, found from the tools crate's own location.
 pub fn assets_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("assets")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets")
 }
 
 /// Reads a list file: one entry a line, `#` comments and blank lines skipped.
@@ -142,7 +140,7 @@ pub fn default_spec() -> Result<PackSpec, String> {
     })
 }
 
-/// The game's default pack, built from `assets/`.
+/// The game's default pack, built from `tools/assets/`.
 pub fn default_pack_bytes() -> Result<Vec<u8>, String> {
     build_pack(&default_spec()?)
 }

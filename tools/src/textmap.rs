@@ -1,7 +1,7 @@
 //! The plain-text map format, and [`Level`], the in-memory level every map source becomes.
 //!
 //! A text map is what a level designer writes in any editor, and what the benchmark scene
-//! (`assets/bench/bench.map`) already is. One file is one level:
+//! (`tools/assets/bench/bench.map`) already is. One file is one level:
 //!
 //! ```text
 //! # Lines starting with '#' are comments; blank lines are ignored.

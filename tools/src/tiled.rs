@@ -7,7 +7,7 @@
 //!   only its `firstgid` matters here);
 //! - a tile layer named `walls`, layer format CSV (a plain array of gids): gid 0 is an empty
 //!   cell; tile id `n` of the tileset (gid `firstgid + n`) is wall texture `n + 1`, so the
-//!   tileset's tiles are the walls in pack order (`assets/levels/walls.tsj` is such a
+//!   tileset's tiles are the walls in pack order (`tools/assets/levels/walls.tsj` is such a
 //!   tileset, one image a tile). Flip flags are ignored;
 //! - an object layer named `things`, whose objects have a class (Tiled 1.9+, `type` before)
 //!   of `start`, `door`, `pushwall`, `exit` or a thing kind: `pillar`, `lamp`, `plant`,

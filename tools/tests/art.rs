@@ -10,7 +10,7 @@ use magic_rays_tools::art::{self, Kind};
 use magic_rays_tools::palette::{TRANSPARENT_RGB, game_palette};
 
 fn assets_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets")
 }
 
 /// The file names other parts of the game load, written out here independently of the
