@@ -57,6 +57,17 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
     assert_eq!(report.number("near_total"), u64::from(sizes.near_total));
     assert!(report.number("near_total") < 65536);
     assert_eq!(report.get("near_fits"), "yes");
+
+    // The stack: its canary survived the self-test (which renders every scene), and the
+    // deepest use leaves a margin.
+    assert_eq!(report.get("stack_canary"), "intact");
+    let deepest = report.number("stack_deepest");
+    assert!(deepest > 256, "the self-test used the stack: {deepest}");
+    assert_eq!(
+        report.number("stack_margin"),
+        u64::from(sizes.stack) - deepest
+    );
+    assert!(report.number("stack_margin") >= 2048, "{}", report.text);
 }
 
 #[test]

@@ -4,8 +4,6 @@ use core::arch::asm;
 
 /// BIOS video mode 13h: 320x200, 256 colours, linear at segment 0xA000.
 pub const MODE_13H: u8 = 0x13;
-/// BIOS video mode 3: 80x25 colour text.
-pub const MODE_TEXT: u8 = 0x03;
 
 /// Sets a BIOS video mode (AH=00h).
 pub fn set_mode(mode: u8) {
@@ -49,12 +47,4 @@ pub fn has_vga() -> bool {
         asm!("push bp", "int 0x10", "pop bp", inout("ax") 0x1A00u16 => ax, out("bx") bx);
     }
     ax as u8 == 0x1A && matches!(bx as u8, VGA_MONO | VGA_COLOUR)
-}
-
-/// Waits for a key through the BIOS (INT 16h AH=00h) and returns its scancode.
-pub fn wait_key() -> u8 {
-    let ax: u16;
-    // SAFETY: INT 16h AH=00h only waits for and returns a key in AX.
-    unsafe { asm!("int 0x16", inout("ax") 0u16 => ax) };
-    (ax >> 8) as u8
 }

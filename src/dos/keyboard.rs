@@ -73,7 +73,7 @@ pub fn hook() {
     HOOKED.store(true, Ordering::Relaxed);
     // SAFETY: `keyboard_isr` keeps every register it uses, ends with IRET and lives in the
     // near segment; `unhook` (called on every way out) puts the old vector back.
-    unsafe { int21::set_vector_near(KEYBOARD_VECTOR, keyboard_isr as usize as u16) };
+    unsafe { int21::set_vector_near(KEYBOARD_VECTOR, keyboard_isr as *const () as usize as u16) };
 }
 
 /// Puts the old handler back, if the program installed its own.

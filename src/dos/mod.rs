@@ -20,6 +20,7 @@ pub mod panic;
 pub mod play;
 pub mod port;
 pub mod selftest;
+pub mod stack;
 pub mod start;
 pub mod text;
 pub mod timer;

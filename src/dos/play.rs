@@ -19,7 +19,7 @@ use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::text::TextBuffer;
 use super::vga::{self, BackBuffer};
-use super::{int21, keyboard, timer};
+use super::{int21, keyboard, stack, timer};
 
 /// Paragraphs asked of DOS for a recording: 64 KiB, one byte a tic, over 15 minutes.
 const RECORDING_PARAGRAPHS: u16 = 0x1000;
@@ -91,13 +91,10 @@ pub fn run(pack: &Pack<FarBlock>, level: u8, record: Option<&[u8]>) -> ! {
         .unwrap_or_else(|e| pack_failure(e));
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
-    let mut recording = match record {
-        Some(_) => Some(
-            Recording::allocate()
-                .unwrap_or_else(|| fail(ExitCode::NoMemory, "not enough memory to record")),
-        ),
-        None => None,
-    };
+    let mut recording = record.map(|_| {
+        Recording::allocate()
+            .unwrap_or_else(|| fail(ExitCode::NoMemory, "not enough memory to record"))
+    });
 
     let mut game = Game::new(map.start);
     let mut decoder = ScancodeDecoder::new();
@@ -126,6 +123,7 @@ pub fn run(pack: &Pack<FarBlock>, level: u8, record: Option<&[u8]>) -> ! {
         }
         render::draw_frame(&mut frame, &map, &game.player.camera(), &textures);
         frame.present();
+        stack::check();
     }
     exit::restore();
     if let (Some(recording), Some(name)) = (recording, record) {

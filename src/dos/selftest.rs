@@ -19,7 +19,7 @@ use super::far::FarBlock;
 use super::start::{NearLayout, Startup};
 use super::text::TextBuffer;
 use super::vga::{self, BackBuffer};
-use super::{bios, int21};
+use super::{bios, int21, stack};
 
 /// The report's capacity: far more than the lines it has.
 const REPORT_BYTES: usize = 2048;
@@ -79,11 +79,14 @@ pub fn run(startup: &Startup) -> ! {
                 let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
                 let _ = writeln!(report, "pack_section_{}={}", tag.trim_end(), section.len);
             }
-            if vga {
-                if let Err(error) = render_scenes(&pack, &mut report) {
-                    pass = false;
-                    let _ = writeln!(report, "scenes=failed ({error})");
-                }
+            let scenes = if vga {
+                render_scenes(&pack, &mut report)
+            } else {
+                Ok(())
+            };
+            if let Err(error) = scenes {
+                pass = false;
+                let _ = writeln!(report, "scenes=failed ({error})");
             }
         }
         Err(error) => {
@@ -91,6 +94,17 @@ pub fn run(startup: &Startup) -> ! {
             let _ = writeln!(report, "pack=bad ({})", error.message());
         }
     }
+
+    let canary = stack::canary_intact();
+    pass &= canary;
+    let used = stack::deepest_use();
+    let _ = writeln!(
+        report,
+        "stack_canary={}",
+        if canary { "intact" } else { "broken" }
+    );
+    let _ = writeln!(report, "stack_deepest={used}");
+    let _ = writeln!(report, "stack_margin={}", near.stack.saturating_sub(used));
 
     pass &= !report.overflowed();
     let _ = writeln!(report, "result={}", if pass { "pass" } else { "fail" });

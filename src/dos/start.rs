@@ -9,14 +9,15 @@
 //! ^psp            ^psp + 0x10           ^CS = DS = ES = SS
 //! ```
 //!
-//! `_start` points DS, ES and SS at the near segment, clears the high half of ESP, zeroes
-//! the bss and calls [`dos_main`] with the PSP segment.
+//! `_start` points DS, ES and SS at the near segment, clears the high half of ESP, fills
+//! the stack with the canary byte (see [`super::stack`]), zeroes the bss and calls
+//! [`dos_main`] with the PSP segment.
 
 use core::arch::{asm, global_asm};
 
-use super::app;
 use super::far::FarBlock;
 use super::int21;
+use super::{app, stack};
 
 global_asm!(
     ".section .text.start, \"ax\"",
@@ -31,6 +32,11 @@ global_asm!(
     "movl $__stack_top, %esp",
     "sti",
     "cld",
+    "movw $__stack_bottom, %di",
+    "movw $__stack_top, %cx",
+    "subw %di, %cx",
+    "movb ${canary}, %al",
+    "rep stosb",
     "movw $__bss_start, %di",
     "movw $__bss_end, %cx",
     "subw %di, %cx",
@@ -43,6 +49,7 @@ global_asm!(
     "hlt",
     "jmp 2b",
     main = sym dos_main,
+    canary = const stack::CANARY_BYTE,
     options(att_syntax),
 );
 

@@ -81,7 +81,7 @@ pub fn hook() {
     HOOKED.store(true, Ordering::Relaxed);
     // SAFETY: `timer_isr` keeps every register, ends with IRET or chains to the old handler
     // (which ends with IRET), and lives in the near segment; `unhook` restores the vector.
-    unsafe { int21::set_vector_near(TIMER_VECTOR, timer_isr as usize as u16) };
+    unsafe { int21::set_vector_near(TIMER_VECTOR, timer_isr as *const () as usize as u16) };
     program_pit(TIC_DIVISOR);
 }
 
