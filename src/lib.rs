@@ -15,6 +15,7 @@
 pub mod camera;
 pub mod cli;
 pub mod controls;
+pub mod demo;
 pub mod fixed;
 pub mod game;
 pub mod hardware;

@@ -1,0 +1,145 @@
+//! Demos: the controls of every tic of a run, so that the same run comes out again.
+//!
+//! A demo is the start level and one [`Controls`] byte per tic (see
+//! [`Controls::to_byte`]). The game's update is a pure function of the state and one tic's
+//! controls, so replaying the bytes from the level's start reproduces the run exactly, tic for
+//! tic, on the host and in DOS alike. The file, little-endian:
+//!
+//! ```text
+//! 0   magic     b"MRDM"
+//! 4   version   u8 (VERSION)
+//! 5   level     u8, 1-based
+//! 6   reserved  u16, zero
+//! 8   tics      u32
+//! 12  controls  tics bytes
+//! ```
+
+use crate::controls::Controls;
+use crate::pack::{ByteSource, read_u32};
+
+/// The first four bytes of a demo.
+pub const MAGIC: [u8; 4] = *b"MRDM";
+/// The demo format this build reads and writes.
+pub const VERSION: u8 = 1;
+/// Bytes before the controls.
+pub const HEADER_LEN: u32 = 12;
+
+/// Why bytes are not a demo this build can play.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DemoError {
+    /// Shorter than its header or than the tics it claims.
+    Truncated,
+    /// Not a demo, or another version of the format.
+    BadHeader,
+}
+
+impl DemoError {
+    /// A one-line explanation.
+    pub const fn message(&self) -> &'static str {
+        match self {
+            Self::Truncated => "the demo is truncated",
+            Self::BadHeader => "the file is not a Magic Rays demo of this version",
+        }
+    }
+}
+
+/// The header of a demo.
+pub const fn header(level: u8, tics: u32) -> [u8; HEADER_LEN as usize] {
+    let t = tics.to_le_bytes();
+    [
+        MAGIC[0], MAGIC[1], MAGIC[2], MAGIC[3], VERSION, level, 0, 0, t[0], t[1], t[2], t[3],
+    ]
+}
+
+/// A checked demo over some bytes.
+pub struct Demo<S: ByteSource> {
+    source: S,
+    level: u8,
+    tics: u32,
+}
+
+impl<S: ByteSource> Demo<S> {
+    /// Checks the header and the length.
+    pub fn open(source: S) -> Result<Self, DemoError> {
+        let mut head = [0u8; HEADER_LEN as usize];
+        if source.len() < HEADER_LEN {
+            return Err(DemoError::Truncated);
+        }
+        source.read(0, &mut head);
+        if head[0..4] != MAGIC || head[4] != VERSION || head[5] == 0 || head[6..8] != [0, 0] {
+            return Err(DemoError::BadHeader);
+        }
+        let tics = read_u32(&head, 8);
+        if u64::from(source.len()) < u64::from(HEADER_LEN) + u64::from(tics) {
+            return Err(DemoError::Truncated);
+        }
+        Ok(Self {
+            source,
+            level: head[5],
+            tics,
+        })
+    }
+
+    /// The level the demo starts on (1-based).
+    pub const fn level(&self) -> u8 {
+        self.level
+    }
+
+    /// How many tics it holds.
+    pub const fn tics(&self) -> u32 {
+        self.tics
+    }
+
+    /// The controls of tic `tic` (0-based); past the end, none held.
+    pub fn controls(&self, tic: u32) -> Controls {
+        if tic >= self.tics {
+            return Controls::default();
+        }
+        let mut byte = [0u8; 1];
+        self.source.read(HEADER_LEN + tic, &mut byte);
+        Controls::from_byte(byte[0])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn demo_bytes(level: u8, controls: &[u8]) -> [u8; 32] {
+        let mut bytes = [0u8; 32];
+        bytes[..12].copy_from_slice(&header(level, controls.len() as u32));
+        bytes[12..12 + controls.len()].copy_from_slice(controls);
+        bytes
+    }
+
+    #[test]
+    fn a_demo_reads_back_its_tics() {
+        let forward = Controls {
+            forward: true,
+            ..Controls::default()
+        };
+        let bytes = demo_bytes(2, &[forward.to_byte(), 0, forward.to_byte()]);
+        let demo = Demo::open(&bytes[..]).unwrap();
+        assert_eq!(demo.level(), 2);
+        assert_eq!(demo.tics(), 3);
+        assert_eq!(demo.controls(0), forward);
+        assert_eq!(demo.controls(1), Controls::default());
+        assert_eq!(demo.controls(2), forward);
+        assert_eq!(demo.controls(3), Controls::default(), "past the end: nothing held");
+    }
+
+    #[test]
+    fn bad_demos_are_refused() {
+        let bytes = demo_bytes(1, &[0; 4]);
+        assert_eq!(Demo::open(&bytes[..8]).err(), Some(DemoError::Truncated));
+        let mut claims_more = bytes;
+        claims_more[8] = 200;
+        assert_eq!(Demo::open(&claims_more[..]).err(), Some(DemoError::Truncated));
+        let mut bad_magic = bytes;
+        bad_magic[0] = b'X';
+        assert_eq!(Demo::open(&bad_magic[..]).err(), Some(DemoError::BadHeader));
+        let mut level_zero = bytes;
+        level_zero[5] = 0;
+        assert_eq!(Demo::open(&level_zero[..]).err(), Some(DemoError::BadHeader));
+    }
+}
