@@ -12,6 +12,8 @@ pub enum Command {
     SelfTest,
     /// `/probe`: write `PROBE.TXT` (video mode, interrupt vectors) for the tests, exit.
     Probe,
+    /// `/bench`: render the benchmark path once, timed, write `BENCH.TXT`, exit.
+    Bench,
     /// `/panic`: a test-only switch that panics on purpose, to test the panic path.
     Panic,
     /// `/?` or `/help`: print the usage and exit.
@@ -54,6 +56,7 @@ pub const USAGE: &str = concat!(
     "  /record FILE  record the input of every tic to FILE\r\n",
     "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
     "  /probe        write PROBE.TXT (video mode, vectors)\r\n",
+    "  /bench        time the benchmark path, write BENCH.TXT\r\n",
     "  /?            this text\r\n",
 );
 
@@ -109,9 +112,10 @@ fn parse_level(digits: &[u8]) -> Option<u8> {
 }
 
 fn command_switch(name: &[u8]) -> Option<Command> {
-    const SWITCHES: [(&[u8], Command); 5] = [
+    const SWITCHES: [(&[u8], Command); 6] = [
         (b"selftest", Command::SelfTest),
         (b"probe", Command::Probe),
+        (b"bench", Command::Bench),
         (b"panic", Command::Panic),
         (b"?", Command::Help),
         (b"help", Command::Help),
@@ -144,6 +148,7 @@ mod tests {
         assert_eq!(command(b" /SELFTEST"), Ok(Command::SelfTest));
         assert_eq!(command(b"-selftest"), Ok(Command::SelfTest));
         assert_eq!(command(b"/Probe"), Ok(Command::Probe));
+        assert_eq!(command(b"/BENCH"), Ok(Command::Bench));
         assert_eq!(command(b"/?"), Ok(Command::Help));
     }
 
@@ -171,5 +176,6 @@ mod tests {
             Err(CliError::UnexpectedArgument(b"hello"))
         );
         assert_eq!(command(b"/selftest /probe"), Err(CliError::TwoCommands));
+        assert_eq!(command(b"/bench /selftest"), Err(CliError::TwoCommands));
     }
 }

@@ -51,6 +51,11 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         Command::Panic => panic!("forced by the /panic switch"),
         Command::Probe => selftest::probe(),
         Command::SelfTest => selftest::run(startup),
+        Command::Bench => {
+            require_vga();
+            let pack = open_pack(startup);
+            super::bench::run(&pack)
+        }
         Command::Play => {
             require_vga();
             let pack = open_pack(startup);

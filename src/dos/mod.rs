@@ -11,6 +11,7 @@
 //!   through [`exit`], which the panic handler uses too.
 
 pub mod app;
+pub mod bench;
 pub mod bios;
 pub mod exit;
 pub mod far;

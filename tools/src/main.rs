@@ -4,7 +4,7 @@
 //! error into a message and a non-zero exit code.
 use std::process::ExitCode;
 
-use magic_rays_tools::{art, exe, packer, preview};
+use magic_rays_tools::{art, bench, exe, packer, preview};
 
 const USAGE: &str = "usage: tools <command> [args]
   exe                 build target/dos/MAGICRAY.EXE (the game with its packed data)
@@ -13,7 +13,10 @@ const USAGE: &str = "usage: tools <command> [args]
   check MAP...        check maps and report every problem
   render MAP --at X,Y,ANGLE -o view.png
                       preview a view of a map with the game's own renderer
-  art                 regenerate the default art in tools/assets/";
+  art                 regenerate the default art in tools/assets/
+  bench [--cycles N|max] [--no-host]
+                      build the EXE, time /bench in DOSBox (8000 cycles), and count
+                      the core's instructions per frame on the host with callgrind";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -28,6 +31,8 @@ fn main() -> ExitCode {
         "check" => packer::cli_check(rest),
         "render" => preview::cli(rest),
         "art" => art::cli(rest),
+        "bench" => bench::cli(rest),
+        "bench-workload" => bench::cli_workload(rest),
         _ => {
             eprintln!("tools: unknown command `{command}`\n{USAGE}");
             return ExitCode::from(2);

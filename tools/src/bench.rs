@@ -1,0 +1,323 @@
+//! `tools bench`: the renderer's speed on the fixed benchmark path, in DOS and on the host.
+//!
+//! Two figures, both on the 256 cameras of `shared/bench/` (packed into the game):
+//! - **DOS**: the EXE is built and run with `/bench` in DOSBox 0.74 (`core=normal`,
+//!   `cycles=fixed 8000`, a 386DX-40). The program times itself with the PIT and writes
+//!   `BENCH.TXT`; this module reads it and prints frames per second for the whole path and
+//!   each run of 64 frames, and kilocycles per frame (`cycles per ms / fps`: the emulated
+//!   instructions one frame cost, since the normal core counts one cycle an instruction).
+//! - **Host**: instructions per frame of the core on the same path, counted by
+//!   `valgrind --tool=callgrind`. The tools binary renders the path into a mock VGA (the
+//!   hidden `tools bench-workload PACK FRAMES` command) once with 256 frames and once with
+//!   none; the difference of the two `summary:` totals over 256 is the cost of a frame alone,
+//!   without start-up and pack checks. Callgrind counts instructions, not time, so the figure
+//!   is the same from run to run. It is only meaningful from a release build
+//!   (`cargo run --release -p magic-rays-tools -- bench`), which the output says.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::Duration;
+
+use magic_rays::camera::Camera;
+use magic_rays::fixed::Fixed;
+use magic_rays::map::Map;
+use magic_rays::mock_vga::MockVga;
+use magic_rays::pack::{Pack, PackTextures};
+use magic_rays::render::{self, VIEW_HEIGHT};
+use magic_rays::scenes::STATUS_BAR_COLOUR;
+use magic_rays::screen::{HEIGHT, Screen};
+
+use crate::dosbox::{self, Cycles, Run};
+use crate::exe;
+
+/// Frames of the bench path, and of one run of it.
+pub const FRAMES: u32 = 256;
+/// Frames in each of the four runs.
+pub const FRAMES_PER_RUN: u32 = 64;
+/// The runs of the path, in order (see `shared/bench/README.md`).
+pub const RUN_NAMES: [&str; 4] = ["open turn", "corridor", "nose to wall", "pillars"];
+/// The emulated speed the figures are quoted at: a 386DX-40.
+pub const BENCH_CYCLES: u32 = 8000;
+
+/// What the DOS program wrote to `BENCH.TXT`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BenchReport {
+    /// Frames rendered.
+    pub frames: u32,
+    /// Tics (1/70 s) for the whole path.
+    pub tics_total: u32,
+    /// Tics for each run of 64 frames.
+    pub tics_runs: [u32; 4],
+    /// Frames per second over the whole path.
+    pub fps_total: f64,
+    /// Frames per second of each run.
+    pub fps_runs: [f64; 4],
+    /// FNV-1a of the screen after the last frame.
+    pub last_frame_hash: u32,
+}
+
+fn value<'a>(text: &'a str, key: &str) -> Result<&'a str, String> {
+    text.lines()
+        .find_map(|line| line.strip_prefix(key)?.strip_prefix('='))
+        .map(str::trim)
+        .ok_or_else(|| format!("BENCH.TXT has no `{key}=` line:\n{text}"))
+}
+
+fn number<T: std::str::FromStr>(text: &str, key: &str) -> Result<T, String> {
+    let raw = value(text, key)?;
+    raw.parse()
+        .map_err(|_| format!("BENCH.TXT: `{key}={raw}` is not a number"))
+}
+
+impl BenchReport {
+    /// Parses `BENCH.TXT`; every key must be there, and the runs must add up to the whole.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let mut tics_runs = [0; 4];
+        let mut fps_runs = [0.0; 4];
+        for run in 0..4 {
+            tics_runs[run] = number(text, &format!("tics_run{}", run + 1))?;
+            fps_runs[run] = number(text, &format!("fps_run{}", run + 1))?;
+        }
+        let hash = value(text, "last_frame_hash")?;
+        let report = Self {
+            frames: number(text, "frames")?,
+            tics_total: number(text, "tics_total")?,
+            tics_runs,
+            fps_total: number(text, "fps_total")?,
+            fps_runs,
+            last_frame_hash: u32::from_str_radix(hash, 16)
+                .map_err(|_| format!("BENCH.TXT: `last_frame_hash={hash}` is not hex"))?,
+        };
+        if report.tics_runs.iter().sum::<u32>() != report.tics_total {
+            return Err(format!("BENCH.TXT: the runs' tics do not add up:\n{text}"));
+        }
+        Ok(report)
+    }
+}
+
+/// Kilocycles per frame at `cycles` per emulated millisecond and `fps` frames per second.
+pub fn kilocycles_per_frame(cycles: u32, fps: f64) -> f64 {
+    f64::from(cycles) / fps
+}
+
+/// Runs `/bench` of `exe` (its bytes) in DOSBox 0.74 at `cycles` and reads `BENCH.TXT`.
+pub fn run_dos(exe: &[u8], cycles: Cycles) -> Result<BenchReport, String> {
+    let mut run = Run::new("MAGICRAY.EXE", exe.to_vec(), "/bench");
+    run.cycles = cycles;
+    run.timeout = Duration::from_secs(300);
+    let outcome = dosbox::run(&run)?;
+    if outcome.exit_code != 0 {
+        return Err(format!(
+            "/bench exited with code {}; it printed: {:?}",
+            outcome.exit_code, outcome.stdout
+        ));
+    }
+    let bytes = outcome
+        .files
+        .get("BENCH.TXT")
+        .ok_or_else(|| format!("/bench wrote no BENCH.TXT; it printed {:?}", outcome.stdout))?;
+    BenchReport::parse(&String::from_utf8_lossy(bytes))
+}
+
+/// Renders the first `frames` cameras of the bench path of `pack` into a mock VGA as the DOS
+/// bench does (status bar filled once, then each frame's view) and returns the frame's hash.
+pub fn render_path(pack: &[u8], frames: u32) -> Result<u32, String> {
+    let pack = Pack::open(pack).map_err(|e| e.message().to_string())?;
+    let textures = PackTextures::new(&pack).map_err(|e| e.message().to_string())?;
+    let mut map = Map::empty(1, 1).map_err(|_| "no map".to_string())?;
+    pack.load_bench_map(&mut map)
+        .map_err(|e| e.message().to_string())?;
+    let mut vga = Box::new(MockVga::new());
+    vga.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+    let count = pack
+        .bench_camera_count()
+        .map_err(|e| e.message().to_string())?;
+    for frame in 0..frames.min(u32::from(count)) as u16 {
+        let (x, y, angle) = pack
+            .bench_camera(frame)
+            .map_err(|e| e.message().to_string())?;
+        let camera = Camera::new(Fixed(x), Fixed(y), angle);
+        render::draw_frame(&mut *vga, &map, &camera, &textures);
+    }
+    Ok(vga.hash())
+}
+
+/// `tools bench-workload PACK FRAMES`: the host workload that callgrind counts.
+pub fn cli_workload(args: &[String]) -> Result<(), String> {
+    let [pack, frames] = args else {
+        return Err("usage: tools bench-workload PACK FRAMES".into());
+    };
+    let pack = std::fs::read(pack).map_err(|e| format!("cannot read {pack}: {e}"))?;
+    let frames = frames
+        .parse()
+        .map_err(|_| format!("`{frames}` is not a frame count"))?;
+    println!("{:08x}", render_path(&pack, frames)?);
+    Ok(())
+}
+
+/// The message given when valgrind cannot be started.
+pub const MISSING_VALGRIND: &str =
+    "valgrind is not installed: install the `valgrind` package for the host figure";
+
+/// The total of a callgrind output file: its `summary:` line (or `totals:`), in Ir.
+pub fn callgrind_total(text: &str) -> Option<u64> {
+    ["summary:", "totals:"].iter().find_map(|key| {
+        text.lines()
+            .find_map(|line| line.strip_prefix(key))
+            .and_then(|rest| rest.split_whitespace().next())
+            .and_then(|n| n.parse().ok())
+    })
+}
+
+fn callgrind_run(dir: &Path, pack: &Path, frames: u32) -> Result<u64, String> {
+    let out = dir.join(format!("callgrind.{frames}.out"));
+    let me = std::env::current_exe().map_err(|e| format!("cannot find this program: {e}"))?;
+    let status = Command::new("valgrind")
+        .arg("--tool=callgrind")
+        .arg(format!("--callgrind-out-file={}", out.display()))
+        .arg(&me)
+        .arg("bench-workload")
+        .arg(pack)
+        .arg(frames.to_string())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => MISSING_VALGRIND.to_string(),
+            _ => format!("cannot start valgrind: {e}"),
+        })?;
+    if !status.success() {
+        return Err(format!("valgrind {} bench-workload failed", me.display()));
+    }
+    let text = std::fs::read_to_string(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    callgrind_total(&text).ok_or_else(|| format!("{} has no summary line", out.display()))
+}
+
+/// Instructions per bench frame of the core on the host, by callgrind: the 256-frame run's
+/// total minus the 0-frame run's, over 256.
+pub fn host_instructions_per_frame(pack: &[u8]) -> Result<u64, String> {
+    let dir = dosbox::scratch_dir("bench-host")?;
+    let pack_path = dir.join("bench.pack");
+    std::fs::write(&pack_path, pack).map_err(|e| e.to_string())?;
+    let with_frames = callgrind_run(&dir, &pack_path, FRAMES);
+    let without = callgrind_run(&dir, &pack_path, 0);
+    let _ = std::fs::remove_dir_all(&dir);
+    let (with_frames, without) = (with_frames?, without?);
+    Ok(with_frames.saturating_sub(without) / u64::from(FRAMES))
+}
+
+/// The DOS figures as a table, at `cycles` per millisecond when fixed.
+pub fn table(report: &BenchReport, cycles: Cycles) -> String {
+    let kilocycles = |fps: f64| match cycles {
+        Cycles::Fixed(n) => format!("{:>8.1}", kilocycles_per_frame(n, fps)),
+        Cycles::Max => format!("{:>8}", "-"),
+    };
+    let mut text = format!(
+        "{:<16}{:>7}{:>7}{:>9}{:>9}\n",
+        "run", "frames", "tics", "fps", "kc/frame"
+    );
+    text.push_str(&format!(
+        "{:<16}{:>7}{:>7}{:>9.2} {}\n",
+        "whole path",
+        report.frames,
+        report.tics_total,
+        report.fps_total,
+        kilocycles(report.fps_total)
+    ));
+    for (run, name) in RUN_NAMES.iter().enumerate() {
+        text.push_str(&format!(
+            "{:<16}{:>7}{:>7}{:>9.2} {}\n",
+            format!("{} {name}", run + 1),
+            FRAMES_PER_RUN,
+            report.tics_runs[run],
+            report.fps_runs[run],
+            kilocycles(report.fps_runs[run])
+        ));
+    }
+    text
+}
+
+/// `tools bench [--cycles N|max] [--no-host]`: build, run `/bench` in DOSBox, print the
+/// table, then the host figure (unless `--no-host`).
+pub fn cli(args: &[String]) -> Result<(), String> {
+    let mut cycles = Cycles::Fixed(BENCH_CYCLES);
+    let mut host = true;
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--no-host" => host = false,
+            "--cycles" => {
+                let value = args.next().ok_or("--cycles needs a value")?;
+                cycles = match value.as_str() {
+                    "max" => Cycles::Max,
+                    n => Cycles::Fixed(n.parse().map_err(|_| format!("bad cycles `{n}`"))?),
+                };
+            }
+            other => return Err(format!("unexpected argument `{other}`")),
+        }
+    }
+    let built = exe::build_exe()?;
+    println!("{}", built.sizes);
+    let speed = match cycles {
+        Cycles::Fixed(n) => format!("cycles=fixed {n}"),
+        Cycles::Max => "cycles=max".to_string(),
+    };
+    println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}");
+    let report = run_dos(&built.bytes, cycles)?;
+    print!("{}", table(&report, cycles));
+    if host {
+        let build = if cfg!(debug_assertions) {
+            "debug build: not comparable, use --release"
+        } else {
+            "release build"
+        };
+        match host_instructions_per_frame(&built.pack) {
+            Ok(ir) => println!(
+                "host: {ir} instructions per frame (callgrind Ir, {FRAMES} frames minus none, {build})"
+            ),
+            Err(message) => println!("host: no figure: {message}"),
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SAMPLE: &str = "frames=256\ntic_hz=70\ntics_total=300\ntics_run1=60\ntics_run2=70\n\
+        tics_run3=100\ntics_run4=70\nfps_total=59.73\nfps_run1=74.67\nfps_run2=64.00\n\
+        fps_run3=44.80\nfps_run4=64.00\nlast_frame_hash=0badf00d\nresult=done\n";
+
+    #[test]
+    fn parses_a_report() {
+        let report = BenchReport::parse(SAMPLE).unwrap();
+        assert_eq!(report.frames, 256);
+        assert_eq!(report.tics_runs, [60, 70, 100, 70]);
+        assert_eq!(report.fps_runs[2], 44.80);
+        assert_eq!(report.last_frame_hash, 0x0bad_f00d);
+    }
+
+    #[test]
+    fn refuses_missing_keys_and_runs_that_do_not_add_up() {
+        let missing = SAMPLE.replace("fps_run3=44.80\n", "");
+        assert!(BenchReport::parse(&missing).unwrap_err().contains("fps_run3"));
+        let wrong = SAMPLE.replace("tics_total=300", "tics_total=301");
+        assert!(BenchReport::parse(&wrong).unwrap_err().contains("add up"));
+    }
+
+    #[test]
+    fn seventy_fps_at_8000_cycles_is_114_kilocycles() {
+        // 8000 cycles a millisecond is 8 000 000 a second; 70 frames share them.
+        let kilocycles = kilocycles_per_frame(8000, 70.0);
+        assert!((kilocycles - 114.2857).abs() < 1e-3, "{kilocycles}");
+    }
+
+    #[test]
+    fn reads_the_callgrind_summary() {
+        let text = "version: 1\ncmd: x\nevents: Ir\nsummary: 123456\nfl=a\n1 2\ntotals: 123456\n";
+        assert_eq!(callgrind_total(text), Some(123_456));
+        assert_eq!(callgrind_total("totals: 77\n"), Some(77));
+        assert_eq!(callgrind_total("events: Ir\n"), None);
+    }
+}
