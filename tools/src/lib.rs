@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 
 pub mod art;
+pub mod bench;
 pub mod dosbox;
 pub mod dosbox_x;
 pub mod exe;
