@@ -94,7 +94,9 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     pack.load_bench_map(&mut map)
         .unwrap_or_else(|e| pack_failure(e));
-    let count = pack.bench_camera_count().unwrap_or_else(|e| pack_failure(e));
+    let count = pack
+        .bench_camera_count()
+        .unwrap_or_else(|e| pack_failure(e));
     if usize::from(count) != FRAMES {
         fail(ExitCode::BadPack, "the bench path must have 256 cameras");
     }

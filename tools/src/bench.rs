@@ -301,7 +301,11 @@ mod tests {
     #[test]
     fn refuses_missing_keys_and_runs_that_do_not_add_up() {
         let missing = SAMPLE.replace("fps_run3=44.80\n", "");
-        assert!(BenchReport::parse(&missing).unwrap_err().contains("fps_run3"));
+        assert!(
+            BenchReport::parse(&missing)
+                .unwrap_err()
+                .contains("fps_run3")
+        );
         let wrong = SAMPLE.replace("tics_total=300", "tics_total=301");
         assert!(BenchReport::parse(&wrong).unwrap_err().contains("add up"));
     }
