@@ -158,30 +158,128 @@ impl Screen for BackBuffer {
             return;
         }
         point_gs_at(self.block.segment());
-        // SAFETY: GS holds the back buffer (just set; compiled code never changes GS); the
-        // loop writes `count` pixels of column x from row y_start down, all inside the frame
-        // by the `Screen` contract. Texels are read from the near `texels` array with an index
-        // masked to 0..64. The step waits on the stack (SS = DS) and is popped at the end.
-        unsafe {
-            asm!(
-                "push eax",
-                "2:",
-                "mov eax, edx",
-                "shr eax, 16",
-                "and eax, 63",
-                "mov al, byte ptr [{texels:e} + eax]",
-                "mov byte ptr gs:[edi], al",
-                "add edi, 320",
-                "add edx, dword ptr [esp]",
-                "dec cx",
-                "jnz 2b",
-                "pop eax",
-                texels = in(reg) texels.as_ptr(),
-                inout("eax") v_step => _,
-                inout("edi") u32::from(Self::offset(x, y_start)) => _,
-                inout("edx") v => _,
-                inout("cx") count => _,
-            );
+        let last_v = u64::from(v) + u64::from(count - 1) * u64::from(v_step);
+        if last_v < TEXTURE_ROWS_16_16 && usize::from(count) <= HEIGHT {
+            unrolled_column(Self::offset(x, y_end), count, texels, v, v_step);
+        } else {
+            masked_column(Self::offset(x, y_start), count, texels, v, v_step);
         }
+    }
+}
+
+/// The texture rows of a column in 16.16: a walk whose last `v` is below this never needs
+/// the `& 63` of the `Screen` contract.
+const TEXTURE_ROWS_16_16: u64 = 64 << 16;
+
+/// Bytes of one pixel's code in [`unrolled_column`]: `mov al,[bx+si]` (2), `mov gs:[di+d16],
+/// al` (5), `add cx,dx` (2), `adc bx,bp` (2). The assembler checks it.
+const UNROLLED_PIXEL_BYTES: u16 = 11;
+
+/// Rows of unrolled code: the frame's height.
+const UNROLLED_ROWS: u16 = HEIGHT as u16;
+
+/// Bytes from the label after `call` to the first unrolled pixel: `pop ebp` (2),
+/// `add ax,bp` (2), `add ax,imm16` (3), `pop bp` (1), `jmp ax` (2).
+const JUMP_BYTES: u16 = 10;
+
+/// Draws `count` (1..=200) pixels of a column that ends just above frame offset `end`, for a
+/// texture walk that stays inside the 64 rows (so no mask is needed): four instructions a
+/// pixel, unrolled.
+///
+/// The code is 200 copies of one pixel; copy `j` writes the pixel at `DI - (200 - j) * 320`.
+/// Jumping to copy `200 - count` with DI = `end` draws exactly the `count` rows above `end`.
+/// The texture row is kept as an integer in BX and a 16-bit fraction in CX; the step as an
+/// integer in BP and a fraction in DX, so `add cx, dx` / `adc bx, bp` is the exact 16.16 sum.
+#[inline(never)]
+fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
+    let pointer_and_step = u32::from_le_bytes([
+        texels_low,
+        texels_high,
+        (v_step >> 16) as u8,
+        (v_step >> 24) as u8,
+    ]);
+    let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
+    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
+    // The entry copy is chosen so that the rows written are y_end - count .. y_end of column
+    // x, inside the frame by the `Screen` contract (count <= 200 is checked by the caller),
+    // and 16-bit addressing wraps the displacement back onto those rows. Texels are read
+    // from the near `texels` array (DS) at BX, which stays below 64 because the caller
+    // checked that the walk's last row does. SI and BP are saved and restored, so compiled
+    // code never sees them changed; the stack is used only for those two pushes.
+    unsafe {
+        asm!(
+            "push ebp",
+            "push si",
+            "mov si, ax",
+            "shr eax, 16",
+            "push ax",
+            "mov eax, edx",
+            "shr eax, 16",
+            "imul ax, ax, {pixel_bytes}",
+            "neg ax",
+            "call 4f",
+            "4:",
+            "pop ebp",
+            "add ax, bp",
+            "add ax, {entry_to_end}",
+            "pop bp",
+            "jmp ax",
+            "2:",
+            ".set mr_row_offset, 65536 - 200 * 320",
+            ".rept 200",
+            "mov al, byte ptr [bx + si]",
+            "mov byte ptr gs:[di + mr_row_offset], al",
+            "add cx, dx",
+            "adc bx, bp",
+            ".set mr_row_offset, mr_row_offset + 320",
+            ".endr",
+            "3:",
+            ".if (3b - 2b) - 200 * {pixel_bytes}",
+            ".error \"an unrolled pixel is not {pixel_bytes} bytes\"",
+            ".endif",
+            ".if (3b - 4b) - {entry_to_end}",
+            ".error \"the jump into the unrolled pixels is miscounted\"",
+            ".endif",
+            "pop si",
+            "pop ebp",
+            pixel_bytes = const UNROLLED_PIXEL_BYTES,
+            entry_to_end = const JUMP_BYTES + UNROLLED_ROWS * UNROLLED_PIXEL_BYTES,
+            inout("eax") pointer_and_step => _,
+            inout("ebx") v >> 16 => _,
+            inout("ecx") v & 0xFFFF => _,
+            inout("edx") step_and_count => _,
+            in("edi") u32::from(end),
+        );
+    }
+}
+
+/// Draws `count` pixels of a column from frame offset `start` down, masking each texture
+/// row to 0..64 as the `Screen` contract says: the path for walks that leave the texture.
+fn masked_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS);
+    // the loop writes `count` pixels of one column from `start` down, all inside the frame
+    // by the `Screen` contract. Texels are read from the near `texels` array with an index
+    // masked to 0..64. The step waits on the stack (SS = DS) and is popped at the end.
+    unsafe {
+        asm!(
+            "push eax",
+            "2:",
+            "mov eax, edx",
+            "shr eax, 16",
+            "and eax, 63",
+            "mov al, byte ptr [{texels:e} + eax]",
+            "mov byte ptr gs:[edi], al",
+            "add edi, 320",
+            "add edx, dword ptr [esp]",
+            "dec cx",
+            "jnz 2b",
+            "pop eax",
+            texels = in(reg) texels.as_ptr(),
+            inout("eax") v_step => _,
+            inout("edi") u32::from(start) => _,
+            inout("edx") v => _,
+            inout("cx") count => _,
+        );
     }
 }
