@@ -27,6 +27,32 @@ pub const fn pit_divisor(hz: u32) -> u16 {
 /// PIT counts between two BIOS timer ticks: the BIOS keeps time with a divisor of 65536.
 pub const PIT_COUNTS_PER_BIOS_TICK: u32 = 0x10000;
 
+/// The lowest tone the speaker is asked for, in Hz: the PIT's 16-bit divisor reaches down to
+/// about 18.2 Hz, and nothing lower is audible anyway.
+pub const SPEAKER_MIN_HZ: u16 = 20;
+/// The highest tone the speaker is asked for, in Hz: above it the square wave is barely heard.
+pub const SPEAKER_MAX_HZ: u16 = 20_000;
+/// The PIT command that sets channel 2 (the speaker's) to a square wave (mode 3), loaded low
+/// byte then high byte, in binary: channel 2 (bits 7-6 = 10), lobyte/hibyte (11), mode 3
+/// (011), binary (0).
+pub const PIT_CHANNEL_2_SQUARE_WAVE: u8 = 0b1011_0110;
+/// The bits of port 0x61 that sound the speaker: bit 0 gates PIT channel 2, bit 1 connects
+/// its output to the speaker.
+pub const SPEAKER_ENABLE_BITS: u8 = 0b11;
+
+/// The PIT channel 2 divisor for a speaker tone of `hz`, rounded to nearest, with `hz`
+/// first clamped to [`SPEAKER_MIN_HZ`]..=[`SPEAKER_MAX_HZ`] so the divisor always fits.
+pub const fn speaker_divisor(hz: u16) -> u16 {
+    let hz = if hz < SPEAKER_MIN_HZ {
+        SPEAKER_MIN_HZ
+    } else if hz > SPEAKER_MAX_HZ {
+        SPEAKER_MAX_HZ
+    } else {
+        hz
+    };
+    pit_divisor(hz as u32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -53,6 +79,19 @@ mod tests {
             actual_millihertz.abs_diff(70_000) < 7,
             "{actual_millihertz}"
         );
+    }
+
+    #[test]
+    fn speaker_divisors() {
+        // Concert A: 1193182 / 440 = 2711.8, rounded up.
+        assert_eq!(speaker_divisor(440), 2712);
+        assert_eq!(speaker_divisor(1000), 1193);
+        // Out-of-range tones are clamped, never 0 (which the PIT reads as 65536).
+        assert_eq!(speaker_divisor(0), speaker_divisor(SPEAKER_MIN_HZ));
+        assert_eq!(speaker_divisor(20), 59659);
+        assert_eq!(speaker_divisor(u16::MAX), 60);
+        // Channel 2, lobyte/hibyte, mode 3, binary: the command every PC game sends.
+        assert_eq!(PIT_CHANNEL_2_SQUARE_WAVE, 0xB6);
     }
 
     #[test]

@@ -103,6 +103,17 @@
 //!                       3 north), c = 1 if it patrols, else 0
 //! ```
 //!
+//! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (1808 bytes, copied whole
+//! into a [`HudArt`] by [`Pack::load_hud`]).
+//!
+//! ```text
+//! 0     font       96 glyphs (ASCII 32..=127) x 8 rows, top first; bit 7 is the leftmost
+//!                  pixel and bits 2..0 are zero (glyphs are 5 pixels wide)
+//! 768   icons      4 icons (health, gold key, silver key, treasure) x 16 x 16 palette
+//!                  indices, row by row; 255 is transparent
+//! 1792  colours    16 bytes: the HudColours roles in order, then zeros
+//! ```
+//!
 //! `BNCH` ([`TAG_BENCH`]): the benchmark scene.
 //!
 //! ```text
@@ -113,6 +124,7 @@
 //! ```
 
 use crate::hash::Fnv1a;
+use crate::hud::{GLYPH_UNUSED_BITS, HUD_COLOUR_BYTES, HudArt, HudColours};
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::screen::{TEXTURE_SIDE, TexelColumn};
 use crate::texture::TextureSource;
@@ -365,11 +377,19 @@ pub const TAG_SPRITES: [u8; 4] = *b"SPRT";
 pub const TAG_LEVELS: [u8; 4] = *b"LEVL";
 /// Tag of the benchmark scene section.
 pub const TAG_BENCH: [u8; 4] = *b"BNCH";
+/// Tag of the HUD art section (font, icons, colours).
+pub const TAG_HUD: [u8; 4] = *b"HUD ";
 
 /// Bytes of the palette section.
 pub const PALETTE_LEN: u32 = 768;
 /// Bytes of the shade table section.
 pub const SHADE_LEN: u32 = 256;
+/// Bytes of the font in the `HUD ` section.
+pub const HUD_FONT_LEN: u32 = (crate::hud::GLYPH_COUNT * crate::hud::GLYPH_HEIGHT as usize) as u32;
+/// Bytes of the icons in the `HUD ` section.
+pub const HUD_ICONS_LEN: u32 = (crate::hud::Icon::COUNT * crate::hud::ICON_BYTES) as u32;
+/// Bytes of the `HUD ` section: font, icons, colours.
+pub const HUD_LEN: u32 = HUD_FONT_LEN + HUD_ICONS_LEN + HUD_COLOUR_BYTES as u32;
 /// Bytes of one 64x64 texture or sprite.
 pub const TEXTURE_BYTES: u32 = (TEXTURE_SIDE * TEXTURE_SIDE) as u32;
 /// Bytes before the first texture of the `WALL` section.
@@ -789,6 +809,32 @@ impl<S: ByteSource + ?Sized> Pack<S> {
         self.read_section(section, 0, out)
     }
 
+    /// Copies the HUD's font, icons and colours (`HUD `) into `out`; on an error `out` may
+    /// be partly filled.
+    pub fn load_hud(&self, out: &mut HudArt) -> Result<(), PackError> {
+        let section = self.fixed_section(TAG_HUD, HUD_LEN)?;
+        let bad = PackError::BadSection(TAG_HUD);
+        for (glyph, rows) in out.font.iter_mut().enumerate() {
+            self.read_section(section, glyph as u32 * rows.len() as u32, rows)?;
+        }
+        if out
+            .font
+            .iter()
+            .flatten()
+            .any(|&row| row & GLYPH_UNUSED_BITS != 0)
+        {
+            return Err(bad);
+        }
+        for (icon, pixels) in out.icons.iter_mut().enumerate() {
+            let offset = HUD_FONT_LEN + icon as u32 * pixels.len() as u32;
+            self.read_section(section, offset, pixels)?;
+        }
+        let mut colours = [0u8; HUD_COLOUR_BYTES];
+        self.read_section(section, HUD_FONT_LEN + HUD_ICONS_LEN, &mut colours)?;
+        out.colours = HudColours::from_bytes(&colours).ok_or(bad)?;
+        Ok(())
+    }
+
     /// Reads and checks the `WALL` header against the section's length.
     pub fn wall_info(&self) -> Result<WallInfo, PackError> {
         let section = self.section(TAG_WALLS)?;
@@ -1100,6 +1146,13 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
             wall_count: info.count,
             shade,
         })
+    }
+}
+
+impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
+    /// The pack the textures come from.
+    pub const fn pack(&self) -> &'a Pack<S> {
+        self.pack
     }
 }
 

@@ -6,6 +6,7 @@
 //! bar, which the game draws itself: `draw_frame` never writes to them, so the bar need not
 //! be redrawn every frame.
 
+pub mod automap;
 pub mod clear;
 pub mod walls;
 

@@ -7,12 +7,14 @@
 //! seed, so regenerating gives byte-identical files (a test checks the committed ones).
 //!
 //! What is drawn where: [`walls`] has the wall, door and exit textures, [`objects`] the
-//! decorations and pickups, [`guard`] the enemy in 8 rotations and 5 frames. The rotation
+//! decorations and pickups, [`guard`] the enemy in 8 rotations and 5 frames, [`font`] the
+//! status bar's font and icons (under `hud/`). The rotation
 //! convention is documented in [`guard`] and in `tools/assets/sprites/README.md`.
 //!
 //! `tools art --sheet FILE` also writes a contact sheet of the images, scaled up, to look at.
 
 pub mod canvas;
+pub mod font;
 pub mod guard;
 pub mod objects;
 pub mod walls;
@@ -31,6 +33,8 @@ pub enum Kind {
     Texture,
     /// A sprite: written as RGBA, alpha 0 for [`TRANSPARENT`] pixels.
     Sprite,
+    /// A sheet of HUD art (font or icons): written as RGB, black being the background.
+    Hud,
 }
 
 /// One generated image and where it goes under the art directory.
@@ -48,6 +52,14 @@ impl Artwork {
         Artwork {
             path: format!("textures/{name}.png"),
             kind: Kind::Texture,
+            image,
+        }
+    }
+
+    fn hud(name: &str, image: Canvas) -> Artwork {
+        Artwork {
+            path: format!("hud/{name}.png"),
+            kind: Kind::Hud,
             image,
         }
     }
@@ -104,6 +116,9 @@ pub fn all_artwork() -> Vec<Artwork> {
             artwork.push(Artwork::sprite(&name, guard::guard(rotation, frame)));
         }
     }
+    artwork.push(Artwork::hud("font_lo", font::font_sheet(0)));
+    artwork.push(Artwork::hud("font_hi", font::font_sheet(1)));
+    artwork.push(Artwork::hud("icons", font::icon_sheet()));
     artwork
 }
 
@@ -152,8 +167,8 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
     fs::rename(&temporary, path).map_err(|error| format!("{}: {error}", path.display()))
 }
 
-/// Generates every image and writes it under `out_dir` (creating `textures/` and
-/// `sprites/`). Returns how many files were written.
+/// Generates every image and writes it under `out_dir` (creating `textures/`,
+/// `sprites/` and `hud/`). Returns how many files were written.
 pub fn write_all(out_dir: &Path) -> Result<usize, String> {
     let palette = game_palette();
     let artwork = all_artwork();
@@ -206,7 +221,7 @@ pub fn contact_sheet(filter: &str, scale: u32) -> Result<Vec<u8>, String> {
 }
 
 const USAGE: &str = "usage: tools art [--out DIR] [--sheet FILE [--match TEXT] [--scale N]]
-  --out DIR     where to write textures/ and sprites/ (default tools/assets/)
+  --out DIR     where to write textures/, sprites/ and hud/ (default tools/assets/)
   --sheet FILE  instead, write a contact sheet PNG of the images to FILE
   --match TEXT  only images whose path contains TEXT (with --sheet)
   --scale N     scale each image N times (with --sheet; default 4)";

@@ -16,16 +16,22 @@
 //!   `exit.png`;
 //! - `tools/assets/sprites/<kind>.png` for each object and pickup kind, and
 //!   `guard_r{R}_f{F}.png` for R in 0..8, F in 0..5 (rotation-major);
-//! - `tools/assets/bench/bench.map` and `bench.path`.
+//! - `tools/assets/bench/bench.map` and `bench.path`;
+//! - `tools/assets/hud/font_lo.png`, `font_hi.png` and `icons.png` (made by `tools art`, see
+//!   `art::font`): every pack gets its `HUD ` section from these, whatever its spec.
 
 use std::path::{Path, PathBuf};
 
 use magic_rays::hash::fnv1a;
+use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
     TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, VERSION, WALL_HEADER_LEN, sprite_header_len,
 };
+use magic_rays::pack::{HUD_LEN, TAG_HUD};
+
+use crate::art::font;
 
 use crate::import::{ArtKind, Importer};
 use crate::palette::{game_palette, shade_table};
@@ -408,6 +414,78 @@ fn sprite_section(spec: &PackSpec, importer: &mut Importer) -> Result<Vec<u8>, S
     Ok(section)
 }
 
+/// Whether a pixel of a font or icon sheet is set: anything but black.
+fn is_ink(pixel: [u8; 4]) -> bool {
+    pixel[..3] != [0, 0, 0]
+}
+
+/// Reads a 64x64 HUD sheet of `hud_dir`, as RGBA pixels row by row.
+fn read_sheet(hud_dir: &Path, name: &str) -> Result<Vec<[u8; 4]>, String> {
+    let path = hud_dir.join(name);
+    let file = path.display().to_string();
+    let bytes = std::fs::read(&path).map_err(|error| format!("{file}: cannot read: {error}"))?;
+    let (width, height, pixels) = crate::import::decode_rgba(&bytes)
+        .map_err(|error| format!("{file}: not a PNG file ({error})"))?;
+    if (width, height) != (64, 64) {
+        return Err(format!(
+            "{file}: a HUD sheet must be 64x64 pixels, this one is {width}x{height}"
+        ));
+    }
+    Ok(pixels)
+}
+
+/// The `HUD ` section (layout in `magic_rays::pack`): the font from the two font sheets, the
+/// icons from the icon sheet (black becomes transparent), and the HUD's colours.
+pub fn hud_section(hud_dir: &Path, importer: &mut Importer) -> Result<Vec<u8>, String> {
+    let mut section = Vec::with_capacity(HUD_LEN as usize);
+    for (sheet, name) in ["font_lo.png", "font_hi.png"].into_iter().enumerate() {
+        let pixels = read_sheet(hud_dir, name)?;
+        let glyphs = if sheet == 0 {
+            font::GLYPHS_PER_SHEET
+        } else {
+            font::GLYPHS.len() - font::GLYPHS_PER_SHEET
+        };
+        for cell in 0..glyphs {
+            let left = (cell % font::SHEET_COLUMNS) * font::CELL as usize;
+            let top = (cell / font::SHEET_COLUMNS) * font::CELL as usize;
+            for y in 0..usize::from(GLYPH_HEIGHT) {
+                let mut row = 0u8;
+                for x in 0..font::CELL as usize {
+                    if is_ink(pixels[(top + y) * 64 + left + x]) {
+                        row |= 0x80 >> x;
+                    }
+                }
+                if row & GLYPH_UNUSED_BITS != 0 {
+                    let character = 32 + sheet * font::GLYPHS_PER_SHEET + cell;
+                    return Err(format!(
+                        "{}: glyph {character} has pixels right of its first 5 columns",
+                        hud_dir.join(name).display()
+                    ));
+                }
+                section.push(row);
+            }
+        }
+    }
+    let pixels = read_sheet(hud_dir, "icons.png")?;
+    for icon in Icon::ALL {
+        let (left, top) = font::icon_origin(icon);
+        for y in 0..i32::from(ICON_SIDE) {
+            for x in 0..i32::from(ICON_SIDE) {
+                let [r, g, b, alpha] = pixels[((top + y) * 64 + left + x) as usize];
+                let opaque = alpha >= 128 && is_ink([r, g, b, alpha]);
+                section.push(if opaque {
+                    importer.index_of([r, g, b])
+                } else {
+                    ICON_TRANSPARENT
+                });
+            }
+        }
+    }
+    section.extend(font::hud_colours().to_bytes());
+    debug_assert_eq!(section.len(), HUD_LEN as usize);
+    Ok(section)
+}
+
 /// Builds a pack from `spec`. Every error names the file it is about.
 pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     let palette = game_palette();
@@ -447,6 +525,10 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     if let Some((map, path)) = &spec.bench {
         sections.push((TAG_BENCH, bench_section(map, path, &layout)?));
     }
+    sections.push((
+        TAG_HUD,
+        hud_section(&assets_dir().join("hud"), &mut importer)?,
+    ));
     Ok(assemble(&sections))
 }
 

@@ -39,6 +39,9 @@ fn expected_paths() -> Vec<String> {
             paths.push(format!("sprites/guard_r{rotation}_f{frame}.png"));
         }
     }
+    for name in ["font_lo", "font_hi", "icons"] {
+        paths.push(format!("hud/{name}.png"));
+    }
     paths
 }
 

@@ -1,0 +1,557 @@
+//! The head-up display: text in the pack's bitmap font, the status bar, a message line and a
+//! frame-rate counter.
+//!
+//! Everything is drawn through [`Screen::put_pixel`] and [`Screen::fill_column`], so the HUD
+//! needs nothing from the platform beyond what the 3D view already uses. The art (a 6x8 font
+//! for ASCII 32..=127, four 16x16 icons and the colours of every HUD element) comes from the
+//! pack's `HUD ` section, copied into a [`HudArt`] of under 2 KiB so drawing never reads far
+//! memory. The colours are named roles ([`HudColours`]) chosen by the tools, so the core holds
+//! no palette indices of its own.
+//!
+//! The status bar fills rows [`STATUS_TOP`]..200, below the 3D view: level, score, health,
+//! keys held and, when switched on, frames per second. The game redraws it only when
+//! something on it changes; [`draw_fps`] redraws just the frame-rate panel.
+
+use crate::screen::{HEIGHT, Screen, WIDTH};
+
+/// The first character the font has: space.
+pub const FIRST_GLYPH: u8 = 32;
+/// How many glyphs the font has: ASCII 32..=127 (127 is a solid block, used as a cursor).
+pub const GLYPH_COUNT: usize = 96;
+/// Rows of a glyph.
+pub const GLYPH_HEIGHT: u16 = 8;
+/// Pixels a glyph may use, from the left: bits 7 down to 3 of each row byte.
+pub const GLYPH_WIDTH: u16 = 5;
+/// How far the pen moves after each character: the glyph and one blank column.
+pub const GLYPH_ADVANCE: u16 = GLYPH_WIDTH + 1;
+/// The bits of a glyph row byte that lie outside [`GLYPH_WIDTH`]; a pack's font leaves them 0.
+pub const GLYPH_UNUSED_BITS: u8 = 0xFF >> GLYPH_WIDTH;
+/// Side of an icon in pixels.
+pub const ICON_SIDE: u16 = 16;
+/// Bytes of one icon: row by row, one palette index a pixel.
+pub const ICON_BYTES: usize = (ICON_SIDE * ICON_SIDE) as usize;
+/// The palette index an icon uses for "no pixel".
+pub const ICON_TRANSPARENT: u8 = 255;
+/// The first row of the status bar.
+pub const STATUS_TOP: u16 = crate::render::VIEW_HEIGHT;
+
+/// The status bar's icons, in the order the pack stores them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Icon {
+    /// A first-aid kit, beside the health.
+    Health,
+    /// The gold key.
+    GoldKey,
+    /// The silver key.
+    SilverKey,
+    /// A treasure cup, beside the score.
+    Treasure,
+}
+
+impl Icon {
+    /// How many icons there are.
+    pub const COUNT: usize = 4;
+    /// Every icon, in pack order.
+    pub const ALL: [Icon; Icon::COUNT] =
+        [Icon::Health, Icon::GoldKey, Icon::SilverKey, Icon::Treasure];
+}
+
+/// The palette indices of every HUD element, as the tools chose them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct HudColours {
+    /// The status bar's background.
+    pub bar: u8,
+    /// The bar's lit edges (top and left of raised parts).
+    pub bar_light: u8,
+    /// The bar's shadowed edges.
+    pub bar_dark: u8,
+    /// The inside of a recessed panel of the bar.
+    pub panel: u8,
+    /// Values: numbers on the bar, the frame rate.
+    pub text: u8,
+    /// The shadow under text drawn over the view.
+    pub text_shadow: u8,
+    /// Small labels above the values ("LEVEL", "SCORE", ...).
+    pub label: u8,
+    /// The message line over the view.
+    pub message: u8,
+    /// The automap's background (cells not seen).
+    pub map_background: u8,
+    /// A seen open cell on the automap.
+    pub map_floor: u8,
+    /// A seen wall cell on the automap.
+    pub map_wall: u8,
+    /// A seen door on the automap.
+    pub map_door: u8,
+    /// The player's marker and facing line on the automap.
+    pub map_player: u8,
+}
+
+/// Bytes of [`HudColours`] in a pack: one a role, then zeros up to 16.
+pub const HUD_COLOUR_BYTES: usize = 16;
+/// How many colour roles [`HudColours`] has.
+const COLOUR_ROLES: usize = 13;
+
+impl HudColours {
+    /// The pack's bytes: the roles in field order, then zeros.
+    pub const fn to_bytes(&self) -> [u8; HUD_COLOUR_BYTES] {
+        [
+            self.bar,
+            self.bar_light,
+            self.bar_dark,
+            self.panel,
+            self.text,
+            self.text_shadow,
+            self.label,
+            self.message,
+            self.map_background,
+            self.map_floor,
+            self.map_wall,
+            self.map_door,
+            self.map_player,
+            0,
+            0,
+            0,
+        ]
+    }
+
+    /// The colours from a pack's bytes; `None` unless the reserved bytes are zero.
+    pub fn from_bytes(bytes: &[u8; HUD_COLOUR_BYTES]) -> Option<Self> {
+        if bytes[COLOUR_ROLES..].iter().any(|&byte| byte != 0) {
+            return None;
+        }
+        Some(Self {
+            bar: bytes[0],
+            bar_light: bytes[1],
+            bar_dark: bytes[2],
+            panel: bytes[3],
+            text: bytes[4],
+            text_shadow: bytes[5],
+            label: bytes[6],
+            message: bytes[7],
+            map_background: bytes[8],
+            map_floor: bytes[9],
+            map_wall: bytes[10],
+            map_door: bytes[11],
+            map_player: bytes[12],
+        })
+    }
+}
+
+/// The HUD's art in near memory (1808 bytes), filled by [`crate::pack::Pack::load_hud`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct HudArt {
+    /// The font: for each character from [`FIRST_GLYPH`], 8 rows top to bottom, bit 7 the
+    /// leftmost pixel.
+    pub font: [[u8; GLYPH_HEIGHT as usize]; GLYPH_COUNT],
+    /// The icons in [`Icon`] order, row by row; [`ICON_TRANSPARENT`] where nothing is drawn.
+    pub icons: [[u8; ICON_BYTES]; Icon::COUNT],
+    /// The colours of every HUD element.
+    pub colours: HudColours,
+}
+
+impl Default for HudArt {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl HudArt {
+    /// Blank art (no glyph pixels, transparent icons, every colour 0), to be loaded into.
+    pub const fn new() -> Self {
+        Self {
+            font: [[0; GLYPH_HEIGHT as usize]; GLYPH_COUNT],
+            icons: [[ICON_TRANSPARENT; ICON_BYTES]; Icon::COUNT],
+            colours: HudColours {
+                bar: 0,
+                bar_light: 0,
+                bar_dark: 0,
+                panel: 0,
+                text: 0,
+                text_shadow: 0,
+                label: 0,
+                message: 0,
+                map_background: 0,
+                map_floor: 0,
+                map_wall: 0,
+                map_door: 0,
+                map_player: 0,
+            },
+        }
+    }
+
+    /// The rows of the glyph for `character`; characters outside the font draw as `?`.
+    pub fn glyph(&self, character: u8) -> &[u8; GLYPH_HEIGHT as usize] {
+        let index = character.wrapping_sub(FIRST_GLYPH);
+        let index = if usize::from(index) < GLYPH_COUNT {
+            index
+        } else {
+            b'?' - FIRST_GLYPH
+        };
+        &self.font[usize::from(index)]
+    }
+}
+
+/// Sets one pixel if it lies inside the frame (HUD drawing clips, unlike the renderer).
+fn plot<S: Screen + ?Sized>(screen: &mut S, x: i32, y: i32, colour: u8) {
+    if (0..WIDTH as i32).contains(&x) && (0..HEIGHT as i32).contains(&y) {
+        screen.put_pixel(x as u16, y as u16, colour);
+    }
+}
+
+/// Fills the rectangle `x0..x1` by `y0..y1`, clipped to the frame.
+pub fn fill_rect<S: Screen + ?Sized>(
+    screen: &mut S,
+    x0: u16,
+    y0: u16,
+    x1: u16,
+    y1: u16,
+    colour: u8,
+) {
+    let (x1, y1) = (x1.min(WIDTH as u16), y1.min(HEIGHT as u16));
+    if y0 >= y1 {
+        return;
+    }
+    for x in x0..x1 {
+        screen.fill_column(x, y0, y1, colour);
+    }
+}
+
+/// Draws `text` with its top-left corner at (`x`, `y`), each font pixel `scale` x `scale`
+/// screen pixels, clipped to the frame. Returns the x just after the last character.
+pub fn draw_text<S: Screen + ?Sized>(
+    screen: &mut S,
+    art: &HudArt,
+    x: i32,
+    y: i32,
+    text: &[u8],
+    colour: u8,
+    scale: u16,
+) -> i32 {
+    let scale = i32::from(scale.max(1));
+    let mut pen = x;
+    for &character in text {
+        for (row, &bits) in art.glyph(character).iter().enumerate() {
+            for column in 0..GLYPH_WIDTH {
+                if bits & (0x80 >> column) == 0 {
+                    continue;
+                }
+                let left = pen + i32::from(column) * scale;
+                let top = y + row as i32 * scale;
+                for dy in 0..scale {
+                    for dx in 0..scale {
+                        plot(screen, left + dx, top + dy, colour);
+                    }
+                }
+            }
+        }
+        pen += i32::from(GLYPH_ADVANCE) * scale;
+    }
+    pen
+}
+
+/// Draws `text` with a one-pixel shadow below and to the right, so it reads over the view.
+pub fn draw_shadowed_text<S: Screen + ?Sized>(
+    screen: &mut S,
+    art: &HudArt,
+    x: i32,
+    y: i32,
+    text: &[u8],
+    colour: u8,
+) -> i32 {
+    draw_text(screen, art, x + 1, y + 1, text, art.colours.text_shadow, 1);
+    draw_text(screen, art, x, y, text, colour, 1)
+}
+
+/// The width in pixels of `text` drawn at `scale`, without the blank column after the last
+/// character.
+pub const fn text_width(text: &[u8], scale: u16) -> u16 {
+    if text.is_empty() {
+        return 0;
+    }
+    (text.len() as u16 * GLYPH_ADVANCE - 1) * scale
+}
+
+/// The row the message line is drawn on, near the top of the view.
+pub const MESSAGE_Y: u16 = 4;
+
+/// Draws a short message (such as `saved SHOT0001.BMP`) centred near the top of the view.
+pub fn draw_message<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, text: &[u8]) {
+    let width = i32::from(text_width(text, 1));
+    let x = (WIDTH as i32 - width) / 2;
+    draw_shadowed_text(
+        screen,
+        art,
+        x,
+        i32::from(MESSAGE_Y),
+        text,
+        art.colours.message,
+    );
+}
+
+/// Writes `value` in decimal into `buffer`, with leading zeros up to `min_digits` (at most
+/// 10), and returns the digits.
+pub fn decimal(value: u32, min_digits: usize, buffer: &mut [u8; 10]) -> &[u8] {
+    let mut start = buffer.len();
+    let mut rest = value;
+    loop {
+        start -= 1;
+        buffer[start] = b'0' + (rest % 10) as u8;
+        rest /= 10;
+        if rest == 0 {
+            break;
+        }
+    }
+    let first = start.min(buffer.len() - min_digits.min(buffer.len()));
+    buffer[first..start].fill(b'0');
+    &buffer[first..]
+}
+
+/// What the status bar shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Status {
+    /// The level number, 1-based.
+    pub level: u8,
+    /// The score from treasure, shown with six digits (at most [`MAX_SCORE`]).
+    pub score: u32,
+    /// Health in percent, 0..=100.
+    pub health: u8,
+    /// Whether the player holds the gold key.
+    pub gold_key: bool,
+    /// Whether the player holds the silver key.
+    pub silver_key: bool,
+    /// Frames per second, when the counter is switched on.
+    pub fps: Option<u16>,
+}
+
+/// The largest score the bar shows; higher scores show as this.
+pub const MAX_SCORE: u32 = 999_999;
+
+/// A recessed panel of the bar: `x0..x1`, rows [`PANEL_TOP`]..[`PANEL_BOTTOM`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Panel {
+    /// The first column.
+    pub x0: u16,
+    /// One past the last column.
+    pub x1: u16,
+}
+
+/// The first row of every panel.
+pub const PANEL_TOP: u16 = STATUS_TOP + 3;
+/// One past the last row of every panel.
+pub const PANEL_BOTTOM: u16 = HEIGHT as u16 - 3;
+/// The panel of the level number.
+pub const LEVEL_PANEL: Panel = Panel { x0: 3, x1: 47 };
+/// The panel of the score.
+pub const SCORE_PANEL: Panel = Panel { x0: 50, x1: 152 };
+/// The panel of the health.
+pub const HEALTH_PANEL: Panel = Panel { x0: 155, x1: 231 };
+/// The panel of the keys.
+pub const KEYS_PANEL: Panel = Panel { x0: 234, x1: 278 };
+/// The panel of the frame rate.
+pub const FPS_PANEL: Panel = Panel { x0: 281, x1: 317 };
+
+/// The row of a panel's label.
+const LABEL_Y: u16 = PANEL_TOP + 3;
+/// The top row of a panel's value and icons.
+const VALUE_Y: u16 = PANEL_TOP + 15;
+/// Space between a panel's edge and its contents.
+const PANEL_MARGIN: u16 = 4;
+
+/// Draws a panel's recessed box and its label; returns the x where contents start.
+fn draw_panel<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, panel: Panel, label: &[u8]) -> u16 {
+    let colours = &art.colours;
+    fill_rect(
+        screen,
+        panel.x0,
+        PANEL_TOP,
+        panel.x1,
+        PANEL_BOTTOM,
+        colours.panel,
+    );
+    // Recessed: shadow on the top and left edges, light on the bottom and right.
+    fill_rect(
+        screen,
+        panel.x0,
+        PANEL_TOP,
+        panel.x1,
+        PANEL_TOP + 1,
+        colours.bar_dark,
+    );
+    fill_rect(
+        screen,
+        panel.x0,
+        PANEL_TOP,
+        panel.x0 + 1,
+        PANEL_BOTTOM,
+        colours.bar_dark,
+    );
+    fill_rect(
+        screen,
+        panel.x0,
+        PANEL_BOTTOM - 1,
+        panel.x1,
+        PANEL_BOTTOM,
+        colours.bar_light,
+    );
+    fill_rect(
+        screen,
+        panel.x1 - 1,
+        PANEL_TOP,
+        panel.x1,
+        PANEL_BOTTOM,
+        colours.bar_light,
+    );
+    let left = panel.x0 + PANEL_MARGIN;
+    draw_text(
+        screen,
+        art,
+        i32::from(left),
+        i32::from(LABEL_Y),
+        label,
+        colours.label,
+        1,
+    );
+    left
+}
+
+/// Draws `icon` with its top-left corner at (`x`, `y`); transparent pixels are skipped.
+pub fn draw_icon<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, icon: Icon, x: u16, y: u16) {
+    let pixels = &art.icons[icon as usize];
+    for (i, &colour) in pixels.iter().enumerate() {
+        if colour != ICON_TRANSPARENT {
+            let (dx, dy) = (
+                (i % ICON_SIDE as usize) as i32,
+                (i / ICON_SIDE as usize) as i32,
+            );
+            plot(screen, i32::from(x) + dx, i32::from(y) + dy, colour);
+        }
+    }
+}
+
+/// Draws the whole status bar, rows [`STATUS_TOP`]..200, for `status`.
+pub fn draw_status_bar<S: Screen + ?Sized>(screen: &mut S, status: &Status, art: &HudArt) {
+    let colours = &art.colours;
+    let bottom = HEIGHT as u16;
+    fill_rect(screen, 0, STATUS_TOP, WIDTH as u16, bottom, colours.bar);
+    fill_rect(
+        screen,
+        0,
+        STATUS_TOP,
+        WIDTH as u16,
+        STATUS_TOP + 1,
+        colours.bar_light,
+    );
+    fill_rect(
+        screen,
+        0,
+        bottom - 1,
+        WIDTH as u16,
+        bottom,
+        colours.bar_dark,
+    );
+    let mut digits = [0u8; 10];
+    let value_y = i32::from(VALUE_Y);
+
+    let left = draw_panel(screen, art, LEVEL_PANEL, b"LEVEL");
+    let level = decimal(u32::from(status.level), 1, &mut digits);
+    draw_text(
+        screen,
+        art,
+        i32::from(left),
+        value_y,
+        level,
+        colours.text,
+        2,
+    );
+
+    let left = draw_panel(screen, art, SCORE_PANEL, b"SCORE");
+    draw_icon(screen, art, Icon::Treasure, left, VALUE_Y);
+    let score = decimal(status.score.min(MAX_SCORE), 6, &mut digits);
+    let score_x = i32::from(left + ICON_SIDE + 3);
+    draw_text(screen, art, score_x, value_y, score, colours.text, 2);
+
+    let left = draw_panel(screen, art, HEALTH_PANEL, b"HEALTH");
+    draw_icon(screen, art, Icon::Health, left, VALUE_Y);
+    let health = decimal(u32::from(status.health.min(100)), 1, &mut digits);
+    let health_x = i32::from(left + ICON_SIDE + 3);
+    let after = draw_text(screen, art, health_x, value_y, health, colours.text, 2);
+    draw_text(screen, art, after, value_y, b"%", colours.text, 2);
+
+    let left = draw_panel(screen, art, KEYS_PANEL, b"KEYS");
+    for (held, icon, x) in [
+        (status.gold_key, Icon::GoldKey, left),
+        (status.silver_key, Icon::SilverKey, left + ICON_SIDE + 3),
+    ] {
+        if held {
+            draw_icon(screen, art, icon, x, VALUE_Y);
+        } else {
+            // An empty slot: a dark square where the key would be.
+            fill_rect(
+                screen,
+                x + 2,
+                VALUE_Y + 2,
+                x + ICON_SIDE - 2,
+                VALUE_Y + ICON_SIDE - 2,
+                colours.bar_dark,
+            );
+        }
+    }
+
+    draw_fps(screen, status.fps, art);
+}
+
+/// Draws the frame-rate panel: the rate when the counter is on, an empty panel when off.
+/// Cheap enough to call every frame without redrawing the rest of the bar.
+pub fn draw_fps<S: Screen + ?Sized>(screen: &mut S, fps: Option<u16>, art: &HudArt) {
+    let left = draw_panel(screen, art, FPS_PANEL, b"FPS");
+    if let Some(fps) = fps {
+        let mut digits = [0u8; 10];
+        let text = decimal(u32::from(fps.min(999)), 1, &mut digits);
+        let y = i32::from(VALUE_Y + 4);
+        draw_text(screen, art, i32::from(left), y, text, art.colours.text, 1);
+    }
+}
+
+/// Measures frames per second over about one second of timer tics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameRate {
+    frames: u32,
+    tics: u32,
+    rate: Option<u16>,
+}
+
+impl FrameRate {
+    /// A counter that has seen no frames yet.
+    pub const fn new() -> Self {
+        Self {
+            frames: 0,
+            tics: 0,
+            rate: None,
+        }
+    }
+
+    /// Counts one frame that took `tics` timer tics of a clock running `tics_per_second`.
+    /// Once a second or more has passed, the rate is updated (rounded to the nearest whole
+    /// frame) and the count starts again. Returns whether the rate changed.
+    pub fn frame(&mut self, tics: u32, tics_per_second: u32) -> bool {
+        self.frames = self.frames.saturating_add(1);
+        self.tics = self.tics.saturating_add(tics);
+        if self.tics < tics_per_second {
+            return false;
+        }
+        let rate = (u64::from(self.frames) * u64::from(tics_per_second) + u64::from(self.tics) / 2)
+            / u64::from(self.tics);
+        let rate = Some(rate.min(u64::from(u16::MAX)) as u16);
+        self.frames = 0;
+        self.tics = 0;
+        let changed = rate != self.rate;
+        self.rate = rate;
+        changed
+    }
+
+    /// The last measured rate, or `None` before a full second has been seen.
+    pub const fn rate(&self) -> Option<u16> {
+        self.rate
+    }
+}

@@ -1,0 +1,183 @@
+//! Sound effects for the PC speaker: each effect a short sequence of notes, and the sequencer
+//! that plays one, driven by the timer's tics.
+//!
+//! The PC speaker plays one square wave at a time, so an effect is a list of [`Note`]s (a
+//! frequency, or a rest, held for some 70 Hz tics). The [`Sequencer`] is pure bookkeeping:
+//! the platform starts an effect, tells it each frame how many tics have passed, and
+//! programs the speaker whenever the tone it answers changes (see
+//! [`crate::hardware::speaker_divisor`]). A new effect cuts off the one playing.
+
+/// One note of an effect.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Note {
+    /// The frequency in Hz, or 0 for a rest (the speaker off).
+    pub hz: u16,
+    /// How long it lasts, in 70 Hz timer tics (at least 1).
+    pub tics: u8,
+}
+
+/// A note of `hz` Hz lasting `tics` tics.
+const fn note(hz: u16, tics: u8) -> Note {
+    Note { hz, tics }
+}
+
+/// The sound effects the game plays.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Effect {
+    /// A door starts to open or close: a low rumble falling in pitch.
+    Door,
+    /// Treasure, health or ammunition picked up: a quick rising chirp.
+    Pickup,
+    /// A key picked up: a bright two-tone chime.
+    Key,
+    /// A push-wall starts to slide: a grinding low buzz.
+    PushWall,
+    /// A locked door refuses: two short low blips.
+    Locked,
+    /// The level's exit switch is thrown: a rising fanfare.
+    Exit,
+}
+
+impl Effect {
+    /// How many effects there are.
+    pub const COUNT: usize = 6;
+    /// Every effect, in declaration order.
+    pub const ALL: [Effect; Effect::COUNT] = [
+        Effect::Door,
+        Effect::Pickup,
+        Effect::Key,
+        Effect::PushWall,
+        Effect::Locked,
+        Effect::Exit,
+    ];
+}
+
+const DOOR: [Note; 6] = [
+    note(220, 2),
+    note(196, 2),
+    note(175, 2),
+    note(156, 2),
+    note(139, 3),
+    note(123, 4),
+];
+const PICKUP: [Note; 4] = [note(880, 2), note(1175, 2), note(1568, 2), note(2093, 3)];
+const KEY: [Note; 3] = [note(1319, 4), note(0, 1), note(1976, 6)];
+const PUSH_WALL: [Note; 8] = [
+    note(98, 3),
+    note(87, 3),
+    note(98, 3),
+    note(87, 3),
+    note(98, 3),
+    note(87, 3),
+    note(82, 4),
+    note(73, 6),
+];
+const LOCKED: [Note; 3] = [note(147, 4), note(0, 3), note(147, 4)];
+const EXIT: [Note; 5] = [
+    note(523, 5),
+    note(659, 5),
+    note(784, 5),
+    note(0, 2),
+    note(1047, 12),
+];
+
+/// The notes of `effect`, in order.
+pub const fn notes(effect: Effect) -> &'static [Note] {
+    match effect {
+        Effect::Door => &DOOR,
+        Effect::Pickup => &PICKUP,
+        Effect::Key => &KEY,
+        Effect::PushWall => &PUSH_WALL,
+        Effect::Locked => &LOCKED,
+        Effect::Exit => &EXIT,
+    }
+}
+
+/// Plays one effect at a time, note by note, as tics pass.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sequencer {
+    playing: Option<Effect>,
+    note: u8,
+    tics_left: u8,
+}
+
+impl Sequencer {
+    /// A sequencer playing nothing.
+    pub const fn new() -> Self {
+        Self {
+            playing: None,
+            note: 0,
+            tics_left: 0,
+        }
+    }
+
+    /// Starts `effect` from its first note, cutting off whatever was playing.
+    pub fn start(&mut self, effect: Effect) {
+        self.playing = Some(effect);
+        self.note = 0;
+        self.tics_left = notes(effect)[0].tics;
+    }
+
+    /// Stops at once.
+    pub fn stop(&mut self) {
+        *self = Self::new();
+    }
+
+    /// The effect playing, if any.
+    pub const fn playing(&self) -> Option<Effect> {
+        self.playing
+    }
+
+    /// The frequency that should sound now, or `None` for silence (nothing playing, or a
+    /// rest).
+    pub fn tone(&self) -> Option<u16> {
+        let effect = self.playing?;
+        let hz = notes(effect)[usize::from(self.note)].hz;
+        (hz != 0).then_some(hz)
+    }
+
+    /// Lets `tics` timer tics pass, moving through as many notes as they cover, and returns
+    /// [`Sequencer::tone`] afterwards. An effect ends when its last note's time is up.
+    pub fn advance(&mut self, tics: u32) -> Option<u16> {
+        let mut tics = tics;
+        while let Some(effect) = self.playing {
+            if tics < u32::from(self.tics_left) {
+                self.tics_left -= tics as u8;
+                break;
+            }
+            tics -= u32::from(self.tics_left);
+            let sequence = notes(effect);
+            let next = usize::from(self.note) + 1;
+            if next >= sequence.len() {
+                self.stop();
+            } else {
+                self.note = next as u8;
+                self.tics_left = sequence[next].tics;
+            }
+        }
+        self.tone()
+    }
+
+    /// The whole state in one word, so the platform can keep it in a single atomic static:
+    /// bits 0..8 the effect (0xFF for none), 8..16 the note, 16..24 the tics left.
+    pub fn to_word(self) -> u32 {
+        let effect = self.playing.map_or(0xFF, |effect| effect as u32);
+        effect | u32::from(self.note) << 8 | u32::from(self.tics_left) << 16
+    }
+
+    /// The state [`Sequencer::to_word`] made; anything malformed reads as silence.
+    pub fn from_word(word: u32) -> Self {
+        let Some(&effect) = Effect::ALL.get((word & 0xFF) as usize) else {
+            return Self::new();
+        };
+        let note = (word >> 8) as u8;
+        if usize::from(note) >= notes(effect).len() {
+            return Self::new();
+        }
+        Self {
+            playing: Some(effect),
+            note,
+            tics_left: (word >> 16) as u8,
+        }
+    }
+}
