@@ -79,13 +79,22 @@ impl Importer {
         name: &str,
         kind: ArtKind,
     ) -> Result<Texels, String> {
+        let side = TEXTURE_SIDE as u32;
+        let wrong_size = |(width, height): (u32, u32)| {
+            format!(
+                "{name}: a {} must be {side}x{side} pixels, this one is {width}x{height}",
+                kind.noun()
+            )
+        };
+        // The header's size is checked before decoding, so an image too large to decode is
+        // still refused for its size.
+        if let Some(size) = header_size(bytes).filter(|&size| size != (side, side)) {
+            return Err(wrong_size(size));
+        }
         let (width, height, pixels) =
             decode_rgba(bytes).map_err(|error| format!("{name}: not a PNG file ({error})"))?;
-        if (width, height) != (TEXTURE_SIDE as u32, TEXTURE_SIDE as u32) {
-            return Err(format!(
-                "{name}: a {} must be {TEXTURE_SIDE}x{TEXTURE_SIDE} pixels, this one is {width}x{height}",
-                kind.noun()
-            ));
+        if (width, height) != (side, side) {
+            return Err(wrong_size((width, height)));
         }
         let mut texels = [0u8; TEXELS];
         for (i, &[r, g, b, alpha]) in pixels.iter().enumerate() {
@@ -102,11 +111,30 @@ impl Importer {
     }
 }
 
-/// Decodes any PNG into its size and RGBA pixels, row by row.
+/// The most pixels [`decode_rgba`] decodes: far more than any art (64x64), and few enough
+/// that a header claiming a huge image cannot make the tools allocate gigabytes (a fuzzing
+/// find: a 64x553648128 header asked for 132 GiB).
+pub const MAX_DECODED_PIXELS: u64 = 1 << 20;
+
+/// The width and height in a PNG's header, read without decoding the pixels.
+fn header_size(bytes: &[u8]) -> Option<(u32, u32)> {
+    let reader = png::Decoder::new(Cursor::new(bytes)).read_info().ok()?;
+    let info = reader.info();
+    Some((info.width, info.height))
+}
+
+/// Decodes any PNG of at most [`MAX_DECODED_PIXELS`] into its size and RGBA pixels, row by
+/// row.
 pub fn decode_rgba(bytes: &[u8]) -> Result<(u32, u32, Vec<[u8; 4]>), String> {
     let mut decoder = png::Decoder::new(Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
     let mut reader = decoder.read_info().map_err(|error| error.to_string())?;
+    let (width, height) = (reader.info().width, reader.info().height);
+    if u64::from(width) * u64::from(height) > MAX_DECODED_PIXELS {
+        return Err(format!(
+            "the image is {width}x{height} pixels, more than the {MAX_DECODED_PIXELS} this reads"
+        ));
+    }
     let size = reader
         .output_buffer_size()
         .ok_or("the image is too large")?;

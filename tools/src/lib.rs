@@ -10,6 +10,7 @@ pub mod dosbox;
 pub mod dosbox_x;
 pub mod exe;
 pub mod import;
+pub mod input_checks;
 pub mod mz;
 pub mod packer;
 pub mod palette;
