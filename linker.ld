@@ -1,22 +1,24 @@
-/* The near segment of MAGICRAY.EXE: one 64 KiB segment that CS, DS, ES and SS all point at.
+/* MAGICRAY.EXE's two near segments: code (CS) and data (DS = ES = SS).
  *
- * Offsets start at 0 (an .EXE has no PSP inside its segment). The tools wrap this image in an
- * MZ header; the packed far data is placed in front of it in the load module, so it never
- * competes with the near segment for its 64 KiB. See README.md, "Memory map".
+ * Both start at offset 0, so each may be up to 64 KiB: the code segment holds .text; the
+ * data segment holds .rodata, .data, .bss and the stack. Their address ranges overlap on
+ * purpose (the build passes --no-check-sections); code is only ever reached through CS and
+ * data only through DS, ES or SS. The tools wrap both in an MZ header, the packed far data
+ * in front of them (see README.md, "Memory map").
  */
 ENTRY(_start)
 
-STACK_SIZE = 0x5000;   /* 20 KiB: checked by the stack canary and the deepest-use report */
+STACK_SIZE = 0x8000;   /* 32 KiB: checked by the stack canary and the deepest-use report */
 
 SECTIONS
 {
-    . = 0;
-    .text : {
+    .text 0 : {
         KEEP(*(.text.start))
         *(.text .text.*)
     }
     __text_end = .;
-    .rodata : ALIGN(4) { *(.rodata .rodata.*) }
+
+    .rodata 0 : ALIGN(16) { *(.rodata .rodata.*) }
     .data : ALIGN(4) { *(.data .data.*) }
     . = ALIGN(16);
     __image_end = .;
@@ -34,4 +36,4 @@ SECTIONS
     /DISCARD/ : { *(.eh_frame*) *(.comment) *(.note*) }
 }
 
-/* The 64 KiB limit is checked by `tools exe`, which names every size when it is exceeded. */
+/* The 64 KiB limits are checked by `tools exe`, which names every size when one is exceeded. */

@@ -17,11 +17,17 @@ fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
         exe.len() > 65536,
         "the packed data makes the file larger than a segment"
     );
-    assert_eq!(
-        header.cs, header.ss,
-        "one near segment for code, data and stack"
+    assert!(
+        header.ss > header.cs,
+        "the data segment follows the code segment"
     );
-    assert!(u32::from(header.sp) == built().sizes.near_total);
+    let code_paragraphs = u32::from(header.ss - header.cs);
+    assert_eq!(code_paragraphs, built().sizes.code.div_ceil(16));
+    assert_eq!(
+        u32::from(header.sp),
+        built().sizes.data_total,
+        "SP at the top of the stack"
+    );
 }
 
 #[test]
@@ -54,8 +60,19 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
     assert_eq!(report.number("near_data"), u64::from(sizes.data));
     assert_eq!(report.number("near_bss"), u64::from(sizes.bss));
     assert_eq!(report.number("near_stack"), u64::from(sizes.stack));
-    assert_eq!(report.number("near_total"), u64::from(sizes.near_total));
-    assert!(report.number("near_total") < 65536);
+    assert_eq!(
+        report.number("near_data_total"),
+        u64::from(sizes.data_total)
+    );
+    assert!(report.number("near_data_total") < 65536);
+    assert!(report.number("near_code") <= 65536);
+    let code = u32::from_str_radix(report.get("code_segment"), 16).unwrap();
+    let data = u32::from_str_radix(report.get("data_segment"), 16).unwrap();
+    assert_eq!(
+        data - code,
+        sizes.code.div_ceil(16),
+        "DS right after the code in memory"
+    );
     assert_eq!(report.get("near_fits"), "yes");
 
     // The stack: its canary survived the self-test (which renders every scene), and the

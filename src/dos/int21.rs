@@ -58,6 +58,16 @@ pub fn create(name: &[u8]) -> Result<u16, DosError> {
     unsafe { call(0x3C00, 0, 0, near_offset(name.as_ptr())) }
 }
 
+/// Opens the existing file named by the NUL-terminated `name` for reading (AH=3Dh, AL=0)
+/// and returns its handle; error 2 means there is no such file.
+pub fn open_read(name: &[u8]) -> Result<u16, DosError> {
+    if name.last() != Some(&0) {
+        return Err(DosError(2));
+    }
+    // SAFETY: AH=3Dh reads the ASCIIZ name at DS:DX, which ends in NUL inside `name`.
+    unsafe { call(0x3D00, 0, 0, near_offset(name.as_ptr())) }
+}
+
 /// Closes a file handle.
 pub fn close(handle: u16) -> Result<(), DosError> {
     // SAFETY: AH=3Eh takes only the handle in BX.
@@ -144,16 +154,25 @@ pub fn terminate(code: u8) -> ! {
     unsafe { asm!("int 0x21", in("ax") 0x4C00u16 | u16::from(code), options(noreturn)) }
 }
 
-/// Sets an interrupt vector to `offset` in the near segment (AH=25h, DS:DX).
+/// Sets an interrupt vector to `offset` in the code segment (AH=25h with DS = CS).
 ///
 /// # Safety
-/// `offset` must be the entry of an interrupt handler in the near segment that keeps every
+/// `offset` must be the entry of an interrupt handler in the code segment that keeps every
 /// register and ends with IRET (or chains to the old handler); the caller must put the old
 /// vector back before the program ends.
-pub unsafe fn set_vector_near(number: u8, offset: u16) {
-    // SAFETY: AH=25h with DS = the near segment; the caller vouches for the handler.
+pub unsafe fn set_vector_in_code(number: u8, offset: u16) {
+    // SAFETY: DS is pointed at the code segment only for the call and restored before the
+    // block ends; the caller vouches for the handler.
     unsafe {
-        asm!("int 0x21", in("ax") 0x2500u16 | u16::from(number), in("dx") offset);
+        asm!(
+            "push ds",
+            "push cs",
+            "pop ds",
+            "int 0x21",
+            "pop ds",
+            in("ax") 0x2500u16 | u16::from(number),
+            in("dx") offset,
+        );
     }
 }
 

@@ -1,8 +1,9 @@
 //! The keyboard: an INT 9 handler that only reads port 0x60, records the byte, acknowledges.
 //!
 //! The handler is a few lines of assembly: it must not run Rust code, because it interrupts
-//! DOS and the BIOS on their own stacks and data segments. It writes each byte into a ring in
-//! the near segment (through a CS override, so it needs no DS) and sends the end-of-interrupt.
+//! DOS and the BIOS on their own stacks and data segments. It loads DS with the program's data
+//! segment (kept in the code segment by start-up), writes each byte into a ring there, and
+//! sends the end-of-interrupt.
 //! The play loop drains the ring between frames and decodes it (0xE0 prefixes, releases) in
 //! the core, into the table of keys held. The BIOS never sees the keys, so its buffer never
 //! fills up and beeps.
@@ -36,14 +37,17 @@ global_asm!(
     ".section .text.keyboard_isr, \"ax\"",
     ".globl keyboard_isr",
     "keyboard_isr:",
+    "pushw %ds",
     "pushw %ax",
     "pushw %bx",
+    "movw %cs:isr_data_segment, %ax",
+    "movw %ax, %ds",
     "inb $0x60, %al",
-    "movzbw %cs:KEY_RING_HEAD, %bx",
-    "movb %al, %cs:KEY_RING(%bx)",
+    "movzbw KEY_RING_HEAD, %bx",
+    "movb %al, KEY_RING(%bx)",
     "incb %bl",
     "andb ${mask}, %bl",
-    "movb %bl, %cs:KEY_RING_HEAD",
+    "movb %bl, KEY_RING_HEAD",
     "inb $0x61, %al",
     "orb $0x80, %al",
     "outb %al, $0x61",
@@ -53,6 +57,7 @@ global_asm!(
     "outb %al, $0x20",
     "popw %bx",
     "popw %ax",
+    "popw %ds",
     "iret",
     mask = const RING_LEN - 1,
     options(att_syntax),
@@ -72,8 +77,10 @@ pub fn hook() {
     OLD_OFFSET.store(offset, Ordering::Relaxed);
     HOOKED.store(true, Ordering::Relaxed);
     // SAFETY: `keyboard_isr` keeps every register it uses, ends with IRET and lives in the
-    // near segment; `unhook` (called on every way out) puts the old vector back.
-    unsafe { int21::set_vector_near(KEYBOARD_VECTOR, keyboard_isr as *const () as usize as u16) };
+    // code segment; `unhook` (called on every way out) puts the old vector back.
+    unsafe {
+        int21::set_vector_in_code(KEYBOARD_VECTOR, keyboard_isr as *const () as usize as u16)
+    };
 }
 
 /// Puts the old handler back, if the program installed its own.

@@ -22,7 +22,7 @@ use super::vga::{self, BackBuffer};
 use super::{bios, int21, stack};
 
 /// The report's capacity: far more than the lines it has.
-const REPORT_BYTES: usize = 2048;
+const REPORT_BYTES: usize = 4096;
 /// The interrupt vectors the program hooks: the timer (IRQ 0) and the keyboard (IRQ 1).
 pub const HOOKED_VECTORS: [u8; 2] = [0x08, 0x09];
 
@@ -54,16 +54,17 @@ pub fn run(startup: &Startup) -> ! {
     let _ = writeln!(report, "vga={}", if vga { "present" } else { "missing" });
 
     let near = NearLayout::current();
-    let near_fits = near.total < 0x10000;
+    let near_fits = near.code <= 0x10000 && near.total < 0x10000;
     pass &= near_fits;
     let _ = writeln!(report, "near_code={}", near.code);
     let _ = writeln!(report, "near_data={}", near.data);
     let _ = writeln!(report, "near_bss={}", near.bss);
     let _ = writeln!(report, "near_stack={}", near.stack);
-    let _ = writeln!(report, "near_total={}", near.total);
+    let _ = writeln!(report, "near_data_total={}", near.total);
     let _ = writeln!(report, "near_fits={}", if near_fits { "yes" } else { "no" });
     let _ = writeln!(report, "psp_segment={:04X}", startup.psp);
-    let _ = writeln!(report, "near_segment={:04X}", startup.near);
+    let _ = writeln!(report, "code_segment={:04X}", startup.code);
+    let _ = writeln!(report, "data_segment={:04X}", startup.data);
 
     let far_len = startup.far_data.len();
     let _ = writeln!(report, "far_block={far_len}");

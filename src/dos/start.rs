@@ -1,17 +1,17 @@
-//! Start-up: the entry point, the near segment's layout, the PSP and the memory block.
+//! Start-up: the entry point, the near segments' layout, the PSP and the memory block.
 //!
-//! The MZ header (written by `tools exe`) starts the program with CS = SS = the near
-//! segment, SP at the top of the stack, and DS = ES = the PSP. The load module holds the
-//! packed far data first and the near image after it:
+//! The MZ header (written by `tools exe`) starts the program with CS = the code segment,
+//! SS = the data segment, SP at the top of the stack, and DS = ES = the PSP. The load module
+//! holds the packed far data first, then the two near segments, each up to 64 KiB:
 //!
 //! ```text
-//! PSP (256 bytes) | far data (the pack) | near segment: code, rodata, data | bss | stack
-//! ^psp            ^psp + 0x10           ^CS = DS = ES = SS
+//! PSP (256 bytes) | far data (the pack) | code segment | data segment: rodata, data | bss | stack
+//! ^psp            ^psp + 0x10           ^CS            ^DS = ES = SS
 //! ```
 //!
-//! `_start` points DS, ES and SS at the near segment, clears the high half of ESP, fills
-//! the stack with the canary byte (see [`super::stack`]), zeroes the bss and calls
-//! [`dos_main`] with the PSP segment.
+//! `_start` points DS and ES at the data segment, keeps it in the code segment for the
+//! interrupt handlers, clears the high half of ESP, fills the stack with the canary byte (see
+//! [`super::stack`]), zeroes the bss and calls [`dos_main`] with the PSP segment.
 
 use core::arch::{asm, global_asm};
 
@@ -23,10 +23,11 @@ global_asm!(
     ".section .text.start, \"ax\"",
     ".globl _start",
     "_start:",
-    "movw %cs, %ax",
+    "movw %ss, %ax",
     "movw %ds, %bx",
     "movw %ax, %ds",
     "movw %ax, %es",
+    "movw %ax, %cs:isr_data_segment",
     "cli",
     "movw %ax, %ss",
     "movl $__stack_top, %esp",
@@ -48,6 +49,11 @@ global_asm!(
     "2:",
     "hlt",
     "jmp 2b",
+    // The data segment, kept in the code segment for the interrupt handlers: they interrupt
+    // code whose DS is anybody's, and reach their own data by loading DS from here.
+    ".globl isr_data_segment",
+    "isr_data_segment:",
+    ".word 0",
     main = sym dos_main,
     canary = const stack::CANARY_BYTE,
     options(att_syntax),
@@ -62,12 +68,12 @@ unsafe extern "C" {
     static __stack_top: u8;
 }
 
-/// The sizes of the near segment's parts, from the linker script's symbols.
+/// The sizes of the near segments' parts, from the linker script's symbols.
 #[derive(Clone, Copy, Debug)]
 pub struct NearLayout {
-    /// Bytes of code.
+    /// Bytes of code: the code segment.
     pub code: u32,
-    /// Bytes of read-only and initialised data.
+    /// Bytes of read-only and initialised data, at the start of the data segment.
     pub data: u32,
     /// Bytes of zeroed data.
     pub bss: u32,
@@ -75,7 +81,7 @@ pub struct NearLayout {
     pub stack: u32,
     /// Offset of the stack's lowest byte.
     pub stack_bottom: u32,
-    /// Offset just past the stack: the whole near segment's size.
+    /// Offset just past the stack: the whole data segment's size.
     pub total: u32,
 }
 
@@ -90,7 +96,7 @@ impl NearLayout {
         let stack_top = (&raw const __stack_top) as u32;
         Self {
             code: text_end,
-            data: image_end - text_end,
+            data: image_end,
             bss: bss_end - bss_start,
             stack: stack_top - stack_bottom,
             stack_bottom,
@@ -104,35 +110,48 @@ impl NearLayout {
 pub struct Startup {
     /// The PSP's segment.
     pub psp: u16,
-    /// The near segment (CS = DS = ES = SS).
-    pub near: u16,
-    /// The far data packed into the load module: from PSP + 0x10 up to the near segment.
+    /// The code segment (CS).
+    pub code: u16,
+    /// The data segment (DS = ES = SS).
+    pub data: u16,
+    /// The far data packed into the load module: from PSP + 0x10 up to the code segment.
     pub far_data: FarBlock,
 }
 
-fn code_segment() -> u16 {
-    let cs: u16;
-    // SAFETY: reading CS has no effect.
-    unsafe { asm!("mov {0:x}, cs", out(reg) cs, options(nomem, nostack, preserves_flags)) };
-    cs
+/// The code and data segments: CS and DS.
+fn segments() -> (u16, u16) {
+    let (cs, ds): (u16, u16);
+    // SAFETY: reading CS and DS has no effect.
+    unsafe {
+        asm!(
+            "mov {cs:x}, cs",
+            "mov {ds:x}, ds",
+            cs = out(reg) cs,
+            ds = out(reg) ds,
+            options(nomem, nostack, preserves_flags),
+        );
+    }
+    (cs, ds)
 }
 
 /// The Rust entry point, called by `_start` with the PSP's segment.
 extern "C" fn dos_main(psp: u32) -> ! {
     let psp = psp as u16;
-    let near = code_segment();
+    let (code, data) = segments();
     let layout = NearLayout::current();
-    let near_paragraphs = layout.total.div_ceil(16) as u16;
-    // SAFETY: the program's block starts at the PSP and the near segment, bss and stack are
-    // its last part; shrinking it to end right after the stack frees only memory we never use.
-    let shrunk = unsafe { int21::resize_block(psp, near + near_paragraphs - psp) };
+    let data_paragraphs = layout.total.div_ceil(16) as u16;
+    // SAFETY: the program's block starts at the PSP and the data segment, with its bss and
+    // stack, is its last part; shrinking it to end right after the stack frees only memory
+    // the program never uses.
+    let shrunk = unsafe { int21::resize_block(psp, data + data_paragraphs - psp) };
     let far_start = psp + 0x10;
     // SAFETY: DOS loaded the whole load module from PSP + 0x10 on; the far data is the part
-    // of it below the near segment.
-    let far_data = unsafe { FarBlock::new(far_start, u32::from(near - far_start) * 16) };
+    // of it below the code segment.
+    let far_data = unsafe { FarBlock::new(far_start, u32::from(code - far_start) * 16) };
     let startup = Startup {
         psp,
-        near,
+        code,
+        data,
         far_data,
     };
     app::run(&startup, shrunk.is_ok())

@@ -6,7 +6,7 @@
 //! the old handler (which counts the time of day and sends the end of interrupt itself).
 //! Otherwise it sends the end of interrupt. On exit the PIT gets its BIOS rate back.
 
-use core::arch::global_asm;
+use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 
 use magic_rays::game::TICS_PER_SECOND;
@@ -32,9 +32,9 @@ static TIMER_TICS: AtomicU32 = AtomicU32::new(0);
 /// PIT counts since the last BIOS tick, modulo 65536.
 #[unsafe(no_mangle)]
 static TIMER_BIOS_ACCUMULATOR: AtomicU16 = AtomicU16::new(0);
-/// The old handler, as offset then segment (the layout of a far jump's operand).
-#[unsafe(no_mangle)]
-static TIMER_OLD_VECTOR: [AtomicU16; 2] = [const { AtomicU16::new(0) }; 2];
+/// The old handler, as the program read it (segment, offset), to put back on exit.
+static OLD_SEGMENT: AtomicU16 = AtomicU16::new(0);
+static OLD_OFFSET: AtomicU16 = AtomicU16::new(0);
 
 static HOOKED: AtomicBool = AtomicBool::new(false);
 
@@ -42,16 +42,27 @@ global_asm!(
     ".section .text.timer_isr, \"ax\"",
     ".globl timer_isr",
     "timer_isr:",
-    "addl $1, %cs:TIMER_TICS",
-    "addw ${divisor}, %cs:TIMER_BIOS_ACCUMULATOR",
-    "jc 2f",
+    "pushw %ds",
     "pushw %ax",
+    "movw %cs:isr_data_segment, %ax",
+    "movw %ax, %ds",
+    "addl $1, TIMER_TICS",
+    "addw ${divisor}, TIMER_BIOS_ACCUMULATOR",
+    "jc 2f",
     "movb $0x20, %al",
     "outb %al, $0x20",
     "popw %ax",
+    "popw %ds",
     "iret",
     "2:",
-    "ljmpw *%cs:TIMER_OLD_VECTOR",
+    "popw %ax",
+    "popw %ds",
+    "ljmpw *%cs:timer_chain_vector",
+    // The old handler as a far jump's operand (offset, segment), in the code segment because
+    // the jump happens after DS has been given back.
+    ".globl timer_chain_vector",
+    "timer_chain_vector:",
+    ".word 0, 0",
     divisor = const TIC_DIVISOR,
     options(att_syntax),
 );
@@ -76,12 +87,23 @@ pub fn hook() {
         return;
     }
     let (segment, offset) = int21::vector(TIMER_VECTOR);
-    TIMER_OLD_VECTOR[0].store(offset, Ordering::Relaxed);
-    TIMER_OLD_VECTOR[1].store(segment, Ordering::Relaxed);
+    OLD_SEGMENT.store(segment, Ordering::Relaxed);
+    OLD_OFFSET.store(offset, Ordering::Relaxed);
+    // SAFETY: the two words at `timer_chain_vector` in the code segment belong to the handler,
+    // which is not installed yet, so nothing reads them while they are written.
+    unsafe {
+        asm!(
+            "mov word ptr cs:[timer_chain_vector], {offset:x}",
+            "mov word ptr cs:[timer_chain_vector + 2], {segment:x}",
+            offset = in(reg) offset,
+            segment = in(reg) segment,
+            options(nostack, preserves_flags),
+        );
+    }
     HOOKED.store(true, Ordering::Relaxed);
     // SAFETY: `timer_isr` keeps every register, ends with IRET or chains to the old handler
-    // (which ends with IRET), and lives in the near segment; `unhook` restores the vector.
-    unsafe { int21::set_vector_near(TIMER_VECTOR, timer_isr as *const () as usize as u16) };
+    // (which ends with IRET), and lives in the code segment; `unhook` restores the vector.
+    unsafe { int21::set_vector_in_code(TIMER_VECTOR, timer_isr as *const () as usize as u16) };
     program_pit(TIC_DIVISOR);
 }
 
@@ -93,8 +115,8 @@ pub fn unhook() {
         unsafe {
             int21::set_vector_far(
                 TIMER_VECTOR,
-                TIMER_OLD_VECTOR[1].load(Ordering::Relaxed),
-                TIMER_OLD_VECTOR[0].load(Ordering::Relaxed),
+                OLD_SEGMENT.load(Ordering::Relaxed),
+                OLD_OFFSET.load(Ordering::Relaxed),
             );
         }
         HOOKED.store(false, Ordering::Relaxed);

@@ -4,9 +4,9 @@
 //! 1. compile the DOS program for `i386-dos.json` with `-Zbuild-std` (core and
 //!    compiler_builtins built from the nightly's `rust-src`, which is added when missing);
 //! 2. build the pack from `tools/assets/` ([`crate::packer::default_pack_bytes`]);
-//! 3. take the near image (code, rodata, data) out of the linked ELF file, and wrap far data
-//!    and near image in an MZ header ([`crate::mz`]), checking that the near segment fits
-//!    in 64 KiB.
+//! 3. take the code segment (.text) and the data segment (.rodata, .data) out of the linked
+//!    ELF file, and wrap far data and both segments in an MZ header ([`crate::mz`]), checking
+//!    that each segment fits in 64 KiB.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -35,32 +35,54 @@ pub fn exe_path() -> PathBuf {
 /// The sizes of the parts of the .EXE, in bytes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SizeReport {
-    /// Code.
+    /// The code segment: all the code.
     pub code: u32,
-    /// Read-only and initialised data.
+    /// Read-only and initialised data, at the start of the data segment.
     pub data: u32,
     /// Zeroed data.
     pub bss: u32,
     /// Stack.
     pub stack: u32,
-    /// The whole near segment: code, data, bss and stack.
-    pub near_total: u32,
+    /// The whole data segment: data, bss and stack.
+    pub data_total: u32,
     /// The far data (the pack).
     pub far: u32,
     /// The whole file.
     pub file: u32,
 }
 
+/// "N free" or "N too many" for a segment of `used` bytes.
+fn room(used: u32) -> String {
+    match NEAR_LIMIT.checked_sub(used) {
+        Some(free) => format!("{free} free"),
+        None => format!("{} too many", used - NEAR_LIMIT),
+    }
+}
+
+impl SizeReport {
+    /// Whether both near segments fit their 64 KiB (the stack top must leave SP room below
+    /// 0x10000).
+    pub const fn fits(&self) -> bool {
+        self.code <= NEAR_LIMIT && self.data_total <= NEAR_LIMIT - 16
+    }
+}
+
 impl fmt::Display for SizeReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let room = match NEAR_LIMIT.checked_sub(self.near_total) {
-            Some(free) => format!("{free} free"),
-            None => format!("{} too many", self.near_total - NEAR_LIMIT),
-        };
         writeln!(
             f,
-            "near segment: code {} + data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({room})",
-            self.code, self.data, self.bss, self.stack, self.near_total
+            "code segment: code {} of {NEAR_LIMIT} bytes ({})",
+            self.code,
+            room(self.code)
+        )?;
+        writeln!(
+            f,
+            "data segment: data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({})",
+            self.data,
+            self.bss,
+            self.stack,
+            self.data_total,
+            room(self.data_total)
         )?;
         write!(f, "far data: {} bytes; file: {} bytes", self.far, self.file)
     }
@@ -172,52 +194,54 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
     let entry = symbol("_start")?;
     let text_end = symbol("__text_end")?;
     let image_end = symbol("__image_end")?;
-    let bss = symbol("__bss_end")? - symbol("__bss_start")?;
     let stack_bottom = symbol("__stack_bottom")?;
     let stack_top = symbol("__stack_top")?;
     let sizes_without_far = SizeReport {
         code: text_end,
-        data: image_end - text_end,
-        bss,
+        data: image_end,
+        bss: symbol("__bss_end")? - symbol("__bss_start")?,
         stack: stack_top - stack_bottom,
-        near_total: stack_top,
+        data_total: stack_top,
         far: 0,
         file: 0,
     };
-    if stack_top > NEAR_LIMIT - 16 {
+    if !sizes_without_far.fits() {
         return Err(format!(
-            "the near segment does not fit in 64 KiB:\n{sizes_without_far}"
+            "a near segment does not fit in 64 KiB:\n{sizes_without_far}"
         ));
     }
-    let mut near_image = vec![0u8; image_end as usize];
+    let mut code = vec![0u8; text_end as usize];
+    let mut data = vec![0u8; image_end as usize];
     for section in file.sections() {
-        let loaded = matches!(
-            section.kind(),
-            SectionKind::Text
-                | SectionKind::ReadOnlyData
-                | SectionKind::Data
-                | SectionKind::ReadOnlyString
-        );
-        if !loaded || section.size() == 0 {
-            continue;
-        }
-        let start = section.address() as usize;
-        let data = section
+        let image = match section.kind() {
+            SectionKind::Text => &mut code,
+            SectionKind::ReadOnlyData | SectionKind::Data | SectionKind::ReadOnlyString => {
+                &mut data
+            }
+            _ => continue,
+        };
+        let bytes = section
             .data()
             .map_err(|e| format!("cannot read section {:?}: {e}", section.name()))?;
-        let end = start + data.len();
-        if end > near_image.len() {
+        let start = section.address() as usize;
+        let end = start + bytes.len();
+        let Some(target) = image.get_mut(start..end) else {
             return Err(format!(
-                "section {} ends at {end:#x}, past the image end {image_end:#x}",
+                "section {} ({start:#x}..{end:#x}) lies outside its segment",
                 section.name().unwrap_or("?")
             ));
-        }
-        near_image[start..end].copy_from_slice(data);
+        };
+        target.copy_from_slice(bytes);
     }
-    let bytes = mz::build(pack, &near_image, entry as u16, stack_top as u16, stack_top);
-    let far_len = pack.len().div_ceil(16) * 16;
-    let code_start = mz::HEADER_LEN + far_len + entry as usize;
-    let code_end = mz::HEADER_LEN + far_len + text_end as usize;
+    let segments = mz::Segments {
+        code: &code,
+        data: &data,
+        entry: entry as u16,
+        stack_top: stack_top as u16,
+        data_total: stack_top,
+    };
+    let bytes = mz::build(pack, &segments);
+    let code_start = mz::HEADER_LEN + pack.len().div_ceil(16) * 16;
     Ok(BuiltExe {
         sizes: SizeReport {
             far: pack.len() as u32,
@@ -226,7 +250,7 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
         },
         bytes,
         pack: pack.to_vec(),
-        code_range: (code_start, code_end),
+        code_range: (code_start + entry as usize, code_start + text_end as usize),
     })
 }
 

@@ -1,9 +1,10 @@
 //! The MZ executable format: the header DOS reads to load and start MAGICRAY.EXE.
 //!
-//! The game needs no relocations: the near code finds its far data from the PSP's segment,
-//! so the header is the 28 fixed bytes padded to two paragraphs. The load module is the far
-//! data (paragraph-aligned) followed by the near image; CS and SS point at the near image,
-//! and `min_alloc` adds room for the bss and the stack after it.
+//! The game needs no relocations: the code finds its far data from the PSP's segment and its
+//! data segment from SS, so the header is the 28 fixed bytes padded to two paragraphs. The
+//! load module is the far data, then the code segment's image, then the data segment's image
+//! (each paragraph-aligned). CS points at the code, SS at the data, and `min_alloc` adds room
+//! for the bss and the stack after the data.
 
 /// Bytes of the header this tool writes: two paragraphs.
 pub const HEADER_LEN: usize = 32;
@@ -110,39 +111,52 @@ impl MzHeader {
     }
 }
 
-/// Builds the whole .EXE from the far data and the near image.
-///
-/// `near_image` starts at offset 0 of the near segment; `entry` is the offset of `_start`,
-/// `stack_top` the initial SP, and `near_total` the whole near segment's size (image, bss,
-/// stack), from which `min_alloc` follows.
-pub fn build(
-    far_data: &[u8],
-    near_image: &[u8],
-    entry: u16,
-    stack_top: u16,
-    near_total: u32,
-) -> Vec<u8> {
-    let far_len = far_data.len().div_ceil(16) * 16;
-    let near_image_len = near_image.len().div_ceil(16) * 16;
-    let file_len = HEADER_LEN + far_len + near_image_len;
-    let near_paragraph = (far_len / 16) as u16;
-    let beyond_image = near_total.saturating_sub(near_image_len as u32);
+/// The two near segments of a program, as linked.
+#[derive(Clone, Copy, Debug)]
+pub struct Segments<'a> {
+    /// The code segment's bytes, from offset 0.
+    pub code: &'a [u8],
+    /// The data segment's initialised bytes (rodata, data), from offset 0.
+    pub data: &'a [u8],
+    /// The offset of the entry point in the code segment.
+    pub entry: u16,
+    /// The initial stack pointer in the data segment: the top of the stack.
+    pub stack_top: u16,
+    /// The data segment's whole size: data, bss and stack.
+    pub data_total: u32,
+}
+
+/// Builds the whole .EXE from the far data and the two near segments.
+pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
+    let paragraph_len = |bytes: usize| bytes.div_ceil(16) * 16;
+    let far_len = paragraph_len(far_data.len());
+    let code_len = paragraph_len(segments.code.len());
+    let data_len = paragraph_len(segments.data.len());
+    let file_len = HEADER_LEN + far_len + code_len + data_len;
+    let code_paragraph = (far_len / 16) as u16;
+    let data_paragraph = code_paragraph + (code_len / 16) as u16;
+    let beyond_image = segments.data_total.saturating_sub(data_len as u32);
     let header = MzHeader {
         file_len: file_len as u32,
         header_paragraphs: (HEADER_LEN / 16) as u16,
         min_alloc: beyond_image.div_ceil(16) as u16,
         max_alloc: 0xFFFF,
-        ss: near_paragraph,
-        sp: stack_top,
-        ip: entry,
-        cs: near_paragraph,
+        ss: data_paragraph,
+        sp: segments.stack_top,
+        ip: segments.entry,
+        cs: code_paragraph,
     };
     let mut file = Vec::with_capacity(file_len);
     file.extend_from_slice(&header.to_bytes());
-    file.extend_from_slice(far_data);
-    file.resize(HEADER_LEN + far_len, 0);
-    file.extend_from_slice(near_image);
-    file.resize(file_len, 0);
+    for (part, padded) in [
+        (far_data, far_len),
+        (segments.code, code_len),
+        (segments.data, data_len),
+    ] {
+        let end = file.len() + padded;
+        file.extend_from_slice(part);
+        file.resize(end, 0);
+    }
     file
 }
 
@@ -152,21 +166,36 @@ mod tests {
 
     #[test]
     fn header_round_trips_and_matches_the_length() {
-        let exe = build(&[7; 100], &[0x90; 1000], 0, 0x8000, 0x8000);
+        let segments = Segments {
+            code: &[0x90; 1000],
+            data: &[5; 40],
+            entry: 0,
+            stack_top: 0x8000,
+            data_total: 0x8000,
+        };
+        let exe = build(&[7; 100], &segments);
         let header = MzHeader::parse(&exe).unwrap();
         assert_eq!(header.file_len as usize, exe.len());
-        assert_eq!(exe.len(), 32 + 112 + 1008);
-        assert_eq!(header.cs, 7);
-        assert_eq!(header.ss, 7);
+        assert_eq!(exe.len(), 32 + 112 + 1008 + 48);
+        assert_eq!(header.cs, 7, "code right after the far data");
+        assert_eq!(header.ss, 7 + 63, "data right after the code");
         assert_eq!(header.sp, 0x8000);
-        assert_eq!(header.min_alloc, (0x8000 - 1008_u32).div_ceil(16) as u16);
+        assert_eq!(header.min_alloc, (0x8000 - 48_u32).div_ceil(16) as u16);
         assert_eq!(&exe[32..132], &[7; 100]);
         assert_eq!(exe[32 + 112], 0x90);
+        assert_eq!(exe[32 + 112 + 1008], 5);
     }
 
     #[test]
     fn a_length_that_disagrees_is_refused() {
-        let mut exe = build(&[], &[0x90; 600], 0, 0x1000, 0x1000);
+        let segments = Segments {
+            code: &[0x90; 600],
+            data: &[],
+            entry: 0,
+            stack_top: 0x1000,
+            data_total: 0x1000,
+        };
+        let mut exe = build(&[], &segments);
         exe.push(0);
         assert!(matches!(
             MzHeader::parse(&exe),
