@@ -5,7 +5,7 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use super::{bios, int21, keyboard, timer};
+use super::{bios, int21, keyboard, sound, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +45,7 @@ pub fn enter_mode_13h() {
 
 /// Puts back everything the program changed. Safe to call more than once.
 pub fn restore() {
+    sound::silence();
     timer::unhook();
     keyboard::unhook();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);

@@ -1,0 +1,76 @@
+//! Screenshots (F12, `/shot`): the frame in far memory written to the next free
+//! `SHOTnnnn.BMP` in the current directory.
+//!
+//! The file format is the core's ([`magic_rays::screenshot`]); this module finds a free name
+//! by trying to open each in turn (AH=3Dh: "file not found" means free), then streams the
+//! header and the rows, bottom row first, from far memory through a 320-byte near buffer.
+//! Pass the frame that is on screen (`vga::vga_memory()` after a present) so the file holds
+//! exactly what the player saw.
+
+use core::sync::atomic::{AtomicU16, Ordering};
+
+use magic_rays::screen::WIDTH;
+use magic_rays::screenshot::{ByteSink, MAX_SHOT_NUMBER, shot_name, write_bmp};
+
+use super::far::FarBlock;
+use super::int21::{self, DosError};
+
+/// DOS's "file not found".
+const FILE_NOT_FOUND: DosError = DosError(2);
+/// The error reported when every name up to [`MAX_SHOT_NUMBER`] is taken: "file exists".
+const NO_FREE_NAME: DosError = DosError(0x50);
+/// The error reported for a write that wrote less than asked: "write fault".
+const SHORT_WRITE: DosError = DosError(0x1D);
+
+/// The first number worth trying next time: numbers below it were taken.
+static NEXT_NUMBER: AtomicU16 = AtomicU16::new(1);
+
+/// An open DOS file as a [`ByteSink`].
+struct DosFile(u16);
+
+impl ByteSink for DosFile {
+    type Error = DosError;
+
+    fn write(&mut self, bytes: &[u8]) -> Result<(), DosError> {
+        match int21::write(self.0, bytes)? {
+            written if usize::from(written) == bytes.len() => Ok(()),
+            _ => Err(SHORT_WRITE),
+        }
+    }
+}
+
+/// The NUL-terminated name of screenshot `number`.
+fn file_name(number: u16) -> [u8; 13] {
+    let mut name = [0u8; 13];
+    name[..12].copy_from_slice(&shot_name(number));
+    name
+}
+
+/// The lowest free screenshot number from [`NEXT_NUMBER`] on.
+fn free_number() -> Result<u16, DosError> {
+    for number in NEXT_NUMBER.load(Ordering::Relaxed)..=MAX_SHOT_NUMBER {
+        match int21::open_read(&file_name(number)) {
+            Ok(handle) => int21::close(handle)?,
+            Err(FILE_NOT_FOUND) => return Ok(number),
+            Err(error) => return Err(error),
+        }
+    }
+    Err(NO_FREE_NAME)
+}
+
+/// Writes `frame` (64000 bytes of mode 13h pixels) with `palette` (256 x RGB, 8 bits a
+/// channel) to the next free `SHOTnnnn.BMP` and returns its number.
+pub fn write_screenshot(frame: &FarBlock, palette: &[u8; 768]) -> Result<u16, DosError> {
+    let number = free_number()?;
+    let mut file = DosFile(int21::create(&file_name(number))?);
+    let written = write_bmp(&mut file, palette, |y, row: &mut [u8; WIDTH]| {
+        if frame.copy_out(u32::from(y) * WIDTH as u32, row).is_err() {
+            row.fill(0);
+        }
+    });
+    let closed = int21::close(file.0);
+    written?;
+    closed?;
+    NEXT_NUMBER.store(number + 1, Ordering::Relaxed);
+    Ok(number)
+}
