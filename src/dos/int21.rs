@@ -154,16 +154,25 @@ pub fn terminate(code: u8) -> ! {
     unsafe { asm!("int 0x21", in("ax") 0x4C00u16 | u16::from(code), options(noreturn)) }
 }
 
-/// Sets an interrupt vector to `offset` in the near segment (AH=25h, DS:DX).
+/// Sets an interrupt vector to `offset` in the code segment (AH=25h with DS = CS).
 ///
 /// # Safety
-/// `offset` must be the entry of an interrupt handler in the near segment that keeps every
+/// `offset` must be the entry of an interrupt handler in the code segment that keeps every
 /// register and ends with IRET (or chains to the old handler); the caller must put the old
 /// vector back before the program ends.
-pub unsafe fn set_vector_near(number: u8, offset: u16) {
-    // SAFETY: AH=25h with DS = the near segment; the caller vouches for the handler.
+pub unsafe fn set_vector_in_code(number: u8, offset: u16) {
+    // SAFETY: DS is pointed at the code segment only for the call and restored before the
+    // block ends; the caller vouches for the handler.
     unsafe {
-        asm!("int 0x21", in("ax") 0x2500u16 | u16::from(number), in("dx") offset);
+        asm!(
+            "push ds",
+            "push cs",
+            "pop ds",
+            "int 0x21",
+            "pop ds",
+            in("ax") 0x2500u16 | u16::from(number),
+            in("dx") offset,
+        );
     }
 }
 
