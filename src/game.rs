@@ -14,6 +14,9 @@
 //! the square never overlaps a wall cell it cannot cut a corner either. Unlike the ray
 //! caster, which sees open space beyond the grid, collision counts everything outside the
 //! grid as wall, so the player cannot walk off a map that is not closed.
+//!
+//! What blocks is asked through [`Solid`]: a bare [`Map`] blocks with its walls; the world
+//! (`crate::world`) adds closed doors, a sliding push-wall and solid scenery.
 
 use crate::camera::{Camera, Vector};
 use crate::controls::Controls;
@@ -96,22 +99,31 @@ impl Player {
         self.angle = self.camera().turned(steps).angle;
     }
 
-    /// Moves by `delta`, x first and then y, each stopped flush against the first wall
-    /// cell (or the edge of the grid) the player's square would overlap. Any delta is safe,
-    /// however long: every cell line the square sweeps over is checked.
-    pub fn slide(&mut self, map: &Map, delta: Vector) {
+    /// Moves by `delta`, x first and then y, each stopped flush against the first solid
+    /// cell (a wall, or the edge of the grid, for a bare map) the player's square would
+    /// overlap. Any delta is safe, however long: every cell line the square sweeps over is
+    /// checked.
+    pub fn slide<W: Solid + ?Sized>(&mut self, solid: &W, delta: Vector) {
         let (top, bottom) = (lowest_cell(self.y), highest_cell(self.y));
         self.x = move_along_axis(self.x, delta.x, |column| {
-            (top..=bottom).any(|row| blocks(map, column, row))
+            (top..=bottom).any(|row| solid.is_solid(column, row))
         });
         let (left, right) = (lowest_cell(self.x), highest_cell(self.x));
         self.y = move_along_axis(self.y, delta.y, |row| {
-            (left..=right).any(|column| blocks(map, column, row))
+            (left..=right).any(|column| solid.is_solid(column, row))
         });
     }
 
-    /// One tic of the controls: turn, then move along the new facing.
-    fn tic(&mut self, map: &Map, controls: &Controls) {
+    /// Whether the player's square overlaps cell (x, y) (touching its edge does not count).
+    pub const fn overlaps_cell(&self, x: i32, y: i32) -> bool {
+        lowest_cell(self.x) <= x
+            && x <= highest_cell(self.x)
+            && lowest_cell(self.y) <= y
+            && y <= highest_cell(self.y)
+    }
+
+    /// One tic of the controls: turn, then move along the new facing, stopped by `solid`.
+    pub fn tic<W: Solid + ?Sized>(&mut self, solid: &W, controls: &Controls) {
         let (step, turn_step) = if controls.run {
             (RUN_STEP, RUN_TURN_STEP as i16)
         } else {
@@ -125,24 +137,32 @@ impl Player {
                 x: trig::cos(heading).mul(step),
                 y: trig::sin(heading).mul(step),
             };
-            self.slide(map, delta);
+            self.slide(solid, delta);
         }
     }
 }
 
-/// Whether the cell blocks the player: a wall, or outside the grid.
-fn blocks(map: &Map, column: i32, row: i32) -> bool {
-    map.cell(column, row) != Some(EMPTY)
+/// What the player cannot walk into, cell by cell.
+pub trait Solid {
+    /// Whether cell (x, y) blocks the player. Cells outside the grid should.
+    fn is_solid(&self, x: i32, y: i32) -> bool;
+}
+
+/// A bare map blocks with its walls and everything outside the grid.
+impl Solid for Map {
+    fn is_solid(&self, x: i32, y: i32) -> bool {
+        self.cell(x, y) != Some(EMPTY)
+    }
 }
 
 /// The first cell (along one axis) the player's square overlaps when centred at `centre`.
 /// A square whose edge lies exactly on a cell boundary does not overlap the cell beyond it.
-const fn lowest_cell(centre: Fixed) -> i32 {
+pub const fn lowest_cell(centre: Fixed) -> i32 {
     Fixed(centre.0 - PLAYER_RADIUS.0).floor()
 }
 
 /// The last cell (along one axis) the player's square overlaps when centred at `centre`.
-const fn highest_cell(centre: Fixed) -> i32 {
+pub const fn highest_cell(centre: Fixed) -> i32 {
     Fixed(centre.0 + PLAYER_RADIUS.0 - 1).floor()
 }
 

@@ -7,7 +7,9 @@
 //! the game's `Controls`.
 //!
 //! The stages of a frame, in order: [`render::clear`] (floor and ceiling), [`render::walls`]
-//! (one ray per column through [`raycast`]), then the platform presents it.
+//! (one ray per column through [`raycast`]), [`render::sprites`] (billboards clipped against
+//! the walls' depth), then the platform presents it. [`world`] holds what a level has
+//! besides walls (doors, push-walls, things, enemies) and moves it tic by tic.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(clippy::float_arithmetic)]
@@ -32,3 +34,4 @@ pub mod screenshot;
 pub mod sound;
 pub mod texture;
 pub mod trig;
+pub mod world;

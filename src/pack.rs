@@ -1132,10 +1132,14 @@ pub struct PackTextures<'a, S: ByteSource + ?Sized> {
     walls: Section,
     wall_count: u16,
     shade: [u8; 256],
+    /// The `SPRT` section, its sprite count and where its sprites start; `None` if the pack
+    /// has no (well-formed) sprites, in which case every sprite reads as transparent.
+    sprites: Option<(Section, u16, u32)>,
 }
 
 impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
-    /// Checks the `WALL` and `SHAD` sections and copies the shade table.
+    /// Checks the `WALL` and `SHAD` sections and copies the shade table; notes where the
+    /// sprites are, if the pack has a well-formed `SPRT` section.
     pub fn new(pack: &'a Pack<S>) -> Result<Self, PackError> {
         let info = pack.wall_info()?;
         let mut shade = [0u8; 256];
@@ -1145,6 +1149,7 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
             walls: pack.section(TAG_WALLS)?,
             wall_count: info.count,
             shade,
+            sprites: pack.sprite_layout().ok(),
         })
     }
 }
@@ -1173,5 +1178,20 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
 
     fn shade_table(&self) -> &[u8; 256] {
         &self.shade
+    }
+}
+
+impl<S: ByteSource + ?Sized> crate::texture::SpriteSource for PackTextures<'_, S> {
+    fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
+        let Some((section, count, data_offset)) = self.sprites else {
+            out.fill(crate::screen::TRANSPARENT);
+            return;
+        };
+        let offset = data_offset
+            + u32::from(index) * TEXTURE_BYTES
+            + u32::from(column & 63) * TEXTURE_SIDE as u32;
+        if index >= count || self.pack.read_section(section, offset, out).is_err() {
+            out.fill(crate::screen::TRANSPARENT);
+        }
     }
 }

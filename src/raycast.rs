@@ -31,6 +31,22 @@
 //! - A camera exactly on a grid line starts with a crossing at `t = 0` on the side it moves
 //!   toward, which is correct: the next cell is entered at once.
 //!
+//! # Doors and push-walls
+//! [`cast_ray_among`] also meets what moves: the [`Obstacles`] it is given. A door is a slab
+//! across the middle of its cell. When the ray enters a door cell, the `t` at which it
+//! crosses the cell's middle line is half a delta before its next crossing of that axis;
+//! if that comes before the ray leaves the cell and the crossing point lies on the part of
+//! the slab still shut (at or beyond the open amount along it), that is the hit, and its
+//! texture column is shifted by the open amount so the picture slides with the door.
+//! Otherwise the ray goes on through the open part. A wall met straight after a door cell
+//! is one of the door's jambs and shows the jamb texture.
+//!
+//! A push-wall in motion is a one-tile block at a fractional position, overlapping at most
+//! two cells. In each cell it overlaps, the ray is clipped against the overlap rectangle
+//! (the slab method: the `t` interval inside it along x, along y, and inside the cell); the
+//! first `t` inside all three is the hit, on the face that `t` came from. Those `t`s need no
+//! division: `t = (line - origin) * delta` with the axis's delta.
+//!
 //! # Precision
 //! Positions and directions are 16.16, but the side distances are kept in `i64` with 24
 //! fraction bits, so the deltas of nearly axis-parallel rays (up to 65536 tiles) neither
@@ -164,6 +180,179 @@ fn offset_in_cell(start: Fixed, direction: Fixed, t: i64, cell: i32) -> Fixed {
     Fixed(along.clamp(0, i64::from(Fixed::ONE.0 - 1)) as i32)
 }
 
+/// A door as the ray caster sees it: where its slab runs and how far it is open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DoorSlab {
+    /// `true` if the slab runs north-south (along x = cell + 1/2), `false` if west-east
+    /// (along y = cell + 1/2).
+    pub runs_north_south: bool,
+    /// How far it is open, `0..=1`: the slab covers the part of its line from `open` to 1
+    /// within the cell (it slides towards +x or +y).
+    pub open: Fixed,
+    /// The texture number (a wall cell value, 1-based) the slab is drawn with.
+    pub cell: u8,
+}
+
+/// A push-wall block in motion: a one-tile square whose north-west corner is at (x, y).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SlidingBlock {
+    /// West edge, in tiles.
+    pub x: Fixed,
+    /// North edge, in tiles.
+    pub y: Fixed,
+    /// The texture number (a wall cell value, 1-based) the block is drawn with.
+    pub cell: u8,
+}
+
+/// What a ray can meet besides the grid's walls: doors and a sliding push-wall.
+pub trait Obstacles {
+    /// The door in cell (x, y), if there is one. Asked for every empty cell a ray enters,
+    /// so it should be cheap for cells without a door.
+    fn door(&self, x: i32, y: i32) -> Option<DoorSlab>;
+
+    /// The push-wall block in motion, if one is moving. Asked once per ray.
+    fn sliding_block(&self) -> Option<SlidingBlock>;
+
+    /// The texture number the walls beside a door show to a ray coming from the door's
+    /// cell; `None` draws them as their own texture.
+    fn jamb(&self) -> Option<u8>;
+}
+
+/// No doors and nothing moving: the grid alone.
+pub struct NoObstacles;
+
+impl Obstacles for NoObstacles {
+    fn door(&self, _x: i32, _y: i32) -> Option<DoorSlab> {
+        None
+    }
+
+    fn sliding_block(&self) -> Option<SlidingBlock> {
+        None
+    }
+
+    fn jamb(&self) -> Option<u8> {
+        None
+    }
+}
+
+/// The `t` (with [`SIDE_BITS`] fraction bits) at which a ray from `start` along `direction`
+/// (non-zero) crosses the line at `line`, negative if behind the start.
+fn t_at_line(line: Fixed, start: Fixed, axis: &Axis) -> i64 {
+    (i64::from(line.0 - start.0) * i64::from(axis.step) * axis.delta) >> FRACTION_BITS
+}
+
+/// The `t` interval in which the ray's coordinate along one axis lies in `low..high`;
+/// `None` if never. A ray parallel to the axis is inside for all `t` or for none.
+fn slab_interval(low: Fixed, high: Fixed, start: Fixed, axis: &Axis) -> Option<(i64, i64)> {
+    if axis.delta == i64::MAX {
+        return (low <= start && start < high).then_some((i64::MIN, i64::MAX));
+    }
+    let (near, far) = if axis.step > 0 {
+        (low, high)
+    } else {
+        (high, low)
+    };
+    Some((t_at_line(near, start, axis), t_at_line(far, start, axis)))
+}
+
+/// Where a ray that has just entered cell `(x_axis.cell, y_axis.cell)` at `t_enter` through
+/// a face named `entry` first meets the part of `block` inside that cell, if it does.
+fn block_hit(
+    block: &SlidingBlock,
+    origin: Vector,
+    direction: Vector,
+    axes: (&Axis, &Axis),
+    t_enter: i64,
+    entry: Face,
+) -> Option<(i64, Face, Fixed)> {
+    let (x_axis, y_axis) = axes;
+    let (cell_x, cell_y) = (Fixed::from_int(x_axis.cell), Fixed::from_int(y_axis.cell));
+    let x_low = block.x.max(cell_x);
+    let x_high = (block.x + Fixed::ONE).min(cell_x + Fixed::ONE);
+    let y_low = block.y.max(cell_y);
+    let y_high = (block.y + Fixed::ONE).min(cell_y + Fixed::ONE);
+    if x_low >= x_high || y_low >= y_high {
+        return None;
+    }
+    let (x_in, x_out) = slab_interval(x_low, x_high, origin.x, x_axis)?;
+    let (y_in, y_out) = slab_interval(y_low, y_high, origin.y, y_axis)?;
+    let t_leave = x_axis.side.min(y_axis.side).min(x_out).min(y_out);
+    let (mut t, mut face) = (t_enter, entry);
+    if x_in > t {
+        t = x_in;
+        face = if x_axis.step > 0 {
+            Face::West
+        } else {
+            Face::East
+        };
+    }
+    if y_in > t {
+        t = y_in;
+        face = if y_axis.step > 0 {
+            Face::North
+        } else {
+            Face::South
+        };
+    }
+    if t > t_leave {
+        return None;
+    }
+    let along = if face.is_east_or_west() {
+        offset_along(origin.y, direction.y, t) - block.y
+    } else {
+        offset_along(origin.x, direction.x, t) - block.x
+    };
+    Some((t, face, along.max(Fixed::ZERO).min(Fixed(Fixed::ONE.0 - 1))))
+}
+
+/// The ray's coordinate along one axis at `t` (with [`SIDE_BITS`] fraction bits).
+fn offset_along(start: Fixed, direction: Fixed, t: i64) -> Fixed {
+    Fixed((i64::from(start.0) + (t * i64::from(direction.0)) / (1i64 << SIDE_BITS)) as i32)
+}
+
+/// Where a ray in a door's cell meets the door's slab, if it does: the `t` of the cell's
+/// middle line (half a delta before the ray's next crossing of that axis), the face, and the
+/// position along the door's texture.
+fn door_hit(
+    door: &DoorSlab,
+    origin: Vector,
+    direction: Vector,
+    axes: (&Axis, &Axis),
+    t_enter: i64,
+) -> Option<(i64, Face, Fixed)> {
+    let (x_axis, y_axis) = axes;
+    let (across, along, along_start, along_direction, faces) = if door.runs_north_south {
+        (
+            x_axis,
+            y_axis,
+            origin.y,
+            direction.y,
+            (Face::West, Face::East),
+        )
+    } else {
+        (
+            y_axis,
+            x_axis,
+            origin.x,
+            direction.x,
+            (Face::North, Face::South),
+        )
+    };
+    if across.delta == i64::MAX {
+        return None;
+    }
+    let t = across.side - across.delta / 2;
+    if t < t_enter || t > along.side {
+        return None;
+    }
+    let position = offset_in_cell(along_start, along_direction, t, along.cell);
+    if position < door.open {
+        return None;
+    }
+    let face = if across.step > 0 { faces.0 } else { faces.1 };
+    Some((t, face, position - door.open))
+}
+
 /// Casts a ray from `origin` along `direction` through `map`, up to `max_distance` (in units
 /// of the direction's length).
 ///
@@ -171,6 +360,21 @@ fn offset_in_cell(start: Fixed, direction: Fixed, t: i64, cell: i32) -> Fixed {
 /// farther than `max_distance`, starts outside the grid, or has a zero direction. The cell
 /// the ray starts in is not looked at (a camera inside a wall sees out of it).
 pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixed) -> Option<Hit> {
+    cast_ray_among(map, &NoObstacles, origin, direction, max_distance)
+}
+
+/// Casts a ray like [`cast_ray`] that also meets `obstacles`' doors and sliding push-wall
+/// (see the module documentation). A door hit reports the door's texture number as its
+/// `cell`, the door's cell as its position and the slab's distance; a wall straight after a
+/// door cell reports the jamb's texture number, if there is one. Neither a door nor the
+/// block in the start cell is seen.
+pub fn cast_ray_among<O: Obstacles + ?Sized>(
+    map: &Map,
+    obstacles: &O,
+    origin: Vector,
+    direction: Vector,
+    max_distance: Fixed,
+) -> Option<Hit> {
     if direction.x.0 == 0 && direction.y.0 == 0 {
         return None;
     }
@@ -179,6 +383,18 @@ pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixe
     map.cell(x_axis.cell, y_axis.cell)?;
     let limit = i64::from(max_distance.0) << (SIDE_BITS - FRACTION_BITS);
     let most_steps = map.width() + map.height() + 2;
+    let block = obstacles.sliding_block();
+    let mut after_door = obstacles.door(x_axis.cell, y_axis.cell).is_some();
+    let to_hit = |t: i64, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
+        (t <= limit).then_some(Hit {
+            cell,
+            cell_x: x as u8,
+            cell_y: y as u8,
+            face,
+            distance: Fixed((t >> (SIDE_BITS - FRACTION_BITS)) as i32),
+            wall_x,
+        })
+    };
     for _ in 0..most_steps {
         let crosses_vertical_line = x_axis.side < y_axis.side;
         let (t, face) = if crosses_vertical_line {
@@ -205,21 +421,40 @@ pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixe
         if t > limit {
             return None;
         }
-        let cell = map.cell(x_axis.cell, y_axis.cell)?;
+        let (x, y) = (x_axis.cell, y_axis.cell);
+        let cell = map.cell(x, y)?;
         if cell != crate::map::EMPTY {
             let wall_x = if crosses_vertical_line {
-                offset_in_cell(origin.y, direction.y, t, y_axis.cell)
+                offset_in_cell(origin.y, direction.y, t, y)
             } else {
-                offset_in_cell(origin.x, direction.x, t, x_axis.cell)
+                offset_in_cell(origin.x, direction.x, t, x)
+            };
+            let cell = match obstacles.jamb() {
+                Some(jamb) if after_door => jamb,
+                _ => cell,
             };
             return Some(Hit {
                 cell,
-                cell_x: x_axis.cell as u8,
-                cell_y: y_axis.cell as u8,
+                cell_x: x as u8,
+                cell_y: y as u8,
                 face,
                 distance: Fixed((t >> (SIDE_BITS - FRACTION_BITS)) as i32),
                 wall_x,
             });
+        }
+        if let Some(block) = &block {
+            let axes = (&x_axis, &y_axis);
+            if let Some((t, face, along)) = block_hit(block, origin, direction, axes, t, face) {
+                return to_hit(t, face, along, block.cell, x, y);
+            }
+        }
+        let door = obstacles.door(x, y);
+        after_door = door.is_some();
+        if let Some(door) = door
+            && let Some((t, face, along)) =
+                door_hit(&door, origin, direction, (&x_axis, &y_axis), t)
+        {
+            return to_hit(t, face, along, door.cell, x, y);
         }
     }
     None

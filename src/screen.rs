@@ -18,6 +18,10 @@ pub const TEXTURE_SIDE: usize = 64;
 /// One column of 64 texels, top to bottom, as stored in a pack.
 pub type TexelColumn = [u8; TEXTURE_SIDE];
 
+/// The palette index that marks a transparent sprite texel: [`Screen::sprite_column`]
+/// leaves the pixel under it as it was.
+pub const TRANSPARENT: u8 = 255;
+
 /// A 320x200 frame of 8-bit palette indices.
 ///
 /// Coordinates are in pixels, x to the right, y down; ranges are half-open (`start..end`).
@@ -59,6 +63,28 @@ pub trait Screen {
         let mut v = v;
         for y in y_start..y_end {
             self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
+            v = v.wrapping_add(v_step);
+        }
+    }
+
+    /// Draws the pixels `y_start..y_end` of column `x` from a sprite column, walking the
+    /// texels exactly as [`Screen::texture_column`] does but leaving every pixel whose texel
+    /// is [`TRANSPARENT`] untouched, so what was drawn before shows through.
+    fn sprite_column(
+        &mut self,
+        x: u16,
+        y_start: u16,
+        y_end: u16,
+        texels: &TexelColumn,
+        v: u32,
+        v_step: u32,
+    ) {
+        let mut v = v;
+        for y in y_start..y_end {
+            let texel = texels[((v >> 16) & 63) as usize];
+            if texel != TRANSPARENT {
+                self.put_pixel(x, y, texel);
+            }
             v = v.wrapping_add(v_step);
         }
     }

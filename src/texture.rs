@@ -3,6 +3,9 @@
 //! Textures are 64x64 and stored column by column, so one wall column on screen needs one
 //! 64-byte run. On the host the runs are read from a pack in memory; in DOS from the pack in
 //! far memory. The renderer copies one run to a near buffer per column and shades it there.
+//!
+//! Sprites come the same way, one 64-texel column at a time, through [`SpriteSource`]: a
+//! separate trait so that a source of walls alone (the bench, most tests) need not have any.
 
 use crate::screen::TexelColumn;
 
@@ -18,4 +21,12 @@ pub trait TextureSource {
     /// The shade table: for each palette index, a darker colour of the same hue. East and
     /// west faces are drawn through it.
     fn shade_table(&self) -> &[u8; 256];
+}
+
+/// A set of 64x64 sprites, stored column by column like wall textures, with
+/// [`crate::screen::TRANSPARENT`] marking the texels that are not part of the figure.
+pub trait SpriteSource {
+    /// Copies column `column` (0..64, left to right) of sprite `index` into `out`. A sprite
+    /// that does not exist reads as fully transparent, so a bad index draws nothing.
+    fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn);
 }

@@ -25,6 +25,21 @@ const GOLDEN: &[(&str, u32)] = &[
     ("bench_corridor", 0x666c2a6c),
     ("bench_nose", 0x05d2fc57),
     ("bench_pillars", 0x36bc70f2),
+    ("sprite_behind_wall", 0x3230079f),
+    ("sprite_before_wall", 0x3ffd4e64),
+    ("sprite_screen_edge", 0xac8474f7),
+    ("door_closed", 0x9f8dcb22),
+    ("door_half", 0x3821831d),
+    ("door_open", 0x42234811),
+    ("pushwall_slide", 0x802689c8),
+    ("guard_r0", 0x5d5dd0de),
+    ("guard_r1", 0xef7bb83b),
+    ("guard_r2", 0x19a308f1),
+    ("guard_r3", 0x2a99115a),
+    ("guard_r4", 0xbfb01bd3),
+    ("guard_r5", 0xceea640f),
+    ("guard_r6", 0xa7927d1f),
+    ("guard_r7", 0x7e08565a),
 ];
 
 fn golden_png(name: &str) -> PathBuf {

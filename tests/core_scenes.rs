@@ -40,7 +40,7 @@ fn inline_scenes_build_the_map_they_spell_out() {
         for (y, row) in rows.iter().enumerate() {
             let expected: Vec<u8> = row
                 .iter()
-                .map(|&c| if c == b'.' { 0 } else { c - b'0' })
+                .map(|&c| if c.is_ascii_digit() { c - b'0' } else { 0 })
                 .collect();
             assert_eq!(map.row(y), expected.as_slice(), "{} row {y}", scene.name);
         }

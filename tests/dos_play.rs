@@ -13,6 +13,7 @@ use magic_rays::controls::Controls;
 use magic_rays::game::{Game, WALK_TURN_STEP};
 use magic_rays::map::Map;
 use magic_rays::pack::Pack;
+use magic_rays::world::{Art, World};
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 
@@ -54,10 +55,12 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     let state = Report::parse(&read("PLAYED.TXT"));
     let pack = Pack::open(&built().pack[..]).unwrap();
     let mut map = Map::empty(1, 1).unwrap();
-    pack.load_level(0, &mut map).unwrap();
+    let info = pack.load_level(0, &mut map).unwrap();
+    let mut world = World::new(Art::from_pack(&pack).unwrap());
+    world.load(&pack, 0, info.thing_count).unwrap();
     let mut game = Game::new(map.start);
     for &byte in &demo {
-        game.update(&map, &Controls::from_byte(byte), 1);
+        world.update(&mut game, &mut map, &Controls::from_byte(byte), 1);
     }
     assert_eq!(state.number("tics"), demo.len() as u64);
     assert_eq!(game.tics as u64, demo.len() as u64);

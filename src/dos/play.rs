@@ -2,8 +2,8 @@
 //!
 //! One frame, as data: the keyboard ring is decoded into the table of keys held, the table
 //! becomes [`Controls`], the tics since the last frame come from the timer, the core updates
-//! the game and draws it into the back buffer, and the buffer is shown in the next vertical
-//! retrace. With `/record FILE` the controls of every tic are kept in a far block and written
+//! the game and its world (doors, push-walls, pickups, enemies) and draws them into the back
+//! buffer, and the buffer is shown in the next vertical retrace. With `/record FILE` the controls of every tic are kept in a far block and written
 //! out at the end, with the final state in `STATE.TXT`, so the host can replay the run.
 
 use core::fmt::Write;
@@ -13,6 +13,7 @@ use magic_rays::game::Game;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::render;
+use magic_rays::world::{Art, World};
 
 use super::app::{fail, pack_failure};
 use super::exit::{self, ExitCode};
@@ -87,7 +88,12 @@ pub fn run(pack: &Pack<FarBlock>, level: u8, record: Option<&[u8]>) -> ! {
         fail(ExitCode::Usage, "there is no such level in the pack");
     }
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
-    pack.load_level(u16::from(level) - 1, &mut map)
+    let info = pack
+        .load_level(u16::from(level) - 1, &mut map)
+        .unwrap_or_else(|e| pack_failure(e));
+    let mut world = World::new(Art::from_pack(pack).unwrap_or_else(|e| pack_failure(e)));
+    world
+        .load(pack, u16::from(level) - 1, info.thing_count)
         .unwrap_or_else(|e| pack_failure(e));
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
@@ -117,11 +123,11 @@ pub fn run(pack: &Pack<FarBlock>, level: u8, record: Option<&[u8]>) -> ! {
         let now = timer::tics();
         let elapsed = now.wrapping_sub(last_tics);
         last_tics = now;
-        game.update(&map, &controls, elapsed);
+        world.update(&mut game, &mut map, &controls, elapsed);
         if let Some(recording) = recording.as_mut() {
             recording.push(&controls, elapsed);
         }
-        render::draw_frame(&mut frame, &map, &game.player.camera(), &textures);
+        render::draw_world(&mut frame, &map, &world, &game.player.camera(), &textures);
         frame.present();
         stack::check();
     }

@@ -5,16 +5,23 @@
 //! the top [`VIEW_HEIGHT`] rows of the 320x200 frame; the rows below it belong to the status
 //! bar, which the game draws itself: `draw_frame` never writes to them, so the bar need not
 //! be redrawn every frame.
+//!
+//! [`draw_world`] draws a level in play: the same two stages with the rays cast among the
+//! world's doors and push-wall, then the world's sprites ([`sprites`]) clipped against the
+//! walls' depth buffer.
 
 pub mod automap;
 pub mod clear;
+pub mod sprites;
 pub mod walls;
 
 use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::map::Map;
+use crate::raycast::NoObstacles;
 use crate::screen::{Screen, WIDTH};
-use crate::texture::TextureSource;
+use crate::texture::{SpriteSource, TextureSource};
+use crate::world::World;
 
 /// Rows of the 3D view, from the top of the frame. Rows `VIEW_HEIGHT..200` are the status bar.
 pub const VIEW_HEIGHT: u16 = 160;
@@ -46,5 +53,22 @@ pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     depth: &mut DepthBuffer,
 ) {
     clear::draw_ceiling_and_floor(screen, map);
-    walls::draw_walls(screen, map, camera, textures, depth);
+    walls::draw_walls(screen, map, &NoObstacles, camera, textures, depth);
+}
+
+/// Draws the 3D view of `map` and `world` from `camera` into the top [`VIEW_HEIGHT`] rows of
+/// `screen`: ceiling and floor, walls and doors, then the world's sprites.
+pub fn draw_world<S: Screen + ?Sized, T: TextureSource + SpriteSource + ?Sized>(
+    screen: &mut S,
+    map: &Map,
+    world: &World,
+    camera: &Camera,
+    textures: &T,
+) {
+    let mut depth = [Fixed::MAX; WIDTH];
+    clear::draw_ceiling_and_floor(screen, map);
+    walls::draw_walls(screen, map, world, camera, textures, &mut depth);
+    let mut views = [sprites::SpriteView::default(); sprites::MAX_SPRITES_DRAWN];
+    let count = world.sprites(camera, &mut views);
+    sprites::draw_sprites(screen, camera, &views[..count], &depth, textures);
 }

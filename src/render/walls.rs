@@ -23,6 +23,11 @@
 //! `i64`, then the span is clipped to the view. A pixel row belongs to the wall when its
 //! centre lies between the wall's top and bottom edges.
 //!
+//! # Doors and push-walls
+//! The rays are cast among the frame's [`Obstacles`]: a door's slab, its jambs and a sliding
+//! push-wall come back as ordinary hits with their own texture number and distance, so this
+//! stage draws them like any wall and the depth buffer holds their distances too.
+//!
 //! # Texturing
 //! Textures are 64x64, stored column by column. The column comes from where the ray hit the
 //! face ([`crate::raycast::Hit::texture_column`], mirrored so a picture reads the right way
@@ -39,7 +44,7 @@ use super::{DepthBuffer, HORIZON, VIEW_HEIGHT};
 use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
-use crate::raycast::{self, Hit};
+use crate::raycast::{self, Hit, Obstacles};
 use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
 use crate::texture::TextureSource;
 
@@ -115,11 +120,13 @@ fn shaded_column<T: TextureSource + ?Sized>(textures: &T, hit: &Hit, out: &mut T
     }
 }
 
-/// Casts a ray for every screen column and draws the wall it meets, writing each column's
-/// perpendicular distance (or [`Fixed::MAX`] where no wall was met) into `depth`.
-pub fn draw_walls<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+/// Casts a ray for every screen column among `obstacles` and draws the wall or door it
+/// meets, writing each column's perpendicular distance (or [`Fixed::MAX`] where nothing was
+/// met) into `depth`.
+pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + ?Sized>(
     screen: &mut S,
     map: &Map,
+    obstacles: &O,
     camera: &Camera,
     textures: &T,
     depth: &mut DepthBuffer,
@@ -130,7 +137,8 @@ pub fn draw_walls<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
     for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
         let ray = column_ray(dir, plane, x);
-        let Some(hit) = raycast::cast_ray(map, origin, ray, raycast::MAX_DISTANCE) else {
+        let Some(hit) = raycast::cast_ray_among(map, obstacles, origin, ray, raycast::MAX_DISTANCE)
+        else {
             *column_depth = Fixed::MAX;
             continue;
         };

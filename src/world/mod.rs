@@ -1,0 +1,799 @@
+//! The world around the player: doors, push-walls, scenery, pickups and enemies, and how
+//! they change tic by tic.
+//!
+//! A level's [`Map`] holds only its walls; everything else a level's things describe lives
+//! here, in fixed-capacity arrays (no allocation, about 2.5 KiB in all, so the DOS program
+//! can keep it on its stack): at most [`MAX_DOORS`] doors, [`MAX_PUSH_WALLS`] push-walls,
+//! [`MAX_PROPS`] objects and pickups and [`MAX_ENEMIES`] enemies; things past a capacity are
+//! left out.
+//!
+//! # Doors
+//! A door is a slab across the middle of its cell, drawn by the ray caster
+//! ([`crate::raycast`], through this module's [`Obstacles`] implementation). Using it
+//! (Space, facing its cell from the next cell) starts it opening, if the player holds its
+//! key; it opens in [`DOOR_MOVE_TICS`] tics, stays open [`DOOR_OPEN_TICS`] tics, then closes
+//! as soon as its doorway is clear of the player and of enemies (something in the doorway of
+//! a closing door opens it again). Rays pass through the open part of the slab; movement is
+//! blocked unless the door is fully open.
+//!
+//! # Push-walls
+//! A push-wall is a wall cell marked as secret. Using it slides it away from the player,
+//! [`PUSH_TILES`] tiles over [`PUSH_TICS_PER_TILE`] tics a tile (fewer if something is in the
+//! way), and where it stops it becomes an ordinary wall again. While it moves, its cell in
+//! the map is empty and the block is a [`SlidingBlock`] that rays and movement meet; it waits
+//! rather than move into the player.
+//!
+//! # Things
+//! Scenery and pickups stand at their cells' centres; pillars, plants, barrels and tables
+//! block their cell, lamps hang overhead and do not. Pickups are taken by walking into their
+//! cell: treasure and chests add to [`World::score`], a first-aid kit to [`World::health`]
+//! (only when below 100), keys to [`World::keys`]. Enemies are in [`enemies`].
+
+pub mod enemies;
+
+use crate::camera::Camera;
+use crate::controls::Controls;
+use crate::fixed::Fixed;
+use crate::game::{Game, Player, Solid};
+use crate::map::{EMPTY, MAX_SIDE, Map};
+use crate::pack::{
+    ByteSource, DoorOrientation, Key, ObjectKind, Pack, PackError, PickupKind, SpriteKind, Thing,
+    ThingKind,
+};
+use crate::raycast::{DoorSlab, Obstacles, SlidingBlock};
+use crate::render::sprites::SpriteView;
+use crate::trig;
+
+pub use enemies::Enemy;
+
+/// The most doors a world holds.
+pub const MAX_DOORS: usize = 64;
+/// The most push-walls a world holds.
+pub const MAX_PUSH_WALLS: usize = 16;
+/// The most objects and pickups a world holds.
+pub const MAX_PROPS: usize = 64;
+/// The most enemies a world holds.
+pub const MAX_ENEMIES: usize = 16;
+
+/// Tics a door takes to open or to close: 64, a little under a second.
+pub const DOOR_MOVE_TICS: u16 = 64;
+/// Tics a door stays open before it tries to close: three seconds.
+pub const DOOR_OPEN_TICS: u16 = 3 * 70;
+/// How far a door slides in one tic.
+const DOOR_STEP: Fixed = Fixed(Fixed::ONE.0 / DOOR_MOVE_TICS as i32);
+
+/// How many tiles a push-wall slides when nothing is in the way.
+pub const PUSH_TILES: i32 = 2;
+/// Tics a push-wall takes to slide one tile: two tiles in 64 tics, about a second.
+pub const PUSH_TICS_PER_TILE: i32 = 32;
+/// How far a push-wall slides in one tic.
+const PUSH_STEP: Fixed = Fixed(Fixed::ONE.0 / PUSH_TICS_PER_TILE);
+
+/// The health the player starts with, and the most a first-aid kit restores to.
+pub const FULL_HEALTH: u8 = 100;
+/// Health a first-aid kit gives.
+pub const HEALTH_KIT: u8 = 25;
+/// Points for a treasure.
+pub const TREASURE_POINTS: u32 = 100;
+/// Points for a chest.
+pub const CHEST_POINTS: u32 = 1000;
+
+/// The textures and sprites the world is drawn with, as the pack names them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Art {
+    /// Texture number (wall cell value) of a door; texture 1 if the pack has none.
+    pub door: u8,
+    /// Texture number of a locked door; the door's if the pack has none.
+    pub locked: u8,
+    /// Texture number of the walls beside a door, if the pack has one.
+    pub jamb: Option<u8>,
+    /// Each [`SpriteKind`]'s `(first sprite, frames)`, in [`SpriteKind::ALL`] order.
+    pub sprites: [(u16, u16); SpriteKind::COUNT],
+}
+
+impl Art {
+    /// No art: doors drawn with texture 1, no jambs, no sprites.
+    pub const NONE: Self = Self {
+        door: 1,
+        locked: 1,
+        jamb: None,
+        sprites: [(0, 0); SpriteKind::COUNT],
+    };
+
+    /// The art of a pack: its `WALL` header's door textures and its sprite table.
+    pub fn from_pack<S: ByteSource + ?Sized>(pack: &Pack<S>) -> Result<Self, PackError> {
+        let info = pack.wall_info()?;
+        let number = |index: u16| (index + 1) as u8;
+        let door = info.door.map_or(1, number);
+        let mut sprites = [(0, 0); SpriteKind::COUNT];
+        for (entry, kind) in sprites.iter_mut().zip(SpriteKind::ALL) {
+            *entry = pack.sprite_frames(kind)?;
+        }
+        Ok(Self {
+            door,
+            locked: info.locked.map_or(door, number),
+            jamb: info.jamb.map(number),
+            sprites,
+        })
+    }
+
+    /// The sprite index of `kind`'s frame `frame`, if the pack has that frame.
+    pub const fn sprite(&self, kind: SpriteKind, frame: u16) -> Option<u16> {
+        let (first, frames) = self.sprites[kind as usize];
+        if frame < frames {
+            Some(first + frame)
+        } else {
+            None
+        }
+    }
+}
+
+/// What a door is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DoorMotion {
+    /// Shut, and staying so.
+    Closed,
+    /// Sliding open.
+    Opening,
+    /// Fully open; the tics left before it tries to close.
+    Open(u16),
+    /// Sliding shut.
+    Closing,
+}
+
+/// A sliding door.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Door {
+    /// Cell column.
+    pub x: u8,
+    /// Cell row.
+    pub y: u8,
+    /// Which way its slab runs.
+    pub orientation: DoorOrientation,
+    /// The key it needs, if any.
+    pub lock: Option<Key>,
+    /// How far it is open, `0..=1`.
+    pub open: Fixed,
+    /// What it is doing.
+    pub motion: DoorMotion,
+}
+
+/// What a prop is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PropKind {
+    /// Scenery.
+    Object(ObjectKind),
+    /// Something to pick up.
+    Pickup(PickupKind),
+}
+
+impl PropKind {
+    /// The sprite kind that draws it.
+    pub const fn sprite(self) -> SpriteKind {
+        match self {
+            Self::Object(kind) => match kind {
+                ObjectKind::Pillar => SpriteKind::Pillar,
+                ObjectKind::Lamp => SpriteKind::Lamp,
+                ObjectKind::Plant => SpriteKind::Plant,
+                ObjectKind::Barrel => SpriteKind::Barrel,
+                ObjectKind::Table => SpriteKind::Table,
+            },
+            Self::Pickup(kind) => match kind {
+                PickupKind::Treasure => SpriteKind::Treasure,
+                PickupKind::Chest => SpriteKind::Chest,
+                PickupKind::Health => SpriteKind::Health,
+                PickupKind::KeyGold => SpriteKind::KeyGold,
+                PickupKind::KeySilver => SpriteKind::KeySilver,
+            },
+        }
+    }
+
+    /// Whether it blocks its cell: every object but the overhead lamp.
+    pub const fn blocks(self) -> bool {
+        matches!(self, Self::Object(kind) if !matches!(kind, ObjectKind::Lamp))
+    }
+}
+
+/// An object or a pickup, standing still.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Prop {
+    /// East position of its centre, in tiles.
+    pub x: Fixed,
+    /// South position of its centre, in tiles.
+    pub y: Fixed,
+    /// What it is.
+    pub kind: PropKind,
+    /// Whether it has been picked up (and is gone).
+    pub taken: bool,
+}
+
+impl Prop {
+    /// The cell it stands in.
+    pub const fn cell(&self) -> (i32, i32) {
+        (self.x.floor(), self.y.floor())
+    }
+}
+
+/// The keys the player holds, one bit each.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Keys(u8);
+
+impl Keys {
+    const fn bit(key: Key) -> u8 {
+        match key {
+            Key::Gold => 1,
+            Key::Silver => 2,
+        }
+    }
+
+    /// Whether `key` is held.
+    pub const fn has(self, key: Key) -> bool {
+        self.0 & Self::bit(key) != 0
+    }
+
+    /// Adds `key`.
+    pub const fn add(&mut self, key: Key) {
+        self.0 |= Self::bit(key);
+    }
+}
+
+/// A push-wall on its way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Sliding {
+    /// The wall's texture number.
+    cell: u8,
+    /// The cell it started from.
+    from: (i32, i32),
+    /// The direction it moves in, one of the four unit steps.
+    step: (i32, i32),
+    /// How far it has moved.
+    travelled: Fixed,
+    /// How far it will move.
+    distance: Fixed,
+}
+
+impl Sliding {
+    /// The block's north-west corner after moving `travelled`.
+    fn corner(&self, travelled: Fixed) -> (Fixed, Fixed) {
+        let along = |from: i32, step: i32| Fixed(Fixed::from_int(from).0 + step * travelled.0);
+        (
+            along(self.from.0, self.step.0),
+            along(self.from.1, self.step.1),
+        )
+    }
+}
+
+/// Whether the one-tile square at north-west corner (x, y) overlaps cell (cx, cy).
+fn square_overlaps_cell(x: Fixed, y: Fixed, cx: i32, cy: i32) -> bool {
+    let (cell_x, cell_y) = (Fixed::from_int(cx), Fixed::from_int(cy));
+    x < cell_x + Fixed::ONE
+        && cell_x < x + Fixed::ONE
+        && y < cell_y + Fixed::ONE
+        && cell_y < y + Fixed::ONE
+}
+
+/// The unit step towards the compass direction nearest to `angle`: east, south, west or
+/// north.
+pub const fn cardinal_step(angle: u16) -> (i32, i32) {
+    match ((angle % trig::ANGLES + trig::ANGLES / 8) / trig::QUARTER_TURN) % 4 {
+        0 => (1, 0),
+        1 => (0, 1),
+        2 => (-1, 0),
+        _ => (0, -1),
+    }
+}
+
+/// Everything in a level besides its walls and the player; see the module documentation.
+#[derive(Clone, Debug)]
+pub struct World {
+    art: Art,
+    doors: [Door; MAX_DOORS],
+    door_count: usize,
+    /// One bit a cell, row by row: which cells hold a door.
+    door_cells: [u64; MAX_SIDE],
+    push_walls: [(u8, u8); MAX_PUSH_WALLS],
+    push_wall_count: usize,
+    sliding: Option<Sliding>,
+    props: [Prop; MAX_PROPS],
+    prop_count: usize,
+    enemies: [Enemy; MAX_ENEMIES],
+    enemy_count: usize,
+    /// Points from treasure picked up.
+    pub score: u32,
+    /// The player's health, 0..=100.
+    pub health: u8,
+    /// The keys picked up.
+    pub keys: Keys,
+    /// Whether Space was held in the previous tic: a use happens when it goes down.
+    use_held: bool,
+}
+
+impl World {
+    /// An empty world drawn with `art`: no things, full health, no score, no keys.
+    pub const fn new(art: Art) -> Self {
+        const CLOSED: Door = Door {
+            x: 0,
+            y: 0,
+            orientation: DoorOrientation::WestEast,
+            lock: None,
+            open: Fixed::ZERO,
+            motion: DoorMotion::Closed,
+        };
+        const NOTHING: Prop = Prop {
+            x: Fixed::ZERO,
+            y: Fixed::ZERO,
+            kind: PropKind::Object(ObjectKind::Lamp),
+            taken: true,
+        };
+        Self {
+            art,
+            doors: [CLOSED; MAX_DOORS],
+            door_count: 0,
+            door_cells: [0; MAX_SIDE],
+            push_walls: [(0, 0); MAX_PUSH_WALLS],
+            push_wall_count: 0,
+            sliding: None,
+            props: [NOTHING; MAX_PROPS],
+            prop_count: 0,
+            enemies: [Enemy::STANDING; MAX_ENEMIES],
+            enemy_count: 0,
+            score: 0,
+            health: FULL_HEALTH,
+            keys: Keys(0),
+            use_held: false,
+        }
+    }
+
+    /// Empties the world (keeping its art), in place: [`World::new`] without a temporary.
+    pub fn clear(&mut self) {
+        self.door_count = 0;
+        self.door_cells = [0; MAX_SIDE];
+        self.push_wall_count = 0;
+        self.sliding = None;
+        self.prop_count = 0;
+        self.enemy_count = 0;
+        self.score = 0;
+        self.health = FULL_HEALTH;
+        self.keys = Keys(0);
+        self.use_held = false;
+    }
+
+    /// The art the world is drawn with.
+    pub const fn art(&self) -> &Art {
+        &self.art
+    }
+
+    /// Empties the world and fills it with the `thing_count` things of level `level` of
+    /// `pack` (the count [`Pack::load_level`] reports).
+    pub fn load<S: ByteSource + ?Sized>(
+        &mut self,
+        pack: &Pack<S>,
+        level: u16,
+        thing_count: u16,
+    ) -> Result<(), PackError> {
+        self.clear();
+        for index in 0..thing_count {
+            self.add_thing(&pack.thing(level, index)?);
+        }
+        Ok(())
+    }
+
+    /// Adds a thing of a level at its cell (centred there); `false` if its kind is full.
+    pub fn add_thing(&mut self, thing: &Thing) -> bool {
+        let centre = |cell: u8| Fixed(Fixed::from_int(i32::from(cell)).0 + Fixed::HALF.0);
+        let (x, y) = (centre(thing.x), centre(thing.y));
+        match thing.kind {
+            ThingKind::Door { orientation, lock } => {
+                self.add_door(thing.x, thing.y, orientation, lock, Fixed::ZERO)
+            }
+            ThingKind::PushWall => self.add_push_wall(thing.x, thing.y),
+            ThingKind::Object(kind) => self.add_prop(x, y, PropKind::Object(kind)),
+            ThingKind::Pickup(kind) => self.add_prop(x, y, PropKind::Pickup(kind)),
+            ThingKind::Enemy { facing, patrol, .. } => {
+                self.add_enemy(Enemy::new(x, y, facing.angle(), patrol))
+            }
+        }
+    }
+
+    /// Adds a door in cell (x, y), `open` (`0..=1`) of the way open: fully open doors are
+    /// [`DoorMotion::Open`], others [`DoorMotion::Closed`] where they are. `false` if the
+    /// cell is off the largest grid, already has a door, or the doors are full.
+    pub fn add_door(
+        &mut self,
+        x: u8,
+        y: u8,
+        orientation: DoorOrientation,
+        lock: Option<Key>,
+        open: Fixed,
+    ) -> bool {
+        let (column, row) = (usize::from(x), usize::from(y));
+        if self.door_count == MAX_DOORS || column >= MAX_SIDE || row >= MAX_SIDE {
+            return false;
+        }
+        if self.door_cells[row] & (1 << column) != 0 {
+            return false;
+        }
+        let open = open.max(Fixed::ZERO).min(Fixed::ONE);
+        self.doors[self.door_count] = Door {
+            x,
+            y,
+            orientation,
+            lock,
+            open,
+            motion: if open == Fixed::ONE {
+                DoorMotion::Open(DOOR_OPEN_TICS)
+            } else {
+                DoorMotion::Closed
+            },
+        };
+        self.door_count += 1;
+        self.door_cells[row] |= 1 << column;
+        true
+    }
+
+    /// Marks the wall in cell (x, y) as a push-wall; `false` if the push-walls are full.
+    pub fn add_push_wall(&mut self, x: u8, y: u8) -> bool {
+        if self.push_wall_count == MAX_PUSH_WALLS {
+            return false;
+        }
+        self.push_walls[self.push_wall_count] = (x, y);
+        self.push_wall_count += 1;
+        true
+    }
+
+    /// Adds an object or pickup centred at (x, y); `false` if the props are full.
+    pub fn add_prop(&mut self, x: Fixed, y: Fixed, kind: PropKind) -> bool {
+        if self.prop_count == MAX_PROPS {
+            return false;
+        }
+        self.props[self.prop_count] = Prop {
+            x,
+            y,
+            kind,
+            taken: false,
+        };
+        self.prop_count += 1;
+        true
+    }
+
+    /// Adds an enemy; `false` if the enemies are full.
+    pub fn add_enemy(&mut self, enemy: Enemy) -> bool {
+        if self.enemy_count == MAX_ENEMIES {
+            return false;
+        }
+        self.enemies[self.enemy_count] = enemy;
+        self.enemy_count += 1;
+        true
+    }
+
+    /// The doors.
+    pub fn doors(&self) -> &[Door] {
+        &self.doors[..self.door_count]
+    }
+
+    /// The push-walls not yet pushed.
+    pub fn push_walls(&self) -> &[(u8, u8)] {
+        &self.push_walls[..self.push_wall_count]
+    }
+
+    /// The objects and pickups (taken pickups included, marked).
+    pub fn props(&self) -> &[Prop] {
+        &self.props[..self.prop_count]
+    }
+
+    /// The enemies.
+    pub fn enemies(&self) -> &[Enemy] {
+        &self.enemies[..self.enemy_count]
+    }
+
+    /// The index of the door in cell (x, y), if there is one.
+    pub fn door_index(&self, x: i32, y: i32) -> Option<usize> {
+        if !(0..MAX_SIDE as i32).contains(&x) || !(0..MAX_SIDE as i32).contains(&y) {
+            return None;
+        }
+        if self.door_cells[y as usize] & (1 << x) == 0 {
+            return None;
+        }
+        self.doors()
+            .iter()
+            .position(|door| i32::from(door.x) == x && i32::from(door.y) == y)
+    }
+
+    /// The moving push-wall's north-west corner, if one is moving.
+    pub fn sliding_corner(&self) -> Option<(Fixed, Fixed)> {
+        self.sliding
+            .map(|sliding| sliding.corner(sliding.travelled))
+    }
+
+    /// Whether cell (x, y) blocks movement: a wall or outside the grid, a door not fully
+    /// open, the moving push-wall, or solid scenery.
+    pub fn blocks(&self, map: &Map, x: i32, y: i32) -> bool {
+        if map.cell(x, y) != Some(EMPTY) {
+            return true;
+        }
+        if self
+            .door_index(x, y)
+            .is_some_and(|index| self.doors[index].open < Fixed::ONE)
+        {
+            return true;
+        }
+        if self
+            .sliding_corner()
+            .is_some_and(|(corner_x, corner_y)| square_overlaps_cell(corner_x, corner_y, x, y))
+        {
+            return true;
+        }
+        self.props()
+            .iter()
+            .any(|prop| !prop.taken && prop.kind.blocks() && prop.cell() == (x, y))
+    }
+
+    /// Starts the push-wall in cell (x, y) sliding one way along `step` (a unit step):
+    /// clears its cell and slides it up to [`PUSH_TILES`] tiles, as far as the cells behind
+    /// it are empty floor with no door or thing. `false` (and nothing happens) if the cell
+    /// is not an unpushed push-wall, a push-wall is already moving, or there is no room.
+    pub fn push(&mut self, map: &mut Map, x: i32, y: i32, step: (i32, i32)) -> bool {
+        let Some(slot) = self
+            .push_walls()
+            .iter()
+            .position(|&(px, py)| (i32::from(px), i32::from(py)) == (x, y))
+        else {
+            return false;
+        };
+        let Some(cell) = map.cell(x, y) else {
+            return false;
+        };
+        if self.sliding.is_some() || cell == EMPTY {
+            return false;
+        }
+        let room = (1..=PUSH_TILES)
+            .take_while(|&k| {
+                let (cx, cy) = (x + k * step.0, y + k * step.1);
+                map.cell(cx, cy) == Some(EMPTY)
+                    && self.door_index(cx, cy).is_none()
+                    && !self
+                        .props()
+                        .iter()
+                        .any(|p| !p.taken && p.cell() == (cx, cy))
+                    && !self.enemies().iter().any(|e| e.cell() == (cx, cy))
+            })
+            .count();
+        if room == 0 {
+            return false;
+        }
+        map.set(x as usize, y as usize, EMPTY);
+        self.push_walls
+            .copy_within(slot + 1..self.push_wall_count, slot);
+        self.push_wall_count -= 1;
+        self.sliding = Some(Sliding {
+            cell,
+            from: (x, y),
+            step,
+            travelled: Fixed::ZERO,
+            distance: Fixed::from_int(room as i32),
+        });
+        true
+    }
+
+    /// Plays `tics` tics: each moves the player by `controls` (stopped by everything that
+    /// blocks), then uses what is in front of them if Space went down, picks up what they
+    /// walked onto, and moves the doors, the push-wall and the enemies.
+    pub fn update(&mut self, game: &mut Game, map: &mut Map, controls: &Controls, tics: u32) {
+        for _ in 0..tics {
+            game.player
+                .tic(&Surroundings { map, world: self }, controls);
+            game.tics = game.tics.wrapping_add(1);
+            if controls.use_action && !self.use_held {
+                self.use_in_front(map, &game.player);
+            }
+            self.use_held = controls.use_action;
+            self.pick_up(&game.player);
+            self.tic(map, &game.player);
+        }
+    }
+
+    /// One tic of everything that moves by itself: doors, the push-wall, enemies.
+    pub fn tic(&mut self, map: &mut Map, player: &Player) {
+        self.move_doors(player);
+        self.move_push_wall(map, player);
+        for index in 0..self.enemy_count {
+            let mut enemy = self.enemies[index];
+            enemy.tic(map, &*self, player);
+            self.enemies[index] = enemy;
+        }
+    }
+
+    /// Uses the door or push-wall in the cell in front of the player (the neighbour in the
+    /// compass direction nearest their facing).
+    fn use_in_front(&mut self, map: &mut Map, player: &Player) {
+        let step = cardinal_step(player.angle);
+        let (x, y) = (player.x.floor() + step.0, player.y.floor() + step.1);
+        if let Some(index) = self.door_index(x, y) {
+            let door = self.doors[index];
+            let unlocked = door.lock.is_none_or(|key| self.keys.has(key));
+            let motion = match door.motion {
+                DoorMotion::Closed | DoorMotion::Closing if unlocked => DoorMotion::Opening,
+                DoorMotion::Open(_) if self.doorway_clear(&door, player) => DoorMotion::Closing,
+                other => other,
+            };
+            self.doors[index].motion = motion;
+        } else {
+            self.push(map, x, y, step);
+        }
+    }
+
+    /// Takes every pickup in the player's cell that they can use.
+    fn pick_up(&mut self, player: &Player) {
+        let here = (player.x.floor(), player.y.floor());
+        for index in 0..self.prop_count {
+            let prop = self.props[index];
+            let PropKind::Pickup(kind) = prop.kind else {
+                continue;
+            };
+            if prop.taken || prop.cell() != here {
+                continue;
+            }
+            let taken = match kind {
+                PickupKind::Treasure => {
+                    self.score = self.score.saturating_add(TREASURE_POINTS);
+                    true
+                }
+                PickupKind::Chest => {
+                    self.score = self.score.saturating_add(CHEST_POINTS);
+                    true
+                }
+                PickupKind::Health if self.health < FULL_HEALTH => {
+                    self.health = self.health.saturating_add(HEALTH_KIT).min(FULL_HEALTH);
+                    true
+                }
+                PickupKind::Health => false,
+                PickupKind::KeyGold => {
+                    self.keys.add(Key::Gold);
+                    true
+                }
+                PickupKind::KeySilver => {
+                    self.keys.add(Key::Silver);
+                    true
+                }
+            };
+            self.props[index].taken = taken;
+        }
+    }
+
+    /// Whether nothing is in the door's cell: neither the player's square nor an enemy.
+    fn doorway_clear(&self, door: &Door, player: &Player) -> bool {
+        let (x, y) = (i32::from(door.x), i32::from(door.y));
+        !player.overlaps_cell(x, y) && !self.enemies().iter().any(|enemy| enemy.overlaps_cell(x, y))
+    }
+
+    fn move_doors(&mut self, player: &Player) {
+        for index in 0..self.door_count {
+            let door = self.doors[index];
+            let clear = self.doorway_clear(&door, player);
+            let (open, motion) = match door.motion {
+                DoorMotion::Closed => (Fixed::ZERO, DoorMotion::Closed),
+                DoorMotion::Opening => {
+                    let open = (door.open + DOOR_STEP).min(Fixed::ONE);
+                    if open == Fixed::ONE {
+                        (open, DoorMotion::Open(DOOR_OPEN_TICS))
+                    } else {
+                        (open, DoorMotion::Opening)
+                    }
+                }
+                DoorMotion::Open(0) if clear => (door.open, DoorMotion::Closing),
+                DoorMotion::Open(left) => (door.open, DoorMotion::Open(left.saturating_sub(1))),
+                DoorMotion::Closing if !clear => (door.open, DoorMotion::Opening),
+                DoorMotion::Closing => {
+                    let open = (door.open - DOOR_STEP).max(Fixed::ZERO);
+                    if open == Fixed::ZERO {
+                        (open, DoorMotion::Closed)
+                    } else {
+                        (open, DoorMotion::Closing)
+                    }
+                }
+            };
+            self.doors[index].open = open;
+            self.doors[index].motion = motion;
+        }
+    }
+
+    fn move_push_wall(&mut self, map: &mut Map, player: &Player) {
+        let Some(mut sliding) = self.sliding else {
+            return;
+        };
+        let next = (sliding.travelled + PUSH_STEP).min(sliding.distance);
+        let (x, y) = sliding.corner(next);
+        let into_player = (x.floor()..=(x + Fixed(Fixed::ONE.0 - 1)).floor()).any(|cx| {
+            (y.floor()..=(y + Fixed(Fixed::ONE.0 - 1)).floor())
+                .any(|cy| player.overlaps_cell(cx, cy))
+        });
+        if into_player {
+            return;
+        }
+        sliding.travelled = next;
+        if next == sliding.distance {
+            let (cx, cy) = (x.floor(), y.floor());
+            map.set(cx as usize, cy as usize, sliding.cell);
+            self.sliding = None;
+        } else {
+            self.sliding = Some(sliding);
+        }
+    }
+
+    /// Lists the sprites to draw seen from `camera` into `out`: every prop not taken and
+    /// every enemy (in the rotation that faces `camera` and its current frame); returns how
+    /// many were written. Things whose art the pack lacks are left out.
+    pub fn sprites(&self, camera: &Camera, out: &mut [SpriteView]) -> usize {
+        let props = self
+            .props()
+            .iter()
+            .filter(|prop| !prop.taken)
+            .filter_map(|prop| {
+                let index = self.art.sprite(prop.kind.sprite(), 0)?;
+                Some(SpriteView {
+                    x: prop.x,
+                    y: prop.y,
+                    index,
+                })
+            });
+        let enemies = self.enemies().iter().filter_map(|enemy| {
+            let frame = enemy.sprite_frame(camera.x, camera.y);
+            let index = self.art.sprite(SpriteKind::Guard, frame)?;
+            Some(SpriteView {
+                x: enemy.x,
+                y: enemy.y,
+                index,
+            })
+        });
+        let mut count = 0;
+        for (slot, view) in out.iter_mut().zip(props.chain(enemies)) {
+            *slot = view;
+            count += 1;
+        }
+        count
+    }
+}
+
+/// The world as a ray meets it: its doors, its sliding push-wall and the doors' jambs.
+impl Obstacles for World {
+    fn door(&self, x: i32, y: i32) -> Option<DoorSlab> {
+        let door = &self.doors[self.door_index(x, y)?];
+        Some(DoorSlab {
+            runs_north_south: door.orientation == DoorOrientation::NorthSouth,
+            open: door.open,
+            cell: if door.lock.is_some() {
+                self.art.locked
+            } else {
+                self.art.door
+            },
+        })
+    }
+
+    fn sliding_block(&self) -> Option<SlidingBlock> {
+        let sliding = self.sliding?;
+        let (x, y) = sliding.corner(sliding.travelled);
+        Some(SlidingBlock {
+            x,
+            y,
+            cell: sliding.cell,
+        })
+    }
+
+    fn jamb(&self) -> Option<u8> {
+        self.art.jamb
+    }
+}
+
+/// A map and its world together, as the player's movement sees them.
+pub struct Surroundings<'a> {
+    /// The walls.
+    pub map: &'a Map,
+    /// Doors, the push-wall and scenery.
+    pub world: &'a World,
+}
+
+impl Solid for Surroundings<'_> {
+    fn is_solid(&self, x: i32, y: i32) -> bool {
+        self.world.blocks(self.map, x, y)
+    }
+}
