@@ -125,7 +125,11 @@ mod tests {
         assert_eq!(demo.controls(0), forward);
         assert_eq!(demo.controls(1), Controls::default());
         assert_eq!(demo.controls(2), forward);
-        assert_eq!(demo.controls(3), Controls::default(), "past the end: nothing held");
+        assert_eq!(
+            demo.controls(3),
+            Controls::default(),
+            "past the end: nothing held"
+        );
     }
 
     #[test]
@@ -134,12 +138,18 @@ mod tests {
         assert_eq!(Demo::open(&bytes[..8]).err(), Some(DemoError::Truncated));
         let mut claims_more = bytes;
         claims_more[8] = 200;
-        assert_eq!(Demo::open(&claims_more[..]).err(), Some(DemoError::Truncated));
+        assert_eq!(
+            Demo::open(&claims_more[..]).err(),
+            Some(DemoError::Truncated)
+        );
         let mut bad_magic = bytes;
         bad_magic[0] = b'X';
         assert_eq!(Demo::open(&bad_magic[..]).err(), Some(DemoError::BadHeader));
         let mut level_zero = bytes;
         level_zero[5] = 0;
-        assert_eq!(Demo::open(&level_zero[..]).err(), Some(DemoError::BadHeader));
+        assert_eq!(
+            Demo::open(&level_zero[..]).err(),
+            Some(DemoError::BadHeader)
+        );
     }
 }
