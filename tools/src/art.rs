@@ -157,16 +157,6 @@ fn encode(
     Ok(bytes)
 }
 
-/// Writes `bytes` to `path` through a temporary file beside it and a rename, so a reader
-/// never sees a half-written file.
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let mut temporary = path.as_os_str().to_owned();
-    temporary.push(".tmp");
-    let temporary = PathBuf::from(temporary);
-    fs::write(&temporary, bytes).map_err(|error| format!("{}: {error}", temporary.display()))?;
-    fs::rename(&temporary, path).map_err(|error| format!("{}: {error}", path.display()))
-}
-
 /// Generates every image and writes it under `out_dir` (creating `textures/`,
 /// `sprites/` and `hud/`). Returns how many files were written.
 pub fn write_all(out_dir: &Path) -> Result<usize, String> {
@@ -177,7 +167,7 @@ pub fn write_all(out_dir: &Path) -> Result<usize, String> {
         if let Some(parent) = path.parent() {
             fs::create_dir_all(parent).map_err(|error| format!("{}: {error}", parent.display()))?;
         }
-        write_atomically(&path, &encode_png(item, &palette)?)?;
+        crate::packer::write_atomically(&path, &encode_png(item, &palette)?)?;
     }
     Ok(artwork.len())
 }
@@ -254,7 +244,7 @@ pub fn cli(args: &[String]) -> Result<(), String> {
         }
     }
     if let Some(sheet) = sheet {
-        write_atomically(&sheet, &contact_sheet(&filter, scale)?)?;
+        crate::packer::write_atomically(&sheet, &contact_sheet(&filter, scale)?)?;
         println!("wrote {}", sheet.display());
     } else {
         let count = write_all(&out_dir)?;
