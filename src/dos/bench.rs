@@ -3,8 +3,9 @@
 //! The fixed workload of `shared/bench/` (its map and its 256 cameras, packed into the game)
 //! is drawn as in play: the full 320x160 view by the core, the status bar rows below it
 //! (filled once, as the game leaves them alone between frames), and every frame presented on
-//! screen, but without waiting for the vertical retrace, so the figure is the work a frame
-//! costs rather than the monitor's 70 Hz.
+//! screen as in play (the 160 view rows are copied to VGA memory, the bar only once), but
+//! without waiting for the vertical retrace, so the figure is the work a frame costs rather
+//! than the monitor's 70 Hz.
 //!
 //! # Timing
 //! Time is the timer's tic count: the PIT at 70 Hz (see [`super::timer`]). The loop starts
@@ -107,13 +108,14 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
     exit::enter_mode_13h();
     vga::set_palette(&palette);
     frame.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+    frame.copy_to_vga();
     timer::hook();
     let mut run_tics = [0u32; RUNS];
     let mut run_start = next_tic_edge();
     for (run, tics) in run_tics.iter_mut().enumerate() {
         for camera in &cameras[run * FRAMES_PER_RUN..(run + 1) * FRAMES_PER_RUN] {
             render::draw_frame(&mut frame, &map, camera, &textures);
-            frame.copy_to_vga();
+            frame.copy_rows_to_vga(0, VIEW_HEIGHT);
         }
         let now = timer::tics();
         *tics = now.wrapping_sub(run_start);

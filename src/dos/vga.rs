@@ -3,6 +3,11 @@
 //! Frames are drawn into a back buffer in conventional memory (a DOS block of 64000 bytes,
 //! written through GS) and copied to VGA memory at segment 0xA000 while the beam is in its
 //! vertical retrace, so a frame never shows half drawn.
+//!
+//! A frame can also be shown in part ([`BackBuffer::present_rows`]): the 3D view changes every
+//! frame, the status bar below it only when the game redraws it, so the play loop copies the
+//! 160 view rows and the whole frame only when the bar changed. (Tracking the drawn rows in
+//! every drawing call instead was measured: it cost more than the 40 rows it saved.)
 
 use core::arch::asm;
 
@@ -72,17 +77,33 @@ impl BackBuffer {
         Ok(buffer)
     }
 
-    /// Copies the frame to VGA memory, starting in the vertical retrace.
+    /// Copies the whole frame to VGA memory, starting in the vertical retrace.
     pub fn present(&self) {
-        wait_for_retrace();
-        self.copy_to_vga();
+        self.present_rows(0, HEIGHT as u16);
     }
 
-    /// Copies the frame to VGA memory at once (for the benchmark and the self-test).
+    /// Copies rows `y_start..y_end` (`y_end` at most 200) to VGA memory, starting in the
+    /// vertical retrace; the other rows on screen stay as they were. The play loop shows the
+    /// view with `present_rows(0, VIEW_HEIGHT)` and calls [`BackBuffer::present`] instead
+    /// on the frames where it redrew the status bar (and on the first frame).
+    pub fn present_rows(&self, y_start: u16, y_end: u16) {
+        wait_for_retrace();
+        self.copy_rows_to_vga(y_start, y_end);
+    }
+
+    /// Copies the whole frame to VGA memory at once (for the self-test).
     pub fn copy_to_vga(&self) {
+        self.copy_rows_to_vga(0, HEIGHT as u16);
+    }
+
+    /// Copies rows `y_start..y_end` (`y_end` at most 200) to VGA memory at once (for the
+    /// benchmark, which shows frames as the play loop does but without the retrace).
+    pub fn copy_rows_to_vga(&self, y_start: u16, y_end: u16) {
+        let dwords = y_end.saturating_sub(y_start) * (WIDTH as u16 / 4);
         // SAFETY: DS and ES are pointed at the back buffer and at VGA memory for one
-        // `rep movsd` of 16000 dwords (both blocks hold 64000 bytes), then restored before
-        // the block ends, so compiled code never sees them changed.
+        // `rep movsd` over whole rows inside the frame (both blocks hold 64000 bytes and the
+        // rows are at most 0..200), then restored before the block ends, so compiled code
+        // never sees them changed.
         unsafe {
             asm!(
                 "push si",
@@ -90,16 +111,15 @@ impl BackBuffer {
                 "push es",
                 "mov es, {vga:x}",
                 "mov ds, {back:x}",
-                "xor si, si",
-                "xor di, di",
+                "mov si, di",
                 "rep movsd",
                 "pop es",
                 "pop ds",
                 "pop si",
                 vga = in(reg) VGA_SEGMENT,
                 back = in(reg) self.block.segment(),
-                inout("cx") (FRAME_BYTES / 4) as u16 => _,
-                out("di") _,
+                inout("cx") dwords => _,
+                inout("di") Self::offset(0, y_start) => _,
             );
         }
     }
