@@ -97,7 +97,26 @@ impl Map {
         self.height as usize
     }
 
+    /// How far apart two rows are in the cell store: a step south adds this to a cell's
+    /// [`Map::index_of`], a step north subtracts it.
+    pub const ROW: isize = MAX_SIDE as isize;
+
+    /// Where cell (x, y) lies in the cell store, which is always [`MAX_SIDE`] x [`MAX_SIDE`]
+    /// whatever the map's size: the ray caster walks these indices instead of coordinates.
+    pub const fn index_of(x: usize, y: usize) -> usize {
+        y * MAX_SIDE + x
+    }
+
+    /// The cell at a store index from [`Map::index_of`]: the hot path of the ray caster,
+    /// without bounds checks against the map's size (the caller keeps inside it; an index
+    /// past the store wraps around inside it rather than reading outside).
+    #[inline]
+    pub const fn cell_at_index(&self, index: usize) -> u8 {
+        self.cells[index % (MAX_SIDE * MAX_SIDE)]
+    }
+
     /// The cell at (x, y), or `None` outside the grid (open space).
+    #[inline]
     pub fn cell(&self, x: i32, y: i32) -> Option<u8> {
         if x < 0 || y < 0 || x >= i32::from(self.width) || y >= i32::from(self.height) {
             return None;
@@ -150,5 +169,10 @@ mod tests {
         assert!(!map.is_wall(1, 0));
         assert!(!map.is_wall(9, 9));
         assert_eq!(map.row(1), &[0, 3, 0]);
+        assert_eq!(map.cell_at_index(Map::index_of(1, 1)), 3);
+        assert_eq!(
+            Map::index_of(2, 1).checked_add_signed(-Map::ROW),
+            Some(Map::index_of(2, 0))
+        );
     }
 }

@@ -23,11 +23,14 @@
 //!
 //! # Always ending
 //! - A ray parallel to an axis never crosses that axis's lines: its side distance is set to
-//!   "never" (`i64::MAX`) instead of dividing by zero, and the other axis carries the ray.
+//!   "never" (`2^31`, beyond every limit) instead of dividing by zero, and the other axis
+//!   carries the ray.
 //! - A ray that leaves the grid ends with `None` (outside the grid is open space), as does a
 //!   ray whose next crossing is beyond the maximum distance.
-//! - A ray inside a grid of w x h cells crosses at most w + h grid lines before it leaves, so
-//!   the loop is bounded by `w + h + 2` steps whatever happens.
+//! - Each axis counts the crossings left before the ray is outside the grid along it (at
+//!   most 64); every step takes one off, and the ray ends when a count reaches zero, so the
+//!   loop runs at most w + h times whatever happens. The same counts keep the cell index
+//!   inside the grid, so the cell load on every step needs no bound check.
 //! - A camera exactly on a grid line starts with a crossing at `t = 0` on the side it moves
 //!   toward, which is correct: the next cell is entered at once.
 //!
@@ -47,10 +50,17 @@
 //! first `t` inside all three is the hit, on the face that `t` came from. Those `t`s need no
 //! division: `t = (line - origin) * delta` with the axis's delta.
 //!
-//! # Precision
-//! Positions and directions are 16.16, but the side distances are kept in `i64` with 24
-//! fraction bits, so the deltas of nearly axis-parallel rays (up to 65536 tiles) neither
-//! overflow nor lose the precision that a long walk of additions would otherwise pile up.
+//! # Precision and cost
+//! Everything is 32-bit, because on a 386 a 64-bit division is a library call of about a
+//! hundred instructions and every 64-bit add or compare costs two to four. Positions,
+//! directions and side distances are 16.16; a delta is `2^32 / |d|` from one 32-bit
+//! division, rounded to nearest, so each step is one compare, one add, a count and a cell
+//! load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
+//! most 128 steps in a grid the crossing's `t` is off by under 1/1000; a delta beyond 32768
+//! tiles (a direction component under 2^-15) is capped there, which changes nothing, since
+//! the ray is never followed that far ([`LIMIT_CAP`]) and the first crossing is computed
+//! from the uncapped delta. The rare paths (doors, a sliding block, the hit point along the
+//! face) use 64-bit products, never a 64-bit division.
 
 use crate::camera::Vector;
 use crate::fixed::{FRACTION_BITS, Fixed};
@@ -60,9 +70,6 @@ use crate::screen::TEXTURE_SIDE;
 /// How far a ray looks, in units of its direction's length (tiles for a unit direction).
 /// A 64x64 map's diagonal is about 90.5 tiles, so inside any map this never cuts a ray short.
 pub const MAX_DISTANCE: Fixed = Fixed::from_int(128);
-
-/// Fraction bits of the side distances inside the DDA.
-const SIDE_BITS: u32 = 24;
 
 /// The face of a wall cell that a ray hit, named by the compass direction it faces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -124,59 +131,121 @@ impl Hit {
     }
 }
 
+/// A side distance meaning "never" (and the cap of every delta): `2^31`, 32768 tiles of `t`,
+/// far beyond any limit a ray is cast with ([`LIMIT_CAP`]), so a side at `NEVER` is never
+/// taken and `side + delta` always fits a `u32`.
+const NEVER: u32 = 1 << 31;
+
+/// The largest `t` a ray is followed to, whatever its caller asks: 16384 tiles of `t`, half
+/// of [`NEVER`], so that a capped delta always puts the next crossing beyond it.
+const LIMIT_CAP: u32 = NEVER / 2 - 1;
+
+/// The `t` between two crossings of lines `1 / |direction|` apart, 16.16: `2^32 / |d|` for
+/// the raw `d`, rounded to nearest, from one 32-bit division; at most [`NEVER`].
+///
+/// `u32::MAX = q * d + r` gives `2^32 = q * d + (r + 1)`, so the rounded quotient is `q`
+/// plus one when `r + 1 + d / 2 >= d`, which is tested as `r >= d - 1 - d / 2` so that
+/// nothing overflows.
+const fn crossing_delta(direction: i32) -> u32 {
+    let d = direction.unsigned_abs();
+    let quotient = u32::MAX / d;
+    let remainder = u32::MAX % d;
+    let rounded = quotient as u64 + (remainder >= d - 1 - d / 2) as u64;
+    if rounded > NEVER as u64 {
+        NEVER
+    } else {
+        rounded as u32
+    }
+}
+
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
 struct Axis {
     /// The cell coordinate along this axis.
     cell: i32,
     /// +1 or -1: the direction of the steps.
     step: i32,
-    /// The `t` of the next crossing, with [`SIDE_BITS`] fraction bits; `i64::MAX` if never.
-    side: i64,
-    /// The `t` between two crossings, with [`SIDE_BITS`] fraction bits.
-    delta: i64,
+    /// The `t` of the next crossing, 16.16; [`NEVER`] (or more) if beyond every limit.
+    side: u32,
+    /// The `t` between two crossings, 16.16, capped at [`NEVER`]; `NEVER` for a ray parallel
+    /// to this axis's lines.
+    delta: u32,
+    /// Crossings left before the ray is outside the grid along this axis.
+    crossings_left: u32,
 }
 
 impl Axis {
-    /// The axis state for a ray starting at `position` with direction component `direction`.
-    fn new(position: Fixed, direction: Fixed) -> Self {
+    /// The axis state for a ray starting at `position` (inside a grid `cells` long on this
+    /// axis) with direction component `direction`.
+    fn new(position: Fixed, direction: Fixed, cells: usize) -> Self {
         let cell = position.floor();
+        let towards_low = direction.0 < 0;
+        let crossings_left = if towards_low {
+            cell + 1
+        } else {
+            cells as i32 - cell
+        } as u32;
         if direction.0 == 0 {
             return Self {
                 cell,
                 step: 1,
-                side: i64::MAX,
-                delta: i64::MAX,
+                side: NEVER,
+                delta: NEVER,
+                crossings_left,
             };
         }
-        let delta = (1i64 << (SIDE_BITS + FRACTION_BITS)) / i64::from(direction.0.abs());
-        let to_first_line = if direction.0 < 0 {
-            i64::from(position.frac().0)
+        let delta = crossing_delta(direction.0);
+        let to_first_line = if towards_low {
+            position.frac().0
         } else {
-            i64::from(Fixed::ONE.0 - position.frac().0)
+            Fixed::ONE.0 - position.frac().0
+        } as u32;
+        // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except for a
+        // component of 1/65536, whose delta 2^32 is the only one capped.
+        let side = if direction.0.unsigned_abs() == 1 {
+            u64::from(to_first_line) << (32 - FRACTION_BITS)
+        } else {
+            (u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS
         };
         Self {
             cell,
-            step: if direction.0 < 0 { -1 } else { 1 },
-            side: (to_first_line * delta) >> FRACTION_BITS,
+            step: if towards_low { -1 } else { 1 },
+            side: if side > NEVER as u64 {
+                NEVER
+            } else {
+                side as u32
+            },
             delta,
+            crossings_left,
         }
     }
 
-    /// Crosses the next grid line of this axis; returns the `t` of the crossing.
-    fn advance(&mut self) -> i64 {
-        let t = self.side;
-        self.side = self.side.saturating_add(self.delta);
+    /// Crosses the next grid line of this axis (whose `t`, at most [`LIMIT_CAP`], the caller
+    /// has taken); `false` if that leaves the grid.
+    fn advance(&mut self) -> bool {
+        self.side += self.delta;
         self.cell += self.step;
-        t
+        self.crossings_left -= 1;
+        self.crossings_left != 0
+    }
+
+    /// Whether the ray runs (as good as) parallel to this axis's lines: its next crossing
+    /// after the current one lies beyond every limit.
+    const fn is_parallel(&self) -> bool {
+        self.delta == NEVER
     }
 }
 
-/// Where along a face the ray hit: `start + t * direction` (t with [`SIDE_BITS`] fraction
-/// bits) minus the cell's coordinate, kept inside `0..1` so that rounding at a corner can
-/// never pick the texel from the far edge of the face.
-fn offset_in_cell(start: Fixed, direction: Fixed, t: i64, cell: i32) -> Fixed {
-    let travelled = (t * i64::from(direction.0)) / (1i64 << SIDE_BITS);
-    let along = i64::from(start.0) + travelled - (i64::from(cell) << FRACTION_BITS);
+/// How far the ray has moved along one axis at `t` (16.16): `t * direction`, rounded toward
+/// zero so that mirrored rays move exactly mirrored distances.
+fn travelled(direction: Fixed, t: u32) -> i64 {
+    (i64::from(t) * i64::from(direction.0)) / (1 << FRACTION_BITS)
+}
+
+/// Where along a face the ray hit: `start + t * direction` (t 16.16) minus the cell's
+/// coordinate, kept inside `0..1` so that rounding at a corner can never pick the texel from
+/// the far edge of the face.
+fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
+    let along = i64::from(start.0) + travelled(direction, t) - (i64::from(cell) << FRACTION_BITS);
     Fixed(along.clamp(0, i64::from(Fixed::ONE.0 - 1)) as i32)
 }
 
@@ -235,16 +304,17 @@ impl Obstacles for NoObstacles {
     }
 }
 
-/// The `t` (with [`SIDE_BITS`] fraction bits) at which a ray from `start` along `direction`
-/// (non-zero) crosses the line at `line`, negative if behind the start.
+/// The `t` (16.16) at which a ray from `start` along `axis` (not parallel) crosses the line
+/// at `line`, negative if behind the start.
 fn t_at_line(line: Fixed, start: Fixed, axis: &Axis) -> i64 {
-    (i64::from(line.0 - start.0) * i64::from(axis.step) * axis.delta) >> FRACTION_BITS
+    (i64::from(line.0 - start.0) * i64::from(axis.step) * i64::from(axis.delta)) >> FRACTION_BITS
 }
 
 /// The `t` interval in which the ray's coordinate along one axis lies in `low..high`;
-/// `None` if never. A ray parallel to the axis is inside for all `t` or for none.
+/// `None` if never. A ray parallel to the axis (or so nearly that it moves less than
+/// 1/256 tile within [`MAX_DISTANCE`]) is inside for all `t` or for none.
 fn slab_interval(low: Fixed, high: Fixed, start: Fixed, axis: &Axis) -> Option<(i64, i64)> {
-    if axis.delta == i64::MAX {
+    if axis.is_parallel() {
         return (low <= start && start < high).then_some((i64::MIN, i64::MAX));
     }
     let (near, far) = if axis.step > 0 {
@@ -262,9 +332,9 @@ fn block_hit(
     origin: Vector,
     direction: Vector,
     axes: (&Axis, &Axis),
-    t_enter: i64,
+    t_enter: u32,
     entry: Face,
-) -> Option<(i64, Face, Fixed)> {
+) -> Option<(u32, Face, Fixed)> {
     let (x_axis, y_axis) = axes;
     let (cell_x, cell_y) = (Fixed::from_int(x_axis.cell), Fixed::from_int(y_axis.cell));
     let x_low = block.x.max(cell_x);
@@ -276,8 +346,10 @@ fn block_hit(
     }
     let (x_in, x_out) = slab_interval(x_low, x_high, origin.x, x_axis)?;
     let (y_in, y_out) = slab_interval(y_low, y_high, origin.y, y_axis)?;
-    let t_leave = x_axis.side.min(y_axis.side).min(x_out).min(y_out);
-    let (mut t, mut face) = (t_enter, entry);
+    let t_leave = i64::from(x_axis.side.min(y_axis.side))
+        .min(x_out)
+        .min(y_out);
+    let (mut t, mut face) = (i64::from(t_enter), entry);
     if x_in > t {
         t = x_in;
         face = if x_axis.step > 0 {
@@ -297,6 +369,8 @@ fn block_hit(
     if t > t_leave {
         return None;
     }
+    // t_enter <= t <= a side distance, so t fits a u32.
+    let t = t as u32;
     let along = if face.is_east_or_west() {
         offset_along(origin.y, direction.y, t) - block.y
     } else {
@@ -305,21 +379,24 @@ fn block_hit(
     Some((t, face, along.max(Fixed::ZERO).min(Fixed(Fixed::ONE.0 - 1))))
 }
 
-/// The ray's coordinate along one axis at `t` (with [`SIDE_BITS`] fraction bits).
-fn offset_along(start: Fixed, direction: Fixed, t: i64) -> Fixed {
-    Fixed((i64::from(start.0) + (t * i64::from(direction.0)) / (1i64 << SIDE_BITS)) as i32)
+/// The ray's coordinate along one axis at `t` (16.16), for a point inside the grid.
+fn offset_along(start: Fixed, direction: Fixed, t: u32) -> Fixed {
+    Fixed((i64::from(start.0) + travelled(direction, t)) as i32)
 }
 
 /// Where a ray in a door's cell meets the door's slab, if it does: the `t` of the cell's
 /// middle line (half a delta before the ray's next crossing of that axis), the face, and the
 /// position along the door's texture.
+///
+/// A ray (as good as) parallel to the slab's axis is given no hit: its middle crossing lies
+/// half a capped delta, beyond every limit, past where it entered.
 fn door_hit(
     door: &DoorSlab,
     origin: Vector,
     direction: Vector,
     axes: (&Axis, &Axis),
-    t_enter: i64,
-) -> Option<(i64, Face, Fixed)> {
+    t_enter: u32,
+) -> Option<(u32, Face, Fixed)> {
     let (x_axis, y_axis) = axes;
     let (across, along, along_start, along_direction, faces) = if door.runs_north_south {
         (
@@ -338,10 +415,10 @@ fn door_hit(
             (Face::North, Face::South),
         )
     };
-    if across.delta == i64::MAX {
+    if across.is_parallel() {
         return None;
     }
-    let t = across.side - across.delta / 2;
+    let t = across.side.checked_sub(across.delta / 2)?;
     if t < t_enter || t > along.side {
         return None;
     }
@@ -378,27 +455,34 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
     if direction.x.0 == 0 && direction.y.0 == 0 {
         return None;
     }
-    let mut x_axis = Axis::new(origin.x, direction.x);
-    let mut y_axis = Axis::new(origin.y, direction.y);
-    map.cell(x_axis.cell, y_axis.cell)?;
-    let limit = i64::from(max_distance.0) << (SIDE_BITS - FRACTION_BITS);
-    let most_steps = map.width() + map.height() + 2;
+    map.cell(origin.x.floor(), origin.y.floor())?;
+    let mut x_axis = Axis::new(origin.x, direction.x, map.width());
+    let mut y_axis = Axis::new(origin.y, direction.y, map.height());
+    let limit = (max_distance.0.max(0) as u32).min(LIMIT_CAP);
+    let mut index = Map::index_of(x_axis.cell as usize, y_axis.cell as usize);
+    let (x_index_step, y_index_step) = (x_axis.step as isize, y_axis.step as isize * Map::ROW);
     let block = obstacles.sliding_block();
     let mut after_door = obstacles.door(x_axis.cell, y_axis.cell).is_some();
-    let to_hit = |t: i64, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
+    let to_hit = |t: u32, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
         (t <= limit).then_some(Hit {
             cell,
             cell_x: x as u8,
             cell_y: y as u8,
             face,
-            distance: Fixed((t >> (SIDE_BITS - FRACTION_BITS)) as i32),
+            distance: Fixed(t as i32),
             wall_x,
         })
     };
-    for _ in 0..most_steps {
+    // Every pass takes one crossing off an axis's `crossings_left` (at most 64 each) and
+    // returns when one reaches zero: the loop ends within width + height passes.
+    loop {
         let crosses_vertical_line = x_axis.side < y_axis.side;
         let (t, face) = if crosses_vertical_line {
-            let t = x_axis.advance();
+            let t = x_axis.side;
+            if t > limit || !x_axis.advance() {
+                return None;
+            }
+            index = index.wrapping_add_signed(x_index_step);
             (
                 t,
                 if x_axis.step > 0 {
@@ -408,7 +492,11 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
                 },
             )
         } else {
-            let t = y_axis.advance();
+            let t = y_axis.side;
+            if t > limit || !y_axis.advance() {
+                return None;
+            }
+            index = index.wrapping_add_signed(y_index_step);
             (
                 t,
                 if y_axis.step > 0 {
@@ -418,11 +506,8 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
                 },
             )
         };
-        if t > limit {
-            return None;
-        }
         let (x, y) = (x_axis.cell, y_axis.cell);
-        let cell = map.cell(x, y)?;
+        let cell = map.cell_at_index(index);
         if cell != crate::map::EMPTY {
             let wall_x = if crosses_vertical_line {
                 offset_in_cell(origin.y, direction.y, t, y)
@@ -438,7 +523,7 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
                 cell_x: x as u8,
                 cell_y: y as u8,
                 face,
-                distance: Fixed((t >> (SIDE_BITS - FRACTION_BITS)) as i32),
+                distance: Fixed(t as i32),
                 wall_x,
             });
         }
@@ -457,5 +542,4 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
             return to_hit(t, face, along, door.cell, x, y);
         }
     }
-    None
 }

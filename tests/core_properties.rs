@@ -168,6 +168,11 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
 
     #[test]
+    fn wall_spans_match_the_64_bit_formula(raw in prop_oneof![0i32..1 << 20, 0i32..=i32::MAX]) {
+        prop_assert_eq!(wall_span(Fixed(raw)), wall_span_in_64_bits(raw));
+    }
+
+    #[test]
     fn wall_spans_never_overflow_or_wrap_the_texture(raw in prop_oneof![0i32..1024, 0i32..=i32::MAX]) {
         let span = wall_span(Fixed(raw));
         prop_assert!(span.y_start <= span.y_end && span.y_end <= VIEW_HEIGHT);
@@ -176,5 +181,31 @@ proptest! {
                 + u64::from(span.v_step) * u64::from(span.y_end - span.y_start - 1);
             prop_assert!(last < 64 << 16, "the texture wraps: {:?}", span);
         }
+    }
+}
+
+/// The wall span computed the straightforward way, with 64-bit division and products, as
+/// the module documentation of `render::walls` states it: the reference that the renderer's
+/// 32-bit arithmetic must reproduce exactly.
+fn wall_span_in_64_bits(raw: i32) -> magic_rays::render::walls::WallSpan {
+    use magic_rays::render::HORIZON;
+    use magic_rays::render::walls::{MIN_DISTANCE, PROJECTION, WallSpan};
+    let distance = i64::from(raw.max(MIN_DISTANCE.0));
+    let height = (i64::from(PROJECTION.0) << 16) / distance;
+    let half = height / 2;
+    let horizon = i64::from(HORIZON) << 16;
+    let to_row = |edge: i64| ((edge + (1 << 15) - 1) >> 16).clamp(0, i64::from(VIEW_HEIGHT));
+    let (y_start, y_end) = (to_row(horizon - half), to_row(horizon + half));
+    let v_step = (distance * (((64 * 66 * 12) << 32) / (160 * 1000))) >> 32;
+    let from_horizon_x2 = 2 * y_start + 1 - 2 * i64::from(HORIZON);
+    let rows_after_first = (y_end - y_start - 1).max(0);
+    let v_start = ((32 << 16) + from_horizon_x2 * v_step / 2)
+        .min((64 << 16) - 1 - rows_after_first * v_step)
+        .max(0);
+    WallSpan {
+        y_start: y_start as u16,
+        y_end: y_end as u16,
+        v_start: v_start as u32,
+        v_step: v_step as u32,
     }
 }

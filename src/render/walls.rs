@@ -54,11 +54,35 @@ pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
 /// The nearest distance a wall is drawn at: 1/256 tile. Nearer walls are drawn as if there.
 pub const MIN_DISTANCE: Fixed = Fixed(1 << (FRACTION_BITS - 8));
 
-/// Texels per pixel per tile of distance (`64 / PROJECTION`), with 32 fraction bits.
-const V_STEP_PER_DISTANCE: i64 = ((TEXTURE_SIDE as i64 * 66 * 12) << 32) / (160 * 1000);
+/// Texels per pixel per tile of distance (`64 / PROJECTION`), with 32 fraction bits: under
+/// 2^32, so a distance times it is one 32 x 32 -> 64 bit multiplication.
+const V_STEP_PER_DISTANCE: u32 = (((TEXTURE_SIDE as u64 * 66 * 12) << 32) / (160 * 1000)) as u32;
 
 /// The largest texture row position that still reads the last texel row, in 16.16.
-const LAST_V: i64 = ((TEXTURE_SIDE as i64) << FRACTION_BITS) - 1;
+const LAST_V: i32 = ((TEXTURE_SIDE as i32) << FRACTION_BITS) - 1;
+
+/// `PROJECTION` with 24 fraction bits: the numerator of the height's first division, which
+/// still fits a `u32` (202.02 x 2^24 < 2^32).
+const PROJECTION_24: u32 = (PROJECTION.0 as u32) << 8;
+
+/// The wall height in pixels, 16.16, at raw distance `distance` (`256..2^31`):
+/// `PROJECTION x 2^16 / distance` rounded down, exactly, from two 32-bit divisions instead
+/// of one 64-bit one (a library call on a 386).
+///
+/// The first gives the height with 8 fraction bits and a remainder below `distance`; the
+/// remainder times 256, divided again, gives the other 8 bits. That second step needs
+/// `distance < 2^24` to fit; farther walls are under 0.8 pixel high, which draws nothing
+/// whatever the low bits, so there they are left zero.
+const fn wall_height(distance: u32) -> u32 {
+    let coarse = PROJECTION_24 / distance;
+    let remainder = PROJECTION_24 % distance;
+    let fine = if distance < 1 << 24 {
+        (remainder << 8) / distance
+    } else {
+        0
+    };
+    (coarse << 8) + fine
+}
 
 /// The part of a column a wall covers, and how to walk its texture.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,18 +99,22 @@ pub struct WallSpan {
 
 /// The screen span and texture walk of a wall at perpendicular distance `distance`,
 /// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
+///
+/// All in 32 bits (one multiplication is 32 x 32 -> 64): the half height is under 2^31
+/// (1.7 x 10^9 at the nearest distance), so the edges fit an `i32`; the texture walk's
+/// products stay under 2^25 for any wall taller than a pixel, and for shorter ones the
+/// first row is the horizon's, one half row from it.
 pub fn wall_span(distance: Fixed) -> WallSpan {
-    let distance = i64::from(distance.max(MIN_DISTANCE).0);
-    let height = (i64::from(PROJECTION.0) << FRACTION_BITS) / distance;
-    let half = height / 2;
-    let horizon = i64::from(HORIZON) << FRACTION_BITS;
-    let to_row = |edge: i64| (edge + (1 << (FRACTION_BITS - 1)) - 1) >> FRACTION_BITS;
-    let view = 0..=i64::from(VIEW_HEIGHT);
+    let distance = distance.max(MIN_DISTANCE).0 as u32;
+    let half = (wall_height(distance) / 2) as i32;
+    let horizon = i32::from(HORIZON) << FRACTION_BITS;
+    let to_row = |edge: i32| (edge + (1 << (FRACTION_BITS - 1)) - 1) >> FRACTION_BITS;
+    let view = 0..=i32::from(VIEW_HEIGHT);
     let y_start = to_row(horizon - half).clamp(*view.start(), *view.end());
     let y_end = to_row(horizon + half).clamp(*view.start(), *view.end());
-    let v_step = (distance * V_STEP_PER_DISTANCE) >> 32;
-    let middle = (TEXTURE_SIDE as i64 / 2) << FRACTION_BITS;
-    let from_horizon_x2 = 2 * y_start + 1 - 2 * i64::from(HORIZON);
+    let v_step = ((u64::from(distance) * u64::from(V_STEP_PER_DISTANCE)) >> 32) as i32;
+    let middle = (TEXTURE_SIDE as i32 / 2) << FRACTION_BITS;
+    let from_horizon_x2 = 2 * y_start + 1 - 2 * i32::from(HORIZON);
     let rows_after_first = (y_end - y_start - 1).max(0);
     let v_start = (middle + from_horizon_x2 * v_step / 2)
         .min(LAST_V - rows_after_first * v_step)
@@ -109,10 +137,35 @@ pub fn column_ray(dir: Vector, plane: Vector, x: u16) -> Vector {
     }
 }
 
-/// Fetches the texture column a hit shows, shaded if it is an east or west face.
-fn shaded_column<T: TextureSource + ?Sized>(textures: &T, hit: &Hit, out: &mut TexelColumn) {
-    textures.wall_column(u16::from(hit.cell) - 1, hit.texture_column(), out);
-    if hit.face.is_east_or_west() {
+/// Which texture column, and whether shaded, a column buffer holds: the fetch is skipped
+/// when the next screen column shows the same (common on near walls, where one texel column
+/// spans several screen columns).
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct HeldColumn {
+    cell: u8,
+    column: u8,
+    shaded: bool,
+}
+
+/// Fetches the texture column a hit shows into `out`, shaded if it is an east or west face,
+/// unless `held` says `out` holds it already; updates `held`.
+fn fetch_column<T: TextureSource + ?Sized>(
+    textures: &T,
+    hit: &Hit,
+    out: &mut TexelColumn,
+    held: &mut Option<HeldColumn>,
+) {
+    let wanted = HeldColumn {
+        cell: hit.cell,
+        column: hit.texture_column(),
+        shaded: hit.face.is_east_or_west(),
+    };
+    if *held == Some(wanted) {
+        return;
+    }
+    *held = Some(wanted);
+    textures.wall_column(u16::from(wanted.cell) - 1, wanted.column, out);
+    if wanted.shaded {
         let shade = textures.shade_table();
         for texel in out.iter_mut() {
             *texel = shade[usize::from(*texel)];
@@ -135,6 +188,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     let plane = camera.plane();
     let origin = camera.position();
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
+    let mut held = None;
     for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
         let ray = column_ray(dir, plane, x);
         let Some(hit) = raycast::cast_ray_among(map, obstacles, origin, ray, raycast::MAX_DISTANCE)
@@ -147,7 +201,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         if span.y_start >= span.y_end {
             continue;
         }
-        shaded_column(textures, &hit, &mut texels);
+        fetch_column(textures, &hit, &mut texels, &mut held);
         screen.texture_column(
             x,
             span.y_start,
