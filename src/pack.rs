@@ -122,7 +122,12 @@
 //! 16  cameras      cameras x { x i32, y i32 (16.16 tiles), angle u16 (fine steps), 0 u16 }
 //! ..  the bench map, as one level record (no start needed), to the section's end
 //! ```
+//!
+//! `DEMO` ([`TAG_DEMO`], optional): the title screen's attract demo, a whole demo file in
+//! the format of [`crate::demo`] (header, then one controls byte a tic), to the section's
+//! end; its level must be one of the pack's. [`Pack::demo`] opens it.
 
+use crate::demo::Demo;
 use crate::hash::Fnv1a;
 use crate::hud::{GLYPH_UNUSED_BITS, HUD_COLOUR_BYTES, HudArt, HudColours};
 use crate::map::{MAX_SIDE, Map, Start};
@@ -363,6 +368,50 @@ impl<S: ByteSource + ?Sized> Pack<S> {
     pub fn source(&self) -> &S {
         &self.source
     }
+
+    /// The bytes of `section` on their own, offset 0 being its first byte.
+    pub fn section_bytes(&self, section: Section) -> SectionBytes<'_, S> {
+        SectionBytes {
+            source: &self.source,
+            section,
+        }
+    }
+
+    /// The attract demo (`DEMO`), with its header checked and its level one of the pack's.
+    pub fn demo(&self) -> Result<Demo<SectionBytes<'_, S>>, PackError> {
+        let section = self.section(TAG_DEMO)?;
+        let demo =
+            Demo::open(self.section_bytes(section)).map_err(|_| PackError::BadSection(TAG_DEMO))?;
+        if u16::from(demo.level()) > self.level_count() {
+            return Err(PackError::BadSection(TAG_DEMO));
+        }
+        Ok(demo)
+    }
+}
+
+/// One section of a pack as a [`ByteSource`] of its own: reads past its end give zeros,
+/// never the next section's bytes.
+pub struct SectionBytes<'a, S: ByteSource + ?Sized> {
+    source: &'a S,
+    section: Section,
+}
+
+impl<S: ByteSource + ?Sized> ByteSource for SectionBytes<'_, S> {
+    fn len(&self) -> u32 {
+        self.section.len
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        let available = self
+            .section
+            .len
+            .saturating_sub(offset)
+            .min(out.len() as u32) as usize;
+        let (inside, past) = out.split_at_mut(available);
+        self.source
+            .read(self.section.offset.saturating_add(offset), inside);
+        past.fill(0);
+    }
 }
 
 /// Tag of the palette section.
@@ -379,6 +428,8 @@ pub const TAG_LEVELS: [u8; 4] = *b"LEVL";
 pub const TAG_BENCH: [u8; 4] = *b"BNCH";
 /// Tag of the HUD art section (font, icons, colours).
 pub const TAG_HUD: [u8; 4] = *b"HUD ";
+/// Tag of the attract demo section.
+pub const TAG_DEMO: [u8; 4] = *b"DEMO";
 
 /// Bytes of the palette section.
 pub const PALETTE_LEN: u32 = 768;

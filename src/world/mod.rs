@@ -28,6 +28,12 @@
 //! block their cell, lamps hang overhead and do not. Pickups are taken by walking into their
 //! cell: treasure and chests add to [`World::score`], a first-aid kit to [`World::health`]
 //! (only when below 100), keys to [`World::keys`]. Enemies are in [`enemies`].
+//!
+//! # The exit
+//! The exit switch is a wall cell drawn with the pack's exit texture (its cell value is
+//! [`World::exit_cell`], which [`World::load`] takes from the pack's `WALL` header). Using
+//! it ends the level: [`World::level_complete`] turns true and [`World::update`] plays no
+//! further tics, so the platform can load the next level at that very tic.
 
 pub mod enemies;
 
@@ -306,6 +312,10 @@ pub struct World {
     pub keys: Keys,
     /// Whether Space was held in the previous tic: a use happens when it goes down.
     use_held: bool,
+    /// The cell value of the exit switch, if the level's art has one.
+    exit_cell: Option<u8>,
+    /// Whether the player has used the exit switch.
+    level_complete: bool,
 }
 
 impl World {
@@ -341,6 +351,8 @@ impl World {
             health: FULL_HEALTH,
             keys: Keys(0),
             use_held: false,
+            exit_cell: None,
+            level_complete: false,
         }
     }
 
@@ -356,6 +368,7 @@ impl World {
         self.health = FULL_HEALTH;
         self.keys = Keys(0);
         self.use_held = false;
+        self.level_complete = false;
     }
 
     /// The art the world is drawn with.
@@ -363,8 +376,25 @@ impl World {
         &self.art
     }
 
+    /// The wall cell value that is the exit switch, if there is one.
+    pub const fn exit_cell(&self) -> Option<u8> {
+        self.exit_cell
+    }
+
+    /// Makes wall cells of value `cell` the exit switch (`None`: the level has no exit).
+    /// [`World::load`] sets it from the pack; [`World::clear`] keeps it.
+    pub const fn set_exit_cell(&mut self, cell: Option<u8>) {
+        self.exit_cell = cell;
+    }
+
+    /// Whether the player has used the exit switch: the level is over.
+    pub const fn level_complete(&self) -> bool {
+        self.level_complete
+    }
+
     /// Empties the world and fills it with the `thing_count` things of level `level` of
-    /// `pack` (the count [`Pack::load_level`] reports).
+    /// `pack` (the count [`Pack::load_level`] reports); the exit switch is the pack's exit
+    /// texture.
     pub fn load<S: ByteSource + ?Sized>(
         &mut self,
         pack: &Pack<S>,
@@ -372,6 +402,7 @@ impl World {
         thing_count: u16,
     ) -> Result<(), PackError> {
         self.clear();
+        self.exit_cell = pack.wall_info()?.exit.map(|index| (index + 1) as u8);
         for index in 0..thing_count {
             self.add_thing(&pack.thing(level, index)?);
         }
@@ -577,9 +608,13 @@ impl World {
 
     /// Plays `tics` tics: each moves the player by `controls` (stopped by everything that
     /// blocks), then uses what is in front of them if Space went down, picks up what they
-    /// walked onto, and moves the doors, the push-wall and the enemies.
+    /// walked onto, and moves the doors, the push-wall and the enemies. Once the level is
+    /// complete no tic is played: the tic that used the exit is the level's last.
     pub fn update(&mut self, game: &mut Game, map: &mut Map, controls: &Controls, tics: u32) {
         for _ in 0..tics {
+            if self.level_complete {
+                return;
+            }
             game.player
                 .tic(&Surroundings { map, world: self }, controls);
             game.tics = game.tics.wrapping_add(1);
@@ -603,12 +638,14 @@ impl World {
         }
     }
 
-    /// Uses the door or push-wall in the cell in front of the player (the neighbour in the
-    /// compass direction nearest their facing).
+    /// Uses the door, push-wall or exit switch in the cell in front of the player (the
+    /// neighbour in the compass direction nearest their facing).
     fn use_in_front(&mut self, map: &mut Map, player: &Player) {
         let step = cardinal_step(player.angle);
         let (x, y) = (player.x.floor() + step.0, player.y.floor() + step.1);
-        if let Some(index) = self.door_index(x, y) {
+        if self.exit_cell.is_some() && map.cell(x, y) == self.exit_cell {
+            self.level_complete = true;
+        } else if let Some(index) = self.door_index(x, y) {
             let door = self.doors[index];
             let unlocked = door.lock.is_none_or(|key| self.keys.has(key));
             let motion = match door.motion {

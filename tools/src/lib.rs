@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 
 pub mod art;
+pub mod autopilot;
 pub mod bench;
 pub mod dosbox;
 pub mod dosbox_x;

@@ -4,7 +4,7 @@
 //! error into a message and a non-zero exit code.
 use std::process::ExitCode;
 
-use magic_rays_tools::{art, bench, exe, packer, preview};
+use magic_rays_tools::{art, autopilot, bench, exe, packer, preview};
 
 const USAGE: &str = "usage: tools <command> [args]
   exe                 build target/dos/MAGICRAY.EXE (the game with its packed data)
@@ -14,6 +14,8 @@ const USAGE: &str = "usage: tools <command> [args]
   render MAP --at X,Y,ANGLE -o view.png
                       preview a view of a map with the game's own renderer
   art                 regenerate the default art in tools/assets/
+  demo LEVEL (--route \"STEPS\" | --route-file FILE) -o FILE
+                      play level LEVEL along a route with the autopilot, write the demo
   bench [--cycles N|max] [--no-host]
                       build the EXE, time /bench in DOSBox (8000 cycles), and count
                       the core's instructions per frame on the host with callgrind";
@@ -31,6 +33,7 @@ fn main() -> ExitCode {
         "check" => packer::cli_check(rest),
         "render" => preview::cli(rest),
         "art" => art::cli(rest),
+        "demo" => autopilot::cli(rest),
         "bench" => bench::cli(rest),
         "bench-workload" => bench::cli_workload(rest),
         _ => {

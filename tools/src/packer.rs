@@ -17,11 +17,14 @@
 //! - `tools/assets/sprites/<kind>.png` for each object and pickup kind, and
 //!   `guard_r{R}_f{F}.png` for R in 0..8, F in 0..5 (rotation-major);
 //! - `tools/assets/bench/bench.map` and `bench.path`;
+//! - `tools/assets/demos/level1.dem`: the title screen's attract demo (made by `tools demo`,
+//!   see `autopilot`), packed as the `DEMO` section;
 //! - `tools/assets/hud/font_lo.png`, `font_hi.png` and `icons.png` (made by `tools art`, see
 //!   `art::font`): every pack gets its `HUD ` section from these, whatever its spec.
 
 use std::path::{Path, PathBuf};
 
+use magic_rays::demo::Demo;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
 use magic_rays::pack::{
@@ -29,7 +32,7 @@ use magic_rays::pack::{
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
     TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, VERSION, WALL_HEADER_LEN, sprite_header_len,
 };
-use magic_rays::pack::{HUD_LEN, TAG_HUD};
+use magic_rays::pack::{HUD_LEN, TAG_DEMO, TAG_HUD};
 
 use crate::art::font;
 
@@ -85,6 +88,8 @@ pub struct PackSpec {
     pub sprites: Vec<SpriteSet>,
     /// The bench scene: its map and its camera path.
     pub bench: Option<(PathBuf, PathBuf)>,
+    /// The attract demo (a `magic_rays::demo` file), packed as the `DEMO` section.
+    pub demo: Option<PathBuf>,
 }
 
 /// The default assets, `tools/assets/`, found from the tools crate's own location.
@@ -143,6 +148,7 @@ pub fn default_spec() -> Result<PackSpec, String> {
             assets.join("bench").join("bench.map"),
             assets.join("bench").join("bench.path"),
         )),
+        demo: Some(assets.join("demos").join("level1.dem")),
     })
 }
 
@@ -486,6 +492,22 @@ pub fn hud_section(hud_dir: &Path, importer: &mut Importer) -> Result<Vec<u8>, S
     Ok(section)
 }
 
+/// Reads a demo file and checks it as the game will: a demo of this version, whole, of
+/// one of the pack's `level_count` levels.
+fn demo_section(path: &Path, level_count: usize) -> Result<Vec<u8>, String> {
+    let name = path.display();
+    let bytes = std::fs::read(path).map_err(|error| format!("{name}: cannot read: {error}"))?;
+    let demo =
+        Demo::open(bytes.as_slice()).map_err(|error| format!("{name}: {}", error.message()))?;
+    if usize::from(demo.level()) > level_count {
+        return Err(format!(
+            "{name}: the demo plays level {}, but the pack has {level_count} levels",
+            demo.level()
+        ));
+    }
+    Ok(bytes)
+}
+
 /// Builds a pack from `spec`. Every error names the file it is about.
 pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     let palette = game_palette();
@@ -529,6 +551,9 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
         TAG_HUD,
         hud_section(&assets_dir().join("hud"), &mut importer)?,
     ));
+    if let Some(path) = &spec.demo {
+        sections.push((TAG_DEMO, demo_section(path, spec.levels.len())?));
+    }
     Ok(assemble(&sections))
 }
 

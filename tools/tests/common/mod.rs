@@ -97,6 +97,7 @@ pub fn spec_with_art(dir: &Path, levels: Vec<PathBuf>) -> PackSpec {
             },
         ],
         bench: None,
+        demo: None,
     }
 }
 
