@@ -58,7 +58,7 @@
 //! load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
 //! most 128 steps in a grid the crossing's `t` is off by under 1/1000; a delta beyond 32768
 //! tiles (a direction component under 2^-15) is capped there, which changes nothing, since
-//! the ray is never followed that far ([`LIMIT_CAP`]) and the first crossing is computed
+//! the ray is never followed that far (16384 tiles at most) and the first crossing is computed
 //! from the uncapped delta. The rare paths (doors, a sliding block, the hit point along the
 //! face) use 64-bit products, never a 64-bit division.
 

@@ -19,9 +19,10 @@
 //! in DOSBox with aspect correction), as they did in the games of the time.
 //!
 //! Very close walls would need huge heights: the distance is clamped to [`MIN_DISTANCE`]
-//! (1/256 tile, far inside the player's collision radius) and the height is computed in
-//! `i64`, then the span is clipped to the view. A pixel row belongs to the wall when its
-//! centre lies between the wall's top and bottom edges.
+//! (1/256 tile, far inside the player's collision radius), so the height in 16.16 stays
+//! under 2^32; it is computed exactly with two 32-bit divisions (a 64-bit one is a library
+//! call on a 386), then the span is clipped to the view. A pixel row belongs to the wall
+//! when its centre lies between the wall's top and bottom edges.
 //!
 //! # Doors and push-walls
 //! The rays are cast among the frame's [`Obstacles`]: a door's slab, its jambs and a sliding
@@ -32,7 +33,9 @@
 //! Textures are 64x64, stored column by column. The column comes from where the ray hit the
 //! face ([`crate::raycast::Hit::texture_column`], mirrored so a picture reads the right way
 //! from every side). The 64 texels of that column are copied to a buffer; east and west
-//! faces are passed through the shade table there, once per column rather than per pixel.
+//! faces are passed through the shade table there, once per column rather than per pixel,
+//! and not at all when the column before showed the same texture column with the same shade
+//! (the buffer still holds it).
 //!
 //! Down the screen the texture row `v` grows by `v_step = 64 / height` texels a pixel, in
 //! 16.16. `v_step` is `d * 64 / PROJECTION`, a multiplication, not a division. `v` is
