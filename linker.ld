@@ -19,7 +19,10 @@ SECTIONS
     __text_end = .;
 
     .rodata 0 : ALIGN(16) { *(.rodata .rodata.*) }
-    .data : ALIGN(4) { *(.data .data.*) }
+    .data : ALIGN(4) {
+        *(.data .data.*)
+        KEEP(*(.image_end_marker))  /* the last bytes of the file: start-up checks them */
+    }
     . = ALIGN(16);
     __image_end = .;
     .bss (NOLOAD) : ALIGN(16) {

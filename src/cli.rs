@@ -14,6 +14,9 @@ pub enum Command {
     Probe,
     /// `/bench`: render the benchmark path once, timed, write `BENCH.TXT`, exit.
     Bench,
+    /// `/shot`: start the level, save its first frame as `SHOT0001.BMP` (or the next free
+    /// number), exit.
+    Shot,
     /// `/panic`: a test-only switch that panics on purpose, to test the panic path.
     Panic,
     /// `/?` or `/help`: print the usage and exit.
@@ -28,8 +31,12 @@ pub struct Options<'a> {
     /// `/record FILE`: while playing, record the input of every tic to FILE (and the final
     /// state to `STATE.TXT`).
     pub record: Option<&'a [u8]>,
-    /// `/level N`: start at level N (1-based) instead of the first.
-    pub level: u8,
+    /// `/play FILE`: play the demo in FILE, one tic a frame, write `PLAY.TXT`, exit.
+    pub play: Option<&'a [u8]>,
+    /// `/level N`: skip the title and start at level N (1-based).
+    pub level: Option<u8>,
+    /// `/nosound`: keep the PC speaker quiet.
+    pub sound: bool,
 }
 
 /// Why a command tail was refused.
@@ -51,9 +58,12 @@ pub enum CliError<'a> {
 pub const USAGE: &str = concat!(
     "Magic Rays - a ray-casting game for DOS\r\n",
     "usage: MAGICRAY [switches]\r\n",
-    "  (none)        play\r\n",
+    "  (none)        play, from the title screen\r\n",
     "  /level N      start at level N\r\n",
     "  /record FILE  record the input of every tic to FILE\r\n",
+    "  /play FILE    play the demo in FILE, write PLAY.TXT\r\n",
+    "  /nosound      no PC speaker sound\r\n",
+    "  /shot         save the first frame as SHOTnnnn.BMP\r\n",
     "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
     "  /probe        write PROBE.TXT (video mode, vectors)\r\n",
     "  /bench        time the benchmark path, write BENCH.TXT\r\n",
@@ -68,7 +78,9 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
     let mut options = Options {
         command: Command::Play,
         record: None,
-        level: 1,
+        play: None,
+        level: None,
+        sound: true,
     };
     let mut words = tail
         .split(|&b| b == b' ' || b == b'\t' || b == b'\r')
@@ -81,15 +93,21 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
             return Err(CliError::UnexpectedArgument(word));
         }
         let is = |switch: &[u8]| switch.eq_ignore_ascii_case(name);
-        if is(b"record") {
+        if is(b"record") || is(b"play") {
             let file = words.next().ok_or(CliError::MissingValue(word))?;
             if file.len() > MAX_FILE_NAME {
                 return Err(CliError::BadValue(file));
             }
-            options.record = Some(file);
+            if is(b"record") {
+                options.record = Some(file);
+            } else {
+                options.play = Some(file);
+            }
         } else if is(b"level") {
             let value = words.next().ok_or(CliError::MissingValue(word))?;
-            options.level = parse_level(value).ok_or(CliError::BadValue(value))?;
+            options.level = Some(parse_level(value).ok_or(CliError::BadValue(value))?);
+        } else if is(b"nosound") {
+            options.sound = false;
         } else {
             let command = command_switch(name).ok_or(CliError::UnknownSwitch(word))?;
             if options.command != Command::Play {
@@ -112,10 +130,11 @@ fn parse_level(digits: &[u8]) -> Option<u8> {
 }
 
 fn command_switch(name: &[u8]) -> Option<Command> {
-    const SWITCHES: [(&[u8], Command); 6] = [
+    const SWITCHES: [(&[u8], Command); 7] = [
         (b"selftest", Command::SelfTest),
         (b"probe", Command::Probe),
         (b"bench", Command::Bench),
+        (b"shot", Command::Shot),
         (b"panic", Command::Panic),
         (b"?", Command::Help),
         (b"help", Command::Help),
@@ -135,11 +154,13 @@ mod tests {
     }
 
     #[test]
-    fn no_switch_plays_the_first_level() {
+    fn no_switch_plays_from_the_title() {
         let options = parse(b"").unwrap();
         assert_eq!(options.command, Command::Play);
-        assert_eq!(options.level, 1);
+        assert_eq!(options.level, None);
         assert_eq!(options.record, None);
+        assert_eq!(options.play, None);
+        assert!(options.sound);
         assert_eq!(command(b"   "), Ok(Command::Play));
     }
 
@@ -154,10 +175,15 @@ mod tests {
 
     #[test]
     fn switches_with_values() {
-        let options = parse(b"/record DEMO.BIN /LEVEL 2").unwrap();
+        let options = parse(b"/record DEMO.BIN /LEVEL 2 /nosound").unwrap();
         assert_eq!(options.record, Some(&b"DEMO.BIN"[..]));
-        assert_eq!(options.level, 2);
+        assert_eq!(options.level, Some(2));
+        assert!(!options.sound);
         assert_eq!(options.command, Command::Play);
+        let options = parse(b"/play A:\\DEMO1.DEM").unwrap();
+        assert_eq!(options.play, Some(&b"A:\\DEMO1.DEM"[..]));
+        assert_eq!(command(b"/shot"), Ok(Command::Shot));
+        assert_eq!(parse(b"/play"), Err(CliError::MissingValue(b"/play")));
         assert_eq!(parse(b"/record"), Err(CliError::MissingValue(b"/record")));
         assert_eq!(parse(b"/level 0"), Err(CliError::BadValue(b"0")));
         assert_eq!(parse(b"/level x1"), Err(CliError::BadValue(b"x1")));

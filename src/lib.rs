@@ -31,6 +31,7 @@ pub mod render;
 pub mod scenes;
 pub mod screen;
 pub mod screenshot;
+pub mod session;
 pub mod sound;
 pub mod texture;
 pub mod trig;

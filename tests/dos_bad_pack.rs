@@ -1,5 +1,5 @@
 //! A corrupted pack in the real EXE, run in DOSBox: the game refuses it with a clear message
-//! and exit code 4 (`ExitCode::BadPack`), the self-test reports `pack=bad` and fails, and
+//! and exit code 4 (`ExitCode::BadPack`), the self-test reports `pack=bad` with the reason in `pack_error` and fails, and
 //! nothing hangs (every run is under the harness's timeout).
 //!
 //! The pack is the far data at the front of the load module, right after the 32-byte MZ
@@ -91,12 +91,8 @@ fn refused_everywhere(exe: &[u8], message: &str) {
         .get("SELFTEST.TXT")
         .unwrap_or_else(|| panic!("no SELFTEST.TXT; printed {:?}", selftest.stdout));
     let report = Report::parse(report_bytes);
-    assert_eq!(
-        report.get("pack"),
-        format!("bad ({message})"),
-        "{}",
-        report.text
-    );
+    assert_eq!(report.get("pack"), "bad", "{}", report.text);
+    assert_eq!(report.get("pack_error"), message, "{}", report.text);
     assert_eq!(report.get("result"), "fail", "{}", report.text);
 }
 

@@ -9,17 +9,20 @@
 mod common;
 
 use common::{Report, built};
-use magic_rays::controls::Controls;
-use magic_rays::game::{Game, WALK_TURN_STEP};
+use magic_rays::demo::Demo;
+use magic_rays::game::WALK_TURN_STEP;
 use magic_rays::map::Map;
 use magic_rays::pack::Pack;
-use magic_rays::world::{Art, World};
+use magic_rays::session::{Input, Session};
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 
 /// How far the tics a key was held may stray from the schedule (0.5 s): key events are
 /// timed by the host's clock, the game by the emulated PIT.
 const TIC_SLACK: i64 = 35;
+
+/// No attract demo: the replay plays the recorded tics itself.
+const NO_DEMO: Option<&Demo<&[u8]>> = None;
 
 fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
     KeyEvent { at_ms, key, action }
@@ -51,44 +54,40 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     };
 
     // The final state DOS reached equals the host's replay of the recorded tics.
-    let demo = read("DEMO.BIN");
+    let demo_bytes = read("DEMO.BIN");
+    let demo = Demo::open(&demo_bytes[..]).expect("DEMO.BIN is a demo");
+    assert_eq!(demo.level(), 1);
     let state = Report::parse(&read("PLAYED.TXT"));
     let pack = Pack::open(&built().pack[..]).unwrap();
     let mut map = Map::empty(1, 1).unwrap();
-    let info = pack.load_level(0, &mut map).unwrap();
-    let mut world = World::new(Art::from_pack(&pack).unwrap());
-    world.load(&pack, 0, info.thing_count).unwrap();
-    let mut game = Game::new(map.start);
-    for &byte in &demo {
-        world.update(&mut game, &mut map, &Controls::from_byte(byte), 1);
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    session.start_game(&pack, &mut map, 1).unwrap();
+    let start = session.game.player;
+    for tic in 0..demo.tics() {
+        let input = Input {
+            controls: demo.controls(tic),
+            tics: 1,
+            ..Input::default()
+        };
+        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
     }
-    assert_eq!(state.number("tics"), demo.len() as u64);
-    assert_eq!(game.tics as u64, demo.len() as u64);
-    assert_eq!(
-        state.get("x"),
-        game.player.x.0.to_string(),
-        "{}",
-        state.text
-    );
-    assert_eq!(
-        state.get("y"),
-        game.player.y.0.to_string(),
-        "{}",
-        state.text
-    );
-    assert_eq!(
-        state.get("angle"),
-        game.player.angle.to_string(),
-        "{}",
-        state.text
-    );
+    let game = session.game;
+    assert_eq!(state.number("tics"), u64::from(demo.tics()));
+    assert_eq!(u64::from(game.tics), u64::from(demo.tics()));
+    for (key, host) in [
+        ("x", game.player.x.0.to_string()),
+        ("y", game.player.y.0.to_string()),
+        ("angle", game.player.angle.to_string()),
+    ] {
+        assert_eq!(state.get(key), host, "{key} in:\n{}", state.text);
+    }
 
     // The keys were held for about as long as the schedule says, Right before Up.
-    let turning: Vec<usize> = (0..demo.len())
-        .filter(|&i| Controls::from_byte(demo[i]).turn_right)
+    let turning: Vec<u32> = (0..demo.tics())
+        .filter(|&tic| demo.controls(tic).turn_right)
         .collect();
-    let walking: Vec<usize> = (0..demo.len())
-        .filter(|&i| Controls::from_byte(demo[i]).forward)
+    let walking: Vec<u32> = (0..demo.tics())
+        .filter(|&tic| demo.controls(tic).forward)
         .collect();
     assert!(
         (turning.len() as i64 - 70).abs() <= TIC_SLACK,
@@ -104,12 +103,11 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
         turning.last() < walking.first(),
         "Right was released before Up was pressed"
     );
-    let turned = game.player.angle.wrapping_sub(map.start.angle) % 4096;
+    let turned = game.player.angle.wrapping_sub(start.angle) % 4096;
     assert_eq!(
         u32::from(turned),
         turning.len() as u32 * u32::from(WALK_TURN_STEP) % 4096
     );
-    let start = Game::new(map.start).player;
     assert!(
         (game.player.x, game.player.y) != (start.x, start.y),
         "walking moved the player"

@@ -56,10 +56,10 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
             let pack = open_pack(startup);
             super::bench::run(&pack)
         }
-        Command::Play => {
+        Command::Play | Command::Shot => {
             require_vga();
             let pack = open_pack(startup);
-            super::play::run(&pack, options.level, options.record)
+            super::play::run(&pack, &options)
         }
     }
 }

@@ -29,6 +29,8 @@ pub enum ExitCode {
     OldDos = 7,
     /// A file could not be written.
     WriteFailed = 8,
+    /// The program file is damaged or cut short (checked by start-up).
+    Damaged = 9,
 }
 
 /// No mode saved: the program has not left the mode it started in.

@@ -35,6 +35,16 @@ impl FarBlock {
         Self { segment, len }
     }
 
+    /// The part of the block from `offset` (a multiple of 16) for `len` bytes, as a block of
+    /// its own; `None` if it does not lie inside.
+    pub fn slice(&self, offset: u32, len: u32) -> Option<Self> {
+        let inside = offset.is_multiple_of(16) && self.check(offset, len as usize).is_ok();
+        inside.then(|| Self {
+            segment: self.segment + (offset / 16) as u16,
+            len,
+        })
+    }
+
     /// The block's segment.
     pub const fn segment(&self) -> u16 {
         self.segment

@@ -68,6 +68,13 @@ pub fn open_read(name: &[u8]) -> Result<u16, DosError> {
     unsafe { call(0x3D00, 0, 0, near_offset(name.as_ptr())) }
 }
 
+/// Reads up to `out.len()` bytes from a file handle (AH=3Fh); returns how many (0 at the end).
+pub fn read(handle: u16, out: &mut [u8]) -> Result<u16, DosError> {
+    let len = u16::try_from(out.len()).unwrap_or(u16::MAX);
+    // SAFETY: AH=3Fh writes at most `len` bytes at DS:DX, which is `out`.
+    unsafe { call(0x3F00, handle, len, near_offset(out.as_ptr())) }
+}
+
 /// Closes a file handle.
 pub fn close(handle: u16) -> Result<(), DosError> {
     // SAFETY: AH=3Eh takes only the handle in BX.

@@ -21,16 +21,7 @@ pub mod panic;
 pub mod play;
 pub mod port;
 pub mod selftest;
-#[expect(
-    dead_code,
-    reason = "issue 7 building block: the play loop calls it for F12 and /shot once integrated"
-)]
 pub mod shot;
-#[expect(
-    dead_code,
-    reason = "issue 7 building block: only silence() is called (on exit) until the play loop \
-              starts effects"
-)]
 pub mod sound;
 pub mod stack;
 pub mod start;

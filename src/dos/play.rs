@@ -1,51 +1,69 @@
 //! The play loop: input, update, draw, present, until Esc.
 //!
 //! One frame, as data: the keyboard ring is decoded into the table of keys held, the table
-//! becomes [`Controls`], the tics since the last frame come from the timer, the core updates
-//! the game and its world (doors, push-walls, pickups, enemies) and draws them into the back
-//! buffer, and the buffer is shown in the next vertical retrace. With `/record FILE` the controls of every tic are kept in a far block and written
-//! out at the end, with the final state in `STATE.TXT`, so the host can replay the run.
+//! becomes the core's session [`Input`] (controls, a key pressed, the tics since the last
+//! frame from the 70 Hz timer), the session plays those tics and draws the frame into the back
+//! buffer, the status bar is redrawn when it changed, and the buffer is shown in the next
+//! vertical retrace. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab
+//! shows the automap.
+//!
+//! Switches change the loop: `/record FILE` keeps the controls of every tic in far memory
+//! and writes them as a demo, with the final state in `STATE.TXT`; `/play FILE` plays a demo
+//! one tic a frame (so every frame comes out as on the host) and writes `PLAY.TXT`, with the
+//! hash of every 35th frame, the final state, and whether the level was finished; `/shot`
+//! saves the first frame and leaves.
 
-use core::fmt::Write;
-
-use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder};
-use magic_rays::game::Game;
+use magic_rays::cli::{Command, Options};
+use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
+use magic_rays::demo::{self, Demo};
+use magic_rays::game::TICS_PER_SECOND;
+use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::render;
-use magic_rays::world::{Art, World};
+use magic_rays::pack::{Pack, PackTextures, TAG_DEMO};
+use magic_rays::screenshot::shot_name;
+use magic_rays::session::{Input, Phase, Session};
 
 use super::app::{fail, pack_failure};
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
+use super::int21::{self, DosError};
 use super::text::TextBuffer;
 use super::vga::{self, BackBuffer};
-use super::{int21, keyboard, stack, timer};
+use super::{keyboard, selftest, shot, sound, stack, timer};
 
-/// Paragraphs asked of DOS for a recording: 64 KiB, one byte a tic, over 15 minutes.
-const RECORDING_PARAGRAPHS: u16 = 0x1000;
+/// Paragraphs asked of DOS for a demo, recorded or played: 64 KiB, one byte a tic, over
+/// 15 minutes.
+const DEMO_PARAGRAPHS: u16 = 0x1000;
+/// Frames between two hashes written by `/play`.
+pub const PLAY_HASH_INTERVAL: u32 = 35;
+/// Scancodes of the keys the platform handles itself.
+const F11: u8 = 0x57;
+/// How long a message (such as a screenshot's name) stays on screen.
+const MESSAGE_TICS: u32 = 2 * TICS_PER_SECOND;
 
-/// The input of every tic, kept in far memory while playing.
+/// A far block of [`DEMO_PARAGRAPHS`] from DOS.
+fn demo_block() -> FarBlock {
+    let segment = int21::allocate(DEMO_PARAGRAPHS)
+        .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the demo"));
+    // SAFETY: DOS just gave this program the block at `segment`.
+    unsafe { FarBlock::new(segment, u32::from(DEMO_PARAGRAPHS) * 16) }
+}
+
+/// The controls of every tic, kept in far memory while playing (`/record`).
 struct Recording {
     block: FarBlock,
     tics: u32,
 }
 
 impl Recording {
-    fn allocate() -> Option<Self> {
-        let segment = int21::allocate(RECORDING_PARAGRAPHS).ok()?;
-        // SAFETY: DOS just gave this program the block at `segment`.
-        let block = unsafe { FarBlock::new(segment, u32::from(RECORDING_PARAGRAPHS) * 16) };
-        Some(Self { block, tics: 0 })
-    }
-
-    /// Appends `tics` tics of `controls`; what does not fit is dropped (and the file is cut).
+    /// Appends `tics` tics of `controls`; what does not fit is dropped.
     fn push(&mut self, controls: &Controls, tics: u32) {
         let run = [controls.to_byte(); 64];
         let mut left = tics;
         while left > 0 {
             let n = left.min(run.len() as u32);
-            if self.block.copy_in(self.tics, &run[..n as usize]).is_err() {
+            let offset = demo::HEADER_LEN + self.tics;
+            if self.block.copy_in(offset, &run[..n as usize]).is_err() {
                 return;
             }
             self.tics += n;
@@ -53,14 +71,16 @@ impl Recording {
         }
     }
 
-    /// Writes the recorded bytes to the file `name` (NUL-terminated).
-    fn write(&self, name: &[u8]) -> Result<(), int21::DosError> {
+    /// Writes the demo (header and tics) to the file `name` (NUL-terminated).
+    fn write(&self, name: &[u8], level: u8) -> Result<(), DosError> {
+        let _ = self.block.copy_in(0, &demo::header(level, self.tics));
         let handle = int21::create(name)?;
         let mut chunk = [0u8; 512];
         let mut offset = 0;
+        let end = demo::HEADER_LEN + self.tics;
         let mut result = Ok(());
-        while offset < self.tics && result.is_ok() {
-            let n = (self.tics - offset).min(chunk.len() as u32) as usize;
+        while offset < end && result.is_ok() {
+            let n = (end - offset).min(chunk.len() as u32) as usize;
             let _ = self.block.copy_out(offset, &mut chunk[..n]);
             result = int21::write(handle, &chunk[..n]).map(|_| ());
             offset += n as u32;
@@ -68,6 +88,24 @@ impl Recording {
         int21::close(handle)?;
         result
     }
+}
+
+/// Reads the file `name` (NUL-terminated) into a far block.
+fn read_file(name: &[u8]) -> Result<FarBlock, DosError> {
+    let block = demo_block();
+    let handle = int21::open_read(name)?;
+    let mut chunk = [0u8; 512];
+    let mut offset = 0u32;
+    loop {
+        let n = int21::read(handle, &mut chunk)?;
+        if n == 0 || block.copy_in(offset, &chunk[..usize::from(n)]).is_err() {
+            break;
+        }
+        offset += u32::from(n);
+    }
+    int21::close(handle)?;
+    // SAFETY: the first `offset` bytes of the block just allocated.
+    Ok(unsafe { FarBlock::new(block.segment(), offset) })
 }
 
 /// Copies `name` into `out` with a closing NUL, for DOS.
@@ -78,74 +116,212 @@ fn asciiz<'a>(name: &[u8], out: &'a mut [u8; 64]) -> &'a [u8] {
     &out[..=n]
 }
 
-/// Plays level `level` (1-based) until Esc; `record` names the file for the input, if any.
-pub fn run(pack: &Pack<FarBlock>, level: u8, record: Option<&[u8]>) -> ! {
+/// Keys that went down this frame, found by comparing the key table with the last frame's.
+struct Edges {
+    any: bool,
+    screenshot: bool,
+    frame_rate: bool,
+}
+
+/// Drains the keyboard ring into `keys` and reports the keys that went down.
+fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
+    let mut edges = Edges {
+        any: false,
+        screenshot: false,
+        frame_rate: false,
+    };
+    while let Some(byte) = keyboard::next_byte() {
+        if let Some(event) = decoder.feed(byte) {
+            if event.pressed && !keys.is_held(event.index) {
+                edges.any = true;
+                edges.screenshot |= event.index == scancode::F12;
+                edges.frame_rate |= event.index == F11;
+            }
+            keys.apply(event);
+        }
+    }
+    edges
+}
+
+/// Writes `lines`, then the final state of a run, to the file `name`, for the host to
+/// compare with its replay.
+fn write_state(name: &[u8], session: &Session, lines: &[u8]) {
+    let mut text = TextBuffer::<256>::new();
+    let player = session.game.player;
+    text.decimal("level", u32::from(session.level()));
+    text.decimal("phase", session.phase() as u32);
+    text.decimal("x", player.x.0 as u32);
+    text.decimal("y", player.y.0 as u32);
+    text.decimal("angle", u32::from(player.angle));
+    text.decimal("tics", session.game.tics);
+    text.decimal("score", session.world.score);
+    text.decimal("health", u32::from(session.world.health));
+    let written = int21::create(name).and_then(|handle| {
+        let result =
+            int21::write(handle, lines).and_then(|_| int21::write(handle, text.as_bytes()));
+        int21::close(handle).and(result)
+    });
+    if written.is_err() {
+        fail(ExitCode::WriteFailed, "cannot write the state file");
+    }
+}
+
+/// Runs the game as `options` ask (no switch: the title screen; `/level`, `/record`,
+/// `/play`, `/shot`: straight into a level).
+pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     let textures = PackTextures::new(pack).unwrap_or_else(|e| pack_failure(e));
     let mut palette = [0u8; 768];
     pack.palette(&mut palette)
         .unwrap_or_else(|e| pack_failure(e));
-    if u16::from(level) > pack.level_count() {
-        fail(ExitCode::Usage, "there is no such level in the pack");
-    }
+    let mut art = HudArt::new();
+    pack.load_hud(&mut art).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
-    let info = pack
-        .load_level(u16::from(level) - 1, &mut map)
-        .unwrap_or_else(|e| pack_failure(e));
-    let mut world = World::new(Art::from_pack(pack).unwrap_or_else(|e| pack_failure(e)));
-    world
-        .load(pack, u16::from(level) - 1, info.thing_count)
-        .unwrap_or_else(|e| pack_failure(e));
+    let mut session = Session::new(pack, &mut map).unwrap_or_else(|e| pack_failure(e));
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
-    let mut recording = record.map(|_| {
-        Recording::allocate()
-            .unwrap_or_else(|| fail(ExitCode::NoMemory, "not enough memory to record"))
-    });
+    sound::set_enabled(options.sound && options.play.is_none());
 
-    let mut game = Game::new(map.start);
+    let mut buffer = [0u8; 64];
+    let demo_file = options.play.map(|name| {
+        let block = read_file(asciiz(name, &mut buffer))
+            .unwrap_or_else(|_| fail(ExitCode::Usage, "cannot read the demo file"));
+        Demo::open(block).unwrap_or_else(|e| fail(ExitCode::Usage, e.message()))
+    });
+    let attract = pack
+        .section(TAG_DEMO)
+        .ok()
+        .and_then(|section| pack.source().slice(section.offset, section.len))
+        .and_then(|block| Demo::open(block).ok());
+    let playing_back = demo_file.is_some();
+    let mut recording = options.record.map(|_| Recording {
+        block: demo_block(),
+        tics: 0,
+    });
+    let start_level = options
+        .level
+        .or((recording.is_some() || options.command == Command::Shot).then_some(1));
+    let started = match (&demo_file, start_level) {
+        (Some(demo), _) => session.start_demo(pack, &mut map, demo, true),
+        (None, Some(level)) => session.start_game(pack, &mut map, level),
+        (None, None) => Ok(()),
+    };
+    if started.is_err() {
+        fail(ExitCode::Usage, "there is no such level in the pack");
+    }
+    let demo = demo_file.as_ref().or(attract.as_ref());
+
     let mut decoder = ScancodeDecoder::new();
     let mut keys = KeyTable::new();
+    let mut frame_rate = FrameRate::new();
+    let mut show_frame_rate = false;
+    let mut shown_status: Option<Status> = None;
+    let mut message = ([0u8; 20], 0usize, 0u32);
+    let mut hashes = TextBuffer::<4096>::new();
+    let mut frames = 0u32;
     exit::enter_mode_13h();
     vga::set_palette(&palette);
     keyboard::hook();
     timer::hook();
     let mut last_tics = timer::tics();
     loop {
-        while let Some(byte) = keyboard::next_byte() {
-            if let Some(event) = decoder.feed(byte) {
-                keys.apply(event);
-            }
-        }
-        let controls = Controls::from_keys(&keys);
-        if controls.quit {
-            break;
-        }
+        let edges = read_keys(&mut decoder, &mut keys);
         let now = timer::tics();
         let elapsed = now.wrapping_sub(last_tics);
         last_tics = now;
-        world.update(&mut game, &mut map, &controls, elapsed);
-        if let Some(recording) = recording.as_mut() {
+        let controls = Controls::from_keys(&keys);
+        let input = Input {
+            controls,
+            key_pressed: edges.any && !playing_back,
+            tics: match (playing_back, options.command) {
+                (true, _) => 1,
+                // `/shot` shows the level as it starts, before anything moves.
+                (false, Command::Shot) => 0,
+                (false, _) => elapsed,
+            },
+            automap: keys.is_held(scancode::TAB),
+        };
+        let outcome = session
+            .frame(pack, &mut map, demo, &input)
+            .unwrap_or_else(|e| pack_failure(e));
+        if outcome.quit {
+            break;
+        }
+        if let Some(effect) = outcome.sound {
+            sound::start(effect);
+        }
+        sound::tick(elapsed);
+        if let Some(recording) = recording
+            .as_mut()
+            .filter(|_| session.phase() == Phase::Playing)
+        {
             recording.push(&controls, elapsed);
         }
-        render::draw_world(&mut frame, &map, &world, &game.player.camera(), &textures);
-        frame.present();
+
+        session.draw(&mut frame, &map, &textures, &art);
+        show_frame_rate ^= edges.frame_rate;
+        let rate_changed = frame_rate.frame(elapsed, TICS_PER_SECOND);
+        let status = Status {
+            fps: show_frame_rate.then(|| frame_rate.rate()).flatten(),
+            ..session.status()
+        };
+        if shown_status != Some(status) {
+            hud::draw_status_bar(&mut frame, &status, &art);
+            shown_status = Some(status);
+        } else if rate_changed && show_frame_rate {
+            hud::draw_fps(&mut frame, status.fps, &art);
+        }
+        if message.2 > 0 {
+            hud::draw_message(&mut frame, &art, &message.0[..message.1]);
+            message.2 = message.2.saturating_sub(elapsed);
+        }
+        if playing_back {
+            frame.copy_to_vga();
+        } else {
+            frame.present();
+        }
+        if edges.screenshot || options.command == Command::Shot {
+            match shot::write_screenshot(&vga::vga_memory(), &palette) {
+                Ok(number) => {
+                    message.0[..6].copy_from_slice(b"SAVED ");
+                    message.0[6..18].copy_from_slice(&shot_name(number));
+                    message = (message.0, 18, MESSAGE_TICS);
+                }
+                Err(_) => fail(ExitCode::WriteFailed, "cannot write the screenshot"),
+            }
+            if options.command == Command::Shot {
+                break;
+            }
+        }
+        if playing_back {
+            if frames.is_multiple_of(PLAY_HASH_INTERVAL) {
+                let mut digits = [0u8; 10];
+                hashes.push_bytes(b"frame ");
+                hashes.push_bytes(hud::decimal(frames, 1, &mut digits));
+                hashes.hex(" hash", selftest::vga_hash(), 8);
+            }
+            frames += 1;
+            if outcome.demo_finished {
+                break;
+            }
+        }
         stack::check();
     }
+    if playing_back && session.next_level(pack, &mut map).unwrap_or(false) {
+        session.draw(&mut frame, &map, &textures, &art);
+        hud::draw_status_bar(&mut frame, &session.status(), &art);
+        frame.copy_to_vga();
+        hashes.hex("next_level_hash", selftest::vga_hash(), 8);
+    }
     exit::restore();
-    if let (Some(recording), Some(name)) = (recording, record) {
-        let mut state = TextBuffer::<128>::new();
-        let player = game.player;
-        let _ = writeln!(
-            state,
-            "level={level}\nx={}\ny={}\nangle={}\ntics={}",
-            player.x.0, player.y.0, player.angle, game.tics
-        );
-        let mut buffer = [0u8; 64];
-        let written = recording.write(asciiz(name, &mut buffer)).is_ok()
-            && int21::write_file(b"STATE.TXT\0", state.as_bytes()).is_ok();
-        if !written {
+    if playing_back {
+        write_state(b"PLAY.TXT\0", &session, hashes.as_bytes());
+    }
+    if let (Some(recording), Some(name)) = (recording, options.record) {
+        let written = recording.write(asciiz(name, &mut buffer), session.level());
+        if written.is_err() {
             fail(ExitCode::WriteFailed, "cannot write the recording");
         }
+        write_state(b"STATE.TXT\0", &session, b"");
     }
     exit::exit(ExitCode::Ok)
 }

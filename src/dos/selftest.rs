@@ -5,8 +5,6 @@
 //! video mode and the interrupt vectors this program hooks, so a test can run the probe after
 //! another run and see that everything was put back.
 
-use core::fmt::Write;
-
 use magic_rays::hash::Fnv1a;
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackTextures};
@@ -40,6 +38,11 @@ fn far_hash(block: &FarBlock, len: u32) -> u32 {
     hasher.finish()
 }
 
+/// The hash of what is on screen: the 64000 bytes of VGA memory.
+pub fn vga_hash() -> u32 {
+    far_hash(&vga::vga_memory(), FRAME_BYTES as u32)
+}
+
 /// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed).
 pub fn run(startup: &Startup) -> ! {
     let mut report = TextBuffer::<REPORT_BYTES>::new();
@@ -47,38 +50,43 @@ pub fn run(startup: &Startup) -> ! {
 
     let (major, minor) = int21::version();
     pass &= major >= MIN_DOS_MAJOR;
-    let _ = writeln!(report, "dos_version={major}.{minor:02}");
+    let mut version = [b'0', b'.', b'0', b'0'];
+    version[0] += major % 10;
+    version[2] += minor / 10 % 10;
+    version[3] += minor % 10;
+    report.field("dos_version", &version);
 
     let vga = bios::has_vga();
     pass &= vga;
-    let _ = writeln!(report, "vga={}", if vga { "present" } else { "missing" });
+    report.field("vga", if vga { b"present" } else { b"missing" });
 
     let near = NearLayout::current();
     let near_fits = near.code <= 0x10000 && near.total < 0x10000;
     pass &= near_fits;
-    let _ = writeln!(report, "near_code={}", near.code);
-    let _ = writeln!(report, "near_data={}", near.data);
-    let _ = writeln!(report, "near_bss={}", near.bss);
-    let _ = writeln!(report, "near_stack={}", near.stack);
-    let _ = writeln!(report, "near_data_total={}", near.total);
-    let _ = writeln!(report, "near_fits={}", if near_fits { "yes" } else { "no" });
-    let _ = writeln!(report, "psp_segment={:04X}", startup.psp);
-    let _ = writeln!(report, "code_segment={:04X}", startup.code);
-    let _ = writeln!(report, "data_segment={:04X}", startup.data);
+    report.decimal("near_code", near.code);
+    report.decimal("near_data", near.data);
+    report.decimal("near_bss", near.bss);
+    report.decimal("near_stack", near.stack);
+    report.decimal("near_data_total", near.total);
+    report.field("near_fits", if near_fits { b"yes" } else { b"no" });
+    report.hex("psp_segment", u32::from(startup.psp), 4);
+    report.hex("code_segment", u32::from(startup.code), 4);
+    report.hex("data_segment", u32::from(startup.data), 4);
 
     let far_len = startup.far_data.len();
-    let _ = writeln!(report, "far_block={far_len}");
+    report.decimal("far_block", far_len);
     match Pack::open(startup.far_data) {
         Ok(pack) => {
-            let _ = writeln!(report, "pack=ok");
-            let _ = writeln!(report, "far_bytes={}", pack.total_len());
+            report.field("pack", b"ok");
+            report.decimal("far_bytes", pack.total_len());
             let far = far_hash(&startup.far_data, pack.total_len());
-            let _ = writeln!(report, "far_checksum={far:08x}");
-            let _ = writeln!(report, "pack_checksum={:08x}", pack.checksum());
-            let _ = writeln!(report, "pack_sections={}", pack.sections().len());
+            report.hex("far_checksum", far, 8);
+            report.hex("pack_checksum", pack.checksum(), 8);
+            report.decimal("pack_sections", pack.sections().len() as u32);
             for section in pack.sections() {
                 let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
-                let _ = writeln!(report, "pack_section_{}={}", tag.trim_end(), section.len);
+                report.push_bytes(b"pack_section_");
+                report.decimal(tag.trim_end(), section.len);
             }
             let scenes = if vga {
                 render_scenes(&pack, &mut report)
@@ -87,28 +95,25 @@ pub fn run(startup: &Startup) -> ! {
             };
             if let Err(error) = scenes {
                 pass = false;
-                let _ = writeln!(report, "scenes=failed ({error})");
+                report.field("scenes", error.as_bytes());
             }
         }
         Err(error) => {
             pass = false;
-            let _ = writeln!(report, "pack=bad ({})", error.message());
+            report.field("pack", b"bad");
+            report.field("pack_error", error.message().as_bytes());
         }
     }
 
     let canary = stack::canary_intact();
     pass &= canary;
     let used = stack::deepest_use();
-    let _ = writeln!(
-        report,
-        "stack_canary={}",
-        if canary { "intact" } else { "broken" }
-    );
-    let _ = writeln!(report, "stack_deepest={used}");
-    let _ = writeln!(report, "stack_margin={}", near.stack.saturating_sub(used));
+    report.field("stack_canary", if canary { b"intact" } else { b"broken" });
+    report.decimal("stack_deepest", used);
+    report.decimal("stack_margin", near.stack.saturating_sub(used));
 
     pass &= !report.overflowed();
-    let _ = writeln!(report, "result={}", if pass { "pass" } else { "fail" });
+    report.field("result", if pass { b"pass" } else { b"fail" });
     if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
     }
@@ -137,8 +142,10 @@ fn render_scenes<const N: usize>(
     for scene in SCENES {
         scenes::render_scene(scene, &bench, &mut map, &mut frame, &textures);
         frame.copy_to_vga();
-        let hash = far_hash(&vga::vga_memory(), FRAME_BYTES as u32);
-        let _ = writeln!(report, "scene {} hash={hash:08x}", scene.name);
+        let hash = vga_hash();
+        report.push_bytes(b"scene ");
+        report.push_bytes(scene.name.as_bytes());
+        report.hex(" hash", hash, 8);
     }
     exit::restore();
     Ok(())
@@ -147,10 +154,16 @@ fn render_scenes<const N: usize>(
 /// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
 pub fn probe() -> ! {
     let mut report = TextBuffer::<256>::new();
-    let _ = writeln!(report, "video_mode={:02X}", bios::mode());
+    report.hex("video_mode", u32::from(bios::mode()), 2);
     for number in HOOKED_VECTORS {
         let (segment, offset) = int21::vector(number);
-        let _ = writeln!(report, "vector_{number:02X}={segment:04X}:{offset:04X}");
+        let mut name = *b"vector_00";
+        name[7..].copy_from_slice(super::text::hex_digits(u32::from(number), 2, &mut [0; 8]));
+        report.hex(
+            core::str::from_utf8(&name).unwrap_or("vector"),
+            u32::from(segment) << 16 | u32::from(offset),
+            8,
+        );
     }
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");

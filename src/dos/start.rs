@@ -10,11 +10,13 @@
 //! ```
 //!
 //! `_start` points DS and ES at the data segment, keeps it in the code segment for the
-//! interrupt handlers, clears the high half of ESP, fills the stack with the canary byte (see
+//! interrupt handlers, checks the marker at the very end of the file's data (a file cut
+//! short exits at once with code 9 and a message), clears the high half of ESP, fills the stack with the canary byte (see
 //! [`super::stack`]), zeroes the bss and calls [`dos_main`] with the PSP segment.
 
 use core::arch::{asm, global_asm};
 
+use super::exit::ExitCode;
 use super::far::FarBlock;
 use super::int21;
 use super::{app, stack};
@@ -28,6 +30,11 @@ global_asm!(
     "movw %ax, %ds",
     "movw %ax, %es",
     "movw %ax, %cs:isr_data_segment",
+    // A file cut short lacks its last bytes: the marker at the end of the data.
+    // It is wiped once seen, so a cut copy later loaded at the same place cannot find it.
+    "cmpl ${marker}, image_end_marker",
+    "jne 3f",
+    "movl $0, image_end_marker",
     "cli",
     "movw %ax, %ss",
     "movl $__stack_top, %esp",
@@ -49,15 +56,33 @@ global_asm!(
     "2:",
     "hlt",
     "jmp 2b",
+    "3:",
+    "pushw %cs",
+    "popw %ds",
+    "movw $damaged, %dx",
+    "movb $0x09, %ah",
+    "int $0x21",
+    "movw ${damaged_exit}, %ax",
+    "int $0x21",
+    "damaged:",
+    ".ascii \"MAGICRAY: the program file is damaged or cut short\\r\\n$\"",
     // The data segment, kept in the code segment for the interrupt handlers: they interrupt
     // code whose DS is anybody's, and reach their own data by loading DS from here.
     ".globl isr_data_segment",
     "isr_data_segment:",
     ".word 0",
+    ".section .image_end_marker, \"aw\"",
+    "image_end_marker:",
+    ".long {marker}",
     main = sym dos_main,
     canary = const stack::CANARY_BYTE,
+    marker = const IMAGE_END_MARKER,
+    damaged_exit = const 0x4C00 | ExitCode::Damaged as u16,
     options(att_syntax),
 );
+
+/// The last four bytes of the data image ("MRND"), checked before anything else runs.
+const IMAGE_END_MARKER: u32 = u32::from_le_bytes(*b"MRND");
 
 unsafe extern "C" {
     static __text_end: u8;

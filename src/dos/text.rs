@@ -1,7 +1,9 @@
 //! Text built in a fixed near buffer: reports, messages, the self-test file.
 //!
-//! `core::fmt` does the formatting; [`TextBuffer`] collects the bytes without allocation and
-//! drops what does not fit (and remembers that it did, so a report can say it was cut).
+//! [`TextBuffer`] collects bytes without allocation and drops what does not fit (and
+//! remembers that it did, so a report can say it was cut). Report lines go through its
+//! `key=value` helpers, which format numbers themselves: a `core::fmt` call costs far more
+//! code at each call site, and the code segment is the scarcest memory there is.
 
 use core::fmt;
 
@@ -36,12 +38,45 @@ impl<const N: usize> TextBuffer<N> {
 
     /// Appends raw bytes.
     pub fn push_bytes(&mut self, bytes: &[u8]) {
-        let room = N - self.len;
-        let n = bytes.len().min(room);
-        self.bytes[self.len..self.len + n].copy_from_slice(&bytes[..n]);
-        self.len += n;
-        self.overflowed |= n < bytes.len();
+        self.overflowed |= !append(&mut self.bytes, &mut self.len, bytes);
     }
+
+    /// Appends the line `key=value` with `value` in decimal.
+    pub fn decimal(&mut self, key: &str, value: u32) {
+        let mut digits = [0u8; 10];
+        self.field(key, magic_rays::hud::decimal(value, 1, &mut digits));
+    }
+
+    /// Appends the line `key=value` with `value` in lower-case hexadecimal, `digits` wide.
+    pub fn hex(&mut self, key: &str, value: u32, digits: usize) {
+        let mut text = [0u8; 8];
+        self.field(key, hex_digits(value, digits, &mut text));
+    }
+
+    /// Appends the line `key=value`.
+    pub fn field(&mut self, key: &str, value: &[u8]) {
+        for part in [key.as_bytes(), b"=", value, b"\n"] {
+            self.push_bytes(part);
+        }
+    }
+}
+
+/// Copies as much of `bytes` as fits after `len` bytes of `buffer`; false if some did not.
+fn append(buffer: &mut [u8], len: &mut usize, bytes: &[u8]) -> bool {
+    let n = bytes.len().min(buffer.len() - *len);
+    buffer[*len..*len + n].copy_from_slice(&bytes[..n]);
+    *len += n;
+    n == bytes.len()
+}
+
+/// The last `digits` (at most 8) hexadecimal digits of `value`, lower case.
+pub fn hex_digits(value: u32, digits: usize, out: &mut [u8; 8]) -> &[u8] {
+    let digits = digits.clamp(1, 8);
+    for (i, slot) in out[..digits].iter_mut().enumerate() {
+        let nibble = (value >> (4 * (digits - 1 - i))) & 0xF;
+        *slot = b"0123456789abcdef"[nibble as usize];
+    }
+    &out[..digits]
 }
 
 impl<const N: usize> fmt::Write for TextBuffer<N> {

@@ -85,13 +85,15 @@ fn spawn_dosbox(config: &Path, headless: bool) -> Result<Child, String> {
 }
 
 fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
-    let cycles = match cycles {
-        Cycles::Max => "max".to_string(),
-        Cycles::Fixed(n) => format!("fixed {n}"),
+    // Fixed cycles are a measurement (the bench): the normal core, about one cycle an
+    // instruction. At full speed the tests want throughput: the dynamic (recompiling) core.
+    let (cycles, core) = match cycles {
+        Cycles::Max => ("max".to_string(), "dynamic"),
+        Cycles::Fixed(n) => (format!("fixed {n}"), "normal"),
     };
     let mut text = format!(
         "[sdl]\nfullscreen=false\n[dosbox]\nmachine=svga_s3\nmemsize=16\n\
-         [render]\nframeskip=0\naspect=true\n[cpu]\ncore=normal\ncputype=386\ncycles={cycles}\n\
+         [render]\nframeskip=0\naspect=true\n[cpu]\ncore={core}\ncputype=386\ncycles={cycles}\n\
          [mixer]\nnosound=false\n[speaker]\npcspeaker=true\n[autoexec]\nmount c \"{}\"\nc:\n",
         mount.display()
     );
