@@ -8,8 +8,13 @@
 //! frame, the status bar below it only when the game redraws it, so the play loop copies the
 //! 160 view rows and the whole frame only when the bar changed. (Tracking the drawn rows in
 //! every drawing call instead was measured: it cost more than the 40 rows it saved.)
+//!
+//! Wall columns are drawn by unrolled code, four instructions a pixel; a column at least four
+//! times taller than its texture (a wall close by) goes through run-length code instead, which
+//! reads each texel once and stores it into all the rows it covers, one instruction a pixel.
 
 use core::arch::asm;
+use core::mem::offset_of;
 
 use magic_rays::hardware::{dac_level, paragraphs};
 use magic_rays::screen::{FRAME_BYTES, HEIGHT, Screen, TexelColumn, WIDTH};
@@ -180,7 +185,12 @@ impl Screen for BackBuffer {
         point_gs_at(self.block.segment());
         let last_v = u64::from(v) + u64::from(count - 1) * u64::from(v_step);
         if last_v < TEXTURE_ROWS_16_16 && usize::from(count) <= HEIGHT {
-            unrolled_column(Self::offset(x, y_end), count, texels, v, v_step);
+            if RUN_LENGTH_STEPS.contains(&v_step) {
+                let start = Self::offset(x, y_start);
+                run_length_column(&TexelRuns::new(start, count, texels, v, v_step));
+            } else {
+                unrolled_column(Self::offset(x, y_end), count, texels, v, v_step);
+            }
         } else {
             masked_column(Self::offset(x, y_start), count, texels, v, v_step);
         }
@@ -270,6 +280,214 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
             inout("ecx") v & 0xFFFF => _,
             inout("edx") step_and_count => _,
             in("edi") u32::from(end),
+        );
+    }
+}
+
+/// Bytes of one store in [`run_length_column`]: `mov gs:[di+d16], al`. The assembler checks.
+const RUN_STORE_BYTES: u16 = 5;
+
+/// Bytes a `call` pushes here (LLVM's 16-bit code calls with a 32-bit return address).
+const RETURN_ADDRESS_BYTES: u16 = 4;
+
+/// The steps (texture rows a pixel, 16.16) of the columns drawn by [`run_length_column`]:
+/// from 4 pixels a texel (with fewer, the unrolled pixels are cheaper) to 199 (a run longer
+/// than 200 rows would not fit its stores).
+const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=16384;
+
+/// A wall column taller than its texture cut into runs of pixels that show the same texel,
+/// for [`run_length_column`].
+///
+/// With a step `s` below one texel, the runs after the first have `q = 65536 / s` or
+/// `q + 1` pixels. Where the next texel begins inside a run's first pixel (`f`, a 16-bit
+/// fraction in `0..s`) decides which: `q` when `f + q * s` reaches the next texel, that is when
+/// `f >= 65536 - q * s`. The walk keeps `error = f - (65536 - q * s)`, so the sign of the error
+/// picks the run, and a run of `q` subtracts `65536 - q * s` from it and a run of `q + 1` adds
+/// `s - (65536 - q * s)`: the exact 16.16 walk of the `Screen` contract, one test a texel.
+#[repr(C)]
+struct TexelRuns {
+    /// Pixels of a short run: `q`.
+    short: u16,
+    /// Pixels of a long run: `q + 1`.
+    long: u16,
+    /// Frame bytes of a short run's rows.
+    short_bytes: u16,
+    /// Frame bytes of a long run's rows.
+    long_bytes: u16,
+    /// What a short run takes from the error.
+    short_error: u16,
+    /// What a long run adds to the error.
+    long_error: u16,
+    /// The near address of the texel column.
+    texels: u16,
+    /// The texture row of the first pixel.
+    row: u16,
+    /// Pixels in the column.
+    count: u16,
+    /// Pixels of the first run, at most `count`.
+    first_run: u16,
+    /// The error after the first run (signed).
+    error: u16,
+    /// Frame offset of the first pixel.
+    start: u16,
+}
+
+impl TexelRuns {
+    /// The runs of `count` pixels from frame offset `start` down, for a walk from `v` by
+    /// `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture.
+    fn new(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) -> Self {
+        const TEXEL: u32 = 1 << 16;
+        let short = TEXEL / v_step;
+        let short_error = TEXEL - short * v_step;
+        let fraction = v & 0xFFFF;
+        let first_run = (TEXEL - fraction).div_ceil(v_step);
+        let next_fraction = fraction + first_run * v_step - TEXEL;
+        let row_bytes = WIDTH as u16;
+        Self {
+            short: short as u16,
+            long: short as u16 + 1,
+            short_bytes: short as u16 * row_bytes,
+            long_bytes: (short as u16 + 1) * row_bytes,
+            short_error: short_error as u16,
+            long_error: (v_step - short_error) as u16,
+            texels: texels.as_ptr() as usize as u16,
+            row: (v >> 16) as u16,
+            count,
+            first_run: (first_run as u16).min(count),
+            error: next_fraction.wrapping_sub(short_error) as u16,
+            start,
+        }
+    }
+}
+
+/// Draws a column described by `runs`: each texel is read once and stored into all the rows
+/// of its run by a call into 200 unrolled stores (one instruction a pixel, about a dozen a
+/// texel).
+///
+/// Store `j` of the 200 writes `DI - (200 - j) * 320` and the stores end with `ret`: a run
+/// of `k` pixels first moves DI down by its `k` rows, then calls store `200 - k`.
+#[inline(never)]
+fn run_length_column(runs: &TexelRuns) {
+    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
+    // The runs add up to exactly `count` rows of column x from `start` down, inside the
+    // frame by the `Screen` contract, and each run has at most 200 rows (`RUN_LENGTH_STEPS`),
+    // so every entry lies inside the stores. Texels are read from the near `texels` array
+    // (DS) at BX, which stays below 64 because the caller checked the walk's last row. The
+    // words pushed on the stack (SS = DS) are popped before the end; SI and EBP are saved
+    // and restored, so compiled code never sees them changed.
+    unsafe {
+        asm!(
+            "push ebp",
+            "push si",
+            "push word ptr [bx + {long_error}]",
+            "push word ptr [bx + {short_error}]",
+            "push word ptr [bx + {long_bytes}]",
+            "push word ptr [bx + {short_bytes}]",
+            "push word ptr [bx + {long}]",
+            "push word ptr [bx + {short}]",
+            "call 4f",
+            "2:",
+            ".set mr_run_offset, 65536 - 200 * 320",
+            ".rept 200",
+            "mov byte ptr gs:[di + mr_run_offset], al",
+            ".set mr_run_offset, mr_run_offset + 320",
+            ".endr",
+            "5:",
+            "ret",
+            ".if (5b - 2b) - {stores_bytes}",
+            ".error \"a run's store is not 5 bytes\"",
+            ".endif",
+            // BP = the first store: the entries of a short and a long run follow from it.
+            "4:",
+            "pop ebp",
+            "add bp, {stores_bytes}",
+            "push bp",
+            "imul cx, word ptr [bx + {short}], -{store_bytes}",
+            "add cx, bp",
+            "lea ax, [ecx - {store_bytes}]",
+            "movzx eax, ax",
+            "push eax",
+            "movzx ecx, cx",
+            "push ecx",
+            // The stack now holds, from ESP: the entries of a short (+0) and a long (+4) run
+            // as dwords (the calls through them push 32-bit return addresses, as `ret`
+            // expects), the end of the stores (+8), then short (+10), long (+12),
+            // short_bytes (+14), long_bytes (+16), short_error (+18) and long_error (+20).
+            "mov si, word ptr [bx + {texels}]",
+            "mov cx, word ptr [bx + {count}]",
+            "mov dx, word ptr [bx + {error}]",
+            "mov di, word ptr [bx + {start}]",
+            "mov bp, word ptr [bx + {first_run}]",
+            "mov bx, word ptr [bx + {row}]",
+            "mov al, byte ptr [bx + si]",
+            "inc bx",
+            "sub cx, bp",
+            "jle 8f",
+            "call 9f",
+            // The next run: its texel, then a short or a long run by the error's sign.
+            "6:",
+            "mov al, byte ptr [bx + si]",
+            "inc bx",
+            "test dx, dx",
+            "js 7f",
+            "sub dx, word ptr [esp + 18]",
+            "sub cx, word ptr [esp + 10]",
+            "jle 12f",
+            "add di, word ptr [esp + 14]",
+            "call dword ptr [esp]",
+            "jmp 6b",
+            "7:",
+            "add dx, word ptr [esp + 20]",
+            "sub cx, word ptr [esp + 12]",
+            "jle 13f",
+            "add di, word ptr [esp + 16]",
+            "call dword ptr [esp + 4]",
+            "jmp 6b",
+            // The last run is cut to the pixels left (CX + BP of them).
+            "12:",
+            "mov bp, word ptr [esp + 10]",
+            "jmp 8f",
+            "13:",
+            "mov bp, word ptr [esp + 12]",
+            "8:",
+            "add bp, cx",
+            "call 9f",
+            "jmp 3f",
+            // A run of BP pixels: DI moves to its end, then a jump to store 200 - BP, whose
+            // `ret` returns to this routine's caller.
+            "9:",
+            "push bp",
+            "imul bp, bp, {row_bytes}",
+            "add di, bp",
+            "pop bp",
+            "imul bp, bp, -{store_bytes}",
+            "add bp, word ptr [esp + {return_bytes} + 8]",
+            "jmp bp",
+            "3:",
+            "add sp, 22",
+            "pop si",
+            "pop ebp",
+            short = const offset_of!(TexelRuns, short),
+            long = const offset_of!(TexelRuns, long),
+            short_bytes = const offset_of!(TexelRuns, short_bytes),
+            long_bytes = const offset_of!(TexelRuns, long_bytes),
+            short_error = const offset_of!(TexelRuns, short_error),
+            long_error = const offset_of!(TexelRuns, long_error),
+            texels = const offset_of!(TexelRuns, texels),
+            row = const offset_of!(TexelRuns, row),
+            count = const offset_of!(TexelRuns, count),
+            first_run = const offset_of!(TexelRuns, first_run),
+            error = const offset_of!(TexelRuns, error),
+            start = const offset_of!(TexelRuns, start),
+            store_bytes = const RUN_STORE_BYTES,
+            stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
+            row_bytes = const WIDTH,
+            return_bytes = const RETURN_ADDRESS_BYTES,
+            inout("ebx") core::ptr::from_ref(runs) as usize as u32 => _,
+            out("eax") _,
+            out("ecx") _,
+            out("edx") _,
+            out("edi") _,
         );
     }
 }
