@@ -12,12 +12,15 @@
 //! Wall columns are drawn by unrolled code, four instructions a pixel; a column at least four
 //! times taller than its texture (a wall close by) goes through run-length code instead, which
 //! reads each texel once and stores it into all the rows it covers, one instruction a pixel.
+//! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
 use core::mem::offset_of;
 
 use magic_rays::hardware::{dac_level, paragraphs};
-use magic_rays::screen::{FRAME_BYTES, HEIGHT, Screen, TexelColumn, WIDTH};
+use magic_rays::screen::{
+    FRAME_BYTES, HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH,
+};
 
 use super::far::FarBlock;
 use super::int21::{self, DosError};
@@ -194,6 +197,23 @@ impl Screen for BackBuffer {
         } else {
             masked_column(Self::offset(x, y_start), count, texels, v, v_step);
         }
+    }
+
+    fn sprite_column(
+        &mut self,
+        x: u16,
+        y_start: u16,
+        y_end: u16,
+        texels: &TexelColumn,
+        v: u32,
+        v_step: u32,
+    ) {
+        let count = y_end.saturating_sub(y_start);
+        if count == 0 {
+            return;
+        }
+        point_gs_at(self.block.segment());
+        sprite_pixels(Self::offset(x, y_start), count, texels, v, v_step);
     }
 }
 
@@ -488,6 +508,62 @@ fn run_length_column(runs: &TexelRuns) {
             out("ecx") _,
             out("edx") _,
             out("edi") _,
+        );
+    }
+}
+
+/// Draws `count` (1..=200) pixels of a sprite column from frame offset `start` down, leaving
+/// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
+///
+/// The walk is [`unrolled_column`]'s exact 16.16 sum (row in BX, fraction in CX, the step's
+/// integer in BP and fraction in DX), with the row masked to 0..64 after every step as the
+/// `Screen` contract says; the count runs down in AH, beside the texel in AL.
+fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
+    let pointer_and_step = u32::from_le_bytes([
+        texels_low,
+        texels_high,
+        (v_step >> 16) as u8,
+        (v_step >> 24) as u8,
+    ]);
+    let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
+    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS);
+    // the loop writes at most `count` pixels of one column from `start` down, all inside the
+    // frame by the `Screen` contract (which also keeps `count` within 200, so it fits AH).
+    // Texels are read from the near `texels` array (DS) at BX, masked to 0..64. SI and EBP
+    // are saved and restored, so compiled code never sees them changed.
+    unsafe {
+        asm!(
+            "push ebp",
+            "push si",
+            "mov si, ax",
+            "shr eax, 16",
+            "mov bp, ax",
+            "mov eax, edx",
+            "shr eax, 16",
+            "mov ah, al",
+            "2:",
+            "mov al, byte ptr [bx + si]",
+            "cmp al, {transparent}",
+            "je 3f",
+            "mov byte ptr gs:[di], al",
+            "3:",
+            "add di, {row_bytes}",
+            "add cx, dx",
+            "adc bx, bp",
+            "and bx, {row_mask}",
+            "dec ah",
+            "jnz 2b",
+            "pop si",
+            "pop ebp",
+            transparent = const TRANSPARENT,
+            row_bytes = const WIDTH,
+            row_mask = const TEXTURE_SIDE - 1,
+            inout("eax") pointer_and_step => _,
+            inout("ebx") (v >> 16) & (TEXTURE_SIDE as u32 - 1) => _,
+            inout("ecx") v & 0xFFFF => _,
+            inout("edx") step_and_count => _,
+            inout("edi") u32::from(start) => _,
         );
     }
 }
