@@ -315,7 +315,7 @@ impl Session {
                         break;
                     }
                 }
-                self.seen.mark_from_view(map, &self.camera());
+                self.seen.mark_from_view(map, &self.world, &self.camera());
             }
             Phase::LevelComplete => {
                 if held && input.key_pressed {

@@ -7,6 +7,7 @@ use magic_rays::fixed::Fixed;
 use magic_rays::hud::HudColours;
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
+use magic_rays::raycast::NoObstacles;
 use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::automap::{AutomapLayout, Seen, draw_automap};
 
@@ -73,7 +74,7 @@ fn a_view_marks_the_cells_in_front_up_to_the_walls() {
         "111111111",
     ]);
     let mut seen = Seen::new();
-    seen.mark_from_view(&map, &camera(2.5, 3.5, 0));
+    seen.mark_from_view(&map, &NoObstacles, &camera(2.5, 3.5, 0));
     let rows = seen_rows(&seen, &map);
     // The east wall is seen over the whole height of the room the view spans; the field of
     // view is 66 degrees, so at 6 tiles it covers +-4 tiles: the whole east wall inside.
@@ -101,7 +102,7 @@ fn walls_hide_what_lies_behind_them() {
     ]);
     let mut seen = Seen::new();
     for angle in (0..4096).step_by(256) {
-        seen.mark_from_view(&map, &camera(2.5, 2.5, angle));
+        seen.mark_from_view(&map, &NoObstacles, &camera(2.5, 2.5, angle));
     }
     let rows = seen_rows(&seen, &map);
     // A full turn in the west room sees all of it and its walls except the outer corners
@@ -119,7 +120,7 @@ fn an_open_map_is_marked_to_its_edge_and_no_further() {
     // No walls at all: rays leave the grid. Looking south from the middle of the top row.
     let map = map_from_rows(&["......", "......", "......", "......"]);
     let mut seen = Seen::new();
-    seen.mark_from_view(&map, &camera(3.0, 0.5, 1024));
+    seen.mark_from_view(&map, &NoObstacles, &camera(3.0, 0.5, 1024));
     assert!(seen.is_seen(3, 3) && seen.is_seen(2, 3));
     for x in 0..64 {
         for y in 4..64 {

@@ -14,6 +14,7 @@ use magic_rays::hud::{
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
+use magic_rays::raycast::NoObstacles;
 use magic_rays::render::automap::{self, Seen};
 use magic_rays::scenes::{self, SCENES};
 use magic_rays::screen::{HEIGHT, WIDTH};
@@ -374,7 +375,7 @@ fn hud_frames_match_their_golden_pictures() {
             magic_rays::fixed::Fixed(y),
             angle,
         );
-        seen.mark_from_view(&bench, &camera);
+        seen.mark_from_view(&bench, &NoObstacles, &camera);
         last_camera = Some(camera);
     }
     let camera = last_camera.unwrap();

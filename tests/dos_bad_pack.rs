@@ -117,3 +117,26 @@ fn a_flipped_magic_is_refused_as_not_a_pack() {
 fn a_pack_cut_short_inside_the_exe_is_refused_as_truncated() {
     refused_everywhere(&with_pack_cut_short(4), "the pack is truncated");
 }
+
+/// Exit code of a program file cut short (`ExitCode::Damaged`).
+const DAMAGED: u8 = 9;
+
+#[test]
+fn a_program_file_cut_short_at_its_end_says_so() {
+    let exe = &built().bytes;
+    // Its last bytes hold the marker start-up checks; the header still claims the full length.
+    let data = built().sizes.data as usize;
+    for cut in [16 + 4, data / 2, data + 1024] {
+        let outcome = run(exe[..exe.len() - cut].to_vec(), "");
+        assert_eq!(
+            outcome.exit_code, DAMAGED,
+            "cut by {cut}: {:?}",
+            outcome.stdout
+        );
+        assert_eq!(
+            outcome.stdout.trim_end(),
+            "MAGICRAY: the program file is damaged or cut short",
+            "cut by {cut}"
+        );
+    }
+}

@@ -79,7 +79,9 @@ fn report_cli_error(error: &cli::CliError<'_>) {
 
 /// Prints `message` and exits with `code`.
 pub fn fail(code: ExitCode, message: &str) -> ! {
-    let _ = writeln!(Console, "MAGICRAY: {message}");
+    for part in [b"MAGICRAY: ".as_slice(), message.as_bytes(), b"\r\n"] {
+        let _ = int21::write(1, part);
+    }
     exit(code)
 }
 

@@ -19,8 +19,6 @@
 //! with two decimals), then `last_frame_hash=` (FNV-1a of VGA memory after the last frame,
 //! for the tests to compare with the host's rendering) and `result=done`.
 
-use core::fmt::Write;
-
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::TICS_PER_SECOND;
@@ -30,6 +28,7 @@ use magic_rays::pack::{ByteSource, Pack, PackError, PackTextures};
 use magic_rays::render::{self, VIEW_HEIGHT};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{FRAME_BYTES, HEIGHT, Screen};
+use magic_rays::world::{Art, World};
 
 use super::app::{fail, pack_failure};
 use super::exit::{self, ExitCode};
@@ -86,6 +85,19 @@ fn next_tic_edge() -> u32 {
     }
 }
 
+/// Appends `key=N.NN` for a rate given in hundredths.
+fn push_fps(report: &mut TextBuffer<512>, key: &[u8], hundredths: u32) {
+    let mut digits = [0u8; 10];
+    let mut fraction = *b".00";
+    fraction[1] += (hundredths / 10 % 10) as u8;
+    fraction[2] += (hundredths % 10) as u8;
+    report.push_bytes(key);
+    report.push_bytes(b"=");
+    report.push_bytes(magic_rays::hud::decimal(hundredths / 100, 1, &mut digits));
+    report.push_bytes(&fraction);
+    report.push_bytes(b"\n");
+}
+
 /// Runs the benchmark, writes `BENCH.TXT` and exits.
 pub fn run(pack: &Pack<FarBlock>) -> ! {
     let textures = PackTextures::new(pack).unwrap_or_else(|e| pack_failure(e));
@@ -104,6 +116,8 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
     let cameras = load_cameras(pack).unwrap_or_else(|e| pack_failure(e));
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
+    // The bench has walls only: an empty world, drawn by the game's own frame code.
+    let world = World::new(Art::NONE);
 
     exit::enter_mode_13h();
     vga::set_palette(&palette);
@@ -114,7 +128,7 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
     let mut run_start = next_tic_edge();
     for (run, tics) in run_tics.iter_mut().enumerate() {
         for camera in &cameras[run * FRAMES_PER_RUN..(run + 1) * FRAMES_PER_RUN] {
-            render::draw_frame(&mut frame, &map, camera, &textures);
+            render::draw_world(&mut frame, &map, &world, camera, &textures);
             frame.copy_rows_to_vga(0, VIEW_HEIGHT);
         }
         let now = timer::tics();
@@ -126,20 +140,23 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
 
     let total: u32 = run_tics.iter().sum();
     let mut report = TextBuffer::<512>::new();
-    let _ = writeln!(report, "frames={FRAMES}");
-    let _ = writeln!(report, "tic_hz={TICS_PER_SECOND}");
-    let _ = writeln!(report, "tics_total={total}");
-    for (run, tics) in run_tics.iter().enumerate() {
-        let _ = writeln!(report, "tics_run{}={tics}", run + 1);
-    }
-    let fps = fps_x100(FRAMES, total);
-    let _ = writeln!(report, "fps_total={}.{:02}", fps / 100, fps % 100);
+    report.decimal(b"frames", FRAMES as u32);
+    report.decimal(b"tic_hz", TICS_PER_SECOND);
+    report.decimal(b"tics_total", total);
+    let mut name = *b"tics_run1";
     for (run, &tics) in run_tics.iter().enumerate() {
-        let fps = fps_x100(FRAMES_PER_RUN, tics);
-        let _ = writeln!(report, "fps_run{}={}.{:02}", run + 1, fps / 100, fps % 100);
+        name[8] = b'1' + run as u8;
+        report.decimal(&name, tics);
     }
-    let _ = writeln!(report, "last_frame_hash={last_frame_hash:08x}");
-    let _ = writeln!(report, "result=done");
+    push_fps(&mut report, b"fps_total", fps_x100(FRAMES, total));
+    let mut name = *b"fps_run1";
+    for (run, &tics) in run_tics.iter().enumerate() {
+        name[7] = b'1' + run as u8;
+        let fps = fps_x100(FRAMES_PER_RUN, tics);
+        push_fps(&mut report, &name, fps);
+    }
+    report.hex(b"last_frame_hash", last_frame_hash, 8);
+    report.field(b"result", b"done");
     if int21::write_file(b"BENCH.TXT\0", report.as_bytes()).is_err() {
         fail(ExitCode::WriteFailed, "cannot write BENCH.TXT");
     }

@@ -143,26 +143,45 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
     edges
 }
 
-/// Writes `lines`, then the final state of a run, to the file `name`, for the host to
-/// compare with its replay.
-fn write_state(name: &[u8], session: &Session, lines: &[u8]) {
-    let mut text = TextBuffer::<256>::new();
-    let player = session.game.player;
-    text.decimal("level", u32::from(session.level()));
-    text.decimal("phase", session.phase() as u32);
-    text.decimal("x", player.x.0 as u32);
-    text.decimal("y", player.y.0 as u32);
-    text.decimal("angle", u32::from(player.angle));
-    text.decimal("tics", session.game.tics);
-    text.decimal("score", session.world.score);
-    text.decimal("health", u32::from(session.world.health));
-    let written = int21::create(name).and_then(|handle| {
-        let result =
-            int21::write(handle, lines).and_then(|_| int21::write(handle, text.as_bytes()));
-        int21::close(handle).and(result)
-    });
-    if written.is_err() {
-        fail(ExitCode::WriteFailed, "cannot write the state file");
+/// A report file written line by line as the run goes (`PLAY.TXT`, `STATE.TXT`).
+struct ReportFile(u16);
+
+impl ReportFile {
+    fn create(name: &[u8]) -> Self {
+        Self(
+            int21::create(name)
+                .unwrap_or_else(|_| fail(ExitCode::WriteFailed, "cannot create a report file")),
+        )
+    }
+
+    fn write(&self, text: &TextBuffer<256>) {
+        if int21::write(self.0, text.as_bytes()).is_err() {
+            fail(ExitCode::WriteFailed, "cannot write a report file");
+        }
+    }
+
+    /// Writes the final state of the run, for the host to compare with its replay, and
+    /// closes the file.
+    fn finish(self, session: &Session) {
+        let mut text = TextBuffer::<256>::new();
+        let player = session.game.player;
+        text.decimal(b"level", u32::from(session.level()));
+        text.decimal(b"phase", session.phase() as u32);
+        text.decimal(b"x", player.x.0 as u32);
+        text.decimal(b"y", player.y.0 as u32);
+        text.decimal(b"angle", u32::from(player.angle));
+        text.decimal(b"tics", session.game.tics);
+        text.decimal(b"score", session.world.score);
+        text.decimal(b"health", u32::from(session.world.health));
+        let canary: &[u8] = if stack::canary_intact() {
+            b"intact"
+        } else {
+            b"broken"
+        };
+        text.field(b"stack_canary", canary);
+        text.decimal(b"stack_deepest", stack::deepest_use());
+        self.write(&text);
+        let _ = int21::close(self.0);
     }
 }
 
@@ -216,7 +235,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     let mut show_frame_rate = false;
     let mut shown_status: Option<Status> = None;
     let mut message = ([0u8; 20], 0usize, 0u32);
-    let mut hashes = TextBuffer::<4096>::new();
+    let play_report = playing_back.then(|| ReportFile::create(b"PLAY.TXT\0"));
     let mut frames = 0u32;
     exit::enter_mode_13h();
     vga::set_palette(&palette);
@@ -292,12 +311,14 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
                 break;
             }
         }
-        if playing_back {
+        if let Some(report) = &play_report {
             if frames.is_multiple_of(PLAY_HASH_INTERVAL) {
+                let mut line = TextBuffer::<256>::new();
                 let mut digits = [0u8; 10];
-                hashes.push_bytes(b"frame ");
-                hashes.push_bytes(hud::decimal(frames, 1, &mut digits));
-                hashes.hex(" hash", selftest::vga_hash(), 8);
+                line.push_bytes(b"frame ");
+                line.push_bytes(hud::decimal(frames, 1, &mut digits));
+                line.hex(b" hash", selftest::vga_hash(), 8);
+                report.write(&line);
             }
             frames += 1;
             if outcome.demo_finished {
@@ -306,22 +327,25 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
         }
         stack::check();
     }
-    if playing_back && session.next_level(pack, &mut map).unwrap_or(false) {
+    let went_on = playing_back && session.next_level(pack, &mut map).unwrap_or(false);
+    if let Some(report) = play_report.as_ref().filter(|_| went_on) {
         session.draw(&mut frame, &map, &textures, &art);
         hud::draw_status_bar(&mut frame, &session.status(), &art);
         frame.copy_to_vga();
-        hashes.hex("next_level_hash", selftest::vga_hash(), 8);
+        let mut line = TextBuffer::<256>::new();
+        line.hex(b"next_level_hash", selftest::vga_hash(), 8);
+        report.write(&line);
     }
     exit::restore();
-    if playing_back {
-        write_state(b"PLAY.TXT\0", &session, hashes.as_bytes());
+    if let Some(report) = play_report {
+        report.finish(&session);
     }
     if let (Some(recording), Some(name)) = (recording, options.record) {
         let written = recording.write(asciiz(name, &mut buffer), session.level());
         if written.is_err() {
             fail(ExitCode::WriteFailed, "cannot write the recording");
         }
-        write_state(b"STATE.TXT\0", &session, b"");
+        ReportFile::create(b"STATE.TXT\0").finish(&session);
     }
     exit::exit(ExitCode::Ok)
 }

@@ -50,43 +50,43 @@ pub fn run(startup: &Startup) -> ! {
 
     let (major, minor) = int21::version();
     pass &= major >= MIN_DOS_MAJOR;
-    let mut version = [b'0', b'.', b'0', b'0'];
+    let mut version = *b"0.00";
     version[0] += major % 10;
     version[2] += minor / 10 % 10;
     version[3] += minor % 10;
-    report.field("dos_version", &version);
+    report.field(b"dos_version", &version);
 
     let vga = bios::has_vga();
     pass &= vga;
-    report.field("vga", if vga { b"present" } else { b"missing" });
+    report.field(b"vga", if vga { b"present" } else { b"missing" });
 
     let near = NearLayout::current();
     let near_fits = near.code <= 0x10000 && near.total < 0x10000;
     pass &= near_fits;
-    report.decimal("near_code", near.code);
-    report.decimal("near_data", near.data);
-    report.decimal("near_bss", near.bss);
-    report.decimal("near_stack", near.stack);
-    report.decimal("near_data_total", near.total);
-    report.field("near_fits", if near_fits { b"yes" } else { b"no" });
-    report.hex("psp_segment", u32::from(startup.psp), 4);
-    report.hex("code_segment", u32::from(startup.code), 4);
-    report.hex("data_segment", u32::from(startup.data), 4);
+    report.decimal(b"near_code", near.code);
+    report.decimal(b"near_data", near.data);
+    report.decimal(b"near_bss", near.bss);
+    report.decimal(b"near_stack", near.stack);
+    report.decimal(b"near_data_total", near.total);
+    report.field(b"near_fits", if near_fits { b"yes" } else { b"no" });
+    report.hex(b"psp_segment", u32::from(startup.psp), 4);
+    report.hex(b"code_segment", u32::from(startup.code), 4);
+    report.hex(b"data_segment", u32::from(startup.data), 4);
 
     let far_len = startup.far_data.len();
-    report.decimal("far_block", far_len);
+    report.decimal(b"far_block", far_len);
     match Pack::open(startup.far_data) {
         Ok(pack) => {
-            report.field("pack", b"ok");
-            report.decimal("far_bytes", pack.total_len());
+            report.field(b"pack", b"ok");
+            report.decimal(b"far_bytes", pack.total_len());
             let far = far_hash(&startup.far_data, pack.total_len());
-            report.hex("far_checksum", far, 8);
-            report.hex("pack_checksum", pack.checksum(), 8);
-            report.decimal("pack_sections", pack.sections().len() as u32);
+            report.hex(b"far_checksum", far, 8);
+            report.hex(b"pack_checksum", pack.checksum(), 8);
+            report.decimal(b"pack_sections", pack.sections().len() as u32);
             for section in pack.sections() {
-                let tag = core::str::from_utf8(&section.tag).unwrap_or("????");
+                let tag = section.tag.trim_ascii_end();
                 report.push_bytes(b"pack_section_");
-                report.decimal(tag.trim_end(), section.len);
+                report.decimal(tag, section.len);
             }
             let scenes = if vga {
                 render_scenes(&pack, &mut report)
@@ -95,25 +95,25 @@ pub fn run(startup: &Startup) -> ! {
             };
             if let Err(error) = scenes {
                 pass = false;
-                report.field("scenes", error.as_bytes());
+                report.field(b"scenes", error.as_bytes());
             }
         }
         Err(error) => {
             pass = false;
-            report.field("pack", b"bad");
-            report.field("pack_error", error.message().as_bytes());
+            report.field(b"pack", b"bad");
+            report.field(b"pack_error", error.message().as_bytes());
         }
     }
 
     let canary = stack::canary_intact();
     pass &= canary;
     let used = stack::deepest_use();
-    report.field("stack_canary", if canary { b"intact" } else { b"broken" });
-    report.decimal("stack_deepest", used);
-    report.decimal("stack_margin", near.stack.saturating_sub(used));
+    report.field(b"stack_canary", if canary { b"intact" } else { b"broken" });
+    report.decimal(b"stack_deepest", used);
+    report.decimal(b"stack_margin", near.stack.saturating_sub(used));
 
     pass &= !report.overflowed();
-    report.field("result", if pass { b"pass" } else { b"fail" });
+    report.field(b"result", if pass { b"pass" } else { b"fail" });
     if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
     }
@@ -145,7 +145,7 @@ fn render_scenes<const N: usize>(
         let hash = vga_hash();
         report.push_bytes(b"scene ");
         report.push_bytes(scene.name.as_bytes());
-        report.hex(" hash", hash, 8);
+        report.hex(b" hash", hash, 8);
     }
     exit::restore();
     Ok(())
@@ -154,16 +154,12 @@ fn render_scenes<const N: usize>(
 /// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
 pub fn probe() -> ! {
     let mut report = TextBuffer::<256>::new();
-    report.hex("video_mode", u32::from(bios::mode()), 2);
+    report.hex(b"video_mode", u32::from(bios::mode()), 2);
     for number in HOOKED_VECTORS {
         let (segment, offset) = int21::vector(number);
         let mut name = *b"vector_00";
         name[7..].copy_from_slice(super::text::hex_digits(u32::from(number), 2, &mut [0; 8]));
-        report.hex(
-            core::str::from_utf8(&name).unwrap_or("vector"),
-            u32::from(segment) << 16 | u32::from(offset),
-            8,
-        );
+        report.hex(&name, u32::from(segment) << 16 | u32::from(offset), 8);
     }
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
         app::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");

@@ -42,20 +42,20 @@ impl<const N: usize> TextBuffer<N> {
     }
 
     /// Appends the line `key=value` with `value` in decimal.
-    pub fn decimal(&mut self, key: &str, value: u32) {
+    pub fn decimal(&mut self, key: &[u8], value: u32) {
         let mut digits = [0u8; 10];
         self.field(key, magic_rays::hud::decimal(value, 1, &mut digits));
     }
 
     /// Appends the line `key=value` with `value` in lower-case hexadecimal, `digits` wide.
-    pub fn hex(&mut self, key: &str, value: u32, digits: usize) {
+    pub fn hex(&mut self, key: &[u8], value: u32, digits: usize) {
         let mut text = [0u8; 8];
         self.field(key, hex_digits(value, digits, &mut text));
     }
 
     /// Appends the line `key=value`.
-    pub fn field(&mut self, key: &str, value: &[u8]) {
-        for part in [key.as_bytes(), b"=", value, b"\n"] {
+    pub fn field(&mut self, key: &[u8], value: &[u8]) {
+        for part in [key, b"=", value, b"\n"] {
             self.push_bytes(part);
         }
     }

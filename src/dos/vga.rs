@@ -18,6 +18,7 @@ use core::arch::asm;
 use core::mem::offset_of;
 
 use magic_rays::hardware::{dac_level, paragraphs};
+use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::screen::{
     FRAME_BYTES, HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH,
 };
@@ -187,7 +188,7 @@ impl Screen for BackBuffer {
         }
         point_gs_at(self.block.segment());
         let last_v = u64::from(v) + u64::from(count - 1) * u64::from(v_step);
-        if last_v < TEXTURE_ROWS_16_16 && usize::from(count) <= HEIGHT {
+        if last_v < TEXTURE_ROWS_16_16 && count <= UNROLLED_ROWS {
             if RUN_LENGTH_STEPS.contains(&v_step) {
                 let start = Self::offset(x, y_start);
                 run_length_column(&TexelRuns::new(start, count, texels, v, v_step));
@@ -225,19 +226,20 @@ const TEXTURE_ROWS_16_16: u64 = 64 << 16;
 /// al` (5), `add cx,dx` (2), `adc bx,bp` (2). The assembler checks it.
 const UNROLLED_PIXEL_BYTES: u16 = 11;
 
-/// Rows of unrolled code: the frame's height.
-const UNROLLED_ROWS: u16 = HEIGHT as u16;
+/// Rows of unrolled code: the 3D view's height, the tallest wall column there is (a taller
+/// one, which only a caller outside the view could ask for, takes the masked loop).
+const UNROLLED_ROWS: u16 = VIEW_HEIGHT;
 
 /// Bytes from the label after `call` to the first unrolled pixel: `pop ebp` (2),
 /// `add ax,bp` (2), `add ax,imm16` (3), `pop bp` (1), `jmp ax` (2).
 const JUMP_BYTES: u16 = 10;
 
-/// Draws `count` (1..=200) pixels of a column that ends just above frame offset `end`, for a
+/// Draws `count` (1..=160) pixels of a column that ends just above frame offset `end`, for a
 /// texture walk that stays inside the 64 rows (so no mask is needed): four instructions a
 /// pixel, unrolled.
 ///
-/// The code is 200 copies of one pixel; copy `j` writes the pixel at `DI - (200 - j) * 320`.
-/// Jumping to copy `200 - count` with DI = `end` draws exactly the `count` rows above `end`.
+/// The code is 160 copies of one pixel; copy `j` writes the pixel at `DI - (160 - j) * 320`.
+/// Jumping to copy `160 - count` with DI = `end` draws exactly the `count` rows above `end`.
 /// The texture row is kept as an integer in BX and a 16-bit fraction in CX; the step as an
 /// integer in BP and a fraction in DX, so `add cx, dx` / `adc bx, bp` is the exact 16.16 sum.
 #[inline(never)]
@@ -252,7 +254,7 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
     let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
     // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
     // The entry copy is chosen so that the rows written are y_end - count .. y_end of column
-    // x, inside the frame by the `Screen` contract (count <= 200 is checked by the caller),
+    // x, inside the frame by the `Screen` contract (count <= 160 is checked by the caller),
     // and 16-bit addressing wraps the displacement back onto those rows. Texels are read
     // from the near `texels` array (DS) at BX, which stays below 64 because the caller
     // checked that the walk's last row does. SI and BP are saved and restored, so compiled
@@ -276,8 +278,8 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
             "pop bp",
             "jmp ax",
             "2:",
-            ".set mr_row_offset, 65536 - 200 * 320",
-            ".rept 200",
+            ".set mr_row_offset, 65536 - {rows} * 320",
+            ".rept {rows}",
             "mov al, byte ptr [bx + si]",
             "mov byte ptr gs:[di + mr_row_offset], al",
             "add cx, dx",
@@ -285,7 +287,7 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
             ".set mr_row_offset, mr_row_offset + 320",
             ".endr",
             "3:",
-            ".if (3b - 2b) - 200 * {pixel_bytes}",
+            ".if (3b - 2b) - {rows} * {pixel_bytes}",
             ".error \"an unrolled pixel is not {pixel_bytes} bytes\"",
             ".endif",
             ".if (3b - 4b) - {entry_to_end}",
@@ -294,6 +296,7 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
             "pop si",
             "pop ebp",
             pixel_bytes = const UNROLLED_PIXEL_BYTES,
+            rows = const UNROLLED_ROWS,
             entry_to_end = const JUMP_BYTES + UNROLLED_ROWS * UNROLLED_PIXEL_BYTES,
             inout("eax") pointer_and_step => _,
             inout("ebx") v >> 16 => _,
@@ -311,8 +314,8 @@ const RUN_STORE_BYTES: u16 = 5;
 const RETURN_ADDRESS_BYTES: u16 = 4;
 
 /// The steps (texture rows a pixel, 16.16) of the columns drawn by [`run_length_column`]:
-/// from 4 pixels a texel (with fewer, the unrolled pixels are cheaper) to 199 (a run longer
-/// than 200 rows would not fit its stores).
+/// from 4 pixels a texel (with fewer, the unrolled pixels are cheaper) to 199; a run never
+/// has more rows than its column, so at most [`UNROLLED_ROWS`] and always inside the stores.
 const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=16384;
 
 /// A wall column taller than its texture cut into runs of pixels that show the same texel,
@@ -381,16 +384,17 @@ impl TexelRuns {
 }
 
 /// Draws a column described by `runs`: each texel is read once and stored into all the rows
-/// of its run by a call into 200 unrolled stores (one instruction a pixel, about a dozen a
+/// of its run by a call into 160 unrolled stores (one instruction a pixel, about a dozen a
 /// texel).
 ///
-/// Store `j` of the 200 writes `DI - (200 - j) * 320` and the stores end with `ret`: a run
-/// of `k` pixels first moves DI down by its `k` rows, then calls store `200 - k`.
+/// Store `j` of the 160 writes `DI - (160 - j) * 320` and the stores end with `ret`: a run
+/// of `k` pixels (at most the column's 160) first moves DI down by its `k` rows, then calls
+/// store `160 - k`.
 #[inline(never)]
 fn run_length_column(runs: &TexelRuns) {
     // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
     // The runs add up to exactly `count` rows of column x from `start` down, inside the
-    // frame by the `Screen` contract, and each run has at most 200 rows (`RUN_LENGTH_STEPS`),
+    // frame by the `Screen` contract, and each run has at most the column's count <= 160 rows,
     // so every entry lies inside the stores. Texels are read from the near `texels` array
     // (DS) at BX, which stays below 64 because the caller checked the walk's last row. The
     // words pushed on the stack (SS = DS) are popped before the end; SI and EBP are saved
@@ -407,8 +411,8 @@ fn run_length_column(runs: &TexelRuns) {
             "push word ptr [bx + {short}]",
             "call 4f",
             "2:",
-            ".set mr_run_offset, 65536 - 200 * 320",
-            ".rept 200",
+            ".set mr_run_offset, 65536 - {rows} * 320",
+            ".rept {rows}",
             "mov byte ptr gs:[di + mr_run_offset], al",
             ".set mr_run_offset, mr_run_offset + 320",
             ".endr",
@@ -473,7 +477,7 @@ fn run_length_column(runs: &TexelRuns) {
             "add bp, cx",
             "call 9f",
             "jmp 3f",
-            // A run of BP pixels: DI moves to its end, then a jump to store 200 - BP, whose
+            // A run of BP pixels: DI moves to its end, then a jump to store 160 - BP, whose
             // `ret` returns to this routine's caller.
             "9:",
             "push bp",
@@ -500,6 +504,7 @@ fn run_length_column(runs: &TexelRuns) {
             error = const offset_of!(TexelRuns, error),
             start = const offset_of!(TexelRuns, start),
             store_bytes = const RUN_STORE_BYTES,
+            rows = const UNROLLED_ROWS,
             stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
             row_bytes = const WIDTH,
             return_bytes = const RETURN_ADDRESS_BYTES,

@@ -15,7 +15,7 @@ use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::hud::HudColours;
 use crate::map::{MAX_SIDE, Map};
-use crate::raycast::{self, MAX_DISTANCE};
+use crate::raycast::{self, MAX_DISTANCE, Obstacles};
 use crate::render::VIEW_HEIGHT;
 use crate::render::walls::column_ray;
 use crate::screen::{Screen, WIDTH};
@@ -67,10 +67,15 @@ impl Seen {
         self.rows.iter().map(|row| row.count_ones()).sum()
     }
 
-    /// Marks what `camera` sees of `map`: the cell it stands in, and for one screen column
-    /// in every [`MARK_COLUMN_STEP`] (and the last), the cells its ray crosses and the wall
-    /// it hits.
-    pub fn mark_from_view(&mut self, map: &Map, camera: &Camera) {
+    /// Marks what `camera` sees of `map` among `obstacles` (shut doors hide what is behind
+    /// them): the cell it stands in, and for one screen column in every [`MARK_COLUMN_STEP`]
+    /// (and the last), the cells its ray crosses and the wall or door it hits.
+    pub fn mark_from_view<O: Obstacles + ?Sized>(
+        &mut self,
+        map: &Map,
+        obstacles: &O,
+        camera: &Camera,
+    ) {
         let origin = camera.position();
         self.mark(origin.x.floor(), origin.y.floor());
         let dir = camera.dir();
@@ -81,7 +86,7 @@ impl Seen {
             .chain(core::iter::once(last));
         for column in columns {
             let ray = column_ray(dir, plane, column);
-            let hit = raycast::cast_ray(map, origin, ray, MAX_DISTANCE);
+            let hit = raycast::cast_ray_among(map, obstacles, origin, ray, MAX_DISTANCE);
             let stop = hit.map(|hit| (i32::from(hit.cell_x), i32::from(hit.cell_y)));
             self.mark_along(map, origin, ray, stop);
             if let Some((x, y)) = stop {

@@ -16,5 +16,6 @@ pub mod mz;
 pub mod packer;
 pub mod palette;
 pub mod preview;
+pub mod soak;
 pub mod textmap;
 pub mod tiled;

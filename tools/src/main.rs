@@ -4,7 +4,7 @@
 //! error into a message and a non-zero exit code.
 use std::process::ExitCode;
 
-use magic_rays_tools::{art, autopilot, bench, exe, packer, preview};
+use magic_rays_tools::{art, autopilot, bench, exe, packer, preview, soak};
 
 const USAGE: &str = "usage: tools <command> [args]
   exe                 build target/dos/MAGICRAY.EXE (the game with its packed data)
@@ -18,7 +18,8 @@ const USAGE: &str = "usage: tools <command> [args]
                       play level LEVEL along a route with the autopilot, write the demo
   bench [--cycles N|max] [--no-host]
                       build the EXE, time /bench in DOSBox (8000 cycles), and count
-                      the core's instructions per frame on the host with callgrind";
+                      the core's instructions per frame on the host with callgrind
+  soak                play a 100,000-tic demo in DOSBox and compare it with the host";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -34,6 +35,7 @@ fn main() -> ExitCode {
         "render" => preview::cli(rest),
         "art" => art::cli(rest),
         "demo" => autopilot::cli(rest),
+        "soak" => soak::cli(rest),
         "bench" => bench::cli(rest),
         "bench-workload" => bench::cli_workload(rest),
         _ => {
