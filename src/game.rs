@@ -208,6 +208,12 @@ fn move_along_axis(position: Fixed, delta: Fixed, line_blocked: impl Fn(i32) -> 
     target
 }
 
+/// Tics from timer reading `earlier` to timer reading `now`, right across the counter's wrap
+/// (after about 700 days of 70 Hz tics).
+pub const fn tics_since(earlier: u32, now: u32) -> u32 {
+    now.wrapping_sub(earlier)
+}
+
 /// Everything that changes during play. The [`Map`] is not held but passed to
 /// [`Game::update`], so the platform keeps its one copy wherever it likes (the DOS program in
 /// static memory, away from its small stack).

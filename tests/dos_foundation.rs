@@ -46,6 +46,23 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
     assert_eq!(report.number("far_bytes"), pack.len() as u64);
     assert_eq!(report.get("far_checksum"), format!("{:08x}", fnv1a(pack)));
 
+    // The pack as DOS read it: its checksum and every section's size, as the host packed it.
+    let host_pack = magic_rays::pack::Pack::open(&pack[..]).expect("the built pack opens");
+    assert_eq!(report.get("pack"), "ok");
+    assert_eq!(
+        report.get("pack_checksum"),
+        format!("{:08x}", host_pack.checksum())
+    );
+    assert_eq!(
+        report.number("pack_sections"),
+        host_pack.sections().len() as u64
+    );
+    for section in host_pack.sections() {
+        let tag = String::from_utf8_lossy(section.tag.trim_ascii_end()).into_owned();
+        let key = format!("pack_section_{tag}");
+        assert_eq!(report.number(&key), u64::from(section.len), "{key}");
+    }
+
     // The machine checks.
     assert_eq!(report.get("vga"), "present");
     let (major, minor) = report

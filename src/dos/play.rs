@@ -16,7 +16,7 @@
 use magic_rays::cli::{Command, Options};
 use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
 use magic_rays::demo::{self, Demo};
-use magic_rays::game::TICS_PER_SECOND;
+use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackTextures, TAG_DEMO};
@@ -245,7 +245,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     loop {
         let edges = read_keys(&mut decoder, &mut keys);
         let now = timer::tics();
-        let elapsed = now.wrapping_sub(last_tics);
+        let elapsed = tics_since(last_tics, now);
         last_tics = now;
         let controls = Controls::from_keys(&keys);
         let input = Input {

@@ -1,0 +1,75 @@
+//! The BIOS clock keeps its time while the game runs its 70 Hz timer, midnight included.
+//!
+//! In DOSBox-X the clock is set to ten seconds before midnight; the game plays for about six
+//! seconds, then a tiny program that only waits for a key (and hooks nothing) for about six
+//! more. Both stretches must advance the clock alike, and the clock must pass midnight. If the
+//! game's INT 8 handler did not hand the BIOS its 18.2 Hz ticks, the first stretch would come
+//! out too short (ticks lost) or too long (chained at 70 Hz). DOSBox-X's DOS does not advance
+//! the date at midnight even without the game (seen here), so only the time is checked.
+
+mod common;
+
+use common::built;
+use magic_rays_tools::dosbox::scratch_dir;
+use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
+
+/// `mov ah, 0` / `int 16h` (wait for a key) / `mov ax, 4C00h` / `int 21h`.
+const WAIT_FOR_KEY_COM: &[u8] = &[0xB4, 0x00, 0xCD, 0x16, 0xB8, 0x00, 0x4C, 0xCD, 0x21];
+
+/// Seconds after midnight of a `TIME /T` line such as `0:00:03` or `23:59:58`.
+fn seconds(text: &str) -> i64 {
+    let parts: Vec<i64> = text
+        .trim()
+        .split(':')
+        .map(|part| part.trim().parse().expect("a number"))
+        .collect();
+    parts[0] * 3600 + parts[1] * 60 + parts[2]
+}
+
+#[test]
+fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
+    let dir = scratch_dir("clock").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        "TIME 23:59:50\r\nMAGICRAY.EXE /level 1 /nosound\r\nTIME /T >AFTER1.TXT\r\n\
+         WAIT.COM\r\nTIME /T >AFTER2.TXT\r\n",
+    )
+    .unwrap();
+    let mut request = Request::new(&dir, "CALL GO.BAT");
+    request.timeout = std::time::Duration::from_secs(60);
+    request.keys = vec![
+        KeyEvent {
+            at_ms: 6000,
+            key: glfw::ESCAPE,
+            action: KeyAction::Press,
+        },
+        KeyEvent {
+            at_ms: 12000,
+            key: glfw::ESCAPE,
+            action: KeyAction::Press,
+        },
+    ];
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));
+    let read = |name: &str| {
+        std::fs::read_to_string(dir.join(name))
+            .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))
+    };
+    let start = seconds("23:59:50");
+    let after_game = seconds(&read("AFTER1.TXT"));
+    let after_wait = seconds(&read("AFTER2.TXT"));
+    let day = 24 * 3600;
+    let game_stretch = (after_game - start).rem_euclid(day);
+    let wait_stretch = (after_wait - after_game).rem_euclid(day);
+    assert!(after_wait < 60, "the clock passed midnight: {after_wait} s");
+    assert!(
+        (4..=9).contains(&game_stretch),
+        "the game's six seconds took {game_stretch} s of BIOS time"
+    );
+    assert!(
+        (game_stretch - wait_stretch).abs() <= 2,
+        "game {game_stretch} s against plain DOS {wait_stretch} s"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
