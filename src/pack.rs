@@ -24,9 +24,12 @@
 //! `PAL ` ([`TAG_PALETTE`]): 256 colours x `[r, g, b]`, 8 bits a channel (768 bytes).
 //!
 //! `SHAD` ([`TAG_SHADE`]): 256 bytes, for each palette index a darker one (about 70%) of the
-//! same hue; east and west wall faces are drawn through it.
+//! same hue; east and west wall faces are drawn through it. The packer applies it to the
+//! wall textures ahead of time (the shaded bank of `WALL`), so the game need not.
 //!
-//! `WALL` ([`TAG_WALLS`]): the wall textures.
+//! `WALL` ([`TAG_WALLS`]): the wall textures, in two banks of `count` textures each: as lit,
+//! then shaded (for east and west faces), so that drawing a shaded column is one copy and
+//! no texel lookups.
 //!
 //! ```text
 //! 0   count        u16, 1..=MAX_WALL_TEXTURES_TOTAL
@@ -35,7 +38,10 @@
 //! 6   locked       u16 (a locked door), or NO_TEXTURE
 //! 8   exit         u16 (the exit switch), or NO_TEXTURE
 //! 10  reserved     6 bytes
-//! 16  textures     count x 4096 bytes, each 64x64 column-major: texel (col, row) at col*64+row
+//! 16  lit          count x 4096 bytes, each 64x64 column-major: texel (col, row) at col*64+row
+//! ..  shaded       count x 4096 bytes, the same textures in the same order, every texel
+//!                  replaced by its `SHAD` entry: shaded texture i starts (count + i) x 4096
+//!                  bytes after the header
 //! ```
 //!
 //! A map cell `n` (1..=count) is a wall drawn with texture `n - 1`; the packer stores the
@@ -137,7 +143,7 @@ use crate::texture::TextureSource;
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
 /// The pack format version this build reads.
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 /// Bytes before the section table.
 pub const HEADER_LEN: u32 = 16;
 /// Bytes of one section table entry.
@@ -445,6 +451,12 @@ pub const HUD_LEN: u32 = HUD_FONT_LEN + HUD_ICONS_LEN + HUD_COLOUR_BYTES as u32;
 pub const TEXTURE_BYTES: u32 = (TEXTURE_SIDE * TEXTURE_SIDE) as u32;
 /// Bytes before the first texture of the `WALL` section.
 pub const WALL_HEADER_LEN: u32 = 16;
+
+/// Bytes of a `WALL` section of `count` textures: the header, then the lit and the shaded
+/// bank.
+pub const fn wall_section_len(count: u16) -> u32 {
+    WALL_HEADER_LEN + 2 * count as u32 * TEXTURE_BYTES
+}
 /// The most textures the `WALL` section may hold: a map cell is a byte, 0 meaning empty.
 pub const MAX_WALL_TEXTURES_TOTAL: u16 = 255;
 /// The value of a `WALL` header slot that names no texture.
@@ -896,7 +908,7 @@ impl<S: ByteSource + ?Sized> Pack<S> {
         if count == 0
             || count > MAX_WALL_TEXTURES_TOTAL
             || header[10..].iter().any(|&byte| byte != 0)
-            || section.len != WALL_HEADER_LEN + u32::from(count) * TEXTURE_BYTES
+            || section.len != wall_section_len(count)
         {
             return Err(bad);
         }
@@ -1174,32 +1186,26 @@ pub const fn sprite_header_len() -> u32 {
     (4 + 4 * SpriteKind::COUNT as u32).next_multiple_of(16)
 }
 
-/// The wall textures of a pack, as the renderer's [`TextureSource`].
-///
-/// Keeps the shade table in a near copy (the renderer reads it for every shaded texel) and
-/// reads texture columns from the pack on demand.
+/// The wall textures of a pack, as the renderer's [`TextureSource`]: texture columns are
+/// read from the pack on demand, shaded ones from the `WALL` section's shaded bank.
 pub struct PackTextures<'a, S: ByteSource + ?Sized> {
     pack: &'a Pack<S>,
     walls: Section,
     wall_count: u16,
-    shade: [u8; 256],
     /// The `SPRT` section, its sprite count and where its sprites start; `None` if the pack
     /// has no (well-formed) sprites, in which case every sprite reads as transparent.
     sprites: Option<(Section, u16, u32)>,
 }
 
 impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
-    /// Checks the `WALL` and `SHAD` sections and copies the shade table; notes where the
-    /// sprites are, if the pack has a well-formed `SPRT` section.
+    /// Checks the `WALL` section; notes where the sprites are, if the pack has a
+    /// well-formed `SPRT` section.
     pub fn new(pack: &'a Pack<S>) -> Result<Self, PackError> {
         let info = pack.wall_info()?;
-        let mut shade = [0u8; 256];
-        pack.shade_table(&mut shade)?;
         Ok(Self {
             pack,
             walls: pack.section(TAG_WALLS)?,
             wall_count: info.count,
-            shade,
             sprites: pack.sprite_layout().ok(),
         })
     }
@@ -1217,18 +1223,15 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
         self.wall_count
     }
 
-    fn wall_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
+    fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn) {
         let index = if index < self.wall_count { index } else { 0 };
+        let bank = if shaded { self.wall_count } else { 0 };
         let offset = WALL_HEADER_LEN
-            + u32::from(index) * TEXTURE_BYTES
+            + u32::from(bank + index) * TEXTURE_BYTES
             + u32::from(column & 63) * TEXTURE_SIDE as u32;
         if self.pack.read_section(self.walls, offset, out).is_err() {
             out.fill(0);
         }
-    }
-
-    fn shade_table(&self) -> &[u8; 256] {
-        &self.shade
     }
 }
 

@@ -296,7 +296,7 @@ fn close_walls_fill_the_view_with_a_centred_texture_that_does_not_wrap() {
 }
 
 #[test]
-fn east_and_west_faces_are_drawn_through_the_shade_table() {
+fn east_and_west_faces_are_drawn_from_the_shaded_textures() {
     let map = map_from_rows(ROOM);
     let textures = TestTextures::new(Pattern::Rows, true);
     let east = render(&map, &Camera::new(tiles(9.0), tiles(6.0), 0), &textures);

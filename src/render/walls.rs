@@ -32,10 +32,10 @@
 //! # Texturing
 //! Textures are 64x64, stored column by column. The column comes from where the ray hit the
 //! face ([`crate::raycast::Hit::texture_column`], mirrored so a picture reads the right way
-//! from every side). The 64 texels of that column are copied to a buffer; east and west
-//! faces are passed through the shade table there, once per column rather than per pixel,
-//! and not at all when the column before showed the same texture column with the same shade
-//! (the buffer still holds it).
+//! from every side). The 64 texels of that column are copied to a buffer, from the
+//! texture's shaded version for east and west faces (the pack holds both, so no texel is
+//! mapped here), and not at all when the column before showed the same texture column with
+//! the same shade (the buffer still holds it).
 //!
 //! Down the screen the texture row `v` grows by `v_step = 64 / height` texels a pixel, in
 //! 16.16. `v_step` is `d * 64 / PROJECTION`, a multiplication, not a division. `v` is
@@ -150,8 +150,8 @@ struct HeldColumn {
     shaded: bool,
 }
 
-/// Fetches the texture column a hit shows into `out`, shaded if it is an east or west face,
-/// unless `held` says `out` holds it already; updates `held`.
+/// Fetches the texture column a hit shows into `out`, the shaded version if it is an east or
+/// west face, unless `held` says `out` holds it already; updates `held`.
 fn fetch_column<T: TextureSource + ?Sized>(
     textures: &T,
     hit: &Hit,
@@ -167,13 +167,12 @@ fn fetch_column<T: TextureSource + ?Sized>(
         return;
     }
     *held = Some(wanted);
-    textures.wall_column(u16::from(wanted.cell) - 1, wanted.column, out);
-    if wanted.shaded {
-        let shade = textures.shade_table();
-        for texel in out.iter_mut() {
-            *texel = shade[usize::from(*texel)];
-        }
-    }
+    textures.wall_column(
+        u16::from(wanted.cell) - 1,
+        wanted.column,
+        wanted.shaded,
+        out,
+    );
 }
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it

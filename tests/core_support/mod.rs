@@ -15,7 +15,7 @@ use magic_rays::texture::TextureSource;
 pub const CEILING: u8 = 0;
 /// The floor colour of test maps; no test texel or shaded texel uses it.
 pub const FLOOR: u8 = 250;
-/// Added to a texel (1..=120) by the shade table of shaded test textures.
+/// Added to a texel (1..=120) in the shaded version of shading test textures.
 pub const SHADE_OFFSET: u8 = 128;
 
 /// What a procedural test texture shows.
@@ -29,26 +29,20 @@ pub enum Pattern {
     ColumnsAndRows,
 }
 
-/// Procedural textures with texels in 1..=120 and an optional shade table adding
+/// Procedural textures with texels in 1..=120 whose shaded columns, if they shade, add
 /// [`SHADE_OFFSET`], so the floor, the ceiling, lit and shaded texels never collide.
 pub struct TestTextures {
     pattern: Pattern,
-    shade: [u8; 256],
+    shades: bool,
 }
 
 impl TestTextures {
     /// Textures drawing `pattern`; with `shaded`, east and west faces are told apart.
     pub fn new(pattern: Pattern, shaded: bool) -> Self {
-        let mut shade = [0u8; 256];
-        for (i, entry) in shade.iter_mut().enumerate() {
-            let i = i as u8;
-            *entry = if shaded && (1..=120).contains(&i) {
-                i + SHADE_OFFSET
-            } else {
-                i
-            };
+        Self {
+            pattern,
+            shades: shaded,
         }
-        Self { pattern, shade }
     }
 
     /// The texel of texture `index` at (column, row).
@@ -68,14 +62,15 @@ impl TextureSource for TestTextures {
         9
     }
 
-    fn wall_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
+    fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn) {
+        let offset = if shaded && self.shades {
+            SHADE_OFFSET
+        } else {
+            0
+        };
         for (row, texel) in out.iter_mut().enumerate() {
-            *texel = self.texel(index, column, row as u8);
+            *texel = self.texel(index, column, row as u8) + offset;
         }
-    }
-
-    fn shade_table(&self) -> &[u8; 256] {
-        &self.shade
     }
 }
 

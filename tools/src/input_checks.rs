@@ -158,7 +158,9 @@ pub fn check_pack(bytes: &[u8]) -> Result<(), PackError> {
         let mut column = [0u8; 64];
         for index in [0, 1, wall_count.saturating_sub(1), wall_count, u16::MAX] {
             for texel_column in [0, 63, 64, 255] {
-                textures.wall_column(index, texel_column, &mut column);
+                for shaded in [false, true] {
+                    textures.wall_column(index, texel_column, shaded, &mut column);
+                }
             }
         }
     }

@@ -31,6 +31,7 @@ use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
     TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, VERSION, WALL_HEADER_LEN, sprite_header_len,
+    wall_section_len,
 };
 use magic_rays::pack::{HUD_LEN, TAG_DEMO, TAG_HUD};
 
@@ -353,8 +354,13 @@ fn assemble(sections: &[([u8; 4], Vec<u8>)]) -> Vec<u8> {
     pack
 }
 
-/// The `WALL` section and where its special textures went.
-fn wall_section(spec: &PackSpec, importer: &mut Importer) -> Result<(Vec<u8>, WallLayout), String> {
+/// The `WALL` section and where its special textures went: the lit textures, then the same
+/// ones passed texel by texel through `shade` (the `SHAD` section's table).
+fn wall_section(
+    spec: &PackSpec,
+    importer: &mut Importer,
+    shade: &[u8; 256],
+) -> Result<(Vec<u8>, WallLayout), String> {
     if spec.walls.is_empty() {
         return Err("a pack needs at least one wall texture".into());
     }
@@ -383,6 +389,12 @@ fn wall_section(spec: &PackSpec, importer: &mut Importer) -> Result<(Vec<u8>, Wa
     for (i, index) in indices.iter().enumerate() {
         section[2 + 2 * i..4 + 2 * i].copy_from_slice(&index.to_le_bytes());
     }
+    let shaded: Vec<u8> = section[WALL_HEADER_LEN as usize..]
+        .iter()
+        .map(|&texel| shade[usize::from(texel)])
+        .collect();
+    section.extend(shaded);
+    debug_assert_eq!(section.len(), wall_section_len(count) as usize);
     let layout = WallLayout {
         level_walls: spec.walls.len(),
         exit: (indices[3] != NO_TEXTURE).then_some(indices[3]),
@@ -512,7 +524,8 @@ fn demo_section(path: &Path, level_count: usize) -> Result<Vec<u8>, String> {
 pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     let palette = game_palette();
     let mut importer = Importer::new(palette);
-    let (walls, layout) = wall_section(spec, &mut importer)?;
+    let shade = shade_table(&palette, SHADE_PERCENT);
+    let (walls, layout) = wall_section(spec, &mut importer, &shade)?;
     let sprites = sprite_section(spec, &mut importer)?;
     if spec.levels.is_empty() || spec.levels.len() > usize::from(MAX_LEVELS) {
         return Err(format!(
@@ -539,7 +552,7 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     }
     let mut sections = vec![
         (TAG_PALETTE, palette.concat()),
-        (TAG_SHADE, shade_table(&palette, SHADE_PERCENT).to_vec()),
+        (TAG_SHADE, shade.to_vec()),
         (TAG_WALLS, walls),
         (TAG_SPRITES, sprites),
         (TAG_LEVELS, levels),

@@ -63,7 +63,8 @@ fn exercise(bytes: &[u8]) {
     if let Ok(textures) = PackTextures::new(&pack) {
         let mut column = [0u8; 64];
         for index in [0, 1, textures.wall_count(), u16::MAX] {
-            textures.wall_column(index, 63, &mut column);
+            textures.wall_column(index, 63, false, &mut column);
+            textures.wall_column(index, 63, true, &mut column);
         }
     }
     let mut column = [0u8; 64];
@@ -83,6 +84,26 @@ fn a_clean_pack_passes_the_exercise() {
     exercise(bytes);
     let pack = Pack::open(bytes.as_slice()).unwrap();
     assert_eq!(pack.level_count(), 2);
+}
+
+#[test]
+fn a_wall_section_without_its_shaded_bank_is_refused() {
+    let mut bytes = clean_pack().clone();
+    let pack = Pack::open(bytes.as_slice()).unwrap();
+    let count = pack.wall_info().unwrap().count;
+    let index = pack
+        .sections()
+        .iter()
+        .position(|section| section.tag == *b"WALL")
+        .unwrap();
+    // The table entry's length, cut to the lit bank alone: the layout of pack version 1.
+    let len_at = 16 + 12 * index + 8;
+    let lit_only = 16 + u32::from(count) * 4096;
+    bytes[len_at..len_at + 4].copy_from_slice(&lit_only.to_le_bytes());
+    reseal(&mut bytes);
+    let pack = Pack::open(bytes.as_slice()).unwrap();
+    assert_eq!(pack.wall_info(), Err(PackError::BadSection(*b"WALL")));
+    assert!(PackTextures::new(&pack).is_err());
 }
 
 #[test]

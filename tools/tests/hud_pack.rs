@@ -3,7 +3,7 @@
 
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::{HudArt, ICON_TRANSPARENT, Icon};
-use magic_rays::pack::{HUD_LEN, Pack, PackError, TAG_HUD};
+use magic_rays::pack::{HUD_LEN, Pack, PackError, TAG_HUD, VERSION};
 use magic_rays_tools::art::font;
 use magic_rays_tools::packer;
 
@@ -38,7 +38,7 @@ fn the_default_pack_has_the_generated_font_icons_and_colours() {
 fn pack_with_hud(section: &[u8]) -> Vec<u8> {
     let mut pack = Vec::new();
     pack.extend(b"MRAY");
-    pack.extend(1u16.to_le_bytes());
+    pack.extend(VERSION.to_le_bytes());
     pack.extend(1u16.to_le_bytes());
     let total = 32 + section.len() as u32;
     pack.extend(total.to_le_bytes());

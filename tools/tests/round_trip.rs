@@ -174,21 +174,27 @@ fn textures_come_back_column_major_in_the_nearest_colours() {
     );
     let textures = PackTextures::new(&pack).unwrap();
     assert_eq!(textures.wall_count(), 12);
-    assert_eq!(textures.shade_table(), &shade);
     let mut column = [0u8; 64];
+    let mut shaded = [0u8; 64];
     for seed in 0..12 {
         for col in [0usize, 1, 31, 63] {
-            textures.wall_column(seed as u16, col as u8, &mut column);
-            for (row, &texel) in column.iter().enumerate() {
-                assert_eq!(texel, expected_texel(seed, col, row, false), "wall {seed}");
+            textures.wall_column(seed as u16, col as u8, false, &mut column);
+            textures.wall_column(seed as u16, col as u8, true, &mut shaded);
+            for (row, (&texel, &dark)) in column.iter().zip(&shaded).enumerate() {
+                let lit = expected_texel(seed, col, row, false);
+                assert_eq!(texel, lit, "wall {seed}");
+                // The shaded bank is the lit texture through the `SHAD` table, exactly.
+                assert_eq!(dark, shade[usize::from(lit)], "shaded wall {seed}");
             }
         }
     }
-    // An index past the end reads as texture 0, as `TextureSource` promises.
-    let mut first = [0u8; 64];
-    textures.wall_column(0, 5, &mut first);
-    textures.wall_column(200, 5, &mut column);
-    assert_eq!(column, first);
+    // An index past the end reads as texture 0, as `TextureSource` promises, in both banks.
+    for dark in [false, true] {
+        let mut first = [0u8; 64];
+        textures.wall_column(0, 5, dark, &mut first);
+        textures.wall_column(200, 5, dark, &mut column);
+        assert_eq!(column, first);
+    }
 
     assert_eq!(pack.sprite_count().unwrap(), 3);
     assert_eq!(pack.sprite_frames(SpriteKind::Pillar).unwrap(), (0, 1));
@@ -278,7 +284,7 @@ fn the_default_pack_builds_reads_back_and_stays_small() {
     );
     assert_eq!(
         pack.section(*b"WALL").unwrap().len,
-        16 + 12 * TEXTURE_BYTES,
-        "8 walls, door, jamb, locked, exit"
+        16 + 2 * 12 * TEXTURE_BYTES,
+        "8 walls, door, jamb, locked, exit; lit and shaded"
     );
 }
