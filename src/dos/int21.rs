@@ -75,6 +75,31 @@ pub fn read(handle: u16, out: &mut [u8]) -> Result<u16, DosError> {
     unsafe { call(0x3F00, handle, len, near_offset(out.as_ptr())) }
 }
 
+/// Moves a file's position to `offset` from its start, or from its end with `from_end`
+/// (AH=42h), and returns the new position: `seek(h, 0, true)` is the file's length.
+pub fn seek(handle: u16, offset: u32, from_end: bool) -> Result<u32, DosError> {
+    let (low, high): (u16, u16);
+    let carry: u32;
+    // SAFETY: AH=42h takes the handle in BX and the offset in CX:DX and returns the position
+    // in DX:AX; no buffers.
+    unsafe {
+        asm!(
+            "int 0x21",
+            "sbb {carry:e}, {carry:e}",
+            carry = out(reg) carry,
+            inout("ax") 0x4200u16 | (u16::from(from_end) * 2) => low,
+            in("bx") handle,
+            in("cx") (offset >> 16) as u16,
+            inout("dx") offset as u16 => high,
+        );
+    }
+    if carry != 0 {
+        Err(DosError(low))
+    } else {
+        Ok(u32::from(high) << 16 | u32::from(low))
+    }
+}
+
 /// Closes a file handle.
 pub fn close(handle: u16) -> Result<(), DosError> {
     // SAFETY: AH=3Eh takes only the handle in BX.

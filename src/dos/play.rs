@@ -13,13 +13,15 @@
 //! hash of every 35th frame, the final state, and whether the level was finished; `/shot`
 //! saves the first frame and leaves.
 
+use core::cell::Cell;
+
 use magic_rays::cli::{Command, Options};
 use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
 use magic_rays::demo::{self, Demo};
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, PackTextures, TAG_DEMO};
+use magic_rays::pack::{ByteSource, Pack, PackTextures, TAG_DEMO};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Phase, Session};
 
@@ -31,9 +33,8 @@ use super::text::TextBuffer;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, selftest, shot, sound, stack, timer};
 
-/// Paragraphs asked of DOS for a demo, recorded or played: 64 KiB, one byte a tic, over
-/// 15 minutes.
-const DEMO_PARAGRAPHS: u16 = 0x1000;
+/// Paragraphs asked of DOS for a recording: 64 KiB, one byte a tic, over 15 minutes.
+const RECORDING_PARAGRAPHS: u16 = 0x1000;
 /// Frames between two hashes written by `/play`.
 pub const PLAY_HASH_INTERVAL: u32 = 35;
 /// Scancodes of the keys the platform handles itself.
@@ -41,12 +42,12 @@ const F11: u8 = 0x57;
 /// How long a message (such as a screenshot's name) stays on screen.
 const MESSAGE_TICS: u32 = 2 * TICS_PER_SECOND;
 
-/// A far block of [`DEMO_PARAGRAPHS`] from DOS.
-fn demo_block() -> FarBlock {
-    let segment = int21::allocate(DEMO_PARAGRAPHS)
-        .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the demo"));
+/// A far block of [`RECORDING_PARAGRAPHS`] from DOS.
+fn recording_block() -> FarBlock {
+    let segment = int21::allocate(RECORDING_PARAGRAPHS)
+        .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory to record"));
     // SAFETY: DOS just gave this program the block at `segment`.
-    unsafe { FarBlock::new(segment, u32::from(DEMO_PARAGRAPHS) * 16) }
+    unsafe { FarBlock::new(segment, u32::from(RECORDING_PARAGRAPHS) * 16) }
 }
 
 /// The controls of every tic, kept in far memory while playing (`/record`).
@@ -90,22 +91,88 @@ impl Recording {
     }
 }
 
-/// Reads the file `name` (NUL-terminated) into a far block.
-fn read_file(name: &[u8]) -> Result<FarBlock, DosError> {
-    let block = demo_block();
-    let handle = int21::open_read(name)?;
-    let mut chunk = [0u8; 512];
-    let mut offset = 0u32;
-    loop {
-        let n = int21::read(handle, &mut chunk)?;
-        if n == 0 || block.copy_in(offset, &chunk[..usize::from(n)]).is_err() {
-            break;
-        }
-        offset += u32::from(n);
+/// Bytes of a file [`FileBytes`] keeps in memory at a time.
+const FILE_WINDOW: usize = 512;
+
+/// An open file read through DOS as a [`ByteSource`], a window of it at a time: a demo may be
+/// longer than any block of memory left (the soak's is over 100 KiB), and a demo is read
+/// front to back, so one read of DOS serves 512 tics.
+struct FileBytes {
+    handle: u16,
+    len: u32,
+    window: Cell<[u8; FILE_WINDOW]>,
+    window_start: Cell<u32>,
+}
+
+impl FileBytes {
+    /// Opens the file `name` (NUL-terminated).
+    fn open(name: &[u8]) -> Result<Self, DosError> {
+        let handle = int21::open_read(name)?;
+        let file = Self {
+            handle,
+            len: int21::seek(handle, 0, true)?,
+            window: Cell::new([0; FILE_WINDOW]),
+            window_start: Cell::new(u32::MAX),
+        };
+        Ok(file)
     }
-    int21::close(handle)?;
-    // SAFETY: the first `offset` bytes of the block just allocated.
-    Ok(unsafe { FarBlock::new(block.segment(), offset) })
+
+    /// The window holding `offset`, read from the file if it is not the one in memory.
+    fn window_at(&self, offset: u32) -> [u8; FILE_WINDOW] {
+        let start = offset - offset % FILE_WINDOW as u32;
+        if self.window_start.get() != start {
+            let mut window = [0u8; FILE_WINDOW];
+            if int21::seek(self.handle, start, false).is_ok() {
+                let _ = int21::read(self.handle, &mut window);
+            }
+            self.window.set(window);
+            self.window_start.set(start);
+        }
+        self.window.get()
+    }
+}
+
+impl ByteSource for FileBytes {
+    fn len(&self) -> u32 {
+        self.len
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        for (at, byte) in (offset..).zip(out.iter_mut()) {
+            *byte = if at < self.len {
+                self.window_at(at)[at as usize % FILE_WINDOW]
+            } else {
+                0
+            };
+        }
+    }
+}
+
+/// The bytes of a demo: the pack's attract demo, or a file given with `/play`. Only one
+/// lives at a time, on the play loop's stack, so the file's window is not boxed.
+#[expect(
+    clippy::large_enum_variant,
+    reason = "no heap; one value for the whole run"
+)]
+enum DemoBytes {
+    Packed(FarBlock),
+    File(FileBytes),
+}
+
+impl ByteSource for DemoBytes {
+    fn len(&self) -> u32 {
+        match self {
+            Self::Packed(block) => block.len(),
+            Self::File(file) => file.len(),
+        }
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        match self {
+            Self::Packed(block) => block.read(offset, out),
+            Self::File(file) => file.read(offset, out),
+        }
+    }
 }
 
 /// Copies `name` into `out` with a closing NUL, for DOS.
@@ -202,18 +269,18 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
 
     let mut buffer = [0u8; 64];
     let demo_file = options.play.map(|name| {
-        let block = read_file(asciiz(name, &mut buffer))
+        let file = FileBytes::open(asciiz(name, &mut buffer))
             .unwrap_or_else(|_| fail(ExitCode::Usage, "cannot read the demo file"));
-        Demo::open(block).unwrap_or_else(|e| fail(ExitCode::Usage, e.message()))
+        Demo::open(DemoBytes::File(file)).unwrap_or_else(|e| fail(ExitCode::Usage, e.message()))
     });
     let attract = pack
         .section(TAG_DEMO)
         .ok()
         .and_then(|section| pack.source().slice(section.offset, section.len))
-        .and_then(|block| Demo::open(block).ok());
+        .and_then(|block| Demo::open(DemoBytes::Packed(block)).ok());
     let playing_back = demo_file.is_some();
     let mut recording = options.record.map(|_| Recording {
-        block: demo_block(),
+        block: recording_block(),
         tics: 0,
     });
     let start_level = options
