@@ -264,11 +264,15 @@ impl Session {
             quit: input.controls.quit && !self.demo_only,
             ..Outcome::default()
         };
+        if outcome.quit {
+            // The frame that asks to leave plays no tics: what is played is what is recorded.
+            return Ok(outcome);
+        }
         self.show_automap = input.automap && self.phase == Phase::Playing;
         let held = self.phase_tics >= SCREEN_HOLD_TICS;
         match self.phase {
             Phase::Title => {
-                if input.key_pressed && !input.controls.quit {
+                if input.key_pressed {
                     self.start_game(pack, map, 1)?;
                 } else if let (Some(demo), true) = (demo, self.phase_tics >= TITLE_WAIT_TICS) {
                     self.start_demo(pack, map, demo, false)?;
