@@ -11,6 +11,9 @@
 //! the walls' depth), then the platform presents it. [`world`] holds what a level has
 //! besides walls (doors, push-walls, things, enemies) and moves it tic by tic.
 #![no_std]
+// The DOS build is optimised for size (the code segment is 64 KiB); the per-column hot path
+// asks for speed instead, function by function.
+#![feature(optimize_attribute)]
 #![forbid(unsafe_code)]
 #![deny(clippy::float_arithmetic)]
 

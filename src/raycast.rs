@@ -445,6 +445,7 @@ pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixe
 /// `cell`, the door's cell as its position and the slab's distance; a wall straight after a
 /// door cell reports the jamb's texture number, if there is one. Neither a door nor the
 /// block in the start cell is seen.
+#[optimize(speed)]
 pub fn cast_ray_among<O: Obstacles + ?Sized>(
     map: &Map,
     obstacles: &O,

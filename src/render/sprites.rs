@@ -135,6 +135,7 @@ pub fn project(camera: &Camera, x: Fixed, y: Fixed) -> Option<SpriteProjection> 
 
 /// Draws `sprites` seen from `camera`, farthest first, each column clipped against the
 /// screen's edges and hidden where `depth` (the walls' distances) is not farther.
+#[optimize(speed)]
 pub fn draw_sprites<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     screen: &mut S,
     camera: &Camera,

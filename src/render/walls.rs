@@ -107,6 +107,7 @@ pub struct WallSpan {
 /// (1.7 x 10^9 at the nearest distance), so the edges fit an `i32`; the texture walk's
 /// products stay under 2^25 for any wall taller than a pixel, and for shorter ones the
 /// first row is the horizon's, one half row from it.
+#[optimize(speed)]
 pub fn wall_span(distance: Fixed) -> WallSpan {
     let distance = distance.max(MIN_DISTANCE).0 as u32;
     let half = (wall_height(distance) / 2) as i32;
@@ -178,6 +179,7 @@ fn fetch_column<T: TextureSource + ?Sized>(
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
 /// meets, writing each column's perpendicular distance (or [`Fixed::MAX`] where nothing was
 /// met) into `depth`.
+#[optimize(speed)]
 pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + ?Sized>(
     screen: &mut S,
     map: &Map,

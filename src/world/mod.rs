@@ -295,8 +295,9 @@ pub struct World {
     art: Art,
     doors: [Door; MAX_DOORS],
     door_count: usize,
-    /// One bit a cell, row by row: which cells hold a door.
-    door_cells: [u64; MAX_SIDE],
+    /// For each cell (`Map::index_of`), 1 + the index of its door, or 0: the ray caster asks
+    /// for every open cell it crosses, so the answer is one load.
+    door_at: [u8; MAX_SIDE * MAX_SIDE],
     push_walls: [(u8, u8); MAX_PUSH_WALLS],
     push_wall_count: usize,
     sliding: Option<Sliding>,
@@ -339,7 +340,7 @@ impl World {
             art,
             doors: [CLOSED; MAX_DOORS],
             door_count: 0,
-            door_cells: [0; MAX_SIDE],
+            door_at: [0; MAX_SIDE * MAX_SIDE],
             push_walls: [(0, 0); MAX_PUSH_WALLS],
             push_wall_count: 0,
             sliding: None,
@@ -359,7 +360,7 @@ impl World {
     /// Empties the world (keeping its art), in place: [`World::new`] without a temporary.
     pub fn clear(&mut self) {
         self.door_count = 0;
-        self.door_cells = [0; MAX_SIDE];
+        self.door_at = [0; MAX_SIDE * MAX_SIDE];
         self.push_wall_count = 0;
         self.sliding = None;
         self.prop_count = 0;
@@ -441,7 +442,7 @@ impl World {
         if self.door_count == MAX_DOORS || column >= MAX_SIDE || row >= MAX_SIDE {
             return false;
         }
-        if self.door_cells[row] & (1 << column) != 0 {
+        if self.door_at[Map::index_of(column, row)] != 0 {
             return false;
         }
         let open = open.max(Fixed::ZERO).min(Fixed::ONE);
@@ -458,7 +459,7 @@ impl World {
             },
         };
         self.door_count += 1;
-        self.door_cells[row] |= 1 << column;
+        self.door_at[Map::index_of(column, row)] = self.door_count as u8;
         true
     }
 
@@ -518,16 +519,15 @@ impl World {
     }
 
     /// The index of the door in cell (x, y), if there is one.
+    #[inline]
     pub fn door_index(&self, x: i32, y: i32) -> Option<usize> {
         if !(0..MAX_SIDE as i32).contains(&x) || !(0..MAX_SIDE as i32).contains(&y) {
             return None;
         }
-        if self.door_cells[y as usize] & (1 << x) == 0 {
-            return None;
+        match self.door_at[Map::index_of(x as usize, y as usize)] {
+            0 => None,
+            door => Some(usize::from(door) - 1),
         }
-        self.doors()
-            .iter()
-            .position(|door| i32::from(door.x) == x && i32::from(door.y) == y)
     }
 
     /// The moving push-wall's north-west corner, if one is moving.
@@ -793,6 +793,7 @@ impl World {
 
 /// The world as a ray meets it: its doors, its sliding push-wall and the doors' jambs.
 impl Obstacles for World {
+    #[inline]
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab> {
         let door = &self.doors[self.door_index(x, y)?];
         Some(DoorSlab {
