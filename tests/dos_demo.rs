@@ -66,6 +66,7 @@ fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
     let demo = std::fs::read(packer::assets_dir().join("demos/level1.dem")).unwrap();
     let mut run = Run::new("MAGICRAY.EXE", built().bytes.clone(), "/play LEVEL1.DEM");
     run.files.push(("LEVEL1.DEM".into(), demo.clone()));
+    run.after = vec!["MAGICRAY.EXE /probe".into()];
     run.timeout = std::time::Duration::from_secs(120);
     let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);

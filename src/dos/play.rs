@@ -265,7 +265,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     let mut session = Session::new(pack, &mut map).unwrap_or_else(|e| pack_failure(e));
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
-    sound::set_enabled(options.sound && options.play.is_none());
+    sound::set_enabled(options.sound);
 
     let mut buffer = [0u8; 64];
     let demo_file = options.play.map(|name| {
@@ -403,8 +403,15 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
         line.hex(b"next_level_hash", selftest::vga_hash(), 8);
         report.write(&line);
     }
+    let speaker_at_end = sound::is_sounding();
     exit::restore();
     if let Some(report) = play_report {
+        let mut line = TextBuffer::<256>::new();
+        line.field(
+            b"speaker_at_end",
+            if speaker_at_end { b"on" } else { b"off" },
+        );
+        report.write(&line);
         report.finish(&session);
     }
     if let (Some(recording), Some(name)) = (recording, options.record) {

@@ -155,6 +155,12 @@ fn render_scenes<const N: usize>(
 pub fn probe() -> ! {
     let mut report = TextBuffer::<256>::new();
     report.hex(b"video_mode", u32::from(bios::mode()), 2);
+    let speaker: &[u8] = if super::sound::is_sounding() {
+        b"on"
+    } else {
+        b"off"
+    };
+    report.field(b"speaker", speaker);
     for number in HOOKED_VECTORS {
         let (segment, offset) = int21::vector(number);
         let mut name = *b"vector_00";

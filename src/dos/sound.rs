@@ -88,3 +88,9 @@ pub fn silence() {
     // other bits are read and written back unchanged.
     unsafe { SPEAKER_CONTROL.write(SPEAKER_CONTROL.read() & !SPEAKER_ENABLE_BITS) };
 }
+
+/// Whether the speaker is switched on now (port 0x61 bits 0 and 1), whoever switched it.
+pub fn is_sounding() -> bool {
+    // SAFETY: reading port 0x61 has no side effect on the speaker or the keyboard controller.
+    unsafe { SPEAKER_CONTROL.read() & SPEAKER_ENABLE_BITS == SPEAKER_ENABLE_BITS }
+}
