@@ -27,10 +27,11 @@
 //!   carries the ray.
 //! - A ray that leaves the grid ends with `None` (outside the grid is open space), as does a
 //!   ray whose next crossing is beyond the maximum distance.
-//! - Each axis counts the crossings left before the ray is outside the grid along it (at
-//!   most 64); every step takes one off, and the ray ends when a count reaches zero, so the
-//!   loop runs at most w + h times whatever happens. The same counts keep the cell index
-//!   inside the grid, so the cell load on every step needs no bound check.
+//! - Each axis knows, from the start, the `t` of its crossing that leaves the grid (at most
+//!   64 crossings away; sides grow by whole deltas, so that `t` is exact) and the ray ends at
+//!   the first crossing at or past it or past the limit, so the loop runs at most w + h times
+//!   whatever happens. The same bound keeps the cell index inside the grid, so the cell load
+//!   on every step needs no bound check.
 //! - A camera exactly on a grid line starts with a crossing at `t = 0` on the side it moves
 //!   toward, which is correct: the next cell is entered at once.
 //!
@@ -54,8 +55,8 @@
 //! Everything is 32-bit, because on a 386 a 64-bit division is a library call of about a
 //! hundred instructions and every 64-bit add or compare costs two to four. Positions,
 //! directions and side distances are 16.16; a delta is `2^32 / |d|` from one 32-bit
-//! division, rounded to nearest, so each step is one compare, one add, a count and a cell
-//! load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
+//! division, rounded to nearest, so each step is two compares, one add, a cell load and a
+//! door-cell load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
 //! most 128 steps in a grid the crossing's `t` is off by under 1/1000; a delta beyond 32768
 //! tiles (a direction component under 2^-15) is capped there, which changes nothing, since
 //! the ray is never followed that far (16384 tiles at most) and the first crossing is computed
@@ -160,7 +161,8 @@ const fn crossing_delta(direction: i32) -> u32 {
 
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
 struct Axis {
-    /// The cell coordinate along this axis.
+    /// The cell coordinate along this axis where the ray starts; the loop walks a store
+    /// index instead, and the rare paths set this to the current cell before they use it.
     cell: i32,
     /// +1 or -1: the direction of the steps.
     step: i32,
@@ -169,63 +171,54 @@ struct Axis {
     /// The `t` between two crossings, 16.16, capped at [`NEVER`]; `NEVER` for a ray parallel
     /// to this axis's lines.
     delta: u32,
-    /// Crossings left before the ray is outside the grid along this axis.
-    crossings_left: u32,
+    /// The ray ends (with nothing met) at a crossing of this axis whose `t` is this or more:
+    /// the crossing that leaves the grid along this axis, or any beyond the ray's limit.
+    end: u32,
 }
 
 impl Axis {
     /// The axis state for a ray starting at `position` (inside a grid `cells` long on this
-    /// axis) with direction component `direction`.
-    fn new(position: Fixed, direction: Fixed, cells: usize) -> Self {
+    /// axis) with direction component `direction`, followed up to `t = limit`
+    /// (at most [`LIMIT_CAP`]).
+    ///
+    /// The sides only ever grow by whole deltas, so the crossing that leaves the grid (the
+    /// last of the `crossings` the axis has inside it) is exactly `side + (crossings - 1)
+    /// * delta`: one product per ray instead of a count on every step.
+    fn new(position: Fixed, direction: Fixed, cells: usize, limit: u32) -> Self {
         let cell = position.floor();
         let towards_low = direction.0 < 0;
-        let crossings_left = if towards_low {
+        let crossings = if towards_low {
             cell + 1
         } else {
             cells as i32 - cell
         } as u32;
-        if direction.0 == 0 {
-            return Self {
-                cell,
-                step: 1,
-                side: NEVER,
-                delta: NEVER,
-                crossings_left,
+        let (step, side, delta) = if direction.0 == 0 {
+            (1, NEVER, NEVER)
+        } else {
+            let delta = crossing_delta(direction.0);
+            let to_first_line = if towards_low {
+                position.frac().0
+            } else {
+                Fixed::ONE.0 - position.frac().0
+            } as u32;
+            // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except for
+            // a component of 1/65536, whose delta 2^32 is the only one capped.
+            let side = if direction.0.unsigned_abs() == 1 {
+                u64::from(to_first_line) << (32 - FRACTION_BITS)
+            } else {
+                (u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS
             };
-        }
-        let delta = crossing_delta(direction.0);
-        let to_first_line = if towards_low {
-            position.frac().0
-        } else {
-            Fixed::ONE.0 - position.frac().0
-        } as u32;
-        // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except for a
-        // component of 1/65536, whose delta 2^32 is the only one capped.
-        let side = if direction.0.unsigned_abs() == 1 {
-            u64::from(to_first_line) << (32 - FRACTION_BITS)
-        } else {
-            (u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS
+            let step = if towards_low { -1 } else { 1 };
+            (step, side.min(u64::from(NEVER)) as u32, delta)
         };
+        let leaving = u64::from(side) + u64::from(crossings - 1) * u64::from(delta);
         Self {
             cell,
-            step: if towards_low { -1 } else { 1 },
-            side: if side > NEVER as u64 {
-                NEVER
-            } else {
-                side as u32
-            },
+            step,
+            side,
             delta,
-            crossings_left,
+            end: leaving.min(u64::from(limit) + 1) as u32,
         }
-    }
-
-    /// Crosses the next grid line of this axis (whose `t`, at most [`LIMIT_CAP`], the caller
-    /// has taken); `false` if that leaves the grid.
-    fn advance(&mut self) -> bool {
-        self.side += self.delta;
-        self.cell += self.step;
-        self.crossings_left -= 1;
-        self.crossings_left != 0
     }
 
     /// Whether the ray runs (as good as) parallel to this axis's lines: its next crossing
@@ -278,6 +271,15 @@ pub trait Obstacles {
     /// The door in cell (x, y), if there is one. Asked for every empty cell a ray enters,
     /// so it should be cheap for cells without a door.
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab>;
+
+    /// The door in the cell at store index `index` ([`Map::index_of`], inside the grid), if
+    /// there is one: what the ray caster asks on every cell it enters, so an implementation
+    /// that keeps its doors by store index should answer it without the coordinates.
+    #[inline]
+    fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
+        let row = Map::ROW as usize;
+        self.door((index % row) as i32, (index / row) as i32)
+    }
 
     /// The push-wall block in motion, if one is moving. Asked once per ray.
     fn sliding_block(&self) -> Option<SlidingBlock>;
@@ -457,13 +459,19 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
         return None;
     }
     map.cell(origin.x.floor(), origin.y.floor())?;
-    let mut x_axis = Axis::new(origin.x, direction.x, map.width());
-    let mut y_axis = Axis::new(origin.y, direction.y, map.height());
     let limit = (max_distance.0.max(0) as u32).min(LIMIT_CAP);
+    let mut x_axis = Axis::new(origin.x, direction.x, map.width(), limit);
+    let mut y_axis = Axis::new(origin.y, direction.y, map.height(), limit);
     let mut index = Map::index_of(x_axis.cell as usize, y_axis.cell as usize);
     let (x_index_step, y_index_step) = (x_axis.step as isize, y_axis.step as isize * Map::ROW);
     let block = obstacles.sliding_block();
-    let mut after_door = obstacles.door(x_axis.cell, y_axis.cell).is_some();
+    // The store index of the last door cell the ray was in (`usize::MAX` for none): a wall
+    // entered straight from it is one of its jambs.
+    let mut last_door = if obstacles.door_at_index(index).is_some() {
+        index
+    } else {
+        usize::MAX
+    };
     let to_hit = |t: u32, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
         (t <= limit).then_some(Hit {
             cell,
@@ -474,47 +482,54 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
             wall_x,
         })
     };
-    // Every pass takes one crossing off an axis's `crossings_left` (at most 64 each) and
-    // returns when one reaches zero: the loop ends within width + height passes.
+    // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
+    // crossings away) ends the ray: the loop ends within width + height passes.
     loop {
         let crosses_vertical_line = x_axis.side < y_axis.side;
-        let (t, face) = if crosses_vertical_line {
+        let (t, index_step) = if crosses_vertical_line {
             let t = x_axis.side;
-            if t > limit || !x_axis.advance() {
+            if t >= x_axis.end {
                 return None;
             }
-            index = index.wrapping_add_signed(x_index_step);
-            (
-                t,
-                if x_axis.step > 0 {
-                    Face::West
-                } else {
-                    Face::East
-                },
-            )
+            x_axis.side += x_axis.delta;
+            (t, x_index_step)
         } else {
             let t = y_axis.side;
-            if t > limit || !y_axis.advance() {
+            if t >= y_axis.end {
                 return None;
             }
-            index = index.wrapping_add_signed(y_index_step);
-            (
-                t,
-                if y_axis.step > 0 {
-                    Face::North
-                } else {
-                    Face::South
-                },
-            )
+            y_axis.side += y_axis.delta;
+            (t, y_index_step)
         };
-        let (x, y) = (x_axis.cell, y_axis.cell);
+        index = index.wrapping_add_signed(index_step);
         let cell = map.cell_at_index(index);
+        let door = if cell == crate::map::EMPTY {
+            obstacles.door_at_index(index)
+        } else {
+            None
+        };
+        if cell == crate::map::EMPTY && door.is_none() && block.is_none() {
+            continue;
+        }
+        // Something is here: a wall, a door or a sliding block to look at.
+        let (x, y) = (
+            (index % Map::ROW as usize) as i32,
+            (index / Map::ROW as usize) as i32,
+        );
+        (x_axis.cell, y_axis.cell) = (x, y);
+        let face = match (crosses_vertical_line, x_axis.step > 0, y_axis.step > 0) {
+            (true, true, _) => Face::West,
+            (true, false, _) => Face::East,
+            (false, _, true) => Face::North,
+            (false, _, false) => Face::South,
+        };
         if cell != crate::map::EMPTY {
             let wall_x = if crosses_vertical_line {
                 offset_in_cell(origin.y, direction.y, t, y)
             } else {
                 offset_in_cell(origin.x, direction.x, t, x)
             };
+            let after_door = index.wrapping_add_signed(-index_step) == last_door;
             let cell = match obstacles.jamb() {
                 Some(jamb) if after_door => jamb,
                 _ => cell,
@@ -534,13 +549,13 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
                 return to_hit(t, face, along, block.cell, x, y);
             }
         }
-        let door = obstacles.door(x, y);
-        after_door = door.is_some();
-        if let Some(door) = door
-            && let Some((t, face, along)) =
+        if let Some(door) = door {
+            last_door = index;
+            if let Some((t, face, along)) =
                 door_hit(&door, origin, direction, (&x_axis, &y_axis), t)
-        {
-            return to_hit(t, face, along, door.cell, x, y);
+            {
+                return to_hit(t, face, along, door.cell, x, y);
+            }
         }
     }
 }

@@ -530,6 +530,21 @@ impl World {
         }
     }
 
+    /// The ray caster's view of door number `door` (an index into the doors).
+    #[inline]
+    fn door_slab(&self, door: usize) -> Option<DoorSlab> {
+        let door = self.doors.get(door)?;
+        Some(DoorSlab {
+            runs_north_south: door.orientation == DoorOrientation::NorthSouth,
+            open: door.open,
+            cell: if door.lock.is_some() {
+                self.art.locked
+            } else {
+                self.art.door
+            },
+        })
+    }
+
     /// The moving push-wall's north-west corner, if one is moving.
     pub fn sliding_corner(&self) -> Option<(Fixed, Fixed)> {
         self.sliding
@@ -795,16 +810,15 @@ impl World {
 impl Obstacles for World {
     #[inline]
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab> {
-        let door = &self.doors[self.door_index(x, y)?];
-        Some(DoorSlab {
-            runs_north_south: door.orientation == DoorOrientation::NorthSouth,
-            open: door.open,
-            cell: if door.lock.is_some() {
-                self.art.locked
-            } else {
-                self.art.door
-            },
-        })
+        self.door_slab(self.door_index(x, y)?)
+    }
+
+    #[inline]
+    fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
+        match self.door_at[index % (MAX_SIDE * MAX_SIDE)] {
+            0 => None,
+            door => self.door_slab(usize::from(door) - 1),
+        }
     }
 
     fn sliding_block(&self) -> Option<SlidingBlock> {
