@@ -74,19 +74,26 @@ impl FarBlock {
             let (segment, source) = self.locate(offset + done as u32);
             // SAFETY: the source range lies inside the block (checked above), which the
             // constructor's caller vouched for; the destination is `chunk`, a near slice in
-            // ES = DS. FS is free for this use; DF is clear as the ABI requires.
+            // ES = DS. FS is free for this use; DF is clear as the ABI requires. The copy is
+            // whole dwords, then the 0..3 bytes left (a texture column is 16 dwords, and a
+            // `rep` costs per element): the same bytes to the same places as a byte copy.
+            // The count is saved on the stack and popped before the end.
             unsafe {
                 asm!(
                     "push si",
                     "mov fs, {segment:x}",
                     "mov si, {source:x}",
+                    "push cx",
+                    "shr cx, 2",
+                    "rep movsd dword ptr es:[di], dword ptr fs:[si]",
+                    "pop cx",
+                    "and cx, 3",
                     "rep movsb byte ptr es:[di], byte ptr fs:[si]",
                     "pop si",
                     segment = in(reg) segment,
                     source = in(reg) source,
                     inout("di") chunk.as_mut_ptr() as usize as u16 => _,
                     inout("cx") chunk.len() as u16 => _,
-                    options(preserves_flags),
                 );
             }
             done += chunk.len();
