@@ -8,7 +8,7 @@
  */
 ENTRY(_start)
 
-STACK_SIZE = 0x8000;   /* 32 KiB: checked by the stack canary and the deepest-use report */
+STACK_SIZE = 0xB000;   /* 44 KiB: checked by the stack canary and the deepest-use report */
 
 SECTIONS
 {
