@@ -3,26 +3,11 @@
 
 mod core_support;
 
-use core_support::map_from_rows;
+use core_support::{ROOM, map_from_rows};
 use magic_rays::camera::Vector;
 use magic_rays::fixed::Fixed;
 use magic_rays::map::Map;
 use magic_rays::raycast::{Face, Hit, MAX_DISTANCE, cast_ray};
-
-const ROOM: &[&[u8]] = &[
-    b"111111111111",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"111111111111",
-];
 
 fn at(x: Fixed, y: Fixed) -> Vector {
     Vector { x, y }

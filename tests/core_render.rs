@@ -5,7 +5,7 @@
 mod core_support;
 
 use core_support::{
-    CEILING, FLOOR, Pattern, SHADE_OFFSET, TestTextures, map_from_rows, vga_filled, wall_rows,
+    CEILING, FLOOR, Pattern, ROOM, SHADE_OFFSET, TestTextures, map_from_rows, vga_filled, wall_rows,
 };
 use magic_rays::camera::{Camera, PLANE_LENGTH};
 use magic_rays::fixed::Fixed;
@@ -21,21 +21,6 @@ use magic_rays::trig::{ANGLES, HALF_TURN, QUARTER_TURN};
 /// Pixels of height of a one-tile wall at distance 1, from its definition: half the width
 /// over the plane's half length, divided by mode 13h's pixel aspect of 1.2.
 const PROJECTION: f64 = 160.0 / (0.66 * 1.2);
-
-const ROOM: &[&[u8]] = &[
-    b"111111111111",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"111111111111",
-];
 
 /// A square room whose middle, (5.5, 5.5), is a cell centre, with wall textures placed so
 /// that a quarter turn about the middle maps the room onto itself.
