@@ -10,56 +10,14 @@ mod common;
 
 use common::{Report, built, file};
 use magic_rays::demo::Demo;
-use magic_rays::hud::{self, HudArt, Status};
+use magic_rays::hud::{self, HudArt};
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::session::{Input, Phase, Session};
 use magic_rays_tools::dosbox::{self, Run};
 use magic_rays_tools::packer;
-
-/// Frames between two hashes in `PLAY.TXT` (the DOS loop's `PLAY_HASH_INTERVAL`).
-const HASH_INTERVAL: u32 = 35;
-
-/// What the host makes of a demo: the `PLAY.TXT` lines DOS should write.
-fn host_playback(demo_bytes: &[u8]) -> (Vec<String>, Session) {
-    let pack = Pack::open(&built().pack[..]).unwrap();
-    let textures = PackTextures::new(&pack).unwrap();
-    let mut art = HudArt::new();
-    pack.load_hud(&mut art).unwrap();
-    let demo = Demo::open(demo_bytes).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
-    session.start_demo(&pack, &mut map, &demo, true).unwrap();
-    let mut vga = Box::new(MockVga::new());
-    let mut shown: Option<Status> = None;
-    let mut lines = Vec::new();
-    let input = Input {
-        tics: 1,
-        ..Input::default()
-    };
-    for frame in 0.. {
-        let outcome = session.frame(&pack, &mut map, Some(&demo), &input).unwrap();
-        session.draw(&mut *vga, &map, &textures, &art);
-        let status = session.status();
-        if shown != Some(status) {
-            hud::draw_status_bar(&mut *vga, &status, &art);
-            shown = Some(status);
-        }
-        if frame % HASH_INTERVAL == 0 {
-            lines.push(format!("frame {frame} hash={:08x}", vga.hash()));
-        }
-        if outcome.demo_finished {
-            break;
-        }
-    }
-    if session.next_level(&pack, &mut map).unwrap() {
-        session.draw(&mut *vga, &map, &textures, &art);
-        hud::draw_status_bar(&mut *vga, &session.status(), &art);
-        lines.push(format!("next_level_hash={:08x}", vga.hash()));
-    }
-    (lines, session)
-}
+use magic_rays_tools::soak::play_on_host;
 
 #[test]
 fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
@@ -73,7 +31,7 @@ fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
     let text = String::from_utf8_lossy(file(&outcome, "PLAY.TXT")).into_owned();
     let report = Report::parse(text.as_bytes());
 
-    let (host_lines, session) = host_playback(&demo);
+    let (host_lines, session) = play_on_host(&built().pack, &demo).unwrap();
     let dos_lines: Vec<&str> = text
         .lines()
         .filter(|line| line.starts_with("frame ") || line.starts_with("next_level_hash="))

@@ -42,8 +42,15 @@ pub fn soak_demo() -> Result<Vec<u8>, String> {
     }
 }
 
-/// What the host makes of `demo`: the `PLAY.TXT` hash lines and the final `key=value` state.
-pub fn host_replay(pack_bytes: &[u8], demo_bytes: &[u8]) -> Result<(Vec<String>, Session), String> {
+/// What the host makes of a demo played as `/play` plays it: the `PLAY.TXT` hash lines
+/// (`frame N hash=…` every [`HASH_INTERVAL`] frames, and `next_level_hash=…` when the demo
+/// finished its level) and the session at the end. Only the hashed frames are drawn: the view
+/// is drawn whole each time, and the status bar is a function of the status alone, so the
+/// pixels are those of a run that draws every frame.
+pub fn play_on_host(
+    pack_bytes: &[u8],
+    demo_bytes: &[u8],
+) -> Result<(Vec<String>, Session), String> {
     let err = |e: magic_rays::pack::PackError| e.message().to_string();
     let pack = Pack::open(pack_bytes).map_err(err)?;
     let textures = PackTextures::new(&pack).map_err(err)?;
@@ -57,6 +64,15 @@ pub fn host_replay(pack_bytes: &[u8], demo_bytes: &[u8]) -> Result<(Vec<String>,
         .map_err(err)?;
     let mut vga = Box::new(MockVga::new());
     let mut shown: Option<Status> = None;
+    let mut draw = |session: &Session, map: &Map, vga: &mut MockVga| {
+        session.draw(vga, map, &textures, &art);
+        let status = session.status();
+        if shown != Some(status) {
+            hud::draw_status_bar(vga, &status, &art);
+            shown = Some(status);
+        }
+        vga.hash()
+    };
     let mut lines = Vec::new();
     let input = Input {
         tics: 1,
@@ -67,17 +83,16 @@ pub fn host_replay(pack_bytes: &[u8], demo_bytes: &[u8]) -> Result<(Vec<String>,
             .frame(&pack, &mut map, Some(&demo), &input)
             .map_err(err)?;
         if frame % HASH_INTERVAL == 0 {
-            session.draw(&mut *vga, &map, &textures, &art);
-            let status = session.status();
-            if shown != Some(status) {
-                hud::draw_status_bar(&mut *vga, &status, &art);
-                shown = Some(status);
-            }
-            lines.push(format!("frame {frame} hash={:08x}", vga.hash()));
+            let hash = draw(&session, &map, &mut vga);
+            lines.push(format!("frame {frame} hash={hash:08x}"));
         }
         if outcome.demo_finished {
             break;
         }
+    }
+    if session.next_level(&pack, &mut map).map_err(err)? {
+        let hash = draw(&session, &map, &mut vga);
+        lines.push(format!("next_level_hash={hash:08x}"));
     }
     Ok((lines, session))
 }
@@ -113,8 +128,11 @@ pub fn cli(args: &[String]) -> Result<(), String> {
             .ok_or_else(|| format!("the run wrote no {name}; files: {:?}", outcome.files.keys()))
     };
     let play = read("PLAY.TXT")?;
-    let (host_lines, session) = host_replay(&built.pack, &demo)?;
-    let dos_lines: Vec<&str> = play.lines().filter(|l| l.starts_with("frame ")).collect();
+    let (host_lines, session) = play_on_host(&built.pack, &demo)?;
+    let dos_lines: Vec<&str> = play
+        .lines()
+        .filter(|line| line.starts_with("frame ") || line.starts_with("next_level_hash="))
+        .collect();
     let value = |key: &str| {
         play.lines()
             .find_map(|line| line.strip_prefix(key)?.strip_prefix('='))
