@@ -177,30 +177,61 @@ struct Axis {
 }
 
 impl Axis {
-    /// The axis state for a ray starting at `position` (inside a grid `cells` long on this
-    /// axis) with direction component `direction`, followed up to `t = limit`
-    /// (at most [`LIMIT_CAP`]).
+    /// Whether the ray runs (as good as) parallel to this axis's lines: its next crossing
+    /// after the current one lies beyond every limit.
+    const fn is_parallel(&self) -> bool {
+        self.delta == NEVER
+    }
+}
+
+/// What one axis's state owes to the ray's start alone, the same for every direction: worked
+/// out once per frame by [`RayCaster::new`], so a ray only adds its direction's part.
+#[derive(Clone, Copy)]
+struct AxisStart {
+    /// The cell coordinate the ray starts in.
+    cell: i32,
+    /// The distance (16.16, `0..1`) to the first line towards lower coordinates.
+    to_low_line: u32,
+    /// The distance (16.16, `0..=1`) to the first line towards higher coordinates.
+    to_high_line: u32,
+    /// How many lines the ray crosses inside the grid going towards lower coordinates.
+    crossings_low: u32,
+    /// How many lines the ray crosses inside the grid going towards higher coordinates.
+    crossings_high: u32,
+}
+
+impl AxisStart {
+    /// The start of a ray at `position` inside a grid `cells` long on this axis.
+    const fn new(position: Fixed, cells: usize) -> Self {
+        let cell = position.floor();
+        let frac = position.frac().0 as u32;
+        Self {
+            cell,
+            to_low_line: frac,
+            to_high_line: Fixed::ONE.0 as u32 - frac,
+            crossings_low: (cell + 1) as u32,
+            crossings_high: (cells as i32 - cell) as u32,
+        }
+    }
+
+    /// The axis state for a ray from this start with direction component `direction`,
+    /// followed up to `t = limit` (at most [`LIMIT_CAP`]).
     ///
     /// The sides only ever grow by whole deltas, so the crossing that leaves the grid (the
     /// last of the `crossings` the axis has inside it) is exactly `side + (crossings - 1)
     /// * delta`: one product per ray instead of a count on every step.
-    fn new(position: Fixed, direction: Fixed, cells: usize, limit: u32) -> Self {
-        let cell = position.floor();
+    #[inline(always)]
+    fn axis(&self, direction: Fixed, limit: u32) -> Axis {
         let towards_low = direction.0 < 0;
-        let crossings = if towards_low {
-            cell + 1
+        let (crossings, to_first_line) = if towards_low {
+            (self.crossings_low, self.to_low_line)
         } else {
-            cells as i32 - cell
-        } as u32;
+            (self.crossings_high, self.to_high_line)
+        };
         let (step, side, delta) = if direction.0 == 0 {
             (1, NEVER, NEVER)
         } else {
             let delta = crossing_delta(direction.0);
-            let to_first_line = if towards_low {
-                position.frac().0
-            } else {
-                Fixed::ONE.0 - position.frac().0
-            } as u32;
             // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except for
             // a component of 1/65536, whose delta 2^32 is the only one capped.
             let side = if direction.0.unsigned_abs() == 1 {
@@ -212,19 +243,13 @@ impl Axis {
             (step, side.min(u64::from(NEVER)) as u32, delta)
         };
         let leaving = u64::from(side) + u64::from(crossings - 1) * u64::from(delta);
-        Self {
-            cell,
+        Axis {
+            cell: self.cell,
             step,
             side,
             delta,
             end: leaving.min(u64::from(limit) + 1) as u32,
         }
-    }
-
-    /// Whether the ray runs (as good as) parallel to this axis's lines: its next crossing
-    /// after the current one lies beyond every limit.
-    const fn is_parallel(&self) -> bool {
-        self.delta == NEVER
     }
 }
 
@@ -447,7 +472,8 @@ pub fn cast_ray(map: &Map, origin: Vector, direction: Vector, max_distance: Fixe
 /// `cell`, the door's cell as its position and the slab's distance; a wall straight after a
 /// door cell reports the jamb's texture number, if there is one. Neither a door nor the
 /// block in the start cell is seen.
-#[optimize(speed)]
+///
+/// For many rays from one origin, [`RayCaster`] does the origin's share of the work once.
 pub fn cast_ray_among<O: Obstacles + ?Sized>(
     map: &Map,
     obstacles: &O,
@@ -455,106 +481,171 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
     direction: Vector,
     max_distance: Fixed,
 ) -> Option<Hit> {
-    if direction.x.0 == 0 && direction.y.0 == 0 {
-        return None;
-    }
-    map.cell(origin.x.floor(), origin.y.floor())?;
-    let limit = (max_distance.0.max(0) as u32).min(LIMIT_CAP);
-    let mut x_axis = Axis::new(origin.x, direction.x, map.width(), limit);
-    let mut y_axis = Axis::new(origin.y, direction.y, map.height(), limit);
-    let mut index = Map::index_of(x_axis.cell as usize, y_axis.cell as usize);
-    let (x_index_step, y_index_step) = (x_axis.step as isize, y_axis.step as isize * Map::ROW);
-    let block = obstacles.sliding_block();
-    // The store index of the last door cell the ray was in (`usize::MAX` for none): a wall
-    // entered straight from it is one of its jambs.
-    let mut last_door = if obstacles.door_at_index(index).is_some() {
-        index
-    } else {
-        usize::MAX
-    };
-    let to_hit = |t: u32, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
-        (t <= limit).then_some(Hit {
-            cell,
-            cell_x: x as u8,
-            cell_y: y as u8,
-            face,
-            distance: Fixed(t as i32),
-            wall_x,
-        })
-    };
-    // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
-    // crossings away) ends the ray: the loop ends within width + height passes.
-    loop {
-        let crosses_vertical_line = x_axis.side < y_axis.side;
-        let (t, index_step) = if crosses_vertical_line {
-            let t = x_axis.side;
-            if t >= x_axis.end {
-                return None;
-            }
-            x_axis.side += x_axis.delta;
-            (t, x_index_step)
+    RayCaster::new(map, obstacles, origin, max_distance).cast(direction)
+}
+
+/// Rays from one origin among one set of obstacles, as the renderer casts a frame's 320:
+/// everything that depends on the origin alone (its cell, the distances to the first grid
+/// lines, the grid crossings ahead, the start cell's door, the sliding block, the jamb
+/// texture, the limit) is worked out once by [`RayCaster::new`], and each
+/// [`RayCaster::cast`] adds only its direction's part. The result of a cast is the same as
+/// [`cast_ray_among`]'s for the same arguments.
+pub struct RayCaster<'a, O: Obstacles + ?Sized> {
+    /// The grid.
+    map: &'a Map,
+    /// The doors and the sliding push-wall.
+    obstacles: &'a O,
+    /// Where every ray starts.
+    origin: Vector,
+    /// The origin's share of the x axis's state.
+    x_start: AxisStart,
+    /// The origin's share of the y axis's state.
+    y_start: AxisStart,
+    /// The store index of the origin's cell.
+    start_index: usize,
+    /// Whether the origin lies inside the grid; a ray from outside meets nothing.
+    inside: bool,
+    /// The store index of the start cell if it holds a door (its far walls are jambs),
+    /// `usize::MAX` if not.
+    start_door: usize,
+    /// The push-wall block in motion, if any.
+    block: Option<SlidingBlock>,
+    /// The texture the walls beside a door show, if any.
+    jamb: Option<u8>,
+    /// The largest `t` a ray is followed to, 16.16, at most [`LIMIT_CAP`].
+    limit: u32,
+}
+
+impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
+    /// Prepares rays from `origin` through `map` among `obstacles`, each followed up to
+    /// `max_distance` (in units of its direction's length).
+    pub fn new(map: &'a Map, obstacles: &'a O, origin: Vector, max_distance: Fixed) -> Self {
+        let inside = map.cell(origin.x.floor(), origin.y.floor()).is_some();
+        let x_start = AxisStart::new(origin.x, map.width());
+        let y_start = AxisStart::new(origin.y, map.height());
+        let (start_index, start_door) = if inside {
+            let index = Map::index_of(x_start.cell as usize, y_start.cell as usize);
+            let door = obstacles.door_at_index(index).map_or(usize::MAX, |_| index);
+            (index, door)
         } else {
-            let t = y_axis.side;
-            if t >= y_axis.end {
-                return None;
-            }
-            y_axis.side += y_axis.delta;
-            (t, y_index_step)
+            (0, usize::MAX)
         };
-        index = index.wrapping_add_signed(index_step);
-        let cell = map.cell_at_index(index);
-        let door = if cell == crate::map::EMPTY {
-            obstacles.door_at_index(index)
-        } else {
-            None
-        };
-        if cell == crate::map::EMPTY && door.is_none() && block.is_none() {
-            continue;
+        Self {
+            map,
+            obstacles,
+            origin,
+            x_start,
+            y_start,
+            start_index,
+            inside,
+            start_door,
+            block: obstacles.sliding_block(),
+            jamb: obstacles.jamb(),
+            limit: (max_distance.0.max(0) as u32).min(LIMIT_CAP),
         }
-        // Something is here: a wall, a door or a sliding block to look at.
-        let (x, y) = (
-            (index % Map::ROW as usize) as i32,
-            (index / Map::ROW as usize) as i32,
-        );
-        (x_axis.cell, y_axis.cell) = (x, y);
-        let face = match (crosses_vertical_line, x_axis.step > 0, y_axis.step > 0) {
-            (true, true, _) => Face::West,
-            (true, false, _) => Face::East,
-            (false, _, true) => Face::North,
-            (false, _, false) => Face::South,
-        };
-        if cell != crate::map::EMPTY {
-            let wall_x = if crosses_vertical_line {
-                offset_in_cell(origin.y, direction.y, t, y)
-            } else {
-                offset_in_cell(origin.x, direction.x, t, x)
-            };
-            let after_door = index.wrapping_add_signed(-index_step) == last_door;
-            let cell = match obstacles.jamb() {
-                Some(jamb) if after_door => jamb,
-                _ => cell,
-            };
-            return Some(Hit {
+    }
+
+    /// Casts one ray along `direction`: the first wall, door slab or sliding block it meets,
+    /// as [`cast_ray_among`] describes; `None` for a zero direction or an origin outside the
+    /// grid.
+    #[optimize(speed)]
+    pub fn cast(&self, direction: Vector) -> Option<Hit> {
+        if !self.inside || (direction.x.0 == 0 && direction.y.0 == 0) {
+            return None;
+        }
+        let (map, obstacles, origin, limit) = (self.map, self.obstacles, self.origin, self.limit);
+        let mut x_axis = self.x_start.axis(direction.x, limit);
+        let mut y_axis = self.y_start.axis(direction.y, limit);
+        let mut index = self.start_index;
+        let (x_index_step, y_index_step) = (x_axis.step as isize, y_axis.step as isize * Map::ROW);
+        let block = self.block;
+        // The store index of the last door cell the ray was in (`usize::MAX` for none): a wall
+        // entered straight from it is one of its jambs.
+        let mut last_door = self.start_door;
+        let to_hit = |t: u32, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
+            (t <= limit).then_some(Hit {
                 cell,
                 cell_x: x as u8,
                 cell_y: y as u8,
                 face,
                 distance: Fixed(t as i32),
                 wall_x,
-            });
-        }
-        if let Some(block) = &block {
-            let axes = (&x_axis, &y_axis);
-            if let Some((t, face, along)) = block_hit(block, origin, direction, axes, t, face) {
-                return to_hit(t, face, along, block.cell, x, y);
+            })
+        };
+        // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
+        // crossings away) ends the ray: the loop ends within width + height passes.
+        loop {
+            let crosses_vertical_line = x_axis.side < y_axis.side;
+            let (t, index_step) = if crosses_vertical_line {
+                let t = x_axis.side;
+                if t >= x_axis.end {
+                    return None;
+                }
+                x_axis.side += x_axis.delta;
+                (t, x_index_step)
+            } else {
+                let t = y_axis.side;
+                if t >= y_axis.end {
+                    return None;
+                }
+                y_axis.side += y_axis.delta;
+                (t, y_index_step)
+            };
+            index = index.wrapping_add_signed(index_step);
+            let cell = map.cell_at_index(index);
+            let door = if cell == crate::map::EMPTY {
+                obstacles.door_at_index(index)
+            } else {
+                None
+            };
+            if cell == crate::map::EMPTY && door.is_none() && block.is_none() {
+                continue;
             }
-        }
-        if let Some(door) = door {
-            last_door = index;
-            if let Some((t, face, along)) =
-                door_hit(&door, origin, direction, (&x_axis, &y_axis), t)
-            {
-                return to_hit(t, face, along, door.cell, x, y);
+            // Something is here: a wall, a door or a sliding block to look at.
+            let (x, y) = (
+                (index % Map::ROW as usize) as i32,
+                (index / Map::ROW as usize) as i32,
+            );
+            (x_axis.cell, y_axis.cell) = (x, y);
+            let face = match (crosses_vertical_line, x_axis.step > 0, y_axis.step > 0) {
+                (true, true, _) => Face::West,
+                (true, false, _) => Face::East,
+                (false, _, true) => Face::North,
+                (false, _, false) => Face::South,
+            };
+            if cell != crate::map::EMPTY {
+                let wall_x = if crosses_vertical_line {
+                    offset_in_cell(origin.y, direction.y, t, y)
+                } else {
+                    offset_in_cell(origin.x, direction.x, t, x)
+                };
+                let after_door = index.wrapping_add_signed(-index_step) == last_door;
+                let cell = match self.jamb {
+                    Some(jamb) if after_door => jamb,
+                    _ => cell,
+                };
+                return Some(Hit {
+                    cell,
+                    cell_x: x as u8,
+                    cell_y: y as u8,
+                    face,
+                    distance: Fixed(t as i32),
+                    wall_x,
+                });
+            }
+            if let Some(block) = &block {
+                let axes = (&x_axis, &y_axis);
+                if let Some((t, face, along)) = block_hit(block, origin, direction, axes, t, face) {
+                    return to_hit(t, face, along, block.cell, x, y);
+                }
+            }
+            if let Some(door) = door {
+                last_door = index;
+                if let Some((t, face, along)) =
+                    door_hit(&door, origin, direction, (&x_axis, &y_axis), t)
+                {
+                    return to_hit(t, face, along, door.cell, x, y);
+                }
             }
         }
     }

@@ -4,7 +4,7 @@
 //! Column `x` (0..320) looks along `dir + c * plane` with `c = (2x + 1 - 320) / 320`: the
 //! centre of the pixel, from just above -1 at the left edge to just under +1 at the right.
 //! Using pixel centres makes column `319 - x` the exact mirror of column `x`. The ray is
-//! cast by [`crate::raycast::cast_ray`], which returns the perpendicular distance `d`.
+//! cast by a [`crate::raycast::RayCaster`] made once per frame, which returns the perpendicular distance `d`.
 //!
 //! # Projection
 //! A wall one tile high at distance `d` is [`PROJECTION`]` / d` pixels tall, centred on the
@@ -47,7 +47,7 @@ use super::{DepthBuffer, HORIZON, VIEW_HEIGHT};
 use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
-use crate::raycast::{self, Hit, Obstacles};
+use crate::raycast::{self, Hit, Obstacles, RayCaster};
 use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
 use crate::texture::TextureSource;
 
@@ -190,13 +190,11 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
 ) {
     let dir = camera.dir();
     let plane = camera.plane();
-    let origin = camera.position();
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
     let mut held = None;
+    let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
     for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
-        let ray = column_ray(dir, plane, x);
-        let Some(hit) = raycast::cast_ray_among(map, obstacles, origin, ray, raycast::MAX_DISTANCE)
-        else {
+        let Some(hit) = caster.cast(column_ray(dir, plane, x)) else {
             *column_depth = Fixed::MAX;
             continue;
         };
