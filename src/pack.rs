@@ -1229,9 +1229,10 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
         let offset = WALL_HEADER_LEN
             + u32::from(bank + index) * TEXTURE_BYTES
             + u32::from(column & 63) * TEXTURE_SIDE as u32;
-        if self.pack.read_section(self.walls, offset, out).is_err() {
-            out.fill(0);
-        }
+        // `new` checked that the section is exactly `wall_section_len(wall_count)` long, and
+        // the column read here is one of its `2 * wall_count * 64` columns, so it lies inside
+        // the section: the source is read directly, without `read_section`'s check.
+        self.pack.source().read(self.walls.offset + offset, out);
     }
 }
 
