@@ -71,34 +71,41 @@ impl FarBlock {
         self.check(offset, out.len())?;
         let mut done = 0;
         for chunk in out.chunks_mut(CHUNK) {
-            let (segment, source) = self.locate(offset + done as u32);
-            // SAFETY: the source range lies inside the block (checked above), which the
-            // constructor's caller vouched for; the destination is `chunk`, a near slice in
-            // ES = DS. FS is free for this use; DF is clear as the ABI requires. The copy is
-            // whole dwords, then the 0..3 bytes left (a texture column is 16 dwords, and a
-            // `rep` costs per element): the same bytes to the same places as a byte copy.
-            // The count is saved on the stack and popped before the end.
-            unsafe {
-                asm!(
-                    "push si",
-                    "mov fs, {segment:x}",
-                    "mov si, {source:x}",
-                    "push cx",
-                    "shr cx, 2",
-                    "rep movsd dword ptr es:[di], dword ptr fs:[si]",
-                    "pop cx",
-                    "and cx, 3",
-                    "rep movsb byte ptr es:[di], byte ptr fs:[si]",
-                    "pop si",
-                    segment = in(reg) segment,
-                    source = in(reg) source,
-                    inout("di") chunk.as_mut_ptr() as usize as u16 => _,
-                    inout("cx") chunk.len() as u16 => _,
-                );
-            }
+            self.copy_chunk_out(offset + done as u32, chunk);
             done += chunk.len();
         }
         Ok(())
+    }
+
+    /// Copies one chunk (at most [`CHUNK`] bytes) from the block at `offset`, which the
+    /// caller has checked lies inside with all of `chunk`.
+    #[inline(always)]
+    fn copy_chunk_out(&self, offset: u32, chunk: &mut [u8]) {
+        let (segment, source) = self.locate(offset);
+        // SAFETY: the source range lies inside the block (checked by the caller), which the
+        // constructor's caller vouched for; the destination is `chunk`, a near slice in
+        // ES = DS. FS is free for this use; DF is clear as the ABI requires. The copy is
+        // whole dwords, then the 0..3 bytes left (a texture column is 16 dwords, and a
+        // `rep` costs per element): the same bytes to the same places as a byte copy.
+        // The count is saved on the stack and popped before the end.
+        unsafe {
+            asm!(
+                "push si",
+                "mov fs, {segment:x}",
+                "mov si, {source:x}",
+                "push cx",
+                "shr cx, 2",
+                "rep movsd dword ptr es:[di], dword ptr fs:[si]",
+                "pop cx",
+                "and cx, 3",
+                "rep movsb byte ptr es:[di], byte ptr fs:[si]",
+                "pop si",
+                segment = in(reg) segment,
+                source = in(reg) source,
+                inout("di") chunk.as_mut_ptr() as usize as u16 => _,
+                inout("cx") chunk.len() as u16 => _,
+            );
+        }
     }
 
     /// Copies `bytes` into the block at `offset`.
@@ -137,8 +144,12 @@ impl ByteSource for FarBlock {
         self.len
     }
 
+    /// A read of one chunk or less (every texture column the renderer fetches) is checked
+    /// and copied here, without `copy_out`'s call and chunk loop.
     fn read(&self, offset: u32, out: &mut [u8]) {
-        if self.copy_out(offset, out).is_err() {
+        if out.len() <= CHUNK && self.check(offset, out.len()).is_ok() {
+            self.copy_chunk_out(offset, out);
+        } else if self.copy_out(offset, out).is_err() {
             out.fill(0);
         }
     }
