@@ -22,6 +22,8 @@ use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackTextures, TAG_DEMO};
+use magic_rays::render::VIEW_HEIGHT;
+use magic_rays::screen::HEIGHT;
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Phase, Session};
 
@@ -350,20 +352,24 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
             fps: show_frame_rate.then(|| frame_rate.rate()).flatten(),
             ..session.status()
         };
+        // The bar reaches the screen only in frames that redraw it; the others show the view.
+        let mut shown_rows = VIEW_HEIGHT;
         if shown_status != Some(status) {
             hud::draw_status_bar(&mut frame, &status, &art);
             shown_status = Some(status);
+            shown_rows = HEIGHT as u16;
         } else if rate_changed && show_frame_rate {
             hud::draw_fps(&mut frame, status.fps, &art);
+            shown_rows = HEIGHT as u16;
         }
         if message.2 > 0 {
             hud::draw_message(&mut frame, &art, &message.0[..message.1]);
             message.2 = message.2.saturating_sub(elapsed);
         }
         if playing_back {
-            frame.copy_to_vga();
+            frame.copy_rows_to_vga(0, shown_rows);
         } else {
-            frame.present();
+            frame.present_rows(0, shown_rows);
         }
         if edges.screenshot || options.command == Command::Shot {
             match shot::write_screenshot(&vga::vga_memory(), &palette) {

@@ -86,15 +86,10 @@ impl BackBuffer {
         Ok(buffer)
     }
 
-    /// Copies the whole frame to VGA memory, starting in the vertical retrace.
-    pub fn present(&self) {
-        self.present_rows(0, HEIGHT as u16);
-    }
-
     /// Copies rows `y_start..y_end` (`y_end` at most 200) to VGA memory, starting in the
     /// vertical retrace; the other rows on screen stay as they were. The play loop shows the
-    /// view with `present_rows(0, VIEW_HEIGHT)` and calls [`BackBuffer::present`] instead
-    /// on the frames where it redrew the status bar (and on the first frame).
+    /// view with `present_rows(0, VIEW_HEIGHT)`, and all 200 rows on the frames where it
+    /// redrew the status bar (the first frame among them).
     pub fn present_rows(&self, y_start: u16, y_end: u16) {
         wait_for_retrace();
         self.copy_rows_to_vga(y_start, y_end);
