@@ -108,6 +108,7 @@ pub struct WallSpan {
 /// products stay under 2^25 for any wall taller than a pixel, and for shorter ones the
 /// first row is the horizon's, one half row from it.
 #[optimize(speed)]
+#[inline(always)]
 pub fn wall_span(distance: Fixed) -> WallSpan {
     let distance = distance.max(MIN_DISTANCE).0 as u32;
     let half = (wall_height(distance) / 2) as i32;
