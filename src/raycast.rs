@@ -162,7 +162,7 @@ const fn crossing_delta(direction: i32) -> u32 {
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
 struct Axis {
     /// The cell coordinate along this axis where the ray starts; the loop walks a store
-    /// index instead, and the rare paths set this to the current cell before they use it.
+    /// index instead, and the rare paths are given a copy holding the current cell.
     cell: i32,
     /// +1 or -1: the direction of the steps.
     step: i32,
@@ -606,7 +606,9 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 (index % Map::ROW as usize) as i32,
                 (index / Map::ROW as usize) as i32,
             );
-            (x_axis.cell, y_axis.cell) = (x, y);
+            // Copies for the rare paths, which look at the current cell: the loop's own state
+            // stays in registers, never behind a reference.
+            let (x_here, y_here) = (Axis { cell: x, ..x_axis }, Axis { cell: y, ..y_axis });
             let face = match (crosses_vertical_line, x_axis.step > 0, y_axis.step > 0) {
                 (true, true, _) => Face::West,
                 (true, false, _) => Face::East,
@@ -634,7 +636,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 });
             }
             if let Some(block) = &block {
-                let axes = (&x_axis, &y_axis);
+                let axes = (&x_here, &y_here);
                 if let Some((t, face, along)) = block_hit(block, origin, direction, axes, t, face) {
                     return to_hit(t, face, along, block.cell, x, y);
                 }
@@ -642,7 +644,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             if let Some(door) = door {
                 last_door = index;
                 if let Some((t, face, along)) =
-                    door_hit(&door, origin, direction, (&x_axis, &y_axis), t)
+                    door_hit(&door, origin, direction, (&x_here, &y_here), t)
                 {
                     return to_hit(t, face, along, door.cell, x, y);
                 }
