@@ -141,22 +141,22 @@ const NEVER: u32 = 1 << 31;
 /// of [`NEVER`], so that a capped delta always puts the next crossing beyond it.
 const LIMIT_CAP: u32 = NEVER / 2 - 1;
 
-/// The `t` between two crossings of lines `1 / |direction|` apart, 16.16: `2^32 / |d|` for
-/// the raw `d`, rounded to nearest, from one 32-bit division; at most [`NEVER`].
+/// The `t` between two crossings of lines `1 / magnitude` apart, 16.16: `2^32 / magnitude`
+/// for the raw magnitude (at least 1) of a direction component, rounded to nearest, from one
+/// 32-bit division; at most [`NEVER`].
 ///
 /// `u32::MAX = q * d + r` gives `2^32 = q * d + (r + 1)`, so the rounded quotient is `q`
 /// plus one when `r + 1 + d / 2 >= d`, which is tested as `r >= d - 1 - d / 2` so that
-/// nothing overflows.
-const fn crossing_delta(direction: i32) -> u32 {
-    let d = direction.unsigned_abs();
+/// nothing overflows. Only `d = 1` rounds past `NEVER` (to `2^32`); `d = 2` gives `NEVER`
+/// exactly and every larger `d` less, so the sum fits a `u32`.
+const fn crossing_delta(magnitude: u32) -> u32 {
+    let d = magnitude;
+    if d == 1 {
+        return NEVER;
+    }
     let quotient = u32::MAX / d;
     let remainder = u32::MAX % d;
-    let rounded = quotient as u64 + (remainder >= d - 1 - d / 2) as u64;
-    if rounded > NEVER as u64 {
-        NEVER
-    } else {
-        rounded as u32
-    }
+    quotient + (remainder >= d - 1 - d / 2) as u32
 }
 
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
@@ -228,19 +228,22 @@ impl AxisStart {
         } else {
             (self.crossings_high, self.to_high_line)
         };
-        let (step, side, delta) = if direction.0 == 0 {
-            (1, NEVER, NEVER)
-        } else {
-            let delta = crossing_delta(direction.0);
-            // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except for
-            // a component of 1/65536, whose delta 2^32 is the only one capped.
-            let side = if direction.0.unsigned_abs() == 1 {
-                u64::from(to_first_line) << (32 - FRACTION_BITS)
-            } else {
-                (u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS
-            };
-            let step = if towards_low { -1 } else { 1 };
-            (step, side.min(u64::from(NEVER)) as u32, delta)
+        let (step, side, delta) = match direction.0.unsigned_abs() {
+            0 => (1, NEVER, NEVER),
+            magnitude => {
+                let delta = crossing_delta(magnitude);
+                // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except
+                // for a component of 1/65536, whose delta 2^32 is the only one capped. Any
+                // other delta is at most 2^31 and the distance at most 2^16, so the side is at
+                // most `NEVER` without a cap.
+                let side = if magnitude == 1 {
+                    (u64::from(to_first_line) << (32 - FRACTION_BITS)).min(u64::from(NEVER)) as u32
+                } else {
+                    ((u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS) as u32
+                };
+                let step = if towards_low { -1 } else { 1 };
+                (step, side, delta)
+            }
         };
         let leaving = u64::from(side) + u64::from(crossings - 1) * u64::from(delta);
         Axis {
@@ -649,6 +652,29 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                     return to_hit(t, face, along, door.cell, x, y);
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `2^32 / d` rounded to nearest (halves up), capped at `NEVER`, in 64 bits.
+    fn exact_delta(d: u32) -> u32 {
+        (((1u64 << 32) + u64::from(d / 2)) / u64::from(d)).min(u64::from(NEVER)) as u32
+    }
+
+    #[test]
+    fn crossing_delta_is_the_rounded_quotient_for_every_small_and_some_large_magnitudes() {
+        let large = (0..32)
+            .map(|shift| 1u32 << shift)
+            .flat_map(|p| [p - 1, p, p + 1]);
+        for d in (1..=70_000)
+            .chain(large.filter(|&d| d > 0))
+            .chain([u32::MAX])
+        {
+            assert_eq!(crossing_delta(d), exact_delta(d), "magnitude {d}");
         }
     }
 }
