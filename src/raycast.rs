@@ -265,9 +265,17 @@ fn travelled(direction: Fixed, t: u32) -> i64 {
 /// Where along a face the ray hit: `start + t * direction` (t 16.16) minus the cell's
 /// coordinate, kept inside `0..1` so that rounding at a corner can never pick the texel from
 /// the far edge of the face.
+///
+/// The product is 64-bit, the rest 32-bit: at a crossing inside the grid the ray has moved
+/// under 64 tiles along each axis, give or take the deltas' rounding (under half a unit a
+/// step, at most 128 steps, times a component of at most 2^15 tiles), so the distance
+/// travelled and the point's offset from the cell stay far inside an `i32` (under 2^23).
 fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
-    let along = i64::from(start.0) + travelled(direction, t) - (i64::from(cell) << FRACTION_BITS);
-    Fixed(along.clamp(0, i64::from(Fixed::ONE.0 - 1)) as i32)
+    let along = start
+        .0
+        .wrapping_add(travelled(direction, t) as i32)
+        .wrapping_sub(cell << FRACTION_BITS);
+    Fixed(along.clamp(0, Fixed::ONE.0 - 1))
 }
 
 /// A door as the ray caster sees it: where its slab runs and how far it is open.
