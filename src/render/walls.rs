@@ -4,7 +4,8 @@
 //! Column `x` (0..320) looks along `dir + c * plane` with `c = (2x + 1 - 320) / 320`: the
 //! centre of the pixel, from just above -1 at the left edge to just under +1 at the right.
 //! Using pixel centres makes column `319 - x` the exact mirror of column `x`. The ray is
-//! cast by a [`crate::raycast::RayCaster`] made once per frame, which returns the perpendicular distance `d`.
+//! cast by a [`crate::raycast::RayCaster`] made once per frame, which returns the
+//! perpendicular distance `d`.
 //!
 //! # Projection
 //! A wall one tile high at distance `d` is [`PROJECTION`]` / d` pixels tall, centred on the
