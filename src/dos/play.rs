@@ -328,6 +328,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
             },
             automap: keys.is_held(scancode::TAB),
         };
+        let tics_before = session.game.tics;
         let outcome = session
             .frame(pack, &mut map, demo, &input)
             .unwrap_or_else(|e| pack_failure(e));
@@ -338,11 +339,13 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
             sound::start(effect);
         }
         sound::tick(elapsed);
-        if let Some(recording) = recording
-            .as_mut()
-            .filter(|_| session.phase() == Phase::Playing)
-        {
-            recording.push(&controls, elapsed);
+        if let Some(recording) = recording.as_mut() {
+            // Exactly the tics the level played: all of the frame's, or up to the exit.
+            recording.push(&controls, tics_since(tics_before, session.game.tics));
+            if session.phase() != Phase::Playing {
+                // A demo is one level: the recording ends where the level does.
+                break;
+            }
         }
 
         session.draw(&mut frame, &map, &textures, &art);
