@@ -64,13 +64,20 @@ pub fn wait_for_retrace() {
     }
 }
 
-/// Points GS at `segment` for the frame's writes.
+/// Points GS at `segment` for the frame's writes: called by [`BackBuffer::fill_rows`] only
+/// (so at the allocation and on every frame's clear), never per column.
 fn point_gs_at(segment: u16) {
     // SAFETY: compiled code never uses GS, so loading it changes nothing else.
     unsafe { asm!("mov gs, {0:x}", in(reg) segment, options(nomem, nostack, preserves_flags)) };
 }
 
 /// The off-screen frame: 64000 bytes in a far block of their own.
+///
+/// The drawing methods write through GS, which holds the buffer's segment from its
+/// allocation on: [`BackBuffer::fill_rows`] (which the allocation calls, and the view's
+/// clear every frame) loads it, compiled code never uses GS, and the program has one back
+/// buffer at a time (play, the benchmark and the self-test each allocate one, once), so
+/// the per-column methods need not load it again.
 pub struct BackBuffer {
     block: FarBlock,
 }
@@ -136,9 +143,8 @@ impl BackBuffer {
 
 impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
-        point_gs_at(self.block.segment());
         // SAFETY: callers keep (x, y) inside the frame (the `Screen` contract), so the
-        // offset is below 64000, inside the back buffer that GS holds.
+        // offset is below 64000, inside the back buffer that GS holds (see [`BackBuffer`]).
         unsafe {
             asm!(
                 "mov byte ptr gs:[{offset:e}], {colour}",
@@ -152,6 +158,7 @@ impl Screen for BackBuffer {
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
         let dwords = (y_end.saturating_sub(y_start)) * (WIDTH as u16 / 4);
         let pattern = u32::from_ne_bytes([colour; 4]);
+        point_gs_at(self.block.segment());
         // SAFETY: ES is pointed at the back buffer for one `rep stosd` over whole rows inside
         // the frame (y_end <= 200 by the `Screen` contract), then restored.
         unsafe {
@@ -181,9 +188,11 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        point_gs_at(self.block.segment());
-        let last_v = u64::from(v) + u64::from(count - 1) * u64::from(v_step);
-        if last_v < TEXTURE_ROWS_16_16 && count <= UNROLLED_ROWS {
+        let walk_stays_inside = count <= UNROLLED_ROWS
+            && v < TEXTURE_ROWS_16_16
+            && v_step < TEXTURE_ROWS_16_16
+            && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16;
+        if walk_stays_inside {
             if RUN_LENGTH_STEPS.contains(&v_step) {
                 let start = Self::offset(x, y_start);
                 run_length_column(&TexelRuns::new(start, count, texels, v, v_step));
@@ -208,14 +217,14 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        point_gs_at(self.block.segment());
         sprite_pixels(Self::offset(x, y_start), count, texels, v, v_step);
     }
 }
 
 /// The texture rows of a column in 16.16: a walk whose last `v` is below this never needs
-/// the `& 63` of the `Screen` contract.
-const TEXTURE_ROWS_16_16: u64 = 64 << 16;
+/// the `& 63` of the `Screen` contract. (With `v` and the step below it and at most
+/// [`UNROLLED_ROWS`] pixels, the last `v` is below 2^30, so the check needs no 64 bits.)
+const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 
 /// Bytes of one pixel's code in [`unrolled_column`]: `mov al,[bx+si]` (2), `mov gs:[di+d16],
 /// al` (5), `add cx,dx` (2), `adc bx,bp` (2). The assembler checks it.
@@ -247,7 +256,7 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
         (v_step >> 24) as u8,
     ]);
     let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
-    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code).
     // The entry copy is chosen so that the rows written are y_end - count .. y_end of column
     // x, inside the frame by the `Screen` contract (count <= 160 is checked by the caller),
     // and 16-bit addressing wraps the displacement back onto those rows. Texels are read
@@ -387,7 +396,7 @@ impl TexelRuns {
 /// store `160 - k`.
 #[inline(never)]
 fn run_length_column(runs: &TexelRuns) {
-    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS).
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code).
     // The runs add up to exactly `count` rows of column x from `start` down, inside the
     // frame by the `Screen` contract, and each run has at most the column's count <= 160 rows,
     // so every entry lies inside the stores. Texels are read from the near `texels` array
@@ -527,7 +536,7 @@ fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
         (v_step >> 24) as u8,
     ]);
     let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
-    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS);
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code);
     // the loop writes at most `count` pixels of one column from `start` down, all inside the
     // frame by the `Screen` contract (which also keeps `count` within 200, so it fits AH).
     // Texels are read from the near `texels` array (DS) at BX, masked to 0..64. SI and EBP
@@ -571,7 +580,7 @@ fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
 /// Draws `count` pixels of a column from frame offset `start` down, masking each texture
 /// row to 0..64 as the `Screen` contract says: the path for walks that leave the texture.
 fn masked_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds the back buffer (the caller set it; compiled code never changes GS);
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code);
     // the loop writes `count` pixels of one column from `start` down, all inside the frame
     // by the `Screen` contract. Texels are read from the near `texels` array with an index
     // masked to 0..64. The step waits on the stack (SS = DS) and is popped at the end.
