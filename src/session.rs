@@ -29,6 +29,8 @@ pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
 pub const LEVEL_NAME_TICS: u32 = 2 * TICS_PER_SECOND;
 /// How long a screen between levels ignores keys, so a held key does not skip it.
 pub const SCREEN_HOLD_TICS: u32 = TICS_PER_SECOND / 2;
+/// Tics between two updates of the automap's seen cells.
+pub const SEEN_EVERY_TICS: u32 = TICS_PER_SECOND / 8;
 /// The health a new game starts with.
 pub const START_HEALTH: u8 = 100;
 
@@ -319,7 +321,13 @@ impl Session {
                         break;
                     }
                 }
-                self.seen.mark_from_view(map, &self.world, &self.camera());
+                // Marking casts a ray every few columns: do it each eighth of a second of play
+                // (tic-based, so the same run marks the same cells), not every frame.
+                if input.tics > 0
+                    && self.game.tics % SEEN_EVERY_TICS < input.tics.min(SEEN_EVERY_TICS)
+                {
+                    self.seen.mark_from_view(map, &self.world, &self.camera());
+                }
             }
             Phase::LevelComplete => {
                 if held && input.key_pressed {
