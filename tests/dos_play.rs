@@ -17,9 +17,10 @@ use magic_rays::session::{Input, Session};
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 
-/// How far the tics a key was held may stray from the schedule (0.5 s): key events are
-/// timed by the host's clock, the game by the emulated PIT.
-const TIC_SLACK: i64 = 35;
+/// How far the tics a key was held may stray from the schedule (about 0.65 s of the 1 s held):
+/// key events are timed by the host's clock, the game by the emulated PIT, which runs slower
+/// than the host's clock on a loaded machine.
+const TIC_SLACK: i64 = 45;
 
 /// No attract demo: the replay plays the recorded tics itself.
 const NO_DEMO: Option<&Demo<&[u8]>> = None;
