@@ -234,81 +234,77 @@ const UNROLLED_PIXEL_BYTES: u16 = 11;
 /// one, which only a caller outside the view could ask for, takes the masked loop).
 const UNROLLED_ROWS: u16 = VIEW_HEIGHT;
 
-/// Bytes from the label after `call` to the first unrolled pixel: `pop ebp` (2),
-/// `add ax,bp` (2), `add ax,imm16` (3), `pop bp` (1), `jmp ax` (2).
-const JUMP_BYTES: u16 = 10;
-
 /// Draws `count` (1..=160) pixels of a column that ends just above frame offset `end`, for a
 /// texture walk that stays inside the 64 rows (so no mask is needed): four instructions a
-/// pixel, unrolled.
+/// pixel, unrolled, in [`unrolled_pixels`], called with its arguments already in the
+/// registers it wants (no stack frame, no packing).
+#[inline(always)]
+fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on,
+    // never changed by compiled code). `unrolled_pixels` writes the rows y_end - count ..
+    // y_end of column x, inside the frame by the `Screen` contract (count <= 160 is checked
+    // by the caller), and reads texels from the near `texels` array (DS) at rows below 64,
+    // because the caller checked that the walk's last row is. It changes only the registers
+    // declared here (it saves and restores SI and EBP) and uses the stack only for its
+    // return address and those two saves.
+    unsafe {
+        asm!(
+            "call {pixels}",
+            pixels = sym unrolled_pixels,
+            inout("eax") u32::from(texels.as_ptr() as usize as u16) => _,
+            inout("ebx") v => _,
+            inout("cx") count => _,
+            in("edx") v_step,
+            in("di") end,
+        );
+    }
+}
+
+/// The unrolled pixels of [`unrolled_column`], a routine of its own with a register
+/// interface: AX = the texels' near address, EBX = `v` (16.16), CX = `count`, EDX = the
+/// step (16.16), DI = `end`; it changes EAX, EBX and CX.
 ///
 /// The code is 160 copies of one pixel; copy `j` writes the pixel at `DI - (160 - j) * 320`.
 /// Jumping to copy `160 - count` with DI = `end` draws exactly the `count` rows above `end`.
 /// The texture row is kept as an integer in BX and a 16-bit fraction in CX; the step as an
 /// integer in BP and a fraction in DX, so `add cx, dx` / `adc bx, bp` is the exact 16.16 sum.
-#[inline(never)]
-fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
-    let pointer_and_step = u32::from_le_bytes([
-        texels_low,
-        texels_high,
-        (v_step >> 16) as u8,
-        (v_step >> 24) as u8,
-    ]);
-    let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code).
-    // The entry copy is chosen so that the rows written are y_end - count .. y_end of column
-    // x, inside the frame by the `Screen` contract (count <= 160 is checked by the caller),
-    // and 16-bit addressing wraps the displacement back onto those rows. Texels are read
-    // from the near `texels` array (DS) at BX, which stays below 64 because the caller
-    // checked that the walk's last row does. SI and BP are saved and restored, so compiled
-    // code never sees them changed; the stack is used only for those two pushes.
-    unsafe {
-        asm!(
-            "push ebp",
-            "push si",
-            "mov si, ax",
-            "shr eax, 16",
-            "push ax",
-            "mov eax, edx",
-            "shr eax, 16",
-            "imul ax, ax, {pixel_bytes}",
-            "neg ax",
-            "call 4f",
-            "4:",
-            "pop ebp",
-            "add ax, bp",
-            "add ax, {entry_to_end}",
-            "pop bp",
-            "jmp ax",
-            "2:",
-            ".set mr_row_offset, 65536 - {rows} * 320",
-            ".rept {rows}",
-            "mov al, byte ptr [bx + si]",
-            "mov byte ptr gs:[di + mr_row_offset], al",
-            "add cx, dx",
-            "adc bx, bp",
-            ".set mr_row_offset, mr_row_offset + 320",
-            ".endr",
-            "3:",
-            ".if (3b - 2b) - {rows} * {pixel_bytes}",
-            ".error \"an unrolled pixel is not {pixel_bytes} bytes\"",
-            ".endif",
-            ".if (3b - 4b) - {entry_to_end}",
-            ".error \"the jump into the unrolled pixels is miscounted\"",
-            ".endif",
-            "pop si",
-            "pop ebp",
-            pixel_bytes = const UNROLLED_PIXEL_BYTES,
-            rows = const UNROLLED_ROWS,
-            entry_to_end = const JUMP_BYTES + UNROLLED_ROWS * UNROLLED_PIXEL_BYTES,
-            inout("eax") pointer_and_step => _,
-            inout("ebx") v >> 16 => _,
-            inout("ecx") v & 0xFFFF => _,
-            inout("edx") step_and_count => _,
-            in("edi") u32::from(end),
-        );
-    }
+/// The code segment starts at link address 0 (linker.ld), so a label's address is its
+/// offset in CS and the entry is computed from the end label directly. (The end label is
+/// named: Intel syntax reads `3f` as a number. A naked function's code is emitted exactly
+/// once, so the name cannot be defined twice.)
+#[allow(named_asm_labels)]
+#[unsafe(naked)]
+extern "C" fn unrolled_pixels() {
+    core::arch::naked_asm!(
+        "push ebp",
+        "push si",
+        "mov si, ax",
+        "imul ax, cx, -{pixel_bytes}",
+        "add ax, offset mr_unrolled_pixels_end",
+        "mov cx, bx",
+        "shr ebx, 16",
+        "mov ebp, edx",
+        "shr ebp, 16",
+        "jmp ax",
+        "2:",
+        ".set mr_row_offset, 65536 - {rows} * 320",
+        ".rept {rows}",
+        "mov al, byte ptr [bx + si]",
+        "mov byte ptr gs:[di + mr_row_offset], al",
+        "add cx, dx",
+        "adc bx, bp",
+        ".set mr_row_offset, mr_row_offset + 320",
+        ".endr",
+        "mr_unrolled_pixels_end:",
+        ".if (mr_unrolled_pixels_end - 2b) - {rows} * {pixel_bytes}",
+        ".error \"an unrolled pixel is not {pixel_bytes} bytes\"",
+        ".endif",
+        "pop si",
+        "pop ebp",
+        "ret",
+        pixel_bytes = const UNROLLED_PIXEL_BYTES,
+        rows = const UNROLLED_ROWS,
+    );
 }
 
 /// Bytes of one store in [`run_length_column`]: `mov gs:[di+d16], al`. The assembler checks.
