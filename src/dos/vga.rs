@@ -15,7 +15,6 @@
 //! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
-use core::mem::offset_of;
 
 use magic_rays::hardware::{dac_level, paragraphs};
 use magic_rays::render::VIEW_HEIGHT;
@@ -195,7 +194,7 @@ impl Screen for BackBuffer {
         if walk_stays_inside {
             if RUN_LENGTH_STEPS.contains(&v_step) {
                 let start = Self::offset(x, y_start);
-                run_length_column(&TexelRuns::new(start, count, texels, v, v_step));
+                run_length_column(start, count, texels, v, v_step);
             } else {
                 unrolled_column(Self::offset(x, y_end), count, texels, v, v_step);
             }
@@ -318,203 +317,169 @@ const RETURN_ADDRESS_BYTES: u16 = 4;
 /// has more rows than its column, so at most [`UNROLLED_ROWS`] and always inside the stores.
 const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=16384;
 
-/// A wall column taller than its texture cut into runs of pixels that show the same texel,
-/// for [`run_length_column`].
+/// Draws `count` (1..=160) pixels of a column from frame offset `start` down, for a walk
+/// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
+/// is read once and stored into all the rows of its run, in [`run_length_pixels`], called
+/// with its arguments already in the registers it wants.
+#[inline(always)]
+fn run_length_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on,
+    // never changed by compiled code). `run_length_pixels` writes exactly `count` rows of
+    // column x from `start` down, inside the frame by the `Screen` contract (count <= 160
+    // is checked by the caller), and reads texels from the near `texels` array (DS) at rows
+    // below 64, because the caller checked that the walk's last row is. It changes only the
+    // registers declared here (it saves and restores SI and EBP) and pops every word it
+    // pushes on the stack (SS = DS).
+    unsafe {
+        asm!(
+            "call {pixels}",
+            pixels = sym run_length_pixels,
+            inout("eax") u32::from(texels.as_ptr() as usize as u16) => _,
+            inout("ebx") v => _,
+            inout("cx") count => _,
+            inout("edx") v_step => _,
+            inout("di") start => _,
+        );
+    }
+}
+
+/// The run-length pixels of [`run_length_column`], a routine of its own with a register
+/// interface: AX = the texels' near address, EBX = `v` (16.16), CX = `count`, EDX = the
+/// step `s` (16.16, in [`RUN_LENGTH_STEPS`]), DI = `start`; it changes EAX, EBX, CX, DX and
+/// DI.
 ///
 /// With a step `s` below one texel, the runs after the first have `q = 65536 / s` or
 /// `q + 1` pixels. Where the next texel begins inside a run's first pixel (`f`, a 16-bit
 /// fraction in `0..s`) decides which: `q` when `f + q * s` reaches the next texel, that is when
-/// `f >= 65536 - q * s`. The walk keeps `error = f - (65536 - q * s)`, so the sign of the error
-/// picks the run, and a run of `q` subtracts `65536 - q * s` from it and a run of `q + 1` adds
-/// `s - (65536 - q * s)`: the exact 16.16 walk of the `Screen` contract, one test a texel.
-#[repr(C)]
-struct TexelRuns {
-    /// Pixels of a short run: `q`.
-    short: u16,
-    /// Pixels of a long run: `q + 1`.
-    long: u16,
-    /// Frame bytes of a short run's rows.
-    short_bytes: u16,
-    /// Frame bytes of a long run's rows.
-    long_bytes: u16,
-    /// What a short run takes from the error.
-    short_error: u16,
-    /// What a long run adds to the error.
-    long_error: u16,
-    /// The near address of the texel column.
-    texels: u16,
-    /// The texture row of the first pixel.
-    row: u16,
-    /// Pixels in the column.
-    count: u16,
-    /// Pixels of the first run, at most `count`.
-    first_run: u16,
-    /// The error after the first run (signed).
-    error: u16,
-    /// Frame offset of the first pixel.
-    start: u16,
-}
-
-impl TexelRuns {
-    /// The runs of `count` pixels from frame offset `start` down, for a walk from `v` by
-    /// `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture.
-    fn new(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) -> Self {
-        const TEXEL: u32 = 1 << 16;
-        let short = TEXEL / v_step;
-        let short_error = TEXEL - short * v_step;
-        let fraction = v & 0xFFFF;
-        let first_run = (TEXEL - fraction).div_ceil(v_step);
-        let next_fraction = fraction + first_run * v_step - TEXEL;
-        let row_bytes = WIDTH as u16;
-        Self {
-            short: short as u16,
-            long: short as u16 + 1,
-            short_bytes: short as u16 * row_bytes,
-            long_bytes: (short as u16 + 1) * row_bytes,
-            short_error: short_error as u16,
-            long_error: (v_step - short_error) as u16,
-            texels: texels.as_ptr() as usize as u16,
-            row: (v >> 16) as u16,
-            count,
-            first_run: (first_run as u16).min(count),
-            error: next_fraction.wrapping_sub(short_error) as u16,
-            start,
-        }
-    }
-}
-
-/// Draws a column described by `runs`: each texel is read once and stored into all the rows
-/// of its run by a call into 160 unrolled stores (one instruction a pixel, about a dozen a
-/// texel).
+/// `f >= r` with `r = 65536 - q * s`. The walk keeps `error = f - r`, so the sign of the error
+/// picks the run, and a run of `q` subtracts `r` from it and a run of `q + 1` adds `s - r`:
+/// the exact 16.16 walk of the `Screen` contract, one test a texel. The first run (from the
+/// fraction `v & 0xFFFF` to the next texel) has `ceil((65536 - f0) / s)` pixels, cut to the
+/// column; with `n = 65536 - f0 + s - 1`, the fraction after it is `s - 1 - n mod s`.
 ///
-/// Store `j` of the 160 writes `DI - (160 - j) * 320` and the stores end with `ret`: a run
-/// of `k` pixels (at most the column's 160) first moves DI down by its `k` rows, then calls
-/// store `160 - k`.
-#[inline(never)]
-fn run_length_column(runs: &TexelRuns) {
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code).
-    // The runs add up to exactly `count` rows of column x from `start` down, inside the
-    // frame by the `Screen` contract, and each run has at most the column's count <= 160 rows,
-    // so every entry lies inside the stores. Texels are read from the near `texels` array
-    // (DS) at BX, which stays below 64 because the caller checked the walk's last row. The
-    // words pushed on the stack (SS = DS) are popped before the end; SI and EBP are saved
-    // and restored, so compiled code never sees them changed.
-    unsafe {
-        asm!(
-            "push ebp",
-            "push si",
-            "push word ptr [bx + {long_error}]",
-            "push word ptr [bx + {short_error}]",
-            "push word ptr [bx + {long_bytes}]",
-            "push word ptr [bx + {short_bytes}]",
-            "push word ptr [bx + {long}]",
-            "push word ptr [bx + {short}]",
-            "call 4f",
-            "2:",
-            ".set mr_run_offset, 65536 - {rows} * 320",
-            ".rept {rows}",
-            "mov byte ptr gs:[di + mr_run_offset], al",
-            ".set mr_run_offset, mr_run_offset + 320",
-            ".endr",
-            "5:",
-            "ret",
-            ".if (5b - 2b) - {stores_bytes}",
-            ".error \"a run's store is not 5 bytes\"",
-            ".endif",
-            // BP = the first store: the entries of a short and a long run follow from it.
-            "4:",
-            "pop ebp",
-            "add bp, {stores_bytes}",
-            "push bp",
-            "imul cx, word ptr [bx + {short}], -{store_bytes}",
-            "add cx, bp",
-            "lea ax, [ecx - {store_bytes}]",
-            "movzx eax, ax",
-            "push eax",
-            "movzx ecx, cx",
-            "push ecx",
-            // The stack now holds, from ESP: the entries of a short (+0) and a long (+4) run
-            // as dwords (the calls through them push 32-bit return addresses, as `ret`
-            // expects), the end of the stores (+8), then short (+10), long (+12),
-            // short_bytes (+14), long_bytes (+16), short_error (+18) and long_error (+20).
-            "mov si, word ptr [bx + {texels}]",
-            "mov cx, word ptr [bx + {count}]",
-            "mov dx, word ptr [bx + {error}]",
-            "mov di, word ptr [bx + {start}]",
-            "mov bp, word ptr [bx + {first_run}]",
-            "mov bx, word ptr [bx + {row}]",
-            "mov al, byte ptr [bx + si]",
-            "inc bx",
-            "sub cx, bp",
-            "jle 8f",
-            "call 9f",
-            // The next run: its texel, then a short or a long run by the error's sign.
-            "6:",
-            "mov al, byte ptr [bx + si]",
-            "inc bx",
-            "test dx, dx",
-            "js 7f",
-            "sub dx, word ptr [esp + 18]",
-            "sub cx, word ptr [esp + 10]",
-            "jle 12f",
-            "add di, word ptr [esp + 14]",
-            "call dword ptr [esp]",
-            "jmp 6b",
-            "7:",
-            "add dx, word ptr [esp + 20]",
-            "sub cx, word ptr [esp + 12]",
-            "jle 13f",
-            "add di, word ptr [esp + 16]",
-            "call dword ptr [esp + 4]",
-            "jmp 6b",
-            // The last run is cut to the pixels left (CX + BP of them).
-            "12:",
-            "mov bp, word ptr [esp + 10]",
-            "jmp 8f",
-            "13:",
-            "mov bp, word ptr [esp + 12]",
-            "8:",
-            "add bp, cx",
-            "call 9f",
-            "jmp 3f",
-            // A run of BP pixels: DI moves to its end, then a jump to store 160 - BP, whose
-            // `ret` returns to this routine's caller.
-            "9:",
-            "push bp",
-            "imul bp, bp, {row_bytes}",
-            "add di, bp",
-            "pop bp",
-            "imul bp, bp, -{store_bytes}",
-            "add bp, word ptr [esp + {return_bytes} + 8]",
-            "jmp bp",
-            "3:",
-            "add sp, 22",
-            "pop si",
-            "pop ebp",
-            short = const offset_of!(TexelRuns, short),
-            long = const offset_of!(TexelRuns, long),
-            short_bytes = const offset_of!(TexelRuns, short_bytes),
-            long_bytes = const offset_of!(TexelRuns, long_bytes),
-            short_error = const offset_of!(TexelRuns, short_error),
-            long_error = const offset_of!(TexelRuns, long_error),
-            texels = const offset_of!(TexelRuns, texels),
-            row = const offset_of!(TexelRuns, row),
-            count = const offset_of!(TexelRuns, count),
-            first_run = const offset_of!(TexelRuns, first_run),
-            error = const offset_of!(TexelRuns, error),
-            start = const offset_of!(TexelRuns, start),
-            store_bytes = const RUN_STORE_BYTES,
-            rows = const UNROLLED_ROWS,
-            stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
-            row_bytes = const WIDTH,
-            return_bytes = const RETURN_ADDRESS_BYTES,
-            inout("ebx") core::ptr::from_ref(runs) as usize as u32 => _,
-            out("eax") _,
-            out("ecx") _,
-            out("edx") _,
-            out("edi") _,
-        );
-    }
+/// Each run's texel is stored by a call into 160 unrolled stores, one instruction a pixel:
+/// store `j` writes `DI - (160 - j) * 320` and the stores end with `ret`, so a run of `k`
+/// pixels (at most the column's 160) first moves DI down by its `k` rows, then calls store
+/// `160 - k`. The code segment starts at link address 0 (linker.ld), so the stores' end
+/// label is their offset in CS. (The labels used as values are named: Intel syntax reads
+/// `3f` as a number. A naked function's code is emitted exactly once, so no name is
+/// defined twice.)
+#[allow(named_asm_labels)]
+#[unsafe(naked)]
+extern "C" fn run_length_pixels() {
+    core::arch::naked_asm!(
+        "push ebp",
+        "push si",
+        "mov si, ax",
+        "movzx ebp, dx",
+        // AX = q, DX = r.
+        "xor ax, ax",
+        "mov dx, 1",
+        "div bp",
+        // The constants, from the top: s - r (+20), r (+18), the bytes of a long (+16) and
+        // a short (+14) run, long (+12) and short (+10), the end of the stores (+8), the
+        // entries of a long (+4) and a short (+0) run as dwords (the calls through them push
+        // 32-bit return addresses, as `ret` expects).
+        "push bp",
+        "sub word ptr [esp], dx",
+        "push dx",
+        "imul dx, ax, {row_bytes}",
+        "add dx, {row_bytes}",
+        "push dx",
+        "sub dx, {row_bytes}",
+        "push dx",
+        "inc ax",
+        "push ax",
+        "dec ax",
+        "push ax",
+        "mov dx, offset mr_run_stores_end",
+        "push dx",
+        "imul ax, ax, -{store_bytes}",
+        "add ax, dx",
+        "movzx eax, ax",
+        "lea edx, [eax - {store_bytes}]",
+        "push edx",
+        "push eax",
+        // The first run: AX = its pixels, DX = the error after it.
+        "movzx eax, bx",
+        "neg eax",
+        "lea eax, [eax + ebp + 65535]",
+        "xor edx, edx",
+        "div ebp",
+        "sub bp, dx",
+        "dec bp",
+        "sub bp, word ptr [esp + 18]",
+        "mov dx, bp",
+        "cmp ax, cx",
+        "jbe 14f",
+        "mov ax, cx",
+        "14:",
+        "mov bp, ax",
+        "shr ebx, 16",
+        "mov al, byte ptr [bx + si]",
+        "inc bx",
+        "sub cx, bp",
+        "jle 8f",
+        "call 9f",
+        // The next run: its texel, then a short or a long run by the error's sign.
+        "6:",
+        "mov al, byte ptr [bx + si]",
+        "inc bx",
+        "test dx, dx",
+        "js 7f",
+        "sub dx, word ptr [esp + 18]",
+        "sub cx, word ptr [esp + 10]",
+        "jle 12f",
+        "add di, word ptr [esp + 14]",
+        "call dword ptr [esp]",
+        "jmp 6b",
+        "7:",
+        "add dx, word ptr [esp + 20]",
+        "sub cx, word ptr [esp + 12]",
+        "jle 13f",
+        "add di, word ptr [esp + 16]",
+        "call dword ptr [esp + 4]",
+        "jmp 6b",
+        // The last run is cut to the pixels left (CX + BP of them).
+        "12:",
+        "mov bp, word ptr [esp + 10]",
+        "jmp 8f",
+        "13:",
+        "mov bp, word ptr [esp + 12]",
+        "8:",
+        "add bp, cx",
+        "call 9f",
+        "add sp, 22",
+        "pop si",
+        "pop ebp",
+        "ret",
+        // A run of BP pixels: DI moves to its end, then a jump to store 160 - BP, whose
+        // `ret` returns to this routine's caller.
+        "9:",
+        "push bp",
+        "imul bp, bp, {row_bytes}",
+        "add di, bp",
+        "pop bp",
+        "imul bp, bp, -{store_bytes}",
+        "add bp, word ptr [esp + {return_bytes} + 8]",
+        "jmp bp",
+        "2:",
+        ".set mr_run_offset, 65536 - {rows} * 320",
+        ".rept {rows}",
+        "mov byte ptr gs:[di + mr_run_offset], al",
+        ".set mr_run_offset, mr_run_offset + 320",
+        ".endr",
+        "mr_run_stores_end:",
+        "ret",
+        ".if (mr_run_stores_end - 2b) - {stores_bytes}",
+        ".error \"a run's store is not {store_bytes} bytes\"",
+        ".endif",
+        store_bytes = const RUN_STORE_BYTES,
+        rows = const UNROLLED_ROWS,
+        stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
+        row_bytes = const WIDTH,
+        return_bytes = const RETURN_ADDRESS_BYTES,
+    );
 }
 
 /// Draws `count` (1..=200) pixels of a sprite column from frame offset `start` down, leaving
