@@ -416,37 +416,34 @@ extern "C" fn run_length_pixels() {
         "14:",
         "mov bp, ax",
         "shr ebx, 16",
-        "mov al, byte ptr [bx + si]",
-        "inc bx",
+        "add si, bx",
+        "lodsb",
         "sub cx, bp",
         "jle 8f",
         "call 9f",
         // The next run: its texel, then a short (15) or a long (7) run by the error's sign.
-        // Each run's code ends by loading the next texel and testing, so a short run after
-        // a short one and a long after a long one take no extra jump.
-        "mov al, byte ptr [bx + si]",
-        "inc bx",
+        // Each run's code ends by loading the next texel (`lodsb`: SI walks the texels; the
+        // direction flag is clear, as the ABI keeps it) and branching on the sign of the
+        // error it left, which no instruction between changes the flags of; so a short run
+        // after a short one and a long after a long one take no extra jump.
+        "lodsb",
         "test dx, dx",
         "js 7f",
         "15:",
-        "sub dx, word ptr [esp + 18]",
         "sub cx, word ptr [esp + 10]",
         "jle 12f",
         "add di, word ptr [esp + 14]",
+        "sub dx, word ptr [esp + 18]",
         "call dword ptr [esp]",
-        "mov al, byte ptr [bx + si]",
-        "inc bx",
-        "test dx, dx",
+        "lodsb",
         "jns 15b",
         "7:",
-        "add dx, word ptr [esp + 20]",
         "sub cx, word ptr [esp + 12]",
         "jle 13f",
         "add di, word ptr [esp + 16]",
+        "add dx, word ptr [esp + 20]",
         "call dword ptr [esp + 4]",
-        "mov al, byte ptr [bx + si]",
-        "inc bx",
-        "test dx, dx",
+        "lodsb",
         "js 7b",
         "jmp 15b",
         // The last run is cut to the pixels left (CX + BP of them).
