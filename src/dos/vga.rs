@@ -9,9 +9,10 @@
 //! 160 view rows and the whole frame only when the bar changed. (Tracking the drawn rows in
 //! every drawing call instead was measured: it cost more than the 40 rows it saved.)
 //!
-//! Wall columns are drawn by unrolled code, four instructions a pixel; a column at least four
+//! Wall columns are drawn by unrolled code, four instructions a pixel; a column more than three
 //! times taller than its texture (a wall close by) goes through run-length code instead, which
-//! reads each texel once and stores it into all the rows it covers, one instruction a pixel.
+//! reads each texel once and stores it into all the rows it covers: one instruction a pixel and
+//! eight a texel.
 //! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
@@ -313,9 +314,10 @@ const RUN_STORE_BYTES: u16 = 5;
 const RETURN_ADDRESS_BYTES: u16 = 4;
 
 /// The steps (texture rows a pixel, 16.16) of the columns drawn by [`run_length_column`]:
-/// from 4 pixels a texel (with fewer, the unrolled pixels are cheaper) to 199; a run never
+/// from 3 pixels a texel (3 * 4 unrolled instructions against 8 + 3; with 2 the unrolled
+/// pixels are cheaper; on the bench, 3 came out one tic ahead of 4) to 199; a run never
 /// has more rows than its column, so at most [`UNROLLED_ROWS`] and always inside the stores.
-const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=16384;
+const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=21845;
 
 /// Draws `count` (1..=160) pixels of a column from frame offset `start` down, for a walk
 /// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
