@@ -86,6 +86,18 @@ pub enum Face {
 }
 
 impl Face {
+    /// The face a ray enters a cell through when it crosses a vertical grid line
+    /// (`across_vertical_line`) or a horizontal one, stepping `step` (+1 or -1) along that
+    /// axis: going east it enters through the west face, and so on.
+    const fn entered(across_vertical_line: bool, step: i32) -> Self {
+        match (across_vertical_line, step > 0) {
+            (true, true) => Self::West,
+            (true, false) => Self::East,
+            (false, true) => Self::North,
+            (false, false) => Self::South,
+        }
+    }
+
     /// Whether this face lies on a vertical grid line (x = whole number): an east or west
     /// face. Those are drawn darker.
     pub const fn is_east_or_west(self) -> bool {
@@ -390,19 +402,11 @@ fn block_hit(
     let (mut t, mut face) = (i64::from(t_enter), entry);
     if x_in > t {
         t = x_in;
-        face = if x_axis.step > 0 {
-            Face::West
-        } else {
-            Face::East
-        };
+        face = Face::entered(true, x_axis.step);
     }
     if y_in > t {
         t = y_in;
-        face = if y_axis.step > 0 {
-            Face::North
-        } else {
-            Face::South
-        };
+        face = Face::entered(false, y_axis.step);
     }
     if t > t_leave {
         return None;
@@ -436,22 +440,10 @@ fn door_hit(
     t_enter: u32,
 ) -> Option<(u32, Face, Fixed)> {
     let (x_axis, y_axis) = axes;
-    let (across, along, along_start, along_direction, faces) = if door.runs_north_south {
-        (
-            x_axis,
-            y_axis,
-            origin.y,
-            direction.y,
-            (Face::West, Face::East),
-        )
+    let (across, along, along_start, along_direction) = if door.runs_north_south {
+        (x_axis, y_axis, origin.y, direction.y)
     } else {
-        (
-            y_axis,
-            x_axis,
-            origin.x,
-            direction.x,
-            (Face::North, Face::South),
-        )
+        (y_axis, x_axis, origin.x, direction.x)
     };
     if across.is_parallel() {
         return None;
@@ -464,7 +456,7 @@ fn door_hit(
     if position < door.open {
         return None;
     }
-    let face = if across.step > 0 { faces.0 } else { faces.1 };
+    let face = Face::entered(door.runs_north_south, across.step);
     Some((t, face, position - door.open))
 }
 
@@ -620,12 +612,12 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             // Copies for the rare paths, which look at the current cell: the loop's own state
             // stays in registers, never behind a reference.
             let (x_here, y_here) = (Axis { cell: x, ..x_axis }, Axis { cell: y, ..y_axis });
-            let face = match (crosses_vertical_line, x_axis.step > 0, y_axis.step > 0) {
-                (true, true, _) => Face::West,
-                (true, false, _) => Face::East,
-                (false, _, true) => Face::North,
-                (false, _, false) => Face::South,
+            let step = if crosses_vertical_line {
+                x_axis.step
+            } else {
+                y_axis.step
             };
+            let face = Face::entered(crosses_vertical_line, step);
             if cell != crate::map::EMPTY {
                 let wall_x = if crosses_vertical_line {
                     offset_in_cell(origin.y, direction.y, t, y)
