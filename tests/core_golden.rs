@@ -8,7 +8,7 @@
 //! and paste the printed hashes here. On a mismatch, the frame that came out is written
 //! next to the test's temporary files and its path printed.
 
-use std::path::{Path, PathBuf};
+mod golden_check;
 
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
@@ -42,13 +42,6 @@ const GOLDEN: &[(&str, u32)] = &[
     ("guard_r7", 0x7e08565a),
 ];
 
-fn golden_png(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("golden")
-        .join(format!("{name}.png"))
-}
-
 #[test]
 fn scenes_render_their_golden_frames() {
     let bytes = packer::default_pack_bytes().expect("the default pack builds");
@@ -58,7 +51,6 @@ fn scenes_render_their_golden_frames() {
         .expect("the pack has the bench map");
     let textures = PackTextures::new(&pack).expect("the pack has textures");
     let palette = preview::pack_palette(&pack).expect("the pack has a palette");
-    let bless = std::env::var("MAGIC_RAYS_BLESS").is_ok_and(|value| value == "1");
     let mut map = Map::empty(1, 1).unwrap();
     let mut failures = Vec::new();
     for scene in SCENES {
@@ -73,7 +65,7 @@ fn scenes_render_their_golden_frames() {
             );
         }
         // Drawn over two different backgrounds: the scene must set every pixel.
-        let mut frames = [0x5a, 0xa5].map(|background| {
+        let frames = [0x5a, 0xa5].map(|background| {
             let mut vga = Box::new(MockVga::new());
             vga.palette = palette;
             vga.fill(background);
@@ -85,39 +77,13 @@ fn scenes_render_their_golden_frames() {
             "{}: pixels left unset",
             scene.name
         );
-        let vga = frames[0].as_mut();
-        let hash = vga.hash();
-        let png = golden_png(scene.name);
-        if bless {
-            preview::write_png(vga, &png, 1).expect("the golden PNG is written");
-            println!("    (\"{}\", 0x{hash:08x}),", scene.name);
-            continue;
+        if let Err(failure) = golden_check::check(scene.name, &frames[0], GOLDEN) {
+            failures.push(failure);
         }
-        let expected = GOLDEN
-            .iter()
-            .find(|(name, _)| *name == scene.name)
-            .map(|&(_, h)| h);
-        if expected != Some(hash) {
-            let actual = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{}.png", scene.name));
-            preview::write_png(vga, &actual, 1).expect("the actual frame is written");
-            failures.push(format!(
-                "{}: hash 0x{hash:08x}, expected {expected:08x?}; the frame is in {}",
-                scene.name,
-                actual.display()
-            ));
-            continue;
-        }
-        let (width, height, kept) = preview::read_png_rgb(&png).expect("the golden PNG is kept");
-        assert_eq!((width, height), (320, 200), "{}", png.display());
-        assert!(
-            kept == preview::frame_rgb(vga, 1),
-            "{} shows another frame",
-            png.display()
-        );
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert!(
-        bless || GOLDEN.len() == SCENES.len(),
+        golden_check::blessing() || GOLDEN.len() == SCENES.len(),
         "every scene has a golden hash"
     );
 }

@@ -5,7 +5,7 @@
 //! Re-bless after a deliberate change: `MAGIC_RAYS_BLESS=1 cargo test --test core_hud --
 //! --nocapture`, look at `tests/golden/hud_*.png`, paste the printed hashes below.
 
-use std::path::{Path, PathBuf};
+mod golden_check;
 
 use magic_rays::hud::{
     self, FrameRate, GLYPH_ADVANCE, HudArt, ICON_SIDE, ICON_TRANSPARENT, Icon, KEYS_PANEL,
@@ -336,13 +336,6 @@ fn the_frame_rate_is_measured_once_a_second() {
     assert_eq!(counter.rate(), Some(18));
 }
 
-fn golden_png(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("golden")
-        .join(format!("{name}.png"))
-}
-
 #[test]
 fn hud_frames_match_their_golden_pictures() {
     let bytes = default_pack();
@@ -396,33 +389,11 @@ fn hud_frames_match_their_golden_pictures() {
         &art,
     );
 
-    let bless = std::env::var("MAGIC_RAYS_BLESS").is_ok_and(|value| value == "1");
     let mut failures = Vec::new();
     for (name, frame) in [("hud_status", &status_frame), ("hud_automap", &map_frame)] {
-        let hash = frame.hash();
-        let png = golden_png(name);
-        if bless {
-            preview::write_png(frame, &png, 1).unwrap();
-            println!("    (\"{name}\", 0x{hash:08x}),");
-            continue;
+        if let Err(failure) = golden_check::check(name, frame, GOLDEN) {
+            failures.push(failure);
         }
-        let expected = GOLDEN.iter().find(|(n, _)| *n == name).map(|&(_, h)| h);
-        if expected != Some(hash) {
-            let actual = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.png"));
-            preview::write_png(frame, &actual, 1).unwrap();
-            failures.push(format!(
-                "{name}: hash 0x{hash:08x}, expected {expected:08x?}; see {}",
-                actual.display()
-            ));
-            continue;
-        }
-        let (width, height, kept) = preview::read_png_rgb(&png).expect("the golden PNG is kept");
-        assert_eq!((width, height), (320, 200));
-        assert!(
-            kept == preview::frame_rgb(frame, 1),
-            "{} shows another frame",
-            png.display()
-        );
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
