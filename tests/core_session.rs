@@ -16,6 +16,13 @@ fn demo_bytes() -> Vec<u8> {
     std::fs::read(packer::assets_dir().join("demos/level1.dem")).expect("the level-1 demo")
 }
 
+/// A session at the title of `pack`, and its map.
+fn title(pack: &Pack<&[u8]>) -> (Map, Session) {
+    let mut map = Map::empty(1, 1).unwrap();
+    let session = Session::new(pack, &mut map).unwrap();
+    (map, session)
+}
+
 fn tics(n: u32) -> Input {
     Input {
         tics: n,
@@ -36,8 +43,7 @@ fn the_title_waits_for_a_key_then_plays_the_attract_demo() {
     let pack = Pack::open(&bytes[..]).unwrap();
     let demo_file = demo_bytes();
     let demo = Demo::open(&demo_file[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
+    let (mut map, mut session) = title(&pack);
     assert_eq!(session.phase(), Phase::Title);
     session
         .frame(&pack, &mut map, Some(&demo), &tics(TITLE_WAIT_TICS - 1))
@@ -65,8 +71,7 @@ fn the_title_waits_for_a_key_then_plays_the_attract_demo() {
 fn the_frame_that_quits_plays_no_tics() {
     let bytes = pack_bytes();
     let pack = Pack::open(&bytes[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
+    let (mut map, mut session) = title(&pack);
     session.start_game(&pack, &mut map, 1).unwrap();
     let no_demo: Option<&Demo<&[u8]>> = None;
     session.frame(&pack, &mut map, no_demo, &tics(5)).unwrap();
@@ -91,8 +96,7 @@ fn finishing_level_one_leads_through_the_screen_to_level_two_with_the_score() {
     let pack = Pack::open(&bytes[..]).unwrap();
     let demo_file = demo_bytes();
     let demo = Demo::open(&demo_file[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
+    let (mut map, mut session) = title(&pack);
     session.start_game(&pack, &mut map, 1).unwrap();
     let no_demo: Option<&Demo<&[u8]>> = None;
     // The demo's controls played by hand, as a player would press them.
