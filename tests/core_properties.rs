@@ -184,24 +184,31 @@ proptest! {
     }
 }
 
-/// The wall span computed the straightforward way, with 64-bit division and products, as
-/// the module documentation of `render::walls` states it: the reference that the renderer's
-/// 32-bit arithmetic must reproduce exactly.
+/// The wall span computed the straightforward way, with 64-bit arithmetic, as the module
+/// documentation of `render::walls` states it: the height `PROJECTION / d` rounded to an
+/// even number of rows `2 * half` centred on the horizon and clipped to the view, each row
+/// sampling the texture at its centre with a step of `32 / half` texels (rounded down).
+/// The reference that the renderer's 32-bit arithmetic must reproduce exactly.
 fn wall_span_in_64_bits(raw: i32) -> magic_rays::render::walls::WallSpan {
     use magic_rays::render::HORIZON;
     use magic_rays::render::walls::{MIN_DISTANCE, PROJECTION, WallSpan};
     let distance = i64::from(raw.max(MIN_DISTANCE.0));
     let height = (i64::from(PROJECTION.0) << 16) / distance;
-    let half = height / 2;
-    let horizon = i64::from(HORIZON) << 16;
-    let to_row = |edge: i64| ((edge + (1 << 15) - 1) >> 16).clamp(0, i64::from(VIEW_HEIGHT));
-    let (y_start, y_end) = (to_row(horizon - half), to_row(horizon + half));
-    let v_step = (distance * (((64 * 66 * 12) << 32) / (160 * 1000))) >> 32;
-    let from_horizon_x2 = 2 * y_start + 1 - 2 * i64::from(HORIZON);
-    let rows_after_first = (y_end - y_start - 1).max(0);
-    let v_start = ((32 << 16) + from_horizon_x2 * v_step / 2)
-        .min((64 << 16) - 1 - rows_after_first * v_step)
-        .max(0);
+    let half = (height + (1 << 16)) >> 17;
+    let horizon = i64::from(HORIZON);
+    if half == 0 {
+        return WallSpan {
+            y_start: HORIZON,
+            y_end: HORIZON,
+            v_start: 32 << 16,
+            v_step: 0,
+        };
+    }
+    let y_start = (horizon - half).max(0);
+    let y_end = (horizon + half).min(i64::from(VIEW_HEIGHT));
+    let v_step = (32 << 16) / half;
+    // Rust's division rounds towards zero, as the renderer's does.
+    let v_start = (32 << 16) + (2 * y_start + 1 - 2 * horizon) * v_step / 2;
     WallSpan {
         y_start: y_start as u16,
         y_end: y_end as u16,

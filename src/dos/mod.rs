@@ -20,6 +20,7 @@ pub mod keyboard;
 pub mod panic;
 pub mod play;
 pub mod port;
+pub mod scalers;
 pub mod selftest;
 pub mod shot;
 pub mod sound;

@@ -26,6 +26,7 @@ use magic_rays::screen::{
 use super::far::FarBlock;
 use super::int21::{self, DosError};
 use super::port::Port;
+use super::scalers::Scalers;
 
 /// The segment of mode 13h's frame buffer.
 pub const VGA_SEGMENT: u16 = 0xA000;
@@ -80,15 +81,18 @@ fn point_gs_at(segment: u16) {
 /// the per-column methods need not load it again.
 pub struct BackBuffer {
     block: FarBlock,
+    scalers: Scalers,
 }
 
 impl BackBuffer {
-    /// A back buffer in a DOS memory block of its own, cleared to colour 0.
+    /// A back buffer in a DOS memory block of its own, cleared to colour 0, with the
+    /// compiled scalers its wall columns are drawn by (in a block of their own).
     pub fn allocate() -> Result<Self, DosError> {
         let segment = int21::allocate(paragraphs(FRAME_BYTES as u32) as u16)?;
         // SAFETY: DOS just gave this program a block of 4000 paragraphs at `segment`.
         let block = unsafe { FarBlock::new(segment, FRAME_BYTES as u32) };
-        let mut buffer = Self { block };
+        let scalers = Scalers::generate()?;
+        let mut buffer = Self { block, scalers };
         buffer.fill_rows(0, HEIGHT as u16, 0);
         Ok(buffer)
     }
@@ -186,6 +190,10 @@ impl Screen for BackBuffer {
     ) {
         let count = y_end.saturating_sub(y_start);
         if count == 0 {
+            return;
+        }
+        if let Some(scaler) = self.scalers.for_walk(count, v, v_step) {
+            scaled_column(scaler, Self::offset(x, y_start), texels);
             return;
         }
         let walk_stays_inside = count <= UNROLLED_ROWS
@@ -305,6 +313,37 @@ extern "C" fn unrolled_pixels() {
         pixel_bytes = const UNROLLED_PIXEL_BYTES,
         rows = const UNROLLED_ROWS,
     );
+}
+
+/// Draws a whole wall's column from frame offset `start` down by the compiled scaler at
+/// `scaler`:0 (see [`super::scalers`]), reading `texels`.
+#[inline(always)]
+fn scaled_column(scaler: u16, start: u16, texels: &TexelColumn) {
+    // SAFETY: `scaler` is the segment of a routine `Scalers::generate` wrote, which reads
+    // DS:SI + 0..64 (the near `texels`), writes the rows of its height from GS:DI down (GS
+    // holds the back buffer, see [`BackBuffer`]; those rows are the caller's `y_start..y_end`,
+    // inside the frame by the `Screen` contract), changes only AL and returns with `retf`.
+    // The far pointer (offset 0, then the segment) is pushed and read at SS:BX = DS:BX, and
+    // popped after the call; SI is saved and restored around its use.
+    unsafe {
+        asm!(
+            "push si",
+            "mov si, ax",
+            "push dx",
+            "push cx",
+            "mov bx, sp",
+            // `call far [bx]` (FF /3, ModRM 00 011 111), spelled out: the assembler's 16-bit
+            // far-call syntax is not the one LLVM's code16 output uses.
+            ".byte 0xFF, 0x1F",
+            "add sp, 4",
+            "pop si",
+            inout("ax") texels.as_ptr() as usize as u16 => _,
+            in("cx") 0u16,
+            in("dx") scaler,
+            in("di") start,
+            out("bx") _,
+        );
+    }
 }
 
 /// Bytes of one store in [`run_length_column`]: `mov gs:[di+d16], al`. The assembler checks.

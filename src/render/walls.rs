@@ -22,8 +22,16 @@
 //! Very close walls would need huge heights: the distance is clamped to [`MIN_DISTANCE`]
 //! (1/256 tile, far inside the player's collision radius), so the height in 16.16 stays
 //! under 2^32; it is computed exactly with two 32-bit divisions (a 64-bit one is a library
-//! call on a 386), then the span is clipped to the view. A pixel row belongs to the wall
-//! when its centre lies between the wall's top and bottom edges.
+//! call on a 386).
+//!
+//! # Whole heights
+//! The height is then rounded to an even number of pixels, `2 * half`, and the wall covers
+//! the rows `HORIZON - half .. HORIZON + half`, clipped to the view. Everything about a
+//! column's texture walk follows from `half` alone, as in Wolf3D, whose walls were drawn by one
+//! "compiled scaler" per height: a wall that fits the view is `2 * half` rows of texels in a
+//! fixed order, so a platform can prepare that order once per height instead of stepping
+//! through the texture pixel by pixel (the DOS build does: see `src/dos/scalers.rs`).
+//! The rounding moves an edge by at most one row.
 //!
 //! # Doors and push-walls
 //! The rays are cast among the frame's [`Obstacles`]: a door's slab, its jambs and a sliding
@@ -38,13 +46,15 @@
 //! mapped here), and not at all when the column before showed the same texture column with
 //! the same shade (the buffer still holds it).
 //!
-//! Down the screen the texture row `v` grows by `v_step = 64 / height` texels a pixel, in
-//! 16.16. `v_step` is `d * 64 / PROJECTION`, a multiplication, not a division. `v` is
-//! anchored at the horizon, where it is exactly 32 (the middle of the texture), and measured
-//! from there to the first drawn row: so a wall taller than the view is centred and its
-//! texture stays put as the view clips it, whatever the rounding of its height.
+//! Down the screen the texture row `v` grows by `v_step = 64 / (2 * half)` texels a pixel,
+//! in 16.16 ([`texture_step`]). `v` is anchored at the horizon, where it is exactly 32 (the
+//! middle of the texture), and each row samples at its centre: row `y` reads
+//! `32 + (y + 1/2 - HORIZON) * v_step`. So a wall taller than the view is centred and its
+//! texture stays put as the view clips it. No walk leaves the texture: `v_step * half` is at
+//! most 32 texels, so a whole wall's first row reads at least `v_step / 2` (rounded down)
+//! and its last row below 64.
 
-use super::{DepthBuffer, HORIZON, VIEW_HEIGHT};
+use super::{DepthBuffer, HORIZON};
 use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
@@ -57,13 +67,6 @@ pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
 
 /// The nearest distance a wall is drawn at: 1/256 tile. Nearer walls are drawn as if there.
 pub const MIN_DISTANCE: Fixed = Fixed(1 << (FRACTION_BITS - 8));
-
-/// Texels per pixel per tile of distance (`64 / PROJECTION`), with 32 fraction bits: under
-/// 2^32, so a distance times it is one 32 x 32 -> 64 bit multiplication.
-const V_STEP_PER_DISTANCE: u32 = (((TEXTURE_SIDE as u64 * 66 * 12) << 32) / (160 * 1000)) as u32;
-
-/// The largest texture row position that still reads the last texel row, in 16.16.
-const LAST_V: i32 = ((TEXTURE_SIDE as i32) << FRACTION_BITS) - 1;
 
 /// `PROJECTION` with 24 fraction bits: the numerator of the height's first division, which
 /// still fits a `u32` (202.02 x 2^24 < 2^32).
@@ -101,35 +104,55 @@ pub struct WallSpan {
     pub v_step: u32,
 }
 
+/// The texture rows a pixel (16.16) of a wall `2 * half` pixels tall (`half >= 1`): 64 over
+/// `2 * half`, rounded down, so the walk never reaches row 64.
+pub const fn texture_step(half: u32) -> u32 {
+    (TEXTURE_ROWS_HALF_16_16) / half
+}
+
+/// Half the texture's rows, 16.16: the texture row at the horizon.
+const TEXTURE_ROWS_HALF_16_16: u32 = (TEXTURE_SIDE as u32 / 2) << FRACTION_BITS;
+
+/// The texture row (16.16) that view row `y` of a wall walked by `v_step` reads: the row's
+/// centre, measured from the horizon, where the texture's middle is.
+pub const fn texture_row_at(y: u16, v_step: u32) -> u32 {
+    let from_horizon_x2 = 2 * y as i32 + 1 - 2 * HORIZON as i32;
+    (TEXTURE_ROWS_HALF_16_16 as i32 + from_horizon_x2 * v_step as i32 / 2) as u32
+}
+
+/// Half the height, in whole pixels, of a wall at raw distance `distance` (`256..2^31`):
+/// the 16.16 height over two, rounded to nearest.
+const fn wall_half_height(distance: u32) -> u32 {
+    (wall_height(distance) + (1 << FRACTION_BITS)) >> (FRACTION_BITS + 1)
+}
+
 /// The screen span and texture walk of a wall at perpendicular distance `distance`,
 /// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
 ///
-/// All in 32 bits (one multiplication is 32 x 32 -> 64): the half height is under 2^31
-/// (1.7 x 10^9 at the nearest distance), so the edges fit an `i32`; the texture walk's
-/// products stay under 2^25 for any wall taller than a pixel, and for shorter ones the
-/// first row is the horizon's, one half row from it.
+/// All in 32 bits: `half` is at most 25,859 (at the nearest distance), its step at least
+/// 81, and the product of a step with a row's distance from the horizon (at most 161 half
+/// rows) stays under 2^29.
 #[optimize(speed)]
 #[inline(always)]
 pub fn wall_span(distance: Fixed) -> WallSpan {
     let distance = distance.max(MIN_DISTANCE).0 as u32;
-    let half = (wall_height(distance) / 2) as i32;
-    let horizon = i32::from(HORIZON) << FRACTION_BITS;
-    let to_row = |edge: i32| (edge + (1 << (FRACTION_BITS - 1)) - 1) >> FRACTION_BITS;
-    let view = 0..=i32::from(VIEW_HEIGHT);
-    let y_start = to_row(horizon - half).clamp(*view.start(), *view.end());
-    let y_end = to_row(horizon + half).clamp(*view.start(), *view.end());
-    let v_step = ((u64::from(distance) * u64::from(V_STEP_PER_DISTANCE)) >> 32) as i32;
-    let middle = (TEXTURE_SIDE as i32 / 2) << FRACTION_BITS;
-    let from_horizon_x2 = 2 * y_start + 1 - 2 * i32::from(HORIZON);
-    let rows_after_first = (y_end - y_start - 1).max(0);
-    let v_start = (middle + from_horizon_x2 * v_step / 2)
-        .min(LAST_V - rows_after_first * v_step)
-        .max(0);
+    let half = wall_half_height(distance);
+    if half == 0 {
+        return WallSpan {
+            y_start: HORIZON,
+            y_end: HORIZON,
+            v_start: TEXTURE_ROWS_HALF_16_16,
+            v_step: 0,
+        };
+    }
+    let reach = half.min(u32::from(HORIZON)) as u16;
+    let (y_start, y_end) = (HORIZON - reach, HORIZON + reach);
+    let v_step = texture_step(half);
     WallSpan {
-        y_start: y_start as u16,
-        y_end: y_end as u16,
-        v_start: v_start as u32,
-        v_step: v_step as u32,
+        y_start,
+        y_end,
+        v_start: texture_row_at(y_start, v_step),
+        v_step,
     }
 }
 
