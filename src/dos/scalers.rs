@@ -113,23 +113,25 @@ impl Scalers {
 fn assemble(half: u16, code: &mut [u8; LARGEST_SCALER]) -> usize {
     let v_step = texture_step(u32::from(half));
     let mut v = texture_row_at(HORIZON - half, v_step);
-    let mut length = 0;
+    // `code` holds the largest scaler, so no write falls off its end.
+    let mut free = code.iter_mut();
     let mut emit = |bytes: &[u8]| {
-        code[length..length + bytes.len()].copy_from_slice(bytes);
-        length += bytes.len();
+        // The bytes lead the zip, so it stops without taking a slot past the last byte.
+        for (&byte, slot) in bytes.iter().zip(&mut free) {
+            *slot = byte;
+        }
     };
     let mut loaded = None;
     for row in 0..2 * half {
         let texel = ((v >> 16) as usize % TEXTURE_SIDE) as u8;
         if loaded != Some(texel) {
-            emit(&LOAD_TEXEL);
-            emit(&[texel]);
+            emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
             loaded = Some(texel);
         }
-        emit(&STORE_PIXEL);
-        emit(&(row * WIDTH as u16).to_le_bytes());
+        let [low, high] = (row * WIDTH as u16).to_le_bytes();
+        emit(&[STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high]);
         v = v.wrapping_add(v_step);
     }
     emit(&[FAR_RETURN]);
-    length
+    LARGEST_SCALER - free.len()
 }
