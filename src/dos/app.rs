@@ -1,7 +1,5 @@
 //! The program's flow: read the command line, check the machine, then do what was asked.
 
-use core::fmt::Write;
-
 use magic_rays::cli::{self, Command};
 use magic_rays::pack::{Pack, PackError};
 
@@ -30,7 +28,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         Ok(options) => options,
         Err(error) => {
             report_cli_error(&error);
-            let _ = Console.write_str(cli::USAGE);
+            Console::print(cli::USAGE.as_bytes());
             exit(ExitCode::Usage)
         }
     };
@@ -45,7 +43,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     }
     match options.command {
         Command::Help => {
-            let _ = Console.write_str(cli::USAGE);
+            Console::print(cli::USAGE.as_bytes());
             exit(ExitCode::Ok)
         }
         Command::Panic => panic!("forced by the /panic switch"),

@@ -3,9 +3,8 @@
 //! The fixed workload of `shared/bench/` (its map and its 256 cameras, packed into the game)
 //! is drawn as in play: the full 320x160 view by the core, the status bar rows below it
 //! (filled once, as the game leaves them alone between frames), and every frame presented on
-//! screen as in play (the 160 view rows are copied to VGA memory, the bar only once), but
-//! without waiting for the vertical retrace, so the figure is the work a frame costs rather
-//! than the monitor's 70 Hz.
+//! screen as in play (a page flip), but without waiting for the vertical retrace, so the
+//! figure is the work a frame costs rather than the monitor's 70 Hz.
 //!
 //! # Timing
 //! Time is the timer's tic count: the PIT at 70 Hz (see [`super::timer`]). The loop starts
@@ -16,18 +15,17 @@
 //!
 //! `BENCH.TXT`, one `key=value` a line: `frames=`, `tic_hz=`, `tics_total=`,
 //! `tics_run1=`..`tics_run4=`, `fps_total=`, `fps_run1=`..`fps_run4=` (frames per second
-//! with two decimals), then `last_frame_hash=` (FNV-1a of VGA memory after the last frame,
+//! with two decimals), then `last_frame_hash=` (FNV-1a of the picture on screen after the last frame,
 //! for the tests to compare with the host's rendering) and `result=done`.
 
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::TICS_PER_SECOND;
-use magic_rays::hash::Fnv1a;
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Pack, PackError, PackTextures};
+use magic_rays::pack::{Pack, PackError, PackTextures};
 use magic_rays::render::{self, VIEW_HEIGHT};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
-use magic_rays::screen::{FRAME_BYTES, HEIGHT, Screen};
+use magic_rays::screen::{HEIGHT, Screen};
 use magic_rays::world::{Art, World};
 
 use super::app::{fail, pack_failure};
@@ -35,7 +33,7 @@ use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::text::TextBuffer;
 use super::vga::{self, BackBuffer};
-use super::{int21, timer};
+use super::{int21, selftest, timer};
 
 /// Frames in one run of the path (a turn, a corridor, a wall, the pillars).
 pub const FRAMES_PER_RUN: usize = 64;
@@ -58,20 +56,6 @@ fn load_cameras(pack: &Pack<FarBlock>) -> Result<[Camera; FRAMES], PackError> {
         *camera = Camera::new(Fixed(x), Fixed(y), angle);
     }
     Ok(cameras)
-}
-
-/// The FNV-1a hash of what is on screen, read back from VGA memory in chunks.
-fn screen_hash() -> u32 {
-    let memory = vga::vga_memory();
-    let mut hasher = Fnv1a::new();
-    let mut chunk = [0u8; 512];
-    let mut offset = 0;
-    while offset < FRAME_BYTES as u32 {
-        memory.read(offset, &mut chunk);
-        hasher.update(&chunk);
-        offset += chunk.len() as u32;
-    }
-    hasher.finish()
 }
 
 /// Waits for the tic count to change and returns the new count: the start of a fresh tic.
@@ -119,23 +103,22 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
     // The bench has walls only: an empty world, drawn by the game's own frame code.
     let world = World::new(Art::NONE);
 
-    exit::enter_mode_13h();
+    frame.enter_mode();
     vga::set_palette(&palette);
     frame.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
-    frame.copy_to_vga();
     timer::hook();
     let mut run_tics = [0u32; RUNS];
     let mut run_start = next_tic_edge();
     for (run, tics) in run_tics.iter_mut().enumerate() {
         for camera in &cameras[run * FRAMES_PER_RUN..(run + 1) * FRAMES_PER_RUN] {
             render::draw_world(&mut frame, &map, &world, camera, &textures);
-            frame.copy_rows_to_vga(0, VIEW_HEIGHT);
+            frame.flip();
         }
         let now = timer::tics();
         *tics = now.wrapping_sub(run_start);
         run_start = now;
     }
-    let last_frame_hash = screen_hash();
+    let last_frame_hash = selftest::vga_hash(&frame);
     exit::restore();
 
     let total: u32 = run_tics.iter().sum();

@@ -3,8 +3,8 @@
 //! One frame, as data: the keyboard ring is decoded into the table of keys held, the table
 //! becomes the core's session [`Input`] (controls, a key pressed, the tics since the last
 //! frame from the 70 Hz timer), the session plays those tics and draws the frame into the back
-//! buffer, the status bar is redrawn when it changed, and the buffer is shown in the next
-//! vertical retrace. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab
+//! buffer (the VGA page not on screen), the status bar is redrawn when it changed, and the
+//! page is flipped onto the screen at the next vertical retrace. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab
 //! shows the automap.
 //!
 //! Switches change the loop: `/record FILE` keeps the controls of every tic in far memory
@@ -22,8 +22,6 @@ use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackTextures, TAG_DEMO};
-use magic_rays::render::VIEW_HEIGHT;
-use magic_rays::screen::HEIGHT;
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Phase, Session};
 
@@ -306,7 +304,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     let mut message = ([0u8; 20], 0usize, 0u32);
     let play_report = playing_back.then(|| ReportFile::create(b"PLAY.TXT\0"));
     let mut frames = 0u32;
-    exit::enter_mode_13h();
+    frame.enter_mode();
     vga::set_palette(&palette);
     keyboard::hook();
     timer::hook();
@@ -355,27 +353,24 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
             fps: show_frame_rate.then(|| frame_rate.rate()).flatten(),
             ..session.status()
         };
-        // The bar reaches the screen only in frames that redraw it; the others show the view.
-        let mut shown_rows = VIEW_HEIGHT;
+        // The bar is drawn only when it changed (into both pages: see `vga`).
         if shown_status != Some(status) {
             hud::draw_status_bar(&mut frame, &status, &art);
             shown_status = Some(status);
-            shown_rows = HEIGHT as u16;
         } else if rate_changed && show_frame_rate {
             hud::draw_fps(&mut frame, status.fps, &art);
-            shown_rows = HEIGHT as u16;
         }
         if message.2 > 0 {
             hud::draw_message(&mut frame, &art, &message.0[..message.1]);
             message.2 = message.2.saturating_sub(elapsed);
         }
         if playing_back {
-            frame.copy_rows_to_vga(0, shown_rows);
+            frame.flip();
         } else {
-            frame.present_rows(0, shown_rows);
+            frame.present();
         }
         if edges.screenshot || options.command == Command::Shot {
-            match shot::write_screenshot(&vga::vga_memory(), &palette) {
+            match shot::write_screenshot(&frame.shown_frame(), &palette) {
                 Ok(number) => {
                     message.0[..6].copy_from_slice(b"SAVED ");
                     message.0[6..18].copy_from_slice(&shot_name(number));
@@ -393,7 +388,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
                 let mut digits = [0u8; 10];
                 line.push_bytes(b"frame ");
                 line.push_bytes(hud::decimal(frames, 1, &mut digits));
-                line.hex(b" hash", selftest::vga_hash(), 8);
+                line.hex(b" hash", selftest::vga_hash(&frame), 8);
                 report.write(&line);
             }
             frames += 1;
@@ -407,9 +402,9 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     if let Some(report) = play_report.as_ref().filter(|_| went_on) {
         session.draw(&mut frame, &map, &textures, &art);
         hud::draw_status_bar(&mut frame, &session.status(), &art);
-        frame.copy_to_vga();
+        frame.flip();
         let mut line = TextBuffer::<256>::new();
-        line.hex(b"next_level_hash", selftest::vga_hash(), 8);
+        line.hex(b"next_level_hash", selftest::vga_hash(&frame), 8);
         report.write(&line);
     }
     let speaker_at_end = sound::is_sounding();

@@ -1,4 +1,5 @@
-//! Typed x86 port I/O: `Port<u8>` for the VGA, PIC, PIT and keyboard controller.
+//! Typed x86 port I/O: `Port<u8>` for the VGA, PIC, PIT and keyboard controller, and
+//! `Port<u16>` for the VGA's index/data pairs, which take the index and the value in one write.
 
 use core::arch::asm;
 use core::marker::PhantomData;
@@ -33,6 +34,25 @@ impl PortValue for u8 {
         // SAFETY: `out dx, al` only writes the port; the caller knows the device.
         unsafe {
             asm!("out dx, al", in("dx") port, in("al") value, options(nomem, nostack, preserves_flags))
+        };
+    }
+}
+
+impl PortValue for u16 {
+    unsafe fn read_from(port: u16) -> Self {
+        let value: u16;
+        // SAFETY: `in ax, dx` only reads the port pair; the caller accepts its side effects.
+        unsafe {
+            asm!("in ax, dx", out("ax") value, in("dx") port, options(nomem, nostack, preserves_flags))
+        };
+        value
+    }
+
+    unsafe fn write_to(port: u16, value: Self) {
+        // SAFETY: `out dx, ax` writes the low byte to `port` and the high byte to `port + 1`;
+        // the caller knows the device.
+        unsafe {
+            asm!("out dx, ax", in("dx") port, in("ax") value, options(nomem, nostack, preserves_flags))
         };
     }
 }

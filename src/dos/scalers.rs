@@ -5,22 +5,23 @@
 //! is known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
 //! that fits the view) this module writes a routine that draws such a column straight from
 //! that knowledge, as Wolf3D did: for each row, `mov al, [si + texel]` when the texel
-//! changes and `mov gs:[di + row * 320], al`, then `retf`. A pixel costs one instruction and
+//! changes and `mov gs:[di + row * 80], al` (a row of a plane), then `retf`. A pixel costs one instruction and
 //! a texel one more, against four a pixel for the stepping loop in [`super::vga`].
 //!
 //! The routines live in a DOS memory block of their own (the code segment has no room for
 //! them), each at the start of a paragraph, so each is entered by a far call to its own
 //! segment at offset 0. A routine reads the column's 64 texels at DS:SI, writes through GS
-//! (the back buffer) from DS:DI's frame offset down, changes AL alone and keeps the stack as
+//! (VGA memory) from the page offset in DI down, changes AL alone and keeps the stack as
 //! it found it.
 
 use magic_rays::hardware::paragraphs;
 use magic_rays::render::HORIZON;
 use magic_rays::render::walls::{texture_row_at, texture_step};
-use magic_rays::screen::{TEXTURE_SIDE, WIDTH};
+use magic_rays::screen::TEXTURE_SIDE;
 
 use super::far::FarBlock;
 use super::int21::{self, DosError};
+use super::vga::ROW_BYTES;
 
 /// The tallest scaler's half height: a wall of `2 * MAX_HALF` rows fills the view.
 pub const MAX_HALF: u16 = HORIZON;
@@ -128,7 +129,7 @@ fn assemble(half: u16, code: &mut [u8; LARGEST_SCALER]) -> usize {
             emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
             loaded = Some(texel);
         }
-        let [low, high] = (row * WIDTH as u16).to_le_bytes();
+        let [low, high] = (row * ROW_BYTES).to_le_bytes();
         emit(&[STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high]);
         v = v.wrapping_add(v_step);
     }

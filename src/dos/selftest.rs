@@ -38,9 +38,9 @@ fn far_hash(block: &FarBlock, len: u32) -> u32 {
     hasher.finish()
 }
 
-/// The hash of what is on screen: the 64000 bytes of VGA memory.
-pub fn vga_hash() -> u32 {
-    far_hash(&vga::vga_memory(), FRAME_BYTES as u32)
+/// The hash of what is on screen: the 64000 pixels of `frame`'s shown page, row by row.
+pub fn vga_hash(frame: &BackBuffer) -> u32 {
+    far_hash(&frame.shown_frame(), FRAME_BYTES as u32)
 }
 
 /// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed).
@@ -137,12 +137,12 @@ fn render_scenes<const N: usize>(
     pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
     let mut map = bench.clone();
     let mut frame = BackBuffer::allocate().map_err(|_| "no memory for the back buffer")?;
-    exit::enter_mode_13h();
+    frame.enter_mode();
     vga::set_palette(&palette);
     for scene in SCENES {
         scenes::render_scene(scene, &bench, &mut map, &mut frame, &textures);
-        frame.copy_to_vga();
-        let hash = vga_hash();
+        frame.flip();
+        let hash = vga_hash(&frame);
         report.push_bytes(b"scene ");
         report.push_bytes(scene.name.as_bytes());
         report.hex(b" hash", hash, 8);

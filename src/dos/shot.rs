@@ -1,11 +1,11 @@
-//! Screenshots (F12, `/shot`): the frame in far memory written to the next free
+//! Screenshots (F12, `/shot`): a linear frame in far memory written to the next free
 //! `SHOTnnnn.BMP` in the current directory.
 //!
 //! The file format is the core's ([`magic_rays::screenshot`]); this module finds a free name
 //! by trying to open each in turn (AH=3Dh: "file not found" means free), then streams the
 //! header and the rows, bottom row first, from far memory through a 320-byte near buffer.
-//! Pass the frame that is on screen (`vga::vga_memory()` after a present) so the file holds
-//! exactly what the player saw.
+//! Pass the frame that is on screen (`BackBuffer::shown_frame` after a present) so the file
+//! holds exactly what the player saw.
 
 use core::sync::atomic::{AtomicU16, Ordering};
 

@@ -5,8 +5,6 @@
 //! `key=value` helpers, which format numbers themselves: a `core::fmt` call costs far more
 //! code at each call site, and the code segment is the scarcest memory there is.
 
-use core::fmt;
-
 use super::int21;
 
 /// Up to `N` bytes of text.
@@ -79,28 +77,21 @@ pub fn hex_digits(value: u32, digits: usize, out: &mut [u8; 8]) -> &[u8] {
     &out[..digits]
 }
 
-impl<const N: usize> fmt::Write for TextBuffer<N> {
-    fn write_str(&mut self, text: &str) -> fmt::Result {
-        self.push_bytes(text.as_bytes());
-        Ok(())
-    }
-}
-
 /// Standard output through DOS: text printed as it is written, `\n` sent as CR LF.
 pub struct Console;
 
-impl fmt::Write for Console {
-    fn write_str(&mut self, text: &str) -> fmt::Result {
-        for line in text.as_bytes().split_inclusive(|&b| b == b'\n') {
+impl Console {
+    /// Prints `text` (a write error is ignored: there is nowhere to report it).
+    pub fn print(text: &[u8]) {
+        for line in text.split_inclusive(|&b| b == b'\n') {
             let (body, newline) = match line.split_last() {
                 Some((b'\n', body)) => (body, true),
                 _ => (line, false),
             };
-            int21::write(1, body).map_err(|_| fmt::Error)?;
+            let _ = int21::write(1, body);
             if newline {
-                int21::write(1, b"\r\n").map_err(|_| fmt::Error)?;
+                let _ = int21::write(1, b"\r\n");
             }
         }
-        Ok(())
     }
 }

@@ -1,18 +1,29 @@
-//! The VGA in mode 13h: the DAC palette, the vertical retrace, and the frame.
+//! The VGA in unchained 256-colour mode ("mode Y"): the DAC palette, two pages, page flips.
 //!
-//! Frames are drawn into a back buffer in conventional memory (a DOS block of 64000 bytes,
-//! written through GS) and copied to VGA memory at segment 0xA000 while the beam is in its
-//! vertical retrace, so a frame never shows half drawn.
+//! Mode 13h as the BIOS sets it shows one 64000-byte page through "chain 4", which spreads
+//! consecutive bytes over the four memory planes. With chain 4 switched off (three register
+//! writes) the same 320x200 picture reads pixel `x` of row `y` from plane `x % 4` at byte
+//! `y * 80 + x / 4`, and the 256 KiB of VGA memory hold several pages. Frames are drawn into
+//! the page not on screen, the back buffer, and shown by pointing the CRTC's start address at
+//! it (a page flip): no 64000-byte copy, and never a half-drawn frame on screen, since the
+//! CRTC takes the new start only at the vertical retrace and the program waits for that
+//! before drawing into the page it left. (Copying a whole frame in the retrace, as mode 13h
+//! would need, outlasts the blank on a real VGA.)
 //!
-//! A frame can also be shown in part ([`BackBuffer::present_rows`]): the 3D view changes every
-//! frame, the status bar below it only when the game redraws it, so the play loop copies the
-//! 160 view rows and the whole frame only when the bar changed. (Tracking the drawn rows in
-//! every drawing call instead was measured: it cost more than the 40 rows it saved.)
+//! The sequencer's map mask picks the planes a write goes to: a column is one plane, so a wall
+//! or sprite column costs one `out` and then the same stores as in mode 13h, 80 bytes apart;
+//! with all four planes enabled a byte store fills four pixels, so clearing the view is a
+//! quarter of the stores.
 //!
-//! Wall columns are drawn by unrolled code, four instructions a pixel; a column more than three
-//! times taller than its texture (a wall close by) goes through run-length code instead, which
-//! reads each texel once and stores it into all the rows it covers: one instruction a pixel and
-//! eight a texel.
+//! The rows below the 3D view (the status bar) are the same in both pages: every write there
+//! goes to both, so the play loop redraws the bar only when it changed, whichever page is
+//! shown. The picture on screen is read back, for hashes and screenshots, by
+//! [`BackBuffer::shown_frame`], which copies it plane by plane into a linear 64000-byte frame.
+//!
+//! Wall columns of whole walls are drawn by the compiled scalers of [`super::scalers`]; the
+//! others by unrolled code, four instructions a pixel, or, for a column more than three times
+//! taller than its texture (a wall close by), by run-length code, which reads each texel once
+//! and stores it into all the rows it covers: one instruction a pixel and eight a texel.
 //! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
@@ -23,12 +34,13 @@ use magic_rays::screen::{
     FRAME_BYTES, HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH,
 };
 
+use super::exit;
 use super::far::FarBlock;
 use super::int21::{self, DosError};
 use super::port::Port;
 use super::scalers::Scalers;
 
-/// The segment of mode 13h's frame buffer.
+/// The segment of VGA memory in the 256-colour modes.
 pub const VGA_SEGMENT: u16 = 0xA000;
 /// DAC write index port: the first colour the next writes to [`DAC_DATA`] set.
 const DAC_WRITE_INDEX: Port<u8> = Port::new(0x3C8);
@@ -37,12 +49,36 @@ const DAC_DATA: Port<u8> = Port::new(0x3C9);
 /// Input status register 1 (colour): bit 3 is set during vertical retrace.
 const INPUT_STATUS_1: Port<u8> = Port::new(0x3DA);
 const VERTICAL_RETRACE: u8 = 0x08;
+/// The sequencer's index port; a 16-bit write sets the register in the low byte to the value
+/// in the high byte.
+const SEQUENCER: Port<u16> = Port::new(0x3C4);
+/// Sequencer register 2: the map mask, one bit a plane written.
+const MAP_MASK: u16 = 0x02;
+/// Sequencer register 4, memory mode: 0x06 is chain 4 off, odd/even off, all 256 KiB.
+const MEMORY_MODE_UNCHAINED: u16 = 0x0604;
+/// The graphics controller's index port (16-bit writes as for [`SEQUENCER`]).
+const GRAPHICS_CONTROLLER: Port<u16> = Port::new(0x3CE);
+/// Graphics controller register 4: the plane that reads come from.
+const READ_MAP_SELECT: u16 = 0x04;
+/// The CRTC's index port (colour), 16-bit writes as for [`SEQUENCER`].
+const CRTC: Port<u16> = Port::new(0x3D4);
+/// CRTC register 0x14, underline location: 0 turns doubleword addressing off.
+const UNDERLINE_OFF: u16 = 0x0014;
+/// CRTC register 0x17, mode control: 0xE3 turns byte addressing on.
+const MODE_CONTROL_BYTES: u16 = 0xE317;
+/// CRTC registers 0x0C and 0x0D: the start address's high and low bytes.
+const START_ADDRESS_HIGH: u16 = 0x0C;
+const START_ADDRESS_LOW: u16 = 0x0D;
+/// All four planes, for a map mask.
+const ALL_PLANES: u8 = 0x0F;
 
-/// VGA memory of mode 13h as a far block, for reading back what is on screen.
-pub fn vga_memory() -> FarBlock {
-    // SAFETY: in mode 13h the 64000 bytes at A000:0000 are the frame buffer.
-    unsafe { FarBlock::new(VGA_SEGMENT, FRAME_BYTES as u32) }
-}
+/// Bytes of one row in a plane: four pixels a byte, one in each plane.
+pub const ROW_BYTES: u16 = WIDTH as u16 / 4;
+/// Where the two pages start in a plane (16000 bytes used of 16 KiB each): one is at 0, the
+/// other at this, so switching between them is an exclusive or with it.
+const SECOND_PAGE: u16 = 0x4000;
+/// Bytes of a page in one plane.
+const PAGE_BYTES: u16 = ROW_BYTES * HEIGHT as u16;
 
 /// Loads 256 colours (8-bit RGB triples) into the DAC.
 pub fn set_palette(rgb: &[u8; 768]) {
@@ -56,7 +92,7 @@ pub fn set_palette(rgb: &[u8; 768]) {
 }
 
 /// Waits for the start of the next vertical retrace.
-pub fn wait_for_retrace() {
+fn wait_for_retrace() {
     // SAFETY: reading input status 1 only reports the retrace (and resets the attribute
     // controller's flip-flop, which this program never relies on).
     unsafe {
@@ -65,117 +101,198 @@ pub fn wait_for_retrace() {
     }
 }
 
-/// Points GS at `segment` for the frame's writes: called by [`BackBuffer::fill_rows`] only
-/// (so at the allocation and on every frame's clear), never per column.
-fn point_gs_at(segment: u16) {
-    // SAFETY: compiled code never uses GS, so loading it changes nothing else.
-    unsafe { asm!("mov gs, {0:x}", in(reg) segment, options(nomem, nostack, preserves_flags)) };
+/// Enables the planes in `mask` for the writes that follow.
+fn select_planes(mask: u8) {
+    // SAFETY: the map mask only chooses which planes VGA memory writes reach.
+    unsafe { SEQUENCER.write(u16::from(mask) << 8 | MAP_MASK) };
 }
 
-/// The off-screen frame: 64000 bytes in a far block of their own.
+/// The off-screen page of VGA memory, drawn into while the other page is shown.
 ///
-/// The drawing methods write through GS, which holds the buffer's segment from its
-/// allocation on: [`BackBuffer::fill_rows`] (which the allocation calls, and the view's
-/// clear every frame) loads it, compiled code never uses GS, and the program has one back
-/// buffer at a time (play, the benchmark and the self-test each allocate one, once), so
-/// the per-column methods need not load it again.
+/// The drawing methods write through GS, which holds VGA memory's segment from
+/// [`BackBuffer::enter_mode`] on: compiled code never uses GS, and nothing else in the
+/// program loads it, so no method loads it again.
 pub struct BackBuffer {
-    block: FarBlock,
+    /// The linear frame [`BackBuffer::shown_frame`] copies the picture on screen into.
+    linear: FarBlock,
     scalers: Scalers,
+    /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
+    drawn_page: u16,
 }
 
 impl BackBuffer {
-    /// A back buffer in a DOS memory block of its own, cleared to colour 0, with the
-    /// compiled scalers its wall columns are drawn by (in a block of their own).
+    /// The drawing state: the compiled scalers its wall columns are drawn by and the linear
+    /// frame the shown picture is read back into, each in a DOS block of its own. Call
+    /// [`BackBuffer::enter_mode`] before drawing.
     pub fn allocate() -> Result<Self, DosError> {
         let segment = int21::allocate(paragraphs(FRAME_BYTES as u32) as u16)?;
         // SAFETY: DOS just gave this program a block of 4000 paragraphs at `segment`.
-        let block = unsafe { FarBlock::new(segment, FRAME_BYTES as u32) };
+        let linear = unsafe { FarBlock::new(segment, FRAME_BYTES as u32) };
         let scalers = Scalers::generate()?;
-        let mut buffer = Self { block, scalers };
-        buffer.fill_rows(0, HEIGHT as u16, 0);
-        Ok(buffer)
+        Ok(Self {
+            linear,
+            scalers,
+            drawn_page: SECOND_PAGE,
+        })
     }
 
-    /// Copies rows `y_start..y_end` (`y_end` at most 200) to VGA memory, starting in the
-    /// vertical retrace; the other rows on screen stay as they were. The play loop shows the
-    /// view with `present_rows(0, VIEW_HEIGHT)`, and all 200 rows on the frames where it
-    /// redrew the status bar (the first frame among them).
-    pub fn present_rows(&self, y_start: u16, y_end: u16) {
-        wait_for_retrace();
-        self.copy_rows_to_vga(y_start, y_end);
-    }
-
-    /// Copies the whole frame to VGA memory at once (for the self-test).
-    pub fn copy_to_vga(&self) {
-        self.copy_rows_to_vga(0, HEIGHT as u16);
-    }
-
-    /// Copies rows `y_start..y_end` (`y_end` at most 200) to VGA memory at once (for the
-    /// benchmark, which shows frames as the play loop does but without the retrace).
-    pub fn copy_rows_to_vga(&self, y_start: u16, y_end: u16) {
-        let dwords = y_end.saturating_sub(y_start) * (WIDTH as u16 / 4);
-        // SAFETY: DS and ES are pointed at the back buffer and at VGA memory for one
-        // `rep movsd` over whole rows inside the frame (both blocks hold 64000 bytes and the
-        // rows are at most 0..200), then restored before the block ends, so compiled code
-        // never sees them changed.
+    /// Sets mode 13h (remembered, so that [`exit`] puts the old mode back), unchains it,
+    /// clears both pages to colour 0 and shows page 0 while page 1 is drawn.
+    pub fn enter_mode(&mut self) {
+        exit::enter_mode_13h();
+        // SAFETY: these are the documented register values that switch mode 13h's chain 4
+        // and doubleword addressing off; the picture stays 320x200 in 256 colours. GS is
+        // loaded with VGA memory's segment for good (see [`BackBuffer`]), and ES points at
+        // it for one `rep stosd` over the 64 KiB of each plane (all four enabled), restored
+        // before the block ends.
         unsafe {
+            SEQUENCER.write(MEMORY_MODE_UNCHAINED);
+            CRTC.write(UNDERLINE_OFF);
+            CRTC.write(MODE_CONTROL_BYTES);
+            select_planes(ALL_PLANES);
             asm!(
-                "push si",
-                "push ds",
+                "mov gs, {segment:x}",
                 "push es",
-                "mov es, {vga:x}",
-                "mov ds, {back:x}",
-                "mov si, di",
-                "rep movsd",
+                "mov es, {segment:x}",
+                "rep stosd",
                 "pop es",
-                "pop ds",
-                "pop si",
-                vga = in(reg) VGA_SEGMENT,
-                back = in(reg) self.block.segment(),
-                inout("cx") dwords => _,
-                inout("di") Self::offset(0, y_start) => _,
+                segment = in(reg) VGA_SEGMENT,
+                in("eax") 0u32,
+                inout("di") 0u16 => _,
+                inout("cx") 0x4000u16 => _,
             );
         }
+        self.drawn_page = SECOND_PAGE;
+        show_page(0);
+    }
+    /// Shows the page just drawn and waits for the vertical retrace, when the CRTC takes
+    /// the new start address, so the page it leaves (drawn into next) is no longer on screen.
+    pub fn present(&mut self) {
+        self.flip();
+        wait_for_retrace();
     }
 
-    /// The frame's offset of pixel (x, y).
-    fn offset(x: u16, y: u16) -> u16 {
-        y * WIDTH as u16 + x
+    /// Shows the page just drawn at once, without waiting for the retrace (for the benchmark,
+    /// which shows frames as the play loop does but measures the work alone, and for demo
+    /// playback, which runs as fast as it can).
+    pub fn flip(&mut self) {
+        show_page(self.drawn_page);
+        self.drawn_page ^= SECOND_PAGE;
+    }
+
+    /// The picture on screen, copied plane by plane into the linear 64000-byte frame of mode
+    /// 13h's layout (pixel (x, y) at `y * 320 + x`) for hashes and screenshots.
+    pub fn shown_frame(&self) -> FarBlock {
+        let shown = self.drawn_page ^ SECOND_PAGE;
+        for plane in 0..4u16 {
+            // SAFETY: the read map only chooses the plane VGA memory reads come from. Then
+            // ES is pointed at the linear frame for the copy and restored: the loop reads the
+            // page's 16000 bytes of this plane through GS (VGA memory, see [`BackBuffer`])
+            // and writes every fourth byte of the 64000-byte block from `plane` on, so
+            // inside it. SI is saved and restored.
+            unsafe {
+                GRAPHICS_CONTROLLER.write(plane << 8 | READ_MAP_SELECT);
+                asm!(
+                    "push si",
+                    "push es",
+                    "mov es, {linear:x}",
+                    "mov si, {shown:x}",
+                    "2:",
+                    "mov al, byte ptr gs:[si]",
+                    "stosb",
+                    "add di, 3",
+                    "inc si",
+                    "loop 2b",
+                    "pop es",
+                    "pop si",
+                    linear = in(reg) self.linear.segment(),
+                    shown = in(reg) shown,
+                    inout("di") plane => _,
+                    inout("cx") PAGE_BYTES => _,
+                    out("al") _,
+                );
+            }
+        }
+        self.linear
+    }
+
+    /// The offset in the drawn page of pixel (x, y)'s byte (in plane `x % 4`).
+    fn offset(&self, x: u16, y: u16) -> u16 {
+        self.drawn_page + y * ROW_BYTES + x / 4
+    }
+
+    /// The map mask of column `x`'s plane.
+    fn plane_of(x: u16) -> u8 {
+        1 << (x % 4)
+    }
+}
+
+/// Points the CRTC's start address at the page starting at `start`.
+fn show_page(start: u16) {
+    let [low, high] = start.to_le_bytes();
+    // SAFETY: the start address only chooses where in VGA memory the picture begins; both
+    // pages lie inside it.
+    unsafe {
+        CRTC.write(u16::from(high) << 8 | START_ADDRESS_HIGH);
+        CRTC.write(u16::from(low) << 8 | START_ADDRESS_LOW);
+    }
+}
+
+/// Stores `colour` at `offset` of VGA memory (in the planes enabled).
+fn store(offset: u16, colour: u8) {
+    // SAFETY: GS holds VGA memory (see [`BackBuffer`]); every offset is inside its 64 KiB.
+    unsafe {
+        asm!(
+            "mov byte ptr gs:[{offset:e}], {colour}",
+            offset = in(reg) u32::from(offset),
+            colour = in(reg_byte) colour,
+            options(nostack, preserves_flags),
+        );
+    }
+}
+
+/// Fills `rows` rows of a page from offset `start` with `colour` (in the planes enabled).
+#[inline(never)]
+fn fill(start: u16, rows: u16, colour: u8) {
+    let dwords = rows * (ROW_BYTES / 4);
+    // SAFETY: ES is pointed at VGA memory for one `rep stosd` over whole rows of one page
+    // (inside VGA memory's 64 KiB), then restored.
+    unsafe {
+        asm!(
+            "push es",
+            "mov es, {segment:x}",
+            "rep stosd",
+            "pop es",
+            segment = in(reg) VGA_SEGMENT,
+            in("eax") u32::from_ne_bytes([colour; 4]),
+            inout("di") start => _,
+            inout("cx") dwords => _,
+        );
     }
 }
 
 impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
-        // SAFETY: callers keep (x, y) inside the frame (the `Screen` contract), so the
-        // offset is below 64000, inside the back buffer that GS holds (see [`BackBuffer`]).
-        unsafe {
-            asm!(
-                "mov byte ptr gs:[{offset:e}], {colour}",
-                offset = in(reg) u32::from(Self::offset(x, y)),
-                colour = in(reg_byte) colour,
-                options(nostack, preserves_flags),
-            );
+        select_planes(Self::plane_of(x));
+        let offset = self.offset(x, y);
+        store(offset, colour);
+        if y >= VIEW_HEIGHT {
+            // The status bar's rows are the same in both pages.
+            store(offset ^ SECOND_PAGE, colour);
         }
     }
 
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
-        let dwords = (y_end.saturating_sub(y_start)) * (WIDTH as u16 / 4);
-        let pattern = u32::from_ne_bytes([colour; 4]);
-        point_gs_at(self.block.segment());
-        // SAFETY: ES is pointed at the back buffer for one `rep stosd` over whole rows inside
-        // the frame (y_end <= 200 by the `Screen` contract), then restored.
-        unsafe {
-            asm!(
-                "push es",
-                "mov es, {segment:x}",
-                "rep stosd",
-                "pop es",
-                segment = in(reg) self.block.segment(),
-                in("eax") pattern,
-                inout("di") Self::offset(0, y_start) => _,
-                inout("cx") dwords => _,
-            );
+        select_planes(ALL_PLANES);
+        let view_end = y_end.min(VIEW_HEIGHT);
+        if y_start < view_end {
+            fill(self.offset(0, y_start), view_end - y_start, colour);
+        }
+        let bar_start = y_start.max(VIEW_HEIGHT);
+        if bar_start < y_end {
+            for page in [0, SECOND_PAGE] {
+                fill(page + bar_start * ROW_BYTES, y_end - bar_start, colour);
+            }
         }
     }
 
@@ -192,23 +309,28 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
+        let start = self.offset(x, y_start);
+        select_planes(Self::plane_of(x));
         if let Some(scaler) = self.scalers.for_walk(count, v, v_step) {
-            scaled_column(scaler, Self::offset(x, y_start), texels);
+            scaled_column(scaler, start, texels);
             return;
         }
-        let walk_stays_inside = count <= UNROLLED_ROWS
+        let walk_stays_inside = y_end <= VIEW_HEIGHT
             && v < TEXTURE_ROWS_16_16
             && v_step < TEXTURE_ROWS_16_16
             && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16;
-        if walk_stays_inside {
-            if RUN_LENGTH_STEPS.contains(&v_step) {
-                let start = Self::offset(x, y_start);
-                run_length_column(start, count, texels, v, v_step);
-            } else {
-                unrolled_column(Self::offset(x, y_end), count, texels, v, v_step);
+        if !walk_stays_inside {
+            // The `Screen` contract's walk, pixel by pixel: for walks that leave the texture
+            // or reach the status bar, which no wall of the view does.
+            let mut v = v;
+            for y in y_start..y_end {
+                self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
+                v = v.wrapping_add(v_step);
             }
+        } else if RUN_LENGTH_STEPS.contains(&v_step) {
+            run_length_column(start, count, texels, v, v_step);
         } else {
-            masked_column(Self::offset(x, y_start), count, texels, v, v_step);
+            unrolled_column(start + count * ROW_BYTES, count, texels, v, v_step);
         }
     }
 
@@ -225,7 +347,21 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        sprite_pixels(Self::offset(x, y_start), count, texels, v, v_step);
+        if y_end > VIEW_HEIGHT {
+            // The `Screen` contract's walk, pixel by pixel, for a column that reaches the
+            // status bar (the renderer clips sprites to the view).
+            let mut v = v;
+            for y in y_start..y_end {
+                let texel = texels[((v >> 16) & 63) as usize];
+                if texel != TRANSPARENT {
+                    self.put_pixel(x, y, texel);
+                }
+                v = v.wrapping_add(v_step);
+            }
+            return;
+        }
+        select_planes(Self::plane_of(x));
+        sprite_pixels(self.offset(x, y_start), count, texels, v, v_step);
     }
 }
 
@@ -238,20 +374,20 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 /// al` (5), `add cx,dx` (2), `adc bx,bp` (2). The assembler checks it.
 const UNROLLED_PIXEL_BYTES: u16 = 11;
 
-/// Rows of unrolled code: the 3D view's height, the tallest wall column there is (a taller
-/// one, which only a caller outside the view could ask for, takes the masked loop).
+/// Rows of unrolled code: the 3D view's height, the tallest wall column there is (a column
+/// reaching below the view, which only a caller outside the renderer could ask for, takes the
+/// pixel-by-pixel walk).
 const UNROLLED_ROWS: u16 = VIEW_HEIGHT;
 
-/// Draws `count` (1..=160) pixels of a column that ends just above frame offset `end`, for a
+/// Draws `count` (1..=160) pixels of a column that ends just above page offset `end`, for a
 /// texture walk that stays inside the 64 rows (so no mask is needed): four instructions a
 /// pixel, unrolled, in [`unrolled_pixels`], called with its arguments already in the
 /// registers it wants (no stack frame, no packing).
 #[inline(always)]
 fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on,
+    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
     // never changed by compiled code). `unrolled_pixels` writes the rows y_end - count ..
-    // y_end of column x, inside the frame by the `Screen` contract (count <= 160 is checked
-    // by the caller), and reads texels from the near `texels` array (DS) at rows below 64,
+    // y_end of column x in the drawn page, inside the view (checked by the caller), and reads texels from the near `texels` array (DS) at rows below 64,
     // because the caller checked that the walk's last row is. It changes only the registers
     // declared here (it saves and restores SI and EBP) and uses the stack only for its
     // return address and those two saves.
@@ -272,7 +408,7 @@ fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
 /// interface: AX = the texels' near address, EBX = `v` (16.16), CX = `count`, EDX = the
 /// step (16.16), DI = `end`; it changes EAX, EBX and CX.
 ///
-/// The code is 160 copies of one pixel; copy `j` writes the pixel at `DI - (160 - j) * 320`.
+/// The code is 160 copies of one pixel; copy `j` writes the pixel at `DI - (160 - j) * 80`.
 /// Jumping to copy `160 - count` with DI = `end` draws exactly the `count` rows above `end`.
 /// The texture row is kept as an integer in BX and a 16-bit fraction in CX; the step as an
 /// integer in BP and a fraction in DX, so `add cx, dx` / `adc bx, bp` is the exact 16.16 sum.
@@ -295,13 +431,13 @@ extern "C" fn unrolled_pixels() {
         "shr ebp, 16",
         "jmp ax",
         "2:",
-        ".set mr_row_offset, 65536 - {rows} * 320",
+        ".set mr_row_offset, 65536 - {rows} * {row_bytes}",
         ".rept {rows}",
         "mov al, byte ptr [bx + si]",
         "mov byte ptr gs:[di + mr_row_offset], al",
         "add cx, dx",
         "adc bx, bp",
-        ".set mr_row_offset, mr_row_offset + 320",
+        ".set mr_row_offset, mr_row_offset + {row_bytes}",
         ".endr",
         "mr_unrolled_pixels_end:",
         ".if (mr_unrolled_pixels_end - 2b) - {rows} * {pixel_bytes}",
@@ -312,17 +448,18 @@ extern "C" fn unrolled_pixels() {
         "ret",
         pixel_bytes = const UNROLLED_PIXEL_BYTES,
         rows = const UNROLLED_ROWS,
+        row_bytes = const ROW_BYTES,
     );
 }
 
-/// Draws a whole wall's column from frame offset `start` down by the compiled scaler at
+/// Draws a whole wall's column from page offset `start` down by the compiled scaler at
 /// `scaler`:0 (see [`super::scalers`]), reading `texels`.
 #[inline(always)]
 fn scaled_column(scaler: u16, start: u16, texels: &TexelColumn) {
     // SAFETY: `scaler` is the segment of a routine `Scalers::generate` wrote, which reads
     // DS:SI + 0..64 (the near `texels`), writes the rows of its height from GS:DI down (GS
-    // holds the back buffer, see [`BackBuffer`]; those rows are the caller's `y_start..y_end`,
-    // inside the frame by the `Screen` contract), changes only AL and returns with `retf`.
+    // holds VGA memory, see [`BackBuffer`]; those rows are the caller's `y_start..y_end` of
+    // the drawn page, at most the view's 160), changes only AL and returns with `retf`.
     // The far pointer (offset 0, then the segment) is pushed and read at SS:BX = DS:BX, and
     // popped after the call; SI is saved and restored around its use.
     unsafe {
@@ -358,16 +495,15 @@ const RETURN_ADDRESS_BYTES: u16 = 4;
 /// has more rows than its column, so at most [`UNROLLED_ROWS`] and always inside the stores.
 const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=21845;
 
-/// Draws `count` (1..=160) pixels of a column from frame offset `start` down, for a walk
+/// Draws `count` (1..=160) pixels of a column from page offset `start` down, for a walk
 /// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
 /// is read once and stored into all the rows of its run, in [`run_length_pixels`], called
 /// with its arguments already in the registers it wants.
 #[inline(always)]
 fn run_length_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on,
+    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
     // never changed by compiled code). `run_length_pixels` writes exactly `count` rows of
-    // column x from `start` down, inside the frame by the `Screen` contract (count <= 160
-    // is checked by the caller), and reads texels from the near `texels` array (DS) at rows
+    // column x from `start` down, inside the drawn page's view (checked by the caller), and reads texels from the near `texels` array (DS) at rows
     // below 64, because the caller checked that the walk's last row is. It changes only the
     // registers declared here (it saves and restores SI and EBP) and pops every word it
     // pushes on the stack (SS = DS).
@@ -399,7 +535,7 @@ fn run_length_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_ste
 /// column; with `n = 65536 - f0 + s - 1`, the fraction after it is `s - 1 - n mod s`.
 ///
 /// Each run's texel is stored by a call into 160 unrolled stores, one instruction a pixel:
-/// store `j` writes `DI - (160 - j) * 320` and the stores end with `ret`, so a run of `k`
+/// store `j` writes `DI - (160 - j) * 80` and the stores end with `ret`, so a run of `k`
 /// pixels (at most the column's 160) first moves DI down by its `k` rows, then calls store
 /// `160 - k`. The code segment starts at link address 0 (linker.ld), so the stores' end
 /// label is their offset in CS. (The labels used as values are named: Intel syntax reads
@@ -511,10 +647,10 @@ extern "C" fn run_length_pixels() {
         "add bp, word ptr [esp + {return_bytes} + 8]",
         "jmp bp",
         "2:",
-        ".set mr_run_offset, 65536 - {rows} * 320",
+        ".set mr_run_offset, 65536 - {rows} * {row_bytes}",
         ".rept {rows}",
         "mov byte ptr gs:[di + mr_run_offset], al",
-        ".set mr_run_offset, mr_run_offset + 320",
+        ".set mr_run_offset, mr_run_offset + {row_bytes}",
         ".endr",
         "mr_run_stores_end:",
         "ret",
@@ -524,12 +660,12 @@ extern "C" fn run_length_pixels() {
         store_bytes = const RUN_STORE_BYTES,
         rows = const UNROLLED_ROWS,
         stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
-        row_bytes = const WIDTH,
+        row_bytes = const ROW_BYTES,
         return_bytes = const RETURN_ADDRESS_BYTES,
     );
 }
 
-/// Draws `count` (1..=200) pixels of a sprite column from frame offset `start` down, leaving
+/// Draws `count` (1..=160) pixels of a sprite column from page offset `start` down, leaving
 /// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
 ///
 /// The walk is [`unrolled_column`]'s exact 16.16 sum (row in BX, fraction in CX, the step's
@@ -544,9 +680,9 @@ fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
         (v_step >> 24) as u8,
     ]);
     let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code);
-    // the loop writes at most `count` pixels of one column from `start` down, all inside the
-    // frame by the `Screen` contract (which also keeps `count` within 200, so it fits AH).
+    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered, never
+    // changed by compiled code); the loop writes at most `count` pixels of one column from
+    // `start` down, inside the drawn page's view (checked by the caller; so `count` fits AH).
     // Texels are read from the near `texels` array (DS) at BX, masked to 0..64. SI and EBP
     // are saved and restored, so compiled code never sees them changed.
     unsafe {
@@ -574,43 +710,13 @@ fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u
             "pop si",
             "pop ebp",
             transparent = const TRANSPARENT,
-            row_bytes = const WIDTH,
+            row_bytes = const ROW_BYTES,
             row_mask = const TEXTURE_SIDE - 1,
             inout("eax") pointer_and_step => _,
             inout("ebx") (v >> 16) & (TEXTURE_SIDE as u32 - 1) => _,
             inout("ecx") v & 0xFFFF => _,
             inout("edx") step_and_count => _,
             inout("edi") u32::from(start) => _,
-        );
-    }
-}
-
-/// Draws `count` pixels of a column from frame offset `start` down, masking each texture
-/// row to 0..64 as the `Screen` contract says: the path for walks that leave the texture.
-fn masked_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds the back buffer (see [`BackBuffer`]: loaded from its allocation on, never changed by compiled code);
-    // the loop writes `count` pixels of one column from `start` down, all inside the frame
-    // by the `Screen` contract. Texels are read from the near `texels` array with an index
-    // masked to 0..64. The step waits on the stack (SS = DS) and is popped at the end.
-    unsafe {
-        asm!(
-            "push eax",
-            "2:",
-            "mov eax, edx",
-            "shr eax, 16",
-            "and eax, 63",
-            "mov al, byte ptr [{texels:e} + eax]",
-            "mov byte ptr gs:[edi], al",
-            "add edi, 320",
-            "add edx, dword ptr [esp]",
-            "dec cx",
-            "jnz 2b",
-            "pop eax",
-            texels = in(reg) texels.as_ptr(),
-            inout("eax") v_step => _,
-            inout("edi") u32::from(start) => _,
-            inout("edx") v => _,
-            inout("cx") count => _,
         );
     }
 }
