@@ -20,10 +20,9 @@
 //! shown. The picture on screen is read back, for hashes and screenshots, by
 //! [`BackBuffer::shown_frame`], which copies it plane by plane into a linear 64000-byte frame.
 //!
-//! Wall columns of whole walls are drawn by the compiled scalers of [`super::scalers`]; the
-//! others by unrolled code, four instructions a pixel, or, for a column more than three times
-//! taller than its texture (a wall close by), by run-length code, which reads each texel once
-//! and stores it into all the rows it covers: one instruction a pixel and eight a texel.
+//! Wall columns of whole walls are drawn by the compiled scalers of [`super::scalers`]; walls
+//! taller than the view, clipped, by run-length code, which reads each texel once and stores
+//! it into all the rows it covers: one instruction a pixel and eight a texel.
 //! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
@@ -315,22 +314,21 @@ impl Screen for BackBuffer {
             scaled_column(scaler, start, texels);
             return;
         }
-        let walk_stays_inside = y_end <= VIEW_HEIGHT
+        let run_length = y_end <= VIEW_HEIGHT
+            && RUN_LENGTH_STEPS.contains(&v_step)
             && v < TEXTURE_ROWS_16_16
-            && v_step < TEXTURE_ROWS_16_16
             && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16;
-        if !walk_stays_inside {
-            // The `Screen` contract's walk, pixel by pixel: for walks that leave the texture
-            // or reach the status bar, which no wall of the view does.
+        if run_length {
+            run_length_column(start, count, texels, v, v_step);
+        } else {
+            // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
+            // has (one that leaves the texture, reaches the status bar or steps a texel or
+            // more a pixel without being a whole wall).
             let mut v = v;
             for y in y_start..y_end {
                 self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
                 v = v.wrapping_add(v_step);
             }
-        } else if RUN_LENGTH_STEPS.contains(&v_step) {
-            run_length_column(start, count, texels, v, v_step);
-        } else {
-            unrolled_column(start + count * ROW_BYTES, count, texels, v, v_step);
         }
     }
 
@@ -366,91 +364,14 @@ impl Screen for BackBuffer {
 }
 
 /// The texture rows of a column in 16.16: a walk whose last `v` is below this never needs
-/// the `& 63` of the `Screen` contract. (With `v` and the step below it and at most
-/// [`UNROLLED_ROWS`] pixels, the last `v` is below 2^30, so the check needs no 64 bits.)
+/// the `& 63` of the `Screen` contract. (With `v` below it, a step in [`RUN_LENGTH_STEPS`]
+/// and at most [`RUN_ROWS`] pixels, the last `v` is below 2^24, so the check needs no 64
+/// bits.)
 const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 
-/// Bytes of one pixel's code in [`unrolled_column`]: `mov al,[bx+si]` (2), `mov gs:[di+d16],
-/// al` (5), `add cx,dx` (2), `adc bx,bp` (2). The assembler checks it.
-const UNROLLED_PIXEL_BYTES: u16 = 11;
-
-/// Rows of unrolled code: the 3D view's height, the tallest wall column there is (a column
-/// reaching below the view, which only a caller outside the renderer could ask for, takes the
-/// pixel-by-pixel walk).
-const UNROLLED_ROWS: u16 = VIEW_HEIGHT;
-
-/// Draws `count` (1..=160) pixels of a column that ends just above page offset `end`, for a
-/// texture walk that stays inside the 64 rows (so no mask is needed): four instructions a
-/// pixel, unrolled, in [`unrolled_pixels`], called with its arguments already in the
-/// registers it wants (no stack frame, no packing).
-#[inline(always)]
-fn unrolled_column(end: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
-    // never changed by compiled code). `unrolled_pixels` writes the rows y_end - count ..
-    // y_end of column x in the drawn page, inside the view (checked by the caller), and reads texels from the near `texels` array (DS) at rows below 64,
-    // because the caller checked that the walk's last row is. It changes only the registers
-    // declared here (it saves and restores SI and EBP) and uses the stack only for its
-    // return address and those two saves.
-    unsafe {
-        asm!(
-            "call {pixels}",
-            pixels = sym unrolled_pixels,
-            inout("eax") u32::from(texels.as_ptr() as usize as u16) => _,
-            inout("ebx") v => _,
-            inout("cx") count => _,
-            in("edx") v_step,
-            in("di") end,
-        );
-    }
-}
-
-/// The unrolled pixels of [`unrolled_column`], a routine of its own with a register
-/// interface: AX = the texels' near address, EBX = `v` (16.16), CX = `count`, EDX = the
-/// step (16.16), DI = `end`; it changes EAX, EBX and CX.
-///
-/// The code is 160 copies of one pixel; copy `j` writes the pixel at `DI - (160 - j) * 80`.
-/// Jumping to copy `160 - count` with DI = `end` draws exactly the `count` rows above `end`.
-/// The texture row is kept as an integer in BX and a 16-bit fraction in CX; the step as an
-/// integer in BP and a fraction in DX, so `add cx, dx` / `adc bx, bp` is the exact 16.16 sum.
-/// The code segment starts at link address 0 (linker.ld), so a label's address is its
-/// offset in CS and the entry is computed from the end label directly. (The end label is
-/// named: Intel syntax reads `3f` as a number. A naked function's code is emitted exactly
-/// once, so the name cannot be defined twice.)
-#[allow(named_asm_labels)]
-#[unsafe(naked)]
-extern "C" fn unrolled_pixels() {
-    core::arch::naked_asm!(
-        "push ebp",
-        "push si",
-        "mov si, ax",
-        "imul ax, cx, -{pixel_bytes}",
-        "add ax, offset mr_unrolled_pixels_end",
-        "mov cx, bx",
-        "shr ebx, 16",
-        "mov ebp, edx",
-        "shr ebp, 16",
-        "jmp ax",
-        "2:",
-        ".set mr_row_offset, 65536 - {rows} * {row_bytes}",
-        ".rept {rows}",
-        "mov al, byte ptr [bx + si]",
-        "mov byte ptr gs:[di + mr_row_offset], al",
-        "add cx, dx",
-        "adc bx, bp",
-        ".set mr_row_offset, mr_row_offset + {row_bytes}",
-        ".endr",
-        "mr_unrolled_pixels_end:",
-        ".if (mr_unrolled_pixels_end - 2b) - {rows} * {pixel_bytes}",
-        ".error \"an unrolled pixel is not {pixel_bytes} bytes\"",
-        ".endif",
-        "pop si",
-        "pop ebp",
-        "ret",
-        pixel_bytes = const UNROLLED_PIXEL_BYTES,
-        rows = const UNROLLED_ROWS,
-        row_bytes = const ROW_BYTES,
-    );
-}
+/// Rows of the run-length code's stores: the 3D view's height, the tallest wall column
+/// there is (a column reaching below the view takes the pixel-by-pixel walk).
+const RUN_ROWS: u16 = VIEW_HEIGHT;
 
 /// Draws a whole wall's column from page offset `start` down by the compiled scaler at
 /// `scaler`:0 (see [`super::scalers`]), reading `texels`.
@@ -490,10 +411,11 @@ const RUN_STORE_BYTES: u16 = 5;
 const RETURN_ADDRESS_BYTES: u16 = 4;
 
 /// The steps (texture rows a pixel, 16.16) of the columns drawn by [`run_length_column`]:
-/// from 3 pixels a texel (3 * 4 unrolled instructions against 8 + 3; with 2 the unrolled
-/// pixels are cheaper; on the bench, 3 came out one tic ahead of 4) to 199; a run never
-/// has more rows than its column, so at most [`UNROLLED_ROWS`] and always inside the stores.
-const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 328..=21845;
+/// under one texel a pixel (every clipped wall: a wall taller than the view steps under
+/// 64 / 162 texels a pixel), and at least 81, so that a run of `65536 / 81 + 1 = 810` rows
+/// is still `810 * 80` bytes of a 16-bit register (the nearest wall steps 81). A run never
+/// has more rows than its column, so at most [`RUN_ROWS`] and always inside the stores.
+const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 81..=65535;
 
 /// Draws `count` (1..=160) pixels of a column from page offset `start` down, for a walk
 /// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
@@ -658,8 +580,8 @@ extern "C" fn run_length_pixels() {
         ".error \"a run's store is not {store_bytes} bytes\"",
         ".endif",
         store_bytes = const RUN_STORE_BYTES,
-        rows = const UNROLLED_ROWS,
-        stores_bytes = const RUN_STORE_BYTES * UNROLLED_ROWS,
+        rows = const RUN_ROWS,
+        stores_bytes = const RUN_STORE_BYTES * RUN_ROWS,
         row_bytes = const ROW_BYTES,
         return_bytes = const RETURN_ADDRESS_BYTES,
     );
@@ -668,8 +590,8 @@ extern "C" fn run_length_pixels() {
 /// Draws `count` (1..=160) pixels of a sprite column from page offset `start` down, leaving
 /// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
 ///
-/// The walk is [`unrolled_column`]'s exact 16.16 sum (row in BX, fraction in CX, the step's
-/// integer in BP and fraction in DX), with the row masked to 0..64 after every step as the
+/// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
+/// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every step as the
 /// `Screen` contract says; the count runs down in AH, beside the texel in AL.
 fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
     let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
