@@ -45,11 +45,6 @@ impl FarBlock {
         })
     }
 
-    /// The block's segment.
-    pub const fn segment(&self) -> u16 {
-        self.segment
-    }
-
     /// Where a chunk starting at `offset` is: (segment, offset in that segment).
     fn locate(&self, offset: u32) -> (u16, u16) {
         (

@@ -370,7 +370,7 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
             frame.present();
         }
         if edges.screenshot || options.command == Command::Shot {
-            match shot::write_screenshot(&frame.shown_frame(), &palette) {
+            match shot::write_screenshot(&frame, &palette) {
                 Ok(number) => {
                     message.0[..6].copy_from_slice(b"SAVED ");
                     message.0[6..18].copy_from_slice(&shot_name(number));

@@ -9,7 +9,7 @@ use magic_rays::hash::Fnv1a;
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackTextures};
 use magic_rays::scenes::{self, SCENES};
-use magic_rays::screen::FRAME_BYTES;
+use magic_rays::screen::{HEIGHT, WIDTH};
 
 use super::app::{self, MIN_DOS_MAJOR};
 use super::exit::{self, ExitCode};
@@ -40,7 +40,13 @@ fn far_hash(block: &FarBlock, len: u32) -> u32 {
 
 /// The hash of what is on screen: the 64000 pixels of `frame`'s shown page, row by row.
 pub fn vga_hash(frame: &BackBuffer) -> u32 {
-    far_hash(&frame.shown_frame(), FRAME_BYTES as u32)
+    let mut hasher = Fnv1a::new();
+    let mut row = [0u8; WIDTH];
+    for y in 0..HEIGHT as u16 {
+        frame.shown_row(y, &mut row);
+        hasher.update(&row);
+    }
+    hasher.finish()
 }
 
 /// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed).

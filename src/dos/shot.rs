@@ -1,19 +1,18 @@
-//! Screenshots (F12, `/shot`): a linear frame in far memory written to the next free
+//! Screenshots (F12, `/shot`): the picture on screen written to the next free
 //! `SHOTnnnn.BMP` in the current directory.
 //!
 //! The file format is the core's ([`magic_rays::screenshot`]); this module finds a free name
 //! by trying to open each in turn (AH=3Dh: "file not found" means free), then streams the
-//! header and the rows, bottom row first, from far memory through a 320-byte near buffer.
-//! Pass the frame that is on screen (`BackBuffer::shown_frame` after a present) so the file
-//! holds exactly what the player saw.
+//! header and the rows, bottom row first, read back from VGA memory through a 320-byte near
+//! buffer: the file holds exactly what the player saw.
 
 use core::sync::atomic::{AtomicU16, Ordering};
 
 use magic_rays::screen::WIDTH;
 use magic_rays::screenshot::{ByteSink, MAX_SHOT_NUMBER, shot_name, write_bmp};
 
-use super::far::FarBlock;
 use super::int21::{self, DosError};
+use super::vga::BackBuffer;
 
 /// DOS's "file not found".
 const FILE_NOT_FOUND: DosError = DosError(2);
@@ -58,15 +57,13 @@ fn free_number() -> Result<u16, DosError> {
     Err(NO_FREE_NAME)
 }
 
-/// Writes `frame` (64000 bytes of mode 13h pixels) with `palette` (256 x RGB, 8 bits a
-/// channel) to the next free `SHOTnnnn.BMP` and returns its number.
-pub fn write_screenshot(frame: &FarBlock, palette: &[u8; 768]) -> Result<u16, DosError> {
+/// Writes the picture on screen with `palette` (256 x RGB, 8 bits a channel) to the next
+/// free `SHOTnnnn.BMP` and returns its number.
+pub fn write_screenshot(frame: &BackBuffer, palette: &[u8; 768]) -> Result<u16, DosError> {
     let number = free_number()?;
     let mut file = DosFile(int21::create(&file_name(number))?);
     let written = write_bmp(&mut file, palette, |y, row: &mut [u8; WIDTH]| {
-        if frame.copy_out(u32::from(y) * WIDTH as u32, row).is_err() {
-            row.fill(0);
-        }
+        frame.shown_row(y, row);
     });
     let closed = int21::close(file.0);
     written?;

@@ -17,8 +17,8 @@
 //!
 //! The rows below the 3D view (the status bar) are the same in both pages: every write there
 //! goes to both, so the play loop redraws the bar only when it changed, whichever page is
-//! shown. The picture on screen is read back, for hashes and screenshots, by
-//! [`BackBuffer::shown_frame`], which copies it plane by plane into a linear 64000-byte frame.
+//! shown. The picture on screen is read back a row at a time, for hashes and screenshots, by
+//! [`BackBuffer::shown_row`], which gathers the row's pixels from the four planes.
 //!
 //! Wall columns of whole walls are drawn by the compiled scalers of [`super::scalers`]; walls
 //! taller than the view, clipped, by run-length code, which reads each texel once and stores
@@ -27,15 +27,12 @@
 
 use core::arch::asm;
 
-use magic_rays::hardware::{dac_level, paragraphs};
+use magic_rays::hardware::dac_level;
 use magic_rays::render::VIEW_HEIGHT;
-use magic_rays::screen::{
-    FRAME_BYTES, HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH,
-};
+use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH};
 
 use super::exit;
-use super::far::FarBlock;
-use super::int21::{self, DosError};
+use super::int21::DosError;
 use super::port::Port;
 use super::scalers::Scalers;
 
@@ -76,8 +73,6 @@ pub const ROW_BYTES: u16 = WIDTH as u16 / 4;
 /// Where the two pages start in a plane (16000 bytes used of 16 KiB each): one is at 0, the
 /// other at this, so switching between them is an exclusive or with it.
 const SECOND_PAGE: u16 = 0x4000;
-/// Bytes of a page in one plane.
-const PAGE_BYTES: u16 = ROW_BYTES * HEIGHT as u16;
 
 /// Loads 256 colours (8-bit RGB triples) into the DAC.
 pub fn set_palette(rgb: &[u8; 768]) {
@@ -112,25 +107,17 @@ fn select_planes(mask: u8) {
 /// [`BackBuffer::enter_mode`] on: compiled code never uses GS, and nothing else in the
 /// program loads it, so no method loads it again.
 pub struct BackBuffer {
-    /// The linear frame [`BackBuffer::shown_frame`] copies the picture on screen into.
-    linear: FarBlock,
     scalers: Scalers,
     /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
     drawn_page: u16,
 }
 
 impl BackBuffer {
-    /// The drawing state: the compiled scalers its wall columns are drawn by and the linear
-    /// frame the shown picture is read back into, each in a DOS block of its own. Call
-    /// [`BackBuffer::enter_mode`] before drawing.
+    /// The drawing state, with the compiled scalers its wall columns are drawn by (in a DOS
+    /// block of their own). Call [`BackBuffer::enter_mode`] before drawing.
     pub fn allocate() -> Result<Self, DosError> {
-        let segment = int21::allocate(paragraphs(FRAME_BYTES as u32) as u16)?;
-        // SAFETY: DOS just gave this program a block of 4000 paragraphs at `segment`.
-        let linear = unsafe { FarBlock::new(segment, FRAME_BYTES as u32) };
-        let scalers = Scalers::generate()?;
         Ok(Self {
-            linear,
-            scalers,
+            scalers: Scalers::generate()?,
             drawn_page: SECOND_PAGE,
         })
     }
@@ -179,22 +166,19 @@ impl BackBuffer {
         self.drawn_page ^= SECOND_PAGE;
     }
 
-    /// The picture on screen, copied plane by plane into the linear 64000-byte frame of mode
-    /// 13h's layout (pixel (x, y) at `y * 320 + x`) for hashes and screenshots.
-    pub fn shown_frame(&self) -> FarBlock {
-        let shown = self.drawn_page ^ SECOND_PAGE;
+    /// Row `y` (below 200) of the picture on screen, pixel `x` at `row[x]`, gathered from the
+    /// four planes (for hashes and screenshots).
+    pub fn shown_row(&self, y: u16, row: &mut [u8; WIDTH]) {
+        let shown = (self.drawn_page ^ SECOND_PAGE) + y * ROW_BYTES;
         for plane in 0..4u16 {
-            // SAFETY: the read map only chooses the plane VGA memory reads come from. Then
-            // ES is pointed at the linear frame for the copy and restored: the loop reads the
-            // page's 16000 bytes of this plane through GS (VGA memory, see [`BackBuffer`])
-            // and writes every fourth byte of the 64000-byte block from `plane` on, so
-            // inside it. SI is saved and restored.
+            // SAFETY: the read map only chooses the plane VGA memory reads come from. The
+            // loop reads the row's 80 bytes of this plane through GS (VGA memory, see
+            // [`BackBuffer`]) and writes every fourth byte of `row` from `plane` on (ES = DS,
+            // `row` is near), so inside its 320. SI is saved and restored.
             unsafe {
                 GRAPHICS_CONTROLLER.write(plane << 8 | READ_MAP_SELECT);
                 asm!(
                     "push si",
-                    "push es",
-                    "mov es, {linear:x}",
                     "mov si, {shown:x}",
                     "2:",
                     "mov al, byte ptr gs:[si]",
@@ -202,17 +186,14 @@ impl BackBuffer {
                     "add di, 3",
                     "inc si",
                     "loop 2b",
-                    "pop es",
                     "pop si",
-                    linear = in(reg) self.linear.segment(),
                     shown = in(reg) shown,
-                    inout("di") plane => _,
-                    inout("cx") PAGE_BYTES => _,
+                    inout("di") row.as_mut_ptr() as usize as u16 + plane => _,
+                    inout("cx") ROW_BYTES => _,
                     out("al") _,
                 );
             }
         }
-        self.linear
     }
 
     /// The offset in the drawn page of pixel (x, y)'s byte (in plane `x % 4`).
