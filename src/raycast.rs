@@ -36,7 +36,9 @@
 //!   toward, which is correct: the next cell is entered at once.
 //!
 //! # Doors and push-walls
-//! [`cast_ray_among`] also meets what moves: the [`Obstacles`] it is given. A door is a slab
+//! [`cast_ray_among`] also meets what moves: the [`Obstacles`] it is given. They mark the
+//! cells worth a closer look ([`Obstacles::stops`]), so the walk reads one more byte a cell
+//! and looks closer, out of line, only in a marked empty cell. A door is a slab
 //! across the middle of its cell. When the ray enters a door cell, the `t` at which it
 //! crosses the cell's middle line is half a delta before its next crossing of that axis;
 //! if that comes before the ray leaves the cell and the crossing point lies on the part of
@@ -55,17 +57,19 @@
 //! Everything is 32-bit, because on a 386 a 64-bit division is a library call of about a
 //! hundred instructions and every 64-bit add or compare costs two to four. Positions,
 //! directions and side distances are 16.16; a delta is `2^32 / |d|` from one 32-bit
-//! division, rounded to nearest, so each step is two compares, one add, a cell load and a
-//! door-cell load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
+//! division, rounded to nearest, so each step is two compares, two adds, a cell load and a
+//! stop-mark load. A delta's rounding error is under half a unit (1/131072 of `t`), so after the at
 //! most 128 steps in a grid the crossing's `t` is off by under 1/1000; a delta beyond 32768
 //! tiles (a direction component under 2^-15) is capped there, which changes nothing, since
 //! the ray is never followed that far (16384 tiles at most) and the first crossing is computed
 //! from the uncapped delta. The rare paths (doors, a sliding block, the hit point along the
 //! face) use 64-bit products, never a 64-bit division.
 
+use core::ops::ControlFlow;
+
 use crate::camera::Vector;
 use crate::fixed::{FRACTION_BITS, Fixed};
-use crate::map::Map;
+use crate::map::{EMPTY, MAX_SIDE, Map};
 use crate::screen::TEXTURE_SIDE;
 
 /// How far a ray looks, in units of its direction's length (tiles for a unit direction).
@@ -269,9 +273,16 @@ impl AxisStart {
 }
 
 /// How far the ray has moved along one axis at `t` (16.16): `t * direction`, rounded toward
-/// zero so that mirrored rays move exactly mirrored distances.
-fn travelled(direction: Fixed, t: u32) -> i64 {
-    (i64::from(t) * i64::from(direction.0)) / (1 << FRACTION_BITS)
+/// zero so that mirrored rays move exactly mirrored distances, wrapped to 32 bits (all its
+/// callers keep only those): one unsigned 32 x 32 -> 64 bit product of the magnitude, then
+/// the sign.
+fn travelled(direction: Fixed, t: u32) -> i32 {
+    let moved = ((u64::from(t) * u64::from(direction.0.unsigned_abs())) >> FRACTION_BITS) as i32;
+    if direction.0 < 0 {
+        moved.wrapping_neg()
+    } else {
+        moved
+    }
 }
 
 /// Where along a face the ray hit: `start + t * direction` (t 16.16) minus the cell's
@@ -285,7 +296,7 @@ fn travelled(direction: Fixed, t: u32) -> i64 {
 fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
     let along = start
         .0
-        .wrapping_add(travelled(direction, t) as i32)
+        .wrapping_add(travelled(direction, t))
         .wrapping_sub(cell << FRACTION_BITS);
     Fixed(along.clamp(0, Fixed::ONE.0 - 1))
 }
@@ -314,22 +325,34 @@ pub struct SlidingBlock {
     pub cell: u8,
 }
 
+/// A byte per cell of the map's store, by [`Map::index_of`]: see [`Obstacles::stops`].
+pub type CellStops = [u8; CELLS];
+
+/// How many cells the map's store holds, whatever the map's size.
+const CELLS: usize = MAX_SIDE * MAX_SIDE;
+
 /// What a ray can meet besides the grid's walls: doors and a sliding push-wall.
 pub trait Obstacles {
-    /// The door in cell (x, y), if there is one. Asked for every empty cell a ray enters,
-    /// so it should be cheap for cells without a door.
+    /// The door in cell (x, y), if there is one.
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab>;
 
     /// The door in the cell at store index `index` ([`Map::index_of`], inside the grid), if
-    /// there is one: what the ray caster asks on every cell it enters, so an implementation
-    /// that keeps its doors by store index should answer it without the coordinates.
+    /// there is one: what the ray caster asks in the cells [`Obstacles::stops`] marks and
+    /// beside the walls it hits, so an implementation that keeps its doors by store index
+    /// should answer it without the coordinates.
     #[inline]
     fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
         let row = Map::ROW as usize;
         self.door((index % row) as i32, (index / row) as i32)
     }
 
-    /// The push-wall block in motion, if one is moving. Asked once per ray.
+    /// Nonzero for every cell that holds a door or that the sliding block can overlap (and
+    /// perhaps others, which costs only time), zero elsewhere: the one load besides the
+    /// map's that the ray caster makes in every cell it enters. An empty cell marked zero is
+    /// passed without asking anything else.
+    fn stops(&self) -> &CellStops;
+
+    /// The push-wall block in motion, if one is moving. Asked once per [`RayCaster`].
     fn sliding_block(&self) -> Option<SlidingBlock>;
 
     /// The texture number the walls beside a door show to a ray coming from the door's
@@ -343,6 +366,10 @@ pub struct NoObstacles;
 impl Obstacles for NoObstacles {
     fn door(&self, _x: i32, _y: i32) -> Option<DoorSlab> {
         None
+    }
+
+    fn stops(&self) -> &CellStops {
+        &[0; CELLS]
     }
 
     fn sliding_block(&self) -> Option<SlidingBlock> {
@@ -423,7 +450,7 @@ fn block_hit(
 
 /// The ray's coordinate along one axis at `t` (16.16), for a point inside the grid.
 fn offset_along(start: Fixed, direction: Fixed, t: u32) -> Fixed {
-    Fixed((i64::from(start.0) + travelled(direction, t)) as i32)
+    Fixed(start.0.wrapping_add(travelled(direction, t)))
 }
 
 /// Where a ray in a door's cell meets the door's slab, if it does: the `t` of the cell's
@@ -489,15 +516,16 @@ pub fn cast_ray_among<O: Obstacles + ?Sized>(
 
 /// Rays from one origin among one set of obstacles, as the renderer casts a frame's 320:
 /// everything that depends on the origin alone (its cell, the distances to the first grid
-/// lines, the grid crossings ahead, the start cell's door, the sliding block, the jamb
-/// texture, the limit) is worked out once by [`RayCaster::new`], and each
-/// [`RayCaster::cast`] adds only its direction's part. The result of a cast is the same as
-/// [`cast_ray_among`]'s for the same arguments.
+/// lines, the grid crossings ahead, the sliding block, the jamb texture, the limit) is worked
+/// out once by [`RayCaster::new`], and each [`RayCaster::cast`] adds only its direction's
+/// part. The result of a cast is the same as [`cast_ray_among`]'s for the same arguments.
 pub struct RayCaster<'a, O: Obstacles + ?Sized> {
     /// The grid.
     map: &'a Map,
     /// The doors and the sliding push-wall.
     obstacles: &'a O,
+    /// The obstacles' [`Obstacles::stops`].
+    stops: &'a CellStops,
     /// Where every ray starts.
     origin: Vector,
     /// The origin's share of the x axis's state.
@@ -508,9 +536,6 @@ pub struct RayCaster<'a, O: Obstacles + ?Sized> {
     start_index: usize,
     /// Whether the origin lies inside the grid; a ray from outside meets nothing.
     inside: bool,
-    /// The store index of the start cell if it holds a door (its far walls are jambs),
-    /// `usize::MAX` if not.
-    start_door: usize,
     /// The push-wall block in motion, if any.
     block: Option<SlidingBlock>,
     /// The texture the walls beside a door show, if any.
@@ -526,22 +551,20 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
         let inside = map.cell(origin.x.floor(), origin.y.floor()).is_some();
         let x_start = AxisStart::new(origin.x, map.width());
         let y_start = AxisStart::new(origin.y, map.height());
-        let (start_index, start_door) = if inside {
-            let index = Map::index_of(x_start.cell as usize, y_start.cell as usize);
-            let door = obstacles.door_at_index(index).map_or(usize::MAX, |_| index);
-            (index, door)
+        let start_index = if inside {
+            Map::index_of(x_start.cell as usize, y_start.cell as usize)
         } else {
-            (0, usize::MAX)
+            0
         };
         Self {
             map,
             obstacles,
+            stops: obstacles.stops(),
             origin,
             x_start,
             y_start,
             start_index,
             inside,
-            start_door,
             block: obstacles.sliding_block(),
             jamb: obstacles.jamb(),
             limit: (max_distance.0.max(0) as u32).min(LIMIT_CAP),
@@ -551,82 +574,70 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// Casts one ray along `direction`: the first wall, door slab or sliding block it meets,
     /// as [`cast_ray_among`] describes; `None` for a zero direction or an origin outside the
     /// grid.
+    ///
+    /// The walk from cell to cell keeps only the two sides and the store index; it stops in
+    /// a wall or a cell the obstacles' [`Obstacles::stops`] marks, and the rare cells (doors,
+    /// the sliding block) are looked at out of line.
     #[optimize(speed)]
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
         if !self.inside || (direction.x.0 == 0 && direction.y.0 == 0) {
             return None;
         }
-        let (map, obstacles, origin, limit) = (self.map, self.obstacles, self.origin, self.limit);
-        let mut x_axis = self.x_start.axis(direction.x, limit);
-        let mut y_axis = self.y_start.axis(direction.y, limit);
+        let (map, stops, origin) = (self.map, self.stops, self.origin);
+        let x_axis = self.x_start.axis(direction.x, self.limit);
+        let y_axis = self.y_start.axis(direction.y, self.limit);
+        let x_index_step = x_axis.step as usize;
+        let y_index_step = (y_axis.step as isize * Map::ROW) as usize;
+        let (mut x_side, mut y_side) = (x_axis.side, y_axis.side);
         let mut index = self.start_index;
-        let (x_index_step, y_index_step) = (x_axis.step as isize, y_axis.step as isize * Map::ROW);
-        let block = self.block;
-        // The store index of the last door cell the ray was in (`usize::MAX` for none): a wall
-        // entered straight from it is one of its jambs.
-        let mut last_door = self.start_door;
-        let to_hit = |t: u32, face: Face, wall_x: Fixed, cell: u8, x: i32, y: i32| {
-            (t <= limit).then_some(Hit {
-                cell,
-                cell_x: x as u8,
-                cell_y: y as u8,
-                face,
-                distance: Fixed(t as i32),
-                wall_x,
-            })
-        };
         // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
-        // crossings away) ends the ray: the loop ends within width + height passes.
+        // crossings away) ends the ray: the loop ends within width + height passes. The index
+        // stays inside the grid (the ends see to it); `% CELLS` only lets the loads go
+        // unchecked.
         loop {
-            let crosses_vertical_line = x_axis.side < y_axis.side;
-            let (t, index_step) = if crosses_vertical_line {
-                let t = x_axis.side;
-                if t >= x_axis.end {
-                    return None;
+            let crosses_vertical_line = loop {
+                if x_side < y_side {
+                    if x_side >= x_axis.end {
+                        return None;
+                    }
+                    index = index.wrapping_add(x_index_step) % CELLS;
+                    if map.cell_at_index(index) | stops[index] != EMPTY {
+                        break true;
+                    }
+                    x_side += x_axis.delta;
+                } else {
+                    if y_side >= y_axis.end {
+                        return None;
+                    }
+                    index = index.wrapping_add(y_index_step) % CELLS;
+                    if map.cell_at_index(index) | stops[index] != EMPTY {
+                        break false;
+                    }
+                    y_side += y_axis.delta;
                 }
-                x_axis.side += x_axis.delta;
-                (t, x_index_step)
-            } else {
-                let t = y_axis.side;
-                if t >= y_axis.end {
-                    return None;
-                }
-                y_axis.side += y_axis.delta;
-                (t, y_index_step)
             };
-            index = index.wrapping_add_signed(index_step);
-            let cell = map.cell_at_index(index);
-            let door = if cell == crate::map::EMPTY {
-                obstacles.door_at_index(index)
+            // The crossing just made is at `t`; its axis's side is still there.
+            let (t, step, index_step) = if crosses_vertical_line {
+                (x_side, x_axis.step, x_index_step)
             } else {
-                None
+                (y_side, y_axis.step, y_index_step)
             };
-            if cell == crate::map::EMPTY && door.is_none() && block.is_none() {
-                continue;
-            }
-            // Something is here: a wall, a door or a sliding block to look at.
+            let face = Face::entered(crosses_vertical_line, step);
             let (x, y) = (
                 (index % Map::ROW as usize) as i32,
                 (index / Map::ROW as usize) as i32,
             );
-            // Copies for the rare paths, which look at the current cell: the loop's own state
-            // stays in registers, never behind a reference.
-            let (x_here, y_here) = (Axis { cell: x, ..x_axis }, Axis { cell: y, ..y_axis });
-            let step = if crosses_vertical_line {
-                x_axis.step
-            } else {
-                y_axis.step
-            };
-            let face = Face::entered(crosses_vertical_line, step);
-            if cell != crate::map::EMPTY {
+            let cell = map.cell_at_index(index);
+            if cell != EMPTY {
                 let wall_x = if crosses_vertical_line {
                     offset_in_cell(origin.y, direction.y, t, y)
                 } else {
                     offset_in_cell(origin.x, direction.x, t, x)
                 };
-                let after_door = index.wrapping_add_signed(-index_step) == last_door;
+                // A wall entered straight from a door's cell is one of its jambs.
+                let from = index.wrapping_sub(index_step) % CELLS;
                 let cell = match self.jamb {
-                    Some(jamb) if after_door => jamb,
+                    Some(jamb) if self.obstacles.door_at_index(from).is_some() => jamb,
                     _ => cell,
                 };
                 return Some(Hit {
@@ -638,21 +649,76 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                     wall_x,
                 });
             }
-            if let Some(block) = &block {
-                let axes = (&x_here, &y_here);
-                if let Some((t, face, along)) = block_hit(block, origin, direction, axes, t, face) {
-                    return to_hit(t, face, along, block.cell, x, y);
-                }
+            // Copies for the rare path, which looks at the current cell: the loop's own state
+            // stays in registers, never behind a reference.
+            let here = (
+                Axis {
+                    cell: x,
+                    side: x_side,
+                    ..x_axis
+                },
+                Axis {
+                    cell: y,
+                    side: y_side,
+                    ..y_axis
+                },
+            );
+            if let ControlFlow::Break(hit) = self.look_closer(index, direction, here, face) {
+                return hit;
             }
-            if let Some(door) = door {
-                last_door = index;
-                if let Some((t, face, along)) =
-                    door_hit(&door, origin, direction, (&x_here, &y_here), t)
-                {
-                    return to_hit(t, face, along, door.cell, x, y);
-                }
+            if crosses_vertical_line {
+                x_side += x_axis.delta;
+            } else {
+                y_side += y_axis.delta;
             }
         }
+    }
+
+    /// What a ray meets in the empty cell at store index `index`, which it has just entered
+    /// through face `entry` (`axes` hold the cell and the sides, the crossed one still at the
+    /// crossing): the sliding block's part in the cell or the cell's door slab, if the ray
+    /// hits either (`Break`, with `None` if that is beyond the limit), else `Continue`.
+    #[inline(never)]
+    fn look_closer(
+        &self,
+        index: usize,
+        direction: Vector,
+        axes: (Axis, Axis),
+        entry: Face,
+    ) -> ControlFlow<Option<Hit>> {
+        let (mut x_axis, mut y_axis) = axes;
+        let t_enter = if entry.is_east_or_west() {
+            let t = x_axis.side;
+            x_axis.side += x_axis.delta;
+            t
+        } else {
+            let t = y_axis.side;
+            y_axis.side += y_axis.delta;
+            t
+        };
+        let (origin, limit) = (self.origin, self.limit);
+        let (x_axis, y_axis) = (&x_axis, &y_axis);
+        let to_hit = |(t, face, wall_x): (u32, Face, Fixed), cell: u8| {
+            ControlFlow::Break((t <= limit).then_some(Hit {
+                cell,
+                cell_x: x_axis.cell as u8,
+                cell_y: y_axis.cell as u8,
+                face,
+                distance: Fixed(t as i32),
+                wall_x,
+            }))
+        };
+        if let Some(block) = &self.block
+            && let Some(hit) = block_hit(block, origin, direction, (x_axis, y_axis), t_enter, entry)
+        {
+            return to_hit(hit, block.cell);
+        }
+        if let Some(door) = self.obstacles.door_at_index(index)
+            && let Some(hit) = door_hit(&door, origin, direction, (x_axis, y_axis), t_enter)
+        {
+            return to_hit(hit, door.cell);
+        }
+        ControlFlow::Continue(())
     }
 }
 

@@ -46,7 +46,7 @@ use crate::pack::{
     ByteSource, DoorOrientation, Key, ObjectKind, Pack, PackError, PickupKind, SpriteKind, Thing,
     ThingKind,
 };
-use crate::raycast::{DoorSlab, Obstacles, SlidingBlock};
+use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
 use crate::trig;
 
@@ -65,6 +65,10 @@ pub const MAX_ENEMIES: usize = 16;
 pub const DOOR_MOVE_TICS: u16 = 64;
 /// Tics a door stays open before it tries to close: three seconds.
 pub const DOOR_OPEN_TICS: u16 = 3 * 70;
+/// The bits of a cell's mark that hold its door (1 + the door's index, or 0).
+const DOOR_BITS: u8 = 0x7f;
+/// The bit of a cell's mark set while the sliding push-wall's path covers the cell.
+const ON_SLIDE_PATH: u8 = 0x80;
 /// How far a door slides in one tic.
 const DOOR_STEP: Fixed = Fixed(Fixed::ONE.0 / DOOR_MOVE_TICS as i32);
 
@@ -295,9 +299,10 @@ pub struct World {
     art: Art,
     doors: [Door; MAX_DOORS],
     door_count: usize,
-    /// For each cell (`Map::index_of`), 1 + the index of its door, or 0: the ray caster asks
-    /// for every open cell it crosses, so the answer is one load.
-    door_at: [u8; MAX_SIDE * MAX_SIDE],
+    /// For each cell (`Map::index_of`): in the low bits ([`DOOR_BITS`]) 1 + the index of its
+    /// door, or 0; [`ON_SLIDE_PATH`] while the sliding push-wall's path covers the cell. So
+    /// it is the ray caster's [`Obstacles::stops`] as it is, and a door is one load.
+    marks: CellStops,
     push_walls: [(u8, u8); MAX_PUSH_WALLS],
     push_wall_count: usize,
     sliding: Option<Sliding>,
@@ -340,7 +345,7 @@ impl World {
             art,
             doors: [CLOSED; MAX_DOORS],
             door_count: 0,
-            door_at: [0; MAX_SIDE * MAX_SIDE],
+            marks: [0; MAX_SIDE * MAX_SIDE],
             push_walls: [(0, 0); MAX_PUSH_WALLS],
             push_wall_count: 0,
             sliding: None,
@@ -360,7 +365,7 @@ impl World {
     /// Empties the world (keeping its art), in place: [`World::new`] without a temporary.
     pub fn clear(&mut self) {
         self.door_count = 0;
-        self.door_at = [0; MAX_SIDE * MAX_SIDE];
+        self.marks = [0; MAX_SIDE * MAX_SIDE];
         self.push_wall_count = 0;
         self.sliding = None;
         self.prop_count = 0;
@@ -442,7 +447,7 @@ impl World {
         if self.door_count == MAX_DOORS || column >= MAX_SIDE || row >= MAX_SIDE {
             return false;
         }
-        if self.door_at[Map::index_of(column, row)] != 0 {
+        if self.marks[Map::index_of(column, row)] & DOOR_BITS != 0 {
             return false;
         }
         let open = open.max(Fixed::ZERO).min(Fixed::ONE);
@@ -459,7 +464,7 @@ impl World {
             },
         };
         self.door_count += 1;
-        self.door_at[Map::index_of(column, row)] = self.door_count as u8;
+        self.marks[Map::index_of(column, row)] |= self.door_count as u8;
         true
     }
 
@@ -524,7 +529,7 @@ impl World {
         if !(0..MAX_SIDE as i32).contains(&x) || !(0..MAX_SIDE as i32).contains(&y) {
             return None;
         }
-        match self.door_at[Map::index_of(x as usize, y as usize)] {
+        match self.marks[Map::index_of(x as usize, y as usize)] & DOOR_BITS {
             0 => None,
             door => Some(usize::from(door) - 1),
         }
@@ -611,13 +616,15 @@ impl World {
         self.push_walls
             .copy_within(slot + 1..self.push_wall_count, slot);
         self.push_wall_count -= 1;
-        self.sliding = Some(Sliding {
+        let sliding = Sliding {
             cell,
             from: (x, y),
             step,
             travelled: Fixed::ZERO,
             distance: Fixed::from_int(room as i32),
-        });
+        };
+        self.mark_slide_path(&sliding, true);
+        self.sliding = Some(sliding);
         true
     }
 
@@ -749,6 +756,23 @@ impl World {
         }
     }
 
+    /// Sets (`on`) or clears [`ON_SLIDE_PATH`] on the cells `sliding` moves through, from its
+    /// first cell to its last: every cell the block can overlap on the way.
+    fn mark_slide_path(&mut self, sliding: &Sliding, on: bool) {
+        for k in 0..=sliding.distance.floor() {
+            let (x, y) = (
+                sliding.from.0 + k * sliding.step.0,
+                sliding.from.1 + k * sliding.step.1,
+            );
+            let mark = &mut self.marks[Map::index_of(x as usize, y as usize)];
+            if on {
+                *mark |= ON_SLIDE_PATH;
+            } else {
+                *mark &= !ON_SLIDE_PATH;
+            }
+        }
+    }
+
     fn move_push_wall(&mut self, map: &mut Map, player: &Player) {
         let Some(mut sliding) = self.sliding else {
             return;
@@ -766,6 +790,7 @@ impl World {
         if next == sliding.distance {
             let (cx, cy) = (x.floor(), y.floor());
             map.set(cx as usize, cy as usize, sliding.cell);
+            self.mark_slide_path(&sliding, false);
             self.sliding = None;
         } else {
             self.sliding = Some(sliding);
@@ -815,10 +840,14 @@ impl Obstacles for World {
 
     #[inline]
     fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
-        match self.door_at[index % (MAX_SIDE * MAX_SIDE)] {
+        match self.marks[index % (MAX_SIDE * MAX_SIDE)] & DOOR_BITS {
             0 => None,
             door => self.door_slab(usize::from(door) - 1),
         }
+    }
+
+    fn stops(&self) -> &CellStops {
+        &self.marks
     }
 
     fn sliding_block(&self) -> Option<SlidingBlock> {
