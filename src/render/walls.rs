@@ -143,14 +143,21 @@ pub fn column_ray(dir: Vector, plane: Vector, x: u16) -> Vector {
     }
 }
 
-/// Which texture column, and whether shaded, a column buffer holds: the fetch is skipped
-/// when the next screen column shows the same (common on near walls, where one texel column
-/// spans several screen columns).
+/// Which texture column, and whether shaded, a column buffer holds, as one number (one
+/// compare): the cell's value times 128, plus 64 if shaded, plus the texture column (0..64).
+/// The fetch is skipped when the next screen column shows the same (common on near walls,
+/// where one texel column spans several screen columns).
 #[derive(Clone, Copy, PartialEq, Eq)]
-struct HeldColumn {
-    cell: u8,
-    column: u8,
-    shaded: bool,
+struct HeldColumn(u16);
+
+impl HeldColumn {
+    /// What a buffer holds before its first fetch: no cell, column and shade give this.
+    const NOTHING: Self = Self(u16::MAX);
+
+    /// The column of `cell`'s texture at `column`, shaded or not.
+    fn new(cell: u8, column: u8, shaded: bool) -> Self {
+        Self(u16::from(cell) << 7 | u16::from(shaded) << 6 | u16::from(column))
+    }
 }
 
 /// Fetches the texture column a hit shows into `out`, the shaded version if it is an east or
@@ -159,23 +166,16 @@ fn fetch_column<T: TextureSource + ?Sized>(
     textures: &T,
     hit: &Hit,
     out: &mut TexelColumn,
-    held: &mut Option<HeldColumn>,
+    held: &mut HeldColumn,
 ) {
-    let wanted = HeldColumn {
-        cell: hit.cell,
-        column: hit.texture_column(),
-        shaded: hit.face.is_east_or_west(),
-    };
-    if *held == Some(wanted) {
+    let column = hit.texture_column();
+    let shaded = hit.face.is_east_or_west();
+    let wanted = HeldColumn::new(hit.cell, column, shaded);
+    if *held == wanted {
         return;
     }
-    *held = Some(wanted);
-    textures.wall_column(
-        u16::from(wanted.cell) - 1,
-        wanted.column,
-        wanted.shaded,
-        out,
-    );
+    *held = wanted;
+    textures.wall_column(u16::from(hit.cell) - 1, column, shaded, out);
 }
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
@@ -193,7 +193,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     let dir = camera.dir();
     let plane = camera.plane();
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
-    let mut held = None;
+    let mut held = HeldColumn::NOTHING;
     let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
     for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
         let Some(hit) = caster.cast(column_ray(dir, plane, x)) else {
