@@ -164,6 +164,12 @@ pub trait ByteSource {
     /// Copies `out.len()` bytes from `offset`. Callers stay inside `len`; an implementation
     /// that is asked for bytes past the end fills them with zeros rather than wrapping.
     fn read(&self, offset: u32, out: &mut [u8]);
+
+    /// Copies the 64 bytes of one texture column from `offset`, as [`read`](Self::read)
+    /// does: a source may have a faster way for this one length.
+    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
+        self.read(offset, out);
+    }
 }
 
 impl ByteSource for [u8] {
@@ -188,6 +194,10 @@ impl<T: ByteSource + ?Sized> ByteSource for &T {
 
     fn read(&self, offset: u32, out: &mut [u8]) {
         (**self).read(offset, out);
+    }
+
+    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
+        (**self).read_column(offset, out);
     }
 }
 
@@ -1232,7 +1242,9 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
         // `new` checked that the section is exactly `wall_section_len(wall_count)` long, and
         // the column read here is one of its `2 * wall_count * 64` columns, so it lies inside
         // the section: the source is read directly, without `read_section`'s check.
-        self.pack.source().read(self.walls.offset + offset, out);
+        self.pack
+            .source()
+            .read_column(self.walls.offset + offset, out);
     }
 }
 

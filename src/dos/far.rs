@@ -10,6 +10,7 @@
 use core::arch::asm;
 
 use magic_rays::pack::ByteSource;
+use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
 
 /// A chunk copied by one `rep movsb`: well below 64 KiB minus the in-segment offset (< 16).
 const CHUNK: usize = 0x8000;
@@ -108,6 +109,31 @@ impl FarBlock {
         }
     }
 
+    /// Copies one texture column (64 bytes) from the block at `offset`, which the caller has
+    /// checked lies inside with all of `out`: as `copy_chunk_out` does, as 16 dwords and no
+    /// count to split.
+    #[inline(always)]
+    fn copy_column_out(&self, offset: u32, out: &mut TexelColumn) {
+        let (segment, source) = self.locate(offset);
+        // SAFETY: the source range lies inside the block (checked by the caller), which the
+        // constructor's caller vouched for; the destination is `out`, a near array of 64
+        // bytes in ES = DS, which 16 dwords fill exactly. FS is free for this use; DF is
+        // clear as the ABI requires.
+        unsafe {
+            asm!(
+                "push si",
+                "mov fs, {segment:x}",
+                "mov si, {source:x}",
+                "rep movsd dword ptr es:[di], dword ptr fs:[si]",
+                "pop si",
+                segment = in(reg) segment,
+                source = in(reg) source,
+                inout("di") out.as_mut_ptr() as usize as u16 => _,
+                inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
+            );
+        }
+    }
+
     /// Copies `bytes` into the block at `offset`.
     pub fn copy_in(&self, offset: u32, bytes: &[u8]) -> Result<(), OutOfBlock> {
         self.check(offset, bytes.len())?;
@@ -150,6 +176,18 @@ impl ByteSource for FarBlock {
         if out.len() <= CHUNK && self.check(offset, out.len()).is_ok() {
             self.copy_chunk_out(offset, out);
         } else if self.copy_out(offset, out).is_err() {
+            out.fill(0);
+        }
+    }
+
+    /// A texture column is checked by one subtraction and a compare and copied in the caller,
+    /// without a call: the renderer fetches one for most screen columns.
+    #[inline(always)]
+    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
+        let last = self.len.checked_sub(TEXTURE_SIDE as u32);
+        if last.is_some_and(|last| offset <= last) {
+            self.copy_column_out(offset, out);
+        } else {
             out.fill(0);
         }
     }
