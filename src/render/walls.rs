@@ -201,11 +201,13 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
             continue;
         };
         *column_depth = hit.distance.max(MIN_DISTANCE);
+        // Fetched before the span is worked out, while the hit is fresh (measured cheaper
+        // than after it), at the price of a fetch for a wall too far to cover a pixel row.
+        fetch_column(textures, &hit, &mut texels, &mut held);
         let span = wall_span(hit.distance);
         if span.y_start >= span.y_end {
             continue;
         }
-        fetch_column(textures, &hit, &mut texels, &mut held);
         screen.texture_column(
             x,
             span.y_start,
