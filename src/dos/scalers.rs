@@ -67,10 +67,21 @@ const BLOCK_PARAGRAPHS: u16 = {
 /// DOS's error "insufficient memory", for a block too small for what it must hold.
 const INSUFFICIENT_MEMORY: DosError = DosError(8);
 
+/// The walk a scaler draws, and where it is.
+#[derive(Clone, Copy)]
+struct Scaled {
+    /// The first row's texture row (16.16).
+    v: u32,
+    /// The texture rows a row (16.16).
+    v_step: u32,
+    /// The scaler's segment; 0 for a row count no whole wall has.
+    segment: u16,
+}
+
 /// The scalers of every whole wall height, in far memory.
 pub struct Scalers {
-    /// The segment of the scaler for each `half` (index 0 unused).
-    segments: [u16; MAX_HALF as usize + 1],
+    /// By row count (`2 * half`): the walk of the scaler that draws that many rows.
+    by_rows: [Scaled; 2 * MAX_HALF as usize + 1],
 }
 
 impl Scalers {
@@ -79,7 +90,12 @@ impl Scalers {
         let base = int21::allocate(BLOCK_PARAGRAPHS)?;
         // SAFETY: DOS just gave this program a block of BLOCK_PARAGRAPHS paragraphs at `base`.
         let block = unsafe { FarBlock::new(base, u32::from(BLOCK_PARAGRAPHS) * 16) };
-        let mut segments = [0; MAX_HALF as usize + 1];
+        let none = Scaled {
+            v: 0,
+            v_step: 0,
+            segment: 0,
+        };
+        let mut by_rows = [none; 2 * MAX_HALF as usize + 1];
         let mut code = [0u8; LARGEST_SCALER];
         let mut paragraph = 0u16;
         for half in 1..=MAX_HALF {
@@ -88,10 +104,15 @@ impl Scalers {
             block
                 .copy_in(u32::from(paragraph) * 16, &code[..length])
                 .map_err(|_| INSUFFICIENT_MEMORY)?;
-            segments[usize::from(half)] = base + paragraph;
+            let v_step = texture_step(u32::from(half));
+            by_rows[usize::from(2 * half)] = Scaled {
+                v: texture_row_at(HORIZON - half, v_step),
+                v_step,
+                segment: base + paragraph,
+            };
             paragraph += paragraphs(length as u32) as u16;
         }
-        Ok(Self { segments })
+        Ok(Self { by_rows })
     }
 
     /// The segment of the scaler that draws `count` rows walked from `v` by `v_step`, if
@@ -99,12 +120,8 @@ impl Scalers {
     /// row the core gives such a wall. A scaler draws exactly that walk from wherever DI
     /// points, so the rows it lands on do not matter.
     pub fn for_walk(&self, count: u16, v: u32, v_step: u32) -> Option<u16> {
-        let half = count / 2;
-        let whole = count % 2 == 0
-            && (1..=MAX_HALF).contains(&half)
-            && v_step == texture_step(u32::from(half))
-            && v == texture_row_at(HORIZON - half, v_step);
-        whole.then(|| self.segments[usize::from(half)])
+        let scaled = self.by_rows.get(usize::from(count))?;
+        (scaled.segment != 0 && scaled.v == v && scaled.v_step == v_step).then_some(scaled.segment)
     }
 }
 
