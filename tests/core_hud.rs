@@ -22,7 +22,7 @@ use magic_rays_tools::art::font;
 use magic_rays_tools::{packer, preview};
 
 /// FNV-1a of each golden HUD frame's 64000 pixels.
-const GOLDEN: &[(&str, u32)] = &[("hud_status", 0x9d398909), ("hud_automap", 0xefc5bfed)];
+const GOLDEN: &[(&str, u32)] = &[("hud_status", 0x7dc07b80), ("hud_automap", 0xefc5bfed)];
 
 fn default_pack() -> Vec<u8> {
     packer::default_pack_bytes().expect("the default pack builds")

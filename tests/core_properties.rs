@@ -186,16 +186,26 @@ proptest! {
 
 /// The wall span computed the straightforward way, with 64-bit arithmetic, as the module
 /// documentation of `render::walls` states it: the height `PROJECTION / d` rounded to an
-/// even number of rows `2 * half` centred on the horizon and clipped to the view, each row
-/// sampling the texture at its centre with a step of `32 / half` texels (rounded down).
+/// even number of rows `2 * half` (kept to about 3% when taller than the view) centred on the
+/// horizon and clipped to the view, each row sampling the texture at its centre with a step
+/// of `32 / half` texels (rounded down).
 /// The reference that the renderer's 32-bit arithmetic must reproduce exactly.
 fn wall_span_in_64_bits(raw: i32) -> magic_rays::render::walls::WallSpan {
     use magic_rays::render::HORIZON;
     use magic_rays::render::walls::{MIN_DISTANCE, PROJECTION, WallSpan};
     let distance = i64::from(raw.max(MIN_DISTANCE.0));
     let height = (i64::from(PROJECTION.0) << 16) / distance;
-    let half = (height + (1 << 16)) >> 17;
+    let mut half = (height + (1 << 16)) >> 17;
     let horizon = i64::from(HORIZON);
+    if half > horizon {
+        // Taller than the view: kept to 1/32 of the power of two below it, rounded down.
+        let mut octave = 1;
+        while octave * 2 <= half {
+            octave *= 2;
+        }
+        let step = octave / 32;
+        half -= half % step;
+    }
     if half == 0 {
         return WallSpan {
             y_start: HORIZON,

@@ -108,6 +108,10 @@ fn select_planes(mask: u8) {
 /// program loads it, so no method loads it again.
 pub struct BackBuffer {
     scalers: Scalers,
+    /// A run-length column not drawn yet, and the neighbours that walk the same texels.
+    pending: Option<PendingRun>,
+    /// The pending column's texels (the renderer's buffer is refilled for the next columns).
+    pending_texels: TexelColumn,
     /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
     drawn_page: u16,
 }
@@ -118,6 +122,8 @@ impl BackBuffer {
     pub fn allocate() -> Result<Self, DosError> {
         Ok(Self {
             scalers: Scalers::generate()?,
+            pending: None,
+            pending_texels: [0; TEXTURE_SIDE],
             drawn_page: SECOND_PAGE,
         })
     }
@@ -162,6 +168,7 @@ impl BackBuffer {
     /// which shows frames as the play loop does but measures the work alone, and for demo
     /// playback, which runs as fast as it can).
     pub fn flip(&mut self) {
+        self.draw_pending();
         show_page(self.drawn_page);
         self.drawn_page ^= SECOND_PAGE;
     }
@@ -199,6 +206,31 @@ impl BackBuffer {
     /// The offset in the drawn page of pixel (x, y)'s byte (in plane `x % 4`).
     fn offset(&self, x: u16, y: u16) -> u16 {
         self.drawn_page + y * ROW_BYTES + x / 4
+    }
+
+    /// Draws the pending run-length column, if there is one, into the planes of every
+    /// column it stands for.
+    #[inline(always)]
+    fn draw_pending(&mut self) {
+        if self.pending.is_some() {
+            self.draw_pending_run();
+        }
+    }
+
+    /// [`BackBuffer::draw_pending`]'s drawing, out of line: only the check is paid by every
+    /// drawing call.
+    #[inline(never)]
+    fn draw_pending_run(&mut self) {
+        if let Some(run) = self.pending.take() {
+            select_planes(run.planes);
+            run_length_column(
+                run.start,
+                run.count,
+                &self.pending_texels,
+                run.v,
+                run.v_step,
+            );
+        }
     }
 
     /// The map mask of column `x`'s plane.
@@ -251,8 +283,78 @@ fn fill(start: u16, rows: u16, colour: u8) {
     }
 }
 
+/// A column for the run-length code, held back so that the next columns of its group of four
+/// that walk exactly the same texels can join it: one pass of the run-length code then
+/// stores into all their planes at once. Every drawing method and the flip draw it first,
+/// so nothing is drawn over it before it is drawn.
+struct PendingRun {
+    /// The column after the last one it stands for.
+    next_x: u16,
+    /// The planes of the columns it stands for.
+    planes: u8,
+    /// The page offset of its first row.
+    start: u16,
+    /// Its first view row.
+    y_start: u16,
+    /// Its rows.
+    count: u16,
+    /// The walk: first texture row and step (16.16).
+    v: u32,
+    v_step: u32,
+}
+
+impl PendingRun {
+    /// Whether column `x` drawing this walk can join the run as far as its place and walk
+    /// go: the next column, in the same group of four, with the same rows and walk.
+    fn takes(&self, x: u16, y_start: u16, count: u16, v: u32, v_step: u32) -> bool {
+        x == self.next_x
+            && x % 4 != 0
+            && (y_start, count, v, v_step) == (self.y_start, self.count, self.v, self.v_step)
+    }
+}
+
+/// Whether two texel columns are equal: 16 dwords compared by `repe cmpsd`.
+fn same_texels(a: &TexelColumn, b: &TexelColumn) -> bool {
+    let equal: u8;
+    // SAFETY: `repe cmpsd` reads 16 dwords at DS:SI (`a`) and ES:DI (`b`, ES = DS), both near
+    // 64-byte arrays; DF is clear as the ABI keeps it. SI is saved and restored (`pop` keeps
+    // the flags the comparison left).
+    unsafe {
+        asm!(
+            "push si",
+            "mov si, {a:x}",
+            "repe cmpsd",
+            "pop si",
+            "sete {equal}",
+            a = in(reg) a.as_ptr() as usize as u16,
+            equal = out(reg_byte) equal,
+            inout("di") b.as_ptr() as usize as u16 => _,
+            inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
+        );
+    }
+    equal != 0
+}
+
+/// Copies a texel column: 16 dwords by `rep movsd`.
+fn copy_texels(from: &TexelColumn, to: &mut TexelColumn) {
+    // SAFETY: `rep movsd` copies 16 dwords from DS:SI (`from`) to ES:DI (`to`, ES = DS), both
+    // near 64-byte arrays; DF is clear as the ABI keeps it. SI is saved and restored.
+    unsafe {
+        asm!(
+            "push si",
+            "mov si, {from:x}",
+            "rep movsd",
+            "pop si",
+            from = in(reg) from.as_ptr() as usize as u16,
+            inout("di") to.as_mut_ptr() as usize as u16 => _,
+            inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
+        );
+    }
+}
+
 impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
+        self.draw_pending();
         select_planes(Self::plane_of(x));
         let offset = self.offset(x, y);
         store(offset, colour);
@@ -263,6 +365,7 @@ impl Screen for BackBuffer {
     }
 
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
+        self.draw_pending();
         select_planes(ALL_PLANES);
         let view_end = y_end.min(VIEW_HEIGHT);
         if y_start < view_end {
@@ -289,9 +392,18 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
+        if let Some(run) = &mut self.pending {
+            if run.takes(x, y_start, count, v, v_step) && same_texels(texels, &self.pending_texels)
+            {
+                run.planes |= Self::plane_of(x);
+                run.next_x = x + 1;
+                return;
+            }
+        }
+        self.draw_pending();
         let start = self.offset(x, y_start);
-        select_planes(Self::plane_of(x));
         if let Some(scaler) = self.scalers.for_walk(count, v, v_step) {
+            select_planes(Self::plane_of(x));
             scaled_column(scaler, start, texels);
             return;
         }
@@ -300,7 +412,16 @@ impl Screen for BackBuffer {
             && v < TEXTURE_ROWS_16_16
             && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16;
         if run_length {
-            run_length_column(start, count, texels, v, v_step);
+            self.pending = Some(PendingRun {
+                next_x: x + 1,
+                planes: Self::plane_of(x),
+                start,
+                y_start,
+                count,
+                v,
+                v_step,
+            });
+            copy_texels(texels, &mut self.pending_texels);
         } else {
             // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
             // has (one that leaves the texture, reaches the status bar or steps a texel or
@@ -322,6 +443,7 @@ impl Screen for BackBuffer {
         v: u32,
         v_step: u32,
     ) {
+        self.draw_pending();
         let count = y_end.saturating_sub(y_start);
         if count == 0 {
             return;

@@ -31,7 +31,9 @@
 //! "compiled scaler" per height: a wall that fits the view is `2 * half` rows of texels in a
 //! fixed order, so a platform can prepare that order once per height instead of stepping
 //! through the texture pixel by pixel (the DOS build does: see `src/dos/scalers.rs`).
-//! The rounding moves an edge by at most one row.
+//! The rounding moves an edge by at most one row. A wall taller than the view, whose edges
+//! are off screen, keeps its height only to about 3% (see `wall_half_height`), so that
+//! neighbouring columns of a close wall often walk their texture exactly alike.
 //!
 //! # Doors and push-walls
 //! The rays are cast among the frame's [`Obstacles`]: a door's slab, its jambs and a sliding
@@ -121,10 +123,24 @@ pub const fn texture_row_at(y: u16, v_step: u32) -> u32 {
 }
 
 /// Half the height, in whole pixels, of a wall at raw distance `distance` (`256..2^31`):
-/// the 16.16 height over two, rounded to nearest.
+/// the 16.16 height over two, rounded to nearest; for a wall taller than the view, then
+/// rounded down to [`CLIPPED_HEIGHT_STEPS`] steps an octave.
 const fn wall_half_height(distance: u32) -> u32 {
-    (wall_height(distance) + (1 << FRACTION_BITS)) >> (FRACTION_BITS + 1)
+    let half = (wall_height(distance) + (1 << FRACTION_BITS)) >> (FRACTION_BITS + 1);
+    if half <= HORIZON as u32 {
+        return half;
+    }
+    // The power of two below `half`, at least 64 here, over 32: a power of two, at least 2.
+    let step = (1 << (31 - half.leading_zeros())) / CLIPPED_HEIGHT_STEPS;
+    half & !(step - 1)
 }
+
+/// How finely the height of a wall taller than the view is kept: to one part in this many
+/// of the power of two below it (so within 1/32, about 3%). Its edges are off screen; only
+/// its texture's scale shows the height, and 3% of it is not seen. Neighbouring columns of
+/// a wall close by then often walk their texture alike, and a display can draw them
+/// together (the DOS one does, up to four at once).
+const CLIPPED_HEIGHT_STEPS: u32 = 32;
 
 /// The screen span and texture walk of a wall at perpendicular distance `distance`,
 /// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
