@@ -20,9 +20,9 @@
 //! in DOSBox with aspect correction), as they did in the games of the time.
 //!
 //! Very close walls would need huge heights: the distance is clamped to [`MIN_DISTANCE`]
-//! (1/256 tile, far inside the player's collision radius), so the height in 16.16 stays
-//! under 2^32; it is computed exactly with two 32-bit divisions (a 64-bit one is a library
-//! call on a 386).
+//! (1/256 tile, far inside the player's collision radius), so the height with 8 fraction
+//! bits stays under 2^32 and one 32-bit division gives it (a 64-bit one is a library call on
+//! a 386).
 //!
 //! # Whole heights
 //! The height is then rounded to an even number of pixels, `2 * half`, and the wall covers
@@ -70,28 +70,9 @@ pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
 /// The nearest distance a wall is drawn at: 1/256 tile. Nearer walls are drawn as if there.
 pub const MIN_DISTANCE: Fixed = Fixed(1 << (FRACTION_BITS - 8));
 
-/// `PROJECTION` with 24 fraction bits: the numerator of the height's first division, which
-/// still fits a `u32` (202.02 x 2^24 < 2^32).
+/// `PROJECTION` with 24 fraction bits: the numerator of the height's division, which still
+/// fits a `u32` (202.02 x 2^24 < 2^32).
 const PROJECTION_24: u32 = (PROJECTION.0 as u32) << 8;
-
-/// The wall height in pixels, 16.16, at raw distance `distance` (`256..2^31`):
-/// `PROJECTION x 2^16 / distance` rounded down, exactly, from two 32-bit divisions instead
-/// of one 64-bit one (a library call on a 386).
-///
-/// The first gives the height with 8 fraction bits and a remainder below `distance`; the
-/// remainder times 256, divided again, gives the other 8 bits. That second step needs
-/// `distance < 2^24` to fit; farther walls are under 0.8 pixel high, which draws nothing
-/// whatever the low bits, so there they are left zero.
-const fn wall_height(distance: u32) -> u32 {
-    let coarse = PROJECTION_24 / distance;
-    let remainder = PROJECTION_24 % distance;
-    let fine = if distance < 1 << 24 {
-        (remainder << 8) / distance
-    } else {
-        0
-    };
-    (coarse << 8) + fine
-}
 
 /// The part of a column a wall covers, and how to walk its texture.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -108,6 +89,7 @@ pub struct WallSpan {
 
 /// The texture rows a pixel (16.16) of a wall `2 * half` pixels tall (`half >= 1`): 64 over
 /// `2 * half`, rounded down, so the walk never reaches row 64.
+#[inline(always)]
 pub const fn texture_step(half: u32) -> u32 {
     (TEXTURE_ROWS_HALF_16_16) / half
 }
@@ -117,16 +99,22 @@ const TEXTURE_ROWS_HALF_16_16: u32 = (TEXTURE_SIDE as u32 / 2) << FRACTION_BITS;
 
 /// The texture row (16.16) that view row `y` of a wall walked by `v_step` reads: the row's
 /// centre, measured from the horizon, where the texture's middle is.
+#[inline(always)]
 pub const fn texture_row_at(y: u16, v_step: u32) -> u32 {
     let from_horizon_x2 = 2 * y as i32 + 1 - 2 * HORIZON as i32;
     (TEXTURE_ROWS_HALF_16_16 as i32 + from_horizon_x2 * v_step as i32 / 2) as u32
 }
 
 /// Half the height, in whole pixels, of a wall at raw distance `distance` (`256..2^31`):
-/// the 16.16 height over two, rounded to nearest; for a wall taller than the view, then
-/// rounded down to [`CLIPPED_HEIGHT_STEPS`] steps an octave.
+/// `PROJECTION / distance` over two, rounded to nearest; for a wall taller than the view,
+/// then rounded down to [`CLIPPED_HEIGHT_STEPS`] steps an octave.
+///
+/// One 32-bit division gives the height with 8 fraction bits, rounded down, and that is
+/// exact enough: the half rounds at a multiple of 1/2 pixel, where the 8 fraction bits are
+/// exact, so the bits below them (which the division drops) cannot change it.
+#[inline(always)]
 const fn wall_half_height(distance: u32) -> u32 {
-    let half = (wall_height(distance) + (1 << FRACTION_BITS)) >> (FRACTION_BITS + 1);
+    let half = (PROJECTION_24 / distance + (1 << 8)) >> 9;
     if half <= HORIZON as u32 {
         return half;
     }
