@@ -162,9 +162,10 @@ const LIMIT_CAP: u32 = NEVER / 2 - 1;
 /// 32-bit division; at most [`NEVER`].
 ///
 /// `u32::MAX = q * d + r` gives `2^32 = q * d + (r + 1)`, so the rounded quotient is `q`
-/// plus one when `r + 1 + d / 2 >= d`, which is tested as `r >= d - 1 - d / 2` so that
-/// nothing overflows. Only `d = 1` rounds past `NEVER` (to `2^32`); `d = 2` gives `NEVER`
-/// exactly and every larger `d` less, so the sum fits a `u32`.
+/// plus one when `r + 1 + d / 2 >= d`, that is when `r >= d - 1 - d / 2 = (d - 1) / 2`
+/// (rounded down), which cannot overflow. Only `d = 1` rounds past `NEVER` (to `2^32`);
+/// `d = 2` gives `NEVER` exactly and every larger `d` less, so the sum fits a `u32`.
+#[inline(always)]
 const fn crossing_delta(magnitude: u32) -> u32 {
     let d = magnitude;
     if d == 1 {
@@ -172,7 +173,7 @@ const fn crossing_delta(magnitude: u32) -> u32 {
     }
     let quotient = u32::MAX / d;
     let remainder = u32::MAX % d;
-    quotient + (remainder >= d - 1 - d / 2) as u32
+    quotient + (remainder >= (d - 1) / 2) as u32
 }
 
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
@@ -200,52 +201,66 @@ impl Axis {
     }
 }
 
-/// What one axis's state owes to the ray's start alone, the same for every direction: worked
-/// out once per frame by [`RayCaster::new`], so a ray only adds its direction's part.
+/// One way along an axis as the ray's start sees it: worked out once per frame by
+/// [`RayCaster::new`], so a ray only adds its direction's part.
+#[derive(Clone, Copy)]
+struct Way {
+    /// The distance (16.16, `0..=1`) to the first line this way.
+    to_first_line: u32,
+    /// How many lines the ray crosses inside the grid this way after the first.
+    later_crossings: u32,
+    /// +1 or -1: the step along the axis.
+    step: i32,
+    /// What the step adds to a store index (wrapping).
+    index_step: usize,
+}
+
+/// What one axis's state owes to the ray's start alone, the same for every direction.
 #[derive(Clone, Copy)]
 struct AxisStart {
     /// The cell coordinate the ray starts in.
     cell: i32,
-    /// The distance (16.16, `0..1`) to the first line towards lower coordinates.
-    to_low_line: u32,
-    /// The distance (16.16, `0..=1`) to the first line towards higher coordinates.
-    to_high_line: u32,
-    /// How many lines the ray crosses inside the grid going towards lower coordinates.
-    crossings_low: u32,
-    /// How many lines the ray crosses inside the grid going towards higher coordinates.
-    crossings_high: u32,
+    /// Towards higher coordinates, then towards lower ones.
+    ways: [Way; 2],
 }
 
 impl AxisStart {
-    /// The start of a ray at `position` inside a grid `cells` long on this axis.
-    const fn new(position: Fixed, cells: usize) -> Self {
+    /// The start of a ray at `position` inside a grid `cells` long on this axis, whose cells
+    /// lie `row` apart in the store.
+    const fn new(position: Fixed, cells: usize, row: isize) -> Self {
         let cell = position.floor();
         let frac = position.frac().0 as u32;
         Self {
             cell,
-            to_low_line: frac,
-            to_high_line: Fixed::ONE.0 as u32 - frac,
-            crossings_low: (cell + 1) as u32,
-            crossings_high: (cells as i32 - cell) as u32,
+            ways: [
+                Way {
+                    to_first_line: Fixed::ONE.0 as u32 - frac,
+                    later_crossings: (cells as i32 - cell - 1) as u32,
+                    step: 1,
+                    index_step: row as usize,
+                },
+                Way {
+                    to_first_line: frac,
+                    later_crossings: cell as u32,
+                    step: -1,
+                    index_step: row.wrapping_neg() as usize,
+                },
+            ],
         }
     }
 
     /// The axis state for a ray from this start with direction component `direction`,
-    /// followed up to `t = limit` (at most [`LIMIT_CAP`]).
+    /// followed up to `t = end_cap - 1` (at most [`LIMIT_CAP`]), and the step's store index
+    /// step.
     ///
     /// The sides only ever grow by whole deltas, so the crossing that leaves the grid (the
-    /// last of the `crossings` the axis has inside it) is exactly `side + (crossings - 1)
-    /// * delta`: one product per ray instead of a count on every step.
+    /// last the axis has inside it) is exactly `side + later_crossings * delta`: one product
+    /// per ray instead of a count on every step.
     #[inline(always)]
-    fn axis(&self, direction: Fixed, limit: u32) -> Axis {
-        let towards_low = direction.0 < 0;
-        let (crossings, to_first_line) = if towards_low {
-            (self.crossings_low, self.to_low_line)
-        } else {
-            (self.crossings_high, self.to_high_line)
-        };
-        let (step, side, delta) = match direction.0.unsigned_abs() {
-            0 => (1, NEVER, NEVER),
+    fn axis(&self, direction: Fixed, end_cap: u32) -> (Axis, usize) {
+        let way = self.ways[(direction.0 < 0) as usize];
+        let (side, delta) = match direction.0.unsigned_abs() {
+            0 => (NEVER, NEVER),
             magnitude => {
                 let delta = crossing_delta(magnitude);
                 // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except
@@ -253,22 +268,23 @@ impl AxisStart {
                 // other delta is at most 2^31 and the distance at most 2^16, so the side is at
                 // most `NEVER` without a cap.
                 let side = if magnitude == 1 {
-                    (u64::from(to_first_line) << (32 - FRACTION_BITS)).min(u64::from(NEVER)) as u32
+                    (u64::from(way.to_first_line) << (32 - FRACTION_BITS)).min(u64::from(NEVER))
+                        as u32
                 } else {
-                    ((u64::from(to_first_line) * u64::from(delta)) >> FRACTION_BITS) as u32
+                    ((u64::from(way.to_first_line) * u64::from(delta)) >> FRACTION_BITS) as u32
                 };
-                let step = if towards_low { -1 } else { 1 };
-                (step, side, delta)
+                (side, delta)
             }
         };
-        let leaving = u64::from(side) + u64::from(crossings - 1) * u64::from(delta);
-        Axis {
+        let leaving = u64::from(side) + u64::from(way.later_crossings) * u64::from(delta);
+        let axis = Axis {
             cell: self.cell,
-            step,
+            step: way.step,
             side,
             delta,
-            end: leaving.min(u64::from(limit) + 1) as u32,
-        }
+            end: leaving.min(u64::from(end_cap)) as u32,
+        };
+        (axis, way.index_step)
     }
 }
 
@@ -293,6 +309,7 @@ fn travelled(direction: Fixed, t: u32) -> i32 {
 /// under 64 tiles along each axis, give or take the deltas' rounding (under half a unit a
 /// step, at most 128 steps, times a component of at most 2^15 tiles), so the distance
 /// travelled and the point's offset from the cell stay far inside an `i32` (under 2^23).
+#[inline(always)]
 fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
     let along = start
         .0
@@ -540,8 +557,8 @@ pub struct RayCaster<'a, O: Obstacles + ?Sized> {
     block: Option<SlidingBlock>,
     /// The texture the walls beside a door show, if any.
     jamb: Option<u8>,
-    /// The largest `t` a ray is followed to, 16.16, at most [`LIMIT_CAP`].
-    limit: u32,
+    /// One past the largest `t` a ray is followed to, 16.16: at most [`LIMIT_CAP`] + 1.
+    end_cap: u32,
 }
 
 impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
@@ -549,8 +566,8 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// `max_distance` (in units of its direction's length).
     pub fn new(map: &'a Map, obstacles: &'a O, origin: Vector, max_distance: Fixed) -> Self {
         let inside = map.cell(origin.x.floor(), origin.y.floor()).is_some();
-        let x_start = AxisStart::new(origin.x, map.width());
-        let y_start = AxisStart::new(origin.y, map.height());
+        let x_start = AxisStart::new(origin.x, map.width(), 1);
+        let y_start = AxisStart::new(origin.y, map.height(), Map::ROW);
         let start_index = if inside {
             Map::index_of(x_start.cell as usize, y_start.cell as usize)
         } else {
@@ -567,7 +584,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             inside,
             block: obstacles.sliding_block(),
             jamb: obstacles.jamb(),
-            limit: (max_distance.0.max(0) as u32).min(LIMIT_CAP),
+            end_cap: (max_distance.0.max(0) as u32).min(LIMIT_CAP) + 1,
         }
     }
 
@@ -584,10 +601,8 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             return None;
         }
         let (map, stops, origin) = (self.map, self.stops, self.origin);
-        let x_axis = self.x_start.axis(direction.x, self.limit);
-        let y_axis = self.y_start.axis(direction.y, self.limit);
-        let x_index_step = x_axis.step as usize;
-        let y_index_step = (y_axis.step as isize * Map::ROW) as usize;
+        let (x_axis, x_index_step) = self.x_start.axis(direction.x, self.end_cap);
+        let (y_axis, y_index_step) = self.y_start.axis(direction.y, self.end_cap);
         let (mut x_side, mut y_side) = (x_axis.side, y_axis.side);
         let mut index = self.start_index;
         // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
@@ -696,10 +711,10 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             y_axis.side += y_axis.delta;
             t
         };
-        let (origin, limit) = (self.origin, self.limit);
+        let (origin, end_cap) = (self.origin, self.end_cap);
         let (x_axis, y_axis) = (&x_axis, &y_axis);
         let to_hit = |(t, face, wall_x): (u32, Face, Fixed), cell: u8| {
-            ControlFlow::Break((t <= limit).then_some(Hit {
+            ControlFlow::Break((t < end_cap).then_some(Hit {
                 cell,
                 cell_x: x_axis.cell as u8,
                 cell_y: y_axis.cell as u8,

@@ -758,6 +758,7 @@ impl World {
 
     /// Sets (`on`) or clears [`ON_SLIDE_PATH`] on the cells `sliding` moves through, from its
     /// first cell to its last: every cell the block can overlap on the way.
+    #[inline(never)]
     fn mark_slide_path(&mut self, sliding: &Sliding, on: bool) {
         for k in 0..=sliding.distance.floor() {
             let (x, y) = (
