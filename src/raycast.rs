@@ -249,6 +249,13 @@ impl AxisStart {
         }
     }
 
+    /// Lets a ray from this start make no crossing either way, so that it ends at its first:
+    /// how a ray from outside the grid meets nothing.
+    const fn cross_nothing(&mut self) {
+        self.ways[0].later_crossings = 0;
+        self.ways[1].later_crossings = 0;
+    }
+
     /// The axis state for a ray from this start with direction component `direction`,
     /// followed up to `t = end_cap - 1` (at most [`LIMIT_CAP`]), and the step's store index
     /// step.
@@ -551,8 +558,6 @@ pub struct RayCaster<'a, O: Obstacles + ?Sized> {
     y_start: AxisStart,
     /// The store index of the origin's cell.
     start_index: usize,
-    /// Whether the origin lies inside the grid; a ray from outside meets nothing.
-    inside: bool,
     /// The push-wall block in motion, if any.
     block: Option<SlidingBlock>,
     /// The texture the walls beside a door show, if any.
@@ -565,12 +570,13 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// Prepares rays from `origin` through `map` among `obstacles`, each followed up to
     /// `max_distance` (in units of its direction's length).
     pub fn new(map: &'a Map, obstacles: &'a O, origin: Vector, max_distance: Fixed) -> Self {
-        let inside = map.cell(origin.x.floor(), origin.y.floor()).is_some();
-        let x_start = AxisStart::new(origin.x, map.width(), 1);
-        let y_start = AxisStart::new(origin.y, map.height(), Map::ROW);
-        let start_index = if inside {
+        let mut x_start = AxisStart::new(origin.x, map.width(), 1);
+        let mut y_start = AxisStart::new(origin.y, map.height(), Map::ROW);
+        let start_index = if map.cell(x_start.cell, y_start.cell).is_some() {
             Map::index_of(x_start.cell as usize, y_start.cell as usize)
         } else {
+            x_start.cross_nothing();
+            y_start.cross_nothing();
             0
         };
         Self {
@@ -581,7 +587,6 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             x_start,
             y_start,
             start_index,
-            inside,
             block: obstacles.sliding_block(),
             jamb: obstacles.jamb(),
             end_cap: (max_distance.0.max(0) as u32).min(LIMIT_CAP) + 1,
@@ -594,12 +599,11 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     ///
     /// The walk from cell to cell keeps only the two sides and the store index; it stops in
     /// a wall or a cell the obstacles' [`Obstacles::stops`] marks, and the rare cells (doors,
-    /// the sliding block) are looked at out of line.
+    /// the sliding block) are looked at out of line. Neither case of `None` needs a test of
+    /// its own: a zero direction has both sides at [`NEVER`], beyond both ends, and a ray from
+    /// outside may make no crossing ([`AxisStart::cross_nothing`]), so each ends at once.
     #[optimize(speed)]
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
-        if !self.inside || (direction.x.0 == 0 && direction.y.0 == 0) {
-            return None;
-        }
         let (map, stops, origin) = (self.map, self.stops, self.origin);
         let (x_axis, x_index_step) = self.x_start.axis(direction.x, self.end_cap);
         let (y_axis, y_index_step) = self.y_start.axis(direction.y, self.end_cap);
