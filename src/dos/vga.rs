@@ -308,7 +308,7 @@ impl PendingRun {
     /// go: the next column, in the same group of four, with the same rows and walk.
     fn takes(&self, x: u16, y_start: u16, count: u16, v: u32, v_step: u32) -> bool {
         x == self.next_x
-            && x % 4 != 0
+            && !x.is_multiple_of(4)
             && (y_start, count, v, v_step) == (self.y_start, self.count, self.v, self.v_step)
     }
 }
@@ -392,13 +392,13 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        if let Some(run) = &mut self.pending {
-            if run.takes(x, y_start, count, v, v_step) && same_texels(texels, &self.pending_texels)
-            {
-                run.planes |= Self::plane_of(x);
-                run.next_x = x + 1;
-                return;
-            }
+        if let Some(run) = &mut self.pending
+            && run.takes(x, y_start, count, v, v_step)
+            && same_texels(texels, &self.pending_texels)
+        {
+            run.planes |= Self::plane_of(x);
+            run.next_x = x + 1;
+            return;
         }
         self.draw_pending();
         let start = self.offset(x, y_start);
