@@ -6,6 +6,8 @@
 //! their own methods so the DOS side can make them fast; their default bodies define the exact
 //! pixels every implementation must produce, so frames hash the same everywhere.
 
+use core::ops::Range;
+
 /// Width of the mode 13h frame in pixels.
 pub const WIDTH: usize = 320;
 /// Height of the mode 13h frame in pixels.
@@ -60,10 +62,8 @@ pub trait Screen {
         v: u32,
         v_step: u32,
     ) {
-        let mut v = v;
-        for y in y_start..y_end {
-            self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
-            v = v.wrapping_add(v_step);
+        for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
+            self.put_pixel(x, y, texel);
         }
     }
 
@@ -79,13 +79,27 @@ pub trait Screen {
         v: u32,
         v_step: u32,
     ) {
-        let mut v = v;
-        for y in y_start..y_end {
-            let texel = texels[((v >> 16) & 63) as usize];
+        for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
             if texel != TRANSPARENT {
                 self.put_pixel(x, y, texel);
             }
-            v = v.wrapping_add(v_step);
         }
     }
+}
+
+/// The texel each row of a column shows: `(y, texels[(v >> 16) & 63])` for each row `y` of
+/// `rows`, with `v` (16.16) starting at `v` and growing by `v_step` a row, wrapping. This
+/// walk defines the pixels of every textured column ([`Screen::texture_column`],
+/// [`Screen::sprite_column`]); a screen's faster code must give the same.
+pub fn texel_walk(
+    texels: &TexelColumn,
+    rows: Range<u16>,
+    v: u32,
+    v_step: u32,
+) -> impl Iterator<Item = (u16, u8)> + '_ {
+    rows.scan(v, move |v, y| {
+        let texel = texels[((*v >> 16) & 63) as usize];
+        *v = v.wrapping_add(v_step);
+        Some((y, texel))
+    })
 }

@@ -29,7 +29,7 @@ use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
 use magic_rays::render::VIEW_HEIGHT;
-use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH};
+use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 
 use super::exit;
 use super::int21::DosError;
@@ -426,10 +426,8 @@ impl Screen for BackBuffer {
             // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
             // has (one that leaves the texture, reaches the status bar or steps a texel or
             // more a pixel without being a whole wall).
-            let mut v = v;
-            for y in y_start..y_end {
-                self.put_pixel(x, y, texels[((v >> 16) & 63) as usize]);
-                v = v.wrapping_add(v_step);
+            for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
+                self.put_pixel(x, y, texel);
             }
         }
     }
@@ -451,13 +449,10 @@ impl Screen for BackBuffer {
         if y_end > VIEW_HEIGHT {
             // The `Screen` contract's walk, pixel by pixel, for a column that reaches the
             // status bar (the renderer clips sprites to the view).
-            let mut v = v;
-            for y in y_start..y_end {
-                let texel = texels[((v >> 16) & 63) as usize];
+            for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
                 if texel != TRANSPARENT {
                     self.put_pixel(x, y, texel);
                 }
-                v = v.wrapping_add(v_step);
             }
             return;
         }
