@@ -1,7 +1,7 @@
 //! MAGICRAY.EXE: the DOS program.
 //!
 //! For the DOS target (`i386-dos.json`, `target_os = "none"`) this is a `no_std`, `no_main`
-//! real-mode program whose entry point is in [`dos::start`]; all hardware access and every
+//! real-mode program whose entry point is in `dos::start`; all hardware access and every
 //! `unsafe` block of the project live under `src/dos/`. On the host the binary is only a
 //! pointer to the real build, so that `cargo build` and `cargo test` work on the workspace.
 #![cfg_attr(target_os = "none", no_std)]

@@ -43,7 +43,7 @@ pub fn soak_demo() -> Result<Vec<u8>, String> {
 }
 
 /// What the host makes of a demo played as `/play` plays it: the `PLAY.TXT` hash lines
-/// (`frame N hash=…` every [`HASH_INTERVAL`] frames, and `next_level_hash=…` when the demo
+/// (`frame N hash=…` every `HASH_INTERVAL` frames, and `next_level_hash=…` when the demo
 /// finished its level) and the session at the end. Only the hashed frames are drawn: the view
 /// is drawn whole each time, and the status bar is a function of the status alone, so the
 /// pixels are those of a run that draws every frame.
