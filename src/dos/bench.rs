@@ -15,8 +15,8 @@
 //!
 //! `BENCH.TXT`, one `key=value` a line: `frames=`, `tic_hz=`, `tics_total=`,
 //! `tics_run1=`..`tics_run4=`, `fps_total=`, `fps_run1=`..`fps_run4=` (frames per second
-//! with two decimals), then `last_frame_hash=` (FNV-1a of the picture on screen after the last frame,
-//! for the tests to compare with the host's rendering) and `result=done`.
+//! with two decimals), then `last_frame_hash=` (FNV-1a of the picture on screen after the
+//! last frame, for the tests to compare with the host's rendering) and `result=done`.
 
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;

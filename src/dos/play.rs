@@ -4,8 +4,8 @@
 //! becomes the core's session [`Input`] (controls, a key pressed, the tics since the last
 //! frame from the 70 Hz timer), the session plays those tics and draws the frame into the back
 //! buffer (the VGA page not on screen), the status bar is redrawn when it changed, and the
-//! page is flipped onto the screen at the next vertical retrace. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab
-//! shows the automap.
+//! page is flipped onto the screen at the next vertical retrace. F12 saves the frame as a
+//! BMP, F11 switches the frame-rate counter, Tab shows the automap.
 //!
 //! Switches change the loop: `/record FILE` keeps the controls of every tic in far memory
 //! and writes them as a demo, with the final state in `STATE.TXT`; `/play FILE` plays a demo

@@ -5,8 +5,8 @@
 //! is known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
 //! that fits the view) this module writes a routine that draws such a column straight from
 //! that knowledge, as Wolf3D did: for each row, `mov al, [si + texel]` when the texel
-//! changes and `mov gs:[di + row * 80], al` (a row of a plane), then `retf`. A pixel costs one instruction and
-//! a texel one more, against four a pixel for the stepping loop in [`super::vga`].
+//! changes and `mov gs:[di + row * 80], al` (a row of a plane), then `retf`. A pixel costs
+//! one instruction and a texel one more; the stepping loop they replaced took four a pixel.
 //!
 //! The routines live in a DOS memory block of their own (the code segment has no room for
 //! them), each at the start of a paragraph, so each is entered by a far call to its own

@@ -523,10 +523,10 @@ const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 81..=65535;
 fn run_length_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
     // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
     // never changed by compiled code). `run_length_pixels` writes exactly `count` rows of
-    // column x from `start` down, inside the drawn page's view (checked by the caller), and reads texels from the near `texels` array (DS) at rows
-    // below 64, because the caller checked that the walk's last row is. It changes only the
-    // registers declared here (it saves and restores SI and EBP) and pops every word it
-    // pushes on the stack (SS = DS).
+    // column x from `start` down, inside the drawn page's view (checked by the caller), and
+    // reads texels from the near `texels` array (DS) at rows below 64, because the caller
+    // checked that the walk's last row is. It changes only the registers declared here (it
+    // saves and restores SI and EBP) and pops every word it pushes on the stack (SS = DS).
     unsafe {
         asm!(
             "call {pixels}",
@@ -689,8 +689,8 @@ extern "C" fn run_length_pixels() {
 /// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
 ///
 /// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
-/// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every step as the
-/// `Screen` contract says; the count runs down in AH, beside the texel in AL.
+/// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every
+/// step as the `Screen` contract says; the count runs down in AH, beside the texel in AL.
 fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
     let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
     let pointer_and_step = u32::from_le_bytes([
