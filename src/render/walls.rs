@@ -91,7 +91,7 @@ pub struct WallSpan {
 /// `2 * half`, rounded down, so the walk never reaches row 64.
 #[inline(always)]
 pub const fn texture_step(half: u32) -> u32 {
-    (TEXTURE_ROWS_HALF_16_16) / half
+    TEXTURE_ROWS_HALF_16_16 / half
 }
 
 /// Half the texture's rows, 16.16: the texture row at the horizon.
@@ -110,8 +110,8 @@ pub const fn texture_row_at(y: u16, v_step: u32) -> u32 {
 /// then rounded down to [`CLIPPED_HEIGHT_STEPS`] steps an octave.
 ///
 /// One 32-bit division gives the height with 8 fraction bits, rounded down, and that is
-/// exact enough: the half rounds at a multiple of 1/2 pixel, where the 8 fraction bits are
-/// exact, so the bits below them (which the division drops) cannot change it.
+/// exact enough: the half changes only where the height crosses a whole (odd) number of
+/// pixels, and rounding the height down to 1/256 pixel never carries it across one.
 #[inline(always)]
 const fn wall_half_height(distance: u32) -> u32 {
     let half = (PROJECTION_24 / distance + (1 << 8)) >> 9;
