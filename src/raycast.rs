@@ -602,7 +602,6 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// the sliding block) are looked at out of line. Neither case of `None` needs a test of
     /// its own: a zero direction has both sides at [`NEVER`], beyond both ends, and a ray from
     /// outside may make no crossing ([`AxisStart::cross_nothing`]), so each ends at once.
-    #[optimize(speed)]
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
         let (map, stops, origin) = (self.map, self.stops, self.origin);
         let (x_axis, x_index_step) = self.x_start.axis(direction.x, self.end_cap);
