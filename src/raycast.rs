@@ -599,10 +599,11 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     ///
     /// The walk from cell to cell keeps only the two sides and the store index; it stops in
     /// a wall or a cell the obstacles' [`Obstacles::stops`] marks, and the rare cells (doors,
-    /// the sliding block) are looked at out of line. Neither case of `None` needs a test of
-    /// its own: a zero direction has both sides at [`NEVER`], beyond both ends, and a ray from
-    /// outside may make no crossing ([`AxisStart::cross_nothing`]), so each ends at once.
+    /// the sliding block) are looked at out of line.
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
+        // Neither case of `None` needs a test of its own: a zero direction has both sides at
+        // `NEVER`, beyond both ends, and a ray from outside may make no crossing
+        // (`AxisStart::cross_nothing`), so each ends at its first.
         let (map, stops, origin) = (self.map, self.stops, self.origin);
         let (x_axis, x_index_step) = self.x_start.axis(direction.x, self.end_cap);
         let (y_axis, y_index_step) = self.y_start.axis(direction.y, self.end_cap);
