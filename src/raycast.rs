@@ -322,7 +322,12 @@ fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
         .0
         .wrapping_add(travelled(direction, t))
         .wrapping_sub(cell << FRACTION_BITS);
-    Fixed(along.clamp(0, Fixed::ONE.0 - 1))
+    // Inside `0..1` (one unsigned compare) is the usual case.
+    if (along as u32) < Fixed::ONE.0 as u32 {
+        Fixed(along)
+    } else {
+        Fixed(along.clamp(0, Fixed::ONE.0 - 1))
+    }
 }
 
 /// A door as the ray caster sees it: where its slab runs and how far it is open.
@@ -361,13 +366,21 @@ pub trait Obstacles {
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab>;
 
     /// The door in the cell at store index `index` ([`Map::index_of`], inside the grid), if
-    /// there is one: what the ray caster asks in the cells [`Obstacles::stops`] marks and
-    /// beside the walls it hits, so an implementation that keeps its doors by store index
-    /// should answer it without the coordinates.
+    /// there is one: what the ray caster asks in the cells [`Obstacles::stops`] marks, so an
+    /// implementation that keeps its doors by store index should answer it without the
+    /// coordinates.
     #[inline]
     fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
         let row = Map::ROW as usize;
         self.door((index % row) as i32, (index / row) as i32)
+    }
+
+    /// Whether the cell at store index `index` holds a door: what the ray caster asks beside
+    /// every wall it hits (for a jamb), so it should be cheaper than
+    /// [`Obstacles::door_at_index`].
+    #[inline]
+    fn has_door_at_index(&self, index: usize) -> bool {
+        self.door_at_index(index).is_some()
     }
 
     /// Nonzero for every cell that holds a door or that the sliding block can overlap (and
@@ -656,7 +669,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 // A wall entered straight from a door's cell is one of its jambs.
                 let from = index.wrapping_sub(index_step) % CELLS;
                 let cell = match self.jamb {
-                    Some(jamb) if self.obstacles.door_at_index(from).is_some() => jamb,
+                    Some(jamb) if self.obstacles.has_door_at_index(from) => jamb,
                     _ => cell,
                 };
                 return Some(Hit {

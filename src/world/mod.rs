@@ -847,6 +847,11 @@ impl Obstacles for World {
         }
     }
 
+    #[inline]
+    fn has_door_at_index(&self, index: usize) -> bool {
+        self.marks[index % (MAX_SIDE * MAX_SIDE)] & DOOR_BITS != 0
+    }
+
     fn stops(&self) -> &CellStops {
         &self.marks
     }
