@@ -322,7 +322,12 @@ fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
         .0
         .wrapping_add(travelled(direction, t))
         .wrapping_sub(cell << FRACTION_BITS);
-    Fixed(along.clamp(0, Fixed::ONE.0 - 1))
+    // Inside `0..1` (one unsigned compare) is the usual case.
+    if (along as u32) < Fixed::ONE.0 as u32 {
+        Fixed(along)
+    } else {
+        Fixed(along.clamp(0, Fixed::ONE.0 - 1))
+    }
 }
 
 /// A door as the ray caster sees it: where its slab runs and how far it is open.
@@ -361,13 +366,21 @@ pub trait Obstacles {
     fn door(&self, x: i32, y: i32) -> Option<DoorSlab>;
 
     /// The door in the cell at store index `index` ([`Map::index_of`], inside the grid), if
-    /// there is one: what the ray caster asks in the cells [`Obstacles::stops`] marks and
-    /// beside the walls it hits, so an implementation that keeps its doors by store index
-    /// should answer it without the coordinates.
+    /// there is one: what the ray caster asks in the cells [`Obstacles::stops`] marks, so an
+    /// implementation that keeps its doors by store index should answer it without the
+    /// coordinates.
     #[inline]
     fn door_at_index(&self, index: usize) -> Option<DoorSlab> {
         let row = Map::ROW as usize;
         self.door((index % row) as i32, (index / row) as i32)
+    }
+
+    /// Whether the cell at store index `index` holds a door: what the ray caster asks beside
+    /// every wall it hits (for a jamb), so it should be cheaper than
+    /// [`Obstacles::door_at_index`].
+    #[inline]
+    fn has_door_at_index(&self, index: usize) -> bool {
+        self.door_at_index(index).is_some()
     }
 
     /// Nonzero for every cell that holds a door or that the sliding block can overlap (and
@@ -599,11 +612,11 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     ///
     /// The walk from cell to cell keeps only the two sides and the store index; it stops in
     /// a wall or a cell the obstacles' [`Obstacles::stops`] marks, and the rare cells (doors,
-    /// the sliding block) are looked at out of line. Neither case of `None` needs a test of
-    /// its own: a zero direction has both sides at [`NEVER`], beyond both ends, and a ray from
-    /// outside may make no crossing ([`AxisStart::cross_nothing`]), so each ends at once.
-    #[optimize(speed)]
+    /// the sliding block) are looked at out of line.
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
+        // Neither case of `None` needs a test of its own: a zero direction has both sides at
+        // `NEVER`, beyond both ends, and a ray from outside may make no crossing
+        // (`AxisStart::cross_nothing`), so each ends at its first.
         let (map, stops, origin) = (self.map, self.stops, self.origin);
         let (x_axis, x_index_step) = self.x_start.axis(direction.x, self.end_cap);
         let (y_axis, y_index_step) = self.y_start.axis(direction.y, self.end_cap);
@@ -656,7 +669,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 // A wall entered straight from a door's cell is one of its jambs.
                 let from = index.wrapping_sub(index_step) % CELLS;
                 let cell = match self.jamb {
-                    Some(jamb) if self.obstacles.door_at_index(from).is_some() => jamb,
+                    Some(jamb) if self.obstacles.has_door_at_index(from) => jamb,
                     _ => cell,
                 };
                 return Some(Hit {
