@@ -155,8 +155,12 @@ pub fn compile_dos_program() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(&root)
-        .env_remove("RUSTFLAGS")
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        // `Debug` formatting compiled to nothing, in `core` too: nothing in the DOS program
+        // prints with it (the panic handler prints a message's text and its location without
+        // `core::fmt`), and the code it left behind for the panics' formatted messages took
+        // 1.5 KB of the 64 KiB code segment.
+        .env("RUSTFLAGS", "-Zfmt-debug=none")
         .env_remove("CARGO_BUILD_TARGET")
         .env_remove("CARGO_TARGET_DIR")
         .args([
