@@ -613,6 +613,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// The walk from cell to cell keeps only the two sides and the store index; it stops in
     /// a wall or a cell the obstacles' [`Obstacles::stops`] marks, and the rare cells (doors,
     /// the sliding block) are looked at out of line.
+    #[inline(always)]
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
         // Neither case of `None` needs a test of its own: a zero direction has both sides at
         // `NEVER`, beyond both ends, and a ray from outside may make no crossing
