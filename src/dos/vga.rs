@@ -50,6 +50,10 @@ const VERTICAL_RETRACE: u8 = 0x08;
 const SEQUENCER: Port<u16> = Port::new(0x3C4);
 /// Sequencer register 2: the map mask, one bit a plane written.
 const MAP_MASK: u16 = 0x02;
+/// The sequencer's data port: with the index left at [`MAP_MASK`] (see
+/// [`BackBuffer::enter_mode`]), one byte written here is the map mask. (A 16-bit write costs
+/// DOSBox two port writes; the map mask changes on every column.)
+const MAP_MASK_DATA: Port<u8> = Port::new(0x3C5);
 /// Sequencer register 4, memory mode: 0x06 is chain 4 off, odd/even off, all 256 KiB.
 const MEMORY_MODE_UNCHAINED: u16 = 0x0604;
 /// The graphics controller's index port (16-bit writes as for [`SEQUENCER`]).
@@ -97,8 +101,9 @@ fn wait_for_retrace() {
 
 /// Enables the planes in `mask` for the writes that follow.
 fn select_planes(mask: u8) {
-    // SAFETY: the map mask only chooses which planes VGA memory writes reach.
-    unsafe { SEQUENCER.write(u16::from(mask) << 8 | MAP_MASK) };
+    // SAFETY: the sequencer's index is the map mask's from `enter_mode` on (nothing else
+    // writes the index), and the map mask only chooses which planes VGA memory writes reach.
+    unsafe { MAP_MASK_DATA.write(mask) };
 }
 
 /// The off-screen page of VGA memory, drawn into while the other page is shown.
@@ -141,7 +146,8 @@ impl BackBuffer {
             SEQUENCER.write(MEMORY_MODE_UNCHAINED);
             CRTC.write(UNDERLINE_OFF);
             CRTC.write(MODE_CONTROL_BYTES);
-            select_planes(ALL_PLANES);
+            // All planes, and the index left at the map mask for `select_planes`.
+            SEQUENCER.write(u16::from(ALL_PLANES) << 8 | MAP_MASK);
             asm!(
                 "mov gs, {segment:x}",
                 "push es",
