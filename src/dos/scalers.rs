@@ -10,9 +10,10 @@
 //!
 //! The routines live in a DOS memory block of their own (the code segment has no room for
 //! them), each at the start of a paragraph, so each is entered by a far call to its own
-//! segment at offset 0. A routine reads the column's 64 texels at DS:SI, writes through GS
-//! (VGA memory) from the page offset in DI down, changes AL alone and keeps the stack as
-//! it found it.
+//! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
+//! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes
+//! through GS (VGA memory) from the page offset in DI down, changes AL alone and keeps the
+//! stack as it found it.
 
 use magic_rays::hardware::paragraphs;
 use magic_rays::render::HORIZON;
@@ -26,8 +27,9 @@ use super::vga::ROW_BYTES;
 /// The tallest scaler's half height: a wall of `2 * MAX_HALF` rows fills the view.
 pub const MAX_HALF: u16 = HORIZON;
 
-/// `mov al, byte ptr [si + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[SI], then the texel.
-const LOAD_TEXEL: [u8; 2] = [0x8A, 0x44];
+/// `mov al, byte ptr [bp + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BP] (SS by default),
+/// then the texel.
+const LOAD_TEXEL: [u8; 2] = [0x8A, 0x46];
 /// `mov byte ptr gs:[di + disp16], al`: the GS prefix, 88 /r with ModRM mod=10 reg=AL rm=[DI],
 /// then the row's offset.
 const STORE_PIXEL: [u8; 3] = [0x65, 0x88, 0x85];
@@ -67,6 +69,16 @@ const BLOCK_PARAGRAPHS: u16 = {
 /// DOS's error "insufficient memory", for a block too small for what it must hold.
 const INSUFFICIENT_MEMORY: DosError = DosError(8);
 
+/// Where a scaler is, as the far pointer that `call far [bx]` reads: offset, then segment.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct ScalerEntry {
+    /// Always 0: every scaler starts a segment of its own.
+    offset: u16,
+    /// The scaler's segment; 0 for a row count no whole wall has.
+    segment: u16,
+}
+
 /// The walk a scaler draws, and where it is.
 #[derive(Clone, Copy)]
 struct Scaled {
@@ -74,8 +86,8 @@ struct Scaled {
     v: u32,
     /// The texture rows a row (16.16).
     v_step: u32,
-    /// The scaler's segment; 0 for a row count no whole wall has.
-    segment: u16,
+    /// Where the scaler is.
+    entry: ScalerEntry,
 }
 
 /// The scalers of every whole wall height, in far memory.
@@ -93,7 +105,10 @@ impl Scalers {
         let none = Scaled {
             v: 0,
             v_step: 0,
-            segment: 0,
+            entry: ScalerEntry {
+                offset: 0,
+                segment: 0,
+            },
         };
         let mut by_rows = [none; 2 * MAX_HALF as usize + 1];
         let mut code = [0u8; LARGEST_SCALER];
@@ -108,20 +123,24 @@ impl Scalers {
             by_rows[usize::from(2 * half)] = Scaled {
                 v: texture_row_at(HORIZON - half, v_step),
                 v_step,
-                segment: base + paragraph,
+                entry: ScalerEntry {
+                    offset: 0,
+                    segment: base + paragraph,
+                },
             };
             paragraph += paragraphs(length as u32) as u16;
         }
         Ok(Self { by_rows })
     }
 
-    /// The segment of the scaler that draws `count` rows walked from `v` by `v_step`, if
-    /// that is a whole wall's walk: `count = 2 * half` rows with the step and first texture
-    /// row the core gives such a wall. A scaler draws exactly that walk from wherever DI
-    /// points, so the rows it lands on do not matter.
-    pub fn for_walk(&self, count: u16, v: u32, v_step: u32) -> Option<u16> {
+    /// The scaler that draws `count` rows walked from `v` by `v_step`, if that is a whole
+    /// wall's walk: `count = 2 * half` rows with the step and first texture row the core
+    /// gives such a wall. A scaler draws exactly that walk from wherever DI points, so the
+    /// rows it lands on do not matter.
+    pub fn for_walk(&self, count: u16, v: u32, v_step: u32) -> Option<&ScalerEntry> {
         let scaled = self.by_rows.get(usize::from(count))?;
-        (scaled.segment != 0 && scaled.v == v && scaled.v_step == v_step).then_some(scaled.segment)
+        (scaled.entry.segment != 0 && scaled.v == v && scaled.v_step == v_step)
+            .then_some(&scaled.entry)
     }
 }
 

@@ -34,7 +34,7 @@ use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, 
 use super::exit;
 use super::int21::DosError;
 use super::port::Port;
-use super::scalers::Scalers;
+use super::scalers::{ScalerEntry, Scalers};
 
 /// The segment of VGA memory in the 256-colour modes.
 pub const VGA_SEGMENT: u16 = 0xA000;
@@ -471,33 +471,27 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 /// there is (a column reaching below the view takes the pixel-by-pixel walk).
 const RUN_ROWS: u16 = VIEW_HEIGHT;
 
-/// Draws a whole wall's column from page offset `start` down by the compiled scaler at
-/// `scaler`:0 (see [`super::scalers`]), reading `texels`.
+/// Draws a whole wall's column from page offset `start` down by the compiled scaler `scaler`
+/// points at (see [`super::scalers`]), reading `texels`.
 #[inline(always)]
-fn scaled_column(scaler: u16, start: u16, texels: &TexelColumn) {
-    // SAFETY: `scaler` is the segment of a routine `Scalers::generate` wrote, which reads
-    // DS:SI + 0..64 (the near `texels`), writes the rows of its height from GS:DI down (GS
-    // holds VGA memory, see [`BackBuffer`]; those rows are the caller's `y_start..y_end` of
-    // the drawn page, at most the view's 160), changes only AL and returns with `retf`.
-    // The far pointer (offset 0, then the segment) is pushed and read at SS:BX = DS:BX, and
-    // popped after the call; SI is saved and restored around its use.
+fn scaled_column(scaler: &ScalerEntry, start: u16, texels: &TexelColumn) {
+    // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
+    // SS:BP + 0..64 (the near `texels`; SS = DS), writes the rows of its height from GS:DI
+    // down (GS holds VGA memory, see [`BackBuffer`]; those rows are the caller's
+    // `y_start..y_end` of the drawn page, at most the view's 160), changes only AL and
+    // returns with `retf`; the far pointer is read at DS:BX (`scaler` is near). BP is saved
+    // and restored around its use.
     unsafe {
         asm!(
-            "push si",
-            "mov si, ax",
-            "push dx",
-            "push cx",
-            "mov bx, sp",
+            "push bp",
+            "mov bp, ax",
             // `call far [bx]` (FF /3, ModRM 00 011 111), spelled out: the assembler's 16-bit
             // far-call syntax is not the one LLVM's code16 output uses.
             ".byte 0xFF, 0x1F",
-            "add sp, 4",
-            "pop si",
+            "pop bp",
             inout("ax") texels.as_ptr() as usize as u16 => _,
-            in("cx") 0u16,
-            in("dx") scaler,
+            in("bx") scaler as *const ScalerEntry as usize as u16,
             in("di") start,
-            out("bx") _,
         );
     }
 }
