@@ -263,6 +263,12 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     pack.load_hud(&mut art).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     let mut session = Session::new(pack, &mut map).unwrap_or_else(|e| pack_failure(e));
+    // Before the frame, which leaves the scalers of clipped walls out when DOS cannot give
+    // their memory too, so that they never take the memory a recording needs.
+    let mut recording = options.record.map(|_| Recording {
+        block: recording_block(),
+        tics: 0,
+    });
     let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
     sound::set_enabled(options.sound);
@@ -279,10 +285,6 @@ pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
         .and_then(|section| pack.source().slice(section.offset, section.len))
         .and_then(|block| Demo::open(DemoBytes::Packed(block)).ok());
     let playing_back = demo_file.is_some();
-    let mut recording = options.record.map(|_| Recording {
-        block: recording_block(),
-        tics: 0,
-    });
     let start_level = options
         .level
         .or((recording.is_some() || options.command == Command::Shot).then_some(1));

@@ -1,23 +1,32 @@
 //! Compiled scalers: one routine of machine code per wall height, generated at start-up.
 //!
 //! The core rounds every wall to an even height `2 * half` and derives its texture walk from
-//! `half` alone ([`magic_rays::render::walls`]), so the texel each row of a whole wall shows
-//! is known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
+//! `half` alone ([`magic_rays::render::walls`]), so the texel each row of a wall shows is
+//! known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
 //! that fits the view) this module writes a routine that draws such a column straight from
-//! that knowledge, as Wolf3D did: for each row, `mov al, [si + texel]` when the texel
+//! that knowledge, as Wolf3D did: for each row, `mov al, [bp + texel]` when the texel
 //! changes and `mov gs:[di + row * 80], al` (a row of a plane), then `retf`. A pixel costs
 //! one instruction and a texel one more; the stepping loop they replaced took four a pixel.
 //!
-//! The routines live in a DOS memory block of their own (the code segment has no room for
-//! them), each at the start of a paragraph, so each is entered by a far call to its own
-//! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
-//! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes
-//! through GS (VGA memory) from the page offset in DI down, changes AL alone and keeps the
-//! stack as it found it.
+//! Walls taller than the view are clipped to its 160 rows, and the core keeps their half
+//! height only to 1/32 of the power of two below it (82, 84, .., 126, then 128, 132, .., 252,
+//! then 256, 264, ..), so few clipped heights occur. A second set of routines draws the
+//! clipped walls of those halves up to [`MAX_CLIPPED_HALF`], the same way but without the GS
+//! prefix, a byte less a row: such a routine points DS at VGA memory (`push ds`, `push gs`,
+//! `pop ds`) on entry and puts DS back (`pop ds`) before `retf`. (The interrupt handlers load
+//! their own DS.)
+//!
+//! The routines live in a DOS memory block (the code segment has no room for them): one for
+//! all of them if DOS has it, or else one for the whole walls' alone, and then clipped walls
+//! are left to the caller's other code (the run-length code of [`super::vga`]) and the game
+//! plays on. Each routine starts a paragraph, so each is entered by a far call to its own segment at offset
+//! 0, through the far pointer its table entry holds ([`ScalerEntry`]). A routine reads the
+//! column's 64 texels at SS:BP (SS is the near data segment), writes to VGA memory from the
+//! page offset in DI down, changes AL alone and keeps the stack as it found it.
 
 use magic_rays::hardware::paragraphs;
-use magic_rays::render::HORIZON;
 use magic_rays::render::walls::{texture_row_at, texture_step};
+use magic_rays::render::{HORIZON, VIEW_HEIGHT};
 use magic_rays::screen::TEXTURE_SIDE;
 
 use super::far::FarBlock;
@@ -27,47 +36,139 @@ use super::vga::ROW_BYTES;
 /// The tallest scaler's half height: a wall of `2 * MAX_HALF` rows fills the view.
 pub const MAX_HALF: u16 = HORIZON;
 
+/// The tallest clipped wall with a scaler, as a half height: the player's collision square
+/// keeps the eye at least 0.3 tiles from a wall's face, which a ray at the view's edge (33.4°
+/// off the view's direction) meets at a perpendicular distance of at least `0.3 * cos 33.4°`,
+/// about 0.25 tiles; a wall there is about 807 rows high, half 403, which the core keeps as
+/// 400. Nearer walls, if any, are left to the caller's other code.
+pub const MAX_CLIPPED_HALF: u16 = 400;
+
+/// The clipped halves of one octave that get a slot in the table: the core keeps a clipped
+/// half to 1/32 of the power of two below it, so its bits below the 5 after the leading one
+/// are 0 (see [`clipped_slot`]).
+const CLIPPED_STEPS: u32 = 32;
+
+/// The octave the clipped slots start in: halves `2^6 = 64..128` (the first clipped half
+/// there is 82; the slots of 64..80 stay empty).
+const FIRST_CLIPPED_OCTAVE: u32 = 6;
+
+/// The slots of the clipped walls' table, up to [`MAX_CLIPPED_HALF`]'s.
+const CLIPPED_SLOTS: usize = match clipped_slot(MAX_CLIPPED_HALF as u32) {
+    Some(slot) => slot + 1,
+    None => panic!("MAX_CLIPPED_HALF is in no clipped slot"),
+};
+
+/// The slot of the clipped half `half` in the table: 32 a clipped octave, from
+/// [`FIRST_CLIPPED_OCTAVE`] up, and in its octave the 5 bits after the leading one (the bits
+/// the core keeps). `None` below the first octave.
+const fn clipped_slot(half: u32) -> Option<usize> {
+    let Some(log2) = half.checked_ilog2() else {
+        return None;
+    };
+    let Some(octave) = log2.checked_sub(FIRST_CLIPPED_OCTAVE) else {
+        return None;
+    };
+    Some((CLIPPED_STEPS * octave + (half >> (octave + 1)) - CLIPPED_STEPS) as usize)
+}
+
+/// The half height clipped slot `slot` stands for ([`clipped_slot`]'s inverse).
+const fn clipped_half(slot: usize) -> u16 {
+    let octave = slot as u32 / CLIPPED_STEPS;
+    ((CLIPPED_STEPS + slot as u32 % CLIPPED_STEPS) << (octave + 1)) as u16
+}
+
+/// The step of a wall 2 rows tall, `texture_step`'s numerator: over a step `texture_step`
+/// gave, it gives the half back (for every half below its square root, 1448).
+const STEP_NUMERATOR: u32 = texture_step(1);
+
 /// `mov al, byte ptr [bp + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BP] (SS by default),
 /// then the texel.
 const LOAD_TEXEL: [u8; 2] = [0x8A, 0x46];
 /// `mov byte ptr gs:[di + disp16], al`: the GS prefix, 88 /r with ModRM mod=10 reg=AL rm=[DI],
-/// then the row's offset.
+/// then the row's offset. A clipped wall's scaler leaves the prefix out (DS is VGA memory).
 const STORE_PIXEL: [u8; 3] = [0x65, 0x88, 0x85];
+/// `push ds`, `push gs`, `pop ds`: a clipped wall's scaler points DS at VGA memory.
+const DS_TO_VGA: [u8; 4] = [0x1E, 0x0F, 0xA8, 0x1F];
+/// `pop ds`: the caller's DS back.
+const DS_BACK: u8 = 0x1F;
 /// `retf`: back to the far caller.
 const FAR_RETURN: u8 = 0xCB;
 
 /// The most bytes the scaler for `half` takes: a store per row, a load per texel (at most
-/// one per row and one per texture row), the return.
+/// one per row, at most the texture's 64, and at most one per texture row the walk reads:
+/// its last row is `(rows - 1) * v_step` past its first, which passes at most that over
+/// 65536 (rounded down) plus one starts of texture rows), the return, and a clipped wall's
+/// DS switches.
 const fn scaler_bytes(half: u16) -> usize {
-    let rows = 2 * half as usize;
-    let loads = if rows < TEXTURE_SIDE {
-        rows
+    let clipped = half > HORIZON;
+    let rows = if clipped {
+        VIEW_HEIGHT as usize
     } else {
-        TEXTURE_SIDE
+        2 * half as usize
     };
-    rows * (STORE_PIXEL.len() + 2) + loads * (LOAD_TEXEL.len() + 1) + 1
+    let reached = (rows - 1) * texture_step(half as u32) as usize / (1 << 16) + 2;
+    let mut loads = rows;
+    if reached < loads {
+        loads = reached;
+    }
+    if TEXTURE_SIDE < loads {
+        loads = TEXTURE_SIDE;
+    }
+    let (store, ends) = if clipped {
+        (STORE_PIXEL.len() - 1, DS_TO_VGA.len() + 2)
+    } else {
+        (STORE_PIXEL.len(), 1)
+    };
+    rows * (store + 2) + loads * (LOAD_TEXEL.len() + 1) + ends
 }
 
-/// The bytes of the largest scaler, the buffer each one is assembled in.
-const LARGEST_SCALER: usize = scaler_bytes(MAX_HALF);
+/// The bytes of the largest scaler, the buffer each one is assembled in: the clipped walls'
+/// largest bound is the lowest clipped half's.
+const LARGEST_SCALER: usize = {
+    let (whole, clipped) = (scaler_bytes(MAX_HALF), scaler_bytes(MAX_HALF + 1));
+    if whole > clipped { whole } else { clipped }
+};
 
-/// Paragraphs of the block that holds every scaler, each at a paragraph's start.
-const BLOCK_PARAGRAPHS: u16 = {
+/// The table's slots for whole walls, by row count (`2 * half`, odd counts and 0 empty); the
+/// clipped walls' slots ([`clipped_slot`]) follow.
+const WHOLE_SLOTS: usize = 2 * MAX_HALF as usize + 1;
+
+/// The half height of the scaler in table slot `slot`, if the slot has one.
+const fn half_in_slot(slot: usize) -> Option<u16> {
+    if slot < WHOLE_SLOTS {
+        if slot > 0 && slot.is_multiple_of(2) {
+            Some(slot as u16 / 2)
+        } else {
+            None
+        }
+    } else {
+        let half = clipped_half(slot - WHOLE_SLOTS);
+        if half > MAX_HALF { Some(half) } else { None }
+    }
+}
+
+/// Paragraphs of the scalers of the table's first `slots` slots, each from a paragraph's
+/// start.
+const fn block_paragraphs(slots: usize) -> u16 {
     let mut total = 0;
-    let mut half = 1;
-    while half <= MAX_HALF {
-        total += paragraphs(scaler_bytes(half) as u32);
-        half += 1;
+    let mut slot = 0;
+    while slot < slots {
+        if let Some(half) = half_in_slot(slot) {
+            total += paragraphs(scaler_bytes(half) as u32);
+        }
+        slot += 1;
     }
     assert!(
         total <= u16::MAX as u32,
         "a DOS block is at most 65535 paragraphs"
     );
     total as u16
-};
+}
 
-/// DOS's error "insufficient memory", for a block too small for what it must hold.
-const INSUFFICIENT_MEMORY: DosError = DosError(8);
+/// Paragraphs of the whole walls' scalers.
+const WHOLE_PARAGRAPHS: u16 = block_paragraphs(WHOLE_SLOTS);
+/// Paragraphs of every scaler, the clipped walls' too.
+const ALL_PARAGRAPHS: u16 = block_paragraphs(WHOLE_SLOTS + CLIPPED_SLOTS);
 
 /// Where a scaler is, as the far pointer that `call far [bx]` reads: offset, then segment.
 #[repr(C)]
@@ -75,7 +176,7 @@ const INSUFFICIENT_MEMORY: DosError = DosError(8);
 pub struct ScalerEntry {
     /// Always 0: every scaler starts a segment of its own.
     offset: u16,
-    /// The scaler's segment; 0 for a row count no whole wall has.
+    /// The scaler's segment; 0 for a slot without one.
     segment: u16,
 }
 
@@ -90,47 +191,56 @@ struct Scaled {
     entry: ScalerEntry,
 }
 
-/// The scalers of every whole wall height, in far memory.
+impl Scaled {
+    /// A slot without a scaler.
+    const NONE: Self = Self {
+        v: 0,
+        v_step: 0,
+        entry: ScalerEntry {
+            offset: 0,
+            segment: 0,
+        },
+    };
+
+    /// The scaler, if there is one and it draws the walk from `v` by `v_step`.
+    fn entry_for(&self, v: u32, v_step: u32) -> Option<&ScalerEntry> {
+        (self.entry.segment != 0 && self.v == v && self.v_step == v_step).then_some(&self.entry)
+    }
+}
+
+/// The scalers of every whole wall height and of the clipped heights, in far memory.
 pub struct Scalers {
-    /// By row count (`2 * half`): the walk of the scaler that draws that many rows.
-    by_rows: [Scaled; 2 * MAX_HALF as usize + 1],
+    /// The walks of the scalers: for whole walls by row count, then for clipped walls by
+    /// [`clipped_slot`] (empty if DOS had no room for them).
+    table: [Scaled; WHOLE_SLOTS + CLIPPED_SLOTS],
 }
 
 impl Scalers {
-    /// Allocates a DOS block and generates every scaler into it.
+    /// Allocates a DOS block and generates every scaler into it; if DOS has no block that
+    /// large, the whole walls' scalers alone, into a block of their size.
     pub fn generate() -> Result<Self, DosError> {
-        let base = int21::allocate(BLOCK_PARAGRAPHS)?;
-        // SAFETY: DOS just gave this program a block of BLOCK_PARAGRAPHS paragraphs at `base`.
-        let block = unsafe { FarBlock::new(base, u32::from(BLOCK_PARAGRAPHS) * 16) };
-        let none = Scaled {
-            v: 0,
-            v_step: 0,
-            entry: ScalerEntry {
-                offset: 0,
-                segment: 0,
-            },
+        let (base, size, slots) = match int21::allocate(ALL_PARAGRAPHS) {
+            Ok(base) => (base, ALL_PARAGRAPHS, WHOLE_SLOTS + CLIPPED_SLOTS),
+            Err(_) => (
+                int21::allocate(WHOLE_PARAGRAPHS)?,
+                WHOLE_PARAGRAPHS,
+                WHOLE_SLOTS,
+            ),
         };
-        let mut by_rows = [none; 2 * MAX_HALF as usize + 1];
+        let mut block = Block {
+            // SAFETY: DOS just gave this program a block of `size` paragraphs at `base`.
+            far: unsafe { FarBlock::new(base, u32::from(size) * 16) },
+            base,
+            used: 0,
+        };
+        let mut table = [Scaled::NONE; WHOLE_SLOTS + CLIPPED_SLOTS];
         let mut code = [0u8; LARGEST_SCALER];
-        let mut paragraph = 0u16;
-        for half in 1..=MAX_HALF {
-            let length = assemble(half, &mut code);
-            // The block was sized by `scaler_bytes`, which bounds what `assemble` writes.
-            block
-                .copy_in(u32::from(paragraph) * 16, &code[..length])
-                .map_err(|_| INSUFFICIENT_MEMORY)?;
-            let v_step = texture_step(u32::from(half));
-            by_rows[usize::from(2 * half)] = Scaled {
-                v: texture_row_at(HORIZON - half, v_step),
-                v_step,
-                entry: ScalerEntry {
-                    offset: 0,
-                    segment: base + paragraph,
-                },
-            };
-            paragraph += paragraphs(length as u32) as u16;
+        for (slot, scaled) in table.iter_mut().take(slots).enumerate() {
+            if let Some(half) = half_in_slot(slot) {
+                block.add(half, &mut code, scaled);
+            }
         }
-        Ok(Self { by_rows })
+        Ok(Self { table })
     }
 
     /// The scaler that draws `count` rows walked from `v` by `v_step`, if that is a whole
@@ -138,18 +248,72 @@ impl Scalers {
     /// gives such a wall. A scaler draws exactly that walk from wherever DI points, so the
     /// rows it lands on do not matter.
     pub fn for_walk(&self, count: u16, v: u32, v_step: u32) -> Option<&ScalerEntry> {
-        let scaled = self.by_rows.get(usize::from(count))?;
-        (scaled.entry.segment != 0 && scaled.v == v && scaled.v_step == v_step)
-            .then_some(&scaled.entry)
+        self.table[..WHOLE_SLOTS]
+            .get(usize::from(count))?
+            .entry_for(v, v_step)
+    }
+
+    /// The scaler that draws `count` rows walked from `v` by `v_step`, if that is the walk
+    /// of a clipped wall with a scaler: the view's rows, with the step and first texture
+    /// row the core gives a wall of a clipped half. (It is looked for in the slot of the
+    /// half the step gives back, so a walk of a half the core never gives finds none.)
+    pub fn for_clipped(&self, count: u16, v: u32, v_step: u32) -> Option<&ScalerEntry> {
+        if count != VIEW_HEIGHT {
+            return None;
+        }
+        let slot = clipped_slot(STEP_NUMERATOR.checked_div(v_step)?)?;
+        self.table.get(WHOLE_SLOTS + slot)?.entry_for(v, v_step)
     }
 }
 
-/// Writes the scaler for `half` into `code` and returns its length: the `Screen` walk of a
-/// whole wall `2 * half` rows tall (from its first row's texture row, adding the step each
-/// row), one store a row and a load wherever the texel changes.
-fn assemble(half: u16, code: &mut [u8; LARGEST_SCALER]) -> usize {
-    let v_step = texture_step(u32::from(half));
-    let mut v = texture_row_at(HORIZON - half, v_step);
+/// The DOS block the scalers are written into.
+struct Block {
+    far: FarBlock,
+    /// The block's segment.
+    base: u16,
+    /// The paragraphs filled.
+    used: u16,
+}
+
+impl Block {
+    /// Assembles the scaler for `half` (in `code`) into the next paragraphs and points
+    /// `scaled` at it. (The block is sized by `scaler_bytes`, which bounds what `assemble`
+    /// writes; were it short, `scaled` would be left without a scaler.)
+    #[inline(never)]
+    fn add(&mut self, half: u16, code: &mut [u8; LARGEST_SCALER], scaled: &mut Scaled) {
+        let rows = 2 * half.min(HORIZON);
+        let v_step = texture_step(u32::from(half));
+        let v = texture_row_at(HORIZON - rows / 2, v_step);
+        let length = assemble(half > MAX_HALF, rows, v, v_step, code);
+        let written = code
+            .get(..length)
+            .map(|bytes| self.far.copy_in(u32::from(self.used) * 16, bytes));
+        if written != Some(Ok(())) {
+            return;
+        }
+        *scaled = Scaled {
+            v,
+            v_step,
+            entry: ScalerEntry {
+                offset: 0,
+                segment: self.base + self.used,
+            },
+        };
+        self.used += paragraphs(length as u32) as u16;
+    }
+}
+
+/// Writes the scaler of `rows` rows walked from `v` by `v_step` (a wall's, `clipped` to the
+/// view or whole) into `code` and returns its length: the `Screen` walk (from the first
+/// row's texture row, adding the step each row), one store a row and a load wherever the
+/// texel changes.
+fn assemble(
+    clipped: bool,
+    rows: u16,
+    v: u32,
+    v_step: u32,
+    code: &mut [u8; LARGEST_SCALER],
+) -> usize {
     // `code` holds the largest scaler, so no write falls off its end.
     let mut free = code.iter_mut();
     let mut emit = |bytes: &[u8]| {
@@ -158,17 +322,26 @@ fn assemble(half: u16, code: &mut [u8; LARGEST_SCALER]) -> usize {
             *slot = byte;
         }
     };
+    if clipped {
+        emit(&DS_TO_VGA);
+    }
+    let mut v = v;
     let mut loaded = None;
-    for row in 0..2 * half {
+    for row in 0..rows {
         let texel = ((v >> 16) as usize % TEXTURE_SIDE) as u8;
         if loaded != Some(texel) {
             emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
             loaded = Some(texel);
         }
         let [low, high] = (row * ROW_BYTES).to_le_bytes();
-        emit(&[STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high]);
+        let store = [STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high];
+        emit(if clipped { &store[1..] } else { &store });
         v = v.wrapping_add(v_step);
     }
-    emit(&[FAR_RETURN]);
+    emit(if clipped {
+        &[DS_BACK, FAR_RETURN]
+    } else {
+        &[FAR_RETURN]
+    });
     LARGEST_SCALER - free.len()
 }

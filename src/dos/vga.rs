@@ -20,9 +20,12 @@
 //! shown. The picture on screen is read back a row at a time, for hashes and screenshots, by
 //! [`BackBuffer::shown_row`], which gathers the row's pixels from the four planes.
 //!
-//! Wall columns of whole walls are drawn by the compiled scalers of [`super::scalers`]; walls
-//! taller than the view, clipped, by run-length code, which reads each texel once and stores
-//! it into all the rows it covers: one instruction a pixel and eight a texel.
+//! Wall columns are drawn by the compiled scalers of [`super::scalers`]; those of walls taller
+//! than the view that have none (nearer than the scalers go, or all of them if DOS had no
+//! memory for their block) by run-length code, which reads each texel once and stores it into
+//! all the rows it covers: one instruction a pixel and eight a texel. Neighbouring columns of
+//! a clipped wall that show the same texels are drawn together, by one scaler call or one
+//! run-length pass with all their planes enabled.
 //! Sprite columns have a loop of their own that skips transparent texels.
 
 use core::arch::asm;
@@ -108,7 +111,7 @@ fn select_planes(mask: u8) {
 /// program loads it, so no method loads it again.
 pub struct BackBuffer {
     scalers: Scalers,
-    /// A run-length column not drawn yet, and the neighbours that walk the same texels.
+    /// A clipped wall's column not drawn yet, and the neighbours that walk the same texels.
     pending: Option<PendingRun>,
     /// The pending column's texels (the renderer's buffer is refilled for the next columns).
     pending_texels: TexelColumn,
@@ -208,8 +211,8 @@ impl BackBuffer {
         self.drawn_page + y * ROW_BYTES + x / 4
     }
 
-    /// Draws the pending run-length column, if there is one, into the planes of every
-    /// column it stands for.
+    /// Draws the pending clipped column, if there is one, into the planes of every column
+    /// it stands for.
     #[inline(always)]
     fn draw_pending(&mut self) {
         if self.pending.is_some() {
@@ -223,13 +226,16 @@ impl BackBuffer {
     fn draw_pending_run(&mut self) {
         if let Some(run) = self.pending.take() {
             select_planes(run.planes);
-            run_length_column(
-                run.start,
-                run.count,
-                &self.pending_texels,
-                run.v,
-                run.v_step,
-            );
+            match self.scalers.for_clipped(run.count, run.v, run.v_step) {
+                Some(scaler) => scaled_column(scaler, run.start, &self.pending_texels),
+                None => run_length_column(
+                    run.start,
+                    run.count,
+                    &self.pending_texels,
+                    run.v,
+                    run.v_step,
+                ),
+            }
         }
     }
 
@@ -283,10 +289,11 @@ fn fill(start: u16, rows: u16, colour: u8) {
     }
 }
 
-/// A column for the run-length code, held back so that the next columns of its group of four
-/// that walk exactly the same texels can join it: one pass of the run-length code then
-/// stores into all their planes at once. Every drawing method and the flip draw it first,
-/// so nothing is drawn over it before it is drawn.
+/// A clipped wall's column (one the run-length code can draw, if no scaler can), held back so
+/// that the next columns of its group of four that walk exactly the same texels can join it:
+/// one scaler call or one pass of the run-length code then stores into all their planes at
+/// once. Every drawing method and the flip draw it first, so nothing is drawn over it
+/// before it is drawn.
 struct PendingRun {
     /// The column after the last one it stands for.
     next_x: u16,
@@ -471,16 +478,17 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 /// there is (a column reaching below the view takes the pixel-by-pixel walk).
 const RUN_ROWS: u16 = VIEW_HEIGHT;
 
-/// Draws a whole wall's column from page offset `start` down by the compiled scaler `scaler`
-/// points at (see [`super::scalers`]), reading `texels`.
+/// Draws a wall's column from page offset `start` down by the compiled scaler `scaler` points
+/// at (see [`super::scalers`]), reading `texels`, into the planes enabled.
 #[inline(always)]
 fn scaled_column(scaler: &ScalerEntry, start: u16, texels: &TexelColumn) {
     // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
-    // SS:BP + 0..64 (the near `texels`; SS = DS), writes the rows of its height from GS:DI
-    // down (GS holds VGA memory, see [`BackBuffer`]; those rows are the caller's
-    // `y_start..y_end` of the drawn page, at most the view's 160), changes only AL and
-    // returns with `retf`; the far pointer is read at DS:BX (`scaler` is near). BP is saved
-    // and restored around its use.
+    // SS:BP + 0..64 (the near `texels`; SS = DS), writes the rows of its walk to VGA memory
+    // from DI down (through GS, which holds it, see [`BackBuffer`], or through DS loaded
+    // from GS and put back before it returns; those rows are the caller's `y_start..y_end`
+    // of the drawn page, at most the view's 160), changes only AL and returns with `retf`;
+    // the far pointer is read at DS:BX (`scaler` is near). BP is saved and restored around
+    // its use.
     unsafe {
         asm!(
             "push bp",
