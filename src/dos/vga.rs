@@ -104,6 +104,21 @@ fn select_planes(mask: u8) {
     unsafe { SEQUENCER.write(u16::from(mask) << 8 | MAP_MASK) };
 }
 
+/// The sequencer writes that enable one plane, plane `p`'s at `[p]`: what [`select_planes`]
+/// writes for each column's plane, looked up instead of shifted together.
+const ONE_PLANE: [u16; 4] = [
+    0x0100 | MAP_MASK,
+    0x0200 | MAP_MASK,
+    0x0400 | MAP_MASK,
+    0x0800 | MAP_MASK,
+];
+
+/// Enables column `x`'s plane alone for the writes that follow.
+fn select_plane_of(x: u16) {
+    // SAFETY: the map mask only chooses which planes VGA memory writes reach.
+    unsafe { SEQUENCER.write(ONE_PLANE[usize::from(x % 4)]) };
+}
+
 /// The off-screen page of VGA memory, drawn into while the other page is shown.
 ///
 /// The drawing methods write through GS, which holds VGA memory's segment from
@@ -362,7 +377,7 @@ fn copy_texels(from: &TexelColumn, to: &mut TexelColumn) {
 impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         self.draw_pending();
-        select_planes(Self::plane_of(x));
+        select_plane_of(x);
         let offset = self.offset(x, y);
         store(offset, colour);
         if y >= VIEW_HEIGHT {
@@ -410,7 +425,7 @@ impl Screen for BackBuffer {
         self.draw_pending();
         let start = self.offset(x, y_start);
         if let Some(scaler) = self.scalers.for_walk(count, v, v_step) {
-            select_planes(Self::plane_of(x));
+            select_plane_of(x);
             scaled_column(scaler, start, texels);
             return;
         }
@@ -463,7 +478,7 @@ impl Screen for BackBuffer {
             }
             return;
         }
-        select_planes(Self::plane_of(x));
+        select_plane_of(x);
         sprite_pixels(self.offset(x, y_start), count, texels, v, v_step);
     }
 }
