@@ -109,19 +109,13 @@ fn select_planes(mask: u8) {
     unsafe { MAP_MASK_DATA.write(mask) };
 }
 
-/// The sequencer writes that enable one plane, plane `p`'s at `[p]`: what [`select_planes`]
-/// writes for each column's plane, looked up instead of shifted together.
-const ONE_PLANE: [u16; 4] = [
-    0x0100 | MAP_MASK,
-    0x0200 | MAP_MASK,
-    0x0400 | MAP_MASK,
-    0x0800 | MAP_MASK,
-];
+/// The map masks that enable one plane, plane `p`'s at `[p]`: looked up for each column
+/// instead of shifted together.
+const ONE_PLANE: [u8; 4] = [0x01, 0x02, 0x04, 0x08];
 
 /// Enables column `x`'s plane alone for the writes that follow.
 fn select_plane_of(x: u16) {
-    // SAFETY: the map mask only chooses which planes VGA memory writes reach.
-    unsafe { SEQUENCER.write(ONE_PLANE[usize::from(x % 4)]) };
+    select_planes(ONE_PLANE[usize::from(x % 4)]);
 }
 
 /// The off-screen page of VGA memory, drawn into while the other page is shown.
