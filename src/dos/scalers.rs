@@ -19,10 +19,11 @@
 //! The routines live in a DOS memory block (the code segment has no room for them): one for
 //! all of them if DOS has it, or else one for the whole walls' alone, and then clipped walls
 //! are left to the caller's other code (the run-length code of [`super::vga`]) and the game
-//! plays on. Each routine starts a paragraph, so each is entered by a far call to its own segment at offset
-//! 0, through the far pointer its table entry holds ([`ScalerEntry`]). A routine reads the
-//! column's 64 texels at SS:BP (SS is the near data segment), writes to VGA memory from the
-//! page offset in DI down, changes AL alone and keeps the stack as it found it.
+//! plays on. Each routine starts a paragraph, so each is entered by a far call to its own
+//! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
+//! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes to VGA
+//! memory from the page offset in DI down, changes AL alone and keeps the stack as it found
+//! it.
 
 use magic_rays::hardware::paragraphs;
 use magic_rays::render::walls::{texture_row_at, texture_step};
