@@ -119,8 +119,10 @@ const fn tiles_x10000(value: i32) -> Fixed {
     Fixed(if value < 0 { -scaled } else { scaled } as i32)
 }
 
-/// A 12x12 room; the camera stands on the grid line y = 6, 2.5 tiles from the east wall.
-const FLAT_WALL: &[&[u8]] = &[
+/// A 12x12 room: a ring of wall 1 around open floor. The `flat_wall` scene's camera stands
+/// in it on the grid line y = 6, 2.5 tiles from the east wall; the host tests build their
+/// plain room from it too.
+pub const ROOM: &[&[u8]] = &[
     b"111111111111",
     b"1..........1",
     b"1..........1",
@@ -215,11 +217,11 @@ const fn guard_seen_from(rotation: u16) -> [Figure; 1] {
     )]
 }
 
-/// A guard scene: the FLAT_WALL room, looking east at a guard in rotation `rotation`.
+/// A guard scene: the `ROOM`, looking east at a guard in rotation `rotation`.
 const fn guard_scene(name: &'static str, figures: &'static [Figure]) -> Scene {
     Scene {
         name,
-        layout: Layout::Inline(FLAT_WALL),
+        layout: Layout::Inline(ROOM),
         camera: camera_x10000(6_5000, 6_5000, 0),
         extras: Extras {
             figures,
@@ -255,7 +257,7 @@ const GUARD_R7: [Figure; 1] = guard_seen_from(7);
 pub const SCENES: &[Scene] = &[
     Scene {
         name: "flat_wall",
-        layout: Layout::Inline(FLAT_WALL),
+        layout: Layout::Inline(ROOM),
         camera: camera_x10000(8_5000, 6_0000, 0),
         extras: NO_EXTRAS,
     },
@@ -316,7 +318,7 @@ pub const SCENES: &[Scene] = &[
     // A lamp overhead, a barrel and, behind it, a treasure, all in front of a wall.
     Scene {
         name: "sprite_before_wall",
-        layout: Layout::Inline(FLAT_WALL),
+        layout: Layout::Inline(ROOM),
         camera: camera_x10000(6_5000, 6_5000, 0),
         extras: Extras {
             figures: &[
@@ -330,7 +332,7 @@ pub const SCENES: &[Scene] = &[
     // A pillar cut by the left edge of the screen and a table cut by the right edge.
     Scene {
         name: "sprite_screen_edge",
-        layout: Layout::Inline(FLAT_WALL),
+        layout: Layout::Inline(ROOM),
         camera: camera_x10000(6_5000, 6_5000, 0),
         extras: Extras {
             figures: &[

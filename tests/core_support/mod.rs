@@ -121,18 +121,5 @@ pub fn wall_rows(vga: &MockVga, x: u16) -> Option<(u16, u16)> {
     wall
 }
 
-/// A 12x12 room: a ring of wall 1 around open floor.
-pub const ROOM: &[&[u8]] = &[
-    b"111111111111",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"1..........1",
-    b"111111111111",
-];
+/// A 12x12 room: a ring of wall 1 around open floor (the core's test scenes' room).
+pub const ROOM: &[&[u8]] = magic_rays::scenes::ROOM;
