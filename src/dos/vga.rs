@@ -113,9 +113,14 @@ fn select_planes(mask: u8) {
 /// instead of shifted together.
 const ONE_PLANE: [u8; 4] = [0x01, 0x02, 0x04, 0x08];
 
+/// The map mask of column `x`'s plane.
+fn plane_of(x: u16) -> u8 {
+    ONE_PLANE[usize::from(x % 4)]
+}
+
 /// Enables column `x`'s plane alone for the writes that follow.
 fn select_plane_of(x: u16) {
-    select_planes(ONE_PLANE[usize::from(x % 4)]);
+    select_planes(plane_of(x));
 }
 
 /// The off-screen page of VGA memory, drawn into while the other page is shown.
@@ -252,11 +257,6 @@ impl BackBuffer {
                 ),
             }
         }
-    }
-
-    /// The map mask of column `x`'s plane.
-    fn plane_of(x: u16) -> u8 {
-        1 << (x % 4)
     }
 }
 
@@ -418,7 +418,7 @@ impl Screen for BackBuffer {
             && run.takes(x, y_start, count, v, v_step)
             && same_texels(texels, &self.pending_texels)
         {
-            run.planes |= Self::plane_of(x);
+            run.planes |= plane_of(x);
             run.next_x = x + 1;
             return;
         }
@@ -436,7 +436,7 @@ impl Screen for BackBuffer {
         if run_length {
             self.pending = Some(PendingRun {
                 next_x: x + 1,
-                planes: Self::plane_of(x),
+                planes: plane_of(x),
                 start,
                 y_start,
                 count,
