@@ -8,6 +8,8 @@
 
 use core::ops::Range;
 
+use crate::render::walls::span_of_half;
+
 /// Width of the mode 13h frame in pixels.
 pub const WIDTH: usize = 320;
 /// Height of the mode 13h frame in pixels.
@@ -65,6 +67,23 @@ pub trait Screen {
         for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
             self.put_pixel(x, y, texel);
         }
+    }
+
+    /// Draws column `x` of a wall `2 * half` rows tall (`half >= 1`), centred on the view's
+    /// horizon and clipped to the view, from a texture column: the rows and walk that
+    /// [`span_of_half`] gives, drawn as [`Screen::texture_column`] draws them. Everything
+    /// about the column follows from `half`, so a display can prepare each height's walk once
+    /// (the DOS one does).
+    fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
+        let span = span_of_half(half);
+        self.texture_column(
+            x,
+            span.y_start,
+            span.y_end,
+            texels,
+            span.v_start,
+            span.v_step,
+        );
     }
 
     /// Draws the pixels `y_start..y_end` of column `x` from a sprite column, walking the

@@ -26,7 +26,7 @@
 //! it.
 
 use magic_rays::hardware::paragraphs;
-use magic_rays::render::walls::{texture_row_at, texture_step};
+use magic_rays::render::walls::{span_of_half, texture_step};
 use magic_rays::render::{HORIZON, VIEW_HEIGHT};
 use magic_rays::screen::TEXTURE_SIDE;
 
@@ -78,10 +78,6 @@ const fn clipped_half(slot: usize) -> u16 {
     ((CLIPPED_STEPS + slot as u32 % CLIPPED_STEPS) << (octave + 1)) as u16
 }
 
-/// The step of a wall 2 rows tall, `texture_step`'s numerator: over a step `texture_step`
-/// gave, it gives the half back (for every half below its square root, 1448).
-const STEP_NUMERATOR: u32 = texture_step(1);
-
 /// `mov al, byte ptr [bp + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BP] (SS by default),
 /// then the texel.
 const LOAD_TEXEL: [u8; 2] = [0x8A, 0x46];
@@ -130,18 +126,14 @@ const LARGEST_SCALER: usize = {
     if whole > clipped { whole } else { clipped }
 };
 
-/// The table's slots for whole walls, by row count (`2 * half`, odd counts and 0 empty); the
-/// clipped walls' slots ([`clipped_slot`]) follow.
-const WHOLE_SLOTS: usize = 2 * MAX_HALF as usize + 1;
+/// The table's slots for whole walls, by half height (slot 0 empty); the clipped walls'
+/// slots ([`clipped_slot`]) follow.
+const WHOLE_SLOTS: usize = MAX_HALF as usize + 1;
 
 /// The half height of the scaler in table slot `slot`, if the slot has one.
 const fn half_in_slot(slot: usize) -> Option<u16> {
     if slot < WHOLE_SLOTS {
-        if slot > 0 && slot.is_multiple_of(2) {
-            Some(slot as u16 / 2)
-        } else {
-            None
-        }
+        if slot > 0 { Some(slot as u16) } else { None }
     } else {
         let half = clipped_half(slot - WHOLE_SLOTS);
         if half > MAX_HALF { Some(half) } else { None }
@@ -181,39 +173,19 @@ pub struct ScalerEntry {
     segment: u16,
 }
 
-/// The walk a scaler draws, and where it is.
-#[derive(Clone, Copy)]
-struct Scaled {
-    /// The first row's texture row (16.16).
-    v: u32,
-    /// The texture rows a row (16.16).
-    v_step: u32,
-    /// Where the scaler is.
-    entry: ScalerEntry,
-}
-
-impl Scaled {
+impl ScalerEntry {
     /// A slot without a scaler.
     const NONE: Self = Self {
-        v: 0,
-        v_step: 0,
-        entry: ScalerEntry {
-            offset: 0,
-            segment: 0,
-        },
+        offset: 0,
+        segment: 0,
     };
-
-    /// The scaler, if there is one and it draws the walk from `v` by `v_step`.
-    fn entry_for(&self, v: u32, v_step: u32) -> Option<&ScalerEntry> {
-        (self.entry.segment != 0 && self.v == v && self.v_step == v_step).then_some(&self.entry)
-    }
 }
 
 /// The scalers of every whole wall height and of the clipped heights, in far memory.
 pub struct Scalers {
-    /// The walks of the scalers: for whole walls by row count, then for clipped walls by
+    /// Where the scalers are: for whole walls by half height, then for clipped walls by
     /// [`clipped_slot`] (empty if DOS had no room for them).
-    table: [Scaled; WHOLE_SLOTS + CLIPPED_SLOTS],
+    table: [ScalerEntry; WHOLE_SLOTS + CLIPPED_SLOTS],
 }
 
 impl Scalers {
@@ -234,36 +206,32 @@ impl Scalers {
             base,
             used: 0,
         };
-        let mut table = [Scaled::NONE; WHOLE_SLOTS + CLIPPED_SLOTS];
+        let mut table = [ScalerEntry::NONE; WHOLE_SLOTS + CLIPPED_SLOTS];
         let mut code = [0u8; LARGEST_SCALER];
-        for (slot, scaled) in table.iter_mut().take(slots).enumerate() {
+        for (slot, entry) in table.iter_mut().take(slots).enumerate() {
             if let Some(half) = half_in_slot(slot) {
-                block.add(half, &mut code, scaled);
+                block.add(half, &mut code, entry);
             }
         }
         Ok(Self { table })
     }
 
-    /// The scaler that draws `count` rows walked from `v` by `v_step`, if that is a whole
-    /// wall's walk: `count = 2 * half` rows with the step and first texture row the core
-    /// gives such a wall. A scaler draws exactly that walk from wherever DI points, so the
-    /// rows it lands on do not matter.
-    pub fn for_walk(&self, count: u16, v: u32, v_step: u32) -> Option<&ScalerEntry> {
-        self.table[..WHOLE_SLOTS]
-            .get(usize::from(count))?
-            .entry_for(v, v_step)
-    }
-
-    /// The scaler that draws `count` rows walked from `v` by `v_step`, if that is the walk
-    /// of a clipped wall with a scaler: the view's rows, with the step and first texture
-    /// row the core gives a wall of a clipped half. (It is looked for in the slot of the
-    /// half the step gives back, so a walk of a half the core never gives finds none.)
-    pub fn for_clipped(&self, count: u16, v: u32, v_step: u32) -> Option<&ScalerEntry> {
-        if count != VIEW_HEIGHT {
-            return None;
-        }
-        let slot = clipped_slot(STEP_NUMERATOR.checked_div(v_step)?)?;
-        self.table.get(WHOLE_SLOTS + slot)?.entry_for(v, v_step)
+    /// The scaler that draws a wall of half height `half` (the core's
+    /// [`span_of_half`]), if there is one: every whole wall's, and a clipped wall's if DOS had
+    /// room for those and `half` is one the core gives, up to [`MAX_CLIPPED_HALF`]. It draws
+    /// the wall's rows from wherever DI points: the first row drawn.
+    #[inline(always)]
+    pub fn for_half(&self, half: u16) -> Option<&ScalerEntry> {
+        let slot = if half <= MAX_HALF {
+            usize::from(half)
+        } else {
+            let slot = clipped_slot(u32::from(half))?;
+            if clipped_half(slot) != half {
+                return None;
+            }
+            WHOLE_SLOTS + slot
+        };
+        self.table.get(slot).filter(|entry| entry.segment != 0)
     }
 }
 
@@ -278,27 +246,22 @@ struct Block {
 
 impl Block {
     /// Assembles the scaler for `half` (in `code`) into the next paragraphs and points
-    /// `scaled` at it. (The block is sized by `scaler_bytes`, which bounds what `assemble`
-    /// writes; were it short, `scaled` would be left without a scaler.)
+    /// `entry` at it. (The block is sized by `scaler_bytes`, which bounds what `assemble`
+    /// writes; were it short, `entry` would be left without a scaler.)
     #[inline(never)]
-    fn add(&mut self, half: u16, code: &mut [u8; LARGEST_SCALER], scaled: &mut Scaled) {
-        let rows = 2 * half.min(HORIZON);
-        let v_step = texture_step(u32::from(half));
-        let v = texture_row_at(HORIZON - rows / 2, v_step);
-        let length = assemble(half > MAX_HALF, rows, v, v_step, code);
+    fn add(&mut self, half: u16, code: &mut [u8; LARGEST_SCALER], entry: &mut ScalerEntry) {
+        let span = span_of_half(half);
+        let rows = span.y_end - span.y_start;
+        let length = assemble(half > MAX_HALF, rows, span.v_start, span.v_step, code);
         let written = code
             .get(..length)
             .map(|bytes| self.far.copy_in(u32::from(self.used) * 16, bytes));
         if written != Some(Ok(())) {
             return;
         }
-        *scaled = Scaled {
-            v,
-            v_step,
-            entry: ScalerEntry {
-                offset: 0,
-                segment: self.base + self.used,
-            },
+        *entry = ScalerEntry {
+            offset: 0,
+            segment: self.base + self.used,
         };
         self.used += paragraphs(length as u32) as u16;
     }

@@ -31,13 +31,14 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::render::VIEW_HEIGHT;
+use magic_rays::render::walls::span_of_half;
+use magic_rays::render::{HORIZON, VIEW_HEIGHT};
 use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 
 use super::exit;
 use super::int21::DosError;
 use super::port::Port;
-use super::scalers::{ScalerEntry, Scalers};
+use super::scalers::{MAX_HALF, ScalerEntry, Scalers};
 
 /// The segment of VGA memory in the 256-colour modes.
 pub const VGA_SEGMENT: u16 = 0xA000;
@@ -246,15 +247,18 @@ impl BackBuffer {
     fn draw_pending_run(&mut self) {
         if let Some(run) = self.pending.take() {
             select_planes(run.planes);
-            match self.scalers.for_clipped(run.count, run.v, run.v_step) {
+            match self.scalers.for_half(run.half) {
                 Some(scaler) => scaled_column(scaler, run.start, &self.pending_texels),
-                None => run_length_column(
-                    run.start,
-                    run.count,
-                    &self.pending_texels,
-                    run.v,
-                    run.v_step,
-                ),
+                None => {
+                    let span = span_of_half(run.half);
+                    run_length_column(
+                        run.start,
+                        span.y_end - span.y_start,
+                        &self.pending_texels,
+                        span.v_start,
+                        span.v_step,
+                    );
+                }
             }
         }
     }
@@ -304,34 +308,27 @@ fn fill(start: u16, rows: u16, colour: u8) {
     }
 }
 
-/// A clipped wall's column (one the run-length code can draw, if no scaler can), held back so
-/// that the next columns of its group of four that walk exactly the same texels can join it:
-/// one scaler call or one pass of the run-length code then stores into all their planes at
-/// once. Every drawing method and the flip draw it first, so nothing is drawn over it
-/// before it is drawn.
+/// A clipped wall's column (one with a scaler or one the run-length code can draw), held
+/// back so that the next columns of its group of four that walk exactly the same texels can
+/// join it: one scaler call or one pass of the run-length code then stores into all their
+/// planes at once. Every drawing method and the flip draw it first, so nothing is drawn
+/// over it before it is drawn.
 struct PendingRun {
     /// The column after the last one it stands for.
     next_x: u16,
     /// The planes of the columns it stands for.
     planes: u8,
-    /// The page offset of its first row.
+    /// The page offset of its first row (the view's top row: the wall fills the view).
     start: u16,
-    /// Its first view row.
-    y_start: u16,
-    /// Its rows.
-    count: u16,
-    /// The walk: first texture row and step (16.16).
-    v: u32,
-    v_step: u32,
+    /// The wall's half height, which gives its walk ([`span_of_half`]).
+    half: u16,
 }
 
 impl PendingRun {
-    /// Whether column `x` drawing this walk can join the run as far as its place and walk
-    /// go: the next column, in the same group of four, with the same rows and walk.
-    fn takes(&self, x: u16, y_start: u16, count: u16, v: u32, v_step: u32) -> bool {
-        x == self.next_x
-            && !x.is_multiple_of(4)
-            && (y_start, count, v, v_step) == (self.y_start, self.count, self.v, self.v_step)
+    /// Whether column `x` drawing a wall of half height `half` can join the run as far as
+    /// its place and walk go: the next column, in the same group of four, the same height.
+    fn takes(&self, x: u16, half: u16) -> bool {
+        x == self.next_x && !x.is_multiple_of(4) && half == self.half
     }
 }
 
@@ -401,6 +398,58 @@ impl Screen for BackBuffer {
         }
     }
 
+    fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
+        if half <= MAX_HALF {
+            self.draw_pending();
+            if let Some(scaler) = self.scalers.for_half(half) {
+                select_plane_of(x);
+                scaled_column(scaler, self.offset(x, HORIZON - half), texels);
+                return;
+            }
+        } else {
+            // A wall taller than the view joins the pending run if it walks the same texels
+            // as its column, or else becomes the pending run itself (when a scaler or the
+            // run-length code can draw it).
+            if let Some(run) = &mut self.pending
+                && run.takes(x, half)
+                && same_texels(texels, &self.pending_texels)
+            {
+                run.planes |= plane_of(x);
+                run.next_x = x + 1;
+                return;
+            }
+            let span = span_of_half(half);
+            let drawable = self.scalers.for_half(half).is_some()
+                || fits_run_length(
+                    span.y_end,
+                    span.y_end - span.y_start,
+                    span.v_start,
+                    span.v_step,
+                );
+            if drawable {
+                self.draw_pending();
+                self.pending = Some(PendingRun {
+                    next_x: x + 1,
+                    planes: plane_of(x),
+                    start: self.offset(x, span.y_start),
+                    half,
+                });
+                copy_texels(texels, &mut self.pending_texels);
+                return;
+            }
+        }
+        // The `Screen` contract's way, for the walls no faster code here can draw.
+        let span = span_of_half(half);
+        self.texture_column(
+            x,
+            span.y_start,
+            span.y_end,
+            texels,
+            span.v_start,
+            span.v_step,
+        );
+    }
+
     fn texture_column(
         &mut self,
         x: u16,
@@ -410,44 +459,18 @@ impl Screen for BackBuffer {
         v: u32,
         v_step: u32,
     ) {
+        self.draw_pending();
         let count = y_end.saturating_sub(y_start);
         if count == 0 {
             return;
         }
-        if let Some(run) = &mut self.pending
-            && run.takes(x, y_start, count, v, v_step)
-            && same_texels(texels, &self.pending_texels)
-        {
-            run.planes |= plane_of(x);
-            run.next_x = x + 1;
-            return;
-        }
-        self.draw_pending();
-        let start = self.offset(x, y_start);
-        if let Some(scaler) = self.scalers.for_walk(count, v, v_step) {
+        if fits_run_length(y_end, count, v, v_step) {
             select_plane_of(x);
-            scaled_column(scaler, start, texels);
-            return;
-        }
-        let run_length = y_end <= VIEW_HEIGHT
-            && RUN_LENGTH_STEPS.contains(&v_step)
-            && v < TEXTURE_ROWS_16_16
-            && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16;
-        if run_length {
-            self.pending = Some(PendingRun {
-                next_x: x + 1,
-                planes: plane_of(x),
-                start,
-                y_start,
-                count,
-                v,
-                v_step,
-            });
-            copy_texels(texels, &mut self.pending_texels);
+            run_length_column(self.offset(x, y_start), count, texels, v, v_step);
         } else {
             // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
             // has (one that leaves the texture, reaches the status bar or steps a texel or
-            // more a pixel without being a whole wall).
+            // more a pixel).
             for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
                 self.put_pixel(x, y, texel);
             }
@@ -481,6 +504,16 @@ impl Screen for BackBuffer {
         select_plane_of(x);
         sprite_pixels(self.offset(x, y_start), count, texels, v, v_step);
     }
+}
+
+/// Whether the run-length code can draw `count` (at least 1) rows ending before view row
+/// `y_end`, walked from `v` by `v_step`: inside the view, with a step it takes, and never
+/// leaving the texture.
+fn fits_run_length(y_end: u16, count: u16, v: u32, v_step: u32) -> bool {
+    y_end <= VIEW_HEIGHT
+        && RUN_LENGTH_STEPS.contains(&v_step)
+        && v < TEXTURE_ROWS_16_16
+        && v + u32::from(count - 1) * v_step < TEXTURE_ROWS_16_16
 }
 
 /// The texture rows of a column in 16.16: a walk whose last `v` is below this never needs

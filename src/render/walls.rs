@@ -30,8 +30,9 @@
 //! column's texture walk follows from `half` alone, as in Wolf3D, whose walls were drawn by one
 //! "compiled scaler" per height: a wall that fits the view is `2 * half` rows of texels in a
 //! fixed order, so a platform can prepare that order once per height instead of stepping
-//! through the texture pixel by pixel (the DOS build does: see `src/dos/scalers.rs`).
-//! The rounding moves an edge by at most one row. A wall taller than the view, whose edges
+//! through the texture pixel by pixel (the DOS build does: see `src/dos/scalers.rs`). So
+//! this stage hands the screen a column's `half` ([`Screen::wall_column`]), not its rows
+//! and walk; [`span_of_half`] says what they are. The rounding moves an edge by at most one row. A wall taller than the view, whose edges
 //! are off screen, keeps its height only to about 3% (see `wall_half_height`), so that
 //! neighbouring columns of a close wall often walk their texture exactly alike.
 //!
@@ -130,17 +131,26 @@ const fn wall_half_height(distance: u32) -> u32 {
 /// together (the DOS one does, up to four at once).
 const CLIPPED_HEIGHT_STEPS: u32 = 32;
 
+/// Half the height, in whole pixels, of a wall at perpendicular distance `distance` (0 if
+/// it covers no row): the number [`Screen::wall_column`] is given. Distances below
+/// [`MIN_DISTANCE`] count as `MIN_DISTANCE`. At most 25,859 (at the nearest distance).
+#[inline(always)]
+pub fn wall_half(distance: Fixed) -> u16 {
+    wall_half_height(distance.max(MIN_DISTANCE).0 as u32) as u16
+}
+
 /// The screen span and texture walk of a wall at perpendicular distance `distance`,
 /// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
+pub fn wall_span(distance: Fixed) -> WallSpan {
+    span_of_half(wall_half(distance))
+}
+
+/// The screen span and texture walk of a wall `2 * half` pixels tall, clipped to the view.
 ///
 /// All in 32 bits: `half` is at most 25,859 (at the nearest distance), its step at least
 /// 81, and the product of a step with a row's distance from the horizon (at most 161 half
 /// rows) stays under 2^29.
-#[optimize(speed)]
-#[inline(always)]
-pub fn wall_span(distance: Fixed) -> WallSpan {
-    let distance = distance.max(MIN_DISTANCE).0 as u32;
-    let half = wall_half_height(distance);
+pub const fn span_of_half(half: u16) -> WallSpan {
     if half == 0 {
         return WallSpan {
             y_start: HORIZON,
@@ -149,9 +159,9 @@ pub fn wall_span(distance: Fixed) -> WallSpan {
             v_step: 0,
         };
     }
-    let reach = half.min(u32::from(HORIZON)) as u16;
+    let reach = if half < HORIZON { half } else { HORIZON };
     let (y_start, y_end) = (HORIZON - reach, HORIZON + reach);
-    let v_step = texture_step(half);
+    let v_step = texture_step(half as u32);
     WallSpan {
         y_start,
         y_end,
@@ -231,17 +241,9 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         // Fetched before the span is worked out, while the hit is fresh (measured cheaper
         // than after it), at the price of a fetch for a wall too far to cover a pixel row.
         fetch_column(textures, &hit, &mut texels, &mut held);
-        let span = wall_span(hit.distance);
-        if span.y_start >= span.y_end {
-            continue;
+        let half = wall_half(hit.distance);
+        if half != 0 {
+            screen.wall_column(x, half, &texels);
         }
-        screen.texture_column(
-            x,
-            span.y_start,
-            span.y_end,
-            &texels,
-            span.v_start,
-            span.v_step,
-        );
     }
 }
