@@ -5,7 +5,7 @@
 //! known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
 //! that fits the view) this module writes a routine that draws such a column straight from
 //! that knowledge, as Wolf3D did: for each row, `mov al, [bp + texel]` when the texel
-//! changes and `mov gs:[di + row * 80], al` (a row of a plane), then `retf`. A pixel costs
+//! changes and `mov gs:[di + y * 80], al` (view row `y` of a plane), then `retf`. A pixel costs
 //! one instruction and a texel one more; the stepping loop they replaced took four a pixel.
 //!
 //! Walls taller than the view are clipped to its 160 rows, and the core keeps their half
@@ -22,11 +22,11 @@
 //! plays on. Each routine starts a paragraph, so each is entered by a far call to its own
 //! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
 //! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes to VGA
-//! memory from the page offset in DI down, changes AL alone and keeps the stack as it found
-//! it.
+//! memory the wall's rows of the column whose top byte (view row 0) DI points at, so the
+//! caller works out no row, changes AL alone and keeps the stack as it found it.
 
 use magic_rays::hardware::paragraphs;
-use magic_rays::render::walls::{span_of_half, texture_step};
+use magic_rays::render::walls::{WallSpan, span_of_half, texture_step};
 use magic_rays::render::{HORIZON, VIEW_HEIGHT};
 use magic_rays::screen::TEXTURE_SIDE;
 
@@ -219,7 +219,7 @@ impl Scalers {
     /// The scaler that draws a wall of half height `half` (the core's
     /// [`span_of_half`]), if there is one: every whole wall's, and a clipped wall's if DOS had
     /// room for those and `half` is one the core gives, up to [`MAX_CLIPPED_HALF`]. It draws
-    /// the wall's rows from wherever DI points: the first row drawn.
+    /// the wall's view rows of the column whose view row 0 DI points at.
     #[inline(always)]
     pub fn for_half(&self, half: u16) -> Option<&ScalerEntry> {
         let slot = if half <= MAX_HALF {
@@ -250,9 +250,7 @@ impl Block {
     /// writes; were it short, `entry` would be left without a scaler.)
     #[inline(never)]
     fn add(&mut self, half: u16, code: &mut [u8; LARGEST_SCALER], entry: &mut ScalerEntry) {
-        let span = span_of_half(half);
-        let rows = span.y_end - span.y_start;
-        let length = assemble(half > MAX_HALF, rows, span.v_start, span.v_step, code);
+        let length = assemble(half > MAX_HALF, &span_of_half(half), code);
         let written = code
             .get(..length)
             .map(|bytes| self.far.copy_in(u32::from(self.used) * 16, bytes));
@@ -267,17 +265,11 @@ impl Block {
     }
 }
 
-/// Writes the scaler of `rows` rows walked from `v` by `v_step` (a wall's, `clipped` to the
-/// view or whole) into `code` and returns its length: the `Screen` walk (from the first
-/// row's texture row, adding the step each row), one store a row and a load wherever the
-/// texel changes.
-fn assemble(
-    clipped: bool,
-    rows: u16,
-    v: u32,
-    v_step: u32,
-    code: &mut [u8; LARGEST_SCALER],
-) -> usize {
+/// Writes the scaler of a wall's `span` (`clipped` to the view or whole) into `code` and
+/// returns its length: the `Screen` walk (from the first row's texture row, adding the step
+/// each row), one store a row (at the row's offset from the top of the column) and a load
+/// wherever the texel changes.
+fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> usize {
     // `code` holds the largest scaler, so no write falls off its end.
     let mut free = code.iter_mut();
     let mut emit = |bytes: &[u8]| {
@@ -289,9 +281,9 @@ fn assemble(
     if clipped {
         emit(&DS_TO_VGA);
     }
-    let mut v = v;
+    let mut v = span.v_start;
     let mut loaded = None;
-    for row in 0..rows {
+    for row in span.y_start..span.y_end {
         let texel = ((v >> 16) as usize % TEXTURE_SIDE) as u8;
         if loaded != Some(texel) {
             emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
@@ -300,7 +292,7 @@ fn assemble(
         let [low, high] = (row * ROW_BYTES).to_le_bytes();
         let store = [STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high];
         emit(if clipped { &store[1..] } else { &store });
-        v = v.wrapping_add(v_step);
+        v = v.wrapping_add(span.v_step);
     }
     emit(if clipped {
         &[DS_BACK, FAR_RETURN]

@@ -32,7 +32,7 @@ use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
 use magic_rays::render::walls::span_of_half;
-use magic_rays::render::{HORIZON, VIEW_HEIGHT};
+use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 
 use super::exit;
@@ -403,7 +403,7 @@ impl Screen for BackBuffer {
             self.draw_pending();
             if let Some(scaler) = self.scalers.for_half(half) {
                 select_plane_of(x);
-                scaled_column(scaler, self.offset(x, HORIZON - half), texels);
+                scaled_column(scaler, self.offset(x, 0), texels);
                 return;
             }
         } else {
@@ -431,7 +431,8 @@ impl Screen for BackBuffer {
                 self.pending = Some(PendingRun {
                     next_x: x + 1,
                     planes: plane_of(x),
-                    start: self.offset(x, span.y_start),
+                    // A clipped wall's rows are the view's: its first is row 0.
+                    start: self.offset(x, 0),
                     half,
                 });
                 copy_texels(texels, &mut self.pending_texels);
@@ -526,15 +527,15 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 /// there is (a column reaching below the view takes the pixel-by-pixel walk).
 const RUN_ROWS: u16 = VIEW_HEIGHT;
 
-/// Draws a wall's column from page offset `start` down by the compiled scaler `scaler` points
-/// at (see [`super::scalers`]), reading `texels`, into the planes enabled.
+/// Draws a wall's column, whose view row 0 is at page offset `top`, by the compiled scaler
+/// `scaler` points at (see [`super::scalers`]), reading `texels`, into the planes enabled.
 #[inline(always)]
-fn scaled_column(scaler: &ScalerEntry, start: u16, texels: &TexelColumn) {
+fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
     // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
-    // SS:BP + 0..64 (the near `texels`; SS = DS), writes the rows of its walk to VGA memory
-    // from DI down (through GS, which holds it, see [`BackBuffer`], or through DS loaded
-    // from GS and put back before it returns; those rows are the caller's `y_start..y_end`
-    // of the drawn page, at most the view's 160), changes only AL and returns with `retf`;
+    // SS:BP + 0..64 (the near `texels`; SS = DS), writes its wall's view rows (at most the
+    // view's 160) of the column whose row 0 is at DI to VGA memory (through GS, which holds
+    // it, see [`BackBuffer`], or through DS loaded from GS and put back before it returns;
+    // `top` is a column's row 0 in the drawn page), changes only AL and returns with `retf`;
     // the far pointer is read at DS:BX (`scaler` is near). BP is saved and restored around
     // its use.
     unsafe {
@@ -547,7 +548,7 @@ fn scaled_column(scaler: &ScalerEntry, start: u16, texels: &TexelColumn) {
             "pop bp",
             inout("ax") texels.as_ptr() as usize as u16 => _,
             in("bx") scaler as *const ScalerEntry as usize as u16,
-            in("di") start,
+            in("di") top,
         );
     }
 }
