@@ -4,9 +4,12 @@
 //! `half` alone ([`magic_rays::render::walls`]), so the texel each row of a wall shows is
 //! known in advance for every height. For each `half` in `1..=`[`MAX_HALF`] (every wall
 //! that fits the view) this module writes a routine that draws such a column straight from
-//! that knowledge, as Wolf3D did: for each row, `mov al, [bp + texel]` when the texel
-//! changes and `mov gs:[di + y * 80], al` (view row `y` of a plane), then `retf`. A pixel costs
-//! one instruction and a texel one more; the stepping loop they replaced took four a pixel.
+//! that knowledge, as Wolf3D did: for each row, `mov gs:[di + y * 80], al` (view row `y` of
+//! a plane) and, where the texel changes, a load before it, then `retf`. A load of a word,
+//! `mov ax, [bp + texel]`, brings two neighbouring texels (AL and AH), so a stretched wall,
+//! which reads each texel in turn, loads once every two texels. A pixel costs one
+//! instruction and a texel at most one more; the stepping loop they replaced took four a
+//! pixel.
 //!
 //! Walls taller than the view are clipped to its 160 rows, and the core keeps their half
 //! height only to 1/32 of the power of two below it (82, 84, .., 126, then 128, 132, .., 252,
@@ -23,7 +26,7 @@
 //! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
 //! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes to VGA
 //! memory the wall's rows of the column whose top byte (view row 0) DI points at, so the
-//! caller works out no row, changes AL alone and keeps the stack as it found it.
+//! caller works out no row, changes AX alone and keeps the stack as it found it.
 
 use magic_rays::hardware::paragraphs;
 use magic_rays::render::walls::{WallSpan, span_of_half, texture_step};
@@ -81,9 +84,14 @@ const fn clipped_half(slot: usize) -> u16 {
 /// `mov al, byte ptr [bp + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BP] (SS by default),
 /// then the texel.
 const LOAD_TEXEL: [u8; 2] = [0x8A, 0x46];
+/// `mov ax, word ptr [bp + disp8]`: 8B /r with ModRM mod=01 reg=AX rm=[BP], then the texel:
+/// that texel in AL and the next in AH, two texels for one instruction.
+const LOAD_TEXEL_PAIR: [u8; 2] = [0x8B, 0x46];
 /// `mov byte ptr gs:[di + disp16], al`: the GS prefix, 88 /r with ModRM mod=10 reg=AL rm=[DI],
 /// then the row's offset. A clipped wall's scaler leaves the prefix out (DS is VGA memory).
 const STORE_PIXEL: [u8; 3] = [0x65, 0x88, 0x85];
+/// [`STORE_PIXEL`]'s ModRM byte with AH (reg=100) instead of AL.
+const STORE_FROM_AH: u8 = 0xA5;
 /// `push ds`, `push gs`, `pop ds`: a clipped wall's scaler points DS at VGA memory.
 const DS_TO_VGA: [u8; 4] = [0x1E, 0x0F, 0xA8, 0x1F];
 /// `pop ds`: the caller's DS back.
@@ -281,18 +289,38 @@ fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> 
     if clipped {
         emit(&DS_TO_VGA);
     }
+    // The texel of each row, as the `Screen` walk reads them.
+    let mut walk = [0u8; VIEW_HEIGHT as usize];
+    let rows = &mut walk[..usize::from(span.y_end - span.y_start)];
     let mut v = span.v_start;
-    let mut loaded = None;
-    for row in span.y_start..span.y_end {
-        let texel = ((v >> 16) as usize % TEXTURE_SIDE) as u8;
-        if loaded != Some(texel) {
-            emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
-            loaded = Some(texel);
-        }
-        let [low, high] = (row * ROW_BYTES).to_le_bytes();
-        let store = [STORE_PIXEL[0], STORE_PIXEL[1], STORE_PIXEL[2], low, high];
-        emit(if clipped { &store[1..] } else { &store });
+    for texel in rows.iter_mut() {
+        *texel = ((v >> 16) as usize % TEXTURE_SIDE) as u8;
         v = v.wrapping_add(span.v_step);
+    }
+    // What AL and AH hold. A row whose texel neither holds loads it into AL, with the next
+    // texel into AH if that is the next one the walk reads (a wall walks its texels upwards,
+    // so a stretched one reads each in turn): a load for every two texels then.
+    let mut held: [Option<u8>; 2] = [None, None];
+    for (y, (i, &texel)) in (span.y_start..).zip(rows.iter().enumerate()) {
+        let in_ah = if held[0] == Some(texel) {
+            false
+        } else if held[1] == Some(texel) {
+            true
+        } else {
+            let next = rows[i..].iter().find(|&&later| later != texel);
+            if texel < TEXTURE_SIDE as u8 - 1 && next == Some(&(texel + 1)) {
+                emit(&[LOAD_TEXEL_PAIR[0], LOAD_TEXEL_PAIR[1], texel]);
+                held = [Some(texel), Some(texel + 1)];
+            } else {
+                emit(&[LOAD_TEXEL[0], LOAD_TEXEL[1], texel]);
+                held[0] = Some(texel);
+            }
+            false
+        };
+        let [low, high] = (y * ROW_BYTES).to_le_bytes();
+        let mod_rm = if in_ah { STORE_FROM_AH } else { STORE_PIXEL[2] };
+        let store = [STORE_PIXEL[0], STORE_PIXEL[1], mod_rm, low, high];
+        emit(if clipped { &store[1..] } else { &store });
     }
     emit(if clipped {
         &[DS_BACK, FAR_RETURN]

@@ -31,8 +31,8 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::render::walls::span_of_half;
 use magic_rays::render::VIEW_HEIGHT;
+use magic_rays::render::walls::span_of_half;
 use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 
 use super::exit;
@@ -535,7 +535,7 @@ fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
     // SS:BP + 0..64 (the near `texels`; SS = DS), writes its wall's view rows (at most the
     // view's 160) of the column whose row 0 is at DI to VGA memory (through GS, which holds
     // it, see [`BackBuffer`], or through DS loaded from GS and put back before it returns;
-    // `top` is a column's row 0 in the drawn page), changes only AL and returns with `retf`;
+    // `top` is a column's row 0 in the drawn page), changes only AX and returns with `retf`;
     // the far pointer is read at DS:BX (`scaler` is near). BP is saved and restored around
     // its use.
     unsafe {
