@@ -164,12 +164,6 @@ pub trait ByteSource {
     /// Copies `out.len()` bytes from `offset`. Callers stay inside `len`; an implementation
     /// that is asked for bytes past the end fills them with zeros rather than wrapping.
     fn read(&self, offset: u32, out: &mut [u8]);
-
-    /// Copies the 64 bytes of one texture column from `offset`, as [`read`](Self::read)
-    /// does: a source may have a faster way for this one length.
-    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
-        self.read(offset, out);
-    }
 }
 
 impl ByteSource for [u8] {
@@ -194,10 +188,6 @@ impl<T: ByteSource + ?Sized> ByteSource for &T {
 
     fn read(&self, offset: u32, out: &mut [u8]) {
         (**self).read(offset, out);
-    }
-
-    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
-        (**self).read_column(offset, out);
     }
 }
 
@@ -1200,7 +1190,10 @@ pub const fn sprite_header_len() -> u32 {
 /// read from the pack on demand, shaded ones from the `WALL` section's shaded bank.
 pub struct PackTextures<'a, S: ByteSource + ?Sized> {
     pack: &'a Pack<S>,
-    walls: Section,
+    /// Where the first wall texture's first column starts in the pack.
+    first_column: u32,
+    /// The bytes from a wall texture to its shaded version: `wall_count` textures.
+    shaded_bank: u32,
     wall_count: u16,
     /// The `SPRT` section, its sprite count and where its sprites start; `None` if the pack
     /// has no (well-formed) sprites, in which case every sprite reads as transparent.
@@ -1214,7 +1207,8 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
         let info = pack.wall_info()?;
         Ok(Self {
             pack,
-            walls: pack.section(TAG_WALLS)?,
+            first_column: pack.section(TAG_WALLS)?.offset + WALL_HEADER_LEN,
+            shaded_bank: u32::from(info.count) * TEXTURE_BYTES,
             wall_count: info.count,
             sprites: pack.sprite_layout().ok(),
         })
@@ -1226,6 +1220,19 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
     pub const fn pack(&self) -> &'a Pack<S> {
         self.pack
     }
+
+    /// Where in the pack's source column `column` of wall texture `index` starts, lit or
+    /// `shaded`: what [`TextureSource::wall_column`] reads, an `index` past the count reading
+    /// as texture 0. Columns lie [`TEXTURE_SIDE`] bytes apart, textures [`TEXTURE_BYTES`],
+    /// and the shaded versions follow all the lit ones.
+    pub fn wall_column_offset(&self, index: u16, column: u8, shaded: bool) -> u32 {
+        let index = if index < self.wall_count { index } else { 0 };
+        let bank = if shaded { self.shaded_bank } else { 0 };
+        self.first_column
+            + bank
+            + u32::from(index) * TEXTURE_BYTES
+            + u32::from(column & 63) * TEXTURE_SIDE as u32
+    }
 }
 
 impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
@@ -1234,17 +1241,11 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
     }
 
     fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn) {
-        let index = if index < self.wall_count { index } else { 0 };
-        let bank = if shaded { self.wall_count } else { 0 };
-        let offset = WALL_HEADER_LEN
-            + u32::from(bank + index) * TEXTURE_BYTES
-            + u32::from(column & 63) * TEXTURE_SIDE as u32;
+        let offset = self.wall_column_offset(index, column, shaded);
         // `new` checked that the section is exactly `wall_section_len(wall_count)` long, and
         // the column read here is one of its `2 * wall_count * 64` columns, so it lies inside
         // the section: the source is read directly, without `read_section`'s check.
-        self.pack
-            .source()
-            .read_column(self.walls.offset + offset, out);
+        self.pack.source().read(offset, out);
     }
 }
 

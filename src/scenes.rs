@@ -18,10 +18,10 @@ use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::game::Player;
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::pack::PackTextures;
-use crate::pack::{DoorOrientation, ObjectKind, PickupKind};
+use crate::pack::{DoorOrientation, ObjectKind, Pack, PickupKind};
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
+use crate::texture::{SpriteSource, TextureSource};
 use crate::trig;
 use crate::world::{Art, Enemy, PropKind, World};
 
@@ -465,19 +465,25 @@ impl Scene {
 /// depend on what the screen held before.
 pub const STATUS_BAR_COLOUR: u8 = 0;
 
-/// Sets up `scene` in `map_buf` and a world drawn with the pack's [`Art`] and draws it into
-/// `screen` with `textures`: the 3D view, and the status bar rows below it filled with
-/// [`STATUS_BAR_COLOUR`], so every pixel of the frame is set and its hash is the same
-/// wherever it is drawn. A pack whose art cannot be read draws with [`Art::NONE`].
-pub fn render_scene<S: Screen + ?Sized, B: crate::pack::ByteSource + ?Sized>(
+/// Sets up `scene` in `map_buf` and a world drawn with `pack`'s [`Art`] and draws it into
+/// `screen` with `textures` (the pack's, or a platform's faster way to them): the 3D view,
+/// and the status bar rows below it filled with [`STATUS_BAR_COLOUR`], so every pixel of the
+/// frame is set and its hash is the same wherever it is drawn. A pack whose art cannot be
+/// read draws with [`Art::NONE`].
+pub fn render_scene<S, B, T>(
     scene: &Scene,
     bench: &Map,
     map_buf: &mut Map,
     screen: &mut S,
-    textures: &PackTextures<'_, B>,
-) {
+    pack: &Pack<B>,
+    textures: &T,
+) where
+    S: Screen + ?Sized,
+    B: crate::pack::ByteSource + ?Sized,
+    T: TextureSource + SpriteSource + ?Sized,
+{
     let camera = scene.setup(bench, map_buf);
-    let mut world = World::new(Art::from_pack(textures.pack()).unwrap_or(Art::NONE));
+    let mut world = World::new(Art::from_pack(pack).unwrap_or(Art::NONE));
     scene.setup_world(map_buf, &mut world);
     render::draw_world(screen, map_buf, &world, &camera, textures);
     screen.fill_rows(render::VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);

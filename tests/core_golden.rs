@@ -69,7 +69,7 @@ fn scenes_render_their_golden_frames() {
             let mut vga = Box::new(MockVga::new());
             vga.palette = palette;
             vga.fill(background);
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &textures);
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
             vga
         });
         assert!(

@@ -353,7 +353,14 @@ fn hud_frames_match_their_golden_pictures() {
         .iter()
         .find(|scene| scene.name == "bench_corridor")
         .unwrap();
-    scenes::render_scene(scene, &bench, &mut map, &mut *status_frame, &textures);
+    scenes::render_scene(
+        scene,
+        &bench,
+        &mut map,
+        &mut *status_frame,
+        &pack,
+        &textures,
+    );
     hud::draw_status_bar(&mut *status_frame, &status(), &art);
     hud::draw_message(&mut *status_frame, &art, b"saved SHOT0001.BMP");
 

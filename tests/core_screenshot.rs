@@ -105,7 +105,7 @@ fn rendered_frame() -> Box<MockVga> {
     let mut map = Map::empty(1, 1).unwrap();
     let mut vga = Box::new(MockVga::new());
     vga.palette = preview::pack_palette(&pack).unwrap();
-    scenes::render_scene(&SCENES[3], &bench, &mut map, &mut *vga, &textures);
+    scenes::render_scene(&SCENES[3], &bench, &mut map, &mut *vga, &pack, &textures);
     // Mark the corners so a flipped or shifted image cannot pass.
     vga.pixels[0] = 1;
     vga.pixels[WIDTH - 1] = 2;

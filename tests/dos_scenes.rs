@@ -21,7 +21,7 @@ fn host_hashes() -> Vec<(&'static str, u32)> {
         .iter()
         .map(|scene| {
             let mut vga = Box::new(MockVga::new());
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &textures);
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
             (scene.name, vga.hash())
         })
         .collect()

@@ -22,7 +22,7 @@ use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::TICS_PER_SECOND;
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, PackError, PackTextures};
+use magic_rays::pack::{Pack, PackError};
 use magic_rays::render::{self, VIEW_HEIGHT};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
@@ -32,6 +32,7 @@ use super::app::{fail, pack_failure};
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::text::TextBuffer;
+use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{int21, selftest, timer};
 
@@ -84,7 +85,7 @@ fn push_fps(report: &mut TextBuffer<512>, key: &[u8], hundredths: u32) {
 
 /// Runs the benchmark, writes `BENCH.TXT` and exits.
 pub fn run(pack: &Pack<FarBlock>) -> ! {
-    let textures = PackTextures::new(pack).unwrap_or_else(|e| pack_failure(e));
+    let textures = WallColumns::open(pack).unwrap_or_else(|e| pack_failure(e));
     let mut palette = [0u8; 768];
     pack.palette(&mut palette)
         .unwrap_or_else(|e| pack_failure(e));

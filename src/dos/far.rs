@@ -104,29 +104,10 @@ impl FarBlock {
         }
     }
 
-    /// Copies one texture column (64 bytes) from the block at `offset`, which the caller has
-    /// checked lies inside with all of `out`: as `copy_chunk_out` does, as 16 dwords and no
-    /// count to split.
-    #[inline(always)]
-    fn copy_column_out(&self, offset: u32, out: &mut TexelColumn) {
-        let (segment, source) = self.locate(offset);
-        // SAFETY: the source range lies inside the block (checked by the caller), which the
-        // constructor's caller vouched for; the destination is `out`, a near array of 64
-        // bytes in ES = DS, which 16 dwords fill exactly. FS is free for this use; DF is
-        // clear as the ABI requires.
-        unsafe {
-            asm!(
-                "push si",
-                "mov fs, {segment:x}",
-                "mov si, {source:x}",
-                "rep movsd dword ptr es:[di], dword ptr fs:[si]",
-                "pop si",
-                segment = in(reg) segment,
-                source = in(reg) source,
-                inout("di") out.as_mut_ptr() as usize as u16 => _,
-                inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
-            );
-        }
+    /// Where the `len` bytes from `offset` are, as (segment, offset in that segment) with an
+    /// offset below 16; `None` if they do not lie inside the block.
+    pub fn far_pointer(&self, offset: u32, len: usize) -> Option<(u16, u16)> {
+        self.check(offset, len).ok().map(|()| self.locate(offset))
     }
 
     /// Copies `bytes` into the block at `offset`.
@@ -160,29 +141,42 @@ impl FarBlock {
     }
 }
 
+/// Copies the 64 bytes at `segment:offset` into `out`, as 16 dwords.
+///
+/// # Safety
+/// The 64 bytes must be memory this program may read (inside a [`FarBlock`]), and `offset`
+/// at most `0xFFFF - 63` so that they do not wrap around the segment.
+#[inline(always)]
+pub unsafe fn copy_column(segment: u16, offset: u16, out: &mut TexelColumn) {
+    // SAFETY: the source is readable (the caller's promise); the destination is `out`, a
+    // near array of 64 bytes in ES = DS, which 16 dwords fill exactly. FS is free for this
+    // use; DF is clear as the ABI requires. SI is saved and restored.
+    unsafe {
+        asm!(
+            "push si",
+            "mov fs, {segment:x}",
+            "mov si, {source:x}",
+            "rep movsd dword ptr es:[di], dword ptr fs:[si]",
+            "pop si",
+            segment = in(reg) segment,
+            source = in(reg) offset,
+            inout("di") out.as_mut_ptr() as usize as u16 => _,
+            inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
+        );
+    }
+}
+
 impl ByteSource for FarBlock {
     fn len(&self) -> u32 {
         self.len
     }
 
-    /// A read of one chunk or less (every texture column the renderer fetches) is checked
-    /// and copied here, without `copy_out`'s call and chunk loop.
+    /// A read of one chunk or less (every sprite column the renderer fetches) is checked and
+    /// copied here, without `copy_out`'s call and chunk loop.
     fn read(&self, offset: u32, out: &mut [u8]) {
         if out.len() <= CHUNK && self.check(offset, out.len()).is_ok() {
             self.copy_chunk_out(offset, out);
         } else if self.copy_out(offset, out).is_err() {
-            out.fill(0);
-        }
-    }
-
-    /// A texture column is checked by one subtraction and a compare and copied in the caller,
-    /// without a call: the renderer fetches one for most screen columns.
-    #[inline(always)]
-    fn read_column(&self, offset: u32, out: &mut TexelColumn) {
-        let last = self.len.checked_sub(TEXTURE_SIDE as u32);
-        if last.is_some_and(|last| offset <= last) {
-            self.copy_column_out(offset, out);
-        } else {
             out.fill(0);
         }
     }

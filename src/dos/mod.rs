@@ -27,5 +27,6 @@ pub mod sound;
 pub mod stack;
 pub mod start;
 pub mod text;
+pub mod textures;
 pub mod timer;
 pub mod vga;

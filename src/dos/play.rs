@@ -21,7 +21,7 @@ use magic_rays::demo::{self, Demo};
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Pack, PackTextures, TAG_DEMO};
+use magic_rays::pack::{ByteSource, Pack, TAG_DEMO};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Phase, Session};
 
@@ -30,6 +30,7 @@ use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::int21::{self, DosError};
 use super::text::TextBuffer;
+use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, selftest, shot, sound, stack, timer};
 
@@ -255,7 +256,7 @@ impl ReportFile {
 /// Runs the game as `options` ask (no switch: the title screen; `/level`, `/record`,
 /// `/play`, `/shot`: straight into a level).
 pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
-    let textures = PackTextures::new(pack).unwrap_or_else(|e| pack_failure(e));
+    let textures = WallColumns::open(pack).unwrap_or_else(|e| pack_failure(e));
     let mut palette = [0u8; 768];
     pack.palette(&mut palette)
         .unwrap_or_else(|e| pack_failure(e));

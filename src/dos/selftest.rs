@@ -7,7 +7,7 @@
 
 use magic_rays::hash::Fnv1a;
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Pack, PackTextures};
+use magic_rays::pack::{ByteSource, Pack};
 use magic_rays::scenes::{self, SCENES};
 use magic_rays::screen::{HEIGHT, WIDTH};
 
@@ -16,6 +16,7 @@ use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::start::{NearLayout, Startup};
 use super::text::TextBuffer;
+use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{bios, int21, stack};
 
@@ -136,7 +137,7 @@ fn render_scenes<const N: usize>(
     pack: &Pack<FarBlock>,
     report: &mut TextBuffer<N>,
 ) -> Result<(), &'static str> {
-    let textures = PackTextures::new(pack).map_err(|e| e.message())?;
+    let textures = WallColumns::open(pack).map_err(|e| e.message())?;
     let mut palette = [0u8; 768];
     pack.palette(&mut palette).map_err(|e| e.message())?;
     let mut bench = Map::empty(1, 1).map_err(|_| "no map")?;
@@ -146,7 +147,7 @@ fn render_scenes<const N: usize>(
     frame.enter_mode();
     vga::set_palette(&palette);
     for scene in SCENES {
-        scenes::render_scene(scene, &bench, &mut map, &mut frame, &textures);
+        scenes::render_scene(scene, &bench, &mut map, &mut frame, pack, &textures);
         frame.flip();
         let hash = vga_hash(&frame);
         report.push_bytes(b"scene ");
