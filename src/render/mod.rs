@@ -53,7 +53,7 @@ pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     depth: &mut DepthBuffer,
 ) {
     clear::draw_ceiling_and_floor(screen, map);
-    walls::draw_walls(screen, map, &NoObstacles, camera, textures, depth);
+    *depth = walls::draw_walls(screen, map, &NoObstacles, camera, textures);
 }
 
 /// Draws the 3D view of `map` and `world` from `camera` into the top [`VIEW_HEIGHT`] rows of
@@ -65,9 +65,8 @@ pub fn draw_world<S: Screen + ?Sized, T: TextureSource + SpriteSource + ?Sized>(
     camera: &Camera,
     textures: &T,
 ) {
-    let mut depth = [Fixed::MAX; WIDTH];
     clear::draw_ceiling_and_floor(screen, map);
-    walls::draw_walls(screen, map, world, camera, textures, &mut depth);
+    let depth = walls::draw_walls(screen, map, world, camera, textures);
     let mut views = [sprites::SpriteView::default(); sprites::MAX_SPRITES_DRAWN];
     let count = world.sprites(camera, &mut views);
     sprites::draw_sprites(screen, camera, &views[..count], &depth, textures);

@@ -216,8 +216,8 @@ fn fetch_column<T: TextureSource + ?Sized>(
 }
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
-/// meets, writing each column's perpendicular distance (or [`Fixed::MAX`] where nothing was
-/// met) into `depth`.
+/// meets; returns each column's perpendicular distance (or [`Fixed::MAX`] where nothing was
+/// met), written once a column as the columns are drawn.
 #[optimize(speed)]
 pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + ?Sized>(
     screen: &mut S,
@@ -225,19 +225,17 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     obstacles: &O,
     camera: &Camera,
     textures: &T,
-    depth: &mut DepthBuffer,
-) {
+) -> DepthBuffer {
     let dir = camera.dir();
     let plane = camera.plane();
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
     let mut held = HeldColumn::NOTHING;
     let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
-    for (x, column_depth) in (0..WIDTH as u16).zip(depth.iter_mut()) {
+    core::array::from_fn(|x| {
+        let x = x as u16;
         let Some(hit) = caster.cast(column_ray(dir, plane, x)) else {
-            *column_depth = Fixed::MAX;
-            continue;
+            return Fixed::MAX;
         };
-        *column_depth = hit.distance.max(MIN_DISTANCE);
         // Fetched before the span is worked out, while the hit is fresh (measured cheaper
         // than after it), at the price of a fetch for a wall too far to cover a pixel row.
         fetch_column(textures, &hit, &mut texels, &mut held);
@@ -245,5 +243,6 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         if half != 0 {
             screen.wall_column(x, half, &texels);
         }
-    }
+        hit.distance.max(MIN_DISTANCE)
+    })
 }
