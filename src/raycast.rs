@@ -158,19 +158,17 @@ const NEVER: u32 = 1 << 31;
 const LIMIT_CAP: u32 = NEVER / 2 - 1;
 
 /// The `t` between two crossings of lines `1 / magnitude` apart, 16.16: `2^32 / magnitude`
-/// for the raw magnitude (at least 1) of a direction component, rounded to nearest, from one
-/// 32-bit division; at most [`NEVER`].
+/// for the raw magnitude (at least 2) of a direction component, rounded to nearest, from one
+/// 32-bit division; at most [`NEVER`]. (A magnitude of 1 would round to `2^32`, past
+/// `NEVER`: [`AxisStart::axis`] gives it `NEVER` without a division.)
 ///
 /// `u32::MAX = q * d + r` gives `2^32 = q * d + (r + 1)`, so the rounded quotient is `q`
 /// plus one when `r + 1 + d / 2 >= d`, that is when `r >= d - 1 - d / 2 = (d - 1) / 2`
-/// (rounded down), which cannot overflow. Only `d = 1` rounds past `NEVER` (to `2^32`);
-/// `d = 2` gives `NEVER` exactly and every larger `d` less, so the sum fits a `u32`.
+/// (rounded down), which cannot overflow. `d = 2` gives `NEVER` exactly and every larger `d`
+/// less, so the sum fits a `u32`.
 #[inline(always)]
 const fn crossing_delta(magnitude: u32) -> u32 {
     let d = magnitude;
-    if d == 1 {
-        return NEVER;
-    }
     let quotient = u32::MAX / d;
     let remainder = u32::MAX % d;
     quotient + (remainder >= (d - 1) / 2) as u32
@@ -207,11 +205,10 @@ impl Axis {
 struct Way {
     /// The distance (16.16, `0..=1`) to the first line this way.
     to_first_line: u32,
-    /// How many lines the ray crosses inside the grid this way after the first.
-    later_crossings: u32,
-    /// +1 or -1: the step along the axis.
-    step: i32,
-    /// What the step adds to a store index (wrapping).
+    /// The distance (16.16) to the last line the ray crosses inside the grid this way: the
+    /// first line's plus one tile for every later crossing (at most 64 tiles).
+    to_last_line: u32,
+    /// What a step this way adds to a store index (wrapping).
     index_step: usize,
 }
 
@@ -226,23 +223,24 @@ struct AxisStart {
 
 impl AxisStart {
     /// The start of a ray at `position` inside a grid `cells` long on this axis, whose cells
-    /// lie `row` apart in the store.
+    /// lie `row` apart in the store. (For a position outside the grid the last lines are
+    /// meaningless until [`AxisStart::cross_nothing`].)
     const fn new(position: Fixed, cells: usize, row: isize) -> Self {
         let cell = position.floor();
         let frac = position.frac().0 as u32;
+        let to_higher = Fixed::ONE.0 as u32 - frac;
         Self {
             cell,
             ways: [
                 Way {
-                    to_first_line: Fixed::ONE.0 as u32 - frac,
-                    later_crossings: (cells as i32 - cell - 1) as u32,
-                    step: 1,
+                    to_first_line: to_higher,
+                    to_last_line: to_higher
+                        .wrapping_add(((cells as i32 - cell - 1) as u32) << FRACTION_BITS),
                     index_step: row as usize,
                 },
                 Way {
                     to_first_line: frac,
-                    later_crossings: cell as u32,
-                    step: -1,
+                    to_last_line: frac.wrapping_add((cell as u32) << FRACTION_BITS),
                     index_step: row.wrapping_neg() as usize,
                 },
             ],
@@ -252,46 +250,66 @@ impl AxisStart {
     /// Lets a ray from this start make no crossing either way, so that it ends at its first:
     /// how a ray from outside the grid meets nothing.
     const fn cross_nothing(&mut self) {
-        self.ways[0].later_crossings = 0;
-        self.ways[1].later_crossings = 0;
+        self.ways[0].to_last_line = self.ways[0].to_first_line;
+        self.ways[1].to_last_line = self.ways[1].to_first_line;
     }
 
     /// The axis state for a ray from this start with direction component `direction`,
     /// followed up to `t = end_cap - 1` (at most [`LIMIT_CAP`]), and the step's store index
     /// step.
     ///
-    /// The sides only ever grow by whole deltas, so the crossing that leaves the grid (the
-    /// last the axis has inside it) is exactly `side + later_crossings * delta`: one product
-    /// per ray instead of a count on every step.
+    /// The sides only ever grow by whole deltas, so the `t` of the crossing that leaves the
+    /// grid (the last the axis has inside it), `side + later_crossings * delta`, is exactly
+    /// `to_last_line * delta` (16.16, rounded down like the side): one product per ray
+    /// instead of a count on every step.
     #[inline(always)]
     fn axis(&self, direction: Fixed, end_cap: u32) -> (Axis, usize) {
-        let way = self.ways[(direction.0 < 0) as usize];
-        let (side, delta) = match direction.0.unsigned_abs() {
-            0 => (NEVER, NEVER),
-            magnitude => {
-                let delta = crossing_delta(magnitude);
-                // One 32 x 32 -> 64 bit multiplication from the delta, which is exact except
-                // for a component of 1/65536, whose delta 2^32 is the only one capped. Any
-                // other delta is at most 2^31 and the distance at most 2^16, so the side is at
-                // most `NEVER` without a cap.
-                let side = if magnitude == 1 {
-                    (u64::from(way.to_first_line) << (32 - FRACTION_BITS)).min(u64::from(NEVER))
-                        as u32
-                } else {
-                    ((u64::from(way.to_first_line) * u64::from(delta)) >> FRACTION_BITS) as u32
-                };
-                (side, delta)
-            }
+        let way = &self.ways[(direction.0 < 0) as usize];
+        let magnitude = direction.0.unsigned_abs();
+        let (side, delta, end) = if magnitude > 1 {
+            // Every delta is at most `NEVER` here and the distance to the first line at most
+            // 2^16, so the side is at most `NEVER`; the last line is under 2^22 away, so its
+            // product fits 64 bits.
+            let delta = crossing_delta(magnitude);
+            let at = |distance: u32| (u64::from(distance) * u64::from(delta)) >> FRACTION_BITS;
+            let leaving = at(way.to_last_line);
+            (
+                at(way.to_first_line) as u32,
+                delta,
+                leaving.min(u64::from(end_cap)) as u32,
+            )
+        } else {
+            Self::parallel_axis(way, magnitude, end_cap)
         };
-        let leaving = u64::from(side) + u64::from(way.later_crossings) * u64::from(delta);
         let axis = Axis {
             cell: self.cell,
-            step: way.step,
+            step: if direction.0 < 0 { -1 } else { 1 },
             side,
             delta,
-            end: leaving.min(u64::from(end_cap)) as u32,
+            end,
         };
         (axis, way.index_step)
+    }
+
+    /// The side, delta and end of an axis whose direction component `magnitude` is 0 or
+    /// 1/65536: its delta is [`NEVER`] (for 1/65536 the true `2^32` capped), and its first
+    /// side "never" for 0, else the distance to the first line times `2^16`, capped at
+    /// `NEVER` (which half a tile reaches); only a first crossing that is also the last can
+    /// come before the limit.
+    #[cold]
+    #[inline(never)]
+    fn parallel_axis(way: &Way, magnitude: u32, end_cap: u32) -> (u32, u32, u32) {
+        let side = if magnitude == 0 || way.to_first_line >= NEVER >> FRACTION_BITS {
+            NEVER
+        } else {
+            way.to_first_line << FRACTION_BITS
+        };
+        let end = if way.to_last_line > way.to_first_line {
+            end_cap
+        } else {
+            side.min(end_cap)
+        };
+        (side, NEVER, end)
     }
 }
 
@@ -769,8 +787,8 @@ mod tests {
         let large = (0..32)
             .map(|shift| 1u32 << shift)
             .flat_map(|p| [p - 1, p, p + 1]);
-        for d in (1..=70_000)
-            .chain(large.filter(|&d| d > 0))
+        for d in (2..=70_000)
+            .chain(large.filter(|&d| d > 1))
             .chain([u32::MAX])
         {
             assert_eq!(crossing_delta(d), exact_delta(d), "magnitude {d}");
