@@ -162,16 +162,13 @@ const LIMIT_CAP: u32 = NEVER / 2 - 1;
 /// 32-bit division; at most [`NEVER`]. (A magnitude of 1 would round to `2^32`, past
 /// `NEVER`: [`AxisStart::axis`] gives it `NEVER` without a division.)
 ///
-/// `u32::MAX = q * d + r` gives `2^32 = q * d + (r + 1)`, so the rounded quotient is `q`
-/// plus one when `r + 1 + d / 2 >= d`, that is when `r >= d - 1 - d / 2 = (d - 1) / 2`
-/// (rounded down), which cannot overflow. `d = 2` gives `NEVER` exactly and every larger `d`
-/// less, so the sum fits a `u32`.
+/// Rounded to nearest is `floor((2^32 + floor(d / 2)) / d)`, whose numerator does not fit
+/// 32 bits; one `d` less, `2^32 - ceil(d / 2)` (which is `floor(d / 2) - d` wrapped), does,
+/// and its quotient is one less. `d = 2` gives `NEVER` exactly and every larger `d` less.
 #[inline(always)]
 const fn crossing_delta(magnitude: u32) -> u32 {
     let d = magnitude;
-    let quotient = u32::MAX / d;
-    let remainder = u32::MAX % d;
-    quotient + (remainder >= (d - 1) / 2) as u32
+    (d / 2).wrapping_sub(d) / d + 1
 }
 
 /// The per-axis state of the DDA: which way the ray steps and when it next crosses.
