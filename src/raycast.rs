@@ -266,14 +266,21 @@ impl AxisStart {
         let (side, delta, end) = if magnitude > 1 {
             // Every delta is at most `NEVER` here and the distance to the first line at most
             // 2^16, so the side is at most `NEVER`; the last line is under 2^22 away, so its
-            // product fits 64 bits.
+            // product fits 64 bits. The `t` of leaving, the product over 2^16 rounded down,
+            // is below the limit exactly when the product is below the limit times 2^16: one
+            // compare with a constant, and a shift only for the rays that end in the grid.
             let delta = crossing_delta(magnitude);
-            let at = |distance: u32| (u64::from(distance) * u64::from(delta)) >> FRACTION_BITS;
-            let leaving = at(way.to_last_line);
+            let product = |distance: u32| u64::from(distance) * u64::from(delta);
+            let leaving = product(way.to_last_line);
+            let end = if leaving < u64::from(end_cap) << FRACTION_BITS {
+                (leaving >> FRACTION_BITS) as u32
+            } else {
+                end_cap
+            };
             (
-                at(way.to_first_line) as u32,
+                (product(way.to_first_line) >> FRACTION_BITS) as u32,
                 delta,
-                leaving.min(u64::from(end_cap)) as u32,
+                end,
             )
         } else {
             Self::parallel_axis(way, magnitude, end_cap)
