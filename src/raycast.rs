@@ -102,6 +102,17 @@ impl Face {
         }
     }
 
+    /// What a step into a cell through this face adds to its store index ([`Map::index_of`],
+    /// wrapping): +1 through the west face, a row through the north face, and so on.
+    const fn index_step_in(self) -> usize {
+        match self {
+            Self::West => 1,
+            Self::East => 1usize.wrapping_neg(),
+            Self::North => Map::ROW as usize,
+            Self::South => Map::ROW.wrapping_neg() as usize,
+        }
+    }
+
     /// Whether this face lies on a vertical grid line (x = whole number): an east or west
     /// face. Those are drawn darker.
     pub const fn is_east_or_west(self) -> bool {
@@ -672,10 +683,10 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 }
             };
             // The crossing just made is at `t`; its axis's side is still there.
-            let (t, step, index_step) = if crosses_vertical_line {
-                (x_side, x_axis.step, x_index_step)
+            let (t, step) = if crosses_vertical_line {
+                (x_side, x_axis.step)
             } else {
-                (y_side, y_axis.step, y_index_step)
+                (y_side, y_axis.step)
             };
             let face = Face::entered(crosses_vertical_line, step);
             let (x, y) = (
@@ -689,8 +700,10 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 } else {
                     offset_in_cell(origin.x, direction.x, t, x)
                 };
-                // A wall entered straight from a door's cell is one of its jambs.
-                let from = index.wrapping_sub(index_step) % CELLS;
+                // A wall entered straight from a door's cell is one of its jambs. The cell
+                // it came from is behind the face (worked out from the face, which leaves
+                // the walk's index steps free of the exit).
+                let from = index.wrapping_sub(face.index_step_in()) % CELLS;
                 let cell = match self.jamb {
                     Some(jamb) if self.obstacles.has_door_at_index(from) => jamb,
                     _ => cell,
