@@ -298,17 +298,17 @@ fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> 
         v = v.wrapping_add(span.v_step);
     }
     // What AL and AH hold. A row whose texel neither holds loads it into AL, with the next
-    // texel into AH if that is the next one the walk reads (a wall walks its texels upwards,
-    // so a stretched one reads each in turn): a load for every two texels then.
+    // texel into AH if the walk reads that one too (a wall walks its texels upwards, so it
+    // reads it next, and a stretched one reads each in turn): a load for every two texels
+    // then.
     let mut held: [Option<u8>; 2] = [None, None];
-    for (y, (i, &texel)) in (span.y_start..).zip(rows.iter().enumerate()) {
+    for (y, &texel) in (span.y_start..).zip(rows.iter()) {
         let in_ah = if held[0] == Some(texel) {
             false
         } else if held[1] == Some(texel) {
             true
         } else {
-            let next = rows[i..].iter().find(|&&later| later != texel);
-            if texel < TEXTURE_SIDE as u8 - 1 && next == Some(&(texel + 1)) {
+            if texel < TEXTURE_SIDE as u8 - 1 && rows.iter().any(|&later| later == texel + 1) {
                 emit(&[LOAD_TEXEL_PAIR[0], LOAD_TEXEL_PAIR[1], texel]);
                 held = [Some(texel), Some(texel + 1)];
             } else {
