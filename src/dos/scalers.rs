@@ -276,7 +276,7 @@ impl Block {
 /// Writes the scaler of a wall's `span` (`clipped` to the view or whole) into `code` and
 /// returns its length: the `Screen` walk (from the first row's texture row, adding the step
 /// each row), one store a row (at the row's offset from the top of the column) and a load
-/// wherever the texel changes.
+/// where the row's texel is in neither AL nor AH.
 fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> usize {
     // `code` holds the largest scaler, so no write falls off its end.
     let mut free = code.iter_mut();
