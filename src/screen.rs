@@ -75,15 +75,7 @@ pub trait Screen {
     /// about the column follows from `half`, so a display can prepare each height's walk once
     /// (the DOS one does).
     fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
-        let span = span_of_half(half);
-        self.texture_column(
-            x,
-            span.y_start,
-            span.y_end,
-            texels,
-            span.v_start,
-            span.v_step,
-        );
+        wall_column_by_walk(self, x, half, texels);
     }
 
     /// Draws the pixels `y_start..y_end` of column `x` from a sprite column, walking the
@@ -104,6 +96,26 @@ pub trait Screen {
             }
         }
     }
+}
+
+/// [`Screen::wall_column`] as the contract defines it: the rows and walk of
+/// [`span_of_half`] drawn by [`Screen::texture_column`] (for a screen's own `wall_column` to
+/// fall back on).
+pub fn wall_column_by_walk<S: Screen + ?Sized>(
+    screen: &mut S,
+    x: u16,
+    half: u16,
+    texels: &TexelColumn,
+) {
+    let span = span_of_half(half);
+    screen.texture_column(
+        x,
+        span.y_start,
+        span.y_end,
+        texels,
+        span.v_start,
+        span.v_step,
+    );
 }
 
 /// The texel each row of a column shows: `(y, texels[(v >> 16) & 63])` for each row `y` of

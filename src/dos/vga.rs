@@ -33,7 +33,9 @@ use core::arch::asm;
 use magic_rays::hardware::dac_level;
 use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::walls::span_of_half;
-use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
+use magic_rays::screen::{
+    Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk, wall_column_by_walk,
+};
 
 use super::exit;
 use super::int21::DosError;
@@ -440,15 +442,7 @@ impl Screen for BackBuffer {
             }
         }
         // The `Screen` contract's way, for the walls no faster code here can draw.
-        let span = span_of_half(half);
-        self.texture_column(
-            x,
-            span.y_start,
-            span.y_end,
-            texels,
-            span.v_start,
-            span.v_step,
-        );
+        wall_column_by_walk(self, x, half, texels);
     }
 
     fn texture_column(
