@@ -811,4 +811,55 @@ mod tests {
             assert_eq!(crossing_delta(d), exact_delta(d), "magnitude {d}");
         }
     }
+
+    /// The first side, the delta and the end of an axis, worked out the plain way: the side
+    /// from the rounded but uncapped `2^32 / magnitude`, the end as that side plus a delta
+    /// for every later crossing inside the grid, capped at `end_cap`, all in 64 bits.
+    fn plain_axis(position: i32, cells: i32, direction: i32, end_cap: u32) -> (u32, u32, u32) {
+        let (cell, frac) = (position >> 16, u64::from(position as u32 & 0xffff));
+        let (to_first_line, later_crossings) = if direction < 0 {
+            (frac, cell)
+        } else {
+            (0x10000 - frac, cells - cell - 1)
+        };
+        let never = u64::from(NEVER);
+        let (side, delta) = match u64::from(direction.unsigned_abs()) {
+            0 => (never, never),
+            magnitude => (
+                ((to_first_line * (((1 << 32) + magnitude / 2) / magnitude)) >> 16).min(never),
+                u64::from(exact_delta(magnitude as u32)),
+            ),
+        };
+        let end = (side + later_crossings as u64 * delta).min(u64::from(end_cap));
+        (side as u32, delta as u32, end as u32)
+    }
+
+    #[test]
+    fn an_axis_ends_at_its_last_crossing_inside_the_grid_or_at_the_limit() {
+        let magnitudes = (0..32)
+            .map(|shift| 1u32 << shift)
+            .flat_map(|p| [p - 1, p, p + 1])
+            .chain([3, 100, 46_341, 65_535, 70_000, 108_000]);
+        for cells in [1, 2, 24, 64] {
+            for position in [0, 1, 0x7fff, 0x8000, 0xffff, 0x1_0000, 0x1_1234, 0x17_ffff] {
+                if position >> 16 >= cells {
+                    continue;
+                }
+                let start = AxisStart::new(Fixed(position), cells as usize, 1);
+                for magnitude in magnitudes.clone() {
+                    let raw = magnitude.min(i32::MAX as u32) as i32;
+                    for direction in [raw, raw.wrapping_neg()] {
+                        for end_cap in [1, (128 << 16) + 1, LIMIT_CAP + 1] {
+                            let (axis, _) = start.axis(Fixed(direction), end_cap);
+                            assert_eq!(
+                                (axis.side, axis.delta, axis.end),
+                                plain_axis(position, cells, direction, end_cap),
+                                "cells {cells}, position {position:#x}, direction {direction}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
