@@ -267,9 +267,9 @@ impl AxisStart {
     /// step.
     ///
     /// The sides only ever grow by whole deltas, so the `t` of the crossing that leaves the
-    /// grid (the last the axis has inside it), `side + later_crossings * delta`, is exactly
-    /// `to_last_line * delta` (16.16, rounded down like the side): one product per ray
-    /// instead of a count on every step.
+    /// grid (the last the axis has inside it), the first side plus a delta for every later
+    /// crossing, is exactly `to_last_line * delta` (16.16, rounded down like the side): one
+    /// product per ray instead of a count on every step.
     #[inline(always)]
     fn axis(&self, direction: Fixed, end_cap: u32) -> (Axis, usize) {
         let way = &self.ways[(direction.0 < 0) as usize];
