@@ -1,13 +1,18 @@
 //! The same pixels in DOS: every named scene rendered by `/selftest` into VGA memory in
-//! DOSBox hashes the same as the host core's rendering of it into the mock VGA.
+//! DOSBox hashes the same as the host core's rendering of it into the mock VGA, with every
+//! compiled scaler and again with the whole walls' alone (DOS short of memory), when the
+//! walls taller than the view are drawn by the run-length code.
 
 mod common;
+
+use std::time::Duration;
 
 use common::{Report, built, file, run_game};
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::scenes::{self, SCENES};
+use magic_rays_tools::dosbox::{self, Cycles, Outcome, Run};
 
 /// Each scene's hash on the host, rendered from the same pack the EXE carries.
 fn host_hashes() -> Vec<(&'static str, u32)> {
@@ -31,6 +36,51 @@ fn host_hashes() -> Vec<(&'static str, u32)> {
 fn every_scene_hashes_the_same_in_dos_as_on_the_host() {
     let outcome = run_game("/selftest", &[]);
     let report = Report::parse(file(&outcome, "SELFTEST.TXT"));
+    assert_eq!(report.get("scalers"), "all", "{}", report.text);
+    assert_scenes_match_the_host(&report);
+}
+
+/// Conventional memory (KiB) kept from the game by `LOADFIX`, tried in turn until one leaves it
+/// room for the whole walls' scalers but not for the clipped walls' too: about 100 KiB is
+/// left for the scalers (99 KiB all, 45 KiB the whole walls'), so the first usually does.
+const MEMORY_KEPT_KIB: [u32; 5] = [136, 120, 152, 104, 168];
+
+/// `/selftest` with `kept` KiB of conventional memory kept from it by `LOADFIX`.
+fn selftest_with_less_memory(kept: u32) -> Outcome {
+    let mut run = Run::new("MAGICRAY.EXE", built().bytes.clone(), "/selftest");
+    run.before = vec![format!("LOADFIX -{kept}")];
+    run.cycles = Cycles::Max;
+    run.timeout = Duration::from_secs(90);
+    dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox run failed: {e}"))
+}
+
+#[test]
+fn every_scene_hashes_the_same_when_dos_has_room_only_for_the_whole_walls_scalers() {
+    let mut tried = Vec::new();
+    for kept in MEMORY_KEPT_KIB {
+        let outcome = selftest_with_less_memory(kept);
+        let Some(bytes) = outcome.files.get("SELFTEST.TXT") else {
+            tried.push(format!(
+                "{kept} KiB kept: no SELFTEST.TXT, {:?}",
+                outcome.stdout
+            ));
+            continue;
+        };
+        let report = Report::parse(bytes);
+        if report.values.get("scalers").map(String::as_str) == Some("whole") {
+            assert_scenes_match_the_host(&report);
+            return;
+        }
+        tried.push(format!(
+            "{kept} KiB kept: {:?}",
+            report.values.get("scalers")
+        ));
+    }
+    panic!("no memory size left room for the whole walls' scalers alone: {tried:#?}");
+}
+
+/// Checks that `/selftest` passed and that each of its scenes hashes as the host's.
+fn assert_scenes_match_the_host(report: &Report) {
     assert_eq!(report.get("result"), "pass", "{}", report.text);
     let host = host_hashes();
     assert_eq!(report.scenes.len(), host.len(), "{}", report.text);

@@ -194,6 +194,8 @@ pub struct Scalers {
     /// Where the scalers are: for whole walls by half height, then for clipped walls by
     /// [`clipped_slot`] (empty if DOS had no room for them).
     table: [ScalerEntry; WHOLE_SLOTS + CLIPPED_SLOTS],
+    /// Whether DOS had room for the clipped walls' scalers too.
+    clipped_too: bool,
 }
 
 impl Scalers {
@@ -221,7 +223,16 @@ impl Scalers {
                 block.add(half, &mut code, entry);
             }
         }
-        Ok(Self { table })
+        Ok(Self {
+            table,
+            clipped_too: slots > WHOLE_SLOTS,
+        })
+    }
+
+    /// Whether the clipped walls have scalers too (DOS had room for them), or only the whole
+    /// walls (and clipped walls are drawn by the caller's other code).
+    pub const fn clipped_too(&self) -> bool {
+        self.clipped_too
     }
 
     /// The scaler that draws a wall of half height `half` (the core's

@@ -132,7 +132,9 @@ pub fn run(startup: &Startup) -> ! {
 }
 
 /// Renders every named scene into the back buffer, shows it, reads it back from VGA memory
-/// and reports its hash (the host test renders the same scenes and compares).
+/// and reports its hash (the host test renders the same scenes and compares), after
+/// `scalers=`: `all`, or `whole` when DOS had no room for the clipped walls' compiled scalers
+/// (see [`super::scalers`]), whose walls are then drawn by other code.
 fn render_scenes<const N: usize>(
     pack: &Pack<FarBlock>,
     report: &mut TextBuffer<N>,
@@ -144,6 +146,12 @@ fn render_scenes<const N: usize>(
     pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
     let mut map = bench.clone();
     let mut frame = BackBuffer::allocate().map_err(|_| "no memory for the back buffer")?;
+    let scalers: &[u8] = if frame.clipped_scalers() {
+        b"all"
+    } else {
+        b"whole"
+    };
+    report.field(b"scalers", scalers);
     frame.enter_mode();
     vga::set_palette(&palette);
     for scene in SCENES {

@@ -153,6 +153,11 @@ impl BackBuffer {
         })
     }
 
+    /// Whether the clipped walls have compiled scalers too (see [`Scalers::clipped_too`]).
+    pub const fn clipped_scalers(&self) -> bool {
+        self.scalers.clipped_too()
+    }
+
     /// Sets mode 13h (remembered, so that [`exit`] puts the old mode back), unchains it,
     /// clears both pages to colour 0 and shows page 0 while page 1 is drawn.
     pub fn enter_mode(&mut self) {

@@ -30,6 +30,9 @@ pub struct Run {
     pub files: Vec<(String, Vec<u8>)>,
     /// The command tail, e.g. `/selftest`.
     pub args: String,
+    /// DOS commands to run before the program, in the same session (say `LOADFIX -128`,
+    /// which keeps 128 KiB of conventional memory from it).
+    pub before: Vec<String>,
     /// DOS commands to run after the program, in the same session.
     pub after: Vec<String>,
     /// Emulated speed.
@@ -56,6 +59,7 @@ impl Run {
             program: program.to_string(),
             files: vec![(program.to_string(), bytes)],
             args: args.to_string(),
+            before: Vec::new(),
             after: Vec::new(),
             cycles: Cycles::Max,
             timeout: Duration::from_secs(60),
@@ -132,7 +136,12 @@ fn read_files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 /// would empty the file each time; the tests jump to one label per code instead, highest
 /// first, as `IF ERRORLEVEL n` means "n or more".
 fn batch_file(run: &Run) -> String {
-    let mut batch = format!("@ECHO OFF\r\n{} {} >OUT.TXT\r\n", run.program, run.args);
+    let mut batch = String::from("@ECHO OFF\r\n");
+    for line in &run.before {
+        batch.push_str(line);
+        batch.push_str("\r\n");
+    }
+    batch.push_str(&format!("{} {} >OUT.TXT\r\n", run.program, run.args));
     for code in (1..=255).rev() {
         batch.push_str(&format!("IF ERRORLEVEL {code} GOTO RC{code}\r\n"));
     }
