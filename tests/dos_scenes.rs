@@ -42,7 +42,7 @@ fn every_scene_hashes_the_same_in_dos_as_on_the_host() {
 
 /// Conventional memory (KiB) kept from the game by `LOADFIX`, tried in turn until one leaves it
 /// room for the whole walls' scalers but not for the clipped walls' too: about 100 KiB is
-/// left for the scalers (99 KiB all, 45 KiB the whole walls'), so the first usually does.
+/// left for the scalers (110 KiB all, 45 KiB the whole walls'), so the first usually does.
 const MEMORY_KEPT_KIB: [u32; 5] = [136, 120, 152, 104, 168];
 
 /// `/selftest` with `kept` KiB of conventional memory kept from it by `LOADFIX`.

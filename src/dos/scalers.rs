@@ -6,7 +6,7 @@
 //! that fits the view) this module writes a routine that draws such a column straight from
 //! that knowledge, as Wolf3D did: for each row, `mov gs:[di + y * 80], al` (view row `y` of
 //! a plane) and, where the texel changes, a load before it, then `retf`. A load of a word,
-//! `mov ax, [bp + texel]`, brings two neighbouring texels (AL and AH), so a stretched wall,
+//! `mov ax, [bx + texel]`, brings two neighbouring texels (AL and AH), so a stretched wall,
 //! which reads each texel in turn, loads once every two texels. A pixel costs one
 //! instruction and a texel at most one more; the stepping loop they replaced took four a
 //! pixel.
@@ -14,17 +14,14 @@
 //! Walls taller than the view are clipped to its 160 rows, and the core keeps their half
 //! height only to 1/32 of the power of two below it (82, 84, .., 126, then 128, 132, .., 252,
 //! then 256, 264, ..), so few clipped heights occur. A second set of routines draws the
-//! clipped walls of those halves up to [`MAX_CLIPPED_HALF`], the same way but without the GS
-//! prefix, a byte less a row: such a routine points DS at VGA memory (`push ds`, `push gs`,
-//! `pop ds`) on entry and puts DS back (`pop ds`) before `retf`. (The interrupt handlers load
-//! their own DS.)
+//! clipped walls of those halves up to [`MAX_CLIPPED_HALF`], the same way.
 //!
 //! The routines live in a DOS memory block (the code segment has no room for them): one for
 //! all of them if DOS has it, or else one for the whole walls' alone, and then clipped walls
 //! are left to the caller's other code (the run-length code of [`super::vga`]) and the game
 //! plays on. Each routine starts a paragraph, so each is entered by a far call to its own
 //! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
-//! routine reads the column's 64 texels at SS:BP (SS is the near data segment), writes to VGA
+//! routine reads the column's 64 texels at DS:BX (the near data segment), writes to VGA
 //! memory the wall's rows of the column whose top byte (view row 0) DI points at, so the
 //! caller works out no row, changes AX alone and keeps the stack as it found it.
 
@@ -81,29 +78,24 @@ const fn clipped_half(slot: usize) -> u16 {
     ((CLIPPED_STEPS + slot as u32 % CLIPPED_STEPS) << (octave + 1)) as u16
 }
 
-/// `mov al, byte ptr [bp + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BP] (SS by default),
-/// then the texel.
-const LOAD_TEXEL: [u8; 2] = [0x8A, 0x46];
-/// `mov ax, word ptr [bp + disp8]`: 8B /r with ModRM mod=01 reg=AX rm=[BP], then the texel:
+/// `mov al, byte ptr [bx + disp8]`: 8A /r with ModRM mod=01 reg=AL rm=[BX] (DS), then the
+/// texel.
+const LOAD_TEXEL: [u8; 2] = [0x8A, 0x47];
+/// `mov ax, word ptr [bx + disp8]`: 8B /r with ModRM mod=01 reg=AX rm=[BX], then the texel:
 /// that texel in AL and the next in AH, two texels for one instruction.
-const LOAD_TEXEL_PAIR: [u8; 2] = [0x8B, 0x46];
+const LOAD_TEXEL_PAIR: [u8; 2] = [0x8B, 0x47];
 /// `mov byte ptr gs:[di + disp16], al`: the GS prefix, 88 /r with ModRM mod=10 reg=AL rm=[DI],
-/// then the row's offset. A clipped wall's scaler leaves the prefix out (DS is VGA memory).
+/// then the row's offset.
 const STORE_PIXEL: [u8; 3] = [0x65, 0x88, 0x85];
 /// [`STORE_PIXEL`]'s ModRM byte with AH (reg=100) instead of AL.
 const STORE_FROM_AH: u8 = 0xA5;
-/// `push ds`, `push gs`, `pop ds`: a clipped wall's scaler points DS at VGA memory.
-const DS_TO_VGA: [u8; 4] = [0x1E, 0x0F, 0xA8, 0x1F];
-/// `pop ds`: the caller's DS back.
-const DS_BACK: u8 = 0x1F;
 /// `retf`: back to the far caller.
 const FAR_RETURN: u8 = 0xCB;
 
 /// The most bytes the scaler for `half` takes: a store per row, a load per texel (at most
 /// one per row, at most the texture's 64, and at most one per texture row the walk reads:
 /// its last row is `(rows - 1) * v_step` past its first, which passes at most that over
-/// 65536 (rounded down) plus one starts of texture rows), the return, and a clipped wall's
-/// DS switches.
+/// 65536 (rounded down) plus one starts of texture rows) and the return.
 const fn scaler_bytes(half: u16) -> usize {
     let clipped = half > HORIZON;
     let rows = if clipped {
@@ -119,12 +111,7 @@ const fn scaler_bytes(half: u16) -> usize {
     if TEXTURE_SIDE < loads {
         loads = TEXTURE_SIDE;
     }
-    let (store, ends) = if clipped {
-        (STORE_PIXEL.len() - 1, DS_TO_VGA.len() + 2)
-    } else {
-        (STORE_PIXEL.len(), 1)
-    };
-    rows * (store + 2) + loads * (LOAD_TEXEL.len() + 1) + ends
+    rows * (STORE_PIXEL.len() + 2) + loads * (LOAD_TEXEL.len() + 1) + 1
 }
 
 /// The bytes of the largest scaler, the buffer each one is assembled in: the clipped walls'
@@ -269,7 +256,7 @@ impl Block {
     /// writes; were it short, `entry` would be left without a scaler.)
     #[inline(never)]
     fn add(&mut self, half: u16, code: &mut [u8; LARGEST_SCALER], entry: &mut ScalerEntry) {
-        let length = assemble(half > MAX_HALF, &span_of_half(half), code);
+        let length = assemble(&span_of_half(half), code);
         let written = code
             .get(..length)
             .map(|bytes| self.far.copy_in(u32::from(self.used) * 16, bytes));
@@ -288,7 +275,7 @@ impl Block {
 /// returns its length: the `Screen` walk (from the first row's texture row, adding the step
 /// each row), one store a row (at the row's offset from the top of the column) and a load
 /// where the row's texel is in neither AL nor AH.
-fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> usize {
+fn assemble(span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> usize {
     // `code` holds the largest scaler, so no write falls off its end.
     let mut free = code.iter_mut();
     let mut emit = |bytes: &[u8]| {
@@ -297,9 +284,6 @@ fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> 
             *slot = byte;
         }
     };
-    if clipped {
-        emit(&DS_TO_VGA);
-    }
     // The texel of each row, as the `Screen` walk reads them.
     let mut walk = [0u8; VIEW_HEIGHT as usize];
     let rows = &mut walk[..usize::from(span.y_end - span.y_start)];
@@ -331,12 +315,8 @@ fn assemble(clipped: bool, span: &WallSpan, code: &mut [u8; LARGEST_SCALER]) -> 
         let [low, high] = (y * ROW_BYTES).to_le_bytes();
         let mod_rm = if in_ah { STORE_FROM_AH } else { STORE_PIXEL[2] };
         let store = [STORE_PIXEL[0], STORE_PIXEL[1], mod_rm, low, high];
-        emit(if clipped { &store[1..] } else { &store });
+        emit(&store);
     }
-    emit(if clipped {
-        &[DS_BACK, FAR_RETURN]
-    } else {
-        &[FAR_RETURN]
-    });
+    emit(&[FAR_RETURN]);
     LARGEST_SCALER - free.len()
 }

@@ -531,23 +531,21 @@ const RUN_ROWS: u16 = VIEW_HEIGHT;
 #[inline(always)]
 fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
     // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
-    // SS:BP + 0..64 (the near `texels`; SS = DS), writes its wall's view rows (at most the
-    // view's 160) of the column whose row 0 is at DI to VGA memory (through GS, which holds
-    // it, see [`BackBuffer`], or through DS loaded from GS and put back before it returns;
-    // `top` is a column's row 0 in the drawn page), changes only AX and returns with `retf`;
-    // the far pointer is read at DS:BX (`scaler` is near). BP is saved and restored around
-    // its use.
+    // DS:BX + 0..64 (the near `texels`), writes its wall's view rows (at most the view's 160)
+    // of the column whose row 0 is at DI to VGA memory through GS (which holds it, see
+    // [`BackBuffer`]; `top` is a column's row 0 in the drawn page), changes only AX and
+    // returns with `retf`; the far pointer is read at DS:ECX (`scaler` is near, so ECX is
+    // below 64 KiB, as a real-mode address must be).
     unsafe {
         asm!(
-            "push bp",
-            "mov bp, ax",
-            // `call far [bx]` (FF /3, ModRM 00 011 111), spelled out: the assembler's 16-bit
-            // far-call syntax is not the one LLVM's code16 output uses.
-            ".byte 0xFF, 0x1F",
-            "pop bp",
-            inout("ax") texels.as_ptr() as usize as u16 => _,
-            in("bx") scaler as *const ScalerEntry as usize as u16,
+            // `call far [ecx]` (the address-size prefix, then FF /3 with ModRM 00 011 001),
+            // spelled out: the assembler's 16-bit far-call syntax is not the one LLVM's
+            // code16 output uses.
+            ".byte 0x67, 0xFF, 0x19",
+            in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
+            in("bx") texels.as_ptr() as usize as u16,
             in("di") top,
+            out("ax") _,
         );
     }
 }
