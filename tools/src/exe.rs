@@ -173,7 +173,9 @@ pub fn compile_dos_program() -> Result<PathBuf, String> {
             "--target",
             "i386-dos.json",
             "-Zbuild-std=core,compiler_builtins",
-            "-Zbuild-std-features=compiler-builtins-mem",
+            // `optimize_for_size`: `core`'s smaller variants (integer formatting for the
+            // panics' messages, sorting), 1.3 KB of the code segment; the hot path uses none.
+            "-Zbuild-std-features=compiler-builtins-mem,optimize_for_size",
             "-Zjson-target-spec",
             "--target-dir",
         ])
