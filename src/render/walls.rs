@@ -32,9 +32,10 @@
 //! fixed order, so a platform can prepare that order once per height instead of stepping
 //! through the texture pixel by pixel (the DOS build does: see `src/dos/scalers.rs`). So
 //! this stage hands the screen a column's `half` ([`Screen::wall_column`]), not its rows
-//! and walk; [`span_of_half`] says what they are. The rounding moves an edge by at most one row. A wall taller than the view, whose edges
-//! are off screen, keeps its height only to about 3% (see `wall_half_height`), so that
-//! neighbouring columns of a close wall often walk their texture exactly alike.
+//! and walk; [`span_of_half`] says what they are. The rounding moves an edge by at most one
+//! row. A wall taller than the view, whose edges are off screen, keeps its height only to
+//! about 3% (see `wall_half_height`), so that neighbouring columns of a close wall often walk
+//! their texture exactly alike.
 //!
 //! # Doors and push-walls
 //! The rays are cast among the frame's [`Obstacles`]: a door's slab, its jambs and a sliding
