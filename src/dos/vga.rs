@@ -425,14 +425,15 @@ impl Screen for BackBuffer {
                 run.next_x = x + 1;
                 return;
             }
-            let span = span_of_half(half);
-            let drawable = self.scalers.for_half(half).is_some()
-                || fits_run_length(
+            let drawable = self.scalers.for_half(half).is_some() || {
+                let span = span_of_half(half);
+                fits_run_length(
                     span.y_end,
                     span.y_end - span.y_start,
                     span.v_start,
                     span.v_step,
-                );
+                )
+            };
             if drawable {
                 self.draw_pending();
                 self.pending = Some(PendingRun {
