@@ -240,10 +240,11 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         // Fetched before the span is worked out, while the hit is fresh (measured cheaper
         // than after it), at the price of a fetch for a wall too far to cover a pixel row.
         fetch_column(textures, &hit, &mut texels, &mut held);
-        let half = wall_half(hit.distance);
+        let distance = hit.distance.max(MIN_DISTANCE);
+        let half = wall_half(distance);
         if half != 0 {
             screen.wall_column(x, half, &texels);
         }
-        hit.distance.max(MIN_DISTANCE)
+        distance
     })
 }
