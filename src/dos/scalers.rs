@@ -26,7 +26,7 @@
 //! caller works out no row, changes AX alone and keeps the stack as it found it.
 
 use magic_rays::hardware::paragraphs;
-use magic_rays::render::walls::{WallSpan, span_of_half, texture_step};
+use magic_rays::render::walls::{WallSpan, span_of_half};
 use magic_rays::render::{HORIZON, VIEW_HEIGHT};
 use magic_rays::screen::TEXTURE_SIDE;
 
@@ -97,13 +97,9 @@ const FAR_RETURN: u8 = 0xCB;
 /// its last row is `(rows - 1) * v_step` past its first, which passes at most that over
 /// 65536 (rounded down) plus one starts of texture rows) and the return.
 const fn scaler_bytes(half: u16) -> usize {
-    let clipped = half > HORIZON;
-    let rows = if clipped {
-        VIEW_HEIGHT as usize
-    } else {
-        2 * half as usize
-    };
-    let reached = (rows - 1) * texture_step(half as u32) as usize / (1 << 16) + 2;
+    let span = span_of_half(half);
+    let rows = (span.y_end - span.y_start) as usize;
+    let reached = (rows - 1) * span.v_step as usize / (1 << 16) + 2;
     let mut loads = rows;
     if reached < loads {
         loads = reached;
