@@ -7,6 +7,7 @@
 #![cfg_attr(target_os = "none", no_std)]
 #![cfg_attr(target_os = "none", no_main)]
 #![deny(clippy::float_arithmetic)]
+#![cfg_attr(target_os = "none", feature(optimize_attribute))]
 
 #[cfg(target_os = "none")]
 mod dos;

@@ -159,6 +159,133 @@ impl Hit {
     }
 }
 
+/// A camera ray's [`Hit`] (if any), and which face it saw if its walk there was clear: if
+/// it entered only empty cells that the obstacles leave unmarked ([`Obstacles::stops`])
+/// before its wall. Two clear sightings of the same face settle every ray between them: see
+/// [`FaceRun`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sighting {
+    /// What the ray met.
+    pub hit: Option<Hit>,
+    /// The face `hit` is on, if the walk to it was clear (never for a door, a jamb or the
+    /// sliding block, nor for a ray that met nothing).
+    pub face: SeenFace,
+}
+
+impl Sighting {
+    /// A ray that met nothing; also what a caller passes for a side not yet known.
+    pub const NOTHING: Self = Self {
+        hit: None,
+        face: SeenFace::NONE,
+    };
+}
+
+/// A wall face seen by a clear sighting, as one number (one compare): its cell's store index
+/// ([`Map::index_of`]) times four plus the face; or [`SeenFace::NONE`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SeenFace(u16);
+
+impl SeenFace {
+    /// No face, or not seen clearly: equal to no face seen.
+    pub const NONE: Self = Self(u16::MAX);
+
+    /// The face `face` of the cell at store index `index`.
+    const fn new(index: usize, face: Face) -> Self {
+        Self((index as u16) << 2 | face as u16)
+    }
+}
+
+/// A wall face seen clearly by two rays of one [`RayCaster`], ready for the rays between them.
+///
+/// Every ray between two clear sightings of the same face meets that face too, at the `t`
+/// its walk would reach it, so [`FaceRun::hit`] works that hit out straight from the face,
+/// without a walk. Why: the two rays and the face bound a triangle whose side on the face is
+/// under a tile long, so across the rays (perpendicular to any ray between them) it is less
+/// than a tile wide, and no whole cell fits inside it. A cell a ray between enters before the
+/// face therefore reaches one of the two outer rays, which entered it and found it empty and
+/// unmarked; and the ray crosses the face between their crossings, inside the same cell's
+/// face. (Only a ray that passes within the deltas' rounding of a grid corner, a few 2^-16
+/// of a tile, could in principle be walked to the other cell at that corner.)
+///
+/// The walk's `t` for the crossing is that axis's first side, `to_first_line * delta` over
+/// 2^16 rounded down, plus a whole delta for each crossing before it; which is, exactly, the
+/// distance to the face's line (first line plus a tile a crossing) times the delta over 2^16
+/// rounded down: one product.
+#[derive(Clone, Copy, Debug)]
+pub struct FaceRun {
+    /// The face, as the sightings saw it.
+    face: SeenFace,
+    /// Whether the face lies on a vertical grid line (an east or west face).
+    across_vertical_line: bool,
+    /// The distance (16.16) from the rays' origin to the face's line, across it.
+    to_line: u32,
+    /// The origin's coordinate along the face, from the face's start (16.16, wrapping).
+    origin_on_face: i32,
+    /// The caster's limit: one past the largest `t` a ray is followed to.
+    end_cap: u32,
+    /// The face's hit as a sighting saw it: its cell and face are every ray's.
+    hit: Hit,
+}
+
+impl FaceRun {
+    /// No face: no ray is settled by it.
+    pub const NONE: Self = Self {
+        face: SeenFace::NONE,
+        across_vertical_line: false,
+        to_line: 0,
+        origin_on_face: 0,
+        end_cap: 0,
+        hit: Hit {
+            cell: 0,
+            cell_x: 0,
+            cell_y: 0,
+            face: Face::West,
+            distance: Fixed::ZERO,
+            wall_x: Fixed::ZERO,
+        },
+    };
+
+    /// The face this run is of ([`SeenFace::NONE`] for [`FaceRun::NONE`]).
+    pub const fn face(&self) -> SeenFace {
+        self.face
+    }
+
+    /// Where a ray along `direction` meets this face, exactly as its walk would find it, for
+    /// a ray between two that saw the face clearly (see [`FaceRun`]): `direction` a blend of
+    /// theirs with positive weights, or as near as rounding each component puts it. `None`
+    /// if the ray runs (as good as) parallel to the face or meets it beyond the limit: the
+    /// walk decides those.
+    #[inline(always)]
+    pub fn hit(&self, direction: Vector) -> Option<Hit> {
+        let (across, along) = if self.across_vertical_line {
+            (direction.x, direction.y)
+        } else {
+            (direction.y, direction.x)
+        };
+        // Its component lies between the two sightings' (each is rounded the same way), so
+        // the ray crosses the face's lines the same way.
+        debug_assert_eq!(
+            across.0 < 0,
+            matches!(self.hit.face, Face::East | Face::South)
+        );
+        let magnitude = across.0.unsigned_abs();
+        if magnitude <= 1 {
+            return None;
+        }
+        let t = (u64::from(self.to_line) * u64::from(crossing_delta(magnitude))) >> FRACTION_BITS;
+        if t >= u64::from(self.end_cap) {
+            return None;
+        }
+        let t = t as u32;
+        let along_face = self.origin_on_face.wrapping_add(travelled(along, t));
+        Some(Hit {
+            distance: Fixed(t as i32),
+            wall_x: within_face(along_face),
+            ..self.hit
+        })
+    }
+}
+
 /// A side distance meaning "never" (and the cap of every delta): `2^31`, 32768 tiles of `t`,
 /// far beyond any limit a ray is cast with ([`LIMIT_CAP`]), so a side at `NEVER` is never
 /// taken and `side + delta` always fits a `u32`.
@@ -351,15 +478,24 @@ fn travelled(direction: Fixed, t: u32) -> i32 {
 /// travelled and the point's offset from the cell stay far inside an `i32` (under 2^23).
 #[inline(always)]
 fn offset_in_cell(start: Fixed, direction: Fixed, t: u32, cell: i32) -> Fixed {
-    let along = start
-        .0
-        .wrapping_add(travelled(direction, t))
-        .wrapping_sub(cell << FRACTION_BITS);
+    within_face(
+        start
+            .0
+            .wrapping_add(travelled(direction, t))
+            .wrapping_sub(cell << FRACTION_BITS),
+    )
+}
+
+/// A position along a face (16.16, from the face's start) kept inside `0..1`.
+#[inline(always)]
+const fn within_face(along: i32) -> Fixed {
     // Inside `0..1` (one unsigned compare) is the usual case.
     if (along as u32) < Fixed::ONE.0 as u32 {
         Fixed(along)
+    } else if along < 0 {
+        Fixed::ZERO
     } else {
-        Fixed(along.clamp(0, Fixed::ONE.0 - 1))
+        Fixed(Fixed::ONE.0 - 1)
     }
 }
 
@@ -648,6 +784,14 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// the sliding block) are looked at out of line.
     #[inline(always)]
     pub fn cast(&self, direction: Vector) -> Option<Hit> {
+        self.sight(direction).hit
+    }
+
+    /// Casts one ray along `direction` like [`RayCaster::cast`], and keeps whether its walk
+    /// passed only empty cells that the obstacles leave unmarked: what a [`FaceRun`] needs
+    /// of the rays on either side of another.
+    #[inline(always)]
+    pub fn sight(&self, direction: Vector) -> Sighting {
         // Neither case of `None` needs a test of its own: a zero direction has both sides at
         // `NEVER`, beyond both ends, and a ray from outside may make no crossing
         // (`AxisStart::cross_nothing`), so each ends at its first.
@@ -656,6 +800,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
         let (y_axis, y_index_step) = self.y_start.axis(direction.y, self.end_cap);
         let (mut x_side, mut y_side) = (x_axis.side, y_axis.side);
         let mut index = self.start_index;
+        let mut clear = true;
         // Every pass crosses one grid line, and a line at or beyond an axis's `end` (at most 64
         // crossings away) ends the ray: the loop ends within width + height passes. The index
         // stays inside the grid (the ends see to it); `% CELLS` only lets the loads go
@@ -664,7 +809,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
             let crosses_vertical_line = loop {
                 if x_side < y_side {
                     if x_side >= x_axis.end {
-                        return None;
+                        return Sighting::NOTHING;
                     }
                     index = index.wrapping_add(x_index_step) % CELLS;
                     if map.cell_at_index(index) | stops[index] != EMPTY {
@@ -673,7 +818,7 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                     x_side += x_axis.delta;
                 } else {
                     if y_side >= y_axis.end {
-                        return None;
+                        return Sighting::NOTHING;
                     }
                     index = index.wrapping_add(y_index_step) % CELLS;
                     if map.cell_at_index(index) | stops[index] != EMPTY {
@@ -708,14 +853,23 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                     Some(jamb) if self.obstacles.has_door_at_index(from) => jamb,
                     _ => cell,
                 };
-                return Some(Hit {
+                let hit = Hit {
                     cell,
                     cell_x: x as u8,
                     cell_y: y as u8,
                     face,
                     distance: Fixed(t as i32),
                     wall_x,
-                });
+                };
+                let face = if clear {
+                    SeenFace::new(index, face)
+                } else {
+                    SeenFace::NONE
+                };
+                return Sighting {
+                    hit: Some(hit),
+                    face,
+                };
             }
             // Copies for the rare path, which looks at the current cell: the loop's own state
             // stays in registers, never behind a reference.
@@ -732,13 +886,45 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
                 },
             );
             if let ControlFlow::Break(hit) = self.look_closer(index, direction, here, face) {
-                return hit;
+                return Sighting {
+                    hit,
+                    face: SeenFace::NONE,
+                };
             }
+            clear = false;
             if crosses_vertical_line {
                 x_side += x_axis.delta;
             } else {
                 y_side += y_axis.delta;
             }
+        }
+    }
+
+    /// The face `seen` saw clearly, prepared for the rays that cross it without a walk
+    /// ([`FaceRun`]); [`FaceRun::NONE`] if it saw none clearly.
+    pub fn face_run(&self, seen: &Sighting) -> FaceRun {
+        let Some(hit) = seen.hit.filter(|_| seen.face != SeenFace::NONE) else {
+            return FaceRun::NONE;
+        };
+        let across_vertical_line = hit.face.is_east_or_west();
+        let (start, cell_across, origin_along, cell_along) = if across_vertical_line {
+            (&self.x_start, hit.cell_x, self.origin.y, hit.cell_y)
+        } else {
+            (&self.y_start, hit.cell_y, self.origin.x, hit.cell_x)
+        };
+        let towards_lower = matches!(hit.face, Face::East | Face::South);
+        let way = &start.ways[usize::from(towards_lower)];
+        // At least one: the face was crossed from a cell after the start's.
+        let crossings_before = (i32::from(cell_across) - start.cell).unsigned_abs() - 1;
+        FaceRun {
+            face: seen.face,
+            across_vertical_line,
+            to_line: way.to_first_line + (crossings_before << FRACTION_BITS),
+            origin_on_face: origin_along
+                .0
+                .wrapping_sub(i32::from(cell_along) << FRACTION_BITS),
+            end_cap: self.end_cap,
+            hit,
         }
     }
 

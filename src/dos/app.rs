@@ -14,7 +14,9 @@ const COMMAND_TAIL: u32 = 0x80;
 /// The oldest DOS this program runs on (for AH=4Ah and AH=48h as used here).
 pub const MIN_DOS_MAJOR: u8 = 3;
 
-/// Runs the program; never returns.
+/// Runs the program; never returns. Built for size (it runs once, and the code segment is
+/// the scarce resource: see README.md, "Memory map of the running program").
+#[optimize(size)]
 pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     let mut tail = [0u8; 128];
     // SAFETY: the PSP is the 256-byte block DOS made for this program.

@@ -254,7 +254,9 @@ impl ReportFile {
 }
 
 /// Runs the game as `options` ask (no switch: the title screen; `/level`, `/record`,
-/// `/play`, `/shot`: straight into a level).
+/// `/play`, `/shot`: straight into a level). Built for size: the frame stages it calls are
+/// built for speed, and the code segment is the scarce resource.
+#[optimize(size)]
 pub fn run(pack: &Pack<FarBlock>, options: &Options<'_>) -> ! {
     let textures = WallColumns::open(pack).unwrap_or_else(|e| pack_failure(e));
     let mut palette = [0u8; 768];

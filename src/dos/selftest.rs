@@ -50,7 +50,9 @@ pub fn vga_hash(frame: &BackBuffer) -> u32 {
     hasher.finish()
 }
 
-/// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed).
+/// Runs every check, writes `SELFTEST.TXT` and exits (0 when all passed). Built for size:
+/// the code segment is the scarce resource, and the frames it draws are built for speed.
+#[optimize(size)]
 pub fn run(startup: &Startup) -> ! {
     let mut report = TextBuffer::<REPORT_BYTES>::new();
     let mut pass = true;

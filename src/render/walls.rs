@@ -62,7 +62,7 @@ use super::{DepthBuffer, HORIZON};
 use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
-use crate::raycast::{self, Hit, Obstacles, RayCaster};
+use crate::raycast::{self, FaceRun, Hit, Obstacles, RayCaster, SeenFace, Sighting};
 use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
 use crate::texture::TextureSource;
 
@@ -216,9 +216,22 @@ fn fetch_column<T: TextureSource + ?Sized>(
     textures.wall_column(u16::from(hit.cell) - 1, column, shaded, out);
 }
 
+/// How far ahead the wall stage looks: it casts the ray of every `LOOKAHEAD`th column (a
+/// lookout) this many columns before it draws it, so that each column before it lies
+/// between that ray and its left neighbour's; where both saw the same face clearly, the
+/// column needs no walk ([`FaceRun`]). On the bench path, 8 leaves about 84 of the 320 rays
+/// a frame to be walked (4 leaves 105, 16 leaves 94).
+const LOOKAHEAD: i32 = 8;
+
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
 /// meets; returns each column's perpendicular distance (or [`Fixed::MAX`] where nothing was
-/// met), written once a column as the columns are drawn.
+/// met).
+///
+/// The columns are drawn left to right. Columns `LOOKAHEAD - 1`, `2 * LOOKAHEAD - 1` and so
+/// on are the lookouts: each one's ray is cast when the lookout before it is drawn (the
+/// first before column 0; the last, column 319, casts one for column 327, which is not
+/// drawn). Every other column is settled by the face its left neighbour and the next lookout
+/// both saw, if they did, and cast otherwise.
 #[optimize(speed)]
 pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + ?Sized>(
     screen: &mut S,
@@ -232,10 +245,50 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
     let mut held = HeldColumn::NOTHING;
     let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
-    core::array::from_fn(|x| {
-        let x = x as u16;
-        let Some(hit) = caster.cast(column_ray(dir, plane, x)) else {
-            return Fixed::MAX;
+    let mut depth = [Fixed::MAX; WIDTH];
+    // The next lookout's sighting, the face the column to the left saw, and the face the
+    // columns are being settled by.
+    let mut lookout = Sighting::NOTHING;
+    let mut left = SeenFace::NONE;
+    let mut run = FaceRun::NONE;
+    // Column -1 stands for the lookout before the screen: it only casts the first one.
+    for x in -1..WIDTH as i32 {
+        let is_lookout = (x + 1) & (LOOKAHEAD - 1) == 0;
+        // One cast a column, in one place: a lookout casts the next lookout's ray instead of
+        // its own, and no other column is settled by a face.
+        let (column, by_face) = if is_lookout {
+            (x + LOOKAHEAD, false)
+        } else {
+            (x, left == lookout.face && left != SeenFace::NONE)
+        };
+        let ray = column_ray(dir, plane, column as u16);
+        let settled = if by_face {
+            if run.face() != left {
+                run = caster.face_run(&lookout);
+            }
+            run.hit(ray)
+        } else {
+            None
+        };
+        let found = match settled {
+            Some(hit) => Sighting {
+                hit: Some(hit),
+                face: left,
+            },
+            None => caster.sight(ray),
+        };
+        let sighting = if is_lookout {
+            let own = core::mem::replace(&mut lookout, found);
+            if x < 0 {
+                continue;
+            }
+            own
+        } else {
+            found
+        };
+        left = sighting.face;
+        let Some(hit) = sighting.hit else {
+            continue;
         };
         // Fetched before the span is worked out, while the hit is fresh (measured cheaper
         // than after it), at the price of a fetch for a wall too far to cover a pixel row.
@@ -243,8 +296,9 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         let distance = hit.distance.max(MIN_DISTANCE);
         let half = wall_half(distance);
         if half != 0 {
-            screen.wall_column(x, half, &texels);
+            screen.wall_column(x as u16, half, &texels);
         }
-        distance
-    })
+        depth[x as usize] = distance;
+    }
+    depth
 }
