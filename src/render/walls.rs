@@ -192,28 +192,17 @@ impl HeldColumn {
     /// What a buffer holds before its first fetch: no cell, column and shade give this.
     const NOTHING: Self = Self(u16::MAX);
 
-    /// The column of `cell`'s texture at `column`, shaded or not.
-    fn new(cell: u8, column: u8, shaded: bool) -> Self {
-        Self(u16::from(cell) << 7 | u16::from(shaded) << 6 | u16::from(column))
+    /// The texture column a hit shows: the shaded version for east and west faces.
+    fn of(hit: &Hit) -> Self {
+        let shaded = hit.face.is_east_or_west();
+        Self(u16::from(hit.cell) << 7 | u16::from(shaded) << 6 | u16::from(hit.texture_column()))
     }
-}
 
-/// Fetches the texture column a hit shows into `out`, the shaded version if it is an east or
-/// west face, unless `held` says `out` holds it already; updates `held`.
-fn fetch_column<T: TextureSource + ?Sized>(
-    textures: &T,
-    hit: &Hit,
-    out: &mut TexelColumn,
-    held: &mut HeldColumn,
-) {
-    let column = hit.texture_column();
-    let shaded = hit.face.is_east_or_west();
-    let wanted = HeldColumn::new(hit.cell, column, shaded);
-    if *held == wanted {
-        return;
+    /// Copies this texture column from `textures` into `out`.
+    fn fetch<T: TextureSource + ?Sized>(self, textures: &T, out: &mut TexelColumn) {
+        let (cell, shaded, column) = (self.0 >> 7, self.0 & 64 != 0, self.0 as u8 & 63);
+        textures.wall_column(cell - 1, column, shaded, out);
     }
-    *held = wanted;
-    textures.wall_column(u16::from(hit.cell) - 1, column, shaded, out);
 }
 
 /// How far ahead the wall stage looks: it casts the ray of every `LOOKAHEAD`th column (a
@@ -270,30 +259,36 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         } else {
             None
         };
-        let found = match settled {
-            Some(hit) => Sighting {
-                hit: Some(hit),
-                face: left,
-            },
-            None => caster.sight(ray),
-        };
-        let sighting = if is_lookout {
-            let own = core::mem::replace(&mut lookout, found);
-            if x < 0 {
-                continue;
+        // What the column shows, as its distance and texture column: two numbers, whichever
+        // way it was found (the face the column saw stays `left` if settled by it).
+        let shown = match settled {
+            Some(hit) => (hit.distance, HeldColumn::of(&hit)),
+            None => {
+                let found = caster.sight(ray);
+                let own = if is_lookout {
+                    let own = core::mem::replace(&mut lookout, found);
+                    if x < 0 {
+                        continue;
+                    }
+                    own
+                } else {
+                    found
+                };
+                left = own.face;
+                let Some(hit) = own.hit else {
+                    continue;
+                };
+                (hit.distance, HeldColumn::of(&hit))
             }
-            own
-        } else {
-            found
         };
-        left = sighting.face;
-        let Some(hit) = sighting.hit else {
-            continue;
-        };
-        // Fetched before the span is worked out, while the hit is fresh (measured cheaper
-        // than after it), at the price of a fetch for a wall too far to cover a pixel row.
-        fetch_column(textures, &hit, &mut texels, &mut held);
-        let distance = hit.distance.max(MIN_DISTANCE);
+        let (distance, wanted) = shown;
+        // Fetched before the span is worked out (measured cheaper than after it), at the
+        // price of a fetch for a wall too far to cover a pixel row.
+        if held != wanted {
+            held = wanted;
+            wanted.fetch(textures, &mut texels);
+        }
+        let distance = distance.max(MIN_DISTANCE);
         let half = wall_half(distance);
         if half != 0 {
             screen.wall_column(x as u16, half, &texels);
