@@ -83,7 +83,9 @@ fn push_fps(report: &mut TextBuffer<512>, key: &[u8], hundredths: u32) {
     report.push_bytes(b"\n");
 }
 
-/// Runs the benchmark, writes `BENCH.TXT` and exits.
+/// Runs the benchmark, writes `BENCH.TXT` and exits. Built for size: the frames it times are
+/// drawn by the stages, which are built as the game builds them.
+#[optimize(size)]
 pub fn run(pack: &Pack<FarBlock>) -> ! {
     let textures = WallColumns::open(pack).unwrap_or_else(|e| pack_failure(e));
     let mut palette = [0u8; 768];

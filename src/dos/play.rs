@@ -229,7 +229,8 @@ impl ReportFile {
     }
 
     /// Writes the final state of the run, for the host to compare with its replay, and
-    /// closes the file.
+    /// closes the file. Built for size: it runs once.
+    #[optimize(size)]
     fn finish(self, session: &Session) {
         let mut text = TextBuffer::<256>::new();
         let player = session.game.player;

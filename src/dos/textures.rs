@@ -37,7 +37,8 @@ pub struct WallColumns<'a> {
 impl<'a> WallColumns<'a> {
     /// The textures of `pack` ([`PackTextures::new`]'s checks), with their wall columns
     /// located. Refused like a bad `WALL` section if its last column does not lie inside the
-    /// pack (which those checks rule out already).
+    /// pack (which those checks rule out already). Built for size: it runs once.
+    #[optimize(size)]
     pub fn open(pack: &'a Pack<FarBlock>) -> Result<Self, PackError> {
         let textures = PackTextures::new(pack)?;
         let source = pack.source();
