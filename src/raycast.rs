@@ -53,6 +53,12 @@
 //! first `t` inside all three is the hit, on the face that `t` came from. Those `t`s need no
 //! division: `t = (line - origin) * delta` with the axis's delta.
 //!
+//! # Rays between two that saw one face
+//! A [`RayCaster::sight`] also says whether its ray came to its wall through empty cells the
+//! obstacles leave unmarked ([`Sighting`]). Two such rays that met the same face settle every
+//! ray between them: a [`FaceRun`] gives such a ray's hit without a walk, exactly as the walk
+//! would find it. The wall stage uses it for most columns (`src/render/walls.rs`).
+//!
 //! # Precision and cost
 //! Everything is 32-bit, because on a 386 a 64-bit division is a library call of about a
 //! hundred instructions and every 64-bit add or compare costs two to four. Positions,
@@ -262,12 +268,6 @@ impl FaceRun {
         } else {
             (direction.y, direction.x)
         };
-        // Its component lies between the two sightings' (each is rounded the same way), so
-        // the ray crosses the face's lines the same way.
-        debug_assert_eq!(
-            across.0 < 0,
-            matches!(self.hit.face, Face::East | Face::South)
-        );
         let magnitude = across.0.unsigned_abs();
         if magnitude <= 1 {
             return None;
@@ -276,6 +276,12 @@ impl FaceRun {
         if t >= u64::from(self.end_cap) {
             return None;
         }
+        // Its component lies between the two sightings' (each is rounded the same way), so
+        // the ray crosses the face's lines the same way. (`FaceRun::NONE` ended above.)
+        debug_assert_eq!(
+            across.0 < 0,
+            matches!(self.hit.face, Face::East | Face::South)
+        );
         let t = t as u32;
         let along_face = self.origin_on_face.wrapping_add(travelled(along, t));
         Some(Hit {
@@ -900,8 +906,8 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
         }
     }
 
-    /// The face `seen` saw clearly, prepared for the rays that cross it without a walk
-    /// ([`FaceRun`]); [`FaceRun::NONE`] if it saw none clearly.
+    /// The face `seen` (a sighting of this caster) saw clearly, prepared for the rays that
+    /// cross it without a walk ([`FaceRun`]); [`FaceRun::NONE`] if it saw none clearly.
     pub fn face_run(&self, seen: &Sighting) -> FaceRun {
         let Some(hit) = seen.hit.filter(|_| seen.face != SeenFace::NONE) else {
             return FaceRun::NONE;
@@ -914,12 +920,17 @@ impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
         };
         let towards_lower = matches!(hit.face, Face::East | Face::South);
         let way = &start.ways[usize::from(towards_lower)];
-        // At least one: the face was crossed from a cell after the start's.
-        let crossings_before = (i32::from(cell_across) - start.cell).unsigned_abs() - 1;
+        // At least one: the face was crossed from a cell after the start's. (Wrapping, so
+        // that a sighting of another caster gives a wrong run, not a panic.)
+        let crossings_before = (i32::from(cell_across) - start.cell)
+            .unsigned_abs()
+            .wrapping_sub(1);
         FaceRun {
             face: seen.face,
             across_vertical_line,
-            to_line: way.to_first_line + (crossings_before << FRACTION_BITS),
+            to_line: way
+                .to_first_line
+                .wrapping_add(crossings_before << FRACTION_BITS),
             origin_on_face: origin_along
                 .0
                 .wrapping_sub(i32::from(cell_along) << FRACTION_BITS),

@@ -53,18 +53,28 @@ fn check_camera<O: Obstacles + ?Sized>(map: &Map, obstacles: &O, camera: &Camera
     checked
 }
 
-#[test]
-fn face_runs_settle_the_bench_map_as_the_walk_does_from_everywhere() {
+/// The default pack's bench map and its path's cameras.
+fn bench() -> (Map, Vec<Camera>) {
     let bytes = packer::default_pack_bytes().expect("the default pack builds");
     let pack = Pack::open(bytes.as_slice()).expect("the default pack opens");
     let mut map = Map::empty(1, 1).unwrap();
     pack.load_bench_map(&mut map)
         .expect("the pack has the bench map");
+    let cameras = (0..pack.bench_camera_count().unwrap())
+        .map(|frame| {
+            let (x, y, angle) = pack.bench_camera(frame).unwrap();
+            Camera::new(Fixed(x), Fixed(y), angle)
+        })
+        .collect();
+    (map, cameras)
+}
+
+#[test]
+fn face_runs_settle_the_bench_map_as_the_walk_does_from_everywhere() {
+    let (map, cameras) = bench();
     let mut checked = 0;
-    for frame in 0..pack.bench_camera_count().unwrap() {
-        let (x, y, angle) = pack.bench_camera(frame).unwrap();
-        let camera = Camera::new(Fixed(x), Fixed(y), angle);
-        checked += check_camera(&map, &NoObstacles, &camera);
+    for camera in &cameras {
+        checked += check_camera(&map, &NoObstacles, camera);
     }
     // A grid of places over the whole map, at odd fractions, in many directions: rays past
     // the pillars' corners and along the long walls.
@@ -88,16 +98,12 @@ fn face_runs_settle_the_bench_map_as_the_walk_does_from_everywhere() {
 
 #[test]
 fn face_runs_settle_the_scenes_with_doors_and_a_push_wall_as_the_walk_does() {
-    let bytes = packer::default_pack_bytes().expect("the default pack builds");
-    let pack = Pack::open(bytes.as_slice()).expect("the default pack opens");
-    let mut bench = Map::empty(1, 1).unwrap();
-    pack.load_bench_map(&mut bench)
-        .expect("the pack has the bench map");
+    let (bench_map, _) = bench();
     let mut map = Map::empty(1, 1).unwrap();
     let mut world = Box::new(World::new(Art::NONE));
     let mut checked = 0;
     for scene in SCENES {
-        let camera = scene.setup(&bench, &mut map);
+        let camera = scene.setup(&bench_map, &mut map);
         scene.setup_world(&mut map, &mut world);
         // The scene's own view, then the whole turn from the same place.
         checked += check_camera(&map, &*world, &camera);

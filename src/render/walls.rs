@@ -7,6 +7,14 @@
 //! cast by a [`crate::raycast::RayCaster`] made once per frame, which returns the
 //! perpendicular distance `d`.
 //!
+//! Most rays need no walk through the grid. Every 8th column's ray (a lookout) is cast 8
+//! columns before it is drawn, so every other column lies between its left neighbour and the
+//! next lookout. Where both of those saw the same face of the same cell
+//! through empty, unmarked cells, so does the column's ray, and a [`FaceRun`] works out its
+//! hit straight from the face: one division and two products, the very `t` and position the
+//! walk would have found (`src/raycast.rs` says why; `tests/core_face_runs.rs` checks it on
+//! millions of rays). On the bench path about 85 of a frame's 321 rays are walked.
+//!
 //! # Projection
 //! A wall one tile high at distance `d` is [`PROJECTION`]` / d` pixels tall, centred on the
 //! horizon (the eye is half a wall high). The constant comes from the horizontal scale and
@@ -208,8 +216,9 @@ impl HeldColumn {
 /// How far ahead the wall stage looks: it casts the ray of every `LOOKAHEAD`th column (a
 /// lookout) this many columns before it draws it, so that each column before it lies
 /// between that ray and its left neighbour's; where both saw the same face clearly, the
-/// column needs no walk ([`FaceRun`]). On the bench path, 8 leaves about 84 of the 320 rays
-/// a frame to be walked (4 leaves 105, 16 leaves 94).
+/// column needs no walk ([`FaceRun`]). On the bench path, 8 leaves about 85 of a frame's 321
+/// rays to be walked (4 leaves 105, 16 leaves 95) and is the fastest (121.9 kc/frame, against
+/// 126.8 and 128.1).
 const LOOKAHEAD: i32 = 8;
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
@@ -244,7 +253,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     for x in -1..WIDTH as i32 {
         let is_lookout = (x + 1) & (LOOKAHEAD - 1) == 0;
         // One cast a column, in one place: a lookout casts the next lookout's ray instead of
-        // its own, and no other column is settled by a face.
+        // its own (and is never settled by a face).
         let (column, by_face) = if is_lookout {
             (x + LOOKAHEAD, false)
         } else {
