@@ -179,7 +179,7 @@ pub struct Sighting {
 }
 
 impl Sighting {
-    /// A ray that met nothing; also what a caller passes for a side not yet known.
+    /// A ray that met nothing (and what the wall stage holds before its first lookout).
     pub const NOTHING: Self = Self {
         hit: None,
         face: SeenFace::NONE,
