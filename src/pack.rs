@@ -27,9 +27,9 @@
 //! same hue; east and west wall faces are drawn through it. The packer applies it to the
 //! wall textures ahead of time (the shaded bank of `WALL`), so the game need not.
 //!
-//! `WALL` ([`TAG_WALLS`]): the wall textures, in two banks of `count` textures each: as lit,
-//! then shaded (for east and west faces), so that drawing a shaded column is one copy and
-//! no texel lookups.
+//! `WALL` ([`TAG_WALLS`]): the wall textures, each as lit and then shaded (for east and west
+//! faces), so that drawing a shaded column is one copy and no texel lookups, and so that
+//! every column's place follows from its [`WallColumnId`] by one multiplication.
 //!
 //! ```text
 //! 0   count        u16, 1..=MAX_WALL_TEXTURES_TOTAL
@@ -38,10 +38,11 @@
 //! 6   locked       u16 (a locked door), or NO_TEXTURE
 //! 8   exit         u16 (the exit switch), or NO_TEXTURE
 //! 10  reserved     6 bytes
-//! 16  lit          count x 4096 bytes, each 64x64 column-major: texel (col, row) at col*64+row
-//! ..  shaded       count x 4096 bytes, the same textures in the same order, every texel
-//!                  replaced by its `SHAD` entry: shaded texture i starts (count + i) x 4096
-//!                  bytes after the header
+//! 16  textures     count x 8192 bytes: texture i lit at (2i) x 4096 bytes after the
+//!                  header, 64x64 column-major (texel (col, row) at col*64+row), then the same
+//!                  texture shaded at (2i + 1) x 4096, every texel replaced by its `SHAD`
+//!                  entry; so column c, lit (s = 0) or shaded (s = 1), lies at
+//!                  ((2i + s) x 64 + c) x 64 bytes after the header
 //! ```
 //!
 //! A map cell `n` (1..=count) is a wall drawn with texture `n - 1`; the packer stores the
@@ -138,12 +139,12 @@ use crate::hash::Fnv1a;
 use crate::hud::{GLYPH_UNUSED_BITS, HUD_COLOUR_BYTES, HudArt, HudColours};
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::screen::{TEXTURE_SIDE, TexelColumn};
-use crate::texture::TextureSource;
+use crate::texture::{TextureSource, WallColumnId};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
-/// The pack format version this build reads.
-pub const VERSION: u16 = 2;
+/// The pack format version this build reads (3: each wall texture lit, then shaded).
+pub const VERSION: u16 = 3;
 /// Bytes before the section table.
 pub const HEADER_LEN: u32 = 16;
 /// Bytes of one section table entry.
@@ -452,8 +453,8 @@ pub const TEXTURE_BYTES: u32 = (TEXTURE_SIDE * TEXTURE_SIDE) as u32;
 /// Bytes before the first texture of the `WALL` section.
 pub const WALL_HEADER_LEN: u32 = 16;
 
-/// Bytes of a `WALL` section of `count` textures: the header, then the lit and the shaded
-/// bank.
+/// Bytes of a `WALL` section of `count` textures: the header, then each texture lit and
+/// shaded.
 pub const fn wall_section_len(count: u16) -> u32 {
     WALL_HEADER_LEN + 2 * count as u32 * TEXTURE_BYTES
 }
@@ -1187,13 +1188,11 @@ pub const fn sprite_header_len() -> u32 {
 }
 
 /// The wall textures of a pack, as the renderer's [`TextureSource`]: texture columns are
-/// read from the pack on demand, shaded ones from the `WALL` section's shaded bank.
+/// read from the pack on demand, shaded ones from each texture's shaded copy.
 pub struct PackTextures<'a, S: ByteSource + ?Sized> {
     pack: &'a Pack<S>,
     /// Where the first wall texture's first column starts in the pack.
     first_column: u32,
-    /// The bytes from a wall texture to its shaded version: `wall_count` textures.
-    shaded_bank: u32,
     wall_count: u16,
     /// The `SPRT` section, its sprite count and where its sprites start; `None` if the pack
     /// has no (well-formed) sprites, in which case every sprite reads as transparent.
@@ -1208,7 +1207,6 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
         Ok(Self {
             pack,
             first_column: pack.section(TAG_WALLS)?.offset + WALL_HEADER_LEN,
-            shaded_bank: u32::from(info.count) * TEXTURE_BYTES,
             wall_count: info.count,
             sprites: pack.sprite_layout().ok(),
         })
@@ -1223,15 +1221,11 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
 
     /// Where in the pack's source column `column` of wall texture `index` starts, lit or
     /// `shaded`: what [`TextureSource::wall_column`] reads, an `index` past the count reading
-    /// as texture 0. Columns lie [`TEXTURE_SIDE`] bytes apart, textures [`TEXTURE_BYTES`],
-    /// and the shaded versions follow all the lit ones.
+    /// as texture 0. The columns lie [`TEXTURE_SIDE`] bytes apart in [`WallColumnId`] order.
     pub fn wall_column_offset(&self, index: u16, column: u8, shaded: bool) -> u32 {
         let index = if index < self.wall_count { index } else { 0 };
-        let bank = if shaded { self.shaded_bank } else { 0 };
-        self.first_column
-            + bank
-            + u32::from(index) * TEXTURE_BYTES
-            + u32::from(column & 63) * TEXTURE_SIDE as u32
+        let ordinal = WallColumnId::new(index, column, shaded).ordinal();
+        self.first_column + u32::from(ordinal) * TEXTURE_SIDE as u32
     }
 }
 

@@ -9,6 +9,7 @@
 use core::ops::Range;
 
 use crate::render::walls::span_of_half;
+use crate::texture::TexelPlace;
 
 /// Width of the mode 13h frame in pixels.
 pub const WIDTH: usize = 320;
@@ -76,6 +77,15 @@ pub trait Screen {
     /// (the DOS one does).
     fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
         wall_column_by_walk(self, x, half, texels);
+    }
+
+    /// Draws column `x` like [`Screen::wall_column`], from the texels kept at `place` (the
+    /// platform's [`crate::texture::TextureSource::wall_column_place`]), if this screen can
+    /// draw this wall from there, and returns `true`; returns `false`, drawing nothing, if
+    /// not: the renderer then copies the column out and calls [`Screen::wall_column`]. The
+    /// default never can.
+    fn wall_column_from(&mut self, _x: u16, _half: u16, _place: TexelPlace) -> bool {
+        false
     }
 
     /// Draws the pixels `y_start..y_end` of column `x` from a sprite column, walking the

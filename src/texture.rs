@@ -2,7 +2,8 @@
 //!
 //! Textures are 64x64 and stored column by column, so one wall column on screen needs one
 //! 64-byte run. On the host the runs are read from a pack in memory; in DOS from the pack in
-//! far memory. The renderer copies one run to a near buffer per column. East and west faces
+//! far memory. The renderer copies one run to a near buffer per column, unless the platform's
+//! screen can draw from where the source keeps it ([`TexelPlace`]). East and west faces
 //! are drawn darker: the source hands out those columns already shaded (the pack keeps a
 //! pre-shaded copy of every texture), so the renderer never maps texels itself.
 //!
@@ -21,7 +22,56 @@ pub trait TextureSource {
     /// the darker colour of the same hue that the palette's shade table names.
     /// An `index` past `wall_count` reads as texture 0, so a bad map never reads outside.
     fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn);
+
+    /// Where this source keeps wall column `column` (as [`TextureSource::wall_column`] reads
+    /// it), if a screen of the same platform can draw from there straight
+    /// ([`crate::screen::Screen::wall_column_from`]), with no copy. The default keeps none:
+    /// the renderer copies the column out instead.
+    fn wall_column_place(&self, _column: WallColumnId) -> Option<TexelPlace> {
+        None
+    }
 }
+
+/// One column of one wall texture, lit or shaded, as one number: the texture's index times
+/// 128, plus 64 if shaded, plus the column (0..64). That is also the column's place in the
+/// pack's order (texture 0 lit, then shaded, then texture 1, ...), so a source that keeps the
+/// columns in that order finds one by a multiplication.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WallColumnId(u16);
+
+impl WallColumnId {
+    /// Column `column` (0..64, taken modulo 64) of wall texture `index` (below 512), lit or
+    /// `shaded`.
+    pub const fn new(index: u16, column: u8, shaded: bool) -> Self {
+        Self(index << 7 | (shaded as u16) << 6 | (column & 63) as u16)
+    }
+
+    /// The texture's index.
+    pub const fn index(self) -> u16 {
+        self.0 >> 7
+    }
+
+    /// The column, 0..64.
+    pub const fn column(self) -> u8 {
+        self.0 as u8 & 63
+    }
+
+    /// Whether it is the shaded version.
+    pub const fn shaded(self) -> bool {
+        self.0 & 64 != 0
+    }
+
+    /// The column's position among all wall columns in the pack's order: the number itself.
+    pub const fn ordinal(self) -> u16 {
+        self.0
+    }
+}
+
+/// Where a platform keeps a texture column, in its own terms (the DOS build's is a real-mode
+/// far pointer: segment in the high half, offset in the low). Only a screen of the same
+/// platform reads it; a place of another would draw the wrong texels, nothing worse.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TexelPlace(pub u32);
 
 /// A set of 64x64 sprites, stored column by column like wall textures, with
 /// [`crate::screen::TRANSPARENT`] marking the texels that are not part of the figure.

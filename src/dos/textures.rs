@@ -1,27 +1,25 @@
 //! The pack's textures as the DOS renderer reads them: a wall column found by one segment
-//! addition.
+//! addition, and drawn from where it lies.
 //!
-//! The renderer fetches a wall texture column for most screen columns. Read through the
+//! The renderer needs a wall texture column for most screen columns. Read through the
 //! pack ([`PackTextures`] on a [`FarBlock`]), each fetch works out a 32-bit offset, checks it
 //! against the block and splits it into a segment and an offset. But every column of every
 //! wall texture is a whole number of paragraphs (64 bytes) from the first one, so all of them
-//! share the first one's offset within its paragraph, and a column's segment is the first
-//! one's plus 4 a column, 256 a texture and a fixed amount for the shaded versions. So
-//! [`WallColumns`] locates the first column once, checks once that the last lies inside the
-//! pack, and then fetches a column with a few additions and the 16-dword copy. Sprites, rarer,
+//! share the first one's offset within its paragraph, and since the pack keeps them in
+//! [`WallColumnId`] order, a column's segment is the first one's plus 4 for each column before
+//! it: its id times 4. So [`WallColumns`] locates the first column once, checks once that the
+//! last lies inside the pack, and then hands out a column's far pointer (for the screen to
+//! draw a whole wall from, with no copy) or fetches it with the 16-dword copy. Sprites, rarer,
 //! are read through the pack as they are.
 
-use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS, TEXTURE_BYTES};
+use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS};
 use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
-use magic_rays::texture::{SpriteSource, TextureSource};
+use magic_rays::texture::{SpriteSource, TexelPlace, TextureSource, WallColumnId};
 
 use super::far::{self, FarBlock};
 
 /// Paragraphs from one texture column to the next.
 const COLUMN_PARAGRAPHS: u16 = (TEXTURE_SIDE / 16) as u16;
-
-/// Paragraphs from one wall texture to the next.
-const TEXTURE_PARAGRAPHS: u16 = (TEXTURE_BYTES / 16) as u16;
 
 /// The pack's textures, with the wall columns located once (see the module docs).
 pub struct WallColumns<'a> {
@@ -30,8 +28,8 @@ pub struct WallColumns<'a> {
     first_segment: u16,
     /// Every column's offset within its segment (below 16).
     offset: u16,
-    /// Paragraphs from a lit texture to its shaded version.
-    shaded_paragraphs: u16,
+    /// One past the last column's id: every id below is a column of the pack.
+    id_end: u16,
 }
 
 impl<'a> WallColumns<'a> {
@@ -48,12 +46,11 @@ impl<'a> WallColumns<'a> {
             .far_pointer(last, TEXTURE_SIDE)
             .and(source.far_pointer(first, TEXTURE_SIDE));
         let (first_segment, offset) = located.ok_or(PackError::BadSection(TAG_WALLS))?;
-        let shaded = textures.wall_column_offset(0, 0, true) - first;
         Ok(Self {
-            textures,
             first_segment,
             offset,
-            shaded_paragraphs: (shaded / 16) as u16,
+            id_end: WallColumnId::new(textures.wall_count(), 0, false).ordinal(),
+            textures,
         })
     }
 }
@@ -65,18 +62,37 @@ impl TextureSource for WallColumns<'_> {
 
     #[inline(always)]
     fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn) {
-        let index = if index < self.wall_count() { index } else { 0 };
-        let bank = if shaded { self.shaded_paragraphs } else { 0 };
-        // No sum wraps: it is at most the last column's segment, inside the first megabyte.
-        let segment = self
-            .first_segment
-            .wrapping_add(bank)
-            .wrapping_add(index.wrapping_mul(TEXTURE_PARAGRAPHS))
-            .wrapping_add(u16::from(column & 63) * COLUMN_PARAGRAPHS);
-        // SAFETY: with `index` below the count and `column` below 64 this is one of the
-        // columns between the first and the last, which `open` found inside the pack's block,
-        // at the offset (below 16) they all share.
+        let segment = self.segment_of(WallColumnId::new(index, column, shaded));
+        // SAFETY: `segment_of` gives one of the columns between the first and the last,
+        // which `open` found inside the pack's block, at the offset (below 16) they all share.
         unsafe { far::copy_column(segment, self.offset, out) }
+    }
+
+    /// The column's far pointer, which [`super::vga::BackBuffer`] draws whole walls from.
+    #[inline(always)]
+    fn wall_column_place(&self, column: WallColumnId) -> Option<TexelPlace> {
+        let segment = self.segment_of(column);
+        Some(TexelPlace(
+            u32::from(segment) << 16 | u32::from(self.offset),
+        ))
+    }
+}
+
+impl WallColumns<'_> {
+    /// The segment of wall column `column` (of texture 0, for a texture past the count): one
+    /// of the columns between the first and the last, at the offset they all share.
+    #[inline(always)]
+    fn segment_of(&self, column: WallColumnId) -> u16 {
+        let ordinal = column.ordinal();
+        // Texture 0's column of the same shade and position, past the count.
+        let ordinal = if ordinal < self.id_end {
+            ordinal
+        } else {
+            ordinal & 127
+        };
+        // No sum wraps: it is at most the last column's segment, inside the first megabyte.
+        self.first_segment
+            .wrapping_add(ordinal.wrapping_mul(COLUMN_PARAGRAPHS))
     }
 }
 

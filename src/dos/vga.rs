@@ -36,6 +36,7 @@ use magic_rays::render::walls::span_of_half;
 use magic_rays::screen::{
     Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk, wall_column_by_walk,
 };
+use magic_rays::texture::TexelPlace;
 
 use super::exit;
 use super::int21::DosError;
@@ -451,6 +452,23 @@ impl Screen for BackBuffer {
         wall_column_by_walk(self, x, half, texels);
     }
 
+    /// A whole wall (one a scaler draws) straight from the texture column's far pointer
+    /// ([`super::textures::WallColumns`]): no copy. A clipped one is left to
+    /// [`Screen::wall_column`], whose pending run keeps a near copy of its texels.
+    fn wall_column_from(&mut self, x: u16, half: u16, place: TexelPlace) -> bool {
+        if half > MAX_HALF {
+            return false;
+        }
+        // Drawn first even if no scaler draws this wall: `wall_column` would draw it next.
+        self.draw_pending();
+        let Some(scaler) = self.scalers.for_half(half) else {
+            return false;
+        };
+        select_plane_of(x);
+        scaled_column_from(scaler, self.offset(x, 0), place);
+        true
+    }
+
     fn texture_column(
         &mut self,
         x: u16,
@@ -545,6 +563,32 @@ fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
             ".byte 0x67, 0xFF, 0x19",
             in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
             in("bx") texels.as_ptr() as usize as u16,
+            in("di") top,
+            out("ax") _,
+        );
+    }
+}
+
+/// Draws a whole wall's column like [`scaled_column`], its texels read at the far pointer
+/// `place` (segment in the high half) instead of from a near copy.
+#[inline(always)]
+fn scaled_column_from(scaler: &ScalerEntry, top: u16, place: TexelPlace) {
+    let [offset, segment] = [place.0 as u16, (place.0 >> 16) as u16];
+    // SAFETY: as in `scaled_column`, but the scaler reads its 64 texels at DS:BX with DS the
+    // column's segment: DS is saved and given back at once, the far pointer to the scaler
+    // is read through SS (the program's data segment, as DS was), and nothing that runs
+    // meanwhile reads through DS (the interrupt handlers load their own). A real-mode far
+    // pointer always reads some memory; one from `WallColumns` reads a column of the pack.
+    unsafe {
+        asm!(
+            "push ds",
+            "mov ds, {segment:x}",
+            // `call far ss:[ecx]`: the SS override, then `scaled_column`'s bytes.
+            ".byte 0x36, 0x67, 0xFF, 0x19",
+            "pop ds",
+            segment = in(reg) segment,
+            in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
+            in("bx") offset,
             in("di") top,
             out("ax") _,
         );

@@ -72,7 +72,7 @@ use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
 use crate::raycast::{self, FaceRun, Hit, Obstacles, RayCaster, SeenFace, Sighting};
 use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
-use crate::texture::TextureSource;
+use crate::texture::{TextureSource, WallColumnId};
 
 /// Height in pixels of a wall at distance 1: `160 / (0.66 * 1.2)` (see the module docs).
 pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
@@ -189,29 +189,15 @@ pub fn column_ray(dir: Vector, plane: Vector, x: u16) -> Vector {
     }
 }
 
-/// Which texture column, and whether shaded, a column buffer holds, as one number (one
-/// compare): the cell's value times 128, plus 64 if shaded, plus the texture column (0..64).
-/// The fetch is skipped when the next screen column shows the same (common on near walls,
-/// where one texel column spans several screen columns).
-#[derive(Clone, Copy, PartialEq, Eq)]
-struct HeldColumn(u16);
-
-impl HeldColumn {
-    /// What a buffer holds before its first fetch: no cell, column and shade give this.
-    const NOTHING: Self = Self(u16::MAX);
-
-    /// The texture column a hit shows: the shaded version for east and west faces.
-    fn of(hit: &Hit) -> Self {
-        let shaded = hit.face.is_east_or_west();
-        Self(u16::from(hit.cell) << 7 | u16::from(shaded) << 6 | u16::from(hit.texture_column()))
-    }
-
-    /// Copies this texture column from `textures` into `out`.
-    fn fetch<T: TextureSource + ?Sized>(self, textures: &T, out: &mut TexelColumn) {
-        let (cell, shaded, column) = (self.0 >> 7, self.0 & 64 != 0, self.0 as u8 & 63);
-        textures.wall_column(cell - 1, column, shaded, out);
-    }
+/// The texture column a hit shows: its cell's texture, shaded for east and west faces.
+fn column_shown(hit: &Hit) -> WallColumnId {
+    let shaded = hit.face.is_east_or_west();
+    WallColumnId::new(u16::from(hit.cell) - 1, hit.texture_column(), shaded)
 }
+
+/// What the column buffer holds before its first fetch: no hit shows this column (a texture
+/// index past every cell's).
+const NOTHING_HELD: WallColumnId = WallColumnId::new(511, 63, true);
 
 /// How far ahead the wall stage looks: it casts the ray of every `LOOKAHEAD`th column (a
 /// lookout) this many columns before it draws it, so that each column before it lies
@@ -241,7 +227,9 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     let dir = camera.dir();
     let plane = camera.plane();
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
-    let mut held = HeldColumn::NOTHING;
+    // The texture column the buffer holds (one compare, so that the next screen column
+    // showing the same, common on near walls, needs no fetch).
+    let mut held = NOTHING_HELD;
     let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
     let mut depth = [Fixed::MAX; WIDTH];
     // The next lookout's sighting, the face the column to the left saw, and the face the
@@ -271,7 +259,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         // What the column shows, as its distance and texture column: two numbers, whichever
         // way it was found (the face the column saw stays `left` if settled by it).
         let shown = match settled {
-            Some(hit) => (hit.distance, HeldColumn::of(&hit)),
+            Some(hit) => (hit.distance, column_shown(&hit)),
             None => {
                 let found = caster.sight(ray);
                 let own = if is_lookout {
@@ -287,19 +275,20 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
                 let Some(hit) = own.hit else {
                     continue;
                 };
-                (hit.distance, HeldColumn::of(&hit))
+                (hit.distance, column_shown(&hit))
             }
         };
         let (distance, wanted) = shown;
-        // Fetched before the span is worked out (measured cheaper than after it), at the
-        // price of a fetch for a wall too far to cover a pixel row.
-        if held != wanted {
-            held = wanted;
-            wanted.fetch(textures, &mut texels);
-        }
         let distance = distance.max(MIN_DISTANCE);
         let half = wall_half(distance);
-        if half != 0 {
+        // Drawn from where the source keeps the column if the screen can, else from a copy.
+        let place = textures.wall_column_place(wanted);
+        if half != 0 && !place.is_some_and(|place| screen.wall_column_from(x as u16, half, place)) {
+            if held != wanted {
+                held = wanted;
+                let (index, column, shaded) = (wanted.index(), wanted.column(), wanted.shaded());
+                textures.wall_column(index, column, shaded, &mut texels);
+            }
             screen.wall_column(x as u16, half, &texels);
         }
         depth[x as usize] = distance;

@@ -30,8 +30,8 @@ use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARE
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
-    TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, VERSION, WALL_HEADER_LEN, sprite_header_len,
-    wall_section_len,
+    TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION, WALL_HEADER_LEN,
+    sprite_header_len, wall_section_len,
 };
 use magic_rays::pack::{HUD_LEN, TAG_DEMO, TAG_HUD};
 
@@ -389,11 +389,12 @@ fn wall_section(
     for (i, index) in indices.iter().enumerate() {
         section[2 + 2 * i..4 + 2 * i].copy_from_slice(&index.to_le_bytes());
     }
-    let shaded: Vec<u8> = section[WALL_HEADER_LEN as usize..]
-        .iter()
-        .map(|&texel| shade[usize::from(texel)])
-        .collect();
-    section.extend(shaded);
+    // Each texture as lit, then shaded: the order of `WallColumnId`.
+    let lit = section.split_off(WALL_HEADER_LEN as usize);
+    for texture in lit.chunks(TEXTURE_BYTES as usize) {
+        section.extend_from_slice(texture);
+        section.extend(texture.iter().map(|&texel| shade[usize::from(texel)]));
+    }
     debug_assert_eq!(section.len(), wall_section_len(count) as usize);
     let layout = WallLayout {
         level_walls: spec.walls.len(),
