@@ -53,10 +53,12 @@
 //! # Texturing
 //! Textures are 64x64, stored column by column. The column comes from where the ray hit the
 //! face ([`crate::raycast::Hit::texture_column`], mirrored so a picture reads the right way
-//! from every side). The 64 texels of that column are copied to a buffer, from the
-//! texture's shaded version for east and west faces (the pack holds both, so no texel is
-//! mapped here), and not at all when the column before showed the same texture column with
-//! the same shade (the buffer still holds it).
+//! from every side), from the texture's shaded version for east and west faces (the pack
+//! holds both, so no texel is mapped here): a [`WallColumnId`]. If the texture source says
+//! where it keeps that column and the screen can draw the wall from there
+//! ([`Screen::wall_column_from`]; the DOS build can, for every wall that fits the view), the
+//! column is drawn in place. Otherwise its 64 texels are copied to a buffer, and not at all
+//! when the column before showed the same (the buffer still holds it).
 //!
 //! Down the screen the texture row `v` grows by `v_step = 64 / (2 * half)` texels a pixel,
 //! in 16.16 ([`texture_step`]). `v` is anchored at the horizon, where it is exactly 32 (the
