@@ -39,6 +39,7 @@ use magic_rays::screen::{
 use magic_rays::texture::TexelPlace;
 
 use super::exit;
+use super::far;
 use super::int21::DosError;
 use super::port::Port;
 use super::scalers::{MAX_HALF, ScalerEntry, Scalers};
@@ -134,9 +135,11 @@ fn select_plane_of(x: u16) {
 /// program loads it, so no method loads it again.
 pub struct BackBuffer {
     scalers: Scalers,
-    /// A clipped wall's column not drawn yet, and the neighbours that walk the same texels.
+    /// A clipped wall's column not drawn yet, and the neighbours that show the same texture
+    /// column.
     pending: Option<PendingRun>,
-    /// The pending column's texels (the renderer's buffer is refilled for the next columns).
+    /// A near copy of the pending column's texels, for the run-length code, which reads them
+    /// at DS:SI.
     pending_texels: TexelColumn,
     /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
     drawn_page: u16,
@@ -256,8 +259,9 @@ impl BackBuffer {
         if let Some(run) = self.pending.take() {
             select_planes(run.planes);
             match self.scalers.for_half(run.half) {
-                Some(scaler) => scaled_column(scaler, run.start, &self.pending_texels),
+                Some(scaler) => scaled_column_from(scaler, run.start, run.place),
                 None => {
+                    far_column(run.place, &mut self.pending_texels);
                     let span = span_of_half(run.half);
                     run_length_column(
                         run.start,
@@ -317,11 +321,13 @@ fn fill(start: u16, rows: u16, colour: u8) {
 }
 
 /// A clipped wall's column (one with a scaler or one the run-length code can draw), held
-/// back so that the next columns of its group of four that walk exactly the same texels can
-/// join it: one scaler call or one pass of the run-length code then stores into all their
-/// planes at once. Every drawing method and the flip draw it first, so nothing is drawn
-/// over it before it is drawn.
+/// back so that the next columns of its group of four that show the same texture column at
+/// the same height can join it: one scaler call or one pass of the run-length code then
+/// stores into all their planes at once. Every drawing method and the flip draw it first, so
+/// nothing is drawn over it before it is drawn.
 struct PendingRun {
+    /// Where its texels lie (a texture column of the pack).
+    place: TexelPlace,
     /// The column after the last one it stands for.
     next_x: u16,
     /// The planes of the columns it stands for.
@@ -340,43 +346,12 @@ impl PendingRun {
     }
 }
 
-/// Whether two texel columns are equal: 16 dwords compared by `repe cmpsd`.
-fn same_texels(a: &TexelColumn, b: &TexelColumn) -> bool {
-    let equal: u8;
-    // SAFETY: `repe cmpsd` reads 16 dwords at DS:SI (`a`) and ES:DI (`b`, ES = DS), both near
-    // 64-byte arrays; DF is clear as the ABI keeps it. SI is saved and restored (`pop` keeps
-    // the flags the comparison left).
-    unsafe {
-        asm!(
-            "push si",
-            "mov si, {a:x}",
-            "repe cmpsd",
-            "pop si",
-            "sete {equal}",
-            a = in(reg) a.as_ptr() as usize as u16,
-            equal = out(reg_byte) equal,
-            inout("di") b.as_ptr() as usize as u16 => _,
-            inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
-        );
-    }
-    equal != 0
-}
-
-/// Copies a texel column: 16 dwords by `rep movsd`.
-fn copy_texels(from: &TexelColumn, to: &mut TexelColumn) {
-    // SAFETY: `rep movsd` copies 16 dwords from DS:SI (`from`) to ES:DI (`to`, ES = DS), both
-    // near 64-byte arrays; DF is clear as the ABI keeps it. SI is saved and restored.
-    unsafe {
-        asm!(
-            "push si",
-            "mov si, {from:x}",
-            "rep movsd",
-            "pop si",
-            from = in(reg) from.as_ptr() as usize as u16,
-            inout("di") to.as_mut_ptr() as usize as u16 => _,
-            inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
-        );
-    }
+/// Copies the texel column at the far pointer `place` (segment in the high half) to `out`.
+fn far_column(place: TexelPlace, out: &mut TexelColumn) {
+    let [offset, segment] = [place.0 as u16, (place.0 >> 16) as u16];
+    // SAFETY: a real-mode far pointer always reads some memory; one from `WallColumns` is a
+    // column of the pack, 64 bytes at an offset below 16, inside its block.
+    unsafe { far::copy_column(segment, offset, out) }
 }
 
 impl Screen for BackBuffer {
@@ -407,65 +382,65 @@ impl Screen for BackBuffer {
     }
 
     fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
-        if half <= MAX_HALF {
-            self.draw_pending();
-            if let Some(scaler) = self.scalers.for_half(half) {
-                select_plane_of(x);
-                scaled_column(scaler, self.offset(x, 0), texels);
-                return;
-            }
-        } else {
-            // A wall taller than the view joins the pending run if it walks the same texels
-            // as its column, or else becomes the pending run itself (when a scaler or the
-            // run-length code can draw it).
-            if let Some(run) = &mut self.pending
-                && run.takes(x, half)
-                && same_texels(texels, &self.pending_texels)
-            {
-                run.planes |= plane_of(x);
-                run.next_x = x + 1;
-                return;
-            }
-            let drawable = self.scalers.for_half(half).is_some() || {
-                let span = span_of_half(half);
-                fits_run_length(
-                    span.y_end,
-                    span.y_end - span.y_start,
-                    span.v_start,
-                    span.v_step,
-                )
-            };
-            if drawable {
-                self.draw_pending();
-                self.pending = Some(PendingRun {
-                    next_x: x + 1,
-                    planes: plane_of(x),
-                    // A clipped wall's rows are the view's: its first is row 0.
-                    start: self.offset(x, 0),
-                    half,
-                });
-                copy_texels(texels, &mut self.pending_texels);
-                return;
-            }
+        self.draw_pending();
+        if half <= MAX_HALF
+            && let Some(scaler) = self.scalers.for_half(half)
+        {
+            select_plane_of(x);
+            scaled_column(scaler, self.offset(x, 0), texels);
+            return;
         }
-        // The `Screen` contract's way, for the walls no faster code here can draw.
+        // Any other wall from a copy is drawn the `Screen` contract's way: the renderer hands
+        // this screen copies only of the walls `wall_column_from` turned down, which no
+        // faster code here can draw.
         wall_column_by_walk(self, x, half, texels);
     }
 
-    /// A whole wall (one a scaler draws) straight from the texture column's far pointer
-    /// ([`super::textures::WallColumns`]): no copy. A clipped one is left to
-    /// [`Screen::wall_column`], whose pending run keeps a near copy of its texels.
+    /// A wall straight from its texture column's far pointer
+    /// ([`super::textures::WallColumns`]), with no copy: a whole one by its scaler, a clipped
+    /// one joining the pending run if it shows the same texture column at the same height
+    /// as its column, or else becoming the pending run itself (when a scaler or the
+    /// run-length code can draw it). Any other is turned down.
     fn wall_column_from(&mut self, x: u16, half: u16, place: TexelPlace) -> bool {
-        if half > MAX_HALF {
+        if half <= MAX_HALF {
+            // Drawn first even if no scaler draws this wall: `wall_column` would draw it next.
+            self.draw_pending();
+            let Some(scaler) = self.scalers.for_half(half) else {
+                return false;
+            };
+            select_plane_of(x);
+            scaled_column_from(scaler, self.offset(x, 0), place);
+            return true;
+        }
+        if let Some(run) = &mut self.pending
+            && run.takes(x, half)
+            && run.place == place
+        {
+            run.planes |= plane_of(x);
+            run.next_x = x + 1;
+            return true;
+        }
+        let drawable = self.scalers.for_half(half).is_some() || {
+            let span = span_of_half(half);
+            fits_run_length(
+                span.y_end,
+                span.y_end - span.y_start,
+                span.v_start,
+                span.v_step,
+            )
+        };
+        if !drawable {
             return false;
         }
-        // Drawn first even if no scaler draws this wall: `wall_column` would draw it next.
         self.draw_pending();
-        let Some(scaler) = self.scalers.for_half(half) else {
-            return false;
-        };
-        select_plane_of(x);
-        scaled_column_from(scaler, self.offset(x, 0), place);
+        self.pending = Some(PendingRun {
+            place,
+            next_x: x + 1,
+            planes: plane_of(x),
+            // A clipped wall's rows are the view's: its first is row 0.
+            start: self.offset(x, 0),
+            half,
+        });
         true
     }
 
