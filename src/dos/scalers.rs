@@ -21,7 +21,8 @@
 //! are left to the caller's other code (the run-length code of [`super::vga`]) and the game
 //! plays on. Each routine starts a paragraph, so each is entered by a far call to its own
 //! segment at offset 0, through the far pointer its table entry holds ([`ScalerEntry`]). A
-//! routine reads the column's 64 texels at DS:BX (the near data segment), writes to VGA
+//! routine reads the column's 64 texels at DS:BX (a texture column of the pack in place, or
+//! a near copy in the data segment, whichever DS its caller sets), writes to VGA
 //! memory the wall's rows of the column whose top byte (view row 0) DI points at, so the
 //! caller works out no row, changes AX alone and keeps the stack as it found it.
 
