@@ -40,8 +40,8 @@ pub trait TextureSource {
 pub struct WallColumnId(u16);
 
 impl WallColumnId {
-    /// Column `column` (0..64, taken modulo 64) of wall texture `index` (below 512), lit or
-    /// `shaded`.
+    /// Column `column` (0..64, taken modulo 64) of wall texture `index`, lit or `shaded`.
+    /// `index` must be below 512 (a map cell's texture always is): a larger one wraps.
     pub const fn new(index: u16, column: u8, shaded: bool) -> Self {
         Self(index << 7 | (shaded as u16) << 6 | (column & 63) as u16)
     }

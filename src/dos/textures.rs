@@ -62,13 +62,15 @@ impl TextureSource for WallColumns<'_> {
 
     #[inline(always)]
     fn wall_column(&self, index: u16, column: u8, shaded: bool, out: &mut TexelColumn) {
+        // An index past the count reads as texture 0 (before it could wrap in the id).
+        let index = if index < self.wall_count() { index } else { 0 };
         let segment = self.segment_of(WallColumnId::new(index, column, shaded));
         // SAFETY: `segment_of` gives one of the columns between the first and the last,
         // which `open` found inside the pack's block, at the offset (below 16) they all share.
         unsafe { far::copy_column(segment, self.offset, out) }
     }
 
-    /// The column's far pointer, which [`super::vga::BackBuffer`] draws whole walls from.
+    /// The column's far pointer, which [`super::vga::BackBuffer`] draws walls from.
     #[inline(always)]
     fn wall_column_place(&self, column: WallColumnId) -> Option<TexelPlace> {
         let segment = self.segment_of(column);

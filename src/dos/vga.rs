@@ -346,9 +346,15 @@ impl PendingRun {
     }
 }
 
-/// Copies the texel column at the far pointer `place` (segment in the high half) to `out`.
+/// The segment and the offset of a far pointer kept as a [`TexelPlace`] (segment in the
+/// high half), as [`super::textures::WallColumns`] hands them out.
+const fn segment_and_offset(place: TexelPlace) -> (u16, u16) {
+    ((place.0 >> 16) as u16, place.0 as u16)
+}
+
+/// Copies the texel column at the far pointer `place` to `out`.
 fn far_column(place: TexelPlace, out: &mut TexelColumn) {
-    let [offset, segment] = [place.0 as u16, (place.0 >> 16) as u16];
+    let (segment, offset) = segment_and_offset(place);
     // SAFETY: a real-mode far pointer always reads some memory; one from `WallColumns` is a
     // column of the pack, 64 bytes at an offset below 16, inside its block.
     unsafe { far::copy_column(segment, offset, out) }
@@ -544,11 +550,11 @@ fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
     }
 }
 
-/// Draws a whole wall's column like [`scaled_column`], its texels read at the far pointer
-/// `place` (segment in the high half) instead of from a near copy.
+/// Draws a wall's column like [`scaled_column`], its texels read at the far pointer `place`
+/// instead of from a near copy.
 #[inline(always)]
 fn scaled_column_from(scaler: &ScalerEntry, top: u16, place: TexelPlace) {
-    let [offset, segment] = [place.0 as u16, (place.0 >> 16) as u16];
+    let (segment, offset) = segment_and_offset(place);
     // SAFETY: as in `scaled_column`, but the scaler reads its 64 texels at DS:BX with DS the
     // column's segment: DS is saved and given back at once, the far pointer to the scaler
     // is read through SS (the program's data segment, as DS was), and nothing that runs

@@ -9,11 +9,11 @@
 //!
 //! Most rays need no walk through the grid. Every 8th column's ray (a lookout) is cast 8
 //! columns before it is drawn, so every other column lies between its left neighbour and the
-//! next lookout. Where both of those saw the same face of the same cell
-//! through empty, unmarked cells, so does the column's ray, and a [`FaceRun`] works out its
-//! hit straight from the face: one division and two products, the very `t` and position the
-//! walk would have found (`src/raycast.rs` says why; `tests/core_face_runs.rs` checks it on
-//! millions of rays). On the bench path about 85 of a frame's 321 rays are walked.
+//! next lookout. Where both of those saw the same face of the same cell through empty,
+//! unmarked cells, so does the column's ray, and a [`FaceRun`] works out its hit straight
+//! from the face: one division and two products, the very `t` and position the walk would
+//! have found (`src/raycast.rs` says why; `tests/core_face_runs.rs` checks it on millions of
+//! rays). On the bench path about 85 of a frame's 321 rays are walked.
 //!
 //! # Projection
 //! A wall one tile high at distance `d` is [`PROJECTION`]` / d` pixels tall, centred on the
@@ -205,8 +205,8 @@ const NOTHING_HELD: WallColumnId = WallColumnId::new(511, 63, true);
 /// lookout) this many columns before it draws it, so that each column before it lies
 /// between that ray and its left neighbour's; where both saw the same face clearly, the
 /// column needs no walk ([`FaceRun`]). On the bench path, 8 leaves about 85 of a frame's 321
-/// rays to be walked (4 leaves 105, 16 leaves 95) and is the fastest (121.9 kc/frame, against
-/// 126.8 and 128.1).
+/// rays to be walked (4 leaves 105, 16 leaves 95) and is the fastest (115.6 kc/frame, against
+/// 118.7 and 119.2).
 const LOOKAHEAD: i32 = 8;
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it
