@@ -195,6 +195,11 @@ impl SeenFace {
     /// No face, or not seen clearly: equal to no face seen.
     pub const NONE: Self = Self(u16::MAX);
 
+    /// A face no sighting reports, not even as [`SeenFace::NONE`]: what a caller that
+    /// compares sightings' faces with one it keeps holds when it keeps none, so that one
+    /// compare tells a match.
+    pub const NEVER_SEEN: Self = Self(u16::MAX - 1);
+
     /// The face `face` of the cell at store index `index`.
     const fn new(index: usize, face: Face) -> Self {
         Self((index as u16) << 2 | face as u16)

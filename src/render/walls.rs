@@ -234,10 +234,11 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
     let mut held = NOTHING_HELD;
     let caster = RayCaster::new(map, obstacles, camera.position(), raycast::MAX_DISTANCE);
     let mut depth = [Fixed::MAX; WIDTH];
-    // The next lookout's sighting, the face the column to the left saw, and the face the
-    // columns are being settled by.
+    // The next lookout's sighting, the face the column to the left saw clearly (or one no
+    // sighting reports, so that one compare with the lookout's tells whether they agree),
+    // and the face the columns are being settled by.
     let mut lookout = Sighting::NOTHING;
-    let mut left = SeenFace::NONE;
+    let mut left = SeenFace::NEVER_SEEN;
     let mut run = FaceRun::NONE;
     // Column -1 stands for the lookout before the screen: it only casts the first one.
     for x in -1..WIDTH as i32 {
@@ -247,7 +248,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         let (column, by_face) = if is_lookout {
             (x + LOOKAHEAD, false)
         } else {
-            (x, left == lookout.face && left != SeenFace::NONE)
+            (x, left == lookout.face)
         };
         let ray = column_ray(dir, plane, column as u16);
         let settled = if by_face {
@@ -273,7 +274,11 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
                 } else {
                     found
                 };
-                left = own.face;
+                left = if own.face == SeenFace::NONE {
+                    SeenFace::NEVER_SEEN
+                } else {
+                    own.face
+                };
                 let Some(hit) = own.hit else {
                     continue;
                 };
