@@ -9,7 +9,7 @@
 //! [`WallColumnId`] order, a column's segment is the first one's plus 4 for each column before
 //! it: its id times 4. So [`WallColumns`] locates the first column once, checks once that the
 //! last lies inside the pack, and then hands out a column's far pointer (for the screen to
-//! draw a whole wall from, with no copy) or fetches it with the 16-dword copy. Sprites, rarer,
+//! draw a wall from, with no copy) or fetches it with the 16-dword copy. Sprites, rarer,
 //! are read through the pack as they are.
 
 use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS};
