@@ -33,9 +33,7 @@ use core::arch::asm;
 use magic_rays::hardware::dac_level;
 use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::walls::span_of_half;
-use magic_rays::screen::{
-    Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk, wall_column_by_walk,
-};
+use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 use magic_rays::texture::TexelPlace;
 
 use super::exit;
@@ -259,7 +257,7 @@ impl BackBuffer {
         if let Some(run) = self.pending.take() {
             select_planes(run.planes);
             match self.scalers.for_half(run.half) {
-                Some(scaler) => scaled_column_from(scaler, run.start, run.place),
+                Some(scaler) => scaled_column(scaler, run.start, run.place),
                 None => {
                     far_column(run.place, &mut self.pending_texels);
                     let span = span_of_half(run.half);
@@ -387,20 +385,9 @@ impl Screen for BackBuffer {
         }
     }
 
-    fn wall_column(&mut self, x: u16, half: u16, texels: &TexelColumn) {
-        self.draw_pending();
-        if half <= MAX_HALF
-            && let Some(scaler) = self.scalers.for_half(half)
-        {
-            select_plane_of(x);
-            scaled_column(scaler, self.offset(x, 0), texels);
-            return;
-        }
-        // Any other wall from a copy is drawn the `Screen` contract's way: the renderer hands
-        // this screen copies only of the walls `wall_column_from` turned down, which no
-        // faster code here can draw.
-        wall_column_by_walk(self, x, half, texels);
-    }
+    // `wall_column` is the `Screen` contract's own (the walk, pixel by pixel): the renderer
+    // hands this screen a copy only of a wall `wall_column_from` turned down, which no faster
+    // code here can draw.
 
     /// A wall straight from its texture column's far pointer
     /// ([`super::textures::WallColumns`]), with no copy: a whole one by its scaler, a clipped
@@ -415,7 +402,7 @@ impl Screen for BackBuffer {
                 return false;
             };
             select_plane_of(x);
-            scaled_column_from(scaler, self.offset(x, 0), place);
+            scaled_column(scaler, self.offset(x, 0), place);
             return true;
         }
         if let Some(run) = &mut self.pending
@@ -527,44 +514,27 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 const RUN_ROWS: u16 = VIEW_HEIGHT;
 
 /// Draws a wall's column, whose view row 0 is at page offset `top`, by the compiled scaler
-/// `scaler` points at (see [`super::scalers`]), reading `texels`, into the planes enabled.
+/// `scaler` points at (see [`super::scalers`]), reading its texels at the far pointer
+/// `place`, into the planes enabled.
 #[inline(always)]
-fn scaled_column(scaler: &ScalerEntry, top: u16, texels: &TexelColumn) {
-    // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
-    // DS:BX + 0..64 (the near `texels`), writes its wall's view rows (at most the view's 160)
-    // of the column whose row 0 is at DI to VGA memory through GS (which holds it, see
-    // [`BackBuffer`]; `top` is a column's row 0 in the drawn page), changes only AX and
-    // returns with `retf`; the far pointer is read at DS:ECX (`scaler` is near, so ECX is
-    // below 64 KiB, as a real-mode address must be).
-    unsafe {
-        asm!(
-            // `call far [ecx]` (the address-size prefix, then FF /3 with ModRM 00 011 001),
-            // spelled out: the assembler's 16-bit far-call syntax is not the one LLVM's
-            // code16 output uses.
-            ".byte 0x67, 0xFF, 0x19",
-            in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
-            in("bx") texels.as_ptr() as usize as u16,
-            in("di") top,
-            out("ax") _,
-        );
-    }
-}
-
-/// Draws a wall's column like [`scaled_column`], its texels read at the far pointer `place`
-/// instead of from a near copy.
-#[inline(always)]
-fn scaled_column_from(scaler: &ScalerEntry, top: u16, place: TexelPlace) {
+fn scaled_column(scaler: &ScalerEntry, top: u16, place: TexelPlace) {
     let (segment, offset) = segment_and_offset(place);
-    // SAFETY: as in `scaled_column`, but the scaler reads its 64 texels at DS:BX with DS the
-    // column's segment: DS is saved and given back at once, the far pointer to the scaler
-    // is read through SS (the program's data segment, as DS was), and nothing that runs
+    // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
+    // DS:BX + 0..64, writes its wall's view rows (at most the view's 160) of the column whose
+    // row 0 is at DI to VGA memory through GS (which holds it, see [`BackBuffer`]; `top` is a
+    // column's row 0 in the drawn page), changes only AX and returns with `retf`. DS is the
+    // texture column's segment for the call, saved and given back at once; the scaler's far
+    // pointer is read at SS:ECX (SS is the program's data segment, where the near `scaler`
+    // lies, so ECX is below 64 KiB, as a real-mode address must be), and nothing that runs
     // meanwhile reads through DS (the interrupt handlers load their own). A real-mode far
     // pointer always reads some memory; one from `WallColumns` reads a column of the pack.
     unsafe {
         asm!(
             "push ds",
             "mov ds, {segment:x}",
-            // `call far ss:[ecx]`: the SS override, then `scaled_column`'s bytes.
+            // `call far ss:[ecx]` (the SS override, the address-size prefix, then FF /3 with
+            // ModRM 00 011 001), spelled out: the assembler's 16-bit far-call syntax is not
+            // the one LLVM's code16 output uses.
             ".byte 0x36, 0x67, 0xFF, 0x19",
             "pop ds",
             segment = in(reg) segment,
