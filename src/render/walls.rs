@@ -261,7 +261,7 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
         };
         // What the column shows, as its distance and texture column: two numbers, whichever
         // way it was found (the face the column saw stays `left` if settled by it).
-        let shown = match settled {
+        let (distance, wanted) = match settled {
             Some(hit) => (hit.distance, column_shown(&hit)),
             None => {
                 let found = caster.sight(ray);
@@ -285,7 +285,6 @@ pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + 
                 (hit.distance, column_shown(&hit))
             }
         };
-        let (distance, wanted) = shown;
         let distance = distance.max(MIN_DISTANCE);
         let half = wall_half(distance);
         // Drawn from where the source keeps the column if the screen can, else from a copy.
