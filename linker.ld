@@ -1,10 +1,12 @@
-/* MAGICRAY.EXE's two near segments: code (CS) and data (DS = ES = SS).
+/* MAGICRAY.EXE's main image: its code segment (CS) and the data segment (DS = ES = SS).
  *
  * Both start at offset 0, so each may be up to 64 KiB: the code segment holds .text; the
- * data segment holds .rodata, .data, .bss and the stack. Their address ranges overlap on
- * purpose (the build passes --no-check-sections); code is only ever reached through CS and
- * data only through DS, ES or SS. The tools wrap both in an MZ header, the packed far data
- * in front of them (see README.md, "Memory map").
+ * data segment holds, from __cold_window on, .rodata, .data, .bss and the stack. Below
+ * __cold_window lies the cold image's data (src/dos/cold.ld; the build passes the window's
+ * size with --defsym). Their address ranges overlap on purpose (the build passes
+ * --no-check-sections); code is only ever reached through CS and data only through DS, ES
+ * or SS. The tools wrap both images in an MZ header, the packed far data in front of them
+ * (see README.md, "Memory map", and src/dos/segments.rs).
  */
 ENTRY(_start)
 
@@ -18,8 +20,9 @@ SECTIONS
     }
     __text_end = .;
 
-    .rodata 0 : ALIGN(16) { *(.rodata .rodata.*) }
+    .rodata __cold_window : ALIGN(16) { *(.rodata .rodata.*) }
     .data : ALIGN(4) {
+        KEEP(*(.data.segment_table))  /* patched by the tools: where the other segments are */
         *(.data .data.*)
         KEEP(*(.image_end_marker))  /* the last bytes of the file: start-up checks them */
     }

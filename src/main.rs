@@ -8,6 +8,12 @@
 #![cfg_attr(target_os = "none", no_main)]
 #![deny(clippy::float_arithmetic)]
 #![cfg_attr(target_os = "none", feature(optimize_attribute))]
+// The cold image (src/dos/segments.rs) is this crate built again for a second code segment:
+// what only the main image uses is unused in it. The main image's build keeps the lint.
+#![cfg_attr(
+    feature = "cold",
+    allow(dead_code, reason = "the main image's parts, unused in the cold image")
+)]
 
 #[cfg(target_os = "none")]
 mod dos;

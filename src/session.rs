@@ -34,6 +34,48 @@ pub const SEEN_EVERY_TICS: u32 = TICS_PER_SECOND / 8;
 /// The health a new game starts with.
 pub const START_HEALTH: u8 = 100;
 
+/// Where a session's levels come from: the pack itself, or (in the DOS program) a loader in
+/// another code segment that reads the pack, so that the code which decodes a level need not
+/// sit beside the code that plays it.
+pub trait LevelSource {
+    /// How many levels there are.
+    fn level_count(&self) -> u16;
+    /// The art every level shares (door and jamb textures, the sprites' frames).
+    fn art(&self) -> Result<Art, PackError>;
+    /// Loads level `index` (0-based): its grid into `map`, its doors, push-walls and things
+    /// into `world`.
+    fn load(&self, index: u16, map: &mut Map, world: &mut World) -> Result<(), PackError>;
+}
+
+impl<S: ByteSource + ?Sized> LevelSource for Pack<S> {
+    fn level_count(&self) -> u16 {
+        Pack::level_count(self)
+    }
+
+    fn art(&self) -> Result<Art, PackError> {
+        Art::from_pack(self)
+    }
+
+    fn load(&self, index: u16, map: &mut Map, world: &mut World) -> Result<(), PackError> {
+        let info = self.load_level(index, map)?;
+        world.load(self, index, info.thing_count)
+    }
+}
+
+impl<L: LevelSource + ?Sized> LevelSource for &L {
+    fn level_count(&self) -> u16 {
+        L::level_count(self)
+    }
+
+    fn art(&self) -> Result<Art, PackError> {
+        L::art(self)
+    }
+
+    fn load(&self, index: u16, map: &mut Map, world: &mut World) -> Result<(), PackError> {
+        L::load(self, index, map, world)
+    }
+}
+
 /// Where the game is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
@@ -138,23 +180,23 @@ pub struct Session {
 
 impl Session {
     /// A session at the title screen, with level 1 loaded behind it.
-    pub fn new<S: ByteSource + ?Sized>(pack: &Pack<S>, map: &mut Map) -> Result<Self, PackError> {
+    pub fn new<L: LevelSource + ?Sized>(levels: &L, map: &mut Map) -> Result<Self, PackError> {
         let mut session = Self {
             phase: Phase::Title,
             phase_tics: 0,
             level: 1,
-            level_count: pack.level_count().min(255) as u8,
+            level_count: levels.level_count().min(255) as u8,
             demo_only: false,
             demo_tic: 0,
             carried_score: 0,
             carried_health: START_HEALTH,
             game: Game::new(map.start),
-            world: World::new(Art::from_pack(pack)?),
+            world: World::new(levels.art()?),
             seen: Seen::new(),
             observed: Observed::default(),
             show_automap: false,
         };
-        session.load_level(pack, map, 1)?;
+        session.load_level(levels, map, 1)?;
         Ok(session)
     }
 
@@ -185,15 +227,13 @@ impl Session {
         }
     }
 
-    fn load_level<S: ByteSource + ?Sized>(
+    fn load_level<L: LevelSource + ?Sized>(
         &mut self,
-        pack: &Pack<S>,
+        levels: &L,
         map: &mut Map,
         level: u8,
     ) -> Result<(), PackError> {
-        let index = u16::from(level) - 1;
-        let info = pack.load_level(index, map)?;
-        self.world.load(pack, index, info.thing_count)?;
+        levels.load(u16::from(level) - 1, map, &mut self.world)?;
         self.world.score = self.carried_score;
         self.world.health = self.carried_health;
         self.game = Game::new(map.start);
@@ -209,9 +249,9 @@ impl Session {
     }
 
     /// Starts a new game at `level` (1-based), as the player.
-    pub fn start_game<S: ByteSource + ?Sized>(
+    pub fn start_game<L: LevelSource + ?Sized>(
         &mut self,
-        pack: &Pack<S>,
+        levels: &L,
         map: &mut Map,
         level: u8,
     ) -> Result<(), PackError> {
@@ -220,21 +260,21 @@ impl Session {
         }
         self.carried_score = 0;
         self.carried_health = START_HEALTH;
-        self.load_level(pack, map, level)?;
+        self.load_level(levels, map, level)?;
         self.enter(Phase::Playing);
         Ok(())
     }
 
     /// Starts playing `demo` from its level's start; with `demo_only` the session reports
     /// the end of the demo instead of going back to the title.
-    pub fn start_demo<S: ByteSource + ?Sized, D: ByteSource>(
+    pub fn start_demo<L: LevelSource + ?Sized, D: ByteSource>(
         &mut self,
-        pack: &Pack<S>,
+        levels: &L,
         map: &mut Map,
         demo: &Demo<D>,
         demo_only: bool,
     ) -> Result<(), PackError> {
-        self.start_game(pack, map, demo.level())?;
+        self.start_game(levels, map, demo.level())?;
         self.demo_only = demo_only;
         self.demo_tic = 0;
         self.enter(Phase::Demo);
@@ -255,9 +295,9 @@ impl Session {
     }
 
     /// Advances the session by one frame of `input`, reading the attract demo from `demo`.
-    pub fn frame<S: ByteSource + ?Sized, D: ByteSource>(
+    pub fn frame<L: LevelSource + ?Sized, D: ByteSource>(
         &mut self,
-        pack: &Pack<S>,
+        levels: &L,
         map: &mut Map,
         demo: Option<&Demo<D>>,
         input: &Input,
@@ -275,14 +315,14 @@ impl Session {
         match self.phase {
             Phase::Title => {
                 if input.key_pressed {
-                    self.start_game(pack, map, 1)?;
+                    self.start_game(levels, map, 1)?;
                 } else if let (Some(demo), true) = (demo, self.phase_tics >= TITLE_WAIT_TICS) {
-                    self.start_demo(pack, map, demo, false)?;
+                    self.start_demo(levels, map, demo, false)?;
                 }
             }
             Phase::Demo => {
                 if input.key_pressed && !self.demo_only {
-                    self.load_level(pack, map, 1)?;
+                    self.load_level(levels, map, 1)?;
                     self.enter(Phase::Title);
                     outcome.quit = false;
                     return Ok(outcome);
@@ -307,7 +347,7 @@ impl Session {
                 if self.demo_tic >= demo.tics() || self.phase != Phase::Demo {
                     outcome.demo_finished = true;
                     if !self.demo_only {
-                        self.load_level(pack, map, 1)?;
+                        self.load_level(levels, map, 1)?;
                         self.enter(Phase::Title);
                     }
                 }
@@ -331,12 +371,12 @@ impl Session {
             }
             Phase::LevelComplete => {
                 if held && input.key_pressed {
-                    self.next_level(pack, map)?;
+                    self.next_level(levels, map)?;
                 }
             }
             Phase::Victory => {
                 if held && input.key_pressed {
-                    self.load_level(pack, map, 1)?;
+                    self.load_level(levels, map, 1)?;
                     self.enter(Phase::Title);
                 }
             }
@@ -347,15 +387,15 @@ impl Session {
 
     /// Goes on from the level-complete screen to the next level, playing; false (and
     /// nothing changes) in any other phase.
-    pub fn next_level<S: ByteSource + ?Sized>(
+    pub fn next_level<L: LevelSource + ?Sized>(
         &mut self,
-        pack: &Pack<S>,
+        levels: &L,
         map: &mut Map,
     ) -> Result<bool, PackError> {
         if self.phase != Phase::LevelComplete {
             return Ok(false);
         }
-        self.load_level(pack, map, self.level + 1)?;
+        self.load_level(levels, map, self.level + 1)?;
         self.enter(Phase::Playing);
         Ok(true)
     }

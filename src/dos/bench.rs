@@ -28,13 +28,13 @@ use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
 use magic_rays::world::{Art, World};
 
-use super::app::{fail, pack_failure};
+use super::exit::{fail, pack_failure};
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
-use super::{int21, selftest, timer};
+use super::{int21, timer};
 
 /// Frames in one run of the path (a turn, a corridor, a wall, the pillars).
 pub const FRAMES_PER_RUN: usize = 64;
@@ -121,7 +121,7 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
         *tics = now.wrapping_sub(run_start);
         run_start = now;
     }
-    let last_frame_hash = selftest::vga_hash(&frame);
+    let last_frame_hash = frame.shown_hash();
     exit::restore();
 
     let total: u32 = run_tics.iter().sum();

@@ -5,6 +5,10 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
+use magic_rays::pack::{Pack, PackError};
+
+use super::far::FarBlock;
+use super::segments::Startup;
 use super::{bios, int21, keyboard, sound, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
@@ -61,4 +65,37 @@ pub fn restore() {
 pub fn exit(code: ExitCode) -> ! {
     restore();
     int21::terminate(code as u8)
+}
+
+/// Prints `message` and exits with `code`.
+pub fn fail(code: ExitCode, message: &str) -> ! {
+    for part in [b"MAGICRAY: ".as_slice(), message.as_bytes(), b"\r\n"] {
+        let _ = int21::write(1, part);
+    }
+    exit(code)
+}
+
+/// Exits with a message unless a VGA is present.
+pub fn require_vga() {
+    if !bios::has_vga() {
+        fail(ExitCode::NoVga, "a VGA is needed");
+    }
+}
+
+/// Opens and checks the packed data, or exits with the reason.
+pub fn open_pack(startup: &Startup) -> Pack<FarBlock> {
+    // The main image has the cold segment check it (see `segments`).
+    #[cfg(not(feature = "cold"))]
+    let opened = super::segments::open_pack(startup.far_data);
+    #[cfg(feature = "cold")]
+    let opened = Pack::open(startup.far_data);
+    match opened {
+        Ok(pack) => pack,
+        Err(error) => pack_failure(error),
+    }
+}
+
+/// Exits with a message for a pack that failed its checks.
+pub fn pack_failure(error: PackError) -> ! {
+    fail(ExitCode::BadPack, error.message())
 }

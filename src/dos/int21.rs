@@ -5,6 +5,9 @@
 
 use core::arch::asm;
 
+/// The oldest DOS this program runs on (for AH=4Ah and AH=48h as used here).
+pub const MIN_DOS_MAJOR: u8 = 3;
+
 /// A DOS error code (the value in AX when DOS sets the carry flag).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct DosError(pub u16);

@@ -9,10 +9,19 @@
 //!   GS the frame buffers.
 //! - Everything hooked (video mode, interrupt vectors, the PIT) is put back on every way out
 //!   through [`exit`], which the panic handler uses too.
+//!
+//! The program is two images of this crate, in two code segments ([`segments`] says why):
+//! the main image (start-up, the play loop, `/play`) and the cold image (the `cold`
+//! feature: the test and measuring modes, `/record`, `/shot`). The modules below that only
+//! one image needs are built into that one alone.
 
+#[cfg(not(feature = "cold"))]
 pub mod app;
+#[cfg(feature = "cold")]
 pub mod bench;
 pub mod bios;
+#[cfg(feature = "cold")]
+pub mod cold;
 pub mod exit;
 pub mod far;
 pub mod int21;
@@ -20,11 +29,19 @@ pub mod keyboard;
 pub mod panic;
 pub mod play;
 pub mod port;
+#[cfg(feature = "cold")]
+pub mod record;
+#[cfg(not(feature = "cold"))]
+pub mod replay;
+pub mod report;
 pub mod scalers;
+pub mod segments;
+#[cfg(feature = "cold")]
 pub mod selftest;
 pub mod shot;
 pub mod sound;
 pub mod stack;
+#[cfg(not(feature = "cold"))]
 pub mod start;
 pub mod text;
 pub mod textures;

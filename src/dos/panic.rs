@@ -4,15 +4,23 @@
 //! as it is, and one with arguments (a bounds check, an `unwrap`) as "see the location", so
 //! that the formatting machinery, several kilobytes of code, never enters the code segment.
 //! The location (file, line, column) is always printed.
+//!
+//! A panic in the cold image (see [`super::segments`]) puts back what that image hooked and
+//! hands its message back through the far call; the main image then ends the program with
+//! [`report_and_exit`], as for a panic of its own.
 
 use core::panic::PanicInfo;
 use core::sync::atomic::{AtomicBool, Ordering};
 
 use magic_rays::hud;
 
-use super::exit::{self, ExitCode};
+use super::exit::ExitCode;
+#[cfg(not(feature = "cold"))]
+use super::exit;
 use super::int21;
-use super::text::{Console, TextBuffer};
+#[cfg(not(feature = "cold"))]
+use super::text::Console;
+use super::text::TextBuffer;
 
 static PANICKING: AtomicBool = AtomicBool::new(false);
 
@@ -23,7 +31,6 @@ fn panic(info: &PanicInfo) -> ! {
         int21::terminate(ExitCode::Panic as u8);
     }
     PANICKING.store(true, Ordering::Relaxed);
-    exit::restore();
     let mut text = TextBuffer::<256>::new();
     text.push_bytes(b"MAGICRAY panic: ");
     let message = info
@@ -41,6 +48,16 @@ fn panic(info: &PanicInfo) -> ! {
         text.push_bytes(hud::decimal(location.column(), 1, &mut digits));
     }
     text.push_bytes(b"\n");
-    Console::print(text.as_bytes());
+    #[cfg(feature = "cold")]
+    super::cold::return_panicked(text.as_bytes());
+    #[cfg(not(feature = "cold"))]
+    report_and_exit(text.as_bytes())
+}
+
+/// Puts everything back, prints a panic's `text` and ends the program with code 3.
+#[cfg(not(feature = "cold"))]
+pub fn report_and_exit(text: &[u8]) -> ! {
+    exit::restore();
+    Console::print(text);
     exit::exit(ExitCode::Panic)
 }

@@ -9,16 +9,15 @@ use magic_rays::hash::Fnv1a;
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack};
 use magic_rays::scenes::{self, SCENES};
-use magic_rays::screen::{HEIGHT, WIDTH};
 
-use super::app::{self, MIN_DOS_MAJOR};
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
-use super::start::{NearLayout, Startup};
+use super::segments::{NearLayout, Startup};
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
-use super::{bios, int21, stack};
+use super::int21::{self, MIN_DOS_MAJOR};
+use super::{bios, stack};
 
 /// The report's capacity: far more than the lines it has.
 const REPORT_BYTES: usize = 4096;
@@ -35,17 +34,6 @@ fn far_hash(block: &FarBlock, len: u32) -> u32 {
         block.read(offset, &mut chunk[..n]);
         hasher.update(&chunk[..n]);
         offset += n as u32;
-    }
-    hasher.finish()
-}
-
-/// The hash of what is on screen: the 64000 pixels of `frame`'s shown page, row by row.
-pub fn vga_hash(frame: &BackBuffer) -> u32 {
-    let mut hasher = Fnv1a::new();
-    let mut row = [0u8; WIDTH];
-    for y in 0..HEIGHT as u16 {
-        frame.shown_row(y, &mut row);
-        hasher.update(&row);
     }
     hasher.finish()
 }
@@ -124,7 +112,7 @@ pub fn run(startup: &Startup) -> ! {
     pass &= !report.overflowed();
     report.field(b"result", if pass { b"pass" } else { b"fail" });
     if int21::write_file(b"SELFTEST.TXT\0", report.as_bytes()).is_err() {
-        app::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
+        exit::fail(ExitCode::WriteFailed, "cannot write SELFTEST.TXT");
     }
     exit::exit(if pass {
         ExitCode::Ok
@@ -159,7 +147,7 @@ fn render_scenes<const N: usize>(
     for scene in SCENES {
         scenes::render_scene(scene, &bench, &mut map, &mut frame, pack, &textures);
         frame.flip();
-        let hash = vga_hash(&frame);
+        let hash = frame.shown_hash();
         report.push_bytes(b"scene ");
         report.push_bytes(scene.name.as_bytes());
         report.hex(b" hash", hash, 8);
@@ -185,7 +173,7 @@ pub fn probe() -> ! {
         report.hex(&name, u32::from(segment) << 16 | u32::from(offset), 8);
     }
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
-        app::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
+        exit::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
     }
     exit::exit(ExitCode::Ok)
 }

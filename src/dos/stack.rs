@@ -7,7 +7,7 @@
 
 use core::ptr;
 
-use super::start::NearLayout;
+use super::segments::NearLayout;
 
 /// The byte the stack is filled with at start.
 pub const CANARY_BYTE: u8 = 0xA5;

@@ -19,6 +19,7 @@ use core::arch::{asm, global_asm};
 use super::exit::ExitCode;
 use super::far::FarBlock;
 use super::int21;
+use super::segments::{NearLayout, Startup};
 use super::{app, stack};
 
 global_asm!(
@@ -83,65 +84,6 @@ global_asm!(
 
 /// The last four bytes of the data image ("MRND"), checked before anything else runs.
 const IMAGE_END_MARKER: u32 = u32::from_le_bytes(*b"MRND");
-
-unsafe extern "C" {
-    static __text_end: u8;
-    static __image_end: u8;
-    static __bss_start: u8;
-    static __bss_end: u8;
-    static __stack_bottom: u8;
-    static __stack_top: u8;
-}
-
-/// The sizes of the near segments' parts, from the linker script's symbols.
-#[derive(Clone, Copy, Debug)]
-pub struct NearLayout {
-    /// Bytes of code: the code segment.
-    pub code: u32,
-    /// Bytes of read-only and initialised data, at the start of the data segment.
-    pub data: u32,
-    /// Bytes of zeroed data.
-    pub bss: u32,
-    /// Bytes of stack.
-    pub stack: u32,
-    /// Offset of the stack's lowest byte.
-    pub stack_bottom: u32,
-    /// Offset just past the stack: the whole data segment's size.
-    pub total: u32,
-}
-
-impl NearLayout {
-    /// The layout this program was linked with.
-    pub fn current() -> Self {
-        let text_end = (&raw const __text_end) as u32;
-        let image_end = (&raw const __image_end) as u32;
-        let bss_start = (&raw const __bss_start) as u32;
-        let bss_end = (&raw const __bss_end) as u32;
-        let stack_bottom = (&raw const __stack_bottom) as u32;
-        let stack_top = (&raw const __stack_top) as u32;
-        Self {
-            code: text_end,
-            data: image_end,
-            bss: bss_end - bss_start,
-            stack: stack_top - stack_bottom,
-            stack_bottom,
-            total: stack_top,
-        }
-    }
-}
-
-/// What start-up learnt about where the program is.
-#[derive(Clone, Copy, Debug)]
-pub struct Startup {
-    /// The PSP's segment.
-    pub psp: u16,
-    /// The code segment (CS).
-    pub code: u16,
-    /// The data segment (DS = ES = SS).
-    pub data: u16,
-    /// The far data packed into the load module: from PSP + 0x10 up to the code segment.
-    pub far_data: FarBlock,
-}
 
 /// The code and data segments: CS and DS.
 fn segments() -> (u16, u16) {

@@ -31,9 +31,10 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
+use magic_rays::hash::Fnv1a;
 use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::walls::span_of_half;
-use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
+use magic_rays::screen::{HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
 use magic_rays::texture::TexelPlace;
 
 use super::exit;
@@ -204,6 +205,17 @@ impl BackBuffer {
         self.draw_pending();
         show_page(self.drawn_page);
         self.drawn_page ^= SECOND_PAGE;
+    }
+
+    /// The hash of what is on screen: the 64000 pixels of the shown page, row by row.
+    pub fn shown_hash(&self) -> u32 {
+        let mut hasher = Fnv1a::new();
+        let mut row = [0u8; WIDTH];
+        for y in 0..HEIGHT as u16 {
+            self.shown_row(y, &mut row);
+            hasher.update(&row);
+        }
+        hasher.finish()
     }
 
     /// Row `y` (below 200) of the picture on screen, pixel `x` at `row[x]`, gathered from the

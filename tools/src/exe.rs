@@ -1,12 +1,16 @@
 //! `tools exe` and `tools play`: build MAGICRAY.EXE and start it in DOSBox.
 //!
-//! The build has three steps:
-//! 1. compile the DOS program for `i386-dos.json` with `-Zbuild-std` (core and
-//!    compiler_builtins built from the nightly's `rust-src`, which is added when missing);
-//! 2. build the pack from `tools/assets/` ([`crate::packer::default_pack_bytes`]);
-//! 3. take the code segment (.text) and the data segment (.rodata, .data) out of the linked
-//!    ELF file, and wrap far data and both segments in an MZ header ([`crate::mz`]), checking
-//!    that each segment fits in 64 KiB.
+//! The build has four steps:
+//! 1. compile the DOS program's cold image (the `cold` feature, `src/dos/cold.ld`) for
+//!    `i386-dos.json` with `-Zbuild-std` (core and compiler_builtins built from the nightly's
+//!    `rust-src`, which is added when missing), and read the size of its data window;
+//! 2. compile the main image, its data placed after that window (`MAGICRAY_COLD_WINDOW`);
+//! 3. build the pack from `tools/assets/` ([`crate::packer::default_pack_bytes`]);
+//! 4. take each image's code segment (.text) and data (.rodata, .data) out of its ELF file,
+//!    check that both images agree on the layout of what crosses between them and that every
+//!    segment fits in 64 KiB, write where the cold segment lies into the main image's segment
+//!    table, and wrap the far data, both code segments and the data segment in an MZ header
+//!    ([`crate::mz`]). `src/dos/segments.rs` says why the program is two images.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -35,9 +39,15 @@ pub fn exe_path() -> PathBuf {
 /// The sizes of the parts of the .EXE, in bytes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SizeReport {
-    /// The code segment: all the code.
+    /// The main code segment: start-up, the play loop and everything a frame runs.
     pub code: u32,
-    /// Read-only and initialised data, at the start of the data segment.
+    /// The cold code segment: the test and measuring modes, `/record`, `/shot`.
+    pub cold_code: u32,
+    /// The cold image's data window at the start of the data segment (its rodata, data and
+    /// bss).
+    pub cold_window: u32,
+    /// The data segment's offset past the initialised data: the cold window and the main
+    /// image's rodata and data.
     pub data: u32,
     /// Zeroed data.
     pub bss: u32,
@@ -63,7 +73,9 @@ impl SizeReport {
     /// Whether both near segments fit their 64 KiB (the stack top must leave SP room below
     /// 0x10000).
     pub const fn fits(&self) -> bool {
-        self.code <= NEAR_LIMIT && self.data_total <= NEAR_LIMIT - 16
+        self.code <= NEAR_LIMIT
+            && self.cold_code <= NEAR_LIMIT
+            && self.data_total <= NEAR_LIMIT - 16
     }
 }
 
@@ -77,8 +89,15 @@ impl fmt::Display for SizeReport {
         )?;
         writeln!(
             f,
-            "data segment: data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({})",
-            self.data,
+            "cold segment: code {} of {NEAR_LIMIT} bytes ({})",
+            self.cold_code,
+            room(self.cold_code)
+        )?;
+        writeln!(
+            f,
+            "data segment: cold {} + data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({})",
+            self.cold_window,
+            self.data - self.cold_window,
             self.bss,
             self.stack,
             self.data_total,
@@ -97,8 +116,9 @@ pub struct BuiltExe {
     pub pack: Vec<u8>,
     /// Its sizes.
     pub sizes: SizeReport,
-    /// Offset in the file of the first byte of code (`_start`) and of the end of the code.
-    pub code_range: (usize, usize),
+    /// Offsets in the file of each code segment's first byte and of its end: the main
+    /// segment, then the cold one.
+    pub code_ranges: Vec<(usize, usize)>,
 }
 
 /// Makes sure the nightly's `rust-src` is installed, adding it when it is missing.
@@ -147,13 +167,32 @@ pub fn ensure_rust_src() -> Result<(), String> {
     ))
 }
 
-/// Compiles the DOS program and returns the path of the linked ELF file.
-pub fn compile_dos_program() -> Result<PathBuf, String> {
+/// One of the DOS program's two images (see `src/dos/segments.rs`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Image {
+    /// The cold image: the `cold` feature, linked by `src/dos/cold.ld`.
+    Cold,
+    /// The main image, its data after a cold window of this many bytes.
+    Main {
+        /// The cold image's data window, a multiple of 16.
+        cold_window: u32,
+    },
+}
+
+/// Compiles one image of the DOS program and returns the linked ELF file's bytes.
+pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
     ensure_rust_src()?;
     let root = project_root();
     let target_dir = root.join("target/dos-build");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
+    let mut command = Command::new(cargo);
+    match image {
+        Image::Cold => command.env_remove("MAGICRAY_COLD_WINDOW"),
+        Image::Main { cold_window } => {
+            command.env("MAGICRAY_COLD_WINDOW", format!("{cold_window:#x}"))
+        }
+    };
+    let status = command
         .current_dir(&root)
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         // `Debug` formatting compiled to nothing, in `core` too: nothing in the DOS program
@@ -180,30 +219,103 @@ pub fn compile_dos_program() -> Result<PathBuf, String> {
             "--target-dir",
         ])
         .arg(&target_dir)
+        .args(if image == Image::Cold { &["--features", "cold"][..] } else { &[] })
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err("the DOS program did not compile (see the errors above)".into());
     }
-    Ok(target_dir.join("i386-dos/dos/magicray"))
+    // Both images are linked to this one path: read it before the other one is built.
+    let elf_path = target_dir.join("i386-dos/dos/magicray");
+    std::fs::read(&elf_path).map_err(|e| format!("cannot read {}: {e}", elf_path.display()))
 }
 
-/// Links the compiled program and the pack into an MZ executable.
-pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
+/// Compiles both images: the cold one first, since the main one's data follows its window.
+pub fn compile_dos_program() -> Result<(Vec<u8>, Vec<u8>), String> {
+    let cold = compile_dos_image(Image::Cold)?;
+    let cold_window = symbol_of(&cold, "__window_end")?;
+    let main = compile_dos_image(Image::Main { cold_window })?;
+    Ok((main, cold))
+}
+
+/// The value of the symbol `name` in an ELF file.
+pub fn symbol_of(elf: &[u8], name: &str) -> Result<u32, String> {
     let file = object::File::parse(elf).map_err(|e| format!("cannot read the ELF file: {e}"))?;
-    let symbol = |name: &str| -> Result<u32, String> {
-        file.symbols()
-            .find(|s| s.name() == Ok(name))
-            .map(|s| s.address() as u32)
-            .ok_or_else(|| format!("the linked program lacks the symbol {name} (linker.ld)"))
-    };
+    file.symbols()
+        .find(|s| s.name() == Ok(name))
+        .map(|s| s.address() as u32)
+        .ok_or_else(|| format!("the linked program lacks the symbol {name} (see its linker script)"))
+}
+
+/// One linked image's two parts: its code segment, and its initialised bytes of the data
+/// segment from offset 0 up to `data_end` (zero where it has none).
+struct LinkedImage {
+    code: Vec<u8>,
+    data: Vec<u8>,
+}
+
+impl LinkedImage {
+    /// Takes the code and data sections out of `elf`.
+    fn read(elf: &[u8]) -> Result<Self, String> {
+        let file =
+            object::File::parse(elf).map_err(|e| format!("cannot read the ELF file: {e}"))?;
+        let mut image = Self {
+            code: vec![0u8; symbol_of(elf, "__text_end")? as usize],
+            data: vec![0u8; symbol_of(elf, "__image_end")? as usize],
+        };
+        for section in file.sections() {
+            let (part, limit) = match section.kind() {
+                SectionKind::Text => (&mut image.code, NEAR_LIMIT),
+                SectionKind::ReadOnlyData | SectionKind::Data | SectionKind::ReadOnlyString => {
+                    (&mut image.data, NEAR_LIMIT)
+                }
+                _ => continue,
+            };
+            let bytes = section
+                .data()
+                .map_err(|e| format!("cannot read section {:?}: {e}", section.name()))?;
+            let start = section.address() as usize;
+            let end = start + bytes.len();
+            if end > limit as usize {
+                return Err(format!(
+                    "section {} ({start:#x}..{end:#x}) runs past its 64 KiB segment",
+                    section.name().unwrap_or("?")
+                ));
+            }
+            let Some(target) = part.get_mut(start..end) else {
+                return Err(format!(
+                    "section {} ({start:#x}..{end:#x}) lies outside its segment",
+                    section.name().unwrap_or("?")
+                ));
+            };
+            target.copy_from_slice(bytes);
+        }
+        Ok(image)
+    }
+
+    /// The four bytes of data at the symbol `name` of `elf`.
+    fn data_word(&self, elf: &[u8], name: &str) -> Result<u32, String> {
+        let at = symbol_of(elf, name)? as usize;
+        self.data
+            .get(at..at + 4)
+            .map(|bytes| u32::from_le_bytes(bytes.try_into().expect("four bytes")))
+            .ok_or_else(|| format!("{name} lies outside the image's data"))
+    }
+}
+
+/// Links the two compiled images and the pack into an MZ executable.
+pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
+    let symbol = |name: &str| symbol_of(main_elf, name);
     let entry = symbol("_start")?;
-    let text_end = symbol("__text_end")?;
     let image_end = symbol("__image_end")?;
     let stack_bottom = symbol("__stack_bottom")?;
     let stack_top = symbol("__stack_top")?;
+    let cold_window = symbol("__cold_window")?;
+    let cold_window_end = symbol_of(cold_elf, "__window_end")?;
     let sizes_without_far = SizeReport {
-        code: text_end,
+        code: symbol("__text_end")?,
+        cold_code: symbol_of(cold_elf, "__text_end")?,
+        cold_window,
         data: image_end,
         bss: symbol("__bss_end")? - symbol("__bss_start")?,
         stack: stack_top - stack_bottom,
@@ -216,29 +328,32 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
             "a near segment does not fit in 64 KiB:\n{sizes_without_far}"
         ));
     }
-    let mut code = vec![0u8; text_end as usize];
-    let mut data = vec![0u8; image_end as usize];
-    for section in file.sections() {
-        let image = match section.kind() {
-            SectionKind::Text => &mut code,
-            SectionKind::ReadOnlyData | SectionKind::Data | SectionKind::ReadOnlyString => {
-                &mut data
-            }
-            _ => continue,
-        };
-        let bytes = section
-            .data()
-            .map_err(|e| format!("cannot read section {:?}: {e}", section.name()))?;
-        let start = section.address() as usize;
-        let end = start + bytes.len();
-        let Some(target) = image.get_mut(start..end) else {
-            return Err(format!(
-                "section {} ({start:#x}..{end:#x}) lies outside its segment",
-                section.name().unwrap_or("?")
-            ));
-        };
-        target.copy_from_slice(bytes);
+    if cold_window_end != cold_window {
+        return Err(format!(
+            "the main image leaves {cold_window} bytes for the cold image's data, which takes \
+             {cold_window_end}: build both with `tools exe`"
+        ));
     }
+    let main = LinkedImage::read(main_elf)?;
+    let cold = LinkedImage::read(cold_elf)?;
+    let (main_layout, cold_layout) = (
+        main.data_word(main_elf, "SEGMENT_LAYOUT")?,
+        cold.data_word(cold_elf, "SEGMENT_LAYOUT")?,
+    );
+    if main_layout != cold_layout {
+        return Err(format!(
+            "the main and the cold image disagree on the layout of what crosses between them \
+             (fingerprints {main_layout:08x} and {cold_layout:08x}; src/dos/segments.rs)"
+        ));
+    }
+    // The data segment: the cold window (its data, then zeros for its bss), then the main
+    // image's data, which starts at the window's end.
+    let mut data = main.data;
+    data[..cold.data.len()].copy_from_slice(&cold.data);
+    let code = [main.code.as_slice(), cold.code.as_slice()];
+    let starts = mz::code_paragraphs(&code);
+    let table = symbol("SEGMENT_TABLE")? as usize;
+    data[table..table + 2].copy_from_slice(&starts[1].to_le_bytes());
     let segments = mz::Segments {
         code: &code,
         data: &data,
@@ -247,7 +362,15 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
         data_total: stack_top,
     };
     let bytes = mz::build(pack, &segments);
-    let code_start = mz::HEADER_LEN + pack.len().div_ceil(16) * 16;
+    let code_start = mz::HEADER_LEN + mz::paragraph_len(pack.len());
+    let code_ranges = code
+        .iter()
+        .zip(&starts)
+        .map(|(code, &start)| {
+            let at = code_start + usize::from(start) * 16;
+            (at, at + code.len())
+        })
+        .collect();
     Ok(BuiltExe {
         sizes: SizeReport {
             far: pack.len() as u32,
@@ -256,17 +379,15 @@ pub fn link(elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
         },
         bytes,
         pack: pack.to_vec(),
-        code_range: (code_start + entry as usize, code_start + text_end as usize),
+        code_ranges,
     })
 }
 
 /// Builds the game: compiles, packs, links, and writes `target/dos/MAGICRAY.EXE`.
 pub fn build_exe() -> Result<BuiltExe, String> {
-    let elf_path = compile_dos_program()?;
-    let elf =
-        std::fs::read(&elf_path).map_err(|e| format!("cannot read {}: {e}", elf_path.display()))?;
+    let (main, cold) = compile_dos_program()?;
     let pack = packer::default_pack_bytes()?;
-    let built = link(&elf, &pack)?;
+    let built = link(&main, &cold, &pack)?;
     let path = exe_path();
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir)

@@ -111,11 +111,12 @@ impl MzHeader {
     }
 }
 
-/// The two near segments of a program, as linked.
+/// The near segments of a program, as linked: its code segments and its data segment.
 #[derive(Clone, Copy, Debug)]
 pub struct Segments<'a> {
-    /// The code segment's bytes, from offset 0.
-    pub code: &'a [u8],
+    /// The code segments' bytes, each from offset 0: the first holds the entry point, the
+    /// others follow it in memory, each at a paragraph of its own.
+    pub code: &'a [&'a [u8]],
     /// The data segment's initialised bytes (rodata, data), from offset 0.
     pub data: &'a [u8],
     /// The offset of the entry point in the code segment.
@@ -128,9 +129,8 @@ pub struct Segments<'a> {
 
 /// Builds the whole .EXE from the far data and the two near segments.
 pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
-    let paragraph_len = |bytes: usize| bytes.div_ceil(16) * 16;
     let far_len = paragraph_len(far_data.len());
-    let code_len = paragraph_len(segments.code.len());
+    let code_len: usize = segments.code.iter().map(|code| paragraph_len(code.len())).sum();
     let data_len = paragraph_len(segments.data.len());
     let file_len = HEADER_LEN + far_len + code_len + data_len;
     let code_paragraph = (far_len / 16) as u16;
@@ -148,16 +148,32 @@ pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
     };
     let mut file = Vec::with_capacity(file_len);
     file.extend_from_slice(&header.to_bytes());
-    for (part, padded) in [
-        (far_data, far_len),
-        (segments.code, code_len),
-        (segments.data, data_len),
-    ] {
-        let end = file.len() + padded;
+    let parts = std::iter::once(far_data)
+        .chain(segments.code.iter().copied())
+        .chain(std::iter::once(segments.data));
+    for part in parts {
+        let end = file.len() + paragraph_len(part.len());
         file.extend_from_slice(part);
         file.resize(end, 0);
     }
     file
+}
+
+/// `bytes` rounded up to whole paragraphs of 16.
+pub const fn paragraph_len(bytes: usize) -> usize {
+    bytes.div_ceil(16) * 16
+}
+
+/// Where each code segment starts, in paragraphs from the first one's start.
+pub fn code_paragraphs(code: &[&[u8]]) -> Vec<u16> {
+    let mut at = 0;
+    code.iter()
+        .map(|code| {
+            let start = at;
+            at += (paragraph_len(code.len()) / 16) as u16;
+            start
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -167,7 +183,7 @@ mod tests {
     #[test]
     fn header_round_trips_and_matches_the_length() {
         let segments = Segments {
-            code: &[0x90; 1000],
+            code: &[&[0x90; 1000]],
             data: &[5; 40],
             entry: 0,
             stack_top: 0x8000,
@@ -187,9 +203,27 @@ mod tests {
     }
 
     #[test]
+    fn further_code_segments_follow_the_first_at_paragraphs_of_their_own() {
+        let segments = Segments {
+            code: &[&[0x90; 1000], &[0xC3; 20]],
+            data: &[5; 40],
+            entry: 0,
+            stack_top: 0x8000,
+            data_total: 0x8000,
+        };
+        let exe = build(&[7; 100], &segments);
+        let header = MzHeader::parse(&exe).unwrap();
+        assert_eq!(code_paragraphs(segments.code), [0, 63]);
+        assert_eq!(header.ss, 7 + 63 + 2, "data after both code segments");
+        assert_eq!(exe[32 + 112 + 1008], 0xC3, "the second segment at its paragraph");
+        assert_eq!(exe[32 + 112 + 1008 + 32], 5);
+        assert_eq!(exe.len(), 32 + 112 + 1008 + 32 + 48);
+    }
+
+    #[test]
     fn a_length_that_disagrees_is_refused() {
         let segments = Segments {
-            code: &[0x90; 600],
+            code: &[&[0x90; 600]],
             data: &[],
             entry: 0,
             stack_top: 0x1000,

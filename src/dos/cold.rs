@@ -1,0 +1,218 @@
+//! The cold image's entry: the far call from the main image lands here (see
+//! [`super::segments`]).
+//!
+//! `cold_entry` is at offset 0 of the cold code segment. It keeps DS in this segment for the
+//! cold image's own interrupt handlers, saves the registers the C convention keeps (EBX,
+//! ESI, EDI, EBP) and the stack pointer, and calls [`dispatch`] with the [`FarCall`]; a
+//! normal return and a panic (which puts the saved stack pointer back) both leave through
+//! the same `lretw`.
+
+use core::arch::{asm, global_asm};
+use core::sync::atomic::{AtomicU32, Ordering};
+
+use magic_rays::cli::{self, Command};
+use magic_rays::pack::Pack;
+use magic_rays::session::LevelSource;
+
+use super::exit::{self, ExitCode, open_pack, require_vga};
+use super::int21;
+use super::text::Console;
+use super::play;
+use super::record::{ColdInstrument, FirstShot, Recorder};
+use super::segments::{
+    Boot, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
+    SERVICE_OPEN_PACK, SERVICE_RUN_MODE, STATUS_DONE, STATUS_PANICKED,
+};
+use super::{bench, selftest};
+
+/// The stack pointer at entry, after the saved registers: where a panic unwinds to.
+#[unsafe(no_mangle)]
+static COLD_SAVED_ESP: AtomicU32 = AtomicU32::new(0);
+/// The call being served (a near pointer to its [`FarCall`]), for the panic handler.
+static CURRENT_CALL: AtomicU32 = AtomicU32::new(0);
+/// The main image's layout, from the [`Boot`] of the mode being run.
+static MAIN_LAYOUT: [AtomicU32; 6] = [const { AtomicU32::new(0) }; 6];
+
+global_asm!(
+    ".section .text.start, \"ax\"",
+    ".globl cold_entry",
+    "cold_entry:",
+    "movw %ds, %cs:isr_data_segment",
+    "pushl %ebp",
+    "pushl %ebx",
+    "pushl %esi",
+    "pushl %edi",
+    "movl %esp, COLD_SAVED_ESP",
+    "pushl %edx",
+    "calll {dispatch}",
+    "addl $4, %esp",
+    ".globl cold_return",
+    "cold_return:",
+    "popl %edi",
+    "popl %esi",
+    "popl %ebx",
+    "popl %ebp",
+    "cld",
+    "lretw",
+    // This image's interrupt handlers reach their data by loading DS from here.
+    ".globl isr_data_segment",
+    "isr_data_segment:",
+    ".word 0",
+    dispatch = sym dispatch,
+    options(att_syntax),
+);
+
+/// Serves one far call; returns its status to the main image.
+extern "C" fn dispatch(call: *mut FarCall) -> u32 {
+    CURRENT_CALL.store(call as u32, Ordering::Relaxed);
+    // SAFETY: the main image passes a pointer to a live `FarCall` on its stack (DS = SS).
+    let (service, argument) = unsafe { ((*call).service, (*call).argument) };
+    match service {
+        SERVICE_RUN_MODE => {
+            // SAFETY: for this service the argument is a pointer to the caller's `Boot`.
+            let boot = unsafe { *(argument as *const Boot) };
+            run_mode(&boot)
+        }
+        SERVICE_LEVELS => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `LevelCall`, whose pointers name the caller's live values (null where the work
+            // needs none); nothing else touches them during the call.
+            let call = unsafe { &mut *(argument as *mut LevelCall) };
+            serve_levels(call);
+        }
+        SERVICE_OPEN_PACK => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `OpenPackCall`, which nothing else touches during the call.
+            let call = unsafe { &mut *(argument as *mut OpenPackCall) };
+            call.result = Pack::open(call.far_data);
+        }
+        _ => panic!("a service the cold segment does not have"),
+    }
+    STATUS_DONE
+}
+
+/// Does a [`LevelCall`]'s work with the core's own level loader (`LevelSource` for the pack).
+fn serve_levels(call: &mut LevelCall) {
+    // SAFETY: the caller's pack, alive for the call; a `Pack<FarBlock>` has the same layout
+    // in both images (`SEGMENT_LAYOUT`).
+    let pack = unsafe { &*call.pack };
+    match call.work {
+        LevelWork::Count => call.count = u32::from(LevelSource::level_count(pack)),
+        LevelWork::Art => {
+            call.result = pack.art().map(|art| {
+                // SAFETY: for this work `art` points at the caller's `Art`.
+                unsafe { *call.art = art };
+            });
+        }
+        LevelWork::Load => {
+            // SAFETY: for this work `map` and `world` point at the caller's values, which
+            // nothing else borrows during the call.
+            let (map, world) = unsafe { (&mut *call.map, &mut *call.world) };
+            call.result = pack.load(call.index as u16, map, world);
+        }
+    }
+}
+
+impl NearLayout {
+    /// The main image's layout, as the mode being run was told it.
+    pub fn current() -> Self {
+        let [code, data, bss, stack, stack_bottom, total] =
+            MAIN_LAYOUT.each_ref().map(|word| word.load(Ordering::Relaxed));
+        Self {
+            code,
+            data,
+            bss,
+            stack,
+            stack_bottom,
+            total,
+        }
+    }
+}
+
+/// Runs the mode the command line asks for. Built for size: it runs once.
+#[optimize(size)]
+fn run_mode(boot: &Boot) -> ! {
+    let near = boot.near;
+    let words = [
+        near.code,
+        near.data,
+        near.bss,
+        near.stack,
+        near.stack_bottom,
+        near.total,
+    ];
+    for (slot, word) in MAIN_LAYOUT.iter().zip(words) {
+        slot.store(word, Ordering::Relaxed);
+    }
+    let (tail, length) = boot.startup.command_tail();
+    let options = match cli::parse(&tail[..length]) {
+        Ok(options) => options,
+        Err(error) => {
+            report_cli_error(&error);
+            Console::print(cli::USAGE.as_bytes());
+            exit::exit(ExitCode::Usage)
+        }
+    };
+    match options.command {
+        Command::Panic => panic!("forced by the /panic switch"),
+        Command::Probe => selftest::probe(),
+        Command::SelfTest => selftest::run(&boot.startup),
+        Command::Bench => {
+            require_vga();
+            bench::run(&open_pack(&boot.startup))
+        }
+        Command::Shot | Command::Play => {
+            require_vga();
+            let pack = open_pack(&boot.startup);
+            // One instrument type, so that this image holds one copy of the loop.
+            let instrument = match options.record {
+                Some(name) => ColdInstrument::Record(Recorder::new(name)),
+                None => ColdInstrument::Shot(FirstShot),
+            };
+            play::run(&pack, &options, instrument)
+        }
+        Command::Help => {
+            Console::print(cli::USAGE.as_bytes());
+            exit::exit(ExitCode::Ok)
+        }
+    }
+}
+
+/// Prints why the command line was refused.
+fn report_cli_error(error: &cli::CliError<'_>) {
+    let (what, word): (&[u8], &[u8]) = match error {
+        cli::CliError::UnknownSwitch(word) => (b"unknown switch ", word),
+        cli::CliError::UnexpectedArgument(word) => (b"unexpected argument ", word),
+        cli::CliError::MissingValue(word) => (b"a value is needed after ", word),
+        cli::CliError::BadValue(word) => (b"bad value ", word),
+        cli::CliError::TwoCommands => (b"give only one switch", b""),
+    };
+    for part in [b"MAGICRAY: ".as_slice(), what, word, b"\r\n"] {
+        let _ = int21::write(1, part);
+    }
+}
+
+/// Puts back what this image hooked and returns to the main image as [`STATUS_PANICKED`]
+/// with `text`, from wherever the panic happened.
+pub fn return_panicked(text: &[u8]) -> ! {
+    exit::restore();
+    let call = CURRENT_CALL.load(Ordering::Relaxed) as *mut FarCall;
+    let len = text.len().min(PANIC_TEXT_LEN);
+    // SAFETY: `dispatch` stored the live call's pointer before running any service, and a
+    // panic can only happen inside a service; the call lives on the caller's stack, above
+    // the saved stack pointer, so unwinding to that pointer keeps it.
+    let call = unsafe { &mut *call };
+    call.panic_text[..len].copy_from_slice(&text[..len]);
+    call.panic_len = len as u32;
+    // SAFETY: `cold_entry` saved this stack pointer after pushing the registers that
+    // `cold_return` pops; nothing below it is needed again.
+    unsafe {
+        asm!(
+            "movl COLD_SAVED_ESP, %esp",
+            "movl ${status}, %eax",
+            "jmp cold_return",
+            status = const STATUS_PANICKED,
+            options(noreturn, att_syntax),
+        );
+    }
+}

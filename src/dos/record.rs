@@ -1,0 +1,179 @@
+//! `/record FILE` and `/shot`: the play loop's instruments of the cold image.
+//!
+//! `/record` keeps the controls of every tic in far memory and writes them as a demo, with
+//! the final state in `STATE.TXT`; `/shot` saves the level's first frame as a screenshot.
+
+use magic_rays::cli::Options;
+use magic_rays::controls::Controls;
+use magic_rays::demo;
+use magic_rays::session::{Outcome, Phase, Session};
+
+use super::exit::{ExitCode, fail};
+use super::far::FarBlock;
+use super::int21::{self, DosError};
+use super::play::{Instruments, Run};
+use super::report::{ReportFile, asciiz};
+use super::shot;
+
+/// `/record FILE`: plays one level and writes every tic's controls as a demo.
+pub struct Recorder<'a> {
+    recording: Recording,
+    name: &'a [u8],
+}
+
+impl<'a> Recorder<'a> {
+    /// Takes the far memory for the recording (before the frame takes what DOS has left:
+    /// the frame leaves the clipped walls' scalers out when DOS cannot give their memory).
+    pub fn new(name: &'a [u8]) -> Self {
+        Self {
+            recording: Recording {
+                block: recording_block(),
+                tics: 0,
+            },
+            name,
+        }
+    }
+}
+
+impl Instruments for Recorder<'_> {
+    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
+        options.level.or(Some(1))
+    }
+
+    fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
+        // Exactly the tics the level played: all of the frame's, or up to the exit.
+        self.recording.push(controls, tics);
+        // A demo is one level: the recording ends where the level does.
+        session.phase() != Phase::Playing
+    }
+
+    fn finish(self, session: &Session) {
+        let mut buffer = [0u8; 64];
+        let written = self
+            .recording
+            .write(asciiz(self.name, &mut buffer), session.level());
+        if written.is_err() {
+            fail(ExitCode::WriteFailed, "cannot write the recording");
+        }
+        ReportFile::create(b"STATE.TXT\0").finish(session);
+    }
+}
+
+/// `/shot`: the level as it starts, saved as the next free `SHOTnnnn.BMP`.
+pub struct FirstShot;
+
+impl Instruments for FirstShot {
+    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
+        options.level.or(Some(1))
+    }
+
+    fn tics(&self, _elapsed: u32) -> u32 {
+        // The level as it starts, before anything moves.
+        0
+    }
+
+    fn shown(&mut self, run: &mut Run<'_>, _outcome: &Outcome) -> bool {
+        if shot::write_screenshot(&run.frame, &run.palette).is_err() {
+            fail(ExitCode::WriteFailed, "cannot write the screenshot");
+        }
+        true
+    }
+}
+
+/// Paragraphs asked of DOS for a recording: 64 KiB, one byte a tic, over 15 minutes.
+const RECORDING_PARAGRAPHS: u16 = 0x1000;
+
+/// A far block of [`RECORDING_PARAGRAPHS`] from DOS.
+fn recording_block() -> FarBlock {
+    let segment = int21::allocate(RECORDING_PARAGRAPHS)
+        .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory to record"));
+    // SAFETY: DOS just gave this program the block at `segment`.
+    unsafe { FarBlock::new(segment, u32::from(RECORDING_PARAGRAPHS) * 16) }
+}
+
+/// The controls of every tic, kept in far memory while playing (`/record`).
+struct Recording {
+    block: FarBlock,
+    tics: u32,
+}
+
+impl Recording {
+    /// Appends `tics` tics of `controls`; what does not fit is dropped.
+    fn push(&mut self, controls: &Controls, tics: u32) {
+        let run = [controls.to_byte(); 64];
+        let mut left = tics;
+        while left > 0 {
+            let n = left.min(run.len() as u32);
+            let offset = demo::HEADER_LEN + self.tics;
+            if self.block.copy_in(offset, &run[..n as usize]).is_err() {
+                return;
+            }
+            self.tics += n;
+            left -= n;
+        }
+    }
+
+    /// Writes the demo (header and tics) to the file `name` (NUL-terminated).
+    fn write(&self, name: &[u8], level: u8) -> Result<(), DosError> {
+        let _ = self.block.copy_in(0, &demo::header(level, self.tics));
+        let handle = int21::create(name)?;
+        let mut chunk = [0u8; 512];
+        let mut offset = 0;
+        let end = demo::HEADER_LEN + self.tics;
+        let mut result = Ok(());
+        while offset < end && result.is_ok() {
+            let n = (end - offset).min(chunk.len() as u32) as usize;
+            let _ = self.block.copy_out(offset, &mut chunk[..n]);
+            result = int21::write(handle, &chunk[..n]).map(|_| ());
+            offset += n as u32;
+        }
+        int21::close(handle)?;
+        result
+    }
+}
+
+
+/// The cold image's instruments as one type, so that it holds one copy of the play loop.
+pub enum ColdInstrument<'a> {
+    /// `/record FILE`.
+    Record(Recorder<'a>),
+    /// `/shot`.
+    Shot(FirstShot),
+}
+
+impl Instruments for ColdInstrument<'_> {
+    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
+        match self {
+            Self::Record(recorder) => recorder.start_level(options),
+            Self::Shot(shot) => shot.start_level(options),
+        }
+    }
+
+    fn tics(&self, elapsed: u32) -> u32 {
+        match self {
+            Self::Record(recorder) => recorder.tics(elapsed),
+            Self::Shot(shot) => shot.tics(elapsed),
+        }
+    }
+
+    fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
+        match self {
+            Self::Record(recorder) => recorder.played(session, controls, tics),
+            Self::Shot(shot) => shot.played(session, controls, tics),
+        }
+    }
+
+    fn shown(&mut self, run: &mut Run<'_>, outcome: &Outcome) -> bool {
+        match self {
+            Self::Record(recorder) => recorder.shown(run, outcome),
+            Self::Shot(shot) => shot.shown(run, outcome),
+        }
+    }
+
+    fn finish(self, session: &Session) {
+        match self {
+            Self::Record(recorder) => recorder.finish(session),
+            Self::Shot(shot) => shot.finish(session),
+        }
+    }
+}

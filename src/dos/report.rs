@@ -1,0 +1,62 @@
+//! Report files of the instruments (`PLAY.TXT`, `STATE.TXT`) and DOS file names.
+
+use magic_rays::session::Session;
+
+use super::exit::{ExitCode, fail};
+use super::int21;
+use super::stack;
+use super::text::TextBuffer;
+
+/// Copies `name` into `out` with a closing NUL, for DOS.
+pub fn asciiz<'a>(name: &[u8], out: &'a mut [u8; 64]) -> &'a [u8] {
+    let n = name.len().min(out.len() - 1);
+    out[..n].copy_from_slice(&name[..n]);
+    out[n] = 0;
+    &out[..=n]
+}
+
+/// A report file written line by line as the run goes (`PLAY.TXT`, `STATE.TXT`).
+pub struct ReportFile(u16);
+
+impl ReportFile {
+    /// Creates the file `name` (NUL-terminated), or exits.
+    pub fn create(name: &[u8]) -> Self {
+        Self(
+            int21::create(name)
+                .unwrap_or_else(|_| fail(ExitCode::WriteFailed, "cannot create a report file")),
+        )
+    }
+
+    /// Writes a line, or exits.
+    pub fn write(&self, text: &TextBuffer<256>) {
+        if int21::write(self.0, text.as_bytes()).is_err() {
+            fail(ExitCode::WriteFailed, "cannot write a report file");
+        }
+    }
+
+    /// Writes the final state of the run, for the host to compare with its replay, and
+    /// closes the file. Built for size: it runs once.
+    #[optimize(size)]
+    pub fn finish(self, session: &Session) {
+        let mut text = TextBuffer::<256>::new();
+        let player = session.game.player;
+        text.decimal(b"level", u32::from(session.level()));
+        text.decimal(b"phase", session.phase() as u32);
+        text.decimal(b"x", player.x.0 as u32);
+        text.decimal(b"y", player.y.0 as u32);
+        text.decimal(b"angle", u32::from(player.angle));
+        text.decimal(b"tics", session.game.tics);
+        text.decimal(b"score", session.world.score);
+        text.decimal(b"health", u32::from(session.world.health));
+        let canary: &[u8] = if stack::canary_intact() {
+            b"intact"
+        } else {
+            b"broken"
+        };
+        text.field(b"stack_canary", canary);
+        text.decimal(b"stack_deepest", stack::deepest_use());
+        self.write(&text);
+        let _ = int21::close(self.0);
+    }
+}
+

@@ -1,0 +1,358 @@
+//! Code past one 64 KiB segment: the program as two images, joined by one far call.
+//!
+//! Why: real mode reaches 64 KiB of code through CS, and LLVM's `code16` emits near calls
+//! only, so code in one segment can never simply call code in another. The program is
+//! therefore linked twice from this crate, and each link is a complete image:
+//! - the **main image** (`linker.ld`): start-up, the play loop and everything a frame runs
+//!   (casting, the wall and sprite stages, the scalers' calls), in the first code segment;
+//! - the **cold image** (the `cold` feature, `src/dos/cold.ld`): what a player's frame never
+//!   runs: the test and measuring modes (`/selftest`, `/probe`, `/bench`, `/panic`,
+//!   `/record`, `/shot`) and the level loader, in the second code segment.
+//!
+//! Each image carries its own copy of whatever core code it uses, so no near call can cross:
+//! the linker of one image cannot even name a function of the other. The images meet at
+//! one place only, [`call_cold`]: a far call to the cold segment's entry (`src/dos/cold.rs`)
+//! with a [`FarCall`] in the shared data segment. DS = ES = SS stay the same across the call
+//! and the cold code runs on the caller's stack; the cold image's data (its rodata, data and
+//! bss) lies at DS offsets below the main image's (the "cold window"), so the two images'
+//! statics never overlap. What crosses the call is plain data passed by near pointer: the
+//! `#[repr(C)]` structs here, and core values (a `Map`, a `World`) whose layout both images
+//! take from the same compiled core; both images export [`SEGMENT_LAYOUT`], a fingerprint
+//! of every type that crosses, and `tools exe` refuses to build an EXE whose two images
+//! disagree on it.
+//!
+//! Rules that keep it sound:
+//! - a cold service touches no platform state of the main image (hooked vectors, the
+//!   keyboard ring, the timer's count): its copies of those statics are its own. Whole modes
+//!   (`/selftest`, ...) run before the main image hooks anything, and hook their own;
+//! - a panic in the cold image restores what it hooked and comes back through the far call
+//!   as [`STATUS_PANICKED`] with its message, and the main image ends the program as for a
+//!   panic of its own;
+//! - the main image finds the cold segment through [`SEGMENT_TABLE`], which `tools exe`
+//!   writes when it lays out the EXE: the segments follow each other after the main code.
+//!
+//! Adding a third segment takes the same steps: a feature and a linker script like `cold`'s,
+//! a window below the cold one, an entry in [`SEGMENT_TABLE`], and a `call_*` like
+//! [`call_cold`] (README.md, "How the build works").
+
+use core::mem::{align_of, size_of};
+
+use magic_rays::map::Map;
+use magic_rays::pack::{Pack, PackError};
+use magic_rays::world::{Art, World};
+
+use super::far::FarBlock;
+
+/// Where the program is: what the main image's start-up learnt, handed to the cold image.
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub struct Startup {
+    /// The PSP's segment.
+    pub psp: u16,
+    /// The main code segment (CS of the main image).
+    pub code: u16,
+    /// The data segment (DS = ES = SS).
+    pub data: u16,
+    /// The far data packed into the load module: from PSP + 0x10 up to the code segment.
+    pub far_data: FarBlock,
+}
+
+/// Where DOS keeps the command tail in the PSP: a length byte, then the text.
+const COMMAND_TAIL: u32 = 0x80;
+
+impl Startup {
+    /// The command tail DOS left in the PSP: up to 127 bytes, and how many.
+    pub fn command_tail(&self) -> ([u8; 128], usize) {
+        let mut tail = [0u8; 128];
+        // SAFETY: the PSP is the 256-byte block DOS made for this program.
+        let psp = unsafe { FarBlock::new(self.psp, 256) };
+        let mut length = [0u8; 1];
+        let _ = psp.copy_out(COMMAND_TAIL, &mut length);
+        let length = usize::from(length[0]).min(127);
+        let _ = psp.copy_out(COMMAND_TAIL + 1, &mut tail[..length]);
+        (tail, length)
+    }
+}
+
+/// The sizes of the main image's parts, from its linker script's symbols.
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub struct NearLayout {
+    /// Bytes of code: the main code segment.
+    pub code: u32,
+    /// Offset just past the read-only and initialised data (the cold window included).
+    pub data: u32,
+    /// Bytes of zeroed data.
+    pub bss: u32,
+    /// Bytes of stack.
+    pub stack: u32,
+    /// Offset of the stack's lowest byte.
+    pub stack_bottom: u32,
+    /// Offset just past the stack: the whole data segment's size.
+    pub total: u32,
+}
+
+/// What a cold mode needs to know: where the program is and how its memory is laid out.
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub struct Boot {
+    /// Segments and far data.
+    pub startup: Startup,
+    /// The main image's near layout (the stack's place, for the canary).
+    pub near: NearLayout,
+}
+
+/// Bytes of a panic's message that come back from the cold segment.
+pub const PANIC_TEXT_LEN: usize = 200;
+
+/// One far call into the cold segment: which service, its argument, and room for a panic.
+#[repr(C)]
+pub struct FarCall {
+    /// A `SERVICE_*` number.
+    pub service: u32,
+    /// The service's argument: a near pointer to the struct the service names.
+    pub argument: u32,
+    /// Bytes of [`FarCall::panic_text`] in use, when the call came back panicked.
+    pub panic_len: u32,
+    /// The panic's message, as the cold image's panic handler wrote it.
+    pub panic_text: [u8; PANIC_TEXT_LEN],
+}
+
+/// Run the mode the command line asks for; the argument is a [`Boot`]. Never returns
+/// (the mode exits the program), unless it panics.
+pub const SERVICE_RUN_MODE: u32 = 1;
+
+/// A level loader's work (the core's `LevelSource` for the pack, run in the cold segment);
+/// the argument is a [`LevelCall`].
+pub const SERVICE_LEVELS: u32 = 2;
+
+/// Open and check the pack (the core's `Pack::open`); the argument is an [`OpenPackCall`].
+pub const SERVICE_OPEN_PACK: u32 = 3;
+
+/// The argument of [`SERVICE_OPEN_PACK`].
+#[repr(C)]
+pub struct OpenPackCall {
+    /// Where the pack lies.
+    pub far_data: FarBlock,
+    /// The pack, or why it was refused.
+    pub result: Result<Pack<FarBlock>, PackError>,
+}
+
+/// What a [`LevelCall`] asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum LevelWork {
+    /// How many levels the pack has: into [`LevelCall::count`].
+    Count = 1,
+    /// The art every level shares: into `*art`.
+    Art = 2,
+    /// Level [`LevelCall::index`]: into `*map` and `*world`.
+    Load = 3,
+}
+
+/// The argument of [`SERVICE_LEVELS`]: near pointers to the caller's values, and the result.
+#[repr(C)]
+pub struct LevelCall {
+    /// What to do.
+    pub work: LevelWork,
+    /// The pack to read.
+    pub pack: *const Pack<FarBlock>,
+    /// The level to load (0-based), for [`LevelWork::Load`].
+    pub index: u32,
+    /// The level count, for [`LevelWork::Count`].
+    pub count: u32,
+    /// Where [`LevelWork::Art`] puts the art.
+    pub art: *mut Art,
+    /// Where [`LevelWork::Load`] puts the level's grid.
+    pub map: *mut Map,
+    /// Where [`LevelWork::Load`] puts the level's doors, push-walls and things.
+    pub world: *mut World,
+    /// How the work went.
+    pub result: Result<(), PackError>,
+}
+
+/// The call returned normally.
+pub const STATUS_DONE: u32 = 0;
+/// The cold code panicked: [`FarCall::panic_text`] holds the message.
+pub const STATUS_PANICKED: u32 = 0x5041_4E43;
+
+/// A fingerprint of the layout of every type that crosses between the images.
+const fn layout_fingerprint() -> u32 {
+    let shapes = [
+        (size_of::<Startup>(), align_of::<Startup>()),
+        (size_of::<NearLayout>(), align_of::<NearLayout>()),
+        (size_of::<Boot>(), align_of::<Boot>()),
+        (size_of::<FarCall>(), align_of::<FarCall>()),
+        (size_of::<FarBlock>(), align_of::<FarBlock>()),
+        (size_of::<LevelCall>(), align_of::<LevelCall>()),
+        (size_of::<Pack<FarBlock>>(), align_of::<Pack<FarBlock>>()),
+        (size_of::<Map>(), align_of::<Map>()),
+        (size_of::<World>(), align_of::<World>()),
+        (size_of::<Art>(), align_of::<Art>()),
+        (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
+        (size_of::<Result<(), PackError>>(), align_of::<Result<(), PackError>>()),
+    ];
+    let mut hash = 0x811C_9DC5_u32;
+    let mut i = 0;
+    while i < shapes.len() {
+        hash = (hash ^ shapes[i].0 as u32).wrapping_mul(0x0100_0193);
+        hash = (hash ^ shapes[i].1 as u32).wrapping_mul(0x0100_0193);
+        i += 1;
+    }
+    hash
+}
+
+/// The layout fingerprint, exported for `tools exe` to compare between the two images.
+#[unsafe(no_mangle)]
+#[used]
+pub static SEGMENT_LAYOUT: u32 = layout_fingerprint();
+
+#[cfg(not(feature = "cold"))]
+pub use main_side::*;
+
+/// The main image's side: its layout, and the far call into the cold segment.
+#[cfg(not(feature = "cold"))]
+mod main_side {
+    use core::arch::asm;
+    use core::sync::atomic::{AtomicU16, Ordering};
+
+    use magic_rays::map::Map;
+    use magic_rays::pack::{Pack, PackError};
+    use magic_rays::session::LevelSource;
+    use magic_rays::world::{Art, World};
+
+    use super::super::far::FarBlock;
+    use super::{
+        FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
+        SERVICE_OPEN_PACK, STATUS_PANICKED,
+    };
+
+    /// Paragraphs from the main code segment to each other code segment, written into the
+    /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).
+    #[unsafe(no_mangle)]
+    #[unsafe(link_section = ".data.segment_table")]
+    pub static SEGMENT_TABLE: [AtomicU16; 1] = [AtomicU16::new(0xFFFF)];
+
+    unsafe extern "C" {
+        static __text_end: u8;
+        static __image_end: u8;
+        static __bss_start: u8;
+        static __bss_end: u8;
+        static __stack_bottom: u8;
+        static __stack_top: u8;
+    }
+
+    impl NearLayout {
+        /// The layout this image was linked with.
+        pub fn current() -> Self {
+            let text_end = (&raw const __text_end) as u32;
+            let image_end = (&raw const __image_end) as u32;
+            let bss_start = (&raw const __bss_start) as u32;
+            let bss_end = (&raw const __bss_end) as u32;
+            let stack_bottom = (&raw const __stack_bottom) as u32;
+            let stack_top = (&raw const __stack_top) as u32;
+            Self {
+                code: text_end,
+                data: image_end,
+                bss: bss_end - bss_start,
+                stack: stack_top - stack_bottom,
+                stack_bottom,
+                total: stack_top,
+            }
+        }
+    }
+
+    /// Calls `service` of the cold segment with `argument` (a near pointer to the struct
+    /// the service names). A panic on the far side ends the program here, with its message.
+    pub fn call_cold(service: u32, argument: u32) {
+        let cs: u16;
+        // SAFETY: reading CS has no effect.
+        unsafe { asm!("mov {0:x}, cs", out(reg) cs, options(nomem, nostack, preserves_flags)) };
+        let distance = SEGMENT_TABLE[0].load(Ordering::Relaxed);
+        if distance == 0xFFFF {
+            panic!("the cold segment is missing: build the EXE with `cargo exe`");
+        }
+        // The far pointer, as `lcall` reads it: offset 0 (the entry), then the segment.
+        let target: [u16; 2] = [0, cs.wrapping_add(distance)];
+        let mut call = FarCall {
+            service,
+            argument,
+            panic_len: 0,
+            panic_text: [0; PANIC_TEXT_LEN],
+        };
+        let status: u32;
+        // SAFETY: `tools exe` laid the cold image's code at `target` (its entry at offset 0)
+        // and its data in the window below this image's data, so the far call reaches code
+        // that uses only its own statics and the stack it is called on. The entry keeps EBX,
+        // ESI, EDI and EBP, leaves the direction flag clear and returns with `lretw`; the
+        // Rust code behind it follows the C convention (EAX, ECX, EDX are clobbered). `call`
+        // and `target` live on this stack, which the cold code shares (DS = SS).
+        unsafe {
+            asm!(
+                "lcallw *(%ecx)",
+                in("ecx") &raw const target,
+                in("edx") &raw mut call,
+                lateout("eax") status,
+                clobber_abi("C"),
+                options(att_syntax),
+            );
+        }
+        if status == STATUS_PANICKED {
+            let len = (call.panic_len as usize).min(PANIC_TEXT_LEN);
+            super::super::panic::report_and_exit(&call.panic_text[..len]);
+        }
+    }
+
+    /// Opens and checks the pack in `far_data`, in the cold segment: the main image keeps
+    /// none of the code that checks a pack.
+    pub fn open_pack(far_data: FarBlock) -> Result<Pack<FarBlock>, PackError> {
+        let mut call = OpenPackCall {
+            far_data,
+            result: Err(PackError::Truncated),
+        };
+        call_cold(SERVICE_OPEN_PACK, (&raw mut call) as u32);
+        call.result
+    }
+
+    /// The pack's levels, loaded by the cold segment: the main image keeps none of the code
+    /// that decodes a level.
+    pub struct ColdLevels<'a>(pub &'a Pack<FarBlock>);
+
+    impl ColdLevels<'_> {
+        /// Has the cold segment do `work` with `call`'s pointers, and returns the call.
+        fn call(&self, work: LevelWork, index: u16, art: *mut Art, map: *mut Map, world: *mut World) -> LevelCall {
+            let mut call = LevelCall {
+                work,
+                pack: self.0,
+                index: u32::from(index),
+                count: 0,
+                art,
+                map,
+                world,
+                result: Ok(()),
+            };
+            call_cold(SERVICE_LEVELS, (&raw mut call) as u32);
+            call
+        }
+    }
+
+    impl LevelSource for ColdLevels<'_> {
+        fn level_count(&self) -> u16 {
+            let none = core::ptr::null_mut();
+            self.call(LevelWork::Count, 0, none, none.cast(), none.cast()).count as u16
+        }
+
+        fn art(&self) -> Result<Art, PackError> {
+            let mut art = Art::NONE;
+            let none = core::ptr::null_mut();
+            self.call(LevelWork::Art, 0, &raw mut art, none, none.cast())
+                .result
+                .map(|()| art)
+        }
+
+        fn load(&self, index: u16, map: &mut Map, world: &mut World) -> Result<(), PackError> {
+            self.call(LevelWork::Load, index, core::ptr::null_mut(), map, world)
+                .result
+        }
+    }
+}
