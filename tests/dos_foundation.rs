@@ -22,7 +22,12 @@ fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
         "the data segment follows the code segment"
     );
     let code_paragraphs = u32::from(header.ss - header.cs);
-    assert_eq!(code_paragraphs, built().sizes.code.div_ceil(16));
+    let sizes = built().sizes;
+    assert_eq!(
+        code_paragraphs,
+        sizes.code.div_ceil(16) + sizes.cold_code.div_ceil(16),
+        "the main and the cold code segment, each from a paragraph"
+    );
     assert_eq!(
         u32::from(header.sp),
         built().sizes.data_total,
@@ -87,9 +92,16 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
     let data = u32::from_str_radix(report.get("data_segment"), 16).unwrap();
     assert_eq!(
         data - code,
-        sizes.code.div_ceil(16),
-        "DS right after the code in memory"
+        sizes.code.div_ceil(16) + sizes.cold_code.div_ceil(16),
+        "DS right after both code segments in memory"
     );
+    let cold = u32::from_str_radix(report.get("cold_segment"), 16).unwrap();
+    assert_eq!(
+        cold - code,
+        sizes.code.div_ceil(16),
+        "the cold segment after the main one"
+    );
+    assert_eq!(report.number("cold_code"), u64::from(sizes.cold_code));
     assert_eq!(report.get("near_fits"), "yes");
 
     // The stack: its canary survived the self-test (which renders every scene), and the
@@ -115,8 +127,10 @@ fn a_panic_returns_to_text_mode_with_its_message_and_dos_still_works() {
         "{:?}",
         outcome.stdout
     );
+    // The switch is served by the cold code segment: its panic came back through the far
+    // call and ended the program from the main one.
     assert!(
-        outcome.stdout.contains("src/dos/app.rs:"),
+        outcome.stdout.contains("src/dos/cold.rs:"),
         "{:?}",
         outcome.stdout
     );
@@ -154,39 +168,100 @@ const NOT_ON_A_386: &[&str] = &[
     "f2xm1", "fld", "fst", "fadd", "fmul", "fdiv", "fsub", "fild", "fist",
 ];
 
-#[test]
-fn the_code_holds_no_instruction_a_386_lacks() {
-    let exe_path = magic_rays_tools::exe::exe_path();
-    let _ = built();
-    let (start, end) = built().code_range;
+/// The disassembly of the code segment at file offsets `start..end`, one instruction a line,
+/// at the addresses the CPU sees (offset 0 is the segment's first byte).
+fn disassembly(start: usize, end: usize) -> String {
+    let path = magic_rays_tools::exe::exe_path().with_file_name(format!("segment-{start:x}.bin"));
+    std::fs::write(&path, &built().bytes[start..end]).expect("the segment's bytes written");
     let output = std::process::Command::new("objdump")
         .args(["-D", "-b", "binary", "-m", "i8086"])
-        .arg(format!("--start-address={start}"))
-        .arg(format!("--stop-address={end}"))
-        .arg(&exe_path)
+        .arg(&path)
         .output()
         .expect("objdump (binutils) is needed for this test");
     assert!(output.status.success());
-    let listing = String::from_utf8_lossy(&output.stdout);
-    let mut instructions = 0;
-    for line in listing.lines() {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// The instructions of a listing: (address, text).
+fn instructions(listing: &str) -> impl Iterator<Item = (usize, &str)> {
+    listing.lines().filter_map(|line| {
         let mut columns = line.split('\t');
-        let (Some(_address), Some(_bytes), Some(text)) =
+        let (Some(address), Some(_bytes), Some(text)) =
             (columns.next(), columns.next(), columns.next())
         else {
-            continue;
+            return None;
         };
-        instructions += 1;
-        let mnemonic = text.split_whitespace().next().unwrap_or("");
-        for bad in NOT_ON_A_386 {
+        let address = usize::from_str_radix(address.trim().trim_end_matches(':'), 16).ok()?;
+        Some((address, text))
+    })
+}
+
+#[test]
+fn the_code_holds_no_instruction_a_386_lacks() {
+    for &(start, end) in &built().code_ranges {
+        let listing = disassembly(start, end);
+        let mut count = 0;
+        for (_, text) in instructions(&listing) {
+            count += 1;
+            let mnemonic = text.split_whitespace().next().unwrap_or("");
+            for bad in NOT_ON_A_386 {
+                assert!(
+                    !mnemonic.starts_with(bad),
+                    "a 486-or-later instruction in the code: {text}"
+                );
+            }
+        }
+        assert!(
+            count > 1000,
+            "the listing has too few instructions: {count}"
+        );
+    }
+}
+
+/// The file offset a near `call` or `jmp` goes to, if the instruction is one with a
+/// direct target (`objdump -m i8086` prints it as an address in the file).
+fn near_target(text: &str) -> Option<usize> {
+    let mut words = text.split_whitespace();
+    let mnemonic = words.next()?;
+    let branch = mnemonic.starts_with('j') || mnemonic.starts_with("call") || mnemonic == "loop";
+    if !branch || mnemonic.starts_with("ljmp") || mnemonic.starts_with("lcall") {
+        return None;
+    }
+    let operand = words.next()?;
+    usize::from_str_radix(operand.strip_prefix("0x")?, 16).ok()
+}
+
+#[test]
+fn every_near_call_and_jump_stays_inside_its_own_code_segment() {
+    // The segments meet only at the far call into the cold segment's entry
+    // (src/dos/segments.rs): a near branch that left its segment would run the other's code.
+    let ranges = &built().code_ranges;
+    assert_eq!(ranges.len(), 2, "the main and the cold code segment");
+    for &(start, end) in ranges {
+        let listing = disassembly(start, end);
+        let mut branches = 0;
+        for (address, text) in instructions(&listing) {
+            let Some(target) = near_target(text) else {
+                continue;
+            };
+            branches += 1;
             assert!(
-                !mnemonic.starts_with(bad),
-                "a 486-or-later instruction in the code: {line}"
+                target < end - start,
+                "a near branch at {address:#x} leaves its segment ({} bytes): {text}",
+                end - start
             );
         }
+        assert!(branches > 500, "too few branches found: {branches}");
     }
-    assert!(
-        instructions > 1000,
-        "the listing has too few instructions: {instructions}"
+    // The compiled scalers are entered by `call far [ss:ecx]` (src/dos/vga.rs); every other
+    // far call of the main segment goes to the cold one.
+    let far_calls: Vec<String> = instructions(&disassembly(ranges[0].0, ranges[0].1))
+        .filter(|(_, text)| text.starts_with("lcall") && !text.contains("%ss:"))
+        .map(|(address, text)| format!("{address:#x} {text}"))
+        .collect();
+    assert_eq!(
+        far_calls.len(),
+        1,
+        "the main segment reaches the cold one through one far call only: {far_calls:?}"
     );
 }

@@ -4,10 +4,10 @@
 use magic_rays::cli::{self, Command};
 
 use super::exit::{ExitCode, fail, open_pack, require_vga};
+use super::int21::{self, MIN_DOS_MAJOR};
 use super::play;
 use super::replay::Replay;
 use super::segments::{self, Boot, NearLayout, SERVICE_RUN_MODE, Startup};
-use super::int21::{self, MIN_DOS_MAJOR};
 
 /// Runs the program; never returns. Built for size (it runs once, and the code segment is
 /// the scarce resource: see README.md, "Memory map of the running program").

@@ -28,8 +28,8 @@ use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
 use magic_rays::world::{Art, World};
 
-use super::exit::{fail, pack_failure};
 use super::exit::{self, ExitCode};
+use super::exit::{fail, pack_failure};
 use super::far::FarBlock;
 use super::text::TextBuffer;
 use super::textures::WallColumns;

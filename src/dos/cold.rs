@@ -16,13 +16,13 @@ use magic_rays::session::LevelSource;
 
 use super::exit::{self, ExitCode, open_pack, require_vga};
 use super::int21;
-use super::text::Console;
 use super::play;
 use super::record::{ColdInstrument, FirstShot, Recorder};
 use super::segments::{
     Boot, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
     SERVICE_OPEN_PACK, SERVICE_RUN_MODE, STATUS_DONE, STATUS_PANICKED,
 };
+use super::text::Console;
 use super::{bench, selftest};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
@@ -116,8 +116,9 @@ fn serve_levels(call: &mut LevelCall) {
 impl NearLayout {
     /// The main image's layout, as the mode being run was told it.
     pub fn current() -> Self {
-        let [code, data, bss, stack, stack_bottom, total] =
-            MAIN_LAYOUT.each_ref().map(|word| word.load(Ordering::Relaxed));
+        let [code, data, bss, stack, stack_bottom, total] = MAIN_LAYOUT
+            .each_ref()
+            .map(|word| word.load(Ordering::Relaxed));
         Self {
             code,
             data,

@@ -26,6 +26,10 @@ pub enum ExitCode {
     /// The packed data failed its checks.
     BadPack = 4,
     /// The self-test ran and a check failed.
+    #[cfg_attr(
+        not(feature = "cold"),
+        expect(dead_code, reason = "the self-test runs in the cold image")
+    )]
     SelfTestFailed = 5,
     /// DOS could not give the memory the program needs.
     NoMemory = 6,

@@ -109,6 +109,7 @@ pub fn close(handle: u16) -> Result<(), DosError> {
     unsafe { call(0x3E00, handle, 0, 0) }.map(|_| ())
 }
 
+#[cfg(feature = "cold")]
 /// Writes a whole file: creates it, writes `bytes`, closes it.
 pub fn write_file(name: &[u8], bytes: &[u8]) -> Result<(), DosError> {
     let handle = create(name)?;

@@ -14,9 +14,9 @@ use core::sync::atomic::{AtomicBool, Ordering};
 
 use magic_rays::hud;
 
-use super::exit::ExitCode;
 #[cfg(not(feature = "cold"))]
 use super::exit;
+use super::exit::ExitCode;
 use super::int21;
 #[cfg(not(feature = "cold"))]
 use super::text::Console;

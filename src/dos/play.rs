@@ -79,7 +79,8 @@ impl<I: Instruments> Instruments for Option<I> {
         }
     }
     fn tics(&self, elapsed: u32) -> u32 {
-        self.as_ref().map_or(elapsed, |instrument| instrument.tics(elapsed))
+        self.as_ref()
+            .map_or(elapsed, |instrument| instrument.tics(elapsed))
     }
     fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
         self.as_mut()
@@ -245,7 +246,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         .and_then(|block| Demo::open(DemoBytes::Packed(block)).ok());
     let replaying = instruments.replay().is_some();
     let started = match (instruments.replay(), instruments.start_level(options)) {
-        (Some(demo), _) => run.session.start_demo(&run.levels, &mut run.map, demo, true),
+        (Some(demo), _) => run
+            .session
+            .start_demo(&run.levels, &mut run.map, demo, true),
         (None, Some(level)) => run.session.start_game(&run.levels, &mut run.map, level),
         (None, None) => Ok(()),
     };

@@ -132,7 +132,6 @@ impl Recording {
     }
 }
 
-
 /// The cold image's instruments as one type, so that it holds one copy of the play loop.
 pub enum ColdInstrument<'a> {
     /// `/record FILE`.

@@ -148,4 +148,3 @@ impl ByteSource for FileBytes {
         }
     }
 }
-

@@ -59,4 +59,3 @@ impl ReportFile {
         let _ = int21::close(self.0);
     }
 }
-

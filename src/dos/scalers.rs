@@ -179,6 +179,10 @@ pub struct Scalers {
     /// [`clipped_slot`] (empty if DOS had no room for them).
     table: [ScalerEntry; WHOLE_SLOTS + CLIPPED_SLOTS],
     /// Whether DOS had room for the clipped walls' scalers too.
+    #[cfg_attr(
+        not(feature = "cold"),
+        expect(dead_code, reason = "the self-test reads it, in the cold image")
+    )]
     clipped_too: bool,
 }
 
@@ -213,6 +217,7 @@ impl Scalers {
         })
     }
 
+    #[cfg(feature = "cold")]
     /// Whether the clipped walls have scalers too (DOS had room for them), or only the whole
     /// walls (and clipped walls are drawn by the caller's other code).
     pub const fn clipped_too(&self) -> bool {

@@ -74,6 +74,24 @@ impl Startup {
     }
 }
 
+/// The code segment this code runs in (CS).
+pub fn code_segment() -> u16 {
+    let cs: u16;
+    // SAFETY: reading CS has no effect.
+    unsafe {
+        core::arch::asm!("mov {0:x}, cs", out(reg) cs, options(nomem, nostack, preserves_flags))
+    };
+    cs
+}
+
+/// Bytes of code in this image's segment (its linker script's `__text_end`).
+pub fn image_code_bytes() -> u32 {
+    unsafe extern "C" {
+        static __text_end: u8;
+    }
+    (&raw const __text_end) as u32
+}
+
 /// The sizes of the main image's parts, from its linker script's symbols.
 #[derive(Clone, Copy, Debug)]
 #[repr(C)]
@@ -172,6 +190,7 @@ pub struct LevelCall {
 }
 
 /// The call returned normally.
+#[cfg(feature = "cold")]
 pub const STATUS_DONE: u32 = 0;
 /// The cold code panicked: [`FarCall::panic_text`] holds the message.
 pub const STATUS_PANICKED: u32 = 0x5041_4E43;
@@ -190,7 +209,10 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<World>(), align_of::<World>()),
         (size_of::<Art>(), align_of::<Art>()),
         (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
-        (size_of::<Result<(), PackError>>(), align_of::<Result<(), PackError>>()),
+        (
+            size_of::<Result<(), PackError>>(),
+            align_of::<Result<(), PackError>>(),
+        ),
     ];
     let mut hash = 0x811C_9DC5_u32;
     let mut i = 0;
@@ -265,9 +287,7 @@ mod main_side {
     /// Calls `service` of the cold segment with `argument` (a near pointer to the struct
     /// the service names). A panic on the far side ends the program here, with its message.
     pub fn call_cold(service: u32, argument: u32) {
-        let cs: u16;
-        // SAFETY: reading CS has no effect.
-        unsafe { asm!("mov {0:x}, cs", out(reg) cs, options(nomem, nostack, preserves_flags)) };
+        let cs = super::code_segment();
         let distance = SEGMENT_TABLE[0].load(Ordering::Relaxed);
         if distance == 0xFFFF {
             panic!("the cold segment is missing: build the EXE with `cargo exe`");
@@ -320,7 +340,14 @@ mod main_side {
 
     impl ColdLevels<'_> {
         /// Has the cold segment do `work` with `call`'s pointers, and returns the call.
-        fn call(&self, work: LevelWork, index: u16, art: *mut Art, map: *mut Map, world: *mut World) -> LevelCall {
+        fn call(
+            &self,
+            work: LevelWork,
+            index: u16,
+            art: *mut Art,
+            map: *mut Map,
+            world: *mut World,
+        ) -> LevelCall {
             let mut call = LevelCall {
                 work,
                 pack: self.0,
@@ -339,7 +366,8 @@ mod main_side {
     impl LevelSource for ColdLevels<'_> {
         fn level_count(&self) -> u16 {
             let none = core::ptr::null_mut();
-            self.call(LevelWork::Count, 0, none, none.cast(), none.cast()).count as u16
+            self.call(LevelWork::Count, 0, none, none.cast(), none.cast())
+                .count as u16
         }
 
         fn art(&self) -> Result<Art, PackError> {

@@ -12,11 +12,11 @@ use magic_rays::scenes::{self, SCENES};
 
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
-use super::segments::{NearLayout, Startup};
+use super::int21::{self, MIN_DOS_MAJOR};
+use super::segments::{self, NearLayout, Startup};
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
-use super::int21::{self, MIN_DOS_MAJOR};
 use super::{bios, stack};
 
 /// The report's capacity: far more than the lines it has.
@@ -69,6 +69,9 @@ pub fn run(startup: &Startup) -> ! {
     report.hex(b"psp_segment", u32::from(startup.psp), 4);
     report.hex(b"code_segment", u32::from(startup.code), 4);
     report.hex(b"data_segment", u32::from(startup.data), 4);
+    // This check runs in the cold image: its own code segment and size.
+    report.hex(b"cold_segment", u32::from(segments::code_segment()), 4);
+    report.decimal(b"cold_code", segments::image_code_bytes());
 
     let far_len = startup.far_data.len();
     report.decimal(b"far_block", far_len);

@@ -29,6 +29,7 @@ impl<const N: usize> TextBuffer<N> {
         &self.bytes[..self.len]
     }
 
+    #[cfg(feature = "cold")]
     /// Whether some text did not fit.
     pub const fn overflowed(&self) -> bool {
         self.overflowed

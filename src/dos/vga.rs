@@ -34,7 +34,9 @@ use magic_rays::hardware::dac_level;
 use magic_rays::hash::Fnv1a;
 use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::walls::span_of_half;
-use magic_rays::screen::{HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
+use magic_rays::screen::{
+    HEIGHT, Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk,
+};
 use magic_rays::texture::TexelPlace;
 
 use super::exit;
@@ -156,6 +158,7 @@ impl BackBuffer {
         })
     }
 
+    #[cfg(feature = "cold")]
     /// Whether the clipped walls have compiled scalers too (see [`Scalers::clipped_too`]).
     pub const fn clipped_scalers(&self) -> bool {
         self.scalers.clipped_too()

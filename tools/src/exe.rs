@@ -219,7 +219,11 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
             "--target-dir",
         ])
         .arg(&target_dir)
-        .args(if image == Image::Cold { &["--features", "cold"][..] } else { &[] })
+        .args(if image == Image::Cold {
+            &["--features", "cold"][..]
+        } else {
+            &[]
+        })
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
@@ -244,7 +248,9 @@ pub fn symbol_of(elf: &[u8], name: &str) -> Result<u32, String> {
     file.symbols()
         .find(|s| s.name() == Ok(name))
         .map(|s| s.address() as u32)
-        .ok_or_else(|| format!("the linked program lacks the symbol {name} (see its linker script)"))
+        .ok_or_else(|| {
+            format!("the linked program lacks the symbol {name} (see its linker script)")
+        })
 }
 
 /// One linked image's two parts: its code segment, and its initialised bytes of the data

@@ -130,7 +130,11 @@ pub struct Segments<'a> {
 /// Builds the whole .EXE from the far data and the two near segments.
 pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
     let far_len = paragraph_len(far_data.len());
-    let code_len: usize = segments.code.iter().map(|code| paragraph_len(code.len())).sum();
+    let code_len: usize = segments
+        .code
+        .iter()
+        .map(|code| paragraph_len(code.len()))
+        .sum();
     let data_len = paragraph_len(segments.data.len());
     let file_len = HEADER_LEN + far_len + code_len + data_len;
     let code_paragraph = (far_len / 16) as u16;
@@ -215,7 +219,11 @@ mod tests {
         let header = MzHeader::parse(&exe).unwrap();
         assert_eq!(code_paragraphs(segments.code), [0, 63]);
         assert_eq!(header.ss, 7 + 63 + 2, "data after both code segments");
-        assert_eq!(exe[32 + 112 + 1008], 0xC3, "the second segment at its paragraph");
+        assert_eq!(
+            exe[32 + 112 + 1008],
+            0xC3,
+            "the second segment at its paragraph"
+        );
         assert_eq!(exe[32 + 112 + 1008 + 32], 5);
         assert_eq!(exe.len(), 32 + 112 + 1008 + 32 + 48);
     }
