@@ -2,14 +2,16 @@
 //! run on arbitrary bytes.
 //!
 //! Four readers take bytes from outside the program: the pack loader the game uses
-//! ([`magic_rays::pack`]), the text-map parser ([`crate::textmap`]), the Tiled JSON reader
-//! ([`crate::tiled`]) and the PNG import ([`crate::import`]). Whatever the bytes, each must
+//! ([`magic_rays::pack`]), the text-map parser ([`crate::textmap`]), the Tiled reader
+//! ([`crate::tiled`], JSON maps; [`check_tmx`] checks its TMX side) and the PNG import ([`crate::import`]). Whatever the bytes, each must
 //! answer without panicking, refuse with a message that names the file, and give only results
 //! inside the limits the rest of the program relies on. The functions here feed bytes to a
 //! reader and panic when one of those promises is broken, so one body of checks serves the
 //! cargo-fuzz targets in `tools/fuzz/` (a panic is a crash there), the bounded property tests
 //! in `tools/tests/fuzz_inputs.rs`, and the replay of the crash inputs kept in
 //! `tools/fuzz/regressions/`.
+
+use std::path::Path;
 
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HudArt;
@@ -234,14 +236,35 @@ pub fn check_text_map(bytes: &[u8], file: &str) -> Result<(), String> {
 pub fn check_tiled(bytes: &[u8], file: &str) -> Result<(), String> {
     let text = map_text(bytes);
     let _ = check_level_answer(
-        tiled::parse(&text, file, StartRule::Required),
+        tiled::parse_json(&text, file, StartRule::Required),
         file,
         StartRule::Required,
         u8::MAX,
     );
     check_level_answer(
-        tiled::parse(&text, file, StartRule::Optional),
+        tiled::parse_json(&text, file, StartRule::Optional),
         file,
+        StartRule::Optional,
+        u8::MAX,
+    )
+}
+
+/// Parses `bytes` as a Tiled TMX map lying at `path` (its external tilesets are read from
+/// beside that path) under both start rules and checks the answers; the result is the
+/// answer under [`StartRule::Optional`]. The TMX reader has no cargo-fuzz target of its
+/// own: the property tests mutate TMX maps through this check.
+pub fn check_tmx(bytes: &[u8], path: &Path) -> Result<(), String> {
+    let text = map_text(bytes);
+    let file = path.display().to_string();
+    let _ = check_level_answer(
+        tiled::parse_tmx(&text, path, &file, StartRule::Required),
+        &file,
+        StartRule::Required,
+        u8::MAX,
+    );
+    check_level_answer(
+        tiled::parse_tmx(&text, path, &file, StartRule::Optional),
+        &file,
         StartRule::Optional,
         u8::MAX,
     )

@@ -72,8 +72,8 @@ pub struct SpriteSet {
 /// Everything a pack is made from, as file names.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct PackSpec {
-    /// The level maps in playing order: text maps (`.map`, `.txt`) or Tiled JSON (`.tmj`,
-    /// `.json`).
+    /// The level maps in playing order: text maps (`.map`, `.txt`) or Tiled maps (`.tmx`,
+    /// `.tmj`, `.json`).
     pub levels: Vec<PathBuf>,
     /// The wall textures a map's `1`..`9`, `A`..`Z` name, in that order (at most 35).
     pub walls: Vec<PathBuf>,
@@ -170,12 +170,10 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
         .map_err(|error| format_problem(&format!("cannot read: {error}")))?;
     match extension.as_str() {
         "map" | "txt" => textmap::parse(&text, &file, rule),
-        "tmj" | "json" => tiled::parse(&text, &file, rule),
-        "tmx" => Err(format_problem(
-            "TMX (XML) maps are not read; save the map in Tiled's JSON map format (.tmj)",
-        )),
+        "tmx" => tiled::parse_tmx(&text, path, &file, rule),
+        "tmj" | "json" => tiled::parse_json(&text, &file, rule),
         _ => Err(format_problem(
-            "unknown map format (expected .map or .txt for text maps, .tmj or .json for Tiled)",
+            "unknown map format (expected .map or .txt for text maps, .tmx, .tmj or .json for Tiled)",
         )),
     }
 }

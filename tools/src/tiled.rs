@@ -1,14 +1,17 @@
-//! Maps drawn in the Tiled editor, read from its JSON map format (`.tmj`, or `.json`).
+//! Maps drawn in the Tiled editor, read from its XML map format (`.tmx`, Tiled's default) or
+//! its JSON map format (`.tmj`, or `.json`).
 //!
 //! Designers who prefer painting to typing draw a level in Tiled
-//! (<https://www.mapeditor.org>) and save it with "JSON map format". What this reader expects:
+//! (<https://www.mapeditor.org>) and save it as it comes. What this reader expects:
 //!
-//! - an orthogonal, finite map of at most 64x64 tiles, one tileset (embedded or external;
-//!   only its `firstgid` matters here);
-//! - a tile layer named `walls`, layer format CSV (a plain array of gids): gid 0 is an empty
-//!   cell; tile id `n` of the tileset (gid `firstgid + n`) is wall texture `n + 1`, so the
-//!   tileset's tiles are the walls in pack order (`tools/assets/levels/walls.tsj` is such a
-//!   tileset, one image a tile). Flip flags are ignored;
+//! - an orthogonal, finite map of at most 64x64 tiles, one tileset, embedded or external
+//!   (a `.tsx` beside a `.tmx`, resolved from the map's folder; a JSON map's external tileset
+//!   is not opened, as only its `firstgid` matters);
+//! - a tile layer named `walls`: gid 0 is an empty cell; tile id `n` of the tileset (gid
+//!   `firstgid + n`) is wall texture `n + 1`, so the tileset's tiles are the walls in pack
+//!   order (`tools/assets/levels/walls.tsx` and `walls.tsj` are such a tileset, one image a
+//!   tile). A TMX layer may be CSV or base64 (plain, zlib or gzip); a JSON layer must be CSV
+//!   (a plain array of gids). Flip flags are ignored;
 //! - an object layer named `things`, whose objects have a class (Tiled 1.9+, `type` before)
 //!   of `start`, `door`, `pushwall`, `exit` or a thing kind: `pillar`, `lamp`, `plant`,
 //!   `barrel`, `table`, `treasure`, `chest`, `health`, `key_gold`, `key_silver`, `guard`.
@@ -17,13 +20,21 @@
 //! - custom properties: on `start` and `guard`, `facing` = `north`, `east`, `south` or `west`
 //!   (default `east`); on `guard`, `patrol` = true or false; on `door`, `orientation` =
 //!   `west-east` or `north-south` (required) and `lock` = `gold` or `silver` (optional);
-//! - optional map properties `name` (string), `floor` and `ceiling` (palette indices).
+//! - optional map properties `name` (string), `floor` and `ceiling` (palette indices: whole
+//!   numbers 0..=255, of type int or float).
 //!
 //! Doors, things and the start must stand on empty cells; a push-wall on a wall; an exit
-//! replaces its cell with the exit switch. TMX (XML) files are refused with a hint to save
-//! as JSON. Like [`crate::textmap`], the reader reports every problem it finds.
+//! replaces its cell with the exit switch. Like [`crate::textmap`], the reader reports every
+//! problem it finds.
+//!
+//! Both formats are read into one [`TiledMap`] (the JSON one through `serde`, in `json`; the
+//! XML one through the Tiled project's own loader, the `tiled` crate, in `tmx`), and one set
+//! of rules turns that into a [`Level`], so a map saved in either format packs the same.
 
-use serde_json::Value;
+mod json;
+mod tmx;
+
+use std::path::Path;
 
 use magic_rays::map::MAX_SIDE;
 use magic_rays::pack::{
@@ -34,25 +45,135 @@ use crate::textmap::{
     Cell, DEFAULT_CEILING, DEFAULT_FLOOR, Level, Problem, StartRule, check_name, name_from_file,
 };
 
-/// The bits of a gid that Tiled uses for flips and rotation.
-const FLIP_FLAGS: u64 = 0xF000_0000;
+/// The tile size assumed when a map gives none (the size `walls.tsx` uses).
+const DEFAULT_TILE_SIDE: f64 = 64.0;
 
-/// The value of a custom property of an object or map, if set.
-fn property<'a>(owner: &'a Value, name: &str) -> Option<&'a Value> {
-    owner
-        .get("properties")?
-        .as_array()?
-        .iter()
-        .find(|entry| entry.get("name").and_then(Value::as_str) == Some(name))?
-        .get("value")
+/// Parses a Tiled JSON map. `file` is the name used in messages. Returns every problem found.
+pub fn parse_json(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Problem>> {
+    let map = json::read(text).map_err(|message| vec![Problem::in_file(file, message)])?;
+    level_from(&map, file, rule)
 }
 
-/// The layer of `kind` (`tilelayer`, `objectgroup`) named `name`.
-fn layer<'a>(map: &'a Value, kind: &str, name: &str) -> Option<&'a Value> {
-    map.get("layers")?.as_array()?.iter().find(|layer| {
-        layer.get("type").and_then(Value::as_str) == Some(kind)
-            && layer.get("name").and_then(Value::as_str) == Some(name)
-    })
+/// Parses a Tiled TMX map whose text is `text`; `path` is where it lies, from which its
+/// external tilesets are found, and `file` the name used in messages. Returns every problem
+/// found.
+pub fn parse_tmx(
+    text: &str,
+    path: &Path,
+    file: &str,
+    rule: StartRule,
+) -> Result<Level, Vec<Problem>> {
+    let map = tmx::read(text, path).map_err(|message| vec![Problem::in_file(file, message)])?;
+    level_from(&map, file, rule)
+}
+
+/// A Tiled map as either format describes it, before the game's rules apply.
+#[derive(Clone, Debug, PartialEq)]
+struct TiledMap {
+    /// Whether the map is infinite (its layers then come in chunks).
+    infinite: bool,
+    /// The width of a tile in pixels (0 or less when the map does not say).
+    tile_width: f64,
+    /// The height of a tile in pixels (0 or less when the map does not say).
+    tile_height: f64,
+    /// The map's custom properties.
+    properties: Vec<Property>,
+    /// How many tilesets the map uses.
+    tileset_count: usize,
+    /// The tile layer named `walls`, if there is one.
+    walls: Option<WallLayer>,
+    /// The objects of the object layer named `things`, if there is one.
+    things: Option<Vec<MapObject>>,
+}
+
+/// The `walls` tile layer.
+#[derive(Clone, Debug, PartialEq)]
+struct WallLayer {
+    /// Width in tiles.
+    width: u64,
+    /// Height in tiles.
+    height: u64,
+    /// Its tiles.
+    data: LayerData,
+}
+
+/// What a tile layer's data gives.
+#[derive(Clone, Debug, PartialEq)]
+enum LayerData {
+    /// A list of tiles, row by row, north first (as many as the data holds).
+    Tiles(Vec<LayerTile>),
+    /// Fewer tiles than the layer's size (all the TMX reader can tell of such data).
+    TooFew,
+    /// No plain list of tiles: a JSON layer in base64, or a layer the reader did not look into.
+    Unlisted,
+}
+
+/// One tile of a tile layer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LayerTile {
+    /// No tile: gid 0.
+    Empty,
+    /// Tile `id` of the map's tileset number `tileset`.
+    Tile { tileset: usize, id: u64 },
+    /// A gid that falls in none of the map's tilesets.
+    Unresolved { gid: u64 },
+}
+
+/// An object of the `things` layer.
+#[derive(Clone, Debug, PartialEq)]
+struct MapObject {
+    /// Its id in the map (0 when it has none).
+    id: u64,
+    /// Its class, or type before Tiled 1.9 (empty when it has none).
+    class: String,
+    /// Left edge, in pixels (the bottom-left corner for a tile object).
+    x: f64,
+    /// Top edge, in pixels (the bottom edge for a tile object).
+    y: f64,
+    /// Width in pixels.
+    width: f64,
+    /// Height in pixels.
+    height: f64,
+    /// Whether it is a tile object (drawn with a tile, anchored at its bottom-left).
+    is_tile: bool,
+    /// Its custom properties.
+    properties: Vec<Property>,
+}
+
+/// A custom property of a map or an object.
+#[derive(Clone, Debug, PartialEq)]
+struct Property {
+    name: String,
+    value: PropertyValue,
+}
+
+/// A custom property's value, as far as the rules look at it.
+#[derive(Clone, Debug, PartialEq)]
+enum PropertyValue {
+    Bool(bool),
+    Int(i64),
+    Float(f64),
+    /// A string, file, or colour (`#aarrggbb`) property.
+    Text(String),
+    /// Any other kind of value (a class, a list).
+    Other,
+}
+
+impl PropertyValue {
+    fn as_text(&self) -> Option<&str> {
+        match self {
+            Self::Text(text) => Some(text),
+            _ => None,
+        }
+    }
+}
+
+/// The value of the custom property `name`, if set.
+fn property<'a>(properties: &'a [Property], name: &str) -> Option<&'a PropertyValue> {
+    properties
+        .iter()
+        .find(|property| property.name == name)
+        .map(|property| &property.value)
 }
 
 fn facing_named(name: &str) -> Option<Facing> {
@@ -82,83 +203,104 @@ fn thing_named(class: &str) -> Option<ThingKind> {
 }
 
 /// A map property that must be a palette index.
-fn colour_property(map: &Value, name: &str, default: u8) -> Result<u8, String> {
-    match property(map, name) {
-        None => Ok(default),
-        Some(value) => value
-            .as_u64()
-            .and_then(|index| u8::try_from(index).ok())
-            .ok_or_else(|| format!("map property `{name}` must be a palette index 0..=255")),
-    }
+fn colour_property(map: &TiledMap, name: &str, default: u8) -> Result<u8, String> {
+    let index = match property(&map.properties, name) {
+        None => return Ok(default),
+        Some(&PropertyValue::Int(index)) => u8::try_from(index).ok(),
+        // Tiled writes a whole float property as an integer in JSON, so a whole float is an
+        // index in either format.
+        Some(&PropertyValue::Float(index))
+            if index.fract() == 0.0 && (0.0..=255.0).contains(&index) =>
+        {
+            Some(index as u8)
+        }
+        Some(_) => None,
+    };
+    index.ok_or_else(|| format!("map property `{name}` must be a palette index 0..=255"))
 }
 
 /// Reads the `walls` layer into cells.
 fn read_walls(
-    map: &Value,
+    map: &TiledMap,
     file: &str,
     problems: &mut Vec<Problem>,
 ) -> Option<(usize, usize, Vec<Cell>)> {
-    let Some(walls) = layer(map, "tilelayer", "walls") else {
+    let Some(walls) = &map.walls else {
         problems.push(Problem::in_file(file, "no tile layer named `walls`"));
         return None;
     };
-    let size = |key: &str| walls.get(key).and_then(Value::as_u64).unwrap_or(0) as usize;
-    let (width, height) = (size("width"), size("height"));
-    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+    let (width, height) = (walls.width, walls.height);
+    let side = MAX_SIDE as u64;
+    if width == 0 || height == 0 || width > side || height > side {
         problems.push(Problem::in_file(
             file,
             format!("the map is {width}x{height} tiles; it must be 1x1 to {MAX_SIDE}x{MAX_SIDE}"),
         ));
         return None;
     }
-    let Some(data) = walls.get("data").and_then(Value::as_array) else {
-        problems.push(Problem::in_file(
-            file,
-            "the `walls` layer has no gid array (set its layer format to CSV)",
-        ));
-        return None;
+    let (width, height) = (width as usize, height as usize);
+    let tiles = match &walls.data {
+        LayerData::Tiles(tiles) if tiles.len() == width * height => tiles,
+        LayerData::Tiles(tiles) => {
+            problems.push(Problem::in_file(
+                file,
+                format!(
+                    "the `walls` layer holds {} tiles, not {width}x{height}",
+                    tiles.len()
+                ),
+            ));
+            return None;
+        }
+        LayerData::TooFew => {
+            problems.push(Problem::in_file(
+                file,
+                format!("the `walls` layer holds fewer tiles than {width}x{height}"),
+            ));
+            return None;
+        }
+        LayerData::Unlisted => {
+            problems.push(Problem::in_file(
+                file,
+                "the `walls` layer has no gid array (set its layer format to CSV)",
+            ));
+            return None;
+        }
     };
-    if data.len() != width * height {
-        problems.push(Problem::in_file(
-            file,
-            format!(
-                "the `walls` layer holds {} tiles, not {width}x{height}",
-                data.len()
-            ),
-        ));
-        return None;
-    }
-    let firstgid = map
-        .get("tilesets")
-        .and_then(Value::as_array)
-        .and_then(|sets| match sets.as_slice() {
-            [only] => only.get("firstgid").and_then(Value::as_u64),
-            _ => None,
-        });
-    let mut cells = Vec::with_capacity(data.len());
-    for (i, gid) in data.iter().enumerate() {
-        let gid = gid.as_u64().unwrap_or(u64::MAX) & !FLIP_FLAGS;
+    let mut cells = Vec::with_capacity(tiles.len());
+    for (i, &tile) in tiles.iter().enumerate() {
         let (x, y) = (i % width, i / width);
-        if gid == 0 {
+        if tile == LayerTile::Empty {
             cells.push(Cell::Empty);
             continue;
         }
-        let Some(firstgid) = firstgid else {
+        if map.tileset_count != 1 {
             problems.push(Problem::in_file(
                 file,
                 "the map must use exactly one tileset (the wall textures)",
             ));
             return None;
+        }
+        let texture = match tile {
+            LayerTile::Tile { id, .. } => id.checked_add(1).and_then(|n| u8::try_from(n).ok()),
+            _ => None,
         };
-        match gid
-            .checked_sub(firstgid)
-            .and_then(|id| u8::try_from(id + 1).ok())
-        {
-            Some(texture) => cells.push(Cell::Wall(texture)),
-            None => {
+        match (texture, tile) {
+            (Some(texture), _) => cells.push(Cell::Wall(texture)),
+            (None, LayerTile::Unresolved { gid }) => {
                 problems.push(Problem::in_file(
                     file,
                     format!("cell ({x}, {y}) of `walls` has gid {gid}, outside the tileset"),
+                ));
+                cells.push(Cell::Empty);
+            }
+            (None, _) => {
+                problems.push(Problem::in_file(
+                    file,
+                    format!(
+                        "cell ({x}, {y}) of `walls` has a tile past the first {} of the tileset \
+                         (the wall textures)",
+                        u8::MAX
+                    ),
                 ));
                 cells.push(Cell::Empty);
             }
@@ -168,17 +310,15 @@ fn read_walls(
 }
 
 /// The cell under an object's centre, in tiles.
-fn object_cell(object: &Value, tile_width: f64, tile_height: f64) -> Option<(i64, i64)> {
-    let number = |key: &str| object.get(key).and_then(Value::as_f64).unwrap_or(0.0);
-    let (x, y, width, height) = (number("x"), number("y"), number("width"), number("height"));
+fn object_cell(object: &MapObject, tile_width: f64, tile_height: f64) -> Option<(i64, i64)> {
     // Tile objects are anchored at their bottom-left corner, others at their top-left.
-    let top = if object.get("gid").is_some() {
-        y - height
+    let top = if object.is_tile {
+        object.y - object.height
     } else {
-        y
+        object.y
     };
-    let centre_x = x + width / 2.0;
-    let centre_y = top + height / 2.0;
+    let centre_x = object.x + object.width / 2.0;
+    let centre_y = top + object.height / 2.0;
     if !centre_x.is_finite() || !centre_y.is_finite() {
         return None;
     }
@@ -188,30 +328,25 @@ fn object_cell(object: &Value, tile_width: f64, tile_height: f64) -> Option<(i64
     ))
 }
 
-/// Parses a Tiled JSON map. `file` is the name used in messages. Returns every problem found.
-pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Problem>> {
-    let map: Value = serde_json::from_str(text).map_err(|error| {
-        vec![Problem::in_file(
-            file,
-            format!("not a Tiled JSON map ({error})"),
-        )]
-    })?;
+/// Applies the game's rules to a map read from either format.
+fn level_from(map: &TiledMap, file: &str, rule: StartRule) -> Result<Level, Vec<Problem>> {
     let mut problems = Vec::new();
-    if map.get("infinite").and_then(Value::as_bool) == Some(true) {
+    let walls = if map.infinite {
         problems.push(Problem::in_file(
             file,
             "infinite Tiled maps are not supported (uncheck Map > Infinite)",
         ));
-    }
-    let walls = read_walls(&map, file, &mut problems);
-    let things_layer = layer(&map, "objectgroup", "things");
-    if things_layer.is_none() {
+        None
+    } else {
+        read_walls(map, file, &mut problems)
+    };
+    if map.things.is_none() {
         problems.push(Problem::in_file(file, "no object layer named `things`"));
     }
-    let name = match property(&map, "name") {
+    let name = match property(&map.properties, "name") {
         None => name_from_file(file),
         Some(value) => {
-            let name = value.as_str().unwrap_or_default().to_owned();
+            let name = value.as_text().unwrap_or_default().to_owned();
             if let Err(message) = check_name(&name) {
                 problems.push(Problem::in_file(
                     file,
@@ -221,40 +356,26 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
             name
         }
     };
-    let floor = colour_property(&map, "floor", DEFAULT_FLOOR)
+    let floor = colour_property(map, "floor", DEFAULT_FLOOR)
         .map_err(|message| problems.push(Problem::in_file(file, message)))
         .unwrap_or(DEFAULT_FLOOR);
-    let ceiling = colour_property(&map, "ceiling", DEFAULT_CEILING)
+    let ceiling = colour_property(map, "ceiling", DEFAULT_CEILING)
         .map_err(|message| problems.push(Problem::in_file(file, message)))
         .unwrap_or(DEFAULT_CEILING);
-    let (Some((width, height, mut cells)), Some(things_layer)) = (walls, things_layer) else {
+    let (Some((width, height, mut cells)), Some(objects)) = (walls, &map.things) else {
         return Err(problems);
     };
-    let tile = |key: &str| {
-        map.get(key)
-            .and_then(Value::as_f64)
-            .filter(|&size| size > 0.0)
-            .unwrap_or(64.0)
-    };
-    let (tile_width, tile_height) = (tile("tilewidth"), tile("tileheight"));
+    let tile_side = |side: f64| if side > 0.0 { side } else { DEFAULT_TILE_SIDE };
+    let (tile_width, tile_height) = (tile_side(map.tile_width), tile_side(map.tile_height));
     let mut start = None;
     let mut things = Vec::new();
     let mut occupied = vec![false; width * height];
-    let objects = things_layer
-        .get("objects")
-        .and_then(Value::as_array)
-        .map_or(&[][..], Vec::as_slice);
     for object in objects {
-        let id = object.get("id").and_then(Value::as_u64).unwrap_or(0);
-        let class = object
-            .get("class")
-            .or_else(|| object.get("type"))
-            .and_then(Value::as_str)
-            .unwrap_or("");
+        let class = object.class.as_str();
         let mut report = |message: String| {
             problems.push(Problem::in_file(
                 file,
-                format!("object {id} (`{class}`): {message}"),
+                format!("object {} (`{class}`): {message}", object.id),
             ));
         };
         let Some((x, y)) = object_cell(object, tile_width, tile_height)
@@ -265,7 +386,8 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
         };
         let (x, y) = (x as usize, y as usize);
         let index = y * width + x;
-        let text_property = |name: &str| property(object, name).and_then(Value::as_str);
+        let text_property =
+            |name: &str| property(&object.properties, name).and_then(PropertyValue::as_text);
         let facing = match text_property("facing") {
             None => Some(Facing::East),
             Some(name) => facing_named(name),
@@ -298,9 +420,8 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
                     report("`facing` must be north, east, south or west".into());
                     continue;
                 };
-                let patrol = property(object, "patrol")
-                    .and_then(Value::as_bool)
-                    .unwrap_or(false);
+                let patrol =
+                    property(&object.properties, "patrol") == Some(&PropertyValue::Bool(true));
                 Some(ThingKind::Enemy {
                     kind: EnemyKind::Guard,
                     facing,

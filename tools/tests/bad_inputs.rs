@@ -183,12 +183,13 @@ fn a_tiled_map_without_its_layers_is_refused() {
 }
 
 #[test]
-fn a_tmx_map_is_refused_with_a_hint() {
-    let message = level_fails("bad_tmx", "level.tmx");
-    assert!(message.starts_with(&format!(
-        "{}: TMX (XML) maps are not read",
-        name("level.tmx")
-    )));
+fn a_tmx_map_without_its_layers_is_refused() {
+    let message = level_fails("bad_tmx_layers", "level.tmx");
+    let file = name("level.tmx");
+    assert_eq!(
+        message,
+        format!("{file}: no tile layer named `walls`\n{file}: no object layer named `things`")
+    );
 }
 
 #[test]

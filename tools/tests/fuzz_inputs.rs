@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use magic_rays_tools::import::{ArtKind, Importer, decode_rgba};
-use magic_rays_tools::input_checks::{Reader, check_level, reseal};
+use magic_rays_tools::input_checks::{Reader, check_level, check_tmx, reseal};
 use magic_rays_tools::packer::default_pack_bytes;
 use magic_rays_tools::palette::game_palette;
 use magic_rays_tools::textmap::{Cell, Level, StartRule};
@@ -56,6 +56,40 @@ fn seeds(reader: Reader) -> &'static [Vec<u8>] {
             .collect()
     });
     &all[Reader::ALL.iter().position(|&r| r == reader).unwrap()]
+}
+
+/// Where the mutated TMX map claims to lie: beside its fixture, so that its external tileset
+/// (`../../assets/levels/walls.tsx`) is found.
+fn tmx_path() -> PathBuf {
+    tools_dir().join("tests").join("fixtures").join("fuzz.tmx")
+}
+
+/// The TMX map the TMX mutations start from (the TMX reader is not one of [`Reader::ALL`]:
+/// it has no cargo-fuzz target).
+fn tmx_seeds() -> &'static [Vec<u8>] {
+    static SEEDS: OnceLock<Vec<Vec<u8>>> = OnceLock::new();
+    SEEDS.get_or_init(|| {
+        vec![read(
+            tools_dir().join("tests").join("fixtures").join("small.tmx"),
+        )]
+    })
+}
+
+/// Mutations of XML: any change, with bytes that mean something to XML and to the map.
+fn tmx_mutation() -> impl Strategy<Value = Mutation> {
+    let byte = prop_oneof![
+        any::<u8>(),
+        proptest::sample::select(&b"<>/=\"', \n0123456789-.xyzabcdefgh"[..])
+    ];
+    prop_oneof![
+        3 => (any::<u16>(), 1u8..).prop_map(|(at, mask)| Mutation::Flip { at, mask }),
+        3 => (any::<u16>(), byte.clone()).prop_map(|(at, byte)| Mutation::Set { at, byte }),
+        1 => any::<u16>().prop_map(|keep| Mutation::Truncate { keep }),
+        2 => (any::<u16>(), proptest::collection::vec(byte, 1..12))
+            .prop_map(|(at, bytes)| Mutation::Insert { at, bytes }),
+        2 => (any::<u16>(), any::<u16>(), 1u16..300)
+            .prop_map(|(from, at, len)| Mutation::Splice { seed: 0, from, at, len }),
+    ]
 }
 
 /// One change to an input. Positions are fractions of the input's length (in 1/65536ths),
@@ -159,6 +193,16 @@ proptest! {
     fn mutated_tiled_maps_keep_the_promises((seed, changes) in mutations(Reader::Tiled)) {
         mutate_and_check(Reader::Tiled, seed, &changes);
     }
+
+    #[test]
+    fn mutated_tmx_maps_keep_the_promises(changes in proptest::collection::vec(tmx_mutation(), 1..5)) {
+        let seeds = tmx_seeds();
+        let mut bytes = seeds[0].clone();
+        for mutation in &changes {
+            apply(&mut bytes, mutation, seeds);
+        }
+        let _ = check_tmx(&bytes, &tmx_path());
+    }
 }
 
 proptest! {
@@ -186,6 +230,9 @@ fn the_unmutated_seeds_are_accepted() {
                 panic!("{} seed {index} refused: {message}", reader.name());
             }
         }
+    }
+    if let Err(message) = check_tmx(&tmx_seeds()[0], &tmx_path()) {
+        panic!("the TMX seed refused: {message}");
     }
 }
 

@@ -1,0 +1,146 @@
+//! Tiled's two map formats give one level: a TMX map (Tiled's default XML format, with an
+//! external `.tsx` tileset) packs, loads in the game's own pack loader and renders exactly as
+//! its JSON twin does; and a TMX map's problems name the map.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use magic_rays::camera::Camera;
+use magic_rays::map::Map;
+use magic_rays::pack::{Pack, Thing};
+use magic_rays_tools::packer::{build_pack, read_level};
+use magic_rays_tools::preview::{parse_camera, render_map_file};
+use magic_rays_tools::textmap::{StartRule, describe};
+use magic_rays_tools::tiled::parse_tmx;
+
+use common::{fixture, scratch, spec_with_art};
+
+/// What the game's loader makes of a one-level pack: the map, its name and its things.
+fn load_only_level(bytes: &[u8]) -> (Map, String, Vec<Thing>) {
+    let pack = Pack::open(bytes).unwrap();
+    assert_eq!(pack.level_count(), 1);
+    let mut map = Map::empty(1, 1).unwrap();
+    let info = pack.load_level(0, &mut map).unwrap();
+    let things = (0..info.thing_count)
+        .map(|i| pack.thing(0, i).unwrap())
+        .collect();
+    (map, info.name().to_owned(), things)
+}
+
+/// Every cell of a map, row by row.
+fn cells(map: &Map) -> Vec<Option<u8>> {
+    (0..map.height() as i32)
+        .flat_map(|y| (0..map.width() as i32).map(move |x| map.cell(x, y)))
+        .collect()
+}
+
+fn pack_of(test: &str, level: &str) -> Vec<u8> {
+    let dir = scratch(test);
+    build_pack(&spec_with_art(&dir, vec![fixture(level)])).unwrap()
+}
+
+#[test]
+fn a_tmx_map_packs_and_loads_exactly_as_its_tmj_twin() {
+    let from_json = pack_of("tiled_twins_json", "small.tmj");
+    let from_xml = pack_of("tiled_twins_xml", "small.tmx");
+    let (json_map, json_name, json_things) = load_only_level(&from_json);
+    let (xml_map, xml_name, xml_things) = load_only_level(&from_xml);
+    assert_eq!(xml_name, json_name);
+    assert_eq!(
+        (xml_map.width(), xml_map.height()),
+        (json_map.width(), json_map.height())
+    );
+    assert_eq!(cells(&xml_map), cells(&json_map));
+    assert_eq!(
+        (xml_map.start.x, xml_map.start.y, xml_map.start.angle),
+        (json_map.start.x, json_map.start.y, json_map.start.angle)
+    );
+    assert_eq!(
+        (xml_map.floor, xml_map.ceiling),
+        (json_map.floor, json_map.ceiling)
+    );
+    assert_eq!(xml_things, json_things);
+    // The twins are the whole fixture, not two empty levels that happen to agree.
+    assert_eq!(json_name, "Tiled Fixture");
+    assert_eq!(json_things.len(), 4);
+    assert_eq!((json_map.start.x, json_map.start.y), (1, 3));
+    // Nothing else in the packs differs either.
+    assert!(from_xml == from_json, "the two packs differ");
+}
+
+#[test]
+fn a_tmx_map_renders_exactly_as_its_tmj_twin() {
+    // From the start, looking east past the push-wall to the locked door.
+    let camera: Camera = parse_camera("1.5,3.5,340").unwrap();
+    let from_json = render_map_file(&fixture("small.tmj"), &camera).unwrap();
+    let from_xml = render_map_file(&fixture("small.tmx"), &camera).unwrap();
+    assert!(from_xml.pixels == from_json.pixels, "the views differ");
+    let first = from_json.pixels[0];
+    assert!(
+        from_json.pixels.iter().any(|&pixel| pixel != first),
+        "a blank view proves nothing"
+    );
+}
+
+#[test]
+fn a_tmx_walls_layer_cut_short_is_refused_for_it() {
+    // The `tiled` crate panics on such a layer's missing tiles; the reader must not.
+    let text = std::fs::read_to_string(fixture("small.tmx")).unwrap();
+    let short = text.replace("3,1,1,1,3\n", "3,1,1,1\n");
+    assert_ne!(short, text);
+    let path = fixture("short.tmx");
+    let problems = parse_tmx(&short, &path, "short.tmx", StartRule::Required).unwrap_err();
+    assert_eq!(
+        describe(&problems),
+        "short.tmx: the `walls` layer holds fewer tiles than 5x5"
+    );
+}
+
+#[test]
+fn a_tmx_map_whose_tileset_is_missing_names_the_map_and_the_tileset() {
+    let path = fixture("missing_tileset.tmx");
+    let problems = read_level(&path, StartRule::Required).unwrap_err();
+    let message = describe(&problems);
+    let tileset = fixture("no_such_walls.tsx");
+    assert!(
+        message.starts_with(&format!(
+            "{}: cannot read {}",
+            path.display(),
+            tileset.display()
+        )),
+        "{message}"
+    );
+    assert_eq!(problems.len(), 1, "{message}");
+}
+
+fn tools(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn check_pack_and_render_take_a_tmx_map() {
+    let dir = scratch("tiled_cli");
+    let map = fixture("small.tmx").display().to_string();
+    let output = tools(&["check", &map]);
+    assert!(output.status.success(), "{output:?}");
+    let pack = dir.join("tmx.pak");
+    let output = tools(&["pack", "--out", &pack.display().to_string(), &map]);
+    assert!(output.status.success(), "{output:?}");
+    assert!(Pack::open(std::fs::read(&pack).unwrap().as_slice()).is_ok());
+    let view = dir.join("view.png");
+    let output = tools(&[
+        "render",
+        &map,
+        "--at",
+        "1.5,3.5,340",
+        "-o",
+        &view.display().to_string(),
+    ]);
+    assert!(output.status.success(), "{output:?}");
+    assert!(Path::new(&view).exists());
+}
