@@ -27,7 +27,7 @@
 //! replaces its cell with the exit switch. Like [`crate::textmap`], the reader reports every
 //! problem it finds.
 //!
-//! Both formats are read into one [`TiledMap`] (the JSON one through `serde`, in `json`; the
+//! Both formats are read into one `TiledMap` (the JSON one through `serde`, in `json`; the
 //! XML one through the Tiled project's own loader, the `tiled` crate, in `tmx`), and one set
 //! of rules turns that into a [`Level`], so a map saved in either format packs the same.
 
