@@ -2,9 +2,18 @@
 //!
 //! Level designers see what the player will see without starting DOSBox: the map (a text
 //! map or a Tiled JSON map) is packed with the default art exactly as the game's pack is
-//! built, read back through the core's pack reader, and drawn by the core's `draw_frame`
-//! into a [`MockVga`]. The PNG helpers here are also what the golden-frame tests use to
-//! write the frames they keep for review.
+//! built, as the pack's one level, and read back through the core's pack reader into a
+//! [`Session`], which loads the level's doors (closed), push-walls, props, pickups and guards
+//! into its `World` as the game does when the level starts. The frame is then drawn as the
+//! game draws its first frame of the level, with the player standing at the camera: the view
+//! by `render::draw_world` (what `Session::draw` calls) and the status bar by
+//! `hud::draw_status_bar`, into a [`MockVga`]. Only the level's name, which the game shows
+//! over the view for its first two seconds, is left out.
+//!
+//! A map without a start (the bench map) is not a level: it is packed in the bench's slot
+//! and drawn as the game's benchmark draws its map, with an empty world; such a map may
+//! hold no doors or things, since they would not show. The PNG helpers here are also what
+//! the golden-frame tests use to write the frames they keep for review.
 //!
 //! ```text
 //! tools render MAP --at X,Y,ANGLE -o view.png [--scale N]
@@ -16,14 +25,20 @@ use std::path::{Path, PathBuf};
 
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
+use magic_rays::game::Player;
+use magic_rays::hud::{self, HudArt};
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
-use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::render;
-use magic_rays::screen::{HEIGHT, WIDTH};
+use magic_rays::pack::{Pack, PackError, PackTextures};
+use magic_rays::render::{self, VIEW_HEIGHT};
+use magic_rays::scenes::STATUS_BAR_COLOUR;
+use magic_rays::screen::{HEIGHT, Screen, WIDTH};
+use magic_rays::session::Session;
 use magic_rays::trig;
+use magic_rays::world::{Art, World};
 
 use crate::packer;
+use crate::textmap::{self, StartRule};
 
 /// The largest `--scale`: 320x200 times 8 is already 2560x1600.
 pub const MAX_SCALE: u32 = 8;
@@ -164,24 +179,89 @@ pub fn parse_camera(text: &str) -> Result<Camera, String> {
     ))
 }
 
-/// Packs `map_file` with the default art (in the pack's bench-map slot, which takes maps
-/// with or without a start) and renders it from `camera` into a mock VGA with the pack's
-/// palette.
+/// Packs `map_file` with the default art and renders what the game shows of it from
+/// `camera` (see the module documentation), into a mock VGA with the pack's palette.
 pub fn render_map_file(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>, String> {
+    let level = packer::read_level(map_file, StartRule::Optional)
+        .map_err(|problems| textmap::describe(&problems))?;
+    match (level.start, level.things.is_empty()) {
+        (Some(_), _) => render_level(map_file, camera),
+        (None, true) => render_walls(map_file, camera),
+        (None, false) => Err(format!(
+            "{}: the map has doors or things but no start; it is drawn as the game loads a \
+             level, and a level needs a start (^ > v or < in a text map, a `start` object in Tiled)",
+            map_file.display()
+        )),
+    }
+}
+
+/// The pack built for a preview, opened.
+fn open_pack(bytes: &[u8]) -> Result<Pack<&[u8]>, String> {
+    Pack::open(bytes)
+        .map_err(|error| format!("the pack built for the preview: {}", error.message()))
+}
+
+/// A mock VGA with the pack's palette, and the pack's textures.
+fn frame_for<'a>(
+    pack: &'a Pack<&[u8]>,
+) -> Result<(Box<MockVga>, PackTextures<'a, &'a [u8]>), String> {
+    let mut vga = Box::new(MockVga::new());
+    vga.palette = pack_palette(pack)?;
+    let textures = PackTextures::new(pack)
+        .map_err(|error| format!("the pack's textures: {}", error.message()))?;
+    Ok((vga, textures))
+}
+
+/// `map_file` (which has a start) as the one level of a pack, started as the game starts a
+/// level, drawn with the player at `camera`.
+fn render_level(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>, String> {
+    let mut spec = packer::default_spec()?;
+    spec.levels = vec![map_file.to_path_buf()];
+    spec.bench = None;
+    spec.demo = None;
+    let bytes = packer::build_pack(&spec)?;
+    let pack = open_pack(&bytes)?;
+    let level_error = |error: PackError| format!("{}: {}", map_file.display(), error.message());
+    let mut map = Map::empty(1, 1).map_err(|_| "cannot make an empty map".to_string())?;
+    let mut session = Session::new(&pack, &mut map).map_err(level_error)?;
+    session
+        .start_game(&pack, &mut map, 1)
+        .map_err(level_error)?;
+    session.game.player = Player {
+        x: camera.x,
+        y: camera.y,
+        angle: camera.angle,
+    };
+    let mut art = HudArt::new();
+    pack.load_hud(&mut art)
+        .map_err(|error| format!("the pack's HUD art: {}", error.message()))?;
+    let (mut vga, textures) = frame_for(&pack)?;
+    render::draw_world(
+        &mut *vga,
+        &map,
+        &session.world,
+        &session.camera(),
+        &textures,
+    );
+    hud::draw_status_bar(&mut *vga, &session.status(), &art);
+    Ok(vga)
+}
+
+/// `map_file` (which has no start and no things) in the pack's bench slot, drawn from
+/// `camera` as the game's benchmark draws its map.
+fn render_walls(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>, String> {
     let mut spec = packer::default_spec()?;
     let path_file = packer::assets_dir().join("bench").join("bench.path");
     spec.bench = Some((map_file.to_path_buf(), path_file));
+    spec.demo = None;
     let bytes = packer::build_pack(&spec)?;
-    let pack = Pack::open(bytes.as_slice())
-        .map_err(|error| format!("the pack built for the preview: {}", error.message()))?;
+    let pack = open_pack(&bytes)?;
     let mut map = Map::empty(1, 1).map_err(|_| "cannot make an empty map".to_string())?;
     pack.load_bench_map(&mut map)
         .map_err(|error| format!("{}: {}", map_file.display(), error.message()))?;
-    let textures = PackTextures::new(&pack)
-        .map_err(|error| format!("the pack's textures: {}", error.message()))?;
-    let mut vga = Box::new(MockVga::new());
-    vga.palette = pack_palette(&pack)?;
-    render::draw_frame(&mut *vga, &map, camera, &textures);
+    let (mut vga, textures) = frame_for(&pack)?;
+    render::draw_world(&mut *vga, &map, &World::new(Art::NONE), camera, &textures);
+    vga.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
     Ok(vga)
 }
 
