@@ -85,6 +85,7 @@ pub fn code_segment() -> u16 {
 }
 
 /// Bytes of code in this image's segment (its linker script's `__text_end`).
+#[cfg(feature = "cold")]
 pub fn image_code_bytes() -> u32 {
     unsafe extern "C" {
         static __text_end: u8;
