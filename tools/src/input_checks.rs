@@ -217,12 +217,14 @@ pub fn check_text_map(bytes: &[u8], file: &str) -> Result<(), String> {
     let text = map_text(bytes);
     let _ = check_level_answer(
         textmap::parse(&text, file, StartRule::Required),
+        &text,
         file,
         StartRule::Required,
         MAX_MAP_WALLS,
     );
     check_level_answer(
         textmap::parse(&text, file, StartRule::Optional),
+        &text,
         file,
         StartRule::Optional,
         MAX_MAP_WALLS,
@@ -235,22 +237,26 @@ pub fn check_tiled(bytes: &[u8], file: &str) -> Result<(), String> {
     let text = map_text(bytes);
     let _ = check_level_answer(
         tiled::parse(&text, file, StartRule::Required),
+        &text,
         file,
         StartRule::Required,
         u8::MAX,
     );
     check_level_answer(
         tiled::parse(&text, file, StartRule::Optional),
+        &text,
         file,
         StartRule::Optional,
         u8::MAX,
     )
 }
 
-/// A map reader's answer: problems name the file and say something; a level keeps every
-/// limit (see [`check_level`]).
+/// A map reader's answer to `source`: problems name the file, say something, and are
+/// described (with their line and caret) without a panic, each under its own header line; a
+/// level keeps every limit (see [`check_level`]).
 fn check_level_answer(
     answer: Result<Level, Vec<Problem>>,
+    source: &str,
     file: &str,
     rule: StartRule,
     max_wall: u8,
@@ -273,7 +279,11 @@ fn check_level_answer(
                     assert!(line >= 1 && column >= 1, "places count from 1");
                 }
             }
-            Err(textmap::describe(&problems))
+            let described = textmap::describe(&problems, source);
+            for problem in &problems {
+                assert!(described.contains(&problem.to_string()), "{described}");
+            }
+            Err(described)
         }
     }
 }

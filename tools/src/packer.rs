@@ -180,6 +180,14 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
     }
 }
 
+/// What [`read_level`] found wrong with the map at `path`, ready to print: each problem with
+/// its line of the map and a caret (see [`textmap::describe`]). The map is read again for
+/// that, on this error path only, so that [`read_level`] keeps its plain answer.
+pub fn describe_problems(path: &Path, problems: &[Problem]) -> String {
+    let source = std::fs::read_to_string(path).unwrap_or_default();
+    textmap::describe(problems, &source)
+}
+
 /// Where the packed textures are, for turning [`Cell`]s into cell bytes.
 struct WallLayout {
     level_walls: usize,
@@ -299,7 +307,7 @@ fn bench_section(
 ) -> Result<Vec<u8>, String> {
     let map_name = map_file.display().to_string();
     let level = read_level(map_file, StartRule::Optional)
-        .map_err(|problems| textmap::describe(&problems))?;
+        .map_err(|problems| describe_problems(map_file, &problems))?;
     let path_name = path_file.display().to_string();
     let text = std::fs::read_to_string(path_file)
         .map_err(|error| format!("{path_name}: cannot read: {error}"))?;
@@ -537,7 +545,7 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     let mut records = Vec::new();
     for path in &spec.levels {
         let level = read_level(path, StartRule::Required)
-            .map_err(|problems| textmap::describe(&problems))?;
+            .map_err(|problems| describe_problems(path, &problems))?;
         records.push(level_record(&level, &layout, &path.display().to_string())?);
     }
     let mut levels = Vec::new();
@@ -647,7 +655,8 @@ pub fn cli_pack(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// `tools check MAP...`: every problem of every map, against the default wall textures.
+/// `tools check MAP...`: every problem of every map, against the default wall textures, each
+/// with its line and a caret (see [`describe_problems`]).
 pub fn cli_check(args: &[String]) -> Result<(), String> {
     if args.is_empty() {
         return Err("usage: tools check MAP...".into());
@@ -660,8 +669,11 @@ pub fn cli_check(args: &[String]) -> Result<(), String> {
     for arg in args {
         let path = Path::new(arg);
         let checked = read_level(path, StartRule::Required)
-            .map_err(|problems| textmap::describe(&problems))
-            .and_then(|level| level_record(&level, &layout, arg).map(|_| level));
+            .map_err(|problems| (problems.len(), describe_problems(path, &problems)))
+            .and_then(|level| match level_record(&level, &layout, arg) {
+                Ok(_) => Ok(level),
+                Err(message) => Err((1, message)),
+            });
         match checked {
             Ok(level) => println!(
                 "{arg}: ok, `{}`, {}x{}, {} things",
@@ -670,8 +682,8 @@ pub fn cli_check(args: &[String]) -> Result<(), String> {
                 level.height,
                 level.things.len()
             ),
-            Err(message) => {
-                problem_count += message.lines().count();
+            Err((count, message)) => {
+                problem_count += count;
                 eprintln!("{message}");
             }
         }

@@ -41,11 +41,13 @@
 //! | `u` `r` `d` `l` | guard on patrol, setting off up (north), right, down, left |
 //!
 //! A playable level needs exactly one start; the bench scene needs none. Every problem is
-//! reported as `file:line:column: message` (columns count from 1), and the parser reports
-//! all of them, not only the first, so that `tools check` can list them in one go.
+//! reported as `file:line:column: message` (columns count from 1), followed, as rustc shows
+//! its own, by the line itself and a caret under the column (see [`describe`]). The parser
+//! reports all of them, not only the first, so that `tools check` can list them in one go.
 
 use std::fmt;
 
+use annotate_snippets::{AnnotationKind, Group, Renderer, Snippet};
 use magic_rays::map::MAX_SIDE;
 use magic_rays::pack::{
     DoorOrientation, EnemyKind, Facing, Key, MAX_NAME_LEN, ObjectKind, PickupKind, Thing, ThingKind,
@@ -139,11 +141,56 @@ impl fmt::Display for Problem {
     }
 }
 
-/// Joins problems into one message, one problem a line.
-pub fn describe(problems: &[Problem]) -> String {
+impl Problem {
+    /// The problem as rustc shows its own: the `file:line:column: message` line, then, when
+    /// the problem has a place and `source` (the text it was found in) has that line, the
+    /// line under a gutter with its number, and a caret under the column:
+    ///
+    /// ```text
+    /// bad.map:2:2: unknown map character `?`
+    ///   |
+    /// 2 | 1?1
+    ///   |  ^
+    /// ```
+    ///
+    /// The header is kept in the form `file:line:column:`, which editors and `grep` read;
+    /// the snippet leaves out its own `-->` line, which would only repeat it.
+    pub fn describe(&self, source: &str) -> String {
+        let header = self.to_string();
+        let Some((line_number, column)) = self.at else {
+            return header;
+        };
+        let Some(line) = line_number
+            .checked_sub(1)
+            .and_then(|index| source.lines().nth(index))
+        else {
+            return header;
+        };
+        let line = line.trim_end();
+        // The column counts characters; the span is in bytes. Past the end of the line (a
+        // row too short) the caret stands just after its last character.
+        let start = column
+            .checked_sub(1)
+            .and_then(|index| line.char_indices().nth(index))
+            .map_or(line.len(), |(offset, _)| offset);
+        let end = line[start..]
+            .chars()
+            .next()
+            .map_or(start, |character| start + character.len_utf8());
+        let snippet = Snippet::source(line)
+            .line_start(line_number)
+            .annotation(AnnotationKind::Primary.span(start..end));
+        let report = [Group::with_level(annotate_snippets::Level::ERROR).element(snippet)];
+        format!("{header}\n{}", Renderer::plain().render(&report))
+    }
+}
+
+/// Joins problems into one message, each as [`Problem::describe`] shows it against `source`,
+/// the text they were found in (a problem without a place is its one line).
+pub fn describe(problems: &[Problem], source: &str) -> String {
     problems
         .iter()
-        .map(Problem::to_string)
+        .map(|problem| problem.describe(source))
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -517,5 +564,33 @@ mod tests {
         assert!(messages[1].starts_with("bad.map:3:3: this row has 2 cells"));
         assert!(messages[2].starts_with("bad.map:4:3: a second start"));
         assert_eq!(messages.len(), 3);
+    }
+
+    #[test]
+    fn a_described_problem_shows_its_line_and_a_caret_under_the_column() {
+        let text = "111\n1?1\n11\n1^^\n";
+        let problems = parse(text, "bad.map", StartRule::Required).unwrap_err();
+        let described = describe(&problems, text);
+        let expected = "bad.map:2:2: unknown map character `?`\n  |\n2 | 1?1\n  |  ^\n\
+                        bad.map:3:3: this row has 2 cells but the first row (line 1) has 3\n  \
+                        |\n3 | 11\n  |   ^\n\
+                        bad.map:4:3: a second start (the first is at line 4, column 2)\n  \
+                        |\n4 | 1^^\n  |   ^";
+        assert_eq!(described, expected);
+    }
+
+    #[test]
+    fn a_caret_counts_characters_and_a_problem_without_a_place_is_one_line() {
+        let text = "# \u{e9}\n1\u{e9}\u{e9}?\n";
+        let problems = parse(text, "accents.map", StartRule::Optional).unwrap_err();
+        let described = describe(&problems, text);
+        assert!(
+            described.ends_with("2 | 1\u{e9}\u{e9}?\n  |    ^"),
+            "{described}"
+        );
+        let no_place = Problem::in_file("a.map", "the map has no start");
+        assert_eq!(no_place.describe(text), "a.map: the map has no start");
+        let past_the_text = Problem::at("a.map", 9, 1, "nowhere");
+        assert_eq!(past_the_text.describe(text), "a.map:9:1: nowhere");
     }
 }

@@ -1,5 +1,6 @@
 //! Bad inputs: each gets a clear message naming the file (and, for a text map, the line and
-//! column), a failed build, and no output file or temporary file left behind.
+//! column, then the line itself with a caret under the column), a failed build, and no output
+//! file or temporary file left behind.
 
 mod common;
 
@@ -37,7 +38,7 @@ fn an_unknown_map_character_is_named_with_its_line_and_column() {
     assert_eq!(
         message,
         format!(
-            "{}:2:3: unknown map character `?`",
+            "{}:2:3: unknown map character `?`\n  |\n2 | 1^?1\n  |   ^",
             name("unknown_char.map")
         )
     );
@@ -55,7 +56,7 @@ fn a_map_with_two_starts_is_refused_at_the_second() {
     assert_eq!(
         message,
         format!(
-            "{}:2:3: a second start (the first is at line 2, column 2)",
+            "{}:2:3: a second start (the first is at line 2, column 2)\n  |\n2 | 1^>1\n  |   ^",
             name("two_starts.map")
         )
     );
@@ -88,7 +89,7 @@ fn rows_of_different_lengths_are_refused_where_they_differ() {
     assert_eq!(
         message,
         format!(
-            "{}:3:5: this row has 4 cells but the first row (line 1) has 5",
+            "{}:3:5: this row has 4 cells but the first row (line 1) has 5\n  |\n3 | 1..1\n  |     ^",
             name("rows_differ.map")
         )
     );
