@@ -23,8 +23,10 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use canvas::{Canvas, SIDE};
+use indicatif::ProgressBar;
 
 use crate::palette::{Rgb, TRANSPARENT, game_palette};
+use crate::progress;
 
 /// Whether an image is an opaque texture or a sprite with transparent pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -157,17 +159,19 @@ fn encode(
     Ok(bytes)
 }
 
-/// Generates every image and writes it under `out_dir` (creating `textures/`,
-/// `sprites/` and `hud/`). Returns how many files were written.
-pub fn write_all(out_dir: &Path) -> Result<usize, String> {
+/// Writes the images of `artwork` (see [`all_artwork`]) under `out_dir`, creating
+/// `textures/`, `sprites/` and `hud/`, one step of `bar` a file ([`ProgressBar::hidden`] for
+/// no bar). Returns how many files were written.
+pub fn write_all(out_dir: &Path, artwork: &[Artwork], bar: &ProgressBar) -> Result<usize, String> {
     let palette = game_palette();
-    let artwork = all_artwork();
-    for item in &artwork {
+    for item in artwork {
+        bar.set_message(item.path.clone());
         let path = out_dir.join(&item.path);
         if let Some(parent) = path.parent() {
             fs::create_dir_all(parent).map_err(|error| format!("{}: {error}", parent.display()))?;
         }
         crate::packer::write_atomically(&path, &encode_png(item, &palette)?)?;
+        bar.inc(1);
     }
     Ok(artwork.len())
 }
@@ -216,8 +220,8 @@ const USAGE: &str = "usage: tools art [--out DIR] [--sheet FILE [--match TEXT] [
   --match TEXT  only images whose path contains TEXT (with --sheet)
   --scale N     scale each image N times (with --sheet; default 4)";
 
-/// The `tools art` command: regenerates the default art into `tools/assets/` (or `--out DIR`),
-/// or writes a contact sheet with `--sheet FILE`.
+/// The `tools art` command: regenerates the default art into `tools/assets/` (or `--out DIR`)
+/// with a bar over the files on stderr, or writes a contact sheet with `--sheet FILE`.
 pub fn cli(args: &[String]) -> Result<(), String> {
     let mut out_dir = crate::packer::assets_dir();
     let mut sheet = None;
@@ -247,7 +251,10 @@ pub fn cli(args: &[String]) -> Result<(), String> {
         crate::packer::write_atomically(&sheet, &contact_sheet(&filter, scale)?)?;
         println!("wrote {}", sheet.display());
     } else {
-        let count = write_all(&out_dir)?;
+        let artwork = progress::during("drawing the images", all_artwork);
+        let bar = progress::steps(artwork.len() as u64);
+        let count = write_all(&out_dir, &artwork, &bar)?;
+        bar.finish_and_clear();
         println!("wrote {count} images under {}", out_dir.display());
     }
     Ok(())

@@ -28,7 +28,7 @@ use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
 
 use crate::dosbox::{self, Cycles, Run};
-use crate::exe;
+use crate::{exe, progress};
 
 /// Frames of the bench path, and of one run of it.
 pub const FRAMES: u32 = 256;
@@ -238,7 +238,7 @@ pub fn table(report: &BenchReport, cycles: Cycles) -> String {
 }
 
 /// `tools bench [--cycles N|max] [--no-host]`: build, run `/bench` in DOSBox, print the
-/// table, then the host figure (unless `--no-host`).
+/// table, then the host figure (unless `--no-host`), with a bar over those stages on stderr.
 pub fn cli(args: &[String]) -> Result<(), String> {
     let mut cycles = Cycles::Fixed(BENCH_CYCLES);
     let mut host = true;
@@ -256,28 +256,38 @@ pub fn cli(args: &[String]) -> Result<(), String> {
             other => return Err(format!("unexpected argument `{other}`")),
         }
     }
-    let built = exe::build_exe()?;
-    println!("{}", built.sizes);
+    let bar = progress::steps(if host { 3 } else { 2 });
+    bar.set_message("building the EXE");
+    // Cargo shows its own progress while it builds: the bar stands aside meanwhile.
+    let built = bar.suspend(exe::build_exe)?;
+    bar.inc(1);
+    bar.suspend(|| println!("{}", built.sizes));
     let speed = match cycles {
         Cycles::Fixed(n) => format!("cycles=fixed {n}"),
         Cycles::Max => "cycles=max".to_string(),
     };
-    println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}");
+    bar.suspend(|| println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}"));
+    bar.set_message(format!("DOSBox: /bench at {speed}"));
     let report = run_dos(&built.bytes, cycles)?;
-    print!("{}", table(&report, cycles));
+    bar.inc(1);
+    bar.suspend(|| print!("{}", table(&report, cycles)));
     if host {
+        bar.set_message("host: callgrind, twice");
         let build = if cfg!(debug_assertions) {
             "debug build: not comparable, use --release"
         } else {
             "release build"
         };
-        match host_instructions_per_frame(&built.pack) {
+        let figure = host_instructions_per_frame(&built.pack);
+        bar.inc(1);
+        bar.suspend(|| match figure {
             Ok(ir) => println!(
                 "host: {ir} instructions per frame (callgrind Ir, {FRAMES} frames minus none, {build})"
             ),
             Err(message) => println!("host: no figure: {message}"),
-        }
+        });
     }
+    bar.finish_and_clear();
     Ok(())
 }
 

@@ -16,6 +16,7 @@ pub mod mz;
 pub mod packer;
 pub mod palette;
 pub mod preview;
+pub mod progress;
 pub mod soak;
 pub mod textmap;
 pub mod tiled;

@@ -18,7 +18,7 @@ use magic_rays::session::{Input, Session};
 
 use crate::autopilot::{self, Step};
 use crate::dosbox::{self, Cycles, Run};
-use crate::exe;
+use crate::{exe, progress};
 
 /// The fewest frames the soak plays.
 pub const SOAK_FRAMES: usize = 100_000;
@@ -103,7 +103,7 @@ pub fn cli(args: &[String]) -> Result<(), String> {
         return Err(format!("unexpected argument `{extra}`"));
     }
     let built = exe::build_exe()?;
-    let demo = soak_demo()?;
+    let demo = progress::during("autopilot: flying the soak demo", soak_demo)?;
     let tics = Demo::open(&demo[..])
         .map_err(|e| e.message().to_string())?
         .tics();
@@ -118,7 +118,10 @@ pub fn cli(args: &[String]) -> Result<(), String> {
     run.cycles = Cycles::Max;
     run.timeout = Duration::from_secs(60 * 60);
     let started = Instant::now();
-    let outcome = dosbox::run(&run)?;
+    let outcome = progress::during(
+        &format!("DOSBox: playing the {tics}-tic demo at max cycles"),
+        || dosbox::run(&run),
+    )?;
     let seconds = started.elapsed().as_secs_f64();
     let read = |name: &str| {
         outcome
@@ -128,7 +131,9 @@ pub fn cli(args: &[String]) -> Result<(), String> {
             .ok_or_else(|| format!("the run wrote no {name}; files: {:?}", outcome.files.keys()))
     };
     let play = read("PLAY.TXT")?;
-    let (host_lines, session) = play_on_host(&built.pack, &demo)?;
+    let (host_lines, session) = progress::during("host: playing the same demo", || {
+        play_on_host(&built.pack, &demo)
+    })?;
     let dos_lines: Vec<&str> = play
         .lines()
         .filter(|line| line.starts_with("frame ") || line.starts_with("next_level_hash="))

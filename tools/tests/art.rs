@@ -6,6 +6,7 @@ use std::collections::HashSet;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use indicatif::ProgressBar;
 use magic_rays_tools::art::{self, Kind};
 use magic_rays_tools::palette::{TRANSPARENT_RGB, game_palette};
 
@@ -78,7 +79,8 @@ fn the_generator_makes_every_expected_file_and_no_other() {
 #[test]
 fn regenerating_gives_the_committed_bytes() {
     let out = std::env::temp_dir().join(format!("magic-rays-art-test-{}", std::process::id()));
-    let written = art::write_all(&out).expect("generation succeeds");
+    let written = art::write_all(&out, &art::all_artwork(), &ProgressBar::hidden())
+        .expect("generation succeeds");
     assert_eq!(written, expected_paths().len());
     let mut stale = Vec::new();
     for path in expected_paths() {

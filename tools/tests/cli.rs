@@ -1,5 +1,6 @@
 //! The `tools` command line as its users see it: map problems shown as rustc shows its own
-//! (the `file:line:column: message` line, then the line and a caret under the column).
+//! (the `file:line:column: message` line, then the line and a caret under the column), and
+//! no progress bar where stderr is not a terminal.
 
 mod common;
 
@@ -13,6 +14,10 @@ fn tools(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("the tools binary starts")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
 }
 
 fn stderr(output: &Output) -> String {
@@ -51,4 +56,15 @@ fn pack_shows_the_caret_too() {
     assert!(stderr(&output).contains(&format!(
         "{map}:2:3: a second start (the first is at line 2, column 2)\n  |\n2 | 1^>1\n  |   ^\n"
     )));
+}
+
+#[test]
+fn art_draws_no_progress_bar_when_stderr_is_not_a_terminal() {
+    let dir = scratch("cli_art");
+    let out = dir.display().to_string();
+    let output = tools(&["art", "--out", &out]);
+    assert!(output.status.success(), "{output:?}");
+    assert_eq!(stderr(&output), "", "progress leaked into a pipe");
+    assert!(stdout(&output).starts_with("wrote 65 images under "));
+    assert!(dir.join("textures").join("wall1.png").exists());
 }
