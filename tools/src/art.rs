@@ -214,43 +214,33 @@ pub fn contact_sheet(filter: &str, scale: u32) -> Result<Vec<u8>, String> {
     encode(width, height, png::ColorType::Rgb, &data).map_err(|error| error.to_string())
 }
 
-const USAGE: &str = "usage: tools art [--out DIR] [--sheet FILE [--match TEXT] [--scale N]]
-  --out DIR     where to write textures/, sprites/ and hud/ (default tools/assets/)
-  --sheet FILE  instead, write a contact sheet PNG of the images to FILE
-  --match TEXT  only images whose path contains TEXT (with --sheet)
-  --scale N     scale each image N times (with --sheet; default 4)";
+/// The arguments of `tools art`.
+#[derive(Debug, clap::Args)]
+pub struct ArtArgs {
+    /// Where to write textures/, sprites/ and hud/ [default: tools/assets/]
+    #[arg(long, value_name = "DIR", conflicts_with = "sheet")]
+    pub out: Option<PathBuf>,
+    /// Instead, write a contact sheet PNG of the images to FILE
+    #[arg(long, value_name = "FILE")]
+    pub sheet: Option<PathBuf>,
+    /// Only images whose path contains TEXT (with --sheet)
+    #[arg(long = "match", value_name = "TEXT", requires = "sheet")]
+    pub filter: Option<String>,
+    /// Scale each image N times (with --sheet)
+    #[arg(long, value_name = "N", default_value_t = 4, requires = "sheet",
+          value_parser = clap::value_parser!(u32).range(1..=16))]
+    pub scale: u32,
+}
 
 /// The `tools art` command: regenerates the default art into `tools/assets/` (or `--out DIR`)
 /// with a bar over the files on stderr, or writes a contact sheet with `--sheet FILE`.
-pub fn cli(args: &[String]) -> Result<(), String> {
-    let mut out_dir = crate::packer::assets_dir();
-    let mut sheet = None;
-    let mut filter = String::new();
-    let mut scale = 4;
-    let mut rest = args.iter();
-    while let Some(flag) = rest.next() {
-        let mut value = || {
-            rest.next()
-                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
-        };
-        match flag.as_str() {
-            "--out" => out_dir = PathBuf::from(value()?),
-            "--sheet" => sheet = Some(PathBuf::from(value()?)),
-            "--match" => filter = value()?.clone(),
-            "--scale" => {
-                scale = value()?
-                    .parse::<u32>()
-                    .ok()
-                    .filter(|scale| (1..=16).contains(scale))
-                    .ok_or_else(|| format!("--scale wants a number from 1 to 16\n{USAGE}"))?;
-            }
-            _ => return Err(format!("unknown argument `{flag}`\n{USAGE}")),
-        }
-    }
-    if let Some(sheet) = sheet {
-        crate::packer::write_atomically(&sheet, &contact_sheet(&filter, scale)?)?;
+pub fn cli(args: ArtArgs) -> Result<(), String> {
+    if let Some(sheet) = args.sheet {
+        let filter = args.filter.unwrap_or_default();
+        crate::packer::write_atomically(&sheet, &contact_sheet(&filter, args.scale)?)?;
         println!("wrote {}", sheet.display());
     } else {
+        let out_dir = args.out.unwrap_or_else(crate::packer::assets_dir);
         let artwork = progress::during("drawing the images", all_artwork);
         let bar = progress::steps(artwork.len() as u64);
         let count = write_all(&out_dir, &artwork, &bar)?;

@@ -33,7 +33,7 @@
 //! `tools demo LEVEL (--route "STEPS" | --route-file FILE) -o FILE` plays level LEVEL
 //! (1-based) of the default levels and writes the demo.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use magic_rays::controls::Controls;
 use magic_rays::demo;
@@ -413,37 +413,38 @@ pub fn level1_route_path() -> PathBuf {
         .join("level1.route")
 }
 
-/// `tools demo LEVEL (--route "STEPS" | --route-file FILE) -o FILE`.
-pub fn cli(args: &[String]) -> Result<(), String> {
-    const USAGE: &str = "usage: tools demo LEVEL (--route \"STEPS\" | --route-file FILE) -o FILE";
-    let mut level = None;
-    let mut route = None;
-    let mut out = None;
-    let mut rest = args.iter();
-    while let Some(arg) = rest.next() {
-        match arg.as_str() {
-            "--route" => route = Some(rest.next().ok_or(USAGE)?.clone()),
-            "--route-file" => {
-                let path = Path::new(rest.next().ok_or(USAGE)?);
-                let text = std::fs::read_to_string(path)
-                    .map_err(|error| format!("{}: cannot read: {error}", path.display()))?;
-                route = Some(text);
-            }
-            "-o" | "--out" => out = Some(PathBuf::from(rest.next().ok_or(USAGE)?)),
-            number if level.is_none() && !number.starts_with('-') => {
-                level = Some(
-                    number
-                        .parse::<u8>()
-                        .ok()
-                        .filter(|&level| level > 0)
-                        .ok_or_else(|| format!("`{number}` is not a level number; {USAGE}"))?,
-                );
-            }
-            other => return Err(format!("unexpected `{other}`; {USAGE}")),
-        }
-    }
-    let (Some(level), Some(route), Some(out)) = (level, route, out) else {
-        return Err(USAGE.into());
+/// The arguments of `tools demo`.
+#[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("the_route").required(true).args(["route", "route_file"])))]
+pub struct DemoArgs {
+    /// The level to play, from 1 (the order of tools/assets/levels/LEVELS)
+    #[arg(value_name = "LEVEL", value_parser = clap::value_parser!(u8).range(1..))]
+    pub level: u8,
+    /// The route: steps such as `5.5,3.5 use:6,3 face:90 wait:35 run`
+    #[arg(long, value_name = "STEPS", allow_hyphen_values = true)]
+    pub route: Option<String>,
+    /// A file holding the route (`#` starts a comment)
+    #[arg(long, value_name = "FILE")]
+    pub route_file: Option<PathBuf>,
+    /// The demo file to write
+    #[arg(short, long, value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// `tools demo LEVEL (--route "STEPS" | --route-file FILE) -o FILE`: flies the route, writes
+/// the demo.
+pub fn cli(args: DemoArgs) -> Result<(), String> {
+    let DemoArgs {
+        level,
+        route,
+        route_file,
+        out,
+    } = args;
+    let route = match (route, route_file) {
+        (Some(route), _) => route,
+        (None, Some(path)) => std::fs::read_to_string(&path)
+            .map_err(|error| format!("{}: cannot read: {error}", path.display()))?,
+        (None, None) => return Err("no route given (--route or --route-file)".into()),
     };
     let flight = fly_default(level, &parse_route(&route)?)?;
     write_atomically(&out, &flight.demo_bytes(level))?;

@@ -14,7 +14,7 @@
 //!   is the same from run to run. It is only meaningful from a release build
 //!   (`cargo run --release -p magic-rays-tools -- bench`), which the output says.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
@@ -142,16 +142,22 @@ pub fn render_path(pack: &[u8], frames: u32) -> Result<u32, String> {
     Ok(vga.hash())
 }
 
+/// The arguments of `tools bench-workload`.
+#[derive(Debug, clap::Args)]
+pub struct WorkloadArgs {
+    /// The pack whose bench path to render
+    #[arg(value_name = "PACK")]
+    pub pack: PathBuf,
+    /// How many of the path's frames to render
+    #[arg(value_name = "FRAMES")]
+    pub frames: u32,
+}
+
 /// `tools bench-workload PACK FRAMES`: the host workload that callgrind counts.
-pub fn cli_workload(args: &[String]) -> Result<(), String> {
-    let [pack, frames] = args else {
-        return Err("usage: tools bench-workload PACK FRAMES".into());
-    };
-    let pack = std::fs::read(pack).map_err(|e| format!("cannot read {pack}: {e}"))?;
-    let frames = frames
-        .parse()
-        .map_err(|_| format!("`{frames}` is not a frame count"))?;
-    println!("{:08x}", render_path(&pack, frames)?);
+pub fn cli_workload(args: WorkloadArgs) -> Result<(), String> {
+    let pack = std::fs::read(&args.pack)
+        .map_err(|e| format!("cannot read {}: {e}", args.pack.display()))?;
+    println!("{:08x}", render_path(&pack, args.frames)?);
     Ok(())
 }
 
@@ -237,25 +243,34 @@ pub fn table(report: &BenchReport, cycles: Cycles) -> String {
     text
 }
 
+/// The arguments of `tools bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// The emulated speed, in instructions per emulated millisecond, or `max` [default:
+    /// 8000, a 386DX-40]
+    #[arg(long, value_name = "N|max", value_parser = parse_cycles)]
+    pub cycles: Option<Cycles>,
+    /// Leave out the host figure (callgrind's instructions per frame)
+    #[arg(long)]
+    pub no_host: bool,
+}
+
+/// Reads `--cycles`: a number of instructions per millisecond, or `max`.
+fn parse_cycles(text: &str) -> Result<Cycles, String> {
+    match text {
+        "max" => Ok(Cycles::Max),
+        number => number
+            .parse()
+            .map(Cycles::Fixed)
+            .map_err(|_| format!("`{number}` is neither a number nor `max`")),
+    }
+}
+
 /// `tools bench [--cycles N|max] [--no-host]`: build, run `/bench` in DOSBox, print the
 /// table, then the host figure (unless `--no-host`), with a bar over those stages on stderr.
-pub fn cli(args: &[String]) -> Result<(), String> {
-    let mut cycles = Cycles::Fixed(BENCH_CYCLES);
-    let mut host = true;
-    let mut args = args.iter();
-    while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--no-host" => host = false,
-            "--cycles" => {
-                let value = args.next().ok_or("--cycles needs a value")?;
-                cycles = match value.as_str() {
-                    "max" => Cycles::Max,
-                    n => Cycles::Fixed(n.parse().map_err(|_| format!("bad cycles `{n}`"))?),
-                };
-            }
-            other => return Err(format!("unexpected argument `{other}`")),
-        }
-    }
+pub fn cli(args: BenchArgs) -> Result<(), String> {
+    let cycles = args.cycles.unwrap_or(Cycles::Fixed(BENCH_CYCLES));
+    let host = !args.no_host;
     let bar = progress::steps(if host { 3 } else { 2 });
     bar.set_message("building the EXE");
     // Cargo shows its own progress while it builds: the bar stands aside meanwhile.
@@ -298,6 +313,14 @@ mod tests {
     const SAMPLE: &str = "frames=256\ntic_hz=70\ntics_total=300\ntics_run1=60\ntics_run2=70\n\
         tics_run3=100\ntics_run4=70\nfps_total=59.73\nfps_run1=74.67\nfps_run2=64.00\n\
         fps_run3=44.80\nfps_run4=64.00\nlast_frame_hash=0badf00d\nresult=done\n";
+
+    #[test]
+    fn cycles_are_a_number_or_max() {
+        assert_eq!(parse_cycles("max"), Ok(Cycles::Max));
+        assert_eq!(parse_cycles("8000"), Ok(Cycles::Fixed(BENCH_CYCLES)));
+        assert!(parse_cycles("fast").is_err());
+        assert!(parse_cycles("-1").is_err());
+    }
 
     #[test]
     fn parses_a_report() {

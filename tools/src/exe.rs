@@ -277,18 +277,27 @@ pub fn build_exe() -> Result<BuiltExe, String> {
 }
 
 /// `tools exe`: build the game and print the size report.
-pub fn cli_exe(args: &[String]) -> Result<(), String> {
-    if let Some(extra) = args.first() {
-        return Err(format!("unexpected argument `{extra}`"));
-    }
+pub fn cli_exe() -> Result<(), String> {
     let built = build_exe()?;
     println!("{}\nwrote {}", built.sizes, exe_path().display());
     Ok(())
 }
 
+/// The arguments of `tools play`.
+#[derive(Debug, clap::Args)]
+pub struct PlayArgs {
+    /// Arguments for MAGICRAY.EXE itself, such as `/bench` or `/play FILE.DEM`
+    #[arg(
+        value_name = "GAME_ARGS",
+        trailing_var_arg = true,
+        allow_hyphen_values = true
+    )]
+    pub game_args: Vec<String>,
+}
+
 /// `tools play`: build the game and start it in DOSBox in a window.
-pub fn cli_play(args: &[String]) -> Result<(), String> {
+pub fn cli_play(args: PlayArgs) -> Result<(), String> {
     let built = build_exe()?;
     println!("{}", built.sizes);
-    crate::dosbox::play(&exe_path(), args)
+    crate::dosbox::play(&exe_path(), &args.game_args)
 }

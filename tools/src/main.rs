@@ -1,52 +1,67 @@
 //! The `tools` command: subcommands for level designers, the build and the tests.
 //!
-//! Each subcommand lives in the module named for it; this file only dispatches and turns an
-//! error into a message and a non-zero exit code.
+//! Each subcommand lives in the module named for it, with the clap arguments it takes; this
+//! file names the subcommands, dispatches, and turns an error into a message and exit code 1.
+//! clap answers `--help`, `help COMMAND` and `--version` (exit code 0) and refuses a command
+//! line it cannot read with a usage message (exit code 2).
 use std::process::ExitCode;
 
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use magic_rays_tools::{art, autopilot, bench, exe, packer, preview, soak};
 
-const USAGE: &str = "usage: tools <command> [args]
-  exe                 build target/dos/MAGICRAY.EXE (the game with its packed data)
-  play                build the EXE and start it in DOSBox
-  pack [options]      pack maps and textures into a pack file
-  check MAP...        check maps and report every problem
-  render MAP --at X,Y,ANGLE -o view.png
-                      preview a view of a map with the game's own renderer
-  art                 regenerate the default art in tools/assets/
-  demo LEVEL (--route \"STEPS\" | --route-file FILE) -o FILE
-                      play level LEVEL along a route with the autopilot, write the demo
-  bench [--cycles N|max] [--no-host]
-                      build the EXE, time /bench in DOSBox (8000 cycles), and count
-                      the core's instructions per frame on the host with callgrind
-  soak                play a 100,000-tic demo in DOSBox and compare it with the host";
+/// Host tools for Magic Rays: build the game, pack and check maps, preview, run DOSBox.
+#[derive(Debug, Parser)]
+#[command(name = "tools", version, arg_required_else_help = true)]
+struct Tools {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Build target/dos/MAGICRAY.EXE (the game with its packed data)
+    Exe,
+    /// Build the EXE and start it in DOSBox in a window
+    Play(exe::PlayArgs),
+    /// Pack maps and textures into a pack file
+    Pack(packer::PackArgs),
+    /// Check maps and report every problem, with its line and a caret
+    Check(packer::CheckArgs),
+    /// Preview a view of a map with the game's own renderer, as a PNG
+    Render(preview::RenderArgs),
+    /// Regenerate the default art in tools/assets/, or draw a contact sheet of it
+    Art(art::ArtArgs),
+    /// Play a level along a route with the autopilot and write the demo
+    Demo(autopilot::DemoArgs),
+    /// Time /bench in DOSBox and count the core's instructions per frame with callgrind
+    Bench(bench::BenchArgs),
+    /// Play a 100,000-tic demo in DOSBox and compare it with the host
+    Soak,
+    /// Render the bench path on the host (the workload `bench` runs under callgrind)
+    #[command(hide = true)]
+    BenchWorkload(bench::WorkloadArgs),
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some((command, rest)) = args.split_first() else {
-        eprintln!("{USAGE}");
-        return ExitCode::from(2);
-    };
-    let result = match command.as_str() {
-        "exe" => exe::cli_exe(rest),
-        "play" => exe::cli_play(rest),
-        "pack" => packer::cli_pack(rest),
-        "check" => packer::cli_check(rest),
-        "render" => preview::cli(rest),
-        "art" => art::cli(rest),
-        "demo" => autopilot::cli(rest),
-        "soak" => soak::cli(rest),
-        "bench" => bench::cli(rest),
-        "bench-workload" => bench::cli_workload(rest),
-        _ => {
-            eprintln!("tools: unknown command `{command}`\n{USAGE}");
-            return ExitCode::from(2);
-        }
+    let matches = Tools::command().get_matches();
+    let name = matches.subcommand_name().unwrap_or("tools").to_owned();
+    let tools = Tools::from_arg_matches(&matches).unwrap_or_else(|error| error.exit());
+    let result = match tools.command {
+        Command::Exe => exe::cli_exe(),
+        Command::Play(args) => exe::cli_play(args),
+        Command::Pack(args) => packer::cli_pack(args),
+        Command::Check(args) => packer::cli_check(args),
+        Command::Render(args) => preview::cli(args),
+        Command::Art(args) => art::cli(args),
+        Command::Demo(args) => autopilot::cli(args),
+        Command::Bench(args) => bench::cli(args),
+        Command::Soak => soak::cli(),
+        Command::BenchWorkload(args) => bench::cli_workload(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("tools {command}: {message}");
+            eprintln!("tools {name}: {message}");
             ExitCode::FAILURE
         }
     }

@@ -618,25 +618,21 @@ pub fn default_pack_path() -> PathBuf {
         .join("MAGICRAY.PAK")
 }
 
+/// The arguments of `tools pack`.
+#[derive(Debug, clap::Args)]
+pub struct PackArgs {
+    /// Where to write the pack [default: target/dos/MAGICRAY.PAK]
+    #[arg(short, long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Level maps in playing order (.map, .txt, .tmj, .json) [default: the levels listed in
+    /// tools/assets/levels/LEVELS]
+    #[arg(value_name = "LEVEL")]
+    pub levels: Vec<PathBuf>,
+}
+
 /// `tools pack [--out FILE] [LEVEL ...]`.
-pub fn cli_pack(args: &[String]) -> Result<(), String> {
-    let mut out = None;
-    let mut levels = Vec::new();
-    let mut rest = args.iter();
-    while let Some(arg) = rest.next() {
-        match arg.as_str() {
-            "--out" | "-o" => {
-                let file = rest.next().ok_or("`--out` needs a file name")?;
-                out = Some(PathBuf::from(file));
-            }
-            option if option.starts_with('-') => {
-                return Err(format!(
-                    "unknown option `{option}` (usage: tools pack [--out FILE] [LEVEL ...])"
-                ));
-            }
-            level => levels.push(PathBuf::from(level)),
-        }
-    }
+pub fn cli_pack(args: PackArgs) -> Result<(), String> {
+    let PackArgs { out, levels } = args;
     let mut spec = default_spec()?;
     if !levels.is_empty() {
         spec.levels = levels;
@@ -655,28 +651,33 @@ pub fn cli_pack(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// The arguments of `tools check`.
+#[derive(Debug, clap::Args)]
+pub struct CheckArgs {
+    /// The maps to check (.map, .txt, .tmj, .json)
+    #[arg(value_name = "MAP", required = true)]
+    pub maps: Vec<PathBuf>,
+}
+
 /// `tools check MAP...`: every problem of every map, against the default wall textures, each
 /// with its line and a caret (see [`describe_problems`]).
-pub fn cli_check(args: &[String]) -> Result<(), String> {
-    if args.is_empty() {
-        return Err("usage: tools check MAP...".into());
-    }
+pub fn cli_check(args: CheckArgs) -> Result<(), String> {
     let layout = WallLayout {
         level_walls: DEFAULT_WALLS.len(),
         exit: Some(DEFAULT_WALLS.len() as u16 + 3),
     };
     let mut problem_count = 0;
-    for arg in args {
-        let path = Path::new(arg);
+    for path in &args.maps {
+        let file = path.display().to_string();
         let checked = read_level(path, StartRule::Required)
             .map_err(|problems| (problems.len(), describe_problems(path, &problems)))
-            .and_then(|level| match level_record(&level, &layout, arg) {
+            .and_then(|level| match level_record(&level, &layout, &file) {
                 Ok(_) => Ok(level),
                 Err(message) => Err((1, message)),
             });
         match checked {
             Ok(level) => println!(
-                "{arg}: ok, `{}`, {}x{}, {} things",
+                "{file}: ok, `{}`, {}x{}, {} things",
                 level.name,
                 level.width,
                 level.height,

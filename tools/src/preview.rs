@@ -28,8 +28,6 @@ use crate::packer;
 /// The largest `--scale`: 320x200 times 8 is already 2560x1600.
 pub const MAX_SCALE: u32 = 8;
 
-const USAGE: &str = "usage: tools render MAP --at X,Y,ANGLE -o view.png [--scale N]";
-
 /// The frame's pixels through its palette: RGB bytes, row by row, each pixel repeated
 /// `scale` times across and down.
 pub fn frame_rgb(vga: &MockVga, scale: u32) -> Vec<u8> {
@@ -185,62 +183,36 @@ pub fn render_map_file(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>,
     Ok(vga)
 }
 
-/// What the command line asked for.
-struct Request {
-    map: PathBuf,
-    camera: Camera,
-    out: PathBuf,
-    scale: u32,
-}
-
-fn parse_args(args: &[String]) -> Result<Request, String> {
-    let mut map = None;
-    let mut camera = None;
-    let mut out = None;
-    let mut scale = 1;
-    let mut args = args.iter();
-    while let Some(arg) = args.next() {
-        let mut value = || {
-            args.next()
-                .ok_or_else(|| format!("`{arg}` needs a value\n{USAGE}"))
-        };
-        match arg.as_str() {
-            "--at" => camera = Some(parse_camera(value()?)?),
-            "-o" | "--out" => out = Some(PathBuf::from(value()?)),
-            "--scale" => {
-                let text = value()?;
-                scale = text
-                    .parse()
-                    .ok()
-                    .filter(|scale| (1..=MAX_SCALE).contains(scale))
-                    .ok_or_else(|| format!("--scale: 1 to {MAX_SCALE}, not `{text}`"))?;
-            }
-            flag if flag.starts_with('-') => {
-                return Err(format!("unknown option `{flag}`\n{USAGE}"));
-            }
-            path if map.is_none() => map = Some(PathBuf::from(path)),
-            extra => return Err(format!("unexpected argument `{extra}`\n{USAGE}")),
-        }
-    }
-    Ok(Request {
-        map: map.ok_or_else(|| format!("no map given\n{USAGE}"))?,
-        camera: camera.ok_or_else(|| format!("no --at X,Y,ANGLE given\n{USAGE}"))?,
-        out: out.ok_or_else(|| format!("no -o view.png given\n{USAGE}"))?,
-        scale,
-    })
+/// The arguments of `tools render`.
+#[derive(Debug, clap::Parser)]
+#[command(name = "render")]
+pub struct RenderArgs {
+    /// The map to view: a text map (.map, .txt) or a Tiled JSON map (.tmj, .json)
+    #[arg(value_name = "MAP")]
+    pub map: PathBuf,
+    /// Where the eye is: X,Y in tiles (decimals allowed), ANGLE in degrees (0 east, 90
+    /// south, at most four decimals)
+    #[arg(long = "at", value_name = "X,Y,ANGLE", value_parser = parse_camera, allow_hyphen_values = true)]
+    pub camera: Camera,
+    /// The PNG file to write
+    #[arg(short, long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Scale the 320x200 view up N times
+    #[arg(long, value_name = "N", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SCALE)))]
+    pub scale: u32,
 }
 
 /// `tools render MAP --at X,Y,ANGLE -o view.png [--scale N]`.
-pub fn cli(args: &[String]) -> Result<(), String> {
-    let request = parse_args(args)?;
-    let vga = render_map_file(&request.map, &request.camera)?;
-    write_png(&vga, &request.out, request.scale)?;
+pub fn cli(args: RenderArgs) -> Result<(), String> {
+    let vga = render_map_file(&args.map, &args.camera)?;
+    write_png(&vga, &args.out, args.scale)?;
     println!(
         "{}: {}x{} view of {} written",
-        request.out.display(),
-        WIDTH as u32 * request.scale,
-        HEIGHT as u32 * request.scale,
-        request.map.display()
+        args.out.display(),
+        WIDTH as u32 * args.scale,
+        HEIGHT as u32 * args.scale,
+        args.map.display()
     );
     Ok(())
 }
@@ -267,23 +239,21 @@ mod tests {
 
     #[test]
     fn arguments_are_checked() {
-        let args = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-        let request = parse_args(&args(&[
-            "m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "2",
-        ]));
-        let request = request.unwrap();
+        use clap::Parser;
+        let parse = |list: &[&str]| RenderArgs::try_parse_from([&["render"], list].concat());
+        let args = parse(&["m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "2"]).unwrap();
         assert_eq!(
-            (request.map, request.out, request.scale),
+            (args.map, args.out, args.scale),
             ("m.map".into(), "v.png".into(), 2)
         );
-        assert!(parse_args(&args(&["m.map", "-o", "v.png"])).is_err());
-        assert!(
-            parse_args(&args(&[
-                "m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "9"
-            ]))
-            .is_err()
-        );
-        assert!(parse_args(&args(&["m.map", "--at", "1,2,3", "-o", "v.png", "--fly"])).is_err());
+        assert_eq!(args.camera, parse_camera("1,2,3").unwrap());
+        let west_of_the_map = parse(&["m.map", "--at", "-0.5,2,180", "--out", "v.png"]).unwrap();
+        assert_eq!(west_of_the_map.camera.x, -Fixed::HALF);
+        assert_eq!(west_of_the_map.scale, 1);
+        assert!(parse(&["m.map", "-o", "v.png"]).is_err());
+        assert!(parse(&["m.map", "--at", "1,2", "-o", "v.png"]).is_err());
+        assert!(parse(&["m.map", "--at", "1,2,3", "-o", "v.png", "--scale", "9"]).is_err());
+        assert!(parse(&["m.map", "--at", "1,2,3", "-o", "v.png", "--fly"]).is_err());
     }
 
     #[test]

@@ -98,10 +98,7 @@ pub fn play_on_host(
 }
 
 /// `tools soak`: flies the demo, plays it in DOSBox at full speed, compares with the host.
-pub fn cli(args: &[String]) -> Result<(), String> {
-    if let Some(extra) = args.first() {
-        return Err(format!("unexpected argument `{extra}`"));
-    }
+pub fn cli() -> Result<(), String> {
     let built = exe::build_exe()?;
     let demo = progress::during("autopilot: flying the soak demo", soak_demo)?;
     let tics = Demo::open(&demo[..])

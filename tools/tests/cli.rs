@@ -1,6 +1,7 @@
-//! The `tools` command line as its users see it: map problems shown as rustc shows its own
-//! (the `file:line:column: message` line, then the line and a caret under the column), and
-//! no progress bar where stderr is not a terminal.
+//! The `tools` command line as a Rust user expects it: `--help` and `help COMMAND` for every
+//! command, `--version`, usage errors for what it cannot read, the invocations the README,
+//! the cargo aliases and the tests use, and map problems shown as rustc shows its own (the
+//! `file:line:column: message` line, then the line and a caret under the column).
 
 mod common;
 
@@ -22,6 +23,146 @@ fn stdout(output: &Output) -> String {
 
 fn stderr(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Every command a user can see, with what its help must name.
+const COMMANDS: [(&str, &[&str]); 9] = [
+    ("exe", &["Usage: tools exe"]),
+    ("play", &["[GAME_ARGS]..."]),
+    ("pack", &["--out <FILE>", "-o", "[LEVEL]..."]),
+    ("check", &["<MAP>..."]),
+    (
+        "render",
+        &[
+            "<MAP>",
+            "--at <X,Y,ANGLE>",
+            "--out <FILE>",
+            "-o",
+            "--scale <N>",
+        ],
+    ),
+    (
+        "art",
+        &[
+            "--out <DIR>",
+            "--sheet <FILE>",
+            "--match <TEXT>",
+            "--scale <N>",
+        ],
+    ),
+    (
+        "demo",
+        &[
+            "<LEVEL>",
+            "--route <STEPS>",
+            "--route-file <FILE>",
+            "--out <FILE>",
+        ],
+    ),
+    ("bench", &["--cycles <N|max>", "--no-host"]),
+    ("soak", &["Usage: tools soak"]),
+];
+
+#[test]
+fn help_exits_zero_and_lists_every_command() {
+    for flag in ["--help", "-h", "help"] {
+        let output = tools(&[flag]);
+        assert!(output.status.success(), "tools {flag}: {output:?}");
+        let help = stdout(&output);
+        assert!(help.contains("Usage: tools <COMMAND>"), "{help}");
+        for (command, _) in COMMANDS {
+            assert!(
+                help.lines()
+                    .any(|line| line.trim_start().starts_with(command)),
+                "`tools {flag}` does not list `{command}`:\n{help}"
+            );
+        }
+        assert!(!help.contains("bench-workload"), "the hidden command shows");
+    }
+}
+
+#[test]
+fn each_command_has_help_naming_its_arguments() {
+    for (command, names) in COMMANDS {
+        let flag = tools(&[command, "--help"]);
+        let asked = tools(&["help", command]);
+        for output in [&flag, &asked] {
+            assert!(
+                output.status.success(),
+                "tools {command} --help: {output:?}"
+            );
+            assert_eq!(stderr(output), "", "tools {command} --help");
+        }
+        let help = stdout(&flag);
+        assert_eq!(
+            help,
+            stdout(&asked),
+            "`help {command}` differs from `{command} --help`"
+        );
+        assert!(help.contains(&format!("Usage: tools {command}")), "{help}");
+        for name in names {
+            assert!(
+                help.contains(name),
+                "`tools {command} --help` lacks `{name}`:\n{help}"
+            );
+        }
+    }
+}
+
+#[test]
+fn version_prints_the_crate_version() {
+    for flag in ["--version", "-V"] {
+        let output = tools(&[flag]);
+        assert!(output.status.success(), "{output:?}");
+        assert_eq!(
+            stdout(&output),
+            format!("tools {}\n", env!("CARGO_PKG_VERSION"))
+        );
+    }
+}
+
+#[test]
+fn an_unknown_command_or_option_fails_with_a_usage_message() {
+    let output = tools(&["frobnicate"]);
+    assert_eq!(output.status.code(), Some(2), "{output:?}");
+    let errors = stderr(&output);
+    assert!(
+        errors.contains("unrecognized subcommand 'frobnicate'"),
+        "{errors}"
+    );
+    assert!(errors.contains("Usage: tools <COMMAND>"), "{errors}");
+    assert_eq!(stdout(&output), "");
+
+    let nothing = tools(&[]);
+    assert_eq!(nothing.status.code(), Some(2), "{nothing:?}");
+    assert!(stderr(&nothing).contains("Usage: tools <COMMAND>"));
+
+    for args in [
+        &["check"][..],
+        &["check", "--fly", "a.map"],
+        &["render", "a.map", "-o", "v.png"],
+        &["render", "a.map", "--at", "1,2", "-o", "v.png"],
+        &["art", "--match", "wall"],
+        &["demo", "0", "--route", "wait:1", "-o", "x.dem"],
+        &[
+            "demo",
+            "1",
+            "--route",
+            "wait:1",
+            "--route-file",
+            "r",
+            "-o",
+            "x.dem",
+        ],
+        &["bench", "--cycles", "fast"],
+        &["exe", "extra"],
+    ] {
+        let output = tools(args);
+        assert_eq!(output.status.code(), Some(2), "tools {args:?}: {output:?}");
+        let errors = stderr(&output);
+        assert!(errors.starts_with("error: "), "tools {args:?}: {errors}");
+        assert!(errors.contains("try '--help'"), "tools {args:?}: {errors}");
+    }
 }
 
 #[test]
@@ -56,6 +197,34 @@ fn pack_shows_the_caret_too() {
     assert!(stderr(&output).contains(&format!(
         "{map}:2:3: a second start (the first is at line 2, column 2)\n  |\n2 | 1^>1\n  |   ^\n"
     )));
+}
+
+#[test]
+fn render_and_demo_take_their_documented_arguments() {
+    let dir = scratch("cli_render_demo");
+    let view = dir.join("view.png").display().to_string();
+    let map = fixture("round.map").display().to_string();
+    let output = tools(&[
+        "render",
+        &map,
+        "--at",
+        "1.5,1.5,0",
+        "-o",
+        &view,
+        "--scale",
+        "2",
+    ]);
+    assert!(output.status.success(), "{output:?}");
+    assert_eq!(
+        stdout(&output),
+        format!("{view}: 640x400 view of {map} written\n")
+    );
+    assert!(std::fs::metadata(&view).unwrap().len() > 0);
+
+    let demo = dir.join("still.dem").display().to_string();
+    let output = tools(&["demo", "1", "--route", "wait:7", "-o", &demo]);
+    assert!(output.status.success(), "{output:?}");
+    assert!(stdout(&output).starts_with(&format!("wrote {demo}: level 1, 7 tics")));
 }
 
 #[test]
