@@ -8,7 +8,8 @@
 //!
 //! `tools pack [--out FILE] [LEVEL ...]` writes the default pack, or one with the given
 //! levels (in order) and the default art, to `target/dos/MAGICRAY.PAK` unless told otherwise.
-//! `tools check MAP...` reads each map as the packer would and prints every problem.
+//! `tools check [--scene] MAP...` reads each map as the packer would and prints every problem
+//! (a scene, such as the bench map, needs no start).
 //!
 //! The default assets:
 //! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
@@ -654,14 +655,23 @@ pub fn cli_pack(args: PackArgs) -> Result<(), String> {
 /// The arguments of `tools check`.
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
+    /// Check each map as a scene, such as the bench map: no start is required
+    #[arg(long)]
+    pub scene: bool,
     /// The maps to check (.map, .txt, .tmj, .json)
     #[arg(value_name = "MAP", required = true)]
     pub maps: Vec<PathBuf>,
 }
 
-/// `tools check MAP...`: every problem of every map, against the default wall textures, each
-/// with its line and a caret (see [`describe_problems`]).
+/// `tools check [--scene] MAP...`: every problem of every map, against the default wall
+/// textures, each with its line and a caret (see [`describe_problems`]). A map must have a
+/// start unless `--scene` says it is a scene (the bench map has none).
 pub fn cli_check(args: CheckArgs) -> Result<(), String> {
+    let rule = if args.scene {
+        StartRule::Optional
+    } else {
+        StartRule::Required
+    };
     let layout = WallLayout {
         level_walls: DEFAULT_WALLS.len(),
         exit: Some(DEFAULT_WALLS.len() as u16 + 3),
@@ -669,7 +679,7 @@ pub fn cli_check(args: CheckArgs) -> Result<(), String> {
     let mut problem_count = 0;
     for path in &args.maps {
         let file = path.display().to_string();
-        let checked = read_level(path, StartRule::Required)
+        let checked = read_level(path, rule)
             .map_err(|problems| (problems.len(), describe_problems(path, &problems)))
             .and_then(|level| match level_record(&level, &layout, &file) {
                 Ok(_) => Ok(level),

@@ -30,7 +30,7 @@ const COMMANDS: [(&str, &[&str]); 9] = [
     ("exe", &["Usage: tools exe"]),
     ("play", &["[GAME_ARGS]..."]),
     ("pack", &["--out <FILE>", "-o", "[LEVEL]..."]),
-    ("check", &["<MAP>..."]),
+    ("check", &["<MAP>...", "--scene"]),
     (
         "render",
         &[
@@ -197,6 +197,27 @@ fn pack_shows_the_caret_too() {
     assert!(stderr(&output).contains(&format!(
         "{map}:2:3: a second start (the first is at line 2, column 2)\n  |\n2 | 1^>1\n  |   ^\n"
     )));
+}
+
+#[test]
+fn check_takes_a_scene_without_a_start_only_when_told() {
+    let bench = magic_rays_tools::packer::assets_dir()
+        .join("bench")
+        .join("bench.map");
+    let bench = bench.display().to_string();
+    let as_level = tools(&["check", &bench]);
+    assert_eq!(as_level.status.code(), Some(1), "{as_level:?}");
+    assert!(stderr(&as_level).contains(&format!("{bench}: the map has no start")));
+    let as_scene = tools(&["check", "--scene", &bench]);
+    assert!(as_scene.status.success(), "{as_scene:?}");
+    assert_eq!(
+        stdout(&as_scene),
+        format!("{bench}: ok, `bench`, 24x24, 0 things\n")
+    );
+    // A scene is still checked: a bad map stays bad.
+    let unknown = fixture("unknown_char.map").display().to_string();
+    let bad_scene = tools(&["check", &unknown, "--scene"]);
+    assert_eq!(bad_scene.status.code(), Some(1), "{bad_scene:?}");
 }
 
 #[test]
