@@ -8,7 +8,8 @@
 //!
 //! `tools pack [--out FILE] [LEVEL ...]` writes the default pack, or one with the given
 //! levels (in order) and the default art, to `target/dos/MAGICRAY.PAK` unless told otherwise.
-//! `tools check MAP...` reads each map as the packer would and prints every problem.
+//! `tools check [--scene] MAP...` reads each map as the packer would and prints every problem
+//! (a scene, such as the bench map, needs no start).
 //!
 //! The default assets:
 //! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
@@ -178,6 +179,14 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
     }
 }
 
+/// What [`read_level`] found wrong with the map at `path`, ready to print: each problem with
+/// its line of the map and a caret (see [`textmap::describe`]). The map is read again for
+/// that, on this error path only, so that [`read_level`] keeps its plain answer.
+pub fn describe_problems(path: &Path, problems: &[Problem]) -> String {
+    let source = std::fs::read_to_string(path).unwrap_or_default();
+    textmap::describe(problems, &source)
+}
+
 /// Where the packed textures are, for turning [`Cell`]s into cell bytes.
 struct WallLayout {
     level_walls: usize,
@@ -297,7 +306,7 @@ fn bench_section(
 ) -> Result<Vec<u8>, String> {
     let map_name = map_file.display().to_string();
     let level = read_level(map_file, StartRule::Optional)
-        .map_err(|problems| textmap::describe(&problems))?;
+        .map_err(|problems| describe_problems(map_file, &problems))?;
     let path_name = path_file.display().to_string();
     let text = std::fs::read_to_string(path_file)
         .map_err(|error| format!("{path_name}: cannot read: {error}"))?;
@@ -535,7 +544,7 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     let mut records = Vec::new();
     for path in &spec.levels {
         let level = read_level(path, StartRule::Required)
-            .map_err(|problems| textmap::describe(&problems))?;
+            .map_err(|problems| describe_problems(path, &problems))?;
         records.push(level_record(&level, &layout, &path.display().to_string())?);
     }
     let mut levels = Vec::new();
@@ -608,25 +617,21 @@ pub fn default_pack_path() -> PathBuf {
         .join("MAGICRAY.PAK")
 }
 
+/// The arguments of `tools pack`.
+#[derive(Debug, clap::Args)]
+pub struct PackArgs {
+    /// Where to write the pack [default: target/dos/MAGICRAY.PAK]
+    #[arg(short, long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Level maps in playing order (.map, .txt, .tmj, .json) [default: the levels listed in
+    /// tools/assets/levels/LEVELS]
+    #[arg(value_name = "LEVEL")]
+    pub levels: Vec<PathBuf>,
+}
+
 /// `tools pack [--out FILE] [LEVEL ...]`.
-pub fn cli_pack(args: &[String]) -> Result<(), String> {
-    let mut out = None;
-    let mut levels = Vec::new();
-    let mut rest = args.iter();
-    while let Some(arg) = rest.next() {
-        match arg.as_str() {
-            "--out" | "-o" => {
-                let file = rest.next().ok_or("`--out` needs a file name")?;
-                out = Some(PathBuf::from(file));
-            }
-            option if option.starts_with('-') => {
-                return Err(format!(
-                    "unknown option `{option}` (usage: tools pack [--out FILE] [LEVEL ...])"
-                ));
-            }
-            level => levels.push(PathBuf::from(level)),
-        }
-    }
+pub fn cli_pack(args: PackArgs) -> Result<(), String> {
+    let PackArgs { out, levels } = args;
     let mut spec = default_spec()?;
     if !levels.is_empty() {
         spec.levels = levels;
@@ -645,31 +650,49 @@ pub fn cli_pack(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// `tools check MAP...`: every problem of every map, against the default wall textures.
-pub fn cli_check(args: &[String]) -> Result<(), String> {
-    if args.is_empty() {
-        return Err("usage: tools check MAP...".into());
-    }
+/// The arguments of `tools check`.
+#[derive(Debug, clap::Args)]
+pub struct CheckArgs {
+    /// Check each map as a scene, such as the bench map: no start is required
+    #[arg(long)]
+    pub scene: bool,
+    /// The maps to check (.map, .txt, .tmj, .json)
+    #[arg(value_name = "MAP", required = true)]
+    pub maps: Vec<PathBuf>,
+}
+
+/// `tools check [--scene] MAP...`: every problem of every map, against the default wall
+/// textures, each with its line and a caret (see [`describe_problems`]). A map must have a
+/// start unless `--scene` says it is a scene (the bench map has none).
+pub fn cli_check(args: CheckArgs) -> Result<(), String> {
+    let rule = if args.scene {
+        StartRule::Optional
+    } else {
+        StartRule::Required
+    };
     let layout = WallLayout {
         level_walls: DEFAULT_WALLS.len(),
         exit: Some(DEFAULT_WALLS.len() as u16 + 3),
     };
     let mut problem_count = 0;
-    for arg in args {
-        let path = Path::new(arg);
-        let checked = read_level(path, StartRule::Required)
-            .map_err(|problems| textmap::describe(&problems))
-            .and_then(|level| level_record(&level, &layout, arg).map(|_| level));
+    for path in &args.maps {
+        let file = path.display().to_string();
+        let checked = read_level(path, rule)
+            .map_err(|problems| (problems.len(), describe_problems(path, &problems)))
+            .and_then(|level| match level_record(&level, &layout, &file) {
+                Ok(_) => Ok(level),
+                Err(message) => Err((1, message)),
+            });
         match checked {
             Ok(level) => println!(
-                "{arg}: ok, `{}`, {}x{}, {} things",
+                "{file}: ok, `{}`, {}x{}, {} things",
                 level.name,
                 level.width,
                 level.height,
                 level.things.len()
             ),
-            Err(message) => {
-                problem_count += message.lines().count();
+            Err((count, message)) => {
+                problem_count += count;
                 eprintln!("{message}");
             }
         }
