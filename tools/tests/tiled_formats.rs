@@ -93,7 +93,7 @@ fn a_tmx_walls_layer_cut_short_is_refused_for_it() {
     let path = fixture("short.tmx");
     let problems = parse_tmx(&short, &path, "short.tmx", StartRule::Required).unwrap_err();
     assert_eq!(
-        describe(&problems),
+        describe(&problems, &short),
         "short.tmx: the `walls` layer holds fewer tiles than 5x5"
     );
 }
@@ -102,7 +102,7 @@ fn a_tmx_walls_layer_cut_short_is_refused_for_it() {
 fn a_tmx_map_whose_tileset_is_missing_names_the_map_and_the_tileset() {
     let path = fixture("missing_tileset.tmx");
     let problems = read_level(&path, StartRule::Required).unwrap_err();
-    let message = describe(&problems);
+    let message = describe(&problems, "");
     let tileset = fixture("no_such_walls.tsx");
     assert!(
         message.starts_with(&format!(
