@@ -5,7 +5,8 @@ use magic_rays::cli::{self, Command};
 
 use super::exit::{ExitCode, fail, open_pack, require_vga};
 use super::int21::{self, MIN_DOS_MAJOR};
-use super::play;
+use super::play::{self, Instrument};
+use super::record::{FirstShot, Recorder};
 use super::replay::Replay;
 use super::segments::{self, Boot, NearLayout, SERVICE_RUN_MODE, Startup};
 
@@ -25,13 +26,20 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         fail(ExitCode::OldDos, "DOS 3.0 or later is needed");
     }
     match options {
-        Ok(options) if options.command == Command::Play && options.record.is_none() => {
+        Ok(options) if matches!(options.command, Command::Play | Command::Shot) => {
             require_vga();
             let pack = open_pack(startup);
-            play::run(&pack, &options, options.play.map(Replay::open))
+            // Before the frame, which leaves the scalers of clipped walls out when DOS
+            // cannot give their memory too, so that they never take what a recording needs.
+            let instrument = match (options.command, options.play, options.record) {
+                (Command::Shot, _, _) => Some(Instrument::Shot(FirstShot)),
+                (_, Some(name), _) => Some(Instrument::Replay(Replay::open(name))),
+                (_, None, Some(name)) => Some(Instrument::Record(Recorder::new(name))),
+                (_, None, None) => None,
+            };
+            play::run(&pack, &options, instrument)
         }
-        // The test and measuring modes, `/record`, `/shot`, the usage and its errors live
-        // in the cold segment.
+        // The test and measuring modes, the usage and its errors live in the cold segment.
         _ => {
             let boot = Boot {
                 startup: *startup,

@@ -15,12 +15,11 @@ use magic_rays::pack::Pack;
 use magic_rays::session::LevelSource;
 
 use super::exit::{self, ExitCode, open_pack, require_vga};
-use super::int21;
-use super::play;
-use super::record::{ColdInstrument, FirstShot, Recorder};
+use super::int21::{self, DosError};
+use super::scalers::Scalers;
 use super::segments::{
     Boot, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
-    SERVICE_OPEN_PACK, SERVICE_RUN_MODE, STATUS_DONE, STATUS_PANICKED,
+    SERVICE_OPEN_PACK, SERVICE_RUN_MODE, SERVICE_SCALERS, STATUS_DONE, STATUS_PANICKED,
 };
 use super::text::Console;
 use super::{bench, selftest};
@@ -85,6 +84,12 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             // `OpenPackCall`, which nothing else touches during the call.
             let call = unsafe { &mut *(argument as *mut OpenPackCall) };
             call.result = Pack::open(call.far_data);
+        }
+        SERVICE_SCALERS => {
+            // SAFETY: for this service the argument is a pointer to the caller's result,
+            // which nothing else touches during the call.
+            let result = unsafe { &mut *(argument as *mut Result<Scalers, DosError>) };
+            *result = Scalers::generate();
         }
         _ => panic!("a service the cold segment does not have"),
     }
@@ -162,16 +167,8 @@ fn run_mode(boot: &Boot) -> ! {
             require_vga();
             bench::run(&open_pack(&boot.startup))
         }
-        Command::Shot | Command::Play => {
-            require_vga();
-            let pack = open_pack(&boot.startup);
-            // One instrument type, so that this image holds one copy of the loop.
-            let instrument = match options.record {
-                Some(name) => ColdInstrument::Record(Recorder::new(name)),
-                None => ColdInstrument::Shot(FirstShot),
-            };
-            play::run(&pack, &options, instrument)
-        }
+        // The main image plays; it sends nothing else here.
+        Command::Shot | Command::Play => exit::exit(ExitCode::Usage),
         Command::Help => {
             Console::print(cli::USAGE.as_bytes());
             exit::exit(ExitCode::Ok)

@@ -11,8 +11,9 @@
 //!   through [`exit`], which the panic handler uses too.
 //!
 //! The program is two images of this crate, in two code segments ([`segments`] says why):
-//! the main image (start-up, the play loop, `/play`) and the cold image (the `cold`
-//! feature: the test and measuring modes, `/record`, `/shot`). The modules below that only
+//! the main image (start-up, the play loop and its instruments `/play`, `/record`, `/shot`)
+//! and the cold image (the `cold` feature: the test and measuring modes, and the set-up
+//! work the main image hands it: checking the pack, loading levels). The modules below that only
 //! one image needs are built into that one alone.
 
 #[cfg(not(feature = "cold"))]
@@ -27,17 +28,20 @@ pub mod far;
 pub mod int21;
 pub mod keyboard;
 pub mod panic;
+#[cfg(not(feature = "cold"))]
 pub mod play;
 pub mod port;
-#[cfg(feature = "cold")]
+#[cfg(not(feature = "cold"))]
 pub mod record;
 #[cfg(not(feature = "cold"))]
 pub mod replay;
+#[cfg(not(feature = "cold"))]
 pub mod report;
 pub mod scalers;
 pub mod segments;
 #[cfg(feature = "cold")]
 pub mod selftest;
+#[cfg(not(feature = "cold"))]
 pub mod shot;
 pub mod sound;
 pub mod stack;

@@ -23,6 +23,9 @@ use magic_rays::session::{Input, Outcome, Session};
 
 use super::exit::{self, ExitCode, fail, pack_failure};
 use super::far::FarBlock;
+use super::record::{FirstShot, Recorder};
+use super::replay::Replay;
+use super::segments::ColdLevels;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, shot, sound, stack, timer};
@@ -66,8 +69,52 @@ pub trait Instruments {
     }
 }
 
-/// An instrument or none: `None` is a player's run. (One type for both, so that the main
-/// image holds one copy of the loop.)
+/// The instruments as one type, so that the main image holds one copy of the loop.
+pub enum Instrument<'a> {
+    /// `/play FILE`.
+    Replay(Replay),
+    /// `/record FILE`.
+    Record(Recorder<'a>),
+    /// `/shot`.
+    Shot(FirstShot),
+}
+
+/// Calls `$method` of whichever instrument `$self` is.
+macro_rules! each_instrument {
+    ($self:expr, $instrument:ident => $call:expr) => {
+        match $self {
+            Instrument::Replay($instrument) => $call,
+            Instrument::Record($instrument) => $call,
+            Instrument::Shot($instrument) => $call,
+        }
+    };
+}
+
+impl Instruments for Instrument<'_> {
+    fn replay(&self) -> Option<&Demo<DemoBytes>> {
+        each_instrument!(self, instrument => instrument.replay())
+    }
+    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
+        each_instrument!(self, instrument => instrument.start_level(options))
+    }
+    fn tics(&self, elapsed: u32) -> u32 {
+        each_instrument!(self, instrument => instrument.tics(elapsed))
+    }
+    fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
+        each_instrument!(self, instrument => instrument.played(session, controls, tics))
+    }
+    fn shown(&mut self, run: &mut Run<'_>, outcome: &Outcome) -> bool {
+        each_instrument!(self, instrument => instrument.shown(run, outcome))
+    }
+    fn ended(&mut self, run: &mut Run<'_>) {
+        each_instrument!(self, instrument => instrument.ended(run))
+    }
+    fn finish(self, session: &Session) {
+        each_instrument!(self, instrument => instrument.finish(session))
+    }
+}
+
+/// An instrument or none: `None` is a player's run.
 impl<I: Instruments> Instruments for Option<I> {
     fn replay(&self) -> Option<&Demo<DemoBytes>> {
         self.as_ref().and_then(I::replay)
@@ -104,18 +151,14 @@ impl<I: Instruments> Instruments for Option<I> {
 
 /// The bytes of a demo: the pack's attract demo, or a file given with `/play`. Only one
 /// lives at a time, on the play loop's stack, so the file's window is not boxed.
-#[cfg_attr(
-    not(feature = "cold"),
-    expect(
-        clippy::large_enum_variant,
-        reason = "no heap; one value for the whole run"
-    )
+#[expect(
+    clippy::large_enum_variant,
+    reason = "no heap; one value for the whole run"
 )]
 pub enum DemoBytes {
     /// The attract demo, in the pack.
     Packed(FarBlock),
     /// A demo file (`/play`).
-    #[cfg(not(feature = "cold"))]
     File(super::replay::FileBytes),
 }
 
@@ -123,7 +166,6 @@ impl ByteSource for DemoBytes {
     fn len(&self) -> u32 {
         match self {
             Self::Packed(block) => block.len(),
-            #[cfg(not(feature = "cold"))]
             Self::File(file) => file.len(),
         }
     }
@@ -131,33 +173,17 @@ impl ByteSource for DemoBytes {
     fn read(&self, offset: u32, out: &mut [u8]) {
         match self {
             Self::Packed(block) => block.read(offset, out),
-            #[cfg(not(feature = "cold"))]
             Self::File(file) => file.read(offset, out),
         }
     }
 }
 
-/// Where the loop's levels come from: in the main image, the cold segment's loader (so that
-/// decoding a level takes none of the main segment's room); in the cold image, the pack.
-#[cfg(not(feature = "cold"))]
-type Levels<'a> = super::segments::ColdLevels<'a>;
-#[cfg(feature = "cold")]
-type Levels<'a> = &'a Pack<FarBlock>;
-
-/// The level source of `pack` in this image.
-#[cfg(not(feature = "cold"))]
-const fn levels_of(pack: &Pack<FarBlock>) -> Levels<'_> {
-    super::segments::ColdLevels(pack)
-}
-#[cfg(feature = "cold")]
-const fn levels_of(pack: &Pack<FarBlock>) -> Levels<'_> {
-    pack
-}
 
 /// What a run draws with, and the state it plays.
 pub struct Run<'a> {
-    /// The levels, from the packed data.
-    pub levels: Levels<'a>,
+    /// The levels, loaded by the cold segment (so that decoding a level takes none of the
+    /// main segment's room).
+    pub levels: ColdLevels<'a>,
     /// The game.
     pub session: Session,
     /// The level's grid.
@@ -224,7 +250,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     let mut art = HudArt::new();
     pack.load_hud(&mut art).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
-    let levels = levels_of(pack);
+    let levels = ColdLevels(pack);
     let session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));
     let frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));

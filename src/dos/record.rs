@@ -1,4 +1,4 @@
-//! `/record FILE` and `/shot`: the play loop's instruments of the cold image.
+//! `/record FILE` and `/shot`: instruments of the play loop.
 //!
 //! `/record` keeps the controls of every tic in far memory and writes them as a demo, with
 //! the final state in `STATE.TXT`; `/shot` saves the level's first frame as a screenshot.
@@ -132,47 +132,3 @@ impl Recording {
     }
 }
 
-/// The cold image's instruments as one type, so that it holds one copy of the play loop.
-pub enum ColdInstrument<'a> {
-    /// `/record FILE`.
-    Record(Recorder<'a>),
-    /// `/shot`.
-    Shot(FirstShot),
-}
-
-impl Instruments for ColdInstrument<'_> {
-    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
-        match self {
-            Self::Record(recorder) => recorder.start_level(options),
-            Self::Shot(shot) => shot.start_level(options),
-        }
-    }
-
-    fn tics(&self, elapsed: u32) -> u32 {
-        match self {
-            Self::Record(recorder) => recorder.tics(elapsed),
-            Self::Shot(shot) => shot.tics(elapsed),
-        }
-    }
-
-    fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
-        match self {
-            Self::Record(recorder) => recorder.played(session, controls, tics),
-            Self::Shot(shot) => shot.played(session, controls, tics),
-        }
-    }
-
-    fn shown(&mut self, run: &mut Run<'_>, outcome: &Outcome) -> bool {
-        match self {
-            Self::Record(recorder) => recorder.shown(run, outcome),
-            Self::Shot(shot) => shot.shown(run, outcome),
-        }
-    }
-
-    fn finish(self, session: &Session) {
-        match self {
-            Self::Record(recorder) => recorder.finish(session),
-            Self::Shot(shot) => shot.finish(session),
-        }
-    }
-}

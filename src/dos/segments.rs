@@ -42,6 +42,8 @@ use magic_rays::pack::{Pack, PackError};
 use magic_rays::world::{Art, World};
 
 use super::far::FarBlock;
+use super::int21::DosError;
+use super::scalers::Scalers;
 
 /// Where the program is: what the main image's start-up learnt, handed to the cold image.
 #[derive(Clone, Copy, Debug)]
@@ -157,6 +159,10 @@ pub struct OpenPackCall {
     pub result: Result<Pack<FarBlock>, PackError>,
 }
 
+/// Allocate a DOS block and generate the compiled scalers into it (`Scalers::generate`);
+/// the argument is a `Result<Scalers, DosError>` to write.
+pub const SERVICE_SCALERS: u32 = 4;
+
 /// What a [`LevelCall`] asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
@@ -210,6 +216,7 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<World>(), align_of::<World>()),
         (size_of::<Art>(), align_of::<Art>()),
         (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
+        (size_of::<Result<Scalers, DosError>>(), align_of::<Result<Scalers, DosError>>()),
         (
             size_of::<Result<(), PackError>>(),
             align_of::<Result<(), PackError>>(),
@@ -247,8 +254,10 @@ mod main_side {
     use super::super::far::FarBlock;
     use super::{
         FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
-        SERVICE_OPEN_PACK, STATUS_PANICKED,
+        SERVICE_OPEN_PACK, SERVICE_SCALERS, STATUS_PANICKED,
     };
+    use super::super::int21::DosError;
+    use super::super::scalers::Scalers;
 
     /// Paragraphs from the main code segment to each other code segment, written into the
     /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).
@@ -333,6 +342,14 @@ mod main_side {
         };
         call_cold(SERVICE_OPEN_PACK, (&raw mut call) as u32);
         call.result
+    }
+
+    /// Generates the compiled scalers, in the cold segment: the main image keeps none of the
+    /// code that assembles them.
+    pub fn generate_scalers() -> Result<Scalers, DosError> {
+        let mut result = Err(DosError(0));
+        call_cold(SERVICE_SCALERS, (&raw mut result) as u32);
+        result
     }
 
     /// The pack's levels, loaded by the cold segment: the main image keeps none of the code

@@ -151,6 +151,10 @@ impl BackBuffer {
     /// block of their own). Call [`BackBuffer::enter_mode`] before drawing.
     pub fn allocate() -> Result<Self, DosError> {
         Ok(Self {
+            // The main image has the cold segment generate them (see `segments`).
+            #[cfg(not(feature = "cold"))]
+            scalers: super::segments::generate_scalers()?,
+            #[cfg(feature = "cold")]
             scalers: Scalers::generate()?,
             pending: None,
             pending_texels: [0; TEXTURE_SIDE],
