@@ -271,23 +271,23 @@ fn parse_cycles(text: &str) -> Result<Cycles, String> {
 pub fn cli(args: BenchArgs) -> Result<(), String> {
     let cycles = args.cycles.unwrap_or(Cycles::Fixed(BENCH_CYCLES));
     let host = !args.no_host;
+    let speed = match cycles {
+        Cycles::Fixed(n) => format!("cycles=fixed {n}"),
+        Cycles::Max => "cycles=max".to_string(),
+    };
     let bar = progress::steps(if host { 3 } else { 2 });
     bar.set_message("building the EXE");
     // Cargo shows its own progress while it builds: the bar stands aside meanwhile.
     let built = bar.suspend(exe::build_exe)?;
     bar.inc(1);
-    bar.suspend(|| println!("{}", built.sizes));
-    let speed = match cycles {
-        Cycles::Fixed(n) => format!("cycles=fixed {n}"),
-        Cycles::Max => "cycles=max".to_string(),
-    };
-    bar.suspend(|| println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}"));
     bar.set_message(format!("DOSBox: /bench at {speed}"));
+    bar.suspend(|| println!("{}", built.sizes));
+    bar.suspend(|| println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}"));
     let report = run_dos(&built.bytes, cycles)?;
     bar.inc(1);
+    bar.set_message("host: callgrind, twice");
     bar.suspend(|| print!("{}", table(&report, cycles)));
     if host {
-        bar.set_message("host: callgrind, twice");
         let build = if cfg!(debug_assertions) {
             "debug build: not comparable, use --release"
         } else {
