@@ -178,7 +178,6 @@ impl ByteSource for DemoBytes {
     }
 }
 
-
 /// What a run draws with, and the state it plays.
 pub struct Run<'a> {
     /// The levels, loaded by the cold segment (so that decoding a level takes none of the

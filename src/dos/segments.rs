@@ -216,7 +216,10 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<World>(), align_of::<World>()),
         (size_of::<Art>(), align_of::<Art>()),
         (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
-        (size_of::<Result<Scalers, DosError>>(), align_of::<Result<Scalers, DosError>>()),
+        (
+            size_of::<Result<Scalers, DosError>>(),
+            align_of::<Result<Scalers, DosError>>(),
+        ),
         (
             size_of::<Result<(), PackError>>(),
             align_of::<Result<(), PackError>>(),
@@ -252,12 +255,12 @@ mod main_side {
     use magic_rays::world::{Art, World};
 
     use super::super::far::FarBlock;
+    use super::super::int21::DosError;
+    use super::super::scalers::Scalers;
     use super::{
         FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
         SERVICE_OPEN_PACK, SERVICE_SCALERS, STATUS_PANICKED,
     };
-    use super::super::int21::DosError;
-    use super::super::scalers::Scalers;
 
     /// Paragraphs from the main code segment to each other code segment, written into the
     /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).

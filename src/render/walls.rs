@@ -204,9 +204,8 @@ const NOTHING_HELD: WallColumnId = WallColumnId::new(511, 63, true);
 /// How far ahead the wall stage looks: it casts the ray of every `LOOKAHEAD`th column (a
 /// lookout) this many columns before it draws it, so that each column before it lies
 /// between that ray and its left neighbour's; where both saw the same face clearly, the
-/// column needs no walk ([`FaceRun`]). On the bench path, 8 leaves about 85 of a frame's 321
-/// rays to be walked (4 leaves 105, 16 leaves 95) and is the fastest (115.6 kc/frame, against
-/// 118.7 and 119.2).
+/// column needs no walk ([`FaceRun`]). On the bench path 8 walks the fewest rays for its cost
+/// and measured fastest of 4, 8 and 16 (the figures are in docs/speed.md).
 const LOOKAHEAD: i32 = 8;
 
 /// Casts a ray for every screen column among `obstacles` and draws the wall or door it

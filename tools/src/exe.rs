@@ -198,7 +198,7 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
         // `Debug` formatting compiled to nothing, in `core` too: nothing in the DOS program
         // prints with it (the panic handler prints a message's text and its location without
         // `core::fmt`), and the code it left behind for the panics' formatted messages took
-        // 1.5 KB of the 64 KiB code segment.
+        // room in the code segment (docs/speed.md has the figure).
         .env("RUSTFLAGS", "-Zfmt-debug=none")
         .env_remove("CARGO_BUILD_TARGET")
         .env_remove("CARGO_TARGET_DIR")
@@ -213,7 +213,7 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
             "i386-dos.json",
             "-Zbuild-std=core,compiler_builtins",
             // `optimize_for_size`: `core`'s smaller variants (integer formatting for the
-            // panics' messages, sorting), 1.3 KB of the code segment; the hot path uses none.
+            // panics' messages, sorting), smaller code; the hot path uses none of them.
             "-Zbuild-std-features=compiler-builtins-mem,optimize_for_size",
             "-Zjson-target-spec",
             "--target-dir",
