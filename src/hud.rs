@@ -13,6 +13,7 @@
 //! something on it changes; [`draw_fps`] redraws just the frame-rate panel.
 
 use crate::screen::{HEIGHT, Screen, WIDTH};
+use crate::view::VIEW_HEIGHT;
 
 /// The first character the font has: space.
 pub const FIRST_GLYPH: u8 = 32;
@@ -33,7 +34,7 @@ pub const ICON_BYTES: usize = (ICON_SIDE * ICON_SIDE) as usize;
 /// The palette index an icon uses for "no pixel".
 pub const ICON_TRANSPARENT: u8 = 255;
 /// The first row of the status bar.
-pub const STATUS_TOP: u16 = crate::render::VIEW_HEIGHT;
+pub const STATUS_TOP: u16 = VIEW_HEIGHT;
 
 /// The status bar's icons, in the order the pack stores them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

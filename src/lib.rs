@@ -38,4 +38,5 @@ pub mod session;
 pub mod sound;
 pub mod texture;
 pub mod trig;
+pub mod view;
 pub mod world;

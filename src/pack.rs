@@ -138,8 +138,7 @@ use crate::demo::Demo;
 use crate::hash::Fnv1a;
 use crate::hud::{GLYPH_UNUSED_BITS, HUD_COLOUR_BYTES, HudArt, HudColours};
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::screen::{TEXTURE_SIDE, TexelColumn};
-use crate::texture::{TextureSource, WallColumnId};
+use crate::texture::{TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";

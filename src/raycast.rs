@@ -76,7 +76,7 @@ use core::ops::ControlFlow;
 use crate::camera::Vector;
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::{EMPTY, MAX_SIDE, Map};
-use crate::screen::TEXTURE_SIDE;
+use crate::texture::TEXTURE_SIDE;
 
 /// How far a ray looks, in units of its direction's length (tiles for a unit direction).
 /// A 64x64 map's diagonal is about 90.5 tiles, so inside any map this never cuts a ray short.

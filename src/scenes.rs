@@ -23,6 +23,7 @@ use crate::render;
 use crate::screen::{HEIGHT, Screen};
 use crate::texture::{SpriteSource, TextureSource};
 use crate::trig;
+use crate::view::VIEW_HEIGHT;
 use crate::world::{Art, Enemy, PropKind, World};
 
 /// Where a scene's map comes from.
@@ -486,5 +487,5 @@ pub fn render_scene<S, B, T>(
     let mut world = World::new(Art::from_pack(pack).unwrap_or(Art::NONE));
     scene.setup_world(map_buf, &mut world);
     render::draw_world(screen, map_buf, &world, &camera, textures);
-    screen.fill_rows(render::VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+    screen.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
 }

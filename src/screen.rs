@@ -6,10 +6,8 @@
 //! their own methods so the DOS side can make them fast; their default bodies define the exact
 //! pixels every implementation must produce, so frames hash the same everywhere.
 
-use core::ops::Range;
-
-use crate::render::walls::span_of_half;
-use crate::texture::TexelPlace;
+use crate::texture::{TexelColumn, TexelPlace};
+use crate::view::{span_of_half, texel_walk};
 
 /// Width of the mode 13h frame in pixels.
 pub const WIDTH: usize = 320;
@@ -17,12 +15,6 @@ pub const WIDTH: usize = 320;
 pub const HEIGHT: usize = 200;
 /// Bytes in one frame: one palette index per pixel.
 pub const FRAME_BYTES: usize = WIDTH * HEIGHT;
-/// Side of a square texture in texels (walls, doors and sprites).
-pub const TEXTURE_SIDE: usize = 64;
-
-/// One column of 64 texels, top to bottom, as stored in a pack.
-pub type TexelColumn = [u8; TEXTURE_SIDE];
-
 /// The palette index that marks a transparent sprite texel: [`Screen::sprite_column`]
 /// leaves the pixel under it as it was.
 pub const TRANSPARENT: u8 = 255;
@@ -126,21 +118,4 @@ pub fn wall_column_by_walk<S: Screen + ?Sized>(
         span.v_start,
         span.v_step,
     );
-}
-
-/// The texel each row of a column shows: `(y, texels[(v >> 16) & 63])` for each row `y` of
-/// `rows`, with `v` (16.16) starting at `v` and growing by `v_step` a row, wrapping. This
-/// walk defines the pixels of every textured column ([`Screen::texture_column`],
-/// [`Screen::sprite_column`]); a screen's faster code must give the same.
-pub fn texel_walk(
-    texels: &TexelColumn,
-    rows: Range<u16>,
-    v: u32,
-    v_step: u32,
-) -> impl Iterator<Item = (u16, u8)> + '_ {
-    rows.scan(v, move |v, y| {
-        let texel = texels[((*v >> 16) & 63) as usize];
-        *v = v.wrapping_add(v_step);
-        Some((y, texel))
-    })
 }

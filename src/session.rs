@@ -16,11 +16,12 @@ use crate::game::{Game, TICS_PER_SECOND};
 use crate::hud::{self, HudArt, Status};
 use crate::map::Map;
 use crate::pack::{ByteSource, Pack, PackError};
+use crate::render;
 use crate::render::automap::{self, Seen};
-use crate::render::{self, VIEW_HEIGHT};
 use crate::screen::Screen;
 use crate::sound::Effect;
 use crate::texture::{SpriteSource, TextureSource};
+use crate::view::VIEW_HEIGHT;
 use crate::world::{Art, DoorMotion, Keys, World};
 
 /// How long the title waits for a key before the attract demo starts.

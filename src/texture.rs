@@ -10,7 +10,11 @@
 //! Sprites come the same way, one 64-texel column at a time, through [`SpriteSource`]: a
 //! separate trait so that a source of walls alone (the bench, most tests) need not have any.
 
-use crate::screen::TexelColumn;
+/// Side of a square texture in texels (walls, doors and sprites).
+pub const TEXTURE_SIDE: usize = 64;
+
+/// One column of 64 texels, top to bottom, as stored in a pack.
+pub type TexelColumn = [u8; TEXTURE_SIDE];
 
 /// A set of wall textures, each in a lit and a shaded version.
 pub trait TextureSource {

@@ -8,8 +8,8 @@ use magic_rays::hud::HudColours;
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::raycast::NoObstacles;
-use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::automap::{AutomapLayout, Seen, draw_automap};
+use magic_rays::view::VIEW_HEIGHT;
 
 fn map_from_rows(rows: &[&str]) -> Map {
     let mut map = Map::empty(rows[0].len(), rows.len()).unwrap();

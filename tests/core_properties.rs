@@ -9,9 +9,10 @@ use magic_rays::camera::{Camera, Vector};
 use magic_rays::fixed::Fixed;
 use magic_rays::map::Map;
 use magic_rays::raycast::{Face, MAX_DISTANCE, cast_ray};
+use magic_rays::render::draw_frame;
 use magic_rays::render::walls::wall_span;
-use magic_rays::render::{VIEW_HEIGHT, draw_frame};
 use magic_rays::screen::WIDTH;
+use magic_rays::view::VIEW_HEIGHT;
 use proptest::collection::vec;
 use proptest::prelude::*;
 
@@ -190,9 +191,9 @@ proptest! {
 /// horizon and clipped to the view, each row sampling the texture at its centre with a step
 /// of `32 / half` texels (rounded down).
 /// The reference that the renderer's 32-bit arithmetic must reproduce exactly.
-fn wall_span_in_64_bits(raw: i32) -> magic_rays::render::walls::WallSpan {
-    use magic_rays::render::HORIZON;
-    use magic_rays::render::walls::{MIN_DISTANCE, PROJECTION, WallSpan};
+fn wall_span_in_64_bits(raw: i32) -> magic_rays::view::WallSpan {
+    use magic_rays::render::walls::{MIN_DISTANCE, PROJECTION};
+    use magic_rays::view::{HORIZON, WallSpan};
     let distance = i64::from(raw.max(MIN_DISTANCE.0));
     let height = (i64::from(PROJECTION.0) << 16) / distance;
     let mut half = (height + (1 << 16)) >> 17;

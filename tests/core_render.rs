@@ -13,10 +13,11 @@ use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::raycast::{self, Face};
 use magic_rays::render::walls::{MIN_DISTANCE, column_ray};
-use magic_rays::render::{HORIZON, VIEW_HEIGHT, draw_frame, draw_frame_with_depth};
+use magic_rays::render::{draw_frame, draw_frame_with_depth};
 use magic_rays::scenes;
 use magic_rays::screen::WIDTH;
 use magic_rays::trig::{ANGLES, HALF_TURN, QUARTER_TURN};
+use magic_rays::view::{HORIZON, VIEW_HEIGHT};
 
 /// Pixels of height of a one-tile wall at distance 1, from its definition: half the width
 /// over the plane's half length, divided by mode 13h's pixel aspect of 1.2.

@@ -7,11 +7,13 @@ use core_support::{Pattern, TestTextures, map_from_rows};
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::mock_vga::MockVga;
+use magic_rays::render::draw_frame_with_depth;
 use magic_rays::render::sprites::{SpriteView, draw_sprites, project};
+use magic_rays::render::walls::DepthBuffer;
 use magic_rays::render::walls::wall_span;
-use magic_rays::render::{DepthBuffer, draw_frame_with_depth};
-use magic_rays::screen::{TRANSPARENT, TexelColumn, WIDTH};
+use magic_rays::screen::{TRANSPARENT, WIDTH};
 use magic_rays::texture::SpriteSource;
+use magic_rays::texture::TexelColumn;
 
 /// Sprite 0: opaque, each texel `200 + column / 8` (so a pixel tells its texture column to
 /// within 8). Sprite 1: opaque, all 240. Sprite 2: transparent but for its middle 16 columns

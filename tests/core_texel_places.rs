@@ -9,7 +9,8 @@ use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::render;
-use magic_rays::screen::{Screen, TexelColumn};
+use magic_rays::screen::Screen;
+use magic_rays::texture::TexelColumn;
 use magic_rays::texture::{TexelPlace, TextureSource, WallColumnId};
 use magic_rays::trig::ANGLES;
 

@@ -23,10 +23,10 @@ use magic_rays::fixed::Fixed;
 use magic_rays::game::TICS_PER_SECOND;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError};
-use magic_rays::render::{self, VIEW_HEIGHT};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
 use magic_rays::world::{Art, World};
+use magic_rays::{render, view::VIEW_HEIGHT};
 
 use super::app::{fail, pack_failure};
 use super::exit::{self, ExitCode};

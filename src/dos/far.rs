@@ -10,7 +10,7 @@
 use core::arch::asm;
 
 use magic_rays::pack::ByteSource;
-use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
+use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 
 /// A chunk copied by one `rep movsb`: well below 64 KiB minus the in-segment offset (< 16).
 const CHUNK: usize = 0x8000;

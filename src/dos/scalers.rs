@@ -27,9 +27,8 @@
 //! caller works out no row, changes AX alone and keeps the stack as it found it.
 
 use magic_rays::hardware::paragraphs;
-use magic_rays::render::walls::{WallSpan, span_of_half};
-use magic_rays::render::{HORIZON, VIEW_HEIGHT};
-use magic_rays::screen::TEXTURE_SIDE;
+use magic_rays::texture::TEXTURE_SIDE;
+use magic_rays::view::{HORIZON, VIEW_HEIGHT, WallSpan, span_of_half};
 
 use super::far::FarBlock;
 use super::int21::{self, DosError};

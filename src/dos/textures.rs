@@ -13,8 +13,9 @@
 //! are read through the pack as they are.
 
 use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS};
-use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
-use magic_rays::texture::{SpriteSource, TexelPlace, TextureSource, WallColumnId};
+use magic_rays::texture::{
+    SpriteSource, TEXTURE_SIDE, TexelColumn, TexelPlace, TextureSource, WallColumnId,
+};
 
 use super::far::{self, FarBlock};
 

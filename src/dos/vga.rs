@@ -31,10 +31,9 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::render::VIEW_HEIGHT;
-use magic_rays::render::walls::span_of_half;
-use magic_rays::screen::{Screen, TEXTURE_SIDE, TRANSPARENT, TexelColumn, WIDTH, texel_walk};
-use magic_rays::texture::TexelPlace;
+use magic_rays::screen::{Screen, TRANSPARENT, WIDTH};
+use magic_rays::texture::{TEXTURE_SIDE, TexelColumn, TexelPlace};
+use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 
 use super::exit;
 use super::far;

@@ -16,9 +16,9 @@ use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::hud::HudColours;
 use crate::map::{MAX_SIDE, Map};
 use crate::raycast::{self, MAX_DISTANCE, Obstacles};
-use crate::render::VIEW_HEIGHT;
 use crate::render::walls::column_ray;
 use crate::screen::{Screen, WIDTH};
+use crate::view::VIEW_HEIGHT;
 
 /// One ray is cast for every this many screen columns (and one for the last column).
 pub const MARK_COLUMN_STEP: u16 = 4;

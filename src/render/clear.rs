@@ -4,9 +4,9 @@
 //! the ceiling (above the horizon) or the floor (below it). Two row fills are the cheapest
 //! way to touch every pixel once, and the DOS screen turns them into `rep stosd`.
 
-use super::{HORIZON, VIEW_HEIGHT};
 use crate::map::Map;
 use crate::screen::Screen;
+use crate::view::{HORIZON, VIEW_HEIGHT};
 
 /// Fills the view's rows above the horizon with the map's ceiling colour and the rows from
 /// the horizon down to [`VIEW_HEIGHT`] with its floor colour.

@@ -2,7 +2,7 @@
 //!
 //! [`draw_frame`] clears the view to the map's ceiling and floor colours ([`clear`]) and then
 //! casts one ray per screen column and draws the wall it meets ([`walls`]). The 3D view is
-//! the top [`VIEW_HEIGHT`] rows of the 320x200 frame; the rows below it belong to the status
+//! the top [`VIEW_HEIGHT`](crate::view::VIEW_HEIGHT) rows of the 320x200 frame; the rows below it belong to the status
 //! bar, which the game draws itself: `draw_frame` never writes to them, so the bar need not
 //! be redrawn every frame.
 //!
@@ -22,18 +22,9 @@ use crate::raycast::NoObstacles;
 use crate::screen::{Screen, WIDTH};
 use crate::texture::{SpriteSource, TextureSource};
 use crate::world::World;
+use walls::DepthBuffer;
 
-/// Rows of the 3D view, from the top of the frame. Rows `VIEW_HEIGHT..200` are the status bar.
-pub const VIEW_HEIGHT: u16 = 160;
-
-/// The row the horizon lies on: the eye is half a wall high, so the view's middle.
-pub const HORIZON: u16 = VIEW_HEIGHT / 2;
-
-/// Each screen column's perpendicular wall distance, left to right; [`Fixed::MAX`] where a
-/// column saw no wall. Sprites are clipped against it.
-pub type DepthBuffer = [Fixed; WIDTH];
-
-/// Draws the 3D view of `map` from `camera` into the top [`VIEW_HEIGHT`] rows of `screen`.
+/// Draws the 3D view of `map` from `camera` into the top [`VIEW_HEIGHT`](crate::view::VIEW_HEIGHT) rows of `screen`.
 pub fn draw_frame<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     screen: &mut S,
     map: &Map,
@@ -56,7 +47,7 @@ pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
     *depth = walls::draw_walls(screen, map, &NoObstacles, camera, textures);
 }
 
-/// Draws the 3D view of `map` and `world` from `camera` into the top [`VIEW_HEIGHT`] rows of
+/// Draws the 3D view of `map` and `world` from `camera` into the top [`VIEW_HEIGHT`](crate::view::VIEW_HEIGHT) rows of
 /// `screen`: ceiling and floor, walls and doors, then the world's sprites.
 pub fn draw_world<S: Screen + ?Sized, T: TextureSource + SpriteSource + ?Sized>(
     screen: &mut S,

@@ -23,12 +23,11 @@
 //! ([`Screen::sprite_column`]). Sprites are drawn with their own colours, like the lit
 //! (north and south) faces of walls: there is no shading by distance anywhere.
 
-use super::DepthBuffer;
-use super::walls::wall_span;
 use crate::camera::Camera;
 use crate::fixed::{FRACTION_BITS, Fixed};
-use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
-use crate::texture::SpriteSource;
+use crate::render::walls::{DepthBuffer, wall_span};
+use crate::screen::{Screen, WIDTH};
+use crate::texture::{SpriteSource, TEXTURE_SIDE, TexelColumn};
 
 /// The most sprites one frame draws; more are ignored (the nearest are kept).
 pub const MAX_SPRITES_DRAWN: usize = 80;

@@ -68,13 +68,17 @@
 //! most 32 texels, so a whole wall's first row reads at least `v_step / 2` (rounded down)
 //! and its last row below 64.
 
-use super::{DepthBuffer, HORIZON};
 use crate::camera::{Camera, Vector};
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::map::Map;
 use crate::raycast::{self, FaceRun, Hit, Obstacles, RayCaster, SeenFace, Sighting};
-use crate::screen::{Screen, TEXTURE_SIDE, TexelColumn, WIDTH};
-use crate::texture::{TextureSource, WallColumnId};
+use crate::screen::{Screen, WIDTH};
+use crate::texture::{TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
+use crate::view::{HORIZON, WallSpan, span_of_half};
+
+/// Each screen column's perpendicular wall distance, left to right; [`Fixed::MAX`] where a
+/// column saw no wall: what this stage leaves for sprites to be clipped against.
+pub type DepthBuffer = [Fixed; WIDTH];
 
 /// Height in pixels of a wall at distance 1: `160 / (0.66 * 1.2)` (see the module docs).
 pub const PROJECTION: Fixed = Fixed::from_ratio(160 * 1000, 66 * 12);
@@ -85,37 +89,6 @@ pub const MIN_DISTANCE: Fixed = Fixed(1 << (FRACTION_BITS - 8));
 /// `PROJECTION` with 24 fraction bits: the numerator of the height's division, which still
 /// fits a `u32` (202.02 x 2^24 < 2^32).
 const PROJECTION_24: u32 = (PROJECTION.0 as u32) << 8;
-
-/// The part of a column a wall covers, and how to walk its texture.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct WallSpan {
-    /// First view row drawn.
-    pub y_start: u16,
-    /// One past the last view row drawn (`y_start..y_end`; empty if equal).
-    pub y_end: u16,
-    /// Texture row of the first drawn pixel, 16.16, in `0..64`.
-    pub v_start: u32,
-    /// Texture rows per pixel, 16.16.
-    pub v_step: u32,
-}
-
-/// The texture rows a pixel (16.16) of a wall `2 * half` pixels tall (`half >= 1`): 64 over
-/// `2 * half`, rounded down, so the walk never reaches row 64.
-#[inline(always)]
-pub const fn texture_step(half: u32) -> u32 {
-    TEXTURE_ROWS_HALF_16_16 / half
-}
-
-/// Half the texture's rows, 16.16: the texture row at the horizon.
-const TEXTURE_ROWS_HALF_16_16: u32 = (TEXTURE_SIDE as u32 / 2) << FRACTION_BITS;
-
-/// The texture row (16.16) that view row `y` of a wall walked by `v_step` reads: the row's
-/// centre, measured from the horizon, where the texture's middle is.
-#[inline(always)]
-pub const fn texture_row_at(y: u16, v_step: u32) -> u32 {
-    let from_horizon_x2 = 2 * y as i32 + 1 - 2 * HORIZON as i32;
-    (TEXTURE_ROWS_HALF_16_16 as i32 + from_horizon_x2 * v_step as i32 / 2) as u32
-}
 
 /// Half the height, in whole pixels, of a wall at raw distance `distance` (`256..2^31`):
 /// `PROJECTION / distance` over two, rounded to nearest; for a wall taller than the view,
@@ -154,31 +127,6 @@ pub fn wall_half(distance: Fixed) -> u16 {
 /// clipped to the view. Distances below [`MIN_DISTANCE`] count as `MIN_DISTANCE`.
 pub fn wall_span(distance: Fixed) -> WallSpan {
     span_of_half(wall_half(distance))
-}
-
-/// The screen span and texture walk of a wall `2 * half` pixels tall, clipped to the view.
-///
-/// All in 32 bits: `half` is at most 25,859 (at the nearest distance), its step at least
-/// 81, and the product of a step with a row's distance from the horizon (at most 161 half
-/// rows) stays under 2^29.
-pub const fn span_of_half(half: u16) -> WallSpan {
-    if half == 0 {
-        return WallSpan {
-            y_start: HORIZON,
-            y_end: HORIZON,
-            v_start: TEXTURE_ROWS_HALF_16_16,
-            v_step: 0,
-        };
-    }
-    let reach = if half < HORIZON { half } else { HORIZON };
-    let (y_start, y_end) = (HORIZON - reach, HORIZON + reach);
-    let v_step = texture_step(half as u32);
-    WallSpan {
-        y_start,
-        y_end,
-        v_start: texture_row_at(y_start, v_step),
-        v_step,
-    }
 }
 
 /// The direction of the ray for screen column `x`: `dir + plane * (2x + 1 - 320) / 320`.

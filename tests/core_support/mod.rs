@@ -7,9 +7,9 @@
 
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
-use magic_rays::render::VIEW_HEIGHT;
-use magic_rays::screen::TexelColumn;
+use magic_rays::texture::TexelColumn;
 use magic_rays::texture::TextureSource;
+use magic_rays::view::VIEW_HEIGHT;
 
 /// The ceiling colour of test maps; no test texel or shaded texel uses it.
 pub const CEILING: u8 = 0;

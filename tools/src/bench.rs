@@ -23,9 +23,9 @@ use magic_rays::fixed::Fixed;
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::render::{self, VIEW_HEIGHT};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen};
+use magic_rays::{render, view::VIEW_HEIGHT};
 
 use crate::dosbox::{self, Cycles, Run};
 use crate::exe;

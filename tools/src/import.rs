@@ -13,7 +13,7 @@ use std::collections::HashMap;
 use std::io::Cursor;
 use std::path::Path;
 
-use magic_rays::screen::TEXTURE_SIDE;
+use magic_rays::texture::TEXTURE_SIDE;
 
 use crate::palette::{Rgb, TRANSPARENT, TRANSPARENT_RGB};
 
