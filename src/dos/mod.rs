@@ -18,6 +18,7 @@ pub mod far;
 pub mod int21;
 pub mod keyboard;
 pub mod panic;
+pub mod planar;
 pub mod play;
 pub mod port;
 pub mod scalers;

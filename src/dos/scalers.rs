@@ -32,7 +32,7 @@ use magic_rays::view::{HORIZON, VIEW_HEIGHT, WallSpan, span_of_half};
 
 use super::far::FarBlock;
 use super::int21::{self, DosError};
-use super::vga::ROW_BYTES;
+use super::planar::ROW_BYTES;
 
 /// The tallest scaler's half height: a wall of `2 * MAX_HALF` rows fills the view.
 pub const MAX_HALF: u16 = HORIZON;

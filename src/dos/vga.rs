@@ -38,6 +38,7 @@ use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 use super::exit;
 use super::far;
 use super::int21::DosError;
+use super::planar::ROW_BYTES;
 use super::port::Port;
 use super::scalers::{MAX_HALF, ScalerEntry, Scalers};
 
@@ -77,8 +78,6 @@ const START_ADDRESS_LOW: u16 = 0x0D;
 /// All four planes, for a map mask.
 const ALL_PLANES: u8 = 0x0F;
 
-/// Bytes of one row in a plane: four pixels a byte, one in each plane.
-pub const ROW_BYTES: u16 = WIDTH as u16 / 4;
 /// Where the two pages start in a plane (16000 bytes used of 16 KiB each): one is at 0, the
 /// other at this, so switching between them is an exclusive or with it.
 const SECOND_PAGE: u16 = 0x4000;
