@@ -15,7 +15,7 @@
 //! ```
 
 use crate::controls::Controls;
-use crate::pack::{ByteSource, read_u32};
+use crate::pack::{ByteSource, Pack, PackError, SectionBytes, TAG_DEMO, read_u32};
 
 /// The first four bytes of a demo.
 pub const MAGIC: [u8; 4] = *b"MRDM";
@@ -98,6 +98,21 @@ impl<S: ByteSource> Demo<S> {
         let mut byte = [0u8; 1];
         self.source.read(HEADER_LEN + tic, &mut byte);
         Controls::from_byte(byte[0])
+    }
+}
+
+/// The `DEMO` section is opened here, by the module that knows what its bytes mean; the
+/// pack only finds the section.
+impl<S: ByteSource + ?Sized> Pack<S> {
+    /// The attract demo (`DEMO`), with its header checked and its level one of the pack's.
+    pub fn demo(&self) -> Result<Demo<SectionBytes<'_, S>>, PackError> {
+        let section = self.section(TAG_DEMO)?;
+        let demo =
+            Demo::open(self.section_bytes(section)).map_err(|_| PackError::BadSection(TAG_DEMO))?;
+        if u16::from(demo.level()) > self.level_count() {
+            return Err(PackError::BadSection(TAG_DEMO));
+        }
+        Ok(demo)
     }
 }
 

@@ -12,6 +12,7 @@
 //! keys held and, when switched on, frames per second. The game redraws it only when
 //! something on it changes; [`draw_fps`] redraws just the frame-rate panel.
 
+use crate::pack::{ByteSource, Pack, PackError, TAG_HUD};
 use crate::screen::{HEIGHT, Screen, WIDTH};
 use crate::view::VIEW_HEIGHT;
 
@@ -154,6 +155,43 @@ pub struct HudArt {
 impl Default for HudArt {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+/// Bytes of the font in the `HUD ` section.
+pub const HUD_FONT_LEN: u32 = (GLYPH_COUNT * GLYPH_HEIGHT as usize) as u32;
+/// Bytes of the icons in the `HUD ` section.
+pub const HUD_ICONS_LEN: u32 = (Icon::COUNT * ICON_BYTES) as u32;
+/// Bytes of the `HUD ` section: font, icons, colours.
+pub const HUD_LEN: u32 = HUD_FONT_LEN + HUD_ICONS_LEN + HUD_COLOUR_BYTES as u32;
+
+/// The `HUD ` section is read here, by the module that knows what its bytes mean; the pack
+/// only finds the section.
+impl<S: ByteSource + ?Sized> Pack<S> {
+    /// Copies the HUD's font, icons and colours (`HUD `) into `out`; on an error `out` may
+    /// be partly filled.
+    pub fn load_hud(&self, out: &mut HudArt) -> Result<(), PackError> {
+        let section = self.fixed_section(TAG_HUD, HUD_LEN)?;
+        let bad = PackError::BadSection(TAG_HUD);
+        for (glyph, rows) in out.font.iter_mut().enumerate() {
+            self.read_section(section, glyph as u32 * rows.len() as u32, rows)?;
+        }
+        if out
+            .font
+            .iter()
+            .flatten()
+            .any(|&row| row & GLYPH_UNUSED_BITS != 0)
+        {
+            return Err(bad);
+        }
+        for (icon, pixels) in out.icons.iter_mut().enumerate() {
+            let offset = HUD_FONT_LEN + icon as u32 * pixels.len() as u32;
+            self.read_section(section, offset, pixels)?;
+        }
+        let mut colours = [0u8; HUD_COLOUR_BYTES];
+        self.read_section(section, HUD_FONT_LEN + HUD_ICONS_LEN, &mut colours)?;
+        out.colours = HudColours::from_bytes(&colours).ok_or(bad)?;
+        Ok(())
     }
 }
 

@@ -37,6 +37,7 @@ pub mod screenshot;
 pub mod session;
 pub mod sound;
 pub mod texture;
+pub mod things;
 pub mod trig;
 pub mod view;
 pub mod world;

@@ -91,7 +91,7 @@
 //! 42  things       u16, at most 64 * 64
 //! 44  cells        width x height bytes, row by row, north first: 0 empty, n = wall texture
 //!                  n - 1 (n at most WALL's count)
-//! ..  things       things x 8 bytes (see [`Thing::encode`]); the record ends here
+//! ..  things       things x 8 bytes (see [`crate::things::Thing::encode`]); the record ends here
 //! ```
 //!
 //! A door's cell is empty in the grid (0): the door itself is the thing record. A push-wall's
@@ -111,7 +111,8 @@
 //! ```
 //!
 //! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (1808 bytes, copied whole
-//! into a [`HudArt`] by [`Pack::load_hud`]).
+//! into a [`crate::hud::HudArt`] by [`Pack::load_hud`], which `src/hud.rs` defines: the pack
+//! finds a section, the module that owns its meaning reads it).
 //!
 //! ```text
 //! 0     font       96 glyphs (ASCII 32..=127) x 8 rows, top first; bit 7 is the leftmost
@@ -132,13 +133,12 @@
 //!
 //! `DEMO` ([`TAG_DEMO`], optional): the title screen's attract demo, a whole demo file in
 //! the format of [`crate::demo`] (header, then one controls byte a tic), to the section's
-//! end; its level must be one of the pack's. [`Pack::demo`] opens it.
+//! end; its level must be one of the pack's. [`Pack::demo`] opens it (in `src/demo.rs`).
 
-use crate::demo::Demo;
 use crate::hash::Fnv1a;
-use crate::hud::{GLYPH_UNUSED_BITS, HUD_COLOUR_BYTES, HudArt, HudColours};
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::texture::{TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
+use crate::things::{SpriteKind, THING_LEN, Thing};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
@@ -382,17 +382,6 @@ impl<S: ByteSource + ?Sized> Pack<S> {
             section,
         }
     }
-
-    /// The attract demo (`DEMO`), with its header checked and its level one of the pack's.
-    pub fn demo(&self) -> Result<Demo<SectionBytes<'_, S>>, PackError> {
-        let section = self.section(TAG_DEMO)?;
-        let demo =
-            Demo::open(self.section_bytes(section)).map_err(|_| PackError::BadSection(TAG_DEMO))?;
-        if u16::from(demo.level()) > self.level_count() {
-            return Err(PackError::BadSection(TAG_DEMO));
-        }
-        Ok(demo)
-    }
 }
 
 /// One section of a pack as a [`ByteSource`] of its own: reads past its end give zeros,
@@ -441,12 +430,6 @@ pub const TAG_DEMO: [u8; 4] = *b"DEMO";
 pub const PALETTE_LEN: u32 = 768;
 /// Bytes of the shade table section.
 pub const SHADE_LEN: u32 = 256;
-/// Bytes of the font in the `HUD ` section.
-pub const HUD_FONT_LEN: u32 = (crate::hud::GLYPH_COUNT * crate::hud::GLYPH_HEIGHT as usize) as u32;
-/// Bytes of the icons in the `HUD ` section.
-pub const HUD_ICONS_LEN: u32 = (crate::hud::Icon::COUNT * crate::hud::ICON_BYTES) as u32;
-/// Bytes of the `HUD ` section: font, icons, colours.
-pub const HUD_LEN: u32 = HUD_FONT_LEN + HUD_ICONS_LEN + HUD_COLOUR_BYTES as u32;
 /// Bytes of one 64x64 texture or sprite.
 pub const TEXTURE_BYTES: u32 = (TEXTURE_SIDE * TEXTURE_SIDE) as u32;
 /// Bytes before the first texture of the `WALL` section.
@@ -471,8 +454,6 @@ pub const LEVEL_HEADER_LEN: u32 = 44;
 pub const MAX_NAME_LEN: usize = 31;
 /// The most things a level may hold: one a cell.
 pub const MAX_THINGS: u16 = (MAX_SIDE * MAX_SIDE) as u16;
-/// Bytes of one thing record.
-pub const THING_LEN: usize = 8;
 /// Bytes before the cameras of the `BNCH` section.
 pub const BENCH_HEADER_LEN: u32 = 16;
 /// Bytes of one bench camera.
@@ -481,313 +462,6 @@ pub const BENCH_CAMERA_LEN: u32 = 12;
 pub const MAX_BENCH_CAMERAS: u16 = 1024;
 /// Fine angle steps in a full turn.
 pub const FINE_TURN: u16 = 4096;
-
-/// The four compass facings, in quarter turns clockwise from east (y grows south).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Facing {
-    /// Towards +x.
-    East,
-    /// Towards +y.
-    South,
-    /// Towards -x.
-    West,
-    /// Towards -y.
-    North,
-}
-
-impl Facing {
-    /// The facing from its code: quarter turns clockwise from east.
-    pub const fn from_code(code: u8) -> Option<Self> {
-        match code {
-            0 => Some(Self::East),
-            1 => Some(Self::South),
-            2 => Some(Self::West),
-            3 => Some(Self::North),
-            _ => None,
-        }
-    }
-
-    /// Quarter turns clockwise from east.
-    pub const fn code(self) -> u8 {
-        self as u8
-    }
-
-    /// The facing as an angle in fine steps (0 east, 1024 south).
-    pub const fn angle(self) -> u16 {
-        self as u16 * (FINE_TURN / 4)
-    }
-}
-
-/// Which way a door's slab runs across its cell.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DoorOrientation {
-    /// The slab runs west-east: walls east and west of it, passage north-south.
-    WestEast,
-    /// The slab runs north-south: walls north and south of it, passage west-east.
-    NorthSouth,
-}
-
-/// The keys that open locked doors.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Key {
-    /// The gold key.
-    Gold,
-    /// The silver key.
-    Silver,
-}
-
-/// Scenery that stands in a cell.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ObjectKind {
-    /// A stone pillar.
-    Pillar,
-    /// A ceiling lamp.
-    Lamp,
-    /// A potted plant.
-    Plant,
-    /// A barrel.
-    Barrel,
-    /// A table.
-    Table,
-}
-
-/// Things the player picks up.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PickupKind {
-    /// Treasure (a cross or a cup).
-    Treasure,
-    /// A treasure chest.
-    Chest,
-    /// A first-aid kit.
-    Health,
-    /// The gold key.
-    KeyGold,
-    /// The silver key.
-    KeySilver,
-}
-
-/// Enemies.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum EnemyKind {
-    /// The guard.
-    Guard,
-}
-
-/// What a thing is, with what each kind needs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ThingKind {
-    /// A sliding door, optionally locked.
-    Door {
-        /// Which way the slab runs.
-        orientation: DoorOrientation,
-        /// The key that opens it, if any.
-        lock: Option<Key>,
-    },
-    /// A wall that slides away when pushed; its cell holds the wall it looks like.
-    PushWall,
-    /// Scenery.
-    Object(ObjectKind),
-    /// Something to pick up.
-    Pickup(PickupKind),
-    /// An enemy.
-    Enemy {
-        /// Which enemy.
-        kind: EnemyKind,
-        /// Where it looks at the start.
-        facing: Facing,
-        /// Whether it walks a patrol (starting in its facing) rather than standing.
-        patrol: bool,
-    },
-}
-
-/// One thing of a level: a kind in a cell.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Thing {
-    /// Cell column.
-    pub x: u8,
-    /// Cell row.
-    pub y: u8,
-    /// What it is.
-    pub kind: ThingKind,
-}
-
-const fn object_from_code(code: u8) -> Option<ObjectKind> {
-    match code {
-        0 => Some(ObjectKind::Pillar),
-        1 => Some(ObjectKind::Lamp),
-        2 => Some(ObjectKind::Plant),
-        3 => Some(ObjectKind::Barrel),
-        4 => Some(ObjectKind::Table),
-        _ => None,
-    }
-}
-
-const fn pickup_from_code(code: u8) -> Option<PickupKind> {
-    match code {
-        0 => Some(PickupKind::Treasure),
-        1 => Some(PickupKind::Chest),
-        2 => Some(PickupKind::Health),
-        3 => Some(PickupKind::KeyGold),
-        4 => Some(PickupKind::KeySilver),
-        _ => None,
-    }
-}
-
-impl Thing {
-    /// The thing's 8-byte record (layout in the module documentation).
-    pub const fn encode(&self) -> [u8; THING_LEN] {
-        let (category, a, b, c) = match self.kind {
-            ThingKind::Door { orientation, lock } => {
-                let lock = match lock {
-                    None => 0,
-                    Some(Key::Gold) => 1,
-                    Some(Key::Silver) => 2,
-                };
-                (0, orientation as u8, lock, 0)
-            }
-            ThingKind::PushWall => (1, 0, 0, 0),
-            ThingKind::Object(kind) => (2, kind as u8, 0, 0),
-            ThingKind::Pickup(kind) => (3, kind as u8, 0, 0),
-            ThingKind::Enemy {
-                kind,
-                facing,
-                patrol,
-            } => (4, kind as u8, facing.code(), patrol as u8),
-        };
-        [category, self.x, self.y, a, b, c, 0, 0]
-    }
-
-    /// Reads a record written by [`Thing::encode`]; `None` for any unknown code or a
-    /// reserved byte that is not zero.
-    pub const fn decode(record: &[u8; THING_LEN]) -> Option<Self> {
-        let [category, x, y, a, b, c, reserved0, reserved1] = *record;
-        if reserved0 != 0 || reserved1 != 0 {
-            return None;
-        }
-        let kind = match (category, a, b, c) {
-            (0, _, _, 0) => {
-                let orientation = match a {
-                    0 => DoorOrientation::WestEast,
-                    1 => DoorOrientation::NorthSouth,
-                    _ => return None,
-                };
-                let lock = match b {
-                    0 => None,
-                    1 => Some(Key::Gold),
-                    2 => Some(Key::Silver),
-                    _ => return None,
-                };
-                ThingKind::Door { orientation, lock }
-            }
-            (1, 0, 0, 0) => ThingKind::PushWall,
-            (2, _, 0, 0) => match object_from_code(a) {
-                Some(kind) => ThingKind::Object(kind),
-                None => return None,
-            },
-            (3, _, 0, 0) => match pickup_from_code(a) {
-                Some(kind) => ThingKind::Pickup(kind),
-                None => return None,
-            },
-            (4, 0, _, 0 | 1) => match Facing::from_code(b) {
-                Some(facing) => ThingKind::Enemy {
-                    kind: EnemyKind::Guard,
-                    facing,
-                    patrol: c == 1,
-                },
-                None => return None,
-            },
-            _ => return None,
-        };
-        Some(Self { x, y, kind })
-    }
-
-    /// The sprite kind that draws this thing; `None` for doors and push-walls, which are
-    /// drawn from wall textures.
-    pub const fn sprite(&self) -> Option<SpriteKind> {
-        match self.kind {
-            ThingKind::Door { .. } | ThingKind::PushWall => None,
-            ThingKind::Object(kind) => Some(match kind {
-                ObjectKind::Pillar => SpriteKind::Pillar,
-                ObjectKind::Lamp => SpriteKind::Lamp,
-                ObjectKind::Plant => SpriteKind::Plant,
-                ObjectKind::Barrel => SpriteKind::Barrel,
-                ObjectKind::Table => SpriteKind::Table,
-            }),
-            ThingKind::Pickup(kind) => Some(match kind {
-                PickupKind::Treasure => SpriteKind::Treasure,
-                PickupKind::Chest => SpriteKind::Chest,
-                PickupKind::Health => SpriteKind::Health,
-                PickupKind::KeyGold => SpriteKind::KeyGold,
-                PickupKind::KeySilver => SpriteKind::KeySilver,
-            }),
-            ThingKind::Enemy { .. } => Some(SpriteKind::Guard),
-        }
-    }
-}
-
-/// The named groups of sprites in the `SPRT` section, in table order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SpriteKind {
-    /// `pillar.png`.
-    Pillar,
-    /// `lamp.png`.
-    Lamp,
-    /// `plant.png`.
-    Plant,
-    /// `barrel.png`.
-    Barrel,
-    /// `table.png`.
-    Table,
-    /// `treasure.png`.
-    Treasure,
-    /// `chest.png`.
-    Chest,
-    /// `health.png`.
-    Health,
-    /// `key_gold.png`.
-    KeyGold,
-    /// `key_silver.png`.
-    KeySilver,
-    /// `guard_r{R}_f{F}.png`, R in 0..8 and F in 0..5, rotation-major.
-    Guard,
-}
-
-impl SpriteKind {
-    /// How many kinds there are.
-    pub const COUNT: usize = 11;
-
-    /// Every kind, in table order.
-    pub const ALL: [Self; Self::COUNT] = [
-        Self::Pillar,
-        Self::Lamp,
-        Self::Plant,
-        Self::Barrel,
-        Self::Table,
-        Self::Treasure,
-        Self::Chest,
-        Self::Health,
-        Self::KeyGold,
-        Self::KeySilver,
-        Self::Guard,
-    ];
-
-    /// The kind's name, which is also the stem of its art's file names.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Pillar => "pillar",
-            Self::Lamp => "lamp",
-            Self::Plant => "plant",
-            Self::Barrel => "barrel",
-            Self::Table => "table",
-            Self::Treasure => "treasure",
-            Self::Chest => "chest",
-            Self::Health => "health",
-            Self::KeyGold => "key_gold",
-            Self::KeySilver => "key_silver",
-            Self::Guard => "guard",
-        }
-    }
-}
 
 /// The `WALL` section's header: how many textures, and which are the special ones.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -852,7 +526,7 @@ fn optional_texture(value: u16, count: u16) -> Result<Option<u16>, ()> {
 
 impl<S: ByteSource + ?Sized> Pack<S> {
     /// A section that must be exactly `len` bytes long.
-    fn fixed_section(&self, tag: [u8; 4], len: u32) -> Result<Section, PackError> {
+    pub fn fixed_section(&self, tag: [u8; 4], len: u32) -> Result<Section, PackError> {
         let section = self.section(tag)?;
         if section.len != len {
             return Err(PackError::BadSection(tag));
@@ -870,32 +544,6 @@ impl<S: ByteSource + ?Sized> Pack<S> {
     pub fn shade_table(&self, out: &mut [u8; 256]) -> Result<(), PackError> {
         let section = self.fixed_section(TAG_SHADE, SHADE_LEN)?;
         self.read_section(section, 0, out)
-    }
-
-    /// Copies the HUD's font, icons and colours (`HUD `) into `out`; on an error `out` may
-    /// be partly filled.
-    pub fn load_hud(&self, out: &mut HudArt) -> Result<(), PackError> {
-        let section = self.fixed_section(TAG_HUD, HUD_LEN)?;
-        let bad = PackError::BadSection(TAG_HUD);
-        for (glyph, rows) in out.font.iter_mut().enumerate() {
-            self.read_section(section, glyph as u32 * rows.len() as u32, rows)?;
-        }
-        if out
-            .font
-            .iter()
-            .flatten()
-            .any(|&row| row & GLYPH_UNUSED_BITS != 0)
-        {
-            return Err(bad);
-        }
-        for (icon, pixels) in out.icons.iter_mut().enumerate() {
-            let offset = HUD_FONT_LEN + icon as u32 * pixels.len() as u32;
-            self.read_section(section, offset, pixels)?;
-        }
-        let mut colours = [0u8; HUD_COLOUR_BYTES];
-        self.read_section(section, HUD_FONT_LEN + HUD_ICONS_LEN, &mut colours)?;
-        out.colours = HudColours::from_bytes(&colours).ok_or(bad)?;
-        Ok(())
     }
 
     /// Reads and checks the `WALL` header against the section's length.

@@ -180,8 +180,8 @@ impl Session {
             level: self.level,
             score: self.world.score,
             health: self.world.health,
-            gold_key: self.world.keys.has(crate::pack::Key::Gold),
-            silver_key: self.world.keys.has(crate::pack::Key::Silver),
+            gold_key: self.world.keys.has(crate::things::Key::Gold),
+            silver_key: self.world.keys.has(crate::things::Key::Silver),
             fps: None,
         }
     }

@@ -9,8 +9,9 @@ use magic_rays::controls::Controls;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::{Game, Player};
 use magic_rays::map::{Map, Start};
-use magic_rays::pack::{DoorOrientation, Key, ObjectKind, Pack, PickupKind, SpriteKind, ThingKind};
+use magic_rays::pack::Pack;
 use magic_rays::raycast::{Face, MAX_DISTANCE, cast_ray_among};
+use magic_rays::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, ThingKind};
 use magic_rays::trig;
 use magic_rays::world::enemies::{octant, rotation};
 use magic_rays::world::{

@@ -42,12 +42,10 @@ use crate::controls::Controls;
 use crate::fixed::Fixed;
 use crate::game::{Game, Player, Solid};
 use crate::map::{EMPTY, MAX_SIDE, Map};
-use crate::pack::{
-    ByteSource, DoorOrientation, Key, ObjectKind, Pack, PackError, PickupKind, SpriteKind, Thing,
-    ThingKind,
-};
+use crate::pack::{ByteSource, Pack, PackError};
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
+use crate::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind};
 use crate::trig;
 
 pub use enemies::Enemy;

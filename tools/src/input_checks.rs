@@ -14,10 +14,9 @@
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HudArt;
 use magic_rays::map::{MAX_SIDE, Map};
-use magic_rays::pack::{
-    FINE_TURN, HEADER_LEN, MAX_THINGS, Pack, PackError, PackTextures, SpriteKind, ThingKind,
-};
+use magic_rays::pack::{FINE_TURN, HEADER_LEN, MAX_THINGS, Pack, PackError, PackTextures};
 use magic_rays::texture::TextureSource;
+use magic_rays::things::{SpriteKind, ThingKind};
 
 use crate::import::{ArtKind, Importer, TEXELS, decode_rgba};
 use crate::palette::{TRANSPARENT, game_palette};

@@ -26,14 +26,16 @@ use std::path::{Path, PathBuf};
 
 use magic_rays::demo::Demo;
 use magic_rays::hash::fnv1a;
+use magic_rays::hud::HUD_LEN;
 use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
-    MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SpriteKind, TAG_BENCH, TAG_LEVELS,
-    TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION, WALL_HEADER_LEN,
-    sprite_header_len, wall_section_len,
+    MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, TAG_BENCH, TAG_LEVELS, TAG_PALETTE, TAG_SHADE,
+    TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION, WALL_HEADER_LEN, sprite_header_len,
+    wall_section_len,
 };
-use magic_rays::pack::{HUD_LEN, TAG_DEMO, TAG_HUD};
+use magic_rays::pack::{TAG_DEMO, TAG_HUD};
+use magic_rays::things::SpriteKind;
 
 use crate::art::font;
 

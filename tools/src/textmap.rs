@@ -47,8 +47,9 @@
 use std::fmt;
 
 use magic_rays::map::MAX_SIDE;
-use magic_rays::pack::{
-    DoorOrientation, EnemyKind, Facing, Key, MAX_NAME_LEN, ObjectKind, PickupKind, Thing, ThingKind,
+use magic_rays::pack::MAX_NAME_LEN;
+use magic_rays::things::{
+    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
 
 use crate::palette::{Ramp, ramp};

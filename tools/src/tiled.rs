@@ -26,7 +26,7 @@
 use serde_json::Value;
 
 use magic_rays::map::MAX_SIDE;
-use magic_rays::pack::{
+use magic_rays::things::{
     DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
 

@@ -6,8 +6,9 @@ mod common;
 
 use magic_rays::hash::fnv1a;
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, PackError, PackTextures, SpriteKind};
+use magic_rays::pack::{Pack, PackError, PackTextures};
 use magic_rays::texture::TextureSource;
+use magic_rays::things::SpriteKind;
 use magic_rays_tools::packer::build_pack;
 use proptest::prelude::*;
 

@@ -8,7 +8,8 @@ use magic_rays::demo::{self, Demo};
 use magic_rays::fixed::Fixed;
 use magic_rays::game::Game;
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Key, Pack, PackError, TAG_DEMO};
+use magic_rays::pack::{ByteSource, Pack, PackError, TAG_DEMO};
+use magic_rays::things::Key;
 use magic_rays::world::{Art, DoorMotion, World};
 use magic_rays_tools::autopilot::{self, Step};
 use magic_rays_tools::packer;
@@ -189,7 +190,7 @@ fn a_route_into_a_wall_or_at_nothing_is_an_error() {
 
 #[test]
 fn every_default_level_has_the_features_and_can_be_finished() {
-    use magic_rays::pack::{PickupKind, ThingKind};
+    use magic_rays::things::{PickupKind, ThingKind};
     let pack_bytes = autopilot::pack_for_flying().unwrap();
     let pack = Pack::open(pack_bytes.as_slice()).unwrap();
     assert!(pack.level_count() >= 3);

@@ -215,11 +215,11 @@ fn the_level_checks_catch_a_thing_outside_the_map() {
         cells: vec![Cell::Empty, Cell::Empty],
         floor: 0,
         ceiling: 0,
-        start: Some((0, 0, magic_rays::pack::Facing::East)),
-        things: vec![magic_rays::pack::Thing {
+        start: Some((0, 0, magic_rays::things::Facing::East)),
+        things: vec![magic_rays::things::Thing {
             x: 2,
             y: 0,
-            kind: magic_rays::pack::ThingKind::PushWall,
+            kind: magic_rays::things::ThingKind::PushWall,
         }],
     };
     check_level(&level, StartRule::Required, 35);

@@ -2,8 +2,9 @@
 //! art generator made them, and a malformed section is refused.
 
 use magic_rays::hash::fnv1a;
+use magic_rays::hud::HUD_LEN;
 use magic_rays::hud::{HudArt, ICON_TRANSPARENT, Icon};
-use magic_rays::pack::{HUD_LEN, Pack, PackError, TAG_HUD, VERSION};
+use magic_rays::pack::{Pack, PackError, TAG_HUD, VERSION};
 use magic_rays_tools::art::font;
 use magic_rays_tools::packer;
 

@@ -4,11 +4,11 @@
 mod common;
 
 use magic_rays::map::Map;
-use magic_rays::pack::{
-    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, Pack, PackTextures, PickupKind,
-    SpriteKind, TEXTURE_BYTES, Thing, ThingKind,
-};
+use magic_rays::pack::{Pack, PackTextures, TEXTURE_BYTES};
 use magic_rays::texture::TextureSource;
+use magic_rays::things::{
+    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind,
+};
 use magic_rays_tools::packer::{GUARD_FRAMES, GUARD_ROTATIONS, build_pack, default_pack_bytes};
 use magic_rays_tools::palette::{game_palette, shade_table};
 use magic_rays_tools::textmap::wall_mark;

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use magic_rays::pack::SpriteKind;
+use magic_rays::things::SpriteKind;
 use magic_rays_tools::packer::{PackSpec, SpriteSet};
 use magic_rays_tools::palette::{Rgb, TRANSPARENT, game_palette};
 

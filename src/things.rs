@@ -1,0 +1,319 @@
+//! The game's vocabulary: what a level's things are (doors, push-walls, scenery, pickups,
+//! enemies), the keys, the compass facings, and the sprite kinds that draw them.
+//!
+//! These are the words the level tools, the pack, the world and the renderer share. Each
+//! thing is stored as an 8-byte record ([`Thing::encode`], [`Thing::decode`]); the pack
+//! holds the records of each level and hands them here to be read (its module doc shows the
+//! record's layout).
+
+use crate::trig::QUARTER_TURN;
+
+/// Bytes of one thing record.
+pub const THING_LEN: usize = 8;
+
+/// The four compass facings, in quarter turns clockwise from east (y grows south).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Facing {
+    /// Towards +x.
+    East,
+    /// Towards +y.
+    South,
+    /// Towards -x.
+    West,
+    /// Towards -y.
+    North,
+}
+
+impl Facing {
+    /// The facing from its code: quarter turns clockwise from east.
+    pub const fn from_code(code: u8) -> Option<Self> {
+        match code {
+            0 => Some(Self::East),
+            1 => Some(Self::South),
+            2 => Some(Self::West),
+            3 => Some(Self::North),
+            _ => None,
+        }
+    }
+
+    /// Quarter turns clockwise from east.
+    pub const fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The facing as an angle in fine steps (0 east, 1024 south).
+    pub const fn angle(self) -> u16 {
+        self as u16 * QUARTER_TURN
+    }
+}
+
+/// Which way a door's slab runs across its cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DoorOrientation {
+    /// The slab runs west-east: walls east and west of it, passage north-south.
+    WestEast,
+    /// The slab runs north-south: walls north and south of it, passage west-east.
+    NorthSouth,
+}
+
+/// The keys that open locked doors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// The gold key.
+    Gold,
+    /// The silver key.
+    Silver,
+}
+
+/// Scenery that stands in a cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ObjectKind {
+    /// A stone pillar.
+    Pillar,
+    /// A ceiling lamp.
+    Lamp,
+    /// A potted plant.
+    Plant,
+    /// A barrel.
+    Barrel,
+    /// A table.
+    Table,
+}
+
+/// Things the player picks up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PickupKind {
+    /// Treasure (a cross or a cup).
+    Treasure,
+    /// A treasure chest.
+    Chest,
+    /// A first-aid kit.
+    Health,
+    /// The gold key.
+    KeyGold,
+    /// The silver key.
+    KeySilver,
+}
+
+/// Enemies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnemyKind {
+    /// The guard.
+    Guard,
+}
+
+/// What a thing is, with what each kind needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ThingKind {
+    /// A sliding door, optionally locked.
+    Door {
+        /// Which way the slab runs.
+        orientation: DoorOrientation,
+        /// The key that opens it, if any.
+        lock: Option<Key>,
+    },
+    /// A wall that slides away when pushed; its cell holds the wall it looks like.
+    PushWall,
+    /// Scenery.
+    Object(ObjectKind),
+    /// Something to pick up.
+    Pickup(PickupKind),
+    /// An enemy.
+    Enemy {
+        /// Which enemy.
+        kind: EnemyKind,
+        /// Where it looks at the start.
+        facing: Facing,
+        /// Whether it walks a patrol (starting in its facing) rather than standing.
+        patrol: bool,
+    },
+}
+
+/// One thing of a level: a kind in a cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Thing {
+    /// Cell column.
+    pub x: u8,
+    /// Cell row.
+    pub y: u8,
+    /// What it is.
+    pub kind: ThingKind,
+}
+
+const fn object_from_code(code: u8) -> Option<ObjectKind> {
+    match code {
+        0 => Some(ObjectKind::Pillar),
+        1 => Some(ObjectKind::Lamp),
+        2 => Some(ObjectKind::Plant),
+        3 => Some(ObjectKind::Barrel),
+        4 => Some(ObjectKind::Table),
+        _ => None,
+    }
+}
+
+const fn pickup_from_code(code: u8) -> Option<PickupKind> {
+    match code {
+        0 => Some(PickupKind::Treasure),
+        1 => Some(PickupKind::Chest),
+        2 => Some(PickupKind::Health),
+        3 => Some(PickupKind::KeyGold),
+        4 => Some(PickupKind::KeySilver),
+        _ => None,
+    }
+}
+
+impl Thing {
+    /// The thing's 8-byte record (layout in the module documentation).
+    pub const fn encode(&self) -> [u8; THING_LEN] {
+        let (category, a, b, c) = match self.kind {
+            ThingKind::Door { orientation, lock } => {
+                let lock = match lock {
+                    None => 0,
+                    Some(Key::Gold) => 1,
+                    Some(Key::Silver) => 2,
+                };
+                (0, orientation as u8, lock, 0)
+            }
+            ThingKind::PushWall => (1, 0, 0, 0),
+            ThingKind::Object(kind) => (2, kind as u8, 0, 0),
+            ThingKind::Pickup(kind) => (3, kind as u8, 0, 0),
+            ThingKind::Enemy {
+                kind,
+                facing,
+                patrol,
+            } => (4, kind as u8, facing.code(), patrol as u8),
+        };
+        [category, self.x, self.y, a, b, c, 0, 0]
+    }
+
+    /// Reads a record written by [`Thing::encode`]; `None` for any unknown code or a
+    /// reserved byte that is not zero.
+    pub const fn decode(record: &[u8; THING_LEN]) -> Option<Self> {
+        let [category, x, y, a, b, c, reserved0, reserved1] = *record;
+        if reserved0 != 0 || reserved1 != 0 {
+            return None;
+        }
+        let kind = match (category, a, b, c) {
+            (0, _, _, 0) => {
+                let orientation = match a {
+                    0 => DoorOrientation::WestEast,
+                    1 => DoorOrientation::NorthSouth,
+                    _ => return None,
+                };
+                let lock = match b {
+                    0 => None,
+                    1 => Some(Key::Gold),
+                    2 => Some(Key::Silver),
+                    _ => return None,
+                };
+                ThingKind::Door { orientation, lock }
+            }
+            (1, 0, 0, 0) => ThingKind::PushWall,
+            (2, _, 0, 0) => match object_from_code(a) {
+                Some(kind) => ThingKind::Object(kind),
+                None => return None,
+            },
+            (3, _, 0, 0) => match pickup_from_code(a) {
+                Some(kind) => ThingKind::Pickup(kind),
+                None => return None,
+            },
+            (4, 0, _, 0 | 1) => match Facing::from_code(b) {
+                Some(facing) => ThingKind::Enemy {
+                    kind: EnemyKind::Guard,
+                    facing,
+                    patrol: c == 1,
+                },
+                None => return None,
+            },
+            _ => return None,
+        };
+        Some(Self { x, y, kind })
+    }
+
+    /// The sprite kind that draws this thing; `None` for doors and push-walls, which are
+    /// drawn from wall textures.
+    pub const fn sprite(&self) -> Option<SpriteKind> {
+        match self.kind {
+            ThingKind::Door { .. } | ThingKind::PushWall => None,
+            ThingKind::Object(kind) => Some(match kind {
+                ObjectKind::Pillar => SpriteKind::Pillar,
+                ObjectKind::Lamp => SpriteKind::Lamp,
+                ObjectKind::Plant => SpriteKind::Plant,
+                ObjectKind::Barrel => SpriteKind::Barrel,
+                ObjectKind::Table => SpriteKind::Table,
+            }),
+            ThingKind::Pickup(kind) => Some(match kind {
+                PickupKind::Treasure => SpriteKind::Treasure,
+                PickupKind::Chest => SpriteKind::Chest,
+                PickupKind::Health => SpriteKind::Health,
+                PickupKind::KeyGold => SpriteKind::KeyGold,
+                PickupKind::KeySilver => SpriteKind::KeySilver,
+            }),
+            ThingKind::Enemy { .. } => Some(SpriteKind::Guard),
+        }
+    }
+}
+
+/// The named groups of sprites in the `SPRT` section, in table order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpriteKind {
+    /// `pillar.png`.
+    Pillar,
+    /// `lamp.png`.
+    Lamp,
+    /// `plant.png`.
+    Plant,
+    /// `barrel.png`.
+    Barrel,
+    /// `table.png`.
+    Table,
+    /// `treasure.png`.
+    Treasure,
+    /// `chest.png`.
+    Chest,
+    /// `health.png`.
+    Health,
+    /// `key_gold.png`.
+    KeyGold,
+    /// `key_silver.png`.
+    KeySilver,
+    /// `guard_r{R}_f{F}.png`, R in 0..8 and F in 0..5, rotation-major.
+    Guard,
+}
+
+impl SpriteKind {
+    /// How many kinds there are.
+    pub const COUNT: usize = 11;
+
+    /// Every kind, in table order.
+    pub const ALL: [Self; Self::COUNT] = [
+        Self::Pillar,
+        Self::Lamp,
+        Self::Plant,
+        Self::Barrel,
+        Self::Table,
+        Self::Treasure,
+        Self::Chest,
+        Self::Health,
+        Self::KeyGold,
+        Self::KeySilver,
+        Self::Guard,
+    ];
+
+    /// The kind's name, which is also the stem of its art's file names.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Pillar => "pillar",
+            Self::Lamp => "lamp",
+            Self::Plant => "plant",
+            Self::Barrel => "barrel",
+            Self::Table => "table",
+            Self::Treasure => "treasure",
+            Self::Chest => "chest",
+            Self::Health => "health",
+            Self::KeyGold => "key_gold",
+            Self::KeySilver => "key_silver",
+            Self::Guard => "guard",
+        }
+    }
+}
