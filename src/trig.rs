@@ -102,6 +102,17 @@ pub const fn angle_from_degrees_x10000(degrees_x10000: i64) -> u16 {
     steps.rem_euclid(ANGLES as i64) as u16
 }
 
+/// The unit step towards the compass direction nearest to `angle`: east, south, west or
+/// north.
+pub const fn cardinal_step(angle: u16) -> (i32, i32) {
+    match ((angle % ANGLES + ANGLES / 8) / QUARTER_TURN) % 4 {
+        0 => (1, 0),
+        1 => (0, 1),
+        2 => (-1, 0),
+        _ => (0, -1),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

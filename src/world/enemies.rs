@@ -22,12 +22,10 @@
 //! eighth of a turn it points in, is `to_viewer - facing` rounded.
 
 use crate::fixed::Fixed;
-use crate::game::{PLAYER_RADIUS, Player, highest_cell, lowest_cell};
+use crate::game::{PLAYER_RADIUS, Player, Solid, highest_cell, lowest_cell};
 use crate::map::Map;
-use crate::raycast;
+use crate::raycast::{self, Obstacles};
 use crate::trig;
-
-use super::World;
 
 /// Patrol speed, in tiles per second.
 pub const PATROL_TILES_PER_SECOND: i32 = 1;
@@ -100,8 +98,8 @@ impl Enemy {
     }
 
     /// Whether it sees the player: in front of it (or already seen) and nothing solid
-    /// between them.
-    pub fn sees(&self, map: &Map, world: &World, player: &Player) -> bool {
+    /// between them: no wall of `map`, no closed part of a door among `obstacles`.
+    pub fn sees<O: Obstacles + ?Sized>(&self, map: &Map, obstacles: &O, player: &Player) -> bool {
         let to_player = crate::camera::Vector {
             x: player.x - self.x,
             y: player.y - self.y,
@@ -115,12 +113,19 @@ impl Enemy {
             x: self.x,
             y: self.y,
         };
-        raycast::cast_ray_among(map, world, origin, to_player, Fixed::ONE).is_none()
+        raycast::cast_ray_among(map, obstacles, origin, to_player, Fixed::ONE).is_none()
     }
 
-    /// One tic: look for the player, then turn towards him or walk the patrol.
-    pub fn tic(&mut self, map: &Map, world: &World, player: &Player) {
-        self.sees_player = self.sees(map, world, player);
+    /// One tic: look for the player (past `map` and `obstacles`), then turn towards him or
+    /// walk the patrol, which `solid` cells stop.
+    pub fn tic<O: Obstacles + ?Sized, S: Solid + ?Sized>(
+        &mut self,
+        map: &Map,
+        obstacles: &O,
+        solid: &S,
+        player: &Player,
+    ) {
+        self.sees_player = self.sees(map, obstacles, player);
         if self.sees_player {
             self.walked_tics = 0;
             let target = u16::from(octant(
@@ -133,13 +138,13 @@ impl Enemy {
         if !self.patrols {
             return;
         }
-        let step = super::cardinal_step(self.angle);
+        let step = trig::cardinal_step(self.angle);
         self.angle = direction_angle(step);
         let reach = Fixed(PLAYER_RADIUS.0 + PATROL_STEP.0);
         let ahead_x = self.x + Fixed(step.0 * reach.0);
         let ahead_y = self.y + Fixed(step.1 * reach.0);
         let (cx, cy) = (ahead_x.floor(), ahead_y.floor());
-        let blocked = (cx, cy) != self.cell() && world.blocks(map, cx, cy);
+        let blocked = (cx, cy) != self.cell() && solid.is_solid(cx, cy);
         let moved = Self {
             x: self.x + Fixed(step.0 * PATROL_STEP.0),
             y: self.y + Fixed(step.1 * PATROL_STEP.0),

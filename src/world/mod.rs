@@ -280,17 +280,6 @@ fn square_overlaps_cell(x: Fixed, y: Fixed, cx: i32, cy: i32) -> bool {
         && cell_y < y + Fixed::ONE
 }
 
-/// The unit step towards the compass direction nearest to `angle`: east, south, west or
-/// north.
-pub const fn cardinal_step(angle: u16) -> (i32, i32) {
-    match ((angle % trig::ANGLES + trig::ANGLES / 8) / trig::QUARTER_TURN) % 4 {
-        0 => (1, 0),
-        1 => (0, 1),
-        2 => (-1, 0),
-        _ => (0, -1),
-    }
-}
-
 /// Everything in a level besides its walls and the player; see the module documentation.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -653,7 +642,7 @@ impl World {
         self.move_push_wall(map, player);
         for index in 0..self.enemy_count {
             let mut enemy = self.enemies[index];
-            enemy.tic(map, &*self, player);
+            enemy.tic(map, &*self, &Surroundings { map, world: self }, player);
             self.enemies[index] = enemy;
         }
     }
@@ -661,7 +650,7 @@ impl World {
     /// Uses the door, push-wall or exit switch in the cell in front of the player (the
     /// neighbour in the compass direction nearest their facing).
     fn use_in_front(&mut self, map: &mut Map, player: &Player) {
-        let step = cardinal_step(player.angle);
+        let step = trig::cardinal_step(player.angle);
         let (x, y) = (player.x.floor() + step.0, player.y.floor() + step.1);
         if self.exit_cell.is_some() && map.cell(x, y) == self.exit_cell {
             self.level_complete = true;
