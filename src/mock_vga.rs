@@ -11,6 +11,7 @@
 
 use crate::hash::fnv1a;
 use crate::screen::{FRAME_BYTES, HEIGHT, Screen, WIDTH};
+use crate::texture::NoPlace;
 
 /// A 320x200 frame of palette indices and a 256-colour palette of 8-bit RGB.
 #[derive(Clone)]
@@ -107,6 +108,8 @@ impl MockVga {
 }
 
 impl Screen for MockVga {
+    type Place = NoPlace;
+
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         self.pixels[Self::index(x, y)] = colour;
     }

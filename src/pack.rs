@@ -137,7 +137,7 @@
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::texture::{TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
+use crate::texture::{NoPlace, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
 use crate::things::{SpriteKind, THING_LEN, Thing};
 
 /// The first four bytes of every pack.
@@ -877,6 +877,8 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
 }
 
 impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
+    type Place = NoPlace;
+
     fn wall_count(&self) -> u16 {
         self.wall_count
     }

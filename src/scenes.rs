@@ -482,7 +482,7 @@ pub fn render_scene<S, B, T>(
 ) where
     S: Screen + ?Sized,
     B: crate::pack::ByteSource + ?Sized,
-    T: TextureSource + SpriteSource + ?Sized,
+    T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
 {
     let camera = scene.setup(bench, map_buf);
     let mut world = World::new(Art::from_pack(pack).unwrap_or(Art::NONE));

@@ -6,7 +6,7 @@
 //! their own methods so the DOS side can make them fast; their default bodies define the exact
 //! pixels every implementation must produce, so frames hash the same everywhere.
 
-use crate::texture::{TexelColumn, TexelPlace};
+use crate::texture::TexelColumn;
 use crate::view::{span_of_half, texel_walk};
 
 /// Width of the mode 13h frame in pixels.
@@ -25,6 +25,12 @@ pub const TRANSPARENT: u8 = 255;
 /// Callers clip: every coordinate passed in is inside the frame, and implementations may
 /// rely on that (the DOS frame does not check again per pixel).
 pub trait Screen {
+    /// Where a texture source keeps a wall column, in the terms this screen can draw from
+    /// ([`Screen::wall_column_from`]; the DOS back buffer's is a far pointer into the pack).
+    /// The renderer takes only a source whose [`crate::texture::TextureSource::Place`] is
+    /// this type. [`crate::texture::NoPlace`] for a screen that draws walls only from copies.
+    type Place: Copy;
+
     /// Sets one pixel.
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8);
 
@@ -76,7 +82,7 @@ pub trait Screen {
     /// draw this wall from there, and returns `true`; returns `false`, drawing nothing, if
     /// not: the renderer then copies the column out and calls [`Screen::wall_column`]. The
     /// default never can.
-    fn wall_column_from(&mut self, _x: u16, _half: u16, _place: TexelPlace) -> bool {
+    fn wall_column_from(&mut self, _x: u16, _half: u16, _place: Self::Place) -> bool {
         false
     }
 

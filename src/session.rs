@@ -378,7 +378,7 @@ impl Session {
     pub fn draw<S, T>(&self, screen: &mut S, map: &Map, textures: &T, art: &HudArt)
     where
         S: Screen + ?Sized,
-        T: TextureSource + SpriteSource + ?Sized,
+        T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
     {
         let camera = self.camera();
         if self.show_automap {

@@ -3,7 +3,8 @@
 //! Textures are 64x64 and stored column by column, so one wall column on screen needs one
 //! 64-byte run. On the host the runs are read from a pack in memory; in DOS from the pack in
 //! far memory. The renderer copies one run to a near buffer per column, unless the platform's
-//! screen can draw from where the source keeps it ([`TexelPlace`]). East and west faces
+//! screen can draw from where the source keeps it ([`TextureSource::Place`], which must be
+//! the screen's own [`crate::screen::Screen::Place`]). East and west faces
 //! are drawn darker: the source hands out those columns already shaded (the pack keeps a
 //! pre-shaded copy of every texture), so the renderer never maps texels itself.
 //!
@@ -18,6 +19,12 @@ pub type TexelColumn = [u8; TEXTURE_SIDE];
 
 /// A set of wall textures, each in a lit and a shaded version.
 pub trait TextureSource {
+    /// How this source says where it keeps a wall column, for a screen to draw from there
+    /// ([`TextureSource::wall_column_place`]): the renderer pairs a source only with a
+    /// screen whose [`crate::screen::Screen::Place`] is the same type, so a place is only
+    /// ever read by a screen that understands it. [`NoPlace`] for a source that keeps none.
+    type Place: Copy;
+
     /// How many wall textures there are; map cell `n` (1-based) uses texture `n - 1`.
     fn wall_count(&self) -> u16;
 
@@ -31,7 +38,7 @@ pub trait TextureSource {
     /// it), if a screen of the same platform can draw from there straight
     /// ([`crate::screen::Screen::wall_column_from`]), with no copy. The default keeps none:
     /// the renderer copies the column out instead.
-    fn wall_column_place(&self, _column: WallColumnId) -> Option<TexelPlace> {
+    fn wall_column_place(&self, _column: WallColumnId) -> Option<Self::Place> {
         None
     }
 }
@@ -71,11 +78,11 @@ impl WallColumnId {
     }
 }
 
-/// Where a platform keeps a texture column, in its own terms (the DOS build's is a real-mode
-/// far pointer: segment in the high half, offset in the low). Only a screen of the same
-/// platform reads it; a place of another would draw the wrong texels, nothing worse.
+/// The place of a texture source that keeps no columns a screen could draw from, and of a
+/// screen that draws walls only from copies: there is no value of it, so a source and a
+/// screen of this place never draw in place, and the compiler knows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct TexelPlace(pub u32);
+pub enum NoPlace {}
 
 /// A set of 64x64 sprites, stored column by column like wall textures, with
 /// [`crate::screen::TRANSPARENT`] marking the texels that are not part of the figure.

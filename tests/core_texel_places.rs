@@ -10,15 +10,15 @@ use magic_rays::fixed::Fixed;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::render;
 use magic_rays::screen::Screen;
-use magic_rays::texture::TexelColumn;
-use magic_rays::texture::{TexelPlace, TextureSource, WallColumnId};
+use magic_rays::texture::{TexelColumn, TextureSource, WallColumnId};
 use magic_rays::trig::ANGLES;
 
-/// Test textures that say where each wall column is: its id, plus one (a place of 0 would
-/// be a column the screen has to be told apart from).
+/// Test textures that say where each wall column is: by its id.
 struct Placed(TestTextures);
 
 impl TextureSource for Placed {
+    type Place = WallColumnId;
+
     fn wall_count(&self) -> u16 {
         self.0.wall_count()
     }
@@ -27,8 +27,8 @@ impl TextureSource for Placed {
         self.0.wall_column(index, column, shaded, out);
     }
 
-    fn wall_column_place(&self, column: WallColumnId) -> Option<TexelPlace> {
-        Some(TexelPlace(u32::from(column.ordinal()) + 1))
+    fn wall_column_place(&self, column: WallColumnId) -> Option<WallColumnId> {
+        Some(column)
     }
 }
 
@@ -42,20 +42,20 @@ struct PlacingScreen<'a> {
 }
 
 impl Screen for PlacingScreen<'_> {
+    type Place = WallColumnId;
+
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         self.vga.put_pixel(x, y, colour);
     }
 
-    fn wall_column_from(&mut self, x: u16, half: u16, place: TexelPlace) -> bool {
+    fn wall_column_from(&mut self, x: u16, half: u16, place: WallColumnId) -> bool {
         if half % 2 == 1 {
             self.turned_down += 1;
             return false;
         }
-        let ordinal = place.0 - 1;
-        let (index, shaded, column) = (ordinal >> 7, ordinal & 64 != 0, ordinal & 63);
         let mut texels = [0; 64];
         self.textures
-            .wall_column(index as u16, column as u8, shaded, &mut texels);
+            .wall_column(place.index(), place.column(), place.shaded(), &mut texels);
         self.vga.wall_column(x, half, &texels);
         self.drawn_in_place += 1;
         true

@@ -22,6 +22,30 @@ pub struct FarBlock {
     len: u32,
 }
 
+/// A real-mode far pointer to a column of 64 texels: where [`super::textures::WallColumns`]
+/// keeps each wall column, and what [`super::vga::BackBuffer`] draws a wall from (the
+/// `Place` of both, so that no other source's places reach that screen). Kept as one
+/// number, segment in the high half and offset in the low, as the two are passed on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FarColumn(u32);
+
+impl FarColumn {
+    /// The column at `segment:offset`.
+    pub const fn new(segment: u16, offset: u16) -> Self {
+        Self((segment as u32) << 16 | offset as u32)
+    }
+
+    /// Its segment.
+    pub const fn segment(self) -> u16 {
+        (self.0 >> 16) as u16
+    }
+
+    /// Its offset in the segment.
+    pub const fn offset(self) -> u16 {
+        self.0 as u16
+    }
+}
+
 /// An access outside a far block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct OutOfBlock;

@@ -13,11 +13,9 @@
 //! are read through the pack as they are.
 
 use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS};
-use magic_rays::texture::{
-    SpriteSource, TEXTURE_SIDE, TexelColumn, TexelPlace, TextureSource, WallColumnId,
-};
+use magic_rays::texture::{SpriteSource, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
 
-use super::far::{self, FarBlock};
+use super::far::{self, FarBlock, FarColumn};
 
 /// Paragraphs from one texture column to the next.
 const COLUMN_PARAGRAPHS: u16 = (TEXTURE_SIDE / 16) as u16;
@@ -57,6 +55,8 @@ impl<'a> WallColumns<'a> {
 }
 
 impl TextureSource for WallColumns<'_> {
+    type Place = FarColumn;
+
     fn wall_count(&self) -> u16 {
         self.textures.wall_count()
     }
@@ -73,11 +73,8 @@ impl TextureSource for WallColumns<'_> {
 
     /// The column's far pointer, which [`super::vga::BackBuffer`] draws walls from.
     #[inline(always)]
-    fn wall_column_place(&self, column: WallColumnId) -> Option<TexelPlace> {
-        let segment = self.segment_of(column);
-        Some(TexelPlace(
-            u32::from(segment) << 16 | u32::from(self.offset),
-        ))
+    fn wall_column_place(&self, column: WallColumnId) -> Option<FarColumn> {
+        Some(FarColumn::new(self.segment_of(column), self.offset))
     }
 }
 

@@ -32,11 +32,11 @@ use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
 use magic_rays::screen::{Screen, TRANSPARENT, WIDTH};
-use magic_rays::texture::{TEXTURE_SIDE, TexelColumn, TexelPlace};
+use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 
 use super::exit;
-use super::far;
+use super::far::{self, FarColumn};
 use super::int21::DosError;
 use super::planar::ROW_BYTES;
 use super::port::Port;
@@ -323,7 +323,7 @@ fn fill(start: u16, rows: u16, colour: u8) {
 /// nothing is drawn over it before it is drawn.
 struct PendingRun {
     /// Where its texels lie (a texture column of the pack).
-    place: TexelPlace,
+    place: FarColumn,
     /// The column after the last one it stands for.
     next_x: u16,
     /// The planes of the columns it stands for.
@@ -342,21 +342,17 @@ impl PendingRun {
     }
 }
 
-/// The segment and the offset of a far pointer kept as a [`TexelPlace`] (segment in the
-/// high half), as [`super::textures::WallColumns`] hands them out.
-const fn segment_and_offset(place: TexelPlace) -> (u16, u16) {
-    ((place.0 >> 16) as u16, place.0 as u16)
-}
-
 /// Copies the texel column at the far pointer `place` to `out`.
-fn far_column(place: TexelPlace, out: &mut TexelColumn) {
-    let (segment, offset) = segment_and_offset(place);
+fn far_column(place: FarColumn, out: &mut TexelColumn) {
+    let (segment, offset) = (place.segment(), place.offset());
     // SAFETY: a real-mode far pointer always reads some memory; one from `WallColumns` is a
     // column of the pack, 64 bytes at an offset below 16, inside its block.
     unsafe { far::copy_column(segment, offset, out) }
 }
 
 impl Screen for BackBuffer {
+    type Place = FarColumn;
+
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         self.draw_pending();
         select_plane_of(x);
@@ -392,7 +388,7 @@ impl Screen for BackBuffer {
     /// one joining the pending run if it shows the same texture column at the same height
     /// as its column, or else becoming the pending run itself (when a scaler or the
     /// run-length code can draw it). Any other is turned down.
-    fn wall_column_from(&mut self, x: u16, half: u16, place: TexelPlace) -> bool {
+    fn wall_column_from(&mut self, x: u16, half: u16, place: FarColumn) -> bool {
         if half <= MAX_HALF {
             // Drawn first even if no scaler draws this wall: `wall_column` would draw it next.
             self.draw_pending();
@@ -515,8 +511,8 @@ const RUN_ROWS: u16 = VIEW_HEIGHT;
 /// `scaler` points at (see [`super::scalers`]), reading its texels at the far pointer
 /// `place`, into the planes enabled.
 #[inline(always)]
-fn scaled_column(scaler: &ScalerEntry, top: u16, place: TexelPlace) {
-    let (segment, offset) = segment_and_offset(place);
+fn scaled_column(scaler: &ScalerEntry, top: u16, place: FarColumn) {
+    let (segment, offset) = (place.segment(), place.offset());
     // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
     // DS:BX + 0..64, writes its wall's view rows (at most the view's 160) of the column whose
     // row 0 is at DI to VGA memory through GS (which holds it, see [`BackBuffer`]; `top` is a

@@ -25,7 +25,7 @@ use crate::world::World;
 use walls::DepthBuffer;
 
 /// Draws the 3D view of `map` from `camera` into the top [`VIEW_HEIGHT`](crate::view::VIEW_HEIGHT) rows of `screen`.
-pub fn draw_frame<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+pub fn draw_frame<S: Screen + ?Sized, T: TextureSource<Place = S::Place> + ?Sized>(
     screen: &mut S,
     map: &Map,
     camera: &Camera,
@@ -36,7 +36,7 @@ pub fn draw_frame<S: Screen + ?Sized, T: TextureSource + ?Sized>(
 }
 
 /// Draws like [`draw_frame`] and also fills `depth` with each column's wall distance.
-pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
+pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource<Place = S::Place> + ?Sized>(
     screen: &mut S,
     map: &Map,
     camera: &Camera,
@@ -49,7 +49,10 @@ pub fn draw_frame_with_depth<S: Screen + ?Sized, T: TextureSource + ?Sized>(
 
 /// Draws the 3D view of `map` and `world` from `camera` into the top [`VIEW_HEIGHT`](crate::view::VIEW_HEIGHT) rows of
 /// `screen`: ceiling and floor, walls and doors, then the world's sprites.
-pub fn draw_world<S: Screen + ?Sized, T: TextureSource + SpriteSource + ?Sized>(
+pub fn draw_world<
+    S: Screen + ?Sized,
+    T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
+>(
     screen: &mut S,
     map: &Map,
     world: &World,

@@ -167,7 +167,11 @@ const LOOKAHEAD: i32 = 8;
 /// drawn). Every other column is settled by the face its left neighbour and the next lookout
 /// both saw, if they did, and cast otherwise.
 #[optimize(speed)]
-pub fn draw_walls<S: Screen + ?Sized, O: Obstacles + ?Sized, T: TextureSource + ?Sized>(
+pub fn draw_walls<
+    S: Screen + ?Sized,
+    O: Obstacles + ?Sized,
+    T: TextureSource<Place = S::Place> + ?Sized,
+>(
     screen: &mut S,
     map: &Map,
     obstacles: &O,

@@ -8,7 +8,7 @@
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::texture::TexelColumn;
-use magic_rays::texture::TextureSource;
+use magic_rays::texture::{NoPlace, TextureSource};
 use magic_rays::view::VIEW_HEIGHT;
 
 /// The ceiling colour of test maps; no test texel or shaded texel uses it.
@@ -58,6 +58,8 @@ impl TestTextures {
 }
 
 impl TextureSource for TestTextures {
+    type Place = NoPlace;
+
     fn wall_count(&self) -> u16 {
         9
     }
