@@ -31,13 +31,12 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::screen::{Screen, TRANSPARENT, WIDTH};
+use magic_rays::screen::{Screen, TRANSPARENT};
 use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 
 use super::exit;
 use super::far::{self, FarColumn};
-use super::int21::DosError;
 use super::planar::ROW_BYTES;
 use super::port::Port;
 use super::scalers::{MAX_HALF, ScalerEntry, Scalers};
@@ -103,13 +102,6 @@ fn wait_for_retrace() {
     }
 }
 
-/// Enables the planes in `mask` for the writes that follow.
-fn select_planes(mask: u8) {
-    // SAFETY: the sequencer's index is the map mask's from `enter_mode` on (nothing else
-    // writes the index), and the map mask only chooses which planes VGA memory writes reach.
-    unsafe { MAP_MASK_DATA.write(mask) };
-}
-
 /// The map masks that enable one plane, plane `p`'s at `[p]`: looked up for each column
 /// instead of shifted together.
 const ONE_PLANE: [u8; 4] = [0x01, 0x02, 0x04, 0x08];
@@ -119,208 +111,417 @@ fn plane_of(x: u16) -> u8 {
     ONE_PLANE[usize::from(x % 4)]
 }
 
-/// Enables column `x`'s plane alone for the writes that follow.
-fn select_plane_of(x: u16) {
-    select_planes(plane_of(x));
-}
+pub use drawing::BackBuffer;
+use drawing::Pen;
 
-/// The off-screen page of VGA memory, drawn into while the other page is shown.
-///
-/// The drawing methods write through GS, which holds VGA memory's segment from
-/// [`BackBuffer::enter_mode`] on: compiled code never uses GS, and nothing else in the
-/// program loads it, so no method loads it again.
-pub struct BackBuffer {
-    scalers: Scalers,
-    /// A clipped wall's column not drawn yet, and the neighbours that show the same texture
-    /// column.
-    pending: Option<PendingRun>,
-    /// A near copy of the pending column's texels, for the run-length code, which reads them
-    /// at DS:SI.
-    pending_texels: TexelColumn,
-    /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
-    drawn_page: u16,
-}
+/// The back buffer's state, in a module of its own so that nothing else can make a [`Pen`]:
+/// every store into VGA memory is a method of the pen, and the only way to get one is
+/// [`BackBuffer::pen`], which draws the pending column first. So no drawing can land under
+/// a column still held back, and no drawing method can forget to draw it first; the page
+/// flip here draws it before it shows the page.
+mod drawing {
+    use core::arch::asm;
 
-impl BackBuffer {
-    /// The drawing state, with the compiled scalers its wall columns are drawn by (in a DOS
-    /// block of their own). Call [`BackBuffer::enter_mode`] before drawing.
-    pub fn allocate() -> Result<Self, DosError> {
-        Ok(Self {
-            scalers: Scalers::generate()?,
-            pending: None,
-            pending_texels: [0; TEXTURE_SIDE],
-            drawn_page: SECOND_PAGE,
-        })
+    use magic_rays::screen::WIDTH;
+    use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
+    use magic_rays::view::span_of_half;
+
+    use super::super::int21::DosError;
+    use super::{
+        ALL_PLANES, CRTC, FarColumn, GRAPHICS_CONTROLLER, MAP_MASK, MEMORY_MODE_UNCHAINED,
+        MODE_CONTROL_BYTES, PendingRun, READ_MAP_SELECT, ROW_BYTES, SECOND_PAGE, SEQUENCER,
+        START_ADDRESS_HIGH, START_ADDRESS_LOW, ScalerEntry, Scalers, UNDERLINE_OFF, VGA_SEGMENT,
+        exit, far_column, page_offset, plane_of, wait_for_retrace,
+    };
+
+    /// The off-screen page of VGA memory, drawn into while the other page is shown.
+    ///
+    /// It draws only through its [`Pen`] (see the [`drawing`] module). The drawing methods write through GS, which holds VGA memory's segment from
+    /// [`BackBuffer::enter_mode`] on: compiled code never uses GS, and nothing else in the
+    /// program loads it, so no method loads it again.
+    pub struct BackBuffer {
+        scalers: Scalers,
+        /// A clipped wall's column not drawn yet, and the neighbours that show the same texture
+        /// column.
+        pending: Option<PendingRun>,
+        /// A near copy of the pending column's texels, for the run-length code, which reads them
+        /// at DS:SI.
+        pending_texels: TexelColumn,
+        /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
+        drawn_page: u16,
     }
 
-    /// Whether the clipped walls have compiled scalers too (see [`Scalers::clipped_too`]).
-    pub const fn clipped_scalers(&self) -> bool {
-        self.scalers.clipped_too()
+    impl BackBuffer {
+        /// The drawing state, with the compiled scalers its wall columns are drawn by (in a DOS
+        /// block of their own). Call [`BackBuffer::enter_mode`] before drawing.
+        pub fn allocate() -> Result<Self, DosError> {
+            Ok(Self {
+                scalers: Scalers::generate()?,
+                pending: None,
+                pending_texels: [0; TEXTURE_SIDE],
+                drawn_page: SECOND_PAGE,
+            })
+        }
+
+        /// Whether the clipped walls have compiled scalers too (see [`Scalers::clipped_too`]).
+        pub const fn clipped_scalers(&self) -> bool {
+            self.scalers.clipped_too()
+        }
+
+        /// Sets mode 13h (remembered, so that [`exit`] puts the old mode back), unchains it,
+        /// clears both pages to colour 0 and shows page 0 while page 1 is drawn.
+        pub fn enter_mode(&mut self) {
+            exit::enter_mode_13h();
+            // SAFETY: these are the documented register values that switch mode 13h's chain 4
+            // and doubleword addressing off; the picture stays 320x200 in 256 colours. GS is
+            // loaded with VGA memory's segment for good (see [`BackBuffer`]), and ES points at
+            // it for one `rep stosd` over the 64 KiB of each plane (all four enabled), restored
+            // before the block ends.
+            unsafe {
+                SEQUENCER.write(MEMORY_MODE_UNCHAINED);
+                CRTC.write(UNDERLINE_OFF);
+                CRTC.write(MODE_CONTROL_BYTES);
+                // All planes, and the index left at the map mask for `select_planes`.
+                SEQUENCER.write(u16::from(ALL_PLANES) << 8 | MAP_MASK);
+                asm!(
+                    "mov gs, {segment:x}",
+                    "push es",
+                    "mov es, {segment:x}",
+                    "rep stosd",
+                    "pop es",
+                    segment = in(reg) VGA_SEGMENT,
+                    in("eax") 0u32,
+                    inout("di") 0u16 => _,
+                    inout("cx") 0x4000u16 => _,
+                );
+            }
+            self.drawn_page = SECOND_PAGE;
+            show_page(0);
+        }
+        /// Shows the page just drawn and waits for the vertical retrace, when the CRTC takes
+        /// the new start address, so the page it leaves (drawn into next) is no longer on screen.
+        pub fn present(&mut self) {
+            self.flip();
+            wait_for_retrace();
+        }
+
+        /// Shows the page just drawn at once, without waiting for the retrace (for the benchmark,
+        /// which shows frames as the play loop does but measures the work alone, and for demo
+        /// playback, which runs as fast as it can).
+        pub fn flip(&mut self) {
+            self.draw_pending();
+            show_page(self.drawn_page);
+            self.drawn_page ^= SECOND_PAGE;
+        }
+
+        /// Row `y` (below 200) of the picture on screen, pixel `x` at `row[x]`, gathered from the
+        /// four planes (for hashes and screenshots).
+        pub fn shown_row(&self, y: u16, row: &mut [u8; WIDTH]) {
+            let shown = (self.drawn_page ^ SECOND_PAGE) + y * ROW_BYTES;
+            for plane in 0..4u16 {
+                // SAFETY: the read map only chooses the plane VGA memory reads come from. The
+                // loop reads the row's 80 bytes of this plane through GS (VGA memory, see
+                // [`BackBuffer`]) and writes every fourth byte of `row` from `plane` on (ES = DS,
+                // `row` is near), so inside its 320. SI is saved and restored.
+                unsafe {
+                    GRAPHICS_CONTROLLER.write(plane << 8 | READ_MAP_SELECT);
+                    asm!(
+                        "push si",
+                        "mov si, {shown:x}",
+                        "2:",
+                        "mov al, byte ptr gs:[si]",
+                        "stosb",
+                        "add di, 3",
+                        "inc si",
+                        "loop 2b",
+                        "pop si",
+                        shown = in(reg) shown,
+                        inout("di") row.as_mut_ptr() as usize as u16 + plane => _,
+                        inout("cx") ROW_BYTES => _,
+                        out("al") _,
+                    );
+                }
+            }
+        }
+
+        /// The pen to draw with, after the pending column is drawn.
+        #[inline(always)]
+        pub(super) fn pen(&mut self) -> Pen<'_> {
+            self.draw_pending();
+            Pen {
+                page: &self.drawn_page,
+            }
+        }
+
+        /// The pen, like [`BackBuffer::pen`], and the compiled scaler of walls of half height
+        /// `half`, if there is one.
+        #[inline(always)]
+        pub(super) fn pen_and_scaler(&mut self, half: u16) -> (Pen<'_>, Option<&ScalerEntry>) {
+            self.draw_pending();
+            let pen = Pen {
+                page: &self.drawn_page,
+            };
+            (pen, self.scalers.for_half(half))
+        }
+
+        /// The compiled scalers.
+        pub(super) const fn scalers(&self) -> &Scalers {
+            &self.scalers
+        }
+
+        /// The pending column, for a neighbour to join it.
+        pub(super) fn pending_run(&mut self) -> Option<&mut PendingRun> {
+            self.pending.as_mut()
+        }
+
+        /// Draws the pending column, if any, and holds back column `x` of a clipped wall of
+        /// half height `half` drawn from `place` instead (made after the drawing, so that
+        /// nothing of it is kept across the call).
+        #[inline(always)]
+        pub(super) fn hold(&mut self, x: u16, half: u16, place: FarColumn) {
+            self.draw_pending();
+            self.pending = Some(PendingRun {
+                place,
+                next_x: x + 1,
+                planes: plane_of(x),
+                // A clipped wall's rows are the view's: its first is row 0.
+                start: page_offset(self.drawn_page, x, 0),
+                half,
+            });
+        }
+
+        /// Draws the pending clipped column, if there is one, into the planes of every column
+        /// it stands for.
+        #[inline(always)]
+        fn draw_pending(&mut self) {
+            if self.pending.is_some() {
+                self.draw_pending_run();
+            }
+        }
+
+        /// [`BackBuffer::draw_pending`]'s drawing, out of line: only the check is paid by every
+        /// drawing call.
+        #[inline(never)]
+        fn draw_pending_run(&mut self) {
+            if let Some(run) = self.pending.take() {
+                // The one pen not made by `pen`: the one that draws what every pen waits for.
+                let pen = Pen {
+                    page: &self.drawn_page,
+                };
+                pen.select_planes(run.planes);
+                match self.scalers.for_half(run.half) {
+                    Some(scaler) => pen.scaled_column(scaler, run.start, run.place),
+                    None => {
+                        far_column(run.place, &mut self.pending_texels);
+                        let span = span_of_half(run.half);
+                        pen.run_length_column(
+                            run.start,
+                            span.y_end - span.y_start,
+                            &self.pending_texels,
+                            span.v_start,
+                            span.v_step,
+                        );
+                    }
+                }
+            }
+        }
     }
 
-    /// Sets mode 13h (remembered, so that [`exit`] puts the old mode back), unchains it,
-    /// clears both pages to colour 0 and shows page 0 while page 1 is drawn.
-    pub fn enter_mode(&mut self) {
-        exit::enter_mode_13h();
-        // SAFETY: these are the documented register values that switch mode 13h's chain 4
-        // and doubleword addressing off; the picture stays 320x200 in 256 colours. GS is
-        // loaded with VGA memory's segment for good (see [`BackBuffer`]), and ES points at
-        // it for one `rep stosd` over the 64 KiB of each plane (all four enabled), restored
-        // before the block ends.
+    /// Leave to write VGA memory, for as long as it lives: while it does, the back buffer
+    /// (borrowed by it) cannot hold back a new column, and the one it held was drawn when the
+    /// pen was made. It holds only where the drawn page's start is kept, read when an offset
+    /// is worked out.
+    #[derive(Clone, Copy)]
+    pub(super) struct Pen<'a> {
+        /// The drawn page's start, for [`Pen::offset`] (read where it is needed).
+        pub(super) page: &'a u16,
+    }
+
+    /// Points the CRTC's start address at the page starting at `start`.
+    fn show_page(start: u16) {
+        let [low, high] = start.to_le_bytes();
+        // SAFETY: the start address only chooses where in VGA memory the picture begins; both
+        // pages lie inside it.
         unsafe {
-            SEQUENCER.write(MEMORY_MODE_UNCHAINED);
-            CRTC.write(UNDERLINE_OFF);
-            CRTC.write(MODE_CONTROL_BYTES);
-            // All planes, and the index left at the map mask for `select_planes`.
-            SEQUENCER.write(u16::from(ALL_PLANES) << 8 | MAP_MASK);
+            CRTC.write(u16::from(high) << 8 | START_ADDRESS_HIGH);
+            CRTC.write(u16::from(low) << 8 | START_ADDRESS_LOW);
+        }
+    }
+}
+
+/// The offset of pixel (x, y)'s byte (in plane `x % 4`) in the page starting at `page`.
+const fn page_offset(page: u16, x: u16, y: u16) -> u16 {
+    page + y * ROW_BYTES + x / 4
+}
+
+impl Pen<'_> {
+    /// The offset in the drawn page of pixel (x, y)'s byte (in plane `x % 4`).
+    fn offset(self, x: u16, y: u16) -> u16 {
+        page_offset(*self.page, x, y)
+    }
+
+    /// Enables the planes in `mask` for the writes that follow.
+    fn select_planes(self, mask: u8) {
+        // SAFETY: the sequencer's index is the map mask's from `enter_mode` on (nothing else
+        // writes the index), and the map mask only chooses which planes VGA memory writes
+        // reach.
+        unsafe { MAP_MASK_DATA.write(mask) };
+    }
+
+    /// Enables column `x`'s plane alone for the writes that follow.
+    fn select_plane_of(self, x: u16) {
+        self.select_planes(plane_of(x));
+    }
+
+    /// Stores `colour` at `offset` of VGA memory (in the planes enabled).
+    fn store(self, offset: u16, colour: u8) {
+        // SAFETY: GS holds VGA memory (see [`BackBuffer`]); every offset is inside its 64 KiB.
+        unsafe {
             asm!(
-                "mov gs, {segment:x}",
+                "mov byte ptr gs:[{offset:e}], {colour}",
+                offset = in(reg) u32::from(offset),
+                colour = in(reg_byte) colour,
+                options(nostack, preserves_flags),
+            );
+        }
+    }
+    /// Fills `rows` rows of a page from offset `start` with `colour` (in the planes enabled).
+    #[inline(never)]
+    fn fill(self, start: u16, rows: u16, colour: u8) {
+        let dwords = rows * (ROW_BYTES / 4);
+        // SAFETY: ES is pointed at VGA memory for one `rep stosd` over whole rows of one page
+        // (inside VGA memory's 64 KiB), then restored.
+        unsafe {
+            asm!(
                 "push es",
                 "mov es, {segment:x}",
                 "rep stosd",
                 "pop es",
                 segment = in(reg) VGA_SEGMENT,
-                in("eax") 0u32,
-                inout("di") 0u16 => _,
-                inout("cx") 0x4000u16 => _,
+                in("eax") u32::from_ne_bytes([colour; 4]),
+                inout("di") start => _,
+                inout("cx") dwords => _,
             );
         }
-        self.drawn_page = SECOND_PAGE;
-        show_page(0);
     }
-    /// Shows the page just drawn and waits for the vertical retrace, when the CRTC takes
-    /// the new start address, so the page it leaves (drawn into next) is no longer on screen.
-    pub fn present(&mut self) {
-        self.flip();
-        wait_for_retrace();
-    }
-
-    /// Shows the page just drawn at once, without waiting for the retrace (for the benchmark,
-    /// which shows frames as the play loop does but measures the work alone, and for demo
-    /// playback, which runs as fast as it can).
-    pub fn flip(&mut self) {
-        self.draw_pending();
-        show_page(self.drawn_page);
-        self.drawn_page ^= SECOND_PAGE;
-    }
-
-    /// Row `y` (below 200) of the picture on screen, pixel `x` at `row[x]`, gathered from the
-    /// four planes (for hashes and screenshots).
-    pub fn shown_row(&self, y: u16, row: &mut [u8; WIDTH]) {
-        let shown = (self.drawn_page ^ SECOND_PAGE) + y * ROW_BYTES;
-        for plane in 0..4u16 {
-            // SAFETY: the read map only chooses the plane VGA memory reads come from. The
-            // loop reads the row's 80 bytes of this plane through GS (VGA memory, see
-            // [`BackBuffer`]) and writes every fourth byte of `row` from `plane` on (ES = DS,
-            // `row` is near), so inside its 320. SI is saved and restored.
-            unsafe {
-                GRAPHICS_CONTROLLER.write(plane << 8 | READ_MAP_SELECT);
-                asm!(
-                    "push si",
-                    "mov si, {shown:x}",
-                    "2:",
-                    "mov al, byte ptr gs:[si]",
-                    "stosb",
-                    "add di, 3",
-                    "inc si",
-                    "loop 2b",
-                    "pop si",
-                    shown = in(reg) shown,
-                    inout("di") row.as_mut_ptr() as usize as u16 + plane => _,
-                    inout("cx") ROW_BYTES => _,
-                    out("al") _,
-                );
-            }
-        }
-    }
-
-    /// The offset in the drawn page of pixel (x, y)'s byte (in plane `x % 4`).
-    fn offset(&self, x: u16, y: u16) -> u16 {
-        self.drawn_page + y * ROW_BYTES + x / 4
-    }
-
-    /// Draws the pending clipped column, if there is one, into the planes of every column
-    /// it stands for.
+    /// Draws a wall's column, whose view row 0 is at page offset `top`, by the compiled scaler
+    /// `scaler` points at (see [`super::scalers`]), reading its texels at the far pointer
+    /// `place`, into the planes enabled.
     #[inline(always)]
-    fn draw_pending(&mut self) {
-        if self.pending.is_some() {
-            self.draw_pending_run();
+    fn scaled_column(self, scaler: &ScalerEntry, top: u16, place: FarColumn) {
+        let (segment, offset) = (place.segment(), place.offset());
+        // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
+        // DS:BX + 0..64, writes its wall's view rows (at most the view's 160) of the column whose
+        // row 0 is at DI to VGA memory through GS (which holds it, see [`BackBuffer`]; `top` is a
+        // column's row 0 in the drawn page), changes only AX and returns with `retf`. DS is the
+        // texture column's segment for the call, saved and given back at once; the scaler's far
+        // pointer is read at SS:ECX (SS is the program's data segment, where the near `scaler`
+        // lies, so ECX is below 64 KiB, as a real-mode address must be), and nothing that runs
+        // meanwhile reads through DS (the interrupt handlers load their own). A real-mode far
+        // pointer always reads some memory; one from `WallColumns` reads a column of the pack.
+        unsafe {
+            asm!(
+                "push ds",
+                "mov ds, {segment:x}",
+                // `call far ss:[ecx]` (the SS override, the address-size prefix, then FF /3 with
+                // ModRM 00 011 001), spelled out: the assembler's 16-bit far-call syntax is not
+                // the one LLVM's code16 output uses.
+                ".byte 0x36, 0x67, 0xFF, 0x19",
+                "pop ds",
+                segment = in(reg) segment,
+                in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
+                in("bx") offset,
+                in("di") top,
+                out("ax") _,
+            );
         }
     }
-
-    /// [`BackBuffer::draw_pending`]'s drawing, out of line: only the check is paid by every
-    /// drawing call.
-    #[inline(never)]
-    fn draw_pending_run(&mut self) {
-        if let Some(run) = self.pending.take() {
-            select_planes(run.planes);
-            match self.scalers.for_half(run.half) {
-                Some(scaler) => scaled_column(scaler, run.start, run.place),
-                None => {
-                    far_column(run.place, &mut self.pending_texels);
-                    let span = span_of_half(run.half);
-                    run_length_column(
-                        run.start,
-                        span.y_end - span.y_start,
-                        &self.pending_texels,
-                        span.v_start,
-                        span.v_step,
-                    );
-                }
-            }
+    /// Draws `count` (1..=160) pixels of a column from page offset `start` down, for a walk
+    /// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
+    /// is read once and stored into all the rows of its run, in [`run_length_pixels`], called
+    /// with its arguments already in the registers it wants.
+    #[inline(always)]
+    fn run_length_column(self, start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+        // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
+        // never changed by compiled code). `run_length_pixels` writes exactly `count` rows of
+        // column x from `start` down, inside the drawn page's view (checked by the caller), and
+        // reads texels from the near `texels` array (DS) at rows below 64, because the caller
+        // checked that the walk's last row is. It changes only the registers declared here (it
+        // saves and restores SI and EBP) and pops every word it pushes on the stack (SS = DS).
+        unsafe {
+            asm!(
+                "call {pixels}",
+                pixels = sym run_length_pixels,
+                inout("eax") u32::from(texels.as_ptr() as usize as u16) => _,
+                inout("ebx") v => _,
+                inout("cx") count => _,
+                inout("edx") v_step => _,
+                inout("di") start => _,
+            );
         }
     }
-}
-
-/// Points the CRTC's start address at the page starting at `start`.
-fn show_page(start: u16) {
-    let [low, high] = start.to_le_bytes();
-    // SAFETY: the start address only chooses where in VGA memory the picture begins; both
-    // pages lie inside it.
-    unsafe {
-        CRTC.write(u16::from(high) << 8 | START_ADDRESS_HIGH);
-        CRTC.write(u16::from(low) << 8 | START_ADDRESS_LOW);
-    }
-}
-
-/// Stores `colour` at `offset` of VGA memory (in the planes enabled).
-fn store(offset: u16, colour: u8) {
-    // SAFETY: GS holds VGA memory (see [`BackBuffer`]); every offset is inside its 64 KiB.
-    unsafe {
-        asm!(
-            "mov byte ptr gs:[{offset:e}], {colour}",
-            offset = in(reg) u32::from(offset),
-            colour = in(reg_byte) colour,
-            options(nostack, preserves_flags),
-        );
-    }
-}
-
-/// Fills `rows` rows of a page from offset `start` with `colour` (in the planes enabled).
-#[inline(never)]
-fn fill(start: u16, rows: u16, colour: u8) {
-    let dwords = rows * (ROW_BYTES / 4);
-    // SAFETY: ES is pointed at VGA memory for one `rep stosd` over whole rows of one page
-    // (inside VGA memory's 64 KiB), then restored.
-    unsafe {
-        asm!(
-            "push es",
-            "mov es, {segment:x}",
-            "rep stosd",
-            "pop es",
-            segment = in(reg) VGA_SEGMENT,
-            in("eax") u32::from_ne_bytes([colour; 4]),
-            inout("di") start => _,
-            inout("cx") dwords => _,
-        );
+    /// Draws `count` (1..=160) pixels of a sprite column from page offset `start` down, leaving
+    /// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
+    ///
+    /// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
+    /// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every
+    /// step as the `Screen` contract says; the count runs down in AH, beside the texel in AL.
+    fn sprite_pixels(self, start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+        let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
+        let pointer_and_step = u32::from_le_bytes([
+            texels_low,
+            texels_high,
+            (v_step >> 16) as u8,
+            (v_step >> 24) as u8,
+        ]);
+        let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
+        // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered, never
+        // changed by compiled code); the loop writes at most `count` pixels of one column from
+        // `start` down, inside the drawn page's view (checked by the caller; so `count` fits AH).
+        // Texels are read from the near `texels` array (DS) at BX, masked to 0..64. SI and EBP
+        // are saved and restored, so compiled code never sees them changed.
+        unsafe {
+            asm!(
+                "push ebp",
+                "push si",
+                "mov si, ax",
+                "shr eax, 16",
+                "mov bp, ax",
+                "mov eax, edx",
+                "shr eax, 16",
+                "mov ah, al",
+                "2:",
+                "mov al, byte ptr [bx + si]",
+                "cmp al, {transparent}",
+                "je 3f",
+                "mov byte ptr gs:[di], al",
+                "3:",
+                "add di, {row_bytes}",
+                "add cx, dx",
+                "adc bx, bp",
+                "and bx, {row_mask}",
+                "dec ah",
+                "jnz 2b",
+                "pop si",
+                "pop ebp",
+                transparent = const TRANSPARENT,
+                row_bytes = const ROW_BYTES,
+                row_mask = const TEXTURE_SIDE - 1,
+                inout("eax") pointer_and_step => _,
+                inout("ebx") (v >> 16) & (TEXTURE_SIDE as u32 - 1) => _,
+                inout("ecx") v & 0xFFFF => _,
+                inout("edx") step_and_count => _,
+                inout("edi") u32::from(start) => _,
+            );
+        }
     }
 }
 
 /// A clipped wall's column (one with a scaler or one the run-length code can draw), held
 /// back so that the next columns of its group of four that show the same texture column at
 /// the same height can join it: one scaler call or one pass of the run-length code then
-/// stores into all their planes at once. Every drawing method and the flip draw it first, so
-/// nothing is drawn over it before it is drawn.
+/// stores into all their planes at once. Nothing can draw before it is drawn: drawing needs
+/// a [`Pen`], and the pen is made only after it (see [`Pending`]).
 struct PendingRun {
     /// Where its texels lie (a texture column of the pack).
     place: FarColumn,
@@ -354,27 +555,27 @@ impl Screen for BackBuffer {
     type Place = FarColumn;
 
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
-        self.draw_pending();
-        select_plane_of(x);
-        let offset = self.offset(x, y);
-        store(offset, colour);
+        let pen = self.pen();
+        pen.select_plane_of(x);
+        let offset = pen.offset(x, y);
+        pen.store(offset, colour);
         if y >= VIEW_HEIGHT {
             // The status bar's rows are the same in both pages.
-            store(offset ^ SECOND_PAGE, colour);
+            pen.store(offset ^ SECOND_PAGE, colour);
         }
     }
 
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
-        self.draw_pending();
-        select_planes(ALL_PLANES);
+        let pen = self.pen();
+        pen.select_planes(ALL_PLANES);
         let view_end = y_end.min(VIEW_HEIGHT);
         if y_start < view_end {
-            fill(self.offset(0, y_start), view_end - y_start, colour);
+            pen.fill(pen.offset(0, y_start), view_end - y_start, colour);
         }
         let bar_start = y_start.max(VIEW_HEIGHT);
         if bar_start < y_end {
             for page in [0, SECOND_PAGE] {
-                fill(page + bar_start * ROW_BYTES, y_end - bar_start, colour);
+                pen.fill(page + bar_start * ROW_BYTES, y_end - bar_start, colour);
             }
         }
     }
@@ -391,15 +592,15 @@ impl Screen for BackBuffer {
     fn wall_column_from(&mut self, x: u16, half: u16, place: FarColumn) -> bool {
         if half <= MAX_HALF {
             // Drawn first even if no scaler draws this wall: `wall_column` would draw it next.
-            self.draw_pending();
-            let Some(scaler) = self.scalers.for_half(half) else {
+            let (pen, scaler) = self.pen_and_scaler(half);
+            let Some(scaler) = scaler else {
                 return false;
             };
-            select_plane_of(x);
-            scaled_column(scaler, self.offset(x, 0), place);
+            pen.select_plane_of(x);
+            pen.scaled_column(scaler, pen.offset(x, 0), place);
             return true;
         }
-        if let Some(run) = &mut self.pending
+        if let Some(run) = self.pending_run()
             && run.takes(x, half)
             && run.place == place
         {
@@ -407,7 +608,7 @@ impl Screen for BackBuffer {
             run.next_x = x + 1;
             return true;
         }
-        let drawable = self.scalers.for_half(half).is_some() || {
+        let drawable = self.scalers().for_half(half).is_some() || {
             let span = span_of_half(half);
             fits_run_length(
                 span.y_end,
@@ -419,15 +620,7 @@ impl Screen for BackBuffer {
         if !drawable {
             return false;
         }
-        self.draw_pending();
-        self.pending = Some(PendingRun {
-            place,
-            next_x: x + 1,
-            planes: plane_of(x),
-            // A clipped wall's rows are the view's: its first is row 0.
-            start: self.offset(x, 0),
-            half,
-        });
+        self.hold(x, half, place);
         true
     }
 
@@ -440,14 +633,14 @@ impl Screen for BackBuffer {
         v: u32,
         v_step: u32,
     ) {
-        self.draw_pending();
+        let pen = self.pen();
         let count = y_end.saturating_sub(y_start);
         if count == 0 {
             return;
         }
         if fits_run_length(y_end, count, v, v_step) {
-            select_plane_of(x);
-            run_length_column(self.offset(x, y_start), count, texels, v, v_step);
+            pen.select_plane_of(x);
+            pen.run_length_column(pen.offset(x, y_start), count, texels, v, v_step);
         } else {
             // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
             // has (one that leaves the texture, reaches the status bar or steps a texel or
@@ -467,7 +660,7 @@ impl Screen for BackBuffer {
         v: u32,
         v_step: u32,
     ) {
-        self.draw_pending();
+        let pen = self.pen();
         let count = y_end.saturating_sub(y_start);
         if count == 0 {
             return;
@@ -482,8 +675,8 @@ impl Screen for BackBuffer {
             }
             return;
         }
-        select_plane_of(x);
-        sprite_pixels(self.offset(x, y_start), count, texels, v, v_step);
+        pen.select_plane_of(x);
+        pen.sprite_pixels(pen.offset(x, y_start), count, texels, v, v_step);
     }
 }
 
@@ -507,39 +700,6 @@ const TEXTURE_ROWS_16_16: u32 = 64 << 16;
 /// there is (a column reaching below the view takes the pixel-by-pixel walk).
 const RUN_ROWS: u16 = VIEW_HEIGHT;
 
-/// Draws a wall's column, whose view row 0 is at page offset `top`, by the compiled scaler
-/// `scaler` points at (see [`super::scalers`]), reading its texels at the far pointer
-/// `place`, into the planes enabled.
-#[inline(always)]
-fn scaled_column(scaler: &ScalerEntry, top: u16, place: FarColumn) {
-    let (segment, offset) = (place.segment(), place.offset());
-    // SAFETY: `scaler` is the far pointer to a routine `Scalers::generate` wrote, which reads
-    // DS:BX + 0..64, writes its wall's view rows (at most the view's 160) of the column whose
-    // row 0 is at DI to VGA memory through GS (which holds it, see [`BackBuffer`]; `top` is a
-    // column's row 0 in the drawn page), changes only AX and returns with `retf`. DS is the
-    // texture column's segment for the call, saved and given back at once; the scaler's far
-    // pointer is read at SS:ECX (SS is the program's data segment, where the near `scaler`
-    // lies, so ECX is below 64 KiB, as a real-mode address must be), and nothing that runs
-    // meanwhile reads through DS (the interrupt handlers load their own). A real-mode far
-    // pointer always reads some memory; one from `WallColumns` reads a column of the pack.
-    unsafe {
-        asm!(
-            "push ds",
-            "mov ds, {segment:x}",
-            // `call far ss:[ecx]` (the SS override, the address-size prefix, then FF /3 with
-            // ModRM 00 011 001), spelled out: the assembler's 16-bit far-call syntax is not
-            // the one LLVM's code16 output uses.
-            ".byte 0x36, 0x67, 0xFF, 0x19",
-            "pop ds",
-            segment = in(reg) segment,
-            in("ecx") u32::from(scaler as *const ScalerEntry as usize as u16),
-            in("bx") offset,
-            in("di") top,
-            out("ax") _,
-        );
-    }
-}
-
 /// Bytes of one store in [`run_length_column`]: `mov gs:[di+d16], al`. The assembler checks.
 const RUN_STORE_BYTES: u16 = 5;
 
@@ -552,31 +712,6 @@ const RETURN_ADDRESS_BYTES: u16 = 4;
 /// is still `810 * 80` bytes of a 16-bit register (the nearest wall steps 81). A run never
 /// has more rows than its column, so at most [`RUN_ROWS`] and always inside the stores.
 const RUN_LENGTH_STEPS: core::ops::RangeInclusive<u32> = 81..=65535;
-
-/// Draws `count` (1..=160) pixels of a column from page offset `start` down, for a walk
-/// from `v` by `v_step` (in [`RUN_LENGTH_STEPS`]) that stays inside the texture: each texel
-/// is read once and stored into all the rows of its run, in [`run_length_pixels`], called
-/// with its arguments already in the registers it wants.
-#[inline(always)]
-fn run_length_column(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered,
-    // never changed by compiled code). `run_length_pixels` writes exactly `count` rows of
-    // column x from `start` down, inside the drawn page's view (checked by the caller), and
-    // reads texels from the near `texels` array (DS) at rows below 64, because the caller
-    // checked that the walk's last row is. It changes only the registers declared here (it
-    // saves and restores SI and EBP) and pops every word it pushes on the stack (SS = DS).
-    unsafe {
-        asm!(
-            "call {pixels}",
-            pixels = sym run_length_pixels,
-            inout("eax") u32::from(texels.as_ptr() as usize as u16) => _,
-            inout("ebx") v => _,
-            inout("cx") count => _,
-            inout("edx") v_step => _,
-            inout("di") start => _,
-        );
-    }
-}
 
 /// The run-length pixels of [`run_length_column`], a routine of its own with a register
 /// interface: AX = the texels' near address, EBX = `v` (16.16), CX = `count`, EDX = the
@@ -721,60 +856,4 @@ extern "C" fn run_length_pixels() {
         row_bytes = const ROW_BYTES,
         return_bytes = const RETURN_ADDRESS_BYTES,
     );
-}
-
-/// Draws `count` (1..=160) pixels of a sprite column from page offset `start` down, leaving
-/// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
-///
-/// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
-/// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every
-/// step as the `Screen` contract says; the count runs down in AH, beside the texel in AL.
-fn sprite_pixels(start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
-    let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
-    let pointer_and_step = u32::from_le_bytes([
-        texels_low,
-        texels_high,
-        (v_step >> 16) as u8,
-        (v_step >> 24) as u8,
-    ]);
-    let step_and_count = (v_step & 0xFFFF) | (u32::from(count) << 16);
-    // SAFETY: GS holds VGA memory (see [`BackBuffer`]: loaded when the mode is entered, never
-    // changed by compiled code); the loop writes at most `count` pixels of one column from
-    // `start` down, inside the drawn page's view (checked by the caller; so `count` fits AH).
-    // Texels are read from the near `texels` array (DS) at BX, masked to 0..64. SI and EBP
-    // are saved and restored, so compiled code never sees them changed.
-    unsafe {
-        asm!(
-            "push ebp",
-            "push si",
-            "mov si, ax",
-            "shr eax, 16",
-            "mov bp, ax",
-            "mov eax, edx",
-            "shr eax, 16",
-            "mov ah, al",
-            "2:",
-            "mov al, byte ptr [bx + si]",
-            "cmp al, {transparent}",
-            "je 3f",
-            "mov byte ptr gs:[di], al",
-            "3:",
-            "add di, {row_bytes}",
-            "add cx, dx",
-            "adc bx, bp",
-            "and bx, {row_mask}",
-            "dec ah",
-            "jnz 2b",
-            "pop si",
-            "pop ebp",
-            transparent = const TRANSPARENT,
-            row_bytes = const ROW_BYTES,
-            row_mask = const TEXTURE_SIDE - 1,
-            inout("eax") pointer_and_step => _,
-            inout("ebx") (v >> 16) & (TEXTURE_SIDE as u32 - 1) => _,
-            inout("ecx") v & 0xFFFF => _,
-            inout("edx") step_and_count => _,
-            inout("edi") u32::from(start) => _,
-        );
-    }
 }
