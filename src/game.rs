@@ -1,9 +1,10 @@
-//! The game state and its update: where the player is, which way they face, how many tics
+//! The player and its movement: where the player is, which way they face, how many tics
 //! have passed, and how [`Controls`] move them through a [`Map`] without entering walls.
 //!
-//! Time is counted in tics of the 70 Hz timer, not in frames. [`Game::update`] applies a
-//! frame's tics one at a time, each with the same integer arithmetic, so seven tics in one
-//! call land exactly where seven calls of one tic do. That is what makes the movement the
+//! Time is counted in tics of the 70 Hz timer, not in frames. The one update of the play
+//! state, [`crate::world::World::update`], applies a frame's tics one at a time (each a
+//! [`Player::tic`] and then the world's own), each with the same integer arithmetic, so
+//! seven tics in one call land exactly where seven calls of one tic do. That is what makes the movement the
 //! same at any frame rate, and what lets an emulator test predict the final position from
 //! the start and the tics each key was held.
 //!
@@ -56,7 +57,7 @@ pub const RUN_TURN_STEP: u16 = turn_per_tic(RUN_TURN_DEGREES_PER_SECOND);
 pub const PLAYER_RADIUS: Fixed = Fixed::from_ratio(3, 10);
 
 /// One tic's share of `tiles_per_second`, rounded to nearest.
-const fn step_per_tic(tiles_per_second: i32) -> Fixed {
+pub const fn step_per_tic(tiles_per_second: i32) -> Fixed {
     let tics = TICS_PER_SECOND as i32;
     Fixed((tiles_per_second * Fixed::ONE.0 + tics / 2) / tics)
 }
@@ -214,8 +215,8 @@ pub const fn tics_since(earlier: u32, now: u32) -> u32 {
     now.wrapping_sub(earlier)
 }
 
-/// Everything that changes during play. The [`Map`] is not held but passed to
-/// [`Game::update`], so the platform keeps its one copy wherever it likes (the DOS program in
+/// The player and the tic count. The [`Map`] is not held but passed to
+/// [`crate::world::World::update`], which changes this and the world together, so the platform keeps its one copy wherever it likes (the DOS program in
 /// static memory, away from its small stack).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Game {
@@ -231,15 +232,6 @@ impl Game {
         Self {
             player: Player::at_start(start),
             tics: 0,
-        }
-    }
-
-    /// Plays `tics` tics of `controls`, one at a time: each tic turns the player, then moves
-    /// them (with collision) along the new facing.
-    pub fn update(&mut self, map: &Map, controls: &Controls, tics: u32) {
-        for _ in 0..tics {
-            self.player.tic(map, controls);
-            self.tics = self.tics.wrapping_add(1);
         }
     }
 }

@@ -213,10 +213,14 @@ pub enum PackError {
     MissingSection([u8; 4]),
     /// A section's contents are malformed.
     BadSection([u8; 4]),
+    /// The level asked for (counted from 1) is not one of the pack's.
+    NoSuchLevel(u8),
 }
 
 impl PackError {
-    /// A one-line explanation for a player or a level designer.
+    /// A one-line explanation for a player or a level designer. Out of line: the DOS
+    /// program names pack errors in several places, and one copy of the table is smaller.
+    #[inline(never)]
     pub const fn message(&self) -> &'static str {
         match self {
             Self::Truncated => "the pack is truncated",
@@ -226,6 +230,7 @@ impl PackError {
             Self::BadSectionTable => "the pack's section table is corrupt",
             Self::MissingSection(_) => "the pack lacks a section the game needs",
             Self::BadSection(_) => "a section of the pack is malformed",
+            Self::NoSuchLevel(_) => "there is no such level in the pack",
         }
     }
 }

@@ -22,7 +22,7 @@ use crate::screen::Screen;
 use crate::sound::Effect;
 use crate::texture::{SpriteSource, TextureSource};
 use crate::view::VIEW_HEIGHT;
-use crate::world::{Art, DoorMotion, Keys, World};
+use crate::world::{Art, DoorMotion, FULL_HEALTH, Keys, World};
 
 /// How long the title waits for a key before the attract demo starts.
 pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
@@ -32,8 +32,6 @@ pub const LEVEL_NAME_TICS: u32 = 2 * TICS_PER_SECOND;
 pub const SCREEN_HOLD_TICS: u32 = TICS_PER_SECOND / 2;
 /// Tics between two updates of the automap's seen cells.
 pub const SEEN_EVERY_TICS: u32 = TICS_PER_SECOND / 8;
-/// The health a new game starts with.
-pub const START_HEALTH: u8 = 100;
 
 /// Where the game is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -148,7 +146,7 @@ impl Session {
             demo_only: false,
             demo_tic: 0,
             carried_score: 0,
-            carried_health: START_HEALTH,
+            carried_health: FULL_HEALTH,
             game: Game::new(map.start),
             world: World::new(Art::from_pack(pack)?),
             seen: Seen::new(),
@@ -217,10 +215,10 @@ impl Session {
         level: u8,
     ) -> Result<(), PackError> {
         if level == 0 || level > self.level_count {
-            return Err(PackError::BadSection(crate::pack::TAG_LEVELS));
+            return Err(PackError::NoSuchLevel(level));
         }
         self.carried_score = 0;
-        self.carried_health = START_HEALTH;
+        self.carried_health = FULL_HEALTH;
         self.load_level(pack, map, level)?;
         self.enter(Phase::Playing);
         Ok(())

@@ -4,6 +4,14 @@ use magic_rays::controls::Controls;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::{Game, PLAYER_RADIUS, TICS_PER_SECOND, tics_since};
 use magic_rays::map::{Map, Start};
+use magic_rays::world::{Art, World};
+
+/// Plays `tics` tics of `controls` through the game's one update path,
+/// [`World::update`], in a world with nothing but the walls of `map` (which it is handed a
+/// copy of: such a world never changes its map).
+fn update(game: &mut Game, map: &Map, controls: &Controls, tics: u32) {
+    World::new(Art::NONE).update(game, &mut map.clone(), controls, tics);
+}
 
 /// A 10x3 corridor running east, walled all round, the player at its west end facing east.
 fn corridor() -> (Map, Game) {
@@ -40,10 +48,10 @@ fn timer_readings_across_the_wrap_give_the_tics_between() {
 fn the_game_tic_count_wraps_without_harm() {
     let (map, mut game) = corridor();
     game.tics = u32::MAX - 3;
-    game.update(&map, &forward(), 10);
+    update(&mut game, &map, &forward(), 10);
     assert_eq!(game.tics, 6);
     let (_, mut fresh) = corridor();
-    fresh.update(&map, &forward(), 10);
+    update(&mut fresh, &map, &forward(), 10);
     assert_eq!(
         game.player, fresh.player,
         "the wrap changes nothing of the play"
@@ -56,14 +64,14 @@ fn at_five_frames_a_second_walking_still_stops_at_the_wall() {
     let (_, mut fast) = corridor();
     let tics_per_frame = TICS_PER_SECOND / 5;
     for _ in 0..5 * 10 {
-        slow.update(&map, &forward(), tics_per_frame);
+        update(&mut slow, &map, &forward(), tics_per_frame);
         assert!(
             slow.player.x <= Fixed::from_int(9) - PLAYER_RADIUS,
             "never inside the wall"
         );
     }
     for _ in 0..TICS_PER_SECOND * 10 {
-        fast.update(&map, &forward(), 1);
+        update(&mut fast, &map, &forward(), 1);
     }
     assert_eq!(
         slow.player.x,

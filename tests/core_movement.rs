@@ -8,7 +8,15 @@ use magic_rays::fixed::Fixed;
 use magic_rays::game::{Game, PLAYER_RADIUS, TICS_PER_SECOND, WALK_STEP, WALK_TURN_STEP};
 use magic_rays::map::{Map, Start};
 use magic_rays::trig::{self, ANGLES, HALF_TURN, QUARTER_TURN};
+use magic_rays::world::{Art, World};
 use proptest::prelude::*;
+
+/// Plays `tics` tics of `controls` through the game's one update path,
+/// [`World::update`], in a world with nothing but the walls of `map` (which it is handed a
+/// copy of: such a world never changes its map).
+fn update(game: &mut Game, map: &Map, controls: &Controls, tics: u32) {
+    World::new(Art::NONE).update(game, &mut map.clone(), controls, tics);
+}
 
 /// A map from rows of text: `#` a wall, anything else empty.
 fn map_from_rows(rows: &[&str]) -> Map {
@@ -66,7 +74,7 @@ fn walking_into_a_wall_stops_at_the_radius_in_every_direction() {
     ];
     for (angle, x, y) in cases {
         let mut game = game_at(4, 2, angle);
-        game.update(&map, &forward(), 3 * TICS_PER_SECOND);
+        update(&mut game, &map, &forward(), 3 * TICS_PER_SECOND);
         assert_eq!((game.player.x, game.player.y), (x, y), "angle {angle}");
         assert_eq!(game.player.angle, angle);
     }
@@ -80,7 +88,7 @@ fn one_huge_update_does_not_tunnel_through_a_thin_wall() {
         run: true,
         ..forward()
     };
-    game.update(&map, &running, 100_000);
+    update(&mut game, &map, &running, 100_000);
     assert_eq!(game.player.x, Fixed::from_int(8) - PLAYER_RADIUS);
     assert_eq!(game.tics, 100_000);
 }
@@ -89,10 +97,10 @@ fn one_huge_update_does_not_tunnel_through_a_thin_wall() {
 fn the_edge_of_an_unclosed_map_is_a_wall() {
     let map = map_from_rows(&["....", "....", "...."]);
     let mut game = game_at(1, 1, HALF_TURN);
-    game.update(&map, &forward(), 2 * TICS_PER_SECOND);
+    update(&mut game, &map, &forward(), 2 * TICS_PER_SECOND);
     assert_eq!(game.player.x, PLAYER_RADIUS);
     game.player.angle = QUARTER_TURN;
-    game.update(&map, &forward(), 2 * TICS_PER_SECOND);
+    update(&mut game, &map, &forward(), 2 * TICS_PER_SECOND);
     assert_eq!(game.player.y, Fixed::from_int(3) - PLAYER_RADIUS);
 }
 
@@ -110,12 +118,12 @@ fn walking_into_a_wall_at_thirty_degrees_slides_along_it() {
     let mut game = game_at(2, 2, thirty_degrees);
     let face = Fixed::from_int(4) - PLAYER_RADIUS;
     // sin 30 = 1/2: 1.2 tiles to the face at 1.5 tiles a second takes under a second.
-    game.update(&map, &forward(), TICS_PER_SECOND);
+    update(&mut game, &map, &forward(), TICS_PER_SECOND);
     assert_eq!(game.player.y, face);
     let per_tic_along = trig::cos(thirty_degrees).mul(WALK_STEP);
     for _ in 0..TICS_PER_SECOND {
         let before = game.player;
-        game.update(&map, &forward(), 1);
+        update(&mut game, &map, &forward(), 1);
         assert_eq!(game.player.y, face);
         assert_eq!(game.player.x, before.x + per_tic_along);
     }
@@ -127,7 +135,7 @@ fn walking_into_a_wall_at_thirty_degrees_slides_along_it() {
 fn walking_diagonally_into_an_inner_corner_stops_against_both_faces() {
     let map = map_from_rows(&["#####", "#...#", "#...#", "#...#", "#####"]);
     let mut game = game_at(2, 2, QUARTER_TURN / 2);
-    game.update(&map, &forward(), 2 * TICS_PER_SECOND);
+    update(&mut game, &map, &forward(), 2 * TICS_PER_SECOND);
     assert_eq!(game.player.x, Fixed::from_int(4) - PLAYER_RADIUS);
     assert_eq!(game.player.y, Fixed::from_int(4) - PLAYER_RADIUS);
 }
@@ -140,7 +148,7 @@ fn two_seconds_of_walking_cover_six_tiles_and_running_twelve() {
         "###################",
     ]);
     let mut walker = game_at(1, 1, 0);
-    walker.update(&map, &forward(), 2 * TICS_PER_SECOND);
+    update(&mut walker, &map, &forward(), 2 * TICS_PER_SECOND);
     let walked = walker.player.x - tiles(3, 2);
     assert!(
         (walked - Fixed::from_int(6)).abs() < tiles(1, 100),
@@ -151,7 +159,7 @@ fn two_seconds_of_walking_cover_six_tiles_and_running_twelve() {
         run: true,
         ..forward()
     };
-    runner.update(&map, &running, 2 * TICS_PER_SECOND);
+    update(&mut runner, &map, &running, 2 * TICS_PER_SECOND);
     let run = runner.player.x - tiles(3, 2);
     assert!((run - Fixed::from_int(12)).abs() < tiles(1, 100), "{run:?}");
 }
@@ -165,7 +173,7 @@ fn strafing_is_sideways_and_diagonals_are_not_faster() {
     };
     // Facing east, the right hand points south (y grows southward).
     let mut game = game_at(1, 0, 0);
-    game.update(&map, &strafe_right, TICS_PER_SECOND / 2);
+    update(&mut game, &map, &strafe_right, TICS_PER_SECOND / 2);
     assert_eq!(game.player.x, tiles(3, 2));
     assert!(game.player.y > tiles(1, 2) + Fixed::ONE);
     let diagonal = Controls {
@@ -173,7 +181,7 @@ fn strafing_is_sideways_and_diagonals_are_not_faster() {
         ..forward()
     };
     let mut game = game_at(1, 1, 0);
-    game.update(&map, &diagonal, TICS_PER_SECOND / 2);
+    update(&mut game, &map, &diagonal, TICS_PER_SECOND / 2);
     let (dx, dy) = (game.player.x - tiles(3, 2), game.player.y - tiles(3, 2));
     assert_eq!(dx, dy);
     // Half a second at 3 tiles a second along 45 degrees: 1.5 / sqrt 2 = 1.0607 each way.
@@ -188,7 +196,7 @@ fn turning_speeds_and_full_circles() {
         ..Controls::default()
     };
     let mut game = game_at(1, 1, 100);
-    game.update(&map, &right, TICS_PER_SECOND);
+    update(&mut game, &map, &right, TICS_PER_SECOND);
     // About 180 degrees (2048 fine steps) a second: whole fine steps per tic allow an error
     // of half a step a tic, 35 steps or 3 degrees a second; the nearest whole step does better.
     let turned = i32::from(game.player.angle) - 100;
@@ -200,14 +208,14 @@ fn turning_speeds_and_full_circles() {
 
     // A whole number of fine steps per tic: ANGLES tics are a whole number of full turns.
     let mut circling = game_at(1, 1, 100);
-    circling.update(&map, &right, u32::from(ANGLES));
+    update(&mut circling, &map, &right, u32::from(ANGLES));
     assert_eq!(circling.player.angle, 100);
     let left_running = Controls {
         turn_left: true,
         run: true,
         ..Controls::default()
     };
-    circling.update(&map, &left_running, u32::from(ANGLES));
+    update(&mut circling, &map, &left_running, u32::from(ANGLES));
     assert_eq!(circling.player.angle, 100);
 
     // Left undoes right, across the wrap at angle 0.
@@ -216,12 +224,12 @@ fn turning_speeds_and_full_circles() {
         ..Controls::default()
     };
     let mut there_and_back = game_at(1, 1, 5);
-    there_and_back.update(&map, &left, 10);
+    update(&mut there_and_back, &map, &left, 10);
     assert_eq!(
         there_and_back.player.angle,
         ANGLES + 5 - 10 * WALK_TURN_STEP
     );
-    there_and_back.update(&map, &right, 10);
+    update(&mut there_and_back, &map, &right, 10);
     assert_eq!(there_and_back.player.angle, 5);
 }
 
@@ -236,7 +244,7 @@ fn the_same_keys_for_the_same_time_give_the_same_state_at_10_35_and_70_fps() {
     let play = |tics_per_frame: u32| {
         let mut game = game_at(2, 2, 0);
         for _ in 0..two_seconds / tics_per_frame {
-            game.update(&map, &keys, tics_per_frame);
+            update(&mut game, &map, &keys, tics_per_frame);
         }
         game
     };
@@ -263,9 +271,9 @@ fn keys_through_the_decoder_drive_the_game() {
         }
     };
     press(&[0xE0, 0x4D], &mut keys);
-    game.update(&map, &Controls::from_keys(&keys), 35);
+    update(&mut game, &map, &Controls::from_keys(&keys), 35);
     press(&[0xE0, 0xCD, 0xE0, 0x48], &mut keys);
-    game.update(&map, &Controls::from_keys(&keys), 70);
+    update(&mut game, &map, &Controls::from_keys(&keys), 70);
     press(&[0xE0, 0xC8, 0x01], &mut keys);
     let last = Controls::from_keys(&keys);
     assert!(last.quit);
@@ -321,7 +329,7 @@ proptest! {
     ) {
         let mut game = game_at(3, 3, angle);
         for (byte, tics) in play {
-            game.update(&map, &Controls::from_byte(byte), tics);
+            update(&mut game, &map, &Controls::from_byte(byte), tics);
             prop_assert!(
                 !overlaps_a_wall(&map, game.player.x, game.player.y),
                 "inside a wall at {:?}",
@@ -341,11 +349,11 @@ proptest! {
         let mut in_frames = game_at(3, 3, 0);
         for (byte, tics) in play {
             let controls = Controls::from_byte(byte);
-            whole.update(&map, &controls, tics);
+            update(&mut whole, &map, &controls, tics);
             let mut left = tics;
             while left > 0 {
                 let this_frame = left.min(frame);
-                in_frames.update(&map, &controls, this_frame);
+                update(&mut in_frames, &map, &controls, this_frame);
                 left -= this_frame;
             }
         }

@@ -4,7 +4,7 @@
 use magic_rays::controls::Controls;
 use magic_rays::demo::Demo;
 use magic_rays::map::Map;
-use magic_rays::pack::Pack;
+use magic_rays::pack::{Pack, PackError};
 use magic_rays::session::{Input, Phase, SCREEN_HOLD_TICS, Session, TITLE_WAIT_TICS};
 use magic_rays_tools::packer;
 
@@ -65,6 +65,27 @@ fn the_title_waits_for_a_key_then_plays_the_attract_demo() {
         "a key on the title starts the game"
     );
     assert_eq!(session.level(), 1);
+}
+
+#[test]
+fn a_level_the_pack_lacks_is_named_as_such() {
+    let bytes = pack_bytes();
+    let pack = Pack::open(&bytes[..]).unwrap();
+    let (mut map, mut session) = title(&pack);
+    let past_the_last = pack.level_count() as u8 + 1;
+    for level in [0, past_the_last] {
+        let refused = session.start_game(&pack, &mut map, level);
+        assert_eq!(refused, Err(PackError::NoSuchLevel(level)));
+    }
+    assert_eq!(
+        PackError::NoSuchLevel(past_the_last).message(),
+        "there is no such level in the pack"
+    );
+    assert_eq!(
+        session.phase(),
+        Phase::Title,
+        "a refused start changes nothing"
+    );
 }
 
 #[test]

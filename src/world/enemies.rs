@@ -22,7 +22,7 @@
 //! eighth of a turn it points in, is `to_viewer - facing` rounded.
 
 use crate::fixed::Fixed;
-use crate::game::{PLAYER_RADIUS, Player, Solid, highest_cell, lowest_cell};
+use crate::game::{PLAYER_RADIUS, Player, Solid, highest_cell, lowest_cell, step_per_tic};
 use crate::map::Map;
 use crate::raycast::{self, Obstacles};
 use crate::trig;
@@ -30,7 +30,7 @@ use crate::trig;
 /// Patrol speed, in tiles per second.
 pub const PATROL_TILES_PER_SECOND: i32 = 1;
 /// Distance a patroller walks in one tic (1/70 tile, rounded to nearest).
-const PATROL_STEP: Fixed = Fixed((PATROL_TILES_PER_SECOND * Fixed::ONE.0 + 35) / 70);
+const PATROL_STEP: Fixed = step_per_tic(PATROL_TILES_PER_SECOND);
 /// Fine angle steps an enemy turns in one tic towards the player (about 100 degrees a
 /// second).
 pub const TURN_STEP: u16 = 16;

@@ -40,7 +40,7 @@ pub mod enemies;
 use crate::camera::Camera;
 use crate::controls::Controls;
 use crate::fixed::Fixed;
-use crate::game::{Game, Player, Solid};
+use crate::game::{Game, Player, Solid, TICS_PER_SECOND};
 use crate::map::{EMPTY, MAX_SIDE, Map};
 use crate::pack::{ByteSource, Pack, PackError};
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
@@ -62,7 +62,7 @@ pub const MAX_ENEMIES: usize = 16;
 /// Tics a door takes to open or to close: 64, a little under a second.
 pub const DOOR_MOVE_TICS: u16 = 64;
 /// Tics a door stays open before it tries to close: three seconds.
-pub const DOOR_OPEN_TICS: u16 = 3 * 70;
+pub const DOOR_OPEN_TICS: u16 = 3 * TICS_PER_SECOND as u16;
 /// The bits of a cell's mark that hold its door (1 + the door's index, or 0).
 const DOOR_BITS: u8 = 0x7f;
 /// The bit of a cell's mark set while the sliding push-wall's path covers the cell.
