@@ -18,11 +18,13 @@ use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::game::Player;
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::pack::{DoorOrientation, ObjectKind, Pack, PickupKind};
+use crate::pack::Pack;
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
 use crate::texture::{SpriteSource, TextureSource};
+use crate::things::{DoorOrientation, ObjectKind, PickupKind};
 use crate::trig;
+use crate::view::VIEW_HEIGHT;
 use crate::world::{Art, Enemy, PropKind, World};
 
 /// Where a scene's map comes from.
@@ -480,11 +482,11 @@ pub fn render_scene<S, B, T>(
 ) where
     S: Screen + ?Sized,
     B: crate::pack::ByteSource + ?Sized,
-    T: TextureSource + SpriteSource + ?Sized,
+    T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
 {
     let camera = scene.setup(bench, map_buf);
     let mut world = World::new(Art::from_pack(pack).unwrap_or(Art::NONE));
     scene.setup_world(map_buf, &mut world);
     render::draw_world(screen, map_buf, &world, &camera, textures);
-    screen.fill_rows(render::VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+    screen.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
 }

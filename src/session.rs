@@ -16,12 +16,13 @@ use crate::game::{Game, TICS_PER_SECOND};
 use crate::hud::{self, HudArt, Status};
 use crate::map::Map;
 use crate::pack::{ByteSource, Pack, PackError};
+use crate::render;
 use crate::render::automap::{self, Seen};
-use crate::render::{self, VIEW_HEIGHT};
 use crate::screen::Screen;
 use crate::sound::Effect;
 use crate::texture::{SpriteSource, TextureSource};
-use crate::world::{Art, DoorMotion, Keys, World};
+use crate::view::VIEW_HEIGHT;
+use crate::world::{Art, DoorMotion, FULL_HEALTH, Keys, World};
 
 /// How long the title waits for a key before the attract demo starts.
 pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
@@ -31,8 +32,6 @@ pub const LEVEL_NAME_TICS: u32 = 2 * TICS_PER_SECOND;
 pub const SCREEN_HOLD_TICS: u32 = TICS_PER_SECOND / 2;
 /// Tics between two updates of the automap's seen cells.
 pub const SEEN_EVERY_TICS: u32 = TICS_PER_SECOND / 8;
-/// The health a new game starts with.
-pub const START_HEALTH: u8 = 100;
 
 /// Where a session's levels come from: the pack itself, or (in the DOS program) a loader in
 /// another code segment that reads the pack, so that the code which decodes a level need not
@@ -189,7 +188,7 @@ impl Session {
             demo_only: false,
             demo_tic: 0,
             carried_score: 0,
-            carried_health: START_HEALTH,
+            carried_health: FULL_HEALTH,
             game: Game::new(map.start),
             world: World::new(levels.art()?),
             seen: Seen::new(),
@@ -221,8 +220,8 @@ impl Session {
             level: self.level,
             score: self.world.score,
             health: self.world.health,
-            gold_key: self.world.keys.has(crate::pack::Key::Gold),
-            silver_key: self.world.keys.has(crate::pack::Key::Silver),
+            gold_key: self.world.keys.has(crate::things::Key::Gold),
+            silver_key: self.world.keys.has(crate::things::Key::Silver),
             fps: None,
         }
     }
@@ -256,10 +255,10 @@ impl Session {
         level: u8,
     ) -> Result<(), PackError> {
         if level == 0 || level > self.level_count {
-            return Err(PackError::BadSection(crate::pack::TAG_LEVELS));
+            return Err(PackError::NoSuchLevel(level));
         }
         self.carried_score = 0;
-        self.carried_health = START_HEALTH;
+        self.carried_health = FULL_HEALTH;
         self.load_level(levels, map, level)?;
         self.enter(Phase::Playing);
         Ok(())
@@ -417,7 +416,7 @@ impl Session {
     pub fn draw<S, T>(&self, screen: &mut S, map: &Map, textures: &T, art: &HudArt)
     where
         S: Screen + ?Sized,
-        T: TextureSource + SpriteSource + ?Sized,
+        T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
     {
         let camera = self.camera();
         if self.show_automap {

@@ -8,12 +8,12 @@ use magic_rays::camera::{Camera, Vector};
 use magic_rays::fixed::Fixed;
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
-use magic_rays::pack::{DoorOrientation, SpriteKind};
 use magic_rays::raycast::{Hit, MAX_DISTANCE, cast_ray_among};
-use magic_rays::render::VIEW_HEIGHT;
 use magic_rays::render::walls::draw_walls;
 use magic_rays::screen::WIDTH;
+use magic_rays::things::{DoorOrientation, SpriteKind};
 use magic_rays::trig;
+use magic_rays::view::VIEW_HEIGHT;
 use magic_rays::world::{Art, World};
 
 const ART: Art = Art {

@@ -18,10 +18,12 @@ use super::exit::{self, ExitCode, open_pack, require_vga};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
-    Boot, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
-    SERVICE_OPEN_PACK, SERVICE_RUN_MODE, SERVICE_SCALERS, STATUS_DONE, STATUS_PANICKED,
+    Boot, DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
+    SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_RUN_MODE, SERVICE_SCALERS,
+    STATUS_DONE, STATUS_PANICKED,
 };
 use super::text::Console;
+use super::textures::WallColumns;
 use super::{bench, selftest};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
@@ -84,6 +86,16 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             // `OpenPackCall`, which nothing else touches during the call.
             let call = unsafe { &mut *(argument as *mut OpenPackCall) };
             call.result = Pack::open(call.far_data);
+        }
+        SERVICE_DRAWING => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `DrawingCall`, which nothing else touches during the call.
+            let call = unsafe { &mut *(argument as *mut DrawingCall<'_>) };
+            let pack = call.pack;
+            call.result = pack
+                .palette(&mut call.palette)
+                .and_then(|()| pack.load_hud(&mut call.hud))
+                .and_then(|()| WallColumns::open(pack));
         }
         SERVICE_SCALERS => {
             // SAFETY: for this service the argument is a pointer to the caller's result,

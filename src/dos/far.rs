@@ -10,7 +10,7 @@
 use core::arch::asm;
 
 use magic_rays::pack::ByteSource;
-use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
+use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 
 /// A chunk copied by one `rep movsb`: well below 64 KiB minus the in-segment offset (< 16).
 const CHUNK: usize = 0x8000;
@@ -20,6 +20,30 @@ const CHUNK: usize = 0x8000;
 pub struct FarBlock {
     segment: u16,
     len: u32,
+}
+
+/// A real-mode far pointer to a column of 64 texels: where [`super::textures::WallColumns`]
+/// keeps each wall column, and what [`super::vga::BackBuffer`] draws a wall from (the
+/// `Place` of both, so that no other source's places reach that screen). Kept as one
+/// number, segment in the high half and offset in the low, as the two are passed on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FarColumn(u32);
+
+impl FarColumn {
+    /// The column at `segment:offset`.
+    pub const fn new(segment: u16, offset: u16) -> Self {
+        Self((segment as u32) << 16 | offset as u32)
+    }
+
+    /// Its segment.
+    pub const fn segment(self) -> u16 {
+        (self.0 >> 16) as u16
+    }
+
+    /// Its offset in the segment.
+    pub const fn offset(self) -> u16 {
+        self.0 as u16
+    }
 }
 
 /// An access outside a far block.
@@ -104,6 +128,7 @@ impl FarBlock {
         }
     }
 
+    #[cfg(feature = "cold")]
     /// Where the `len` bytes from `offset` are, as (segment, offset in that segment) with an
     /// offset below 16; `None` if they do not lie inside the block.
     pub fn far_pointer(&self, offset: u32, len: usize) -> Option<(u16, u16)> {

@@ -28,6 +28,7 @@ pub mod far;
 pub mod int21;
 pub mod keyboard;
 pub mod panic;
+pub mod planar;
 #[cfg(not(feature = "cold"))]
 pub mod play;
 pub mod port;

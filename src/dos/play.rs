@@ -25,7 +25,7 @@ use super::exit::{self, ExitCode, fail, pack_failure};
 use super::far::FarBlock;
 use super::record::{FirstShot, Recorder};
 use super::replay::Replay;
-use super::segments::ColdLevels;
+use super::segments::{self, ColdLevels};
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, shot, sound, stack, timer};
@@ -242,12 +242,7 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
 /// the scarce resource.
 #[optimize(size)]
 pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut instruments: I) -> ! {
-    let textures = WallColumns::open(pack).unwrap_or_else(|e| pack_failure(e));
-    let mut palette = [0u8; 768];
-    pack.palette(&mut palette)
-        .unwrap_or_else(|e| pack_failure(e));
-    let mut art = HudArt::new();
-    pack.load_hud(&mut art).unwrap_or_else(|e| pack_failure(e));
+    let (textures, palette, art) = segments::drawing(pack).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     let levels = ColdLevels(pack);
     let session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));

@@ -37,6 +37,7 @@
 
 use core::mem::{align_of, size_of};
 
+use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError};
 use magic_rays::world::{Art, World};
@@ -44,6 +45,7 @@ use magic_rays::world::{Art, World};
 use super::far::FarBlock;
 use super::int21::DosError;
 use super::scalers::Scalers;
+use super::textures::WallColumns;
 
 /// Where the program is: what the main image's start-up learnt, handed to the cold image.
 #[derive(Clone, Copy, Debug)]
@@ -163,6 +165,23 @@ pub struct OpenPackCall {
 /// the argument is a `Result<Scalers, DosError>` to write.
 pub const SERVICE_SCALERS: u32 = 4;
 
+/// Read what a run draws with from the pack: the walls' texture columns located, the
+/// palette and the HUD's art; the argument is a [`DrawingCall`].
+pub const SERVICE_DRAWING: u32 = 5;
+
+/// The argument of [`SERVICE_DRAWING`].
+#[repr(C)]
+pub struct DrawingCall<'a> {
+    /// The pack to read.
+    pub pack: &'a Pack<FarBlock>,
+    /// The palette, 256 x RGB.
+    pub palette: [u8; 768],
+    /// The status bar's and the text's art.
+    pub hud: HudArt,
+    /// The wall columns, or why the pack was refused.
+    pub result: Result<WallColumns<'a>, PackError>,
+}
+
 /// What a [`LevelCall`] asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
@@ -216,6 +235,7 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<World>(), align_of::<World>()),
         (size_of::<Art>(), align_of::<Art>()),
         (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
+        (size_of::<DrawingCall<'_>>(), align_of::<DrawingCall<'_>>()),
         (
             size_of::<Result<Scalers, DosError>>(),
             align_of::<Result<Scalers, DosError>>(),
@@ -257,10 +277,12 @@ mod main_side {
     use super::super::far::FarBlock;
     use super::super::int21::DosError;
     use super::super::scalers::Scalers;
+    use super::super::textures::WallColumns;
     use super::{
-        FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN, SERVICE_LEVELS,
-        SERVICE_OPEN_PACK, SERVICE_SCALERS, STATUS_PANICKED,
+        DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
+        SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_SCALERS, STATUS_PANICKED,
     };
+    use magic_rays::hud::HudArt;
 
     /// Paragraphs from the main code segment to each other code segment, written into the
     /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).
@@ -345,6 +367,22 @@ mod main_side {
         };
         call_cold(SERVICE_OPEN_PACK, (&raw mut call) as u32);
         call.result
+    }
+
+    /// What a run draws with, read from `pack` in the cold segment: the wall columns, the
+    /// palette and the HUD's art.
+    pub fn drawing(
+        pack: &Pack<FarBlock>,
+    ) -> Result<(WallColumns<'_>, [u8; 768], HudArt), PackError> {
+        let mut call = DrawingCall {
+            pack,
+            palette: [0; 768],
+            hud: HudArt::new(),
+            result: Err(PackError::Truncated),
+        };
+        call_cold(SERVICE_DRAWING, (&raw mut call) as u32);
+        call.result
+            .map(|textures| (textures, call.palette, call.hud))
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

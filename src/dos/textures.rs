@@ -12,11 +12,13 @@
 //! draw a wall from, with no copy) or fetches it with the 16-dword copy. Sprites, rarer,
 //! are read through the pack as they are.
 
-use magic_rays::pack::{Pack, PackError, PackTextures, TAG_WALLS};
-use magic_rays::screen::{TEXTURE_SIDE, TexelColumn};
-use magic_rays::texture::{SpriteSource, TexelPlace, TextureSource, WallColumnId};
+use magic_rays::pack::PackTextures;
+// Opening the columns is the cold image's work (see `super::segments`).
+#[cfg(feature = "cold")]
+use magic_rays::pack::{Pack, PackError, TAG_WALLS};
+use magic_rays::texture::{SpriteSource, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
 
-use super::far::{self, FarBlock};
+use super::far::{self, FarBlock, FarColumn};
 
 /// Paragraphs from one texture column to the next.
 const COLUMN_PARAGRAPHS: u16 = (TEXTURE_SIDE / 16) as u16;
@@ -32,6 +34,7 @@ pub struct WallColumns<'a> {
     id_end: u16,
 }
 
+#[cfg(feature = "cold")]
 impl<'a> WallColumns<'a> {
     /// The textures of `pack` ([`PackTextures::new`]'s checks), with their wall columns
     /// located. Refused like a bad `WALL` section if its last column does not lie inside the
@@ -56,6 +59,8 @@ impl<'a> WallColumns<'a> {
 }
 
 impl TextureSource for WallColumns<'_> {
+    type Place = FarColumn;
+
     fn wall_count(&self) -> u16 {
         self.textures.wall_count()
     }
@@ -72,11 +77,8 @@ impl TextureSource for WallColumns<'_> {
 
     /// The column's far pointer, which [`super::vga::BackBuffer`] draws walls from.
     #[inline(always)]
-    fn wall_column_place(&self, column: WallColumnId) -> Option<TexelPlace> {
-        let segment = self.segment_of(column);
-        Some(TexelPlace(
-            u32::from(segment) << 16 | u32::from(self.offset),
-        ))
+    fn wall_column_place(&self, column: WallColumnId) -> Option<FarColumn> {
+        Some(FarColumn::new(self.segment_of(column), self.offset))
     }
 }
 

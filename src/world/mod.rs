@@ -40,14 +40,12 @@ pub mod enemies;
 use crate::camera::Camera;
 use crate::controls::Controls;
 use crate::fixed::Fixed;
-use crate::game::{Game, Player, Solid};
+use crate::game::{Game, Player, Solid, TICS_PER_SECOND};
 use crate::map::{EMPTY, MAX_SIDE, Map};
-use crate::pack::{
-    ByteSource, DoorOrientation, Key, ObjectKind, Pack, PackError, PickupKind, SpriteKind, Thing,
-    ThingKind,
-};
+use crate::pack::{ByteSource, Pack, PackError};
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
+use crate::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind};
 use crate::trig;
 
 pub use enemies::Enemy;
@@ -64,7 +62,7 @@ pub const MAX_ENEMIES: usize = 16;
 /// Tics a door takes to open or to close: 64, a little under a second.
 pub const DOOR_MOVE_TICS: u16 = 64;
 /// Tics a door stays open before it tries to close: three seconds.
-pub const DOOR_OPEN_TICS: u16 = 3 * 70;
+pub const DOOR_OPEN_TICS: u16 = 3 * TICS_PER_SECOND as u16;
 /// The bits of a cell's mark that hold its door (1 + the door's index, or 0).
 const DOOR_BITS: u8 = 0x7f;
 /// The bit of a cell's mark set while the sliding push-wall's path covers the cell.
@@ -280,17 +278,6 @@ fn square_overlaps_cell(x: Fixed, y: Fixed, cx: i32, cy: i32) -> bool {
         && cell_x < x + Fixed::ONE
         && y < cell_y + Fixed::ONE
         && cell_y < y + Fixed::ONE
-}
-
-/// The unit step towards the compass direction nearest to `angle`: east, south, west or
-/// north.
-pub const fn cardinal_step(angle: u16) -> (i32, i32) {
-    match ((angle % trig::ANGLES + trig::ANGLES / 8) / trig::QUARTER_TURN) % 4 {
-        0 => (1, 0),
-        1 => (0, 1),
-        2 => (-1, 0),
-        _ => (0, -1),
-    }
 }
 
 /// Everything in a level besides its walls and the player; see the module documentation.
@@ -655,7 +642,7 @@ impl World {
         self.move_push_wall(map, player);
         for index in 0..self.enemy_count {
             let mut enemy = self.enemies[index];
-            enemy.tic(map, &*self, player);
+            enemy.tic(map, &*self, &Surroundings { map, world: self }, player);
             self.enemies[index] = enemy;
         }
     }
@@ -663,7 +650,7 @@ impl World {
     /// Uses the door, push-wall or exit switch in the cell in front of the player (the
     /// neighbour in the compass direction nearest their facing).
     fn use_in_front(&mut self, map: &mut Map, player: &Player) {
-        let step = cardinal_step(player.angle);
+        let step = trig::cardinal_step(player.angle);
         let (x, y) = (player.x.floor() + step.0, player.y.floor() + step.1);
         if self.exit_cell.is_some() && map.cell(x, y) == self.exit_cell {
             self.level_complete = true;

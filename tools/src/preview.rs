@@ -30,11 +30,12 @@ use magic_rays::hud::{self, HudArt};
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackError, PackTextures};
-use magic_rays::render::{self, VIEW_HEIGHT};
+use magic_rays::render;
 use magic_rays::scenes::STATUS_BAR_COLOUR;
 use magic_rays::screen::{HEIGHT, Screen, WIDTH};
 use magic_rays::session::Session;
 use magic_rays::trig;
+use magic_rays::view::VIEW_HEIGHT;
 use magic_rays::world::{Art, World};
 
 use crate::packer;

@@ -37,7 +37,7 @@ mod tmx;
 use std::path::Path;
 
 use magic_rays::map::MAX_SIDE;
-use magic_rays::pack::{
+use magic_rays::things::{
     DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
 

@@ -12,9 +12,10 @@ use magic_rays::hud::{self, HudArt};
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::render::{self, VIEW_HEIGHT};
+use magic_rays::render;
 use magic_rays::screen::WIDTH;
 use magic_rays::session::{Input, Session};
+use magic_rays::view::VIEW_HEIGHT;
 use magic_rays_tools::{packer, preview};
 
 use common::{fixture, scratch};

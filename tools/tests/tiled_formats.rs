@@ -9,7 +9,8 @@ use std::process::Command;
 
 use magic_rays::camera::Camera;
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, Thing};
+use magic_rays::pack::Pack;
+use magic_rays::things::Thing;
 use magic_rays_tools::packer::{build_pack, read_level};
 use magic_rays_tools::preview::{parse_camera, render_map_file};
 use magic_rays_tools::textmap::{StartRule, describe};
