@@ -21,20 +21,6 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::fs;
 use std::path::Path;
 
-/// Dependencies left out of the check, each `(from, to)`, because the restructuring of the
-/// DOS program's entry and modes is removing them: the modes (`play`, `bench`, `selftest`)
-/// take their failure reports from `app`, which starts them; start-up hands `app` its
-/// `Startup` and calls it; the stack check reads the `NearLayout` that start-up defines and
-/// start-up fills the stack with the check's canary. Each must still exist (a stale one
-/// fails the test, so the list only shrinks).
-const BEING_REMOVED: &[(&str, &str)] = &[
-    ("dos::play", "dos::app"),
-    ("dos::bench", "dos::app"),
-    ("dos::selftest", "dos::app"),
-    ("dos::start", "dos::app"),
-    ("dos::stack", "dos::start"),
-];
-
 /// The first place a dependency is named: file and line.
 type Place = (String, usize);
 
@@ -43,19 +29,12 @@ type Graph = BTreeMap<String, BTreeMap<String, Place>>;
 
 #[test]
 fn no_module_is_part_of_an_import_circle() {
-    let mut graph = read_graph(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
+    let graph = read_graph(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
     assert!(
         graph.len() > 40 && graph.contains_key("dos::vga") && graph.contains_key("render::walls"),
         "the source tree was not read: {:?}",
         graph.keys().collect::<Vec<_>>()
     );
-    for (from, to) in BEING_REMOVED {
-        let removed = graph.get_mut(*from).and_then(|uses| uses.remove(*to));
-        assert!(
-            removed.is_some(),
-            "{from} no longer uses {to}: take the pair out of BEING_REMOVED"
-        );
-    }
     let circles = circles(&graph);
     assert!(
         circles.is_empty(),

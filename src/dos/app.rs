@@ -3,9 +3,10 @@
 
 use magic_rays::cli::{self, Command};
 
-use super::exit::{ExitCode, fail, open_pack, require_vga};
+use super::exit::{ExitCode, fail, pack_failure, require_vga};
+use super::instruments::Instrument;
 use super::int21::{self, MIN_DOS_MAJOR};
-use super::play::{self, Instrument};
+use super::play;
 use super::record::{FirstShot, Recorder};
 use super::replay::Replay;
 use super::segments::{self, Boot, NearLayout, SERVICE_RUN_MODE, Startup};
@@ -28,7 +29,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     match options {
         Ok(options) if matches!(options.command, Command::Play | Command::Shot) => {
             require_vga();
-            let pack = open_pack(startup);
+            let pack = segments::open_pack(startup.far_data).unwrap_or_else(|e| pack_failure(e));
             // Before the frame, which leaves the scalers of clipped walls out when DOS
             // cannot give their memory too, so that they never take what a recording needs.
             let instrument = match (options.command, options.play, options.record) {

@@ -14,7 +14,7 @@ use magic_rays::cli::{self, Command};
 use magic_rays::pack::Pack;
 use magic_rays::session::LevelSource;
 
-use super::exit::{self, ExitCode, open_pack, require_vga};
+use super::exit::{self, ExitCode, pack_failure, require_vga};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
@@ -177,7 +177,8 @@ fn run_mode(boot: &Boot) -> ! {
         Command::SelfTest => selftest::run(&boot.startup),
         Command::Bench => {
             require_vga();
-            bench::run(&open_pack(&boot.startup))
+            let pack = Pack::open(boot.startup.far_data).unwrap_or_else(|e| pack_failure(e));
+            bench::run(&pack)
         }
         // The main image plays; it sends nothing else here.
         Command::Shot | Command::Play => exit::exit(ExitCode::Usage),

@@ -5,10 +5,10 @@
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
-use magic_rays::pack::{Pack, PackError};
+use magic_rays::pack::PackError;
 
-use super::far::FarBlock;
-use super::segments::Startup;
+#[cfg(not(feature = "cold"))]
+use super::text::Console;
 use super::{bios, int21, keyboard, sound, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
@@ -86,20 +86,16 @@ pub fn require_vga() {
     }
 }
 
-/// Opens and checks the packed data, or exits with the reason.
-pub fn open_pack(startup: &Startup) -> Pack<FarBlock> {
-    // The main image has the cold segment check it (see `segments`).
-    #[cfg(not(feature = "cold"))]
-    let opened = super::segments::open_pack(startup.far_data);
-    #[cfg(feature = "cold")]
-    let opened = Pack::open(startup.far_data);
-    match opened {
-        Ok(pack) => pack,
-        Err(error) => pack_failure(error),
-    }
-}
-
 /// Exits with a message for a pack that failed its checks.
 pub fn pack_failure(error: PackError) -> ! {
     fail(ExitCode::BadPack, error.message())
+}
+
+/// Puts everything back, prints a panic's `text` and ends the program with code 3 (the
+/// panic handler's way out, and the main image's for a panic of the cold segment).
+#[cfg(not(feature = "cold"))]
+pub fn report_panic(text: &[u8]) -> ! {
+    restore();
+    Console::print(text);
+    exit(ExitCode::Panic)
 }

@@ -23,8 +23,12 @@ pub mod bench;
 pub mod bios;
 #[cfg(feature = "cold")]
 pub mod cold;
+#[cfg(not(feature = "cold"))]
+pub mod demo_bytes;
 pub mod exit;
 pub mod far;
+#[cfg(not(feature = "cold"))]
+pub mod instruments;
 pub mod int21;
 pub mod keyboard;
 pub mod panic;

@@ -7,7 +7,7 @@
 //!
 //! A panic in the cold image (see [`super::segments`]) puts back what that image hooked and
 //! hands its message back through the far call; the main image then ends the program with
-//! [`report_and_exit`], as for a panic of its own.
+//! [`exit::report_panic`], as for a panic of its own.
 
 use core::panic::PanicInfo;
 use core::sync::atomic::{AtomicBool, Ordering};
@@ -18,8 +18,6 @@ use magic_rays::hud;
 use super::exit;
 use super::exit::ExitCode;
 use super::int21;
-#[cfg(not(feature = "cold"))]
-use super::text::Console;
 use super::text::TextBuffer;
 
 static PANICKING: AtomicBool = AtomicBool::new(false);
@@ -51,13 +49,5 @@ fn panic(info: &PanicInfo) -> ! {
     #[cfg(feature = "cold")]
     super::cold::return_panicked(text.as_bytes());
     #[cfg(not(feature = "cold"))]
-    report_and_exit(text.as_bytes())
-}
-
-/// Puts everything back, prints a panic's `text` and ends the program with code 3.
-#[cfg(not(feature = "cold"))]
-pub fn report_and_exit(text: &[u8]) -> ! {
-    exit::restore();
-    Console::print(text);
-    exit::exit(ExitCode::Panic)
+    exit::report_panic(text.as_bytes())
 }

@@ -17,14 +17,13 @@ use magic_rays::demo::Demo;
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Pack, PackError, TAG_DEMO};
+use magic_rays::pack::{Pack, PackError, TAG_DEMO};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Outcome, Session};
 
+use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};
 use super::far::FarBlock;
-use super::record::{FirstShot, Recorder};
-use super::replay::Replay;
 use super::segments::{self, ColdLevels};
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
@@ -69,51 +68,6 @@ pub trait Instruments {
     }
 }
 
-/// The instruments as one type, so that the main image holds one copy of the loop.
-pub enum Instrument<'a> {
-    /// `/play FILE`.
-    Replay(Replay),
-    /// `/record FILE`.
-    Record(Recorder<'a>),
-    /// `/shot`.
-    Shot(FirstShot),
-}
-
-/// Calls `$method` of whichever instrument `$self` is.
-macro_rules! each_instrument {
-    ($self:expr, $instrument:ident => $call:expr) => {
-        match $self {
-            Instrument::Replay($instrument) => $call,
-            Instrument::Record($instrument) => $call,
-            Instrument::Shot($instrument) => $call,
-        }
-    };
-}
-
-impl Instruments for Instrument<'_> {
-    fn replay(&self) -> Option<&Demo<DemoBytes>> {
-        each_instrument!(self, instrument => instrument.replay())
-    }
-    fn start_level(&self, options: &Options<'_>) -> Option<u8> {
-        each_instrument!(self, instrument => instrument.start_level(options))
-    }
-    fn tics(&self, elapsed: u32) -> u32 {
-        each_instrument!(self, instrument => instrument.tics(elapsed))
-    }
-    fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
-        each_instrument!(self, instrument => instrument.played(session, controls, tics))
-    }
-    fn shown(&mut self, run: &mut Run<'_>, outcome: &Outcome) -> bool {
-        each_instrument!(self, instrument => instrument.shown(run, outcome))
-    }
-    fn ended(&mut self, run: &mut Run<'_>) {
-        each_instrument!(self, instrument => instrument.ended(run))
-    }
-    fn finish(self, session: &Session) {
-        each_instrument!(self, instrument => instrument.finish(session))
-    }
-}
-
 /// An instrument or none: `None` is a player's run.
 impl<I: Instruments> Instruments for Option<I> {
     fn replay(&self) -> Option<&Demo<DemoBytes>> {
@@ -145,35 +99,6 @@ impl<I: Instruments> Instruments for Option<I> {
     fn finish(self, session: &Session) {
         if let Some(instrument) = self {
             instrument.finish(session);
-        }
-    }
-}
-
-/// The bytes of a demo: the pack's attract demo, or a file given with `/play`. Only one
-/// lives at a time, on the play loop's stack, so the file's window is not boxed.
-#[expect(
-    clippy::large_enum_variant,
-    reason = "no heap; one value for the whole run"
-)]
-pub enum DemoBytes {
-    /// The attract demo, in the pack.
-    Packed(FarBlock),
-    /// A demo file (`/play`).
-    File(super::replay::FileBytes),
-}
-
-impl ByteSource for DemoBytes {
-    fn len(&self) -> u32 {
-        match self {
-            Self::Packed(block) => block.len(),
-            Self::File(file) => file.len(),
-        }
-    }
-
-    fn read(&self, offset: u32, out: &mut [u8]) {
-        match self {
-            Self::Packed(block) => block.read(offset, out),
-            Self::File(file) => file.read(offset, out),
         }
     }
 }

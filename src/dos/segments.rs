@@ -354,7 +354,7 @@ mod main_side {
         }
         if status == STATUS_PANICKED {
             let len = (call.panic_len as usize).min(PANIC_TEXT_LEN);
-            super::super::panic::report_and_exit(&call.panic_text[..len]);
+            super::super::exit::report_panic(&call.panic_text[..len]);
         }
     }
 
