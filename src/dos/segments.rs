@@ -4,10 +4,13 @@
 //! only, so code in one segment can never simply call code in another. The program is
 //! therefore linked twice from this crate, and each link is a complete image:
 //! - the **main image** (`linker.ld`): start-up, the play loop and everything a frame runs
-//!   (casting, the wall and sprite stages, the scalers' calls), in the first code segment;
+//!   (casting, the wall and sprite stages, the scalers' calls), and the loop's instruments
+//!   (`/play`, `/record`, `/shot`), in the first code segment;
 //! - the **cold image** (the `cold` feature, `src/dos/cold.ld`): what a player's frame never
-//!   runs: the test and measuring modes (`/selftest`, `/probe`, `/bench`, `/panic`,
-//!   `/record`, `/shot`) and the level loader, in the second code segment.
+//!   runs, in the second code segment: the modes that do not play (`/selftest`, `/probe`,
+//!   `/bench`, `/panic`, the usage and its errors) and the set-up work the main image hands
+//!   it as services: checking the pack, loading a level, reading what a run draws with (the
+//!   wall columns, the palette, the HUD's art) and generating the compiled scalers.
 //!
 //! Each image carries its own copy of whatever core code it uses, so no near call can cross:
 //! the linker of one image cannot even name a function of the other. The images meet at
@@ -31,9 +34,11 @@
 //! - the main image finds the cold segment through [`SEGMENT_TABLE`], which `tools exe`
 //!   writes when it lays out the EXE: the segments follow each other after the main code.
 //!
-//! Adding a third segment takes the same steps: a feature and a linker script like `cold`'s,
-//! a window below the cold one, an entry in [`SEGMENT_TABLE`], and a `call_*` like
-//! [`call_cold`] (README.md, "How the build works").
+//! Adding a third segment takes the same steps (README.md, "How the build works", says them
+//! in order): a feature and a linker script like `cold`'s whose data starts where the cold
+//! window ends, its build in `tools exe` after the cold one (the main image's data then
+//! starts after both windows), a second entry in [`SEGMENT_TABLE`], an entry thunk like
+//! `cold_entry`, and a `call_*` like [`call_cold`] that reads that entry.
 
 use core::mem::{align_of, size_of};
 
