@@ -33,6 +33,9 @@ pub struct Options<'a> {
     pub record: Option<&'a [u8]>,
     /// `/play FILE`: play the demo in FILE, one tic a frame, write `PLAY.TXT`, exit.
     pub play: Option<&'a [u8]>,
+    /// `/timedemo FILE`: play the demo in FILE one tic a frame as fast as the machine
+    /// allows, timed, write `TIMEDEMO.TXT`, exit.
+    pub timedemo: Option<&'a [u8]>,
     /// `/level N`: skip the title and start at level N (1-based).
     pub level: Option<u8>,
     /// `/nosound`: keep the PC speaker quiet.
@@ -50,7 +53,8 @@ pub enum CliError<'a> {
     MissingValue(&'a [u8]),
     /// A value that is not what its switch needs (a file name too long for DOS, a bad number).
     BadValue(&'a [u8]),
-    /// Two switches that each choose what the program does.
+    /// Two switches that each choose what the program does (a mode, or one of `/record`,
+    /// `/play`, `/timedemo`).
     TwoCommands,
 }
 
@@ -62,6 +66,7 @@ pub const USAGE: &str = concat!(
     "  /level N      start at level N\r\n",
     "  /record FILE  record the input of every tic to FILE\r\n",
     "  /play FILE    play the demo in FILE, write PLAY.TXT\r\n",
+    "  /timedemo FILE  play the demo in FILE timed, write TIMEDEMO.TXT\r\n",
     "  /nosound      no PC speaker sound\r\n",
     "  /shot         save the first frame as SHOTnnnn.BMP\r\n",
     "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
@@ -79,6 +84,7 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
         command: Command::Play,
         record: None,
         play: None,
+        timedemo: None,
         level: None,
         sound: true,
     };
@@ -93,16 +99,19 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
             return Err(CliError::UnexpectedArgument(word));
         }
         let is = |switch: &[u8]| switch.eq_ignore_ascii_case(name);
-        if is(b"record") || is(b"play") {
+        if is(b"record") || is(b"play") || is(b"timedemo") {
             let file = words.next().ok_or(CliError::MissingValue(word))?;
             if file.len() > MAX_FILE_NAME {
                 return Err(CliError::BadValue(file));
             }
-            if is(b"record") {
-                options.record = Some(file);
+            let slot = if is(b"record") {
+                &mut options.record
+            } else if is(b"play") {
+                &mut options.play
             } else {
-                options.play = Some(file);
-            }
+                &mut options.timedemo
+            };
+            *slot = Some(file);
         } else if is(b"level") {
             let value = words.next().ok_or(CliError::MissingValue(word))?;
             options.level = Some(parse_level(value).ok_or(CliError::BadValue(value))?);
@@ -115,6 +124,16 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
             }
             options.command = command;
         }
+    }
+    // `/record`, `/play`, `/timedemo` and the mode switches each choose what the run does.
+    let choices = [
+        options.record.is_some(),
+        options.play.is_some(),
+        options.timedemo.is_some(),
+        options.command != Command::Play,
+    ];
+    if choices.iter().filter(|&&chosen| chosen).count() > 1 {
+        return Err(CliError::TwoCommands);
     }
     Ok(options)
 }
@@ -203,5 +222,34 @@ mod tests {
         );
         assert_eq!(command(b"/selftest /probe"), Err(CliError::TwoCommands));
         assert_eq!(command(b"/bench /selftest"), Err(CliError::TwoCommands));
+    }
+
+    #[test]
+    fn a_timedemo_takes_its_file() {
+        let options = parse(b"/TIMEDEMO TITLE.DEM /nosound").unwrap();
+        assert_eq!(options.timedemo, Some(&b"TITLE.DEM"[..]));
+        assert_eq!(options.play, None);
+        assert_eq!(options.command, Command::Play);
+        assert_eq!(
+            parse(b"/timedemo"),
+            Err(CliError::MissingValue(b"/timedemo"))
+        );
+    }
+
+    #[test]
+    fn switches_that_each_choose_the_run_are_refused_together() {
+        for tail in [
+            &b"/play A.DEM /record B.DEM"[..],
+            b"/record B.DEM /play A.DEM",
+            b"/timedemo A.DEM /play A.DEM",
+            b"/record B.DEM /shot",
+            b"/selftest /timedemo A.DEM",
+            b"/play A.DEM /bench",
+        ] {
+            assert_eq!(command(tail), Err(CliError::TwoCommands), "{tail:?}");
+        }
+        // A level, or the speaker off, goes with any of them.
+        assert!(parse(b"/record B.DEM /level 2 /nosound").is_ok());
+        assert!(parse(b"/shot /level 3").is_ok());
     }
 }

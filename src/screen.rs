@@ -19,6 +19,49 @@ pub const FRAME_BYTES: usize = WIDTH * HEIGHT;
 /// leaves the pixel under it as it was.
 pub const TRANSPARENT: u8 = 255;
 
+/// The stages of a frame, in the order a frame goes through them: what a screen that times
+/// its frames (the DOS timedemo) counts the time since the last mark towards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrameStage {
+    /// Reading the input and playing the frame's tics.
+    Update = 0,
+    /// The floor, the ceiling and the walls.
+    Walls = 1,
+    /// The sprites.
+    Sprites = 2,
+    /// The text over the view (titles, messages) and the automap.
+    Text = 3,
+    /// The status bar.
+    StatusBar = 4,
+    /// Showing the frame (the page flip, and the wait for the retrace).
+    Present = 5,
+}
+
+impl FrameStage {
+    /// How many stages there are.
+    pub const COUNT: usize = 6;
+    /// Every stage, in order.
+    pub const ALL: [Self; Self::COUNT] = [
+        Self::Update,
+        Self::Walls,
+        Self::Sprites,
+        Self::Text,
+        Self::StatusBar,
+        Self::Present,
+    ];
+    /// The stage's name, as the timedemo's report writes it.
+    pub const fn name(self) -> &'static [u8] {
+        match self {
+            Self::Update => b"update",
+            Self::Walls => b"walls",
+            Self::Sprites => b"sprites",
+            Self::Text => b"text",
+            Self::StatusBar => b"status_bar",
+            Self::Present => b"present",
+        }
+    }
+}
+
 /// A 320x200 frame of 8-bit palette indices.
 ///
 /// Coordinates are in pixels, x to the right, y down; ranges are half-open (`start..end`).
@@ -30,6 +73,10 @@ pub trait Screen {
     /// The renderer takes only a source whose [`crate::texture::TextureSource::Place`] is
     /// this type. [`crate::texture::NoPlace`] for a screen that draws walls only from copies.
     type Place: Copy;
+
+    /// Marks the end of `stage` of the frame, for a screen that times its frames; the
+    /// default does nothing.
+    fn stage_done(&mut self, _stage: FrameStage) {}
 
     /// Sets one pixel.
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8);

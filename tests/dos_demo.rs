@@ -16,8 +16,8 @@ use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::session::{Input, Phase, Session};
 use magic_rays_tools::dosbox::{self, Run};
-use magic_rays_tools::packer;
 use magic_rays_tools::soak::play_on_host;
+use magic_rays_tools::{bench, packer};
 
 #[test]
 fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
@@ -52,6 +52,43 @@ fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
         session.world.score > 0,
         "the demo picks up treasure on the way"
     );
+}
+
+#[test]
+fn the_timedemo_plays_the_title_demo_as_the_host_does_and_times_its_stages() {
+    let demo = std::fs::read(packer::assets_dir().join("demos/level1.dem")).unwrap();
+    let (report, text) = bench::run_timedemo(&built().bytes, &demo, dosbox::Cycles::Max)
+        .unwrap_or_else(|e| panic!("{e}"));
+
+    // The same frames as the host's replay (the hashes are taken with the clock stopped).
+    let (host_lines, session) = play_on_host(&built().pack, &demo).unwrap();
+    let dos_lines: Vec<&str> = text
+        .lines()
+        .filter(|line| line.starts_with("frame ") || line.starts_with("next_level_hash="))
+        .collect();
+    assert_eq!(dos_lines, host_lines, "frame hashes, DOS vs host");
+    let state = Report::parse(text.as_bytes());
+    assert_eq!(state.get("level"), session.level().to_string());
+    assert_eq!(state.get("score"), session.world.score.to_string());
+
+    // One frame a tic of the demo, every stage timed, the figures agreeing with each other.
+    let parsed = Demo::open(&demo[..]).unwrap();
+    assert_eq!(report.frames, parsed.tics(), "{text}");
+    for (stage, &counts) in bench::STAGES.iter().zip(&report.pit_stages) {
+        assert!(counts > 0, "stage {stage} was never timed: {text}");
+    }
+    let per_tic = u64::from(report.pit_hz) / 70;
+    assert!(
+        report.pit_total / per_tic.max(1) >= u64::from(report.tics).saturating_sub(1)
+            && report.pit_total / per_tic <= u64::from(report.tics) + 1,
+        "tics against PIT counts: {text}"
+    );
+    let fps = f64::from(report.frames) * f64::from(report.pit_hz) / report.pit_total as f64;
+    assert!(
+        (fps - report.fps_total).abs() < 0.05 * fps,
+        "{fps} against {text}"
+    );
+    assert!(report.fps_worst_second <= report.fps_total + 0.01, "{text}");
 }
 
 /// A BMP's palette (as 8-bit RGB) and its pixels top row first, read as the format says.

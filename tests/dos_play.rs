@@ -73,7 +73,7 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
         session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
     }
     let game = session.game;
-    assert_eq!(state.number("tics"), u64::from(demo.tics()));
+    assert_eq!(state.number("game_tics"), u64::from(demo.tics()));
     assert_eq!(u64::from(game.tics), u64::from(demo.tics()));
     for (key, host) in [
         ("x", game.player.x.0.to_string()),

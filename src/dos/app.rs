@@ -32,11 +32,17 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
             let pack = segments::open_pack(startup.far_data).unwrap_or_else(|e| pack_failure(e));
             // Before the frame, which leaves the scalers of clipped walls out when DOS
             // cannot give their memory too, so that they never take what a recording needs.
-            let instrument = match (options.command, options.play, options.record) {
-                (Command::Shot, _, _) => Some(Instrument::Shot(FirstShot)),
-                (_, Some(name), _) => Some(Instrument::Replay(Replay::open(name))),
-                (_, None, Some(name)) => Some(Instrument::Record(Recorder::new(name))),
-                (_, None, None) => None,
+            // (The command line allows one of these at most.)
+            let instrument = if options.command == Command::Shot {
+                Some(Instrument::Shot(FirstShot))
+            } else if let Some(name) = options.play {
+                Some(Instrument::Replay(Replay::open(name)))
+            } else if let Some(name) = options.timedemo {
+                Some(Instrument::Replay(Replay::timed(name)))
+            } else {
+                options
+                    .record
+                    .map(|name| Instrument::Record(Recorder::new(name)))
             };
             play::run(&pack, &options, instrument)
         }

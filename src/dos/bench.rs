@@ -70,19 +70,6 @@ fn next_tic_edge() -> u32 {
     }
 }
 
-/// Appends `key=N.NN` for a rate given in hundredths.
-fn push_fps(report: &mut TextBuffer<512>, key: &[u8], hundredths: u32) {
-    let mut digits = [0u8; 10];
-    let mut fraction = *b".00";
-    fraction[1] += (hundredths / 10 % 10) as u8;
-    fraction[2] += (hundredths % 10) as u8;
-    report.push_bytes(key);
-    report.push_bytes(b"=");
-    report.push_bytes(magic_rays::hud::decimal(hundredths / 100, 1, &mut digits));
-    report.push_bytes(&fraction);
-    report.push_bytes(b"\n");
-}
-
 /// Runs the benchmark, writes `BENCH.TXT` and exits. Built for size: the frames it times are
 /// drawn by the stages, which are built as the game builds them.
 #[optimize(size)]
@@ -134,12 +121,12 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
         name[8] = b'1' + run as u8;
         report.decimal(&name, tics);
     }
-    push_fps(&mut report, b"fps_total", fps_x100(FRAMES, total));
+    report.hundredths(b"fps_total", fps_x100(FRAMES, total));
     let mut name = *b"fps_run1";
     for (run, &tics) in run_tics.iter().enumerate() {
         name[7] = b'1' + run as u8;
         let fps = fps_x100(FRAMES_PER_RUN, tics);
-        push_fps(&mut report, &name, fps);
+        report.hundredths(&name, fps);
     }
     report.hex(b"last_frame_hash", last_frame_hash, 8);
     report.field(b"result", b"done");

@@ -20,11 +20,11 @@ use super::scalers::Scalers;
 use super::segments::{
     Boot, DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
     SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_RUN_MODE, SERVICE_SCALERS,
-    STATUS_DONE, STATUS_PANICKED,
+    SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
 };
 use super::text::Console;
 use super::textures::WallColumns;
-use super::{bench, selftest};
+use super::{bench, selftest, shot};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
 #[unsafe(no_mangle)]
@@ -90,12 +90,19 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
         SERVICE_DRAWING => {
             // SAFETY: for this service the argument is a pointer to the caller's
             // `DrawingCall`, which nothing else touches during the call.
-            let call = unsafe { &mut *(argument as *mut DrawingCall<'_>) };
+            let call = unsafe { &mut *(argument as *mut DrawingCall<'_, '_>) };
             let pack = call.pack;
             call.result = pack
-                .palette(&mut call.palette)
-                .and_then(|()| pack.load_hud(&mut call.hud))
+                .palette(call.palette)
+                .and_then(|()| pack.load_hud(call.hud))
                 .and_then(|()| WallColumns::open(pack));
+        }
+        SERVICE_SCREENSHOT => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `ScreenshotCall`, which nothing else touches during the call; GS still holds
+            // VGA memory's segment, as the main image set it (no Rust code changes GS).
+            let call = unsafe { &mut *(argument as *mut ScreenshotCall<'_>) };
+            call.result = shot::write_screenshot(call.frame, call.palette);
         }
         SERVICE_SCALERS => {
             // SAFETY: for this service the argument is a pointer to the caller's result,

@@ -46,6 +46,9 @@ impl Instruments for Instrument<'_> {
     fn tics(&self, elapsed: u32) -> u32 {
         each_instrument!(self, instrument => instrument.tics(elapsed))
     }
+    fn starting(&mut self, run: &mut Run<'_>) {
+        each_instrument!(self, instrument => instrument.starting(run))
+    }
     fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
         each_instrument!(self, instrument => instrument.played(session, controls, tics))
     }

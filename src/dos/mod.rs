@@ -46,7 +46,7 @@ pub mod scalers;
 pub mod segments;
 #[cfg(feature = "cold")]
 pub mod selftest;
-#[cfg(not(feature = "cold"))]
+#[cfg(feature = "cold")]
 pub mod shot;
 pub mod sound;
 pub mod stack;

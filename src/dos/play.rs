@@ -18,6 +18,7 @@ use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError, TAG_DEMO};
+use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, Outcome, Session};
 
@@ -27,7 +28,7 @@ use super::far::FarBlock;
 use super::segments::{self, ColdLevels};
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
-use super::{keyboard, shot, sound, stack, timer};
+use super::{keyboard, sound, stack, timer};
 
 /// Scancodes of the keys the platform handles itself.
 const F11: u8 = 0x57;
@@ -49,6 +50,8 @@ pub trait Instruments {
     fn tics(&self, elapsed: u32) -> u32 {
         elapsed
     }
+    /// Before the first frame, in the game's video mode with the timer running.
+    fn starting(&mut self, _run: &mut Run<'_>) {}
     /// After a frame's update, with its controls and the tics the level played; true ends
     /// the run.
     fn played(&mut self, _session: &Session, _controls: &Controls, _tics: u32) -> bool {
@@ -83,6 +86,11 @@ impl<I: Instruments> Instruments for Option<I> {
         self.as_ref()
             .map_or(elapsed, |instrument| instrument.tics(elapsed))
     }
+    fn starting(&mut self, run: &mut Run<'_>) {
+        if let Some(instrument) = self {
+            instrument.starting(run);
+        }
+    }
     fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
         self.as_mut()
             .is_some_and(|instrument| instrument.played(session, controls, tics))
@@ -103,35 +111,36 @@ impl<I: Instruments> Instruments for Option<I> {
     }
 }
 
-/// What a run draws with, and the state it plays.
+/// What a run draws with, and the state it plays: the play loop's own values, lent to its
+/// instruments (by reference, so that none of them is copied on the stack).
 pub struct Run<'a> {
     /// The levels, loaded by the cold segment (so that decoding a level takes none of the
     /// main segment's room).
-    pub levels: ColdLevels<'a>,
+    pub levels: &'a ColdLevels<'a>,
     /// The game.
-    pub session: Session,
+    pub session: &'a mut Session,
     /// The level's grid.
-    pub map: Map,
+    pub map: &'a mut Map,
     /// The VGA pages.
-    pub frame: BackBuffer,
+    pub frame: &'a mut BackBuffer,
     /// The walls' texture columns.
-    pub textures: WallColumns<'a>,
+    pub textures: &'a WallColumns<'a>,
     /// The status bar's and the text's art.
-    pub art: HudArt,
+    pub art: &'a HudArt,
     /// The palette, 256 x RGB.
-    pub palette: [u8; 768],
+    pub palette: &'a [u8; 768],
 }
 
 impl Run<'_> {
     /// Draws the session's view into the page being made.
     pub fn draw(&mut self) {
         self.session
-            .draw(&mut self.frame, &self.map, &self.textures, &self.art);
+            .draw(&mut *self.frame, self.map, self.textures, self.art);
     }
 
     /// Goes on to the next level from the level-complete screen; false in any other phase.
     pub fn next_level(&mut self) -> Result<bool, PackError> {
-        self.session.next_level(&self.levels, &mut self.map)
+        self.session.next_level(self.levels, self.map)
     }
 }
 
@@ -167,20 +176,23 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
 /// the scarce resource.
 #[optimize(size)]
 pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut instruments: I) -> ! {
-    let (textures, palette, art) = segments::drawing(pack).unwrap_or_else(|e| pack_failure(e));
+    let mut palette = [0u8; 768];
+    let mut art = HudArt::new();
+    let textures =
+        segments::drawing(pack, &mut palette, &mut art).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     let levels = ColdLevels(pack);
-    let session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));
-    let frame = BackBuffer::allocate()
+    let mut session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));
+    let mut frame = BackBuffer::allocate()
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
     let mut run = Run {
-        levels,
-        session,
-        map,
-        frame,
-        textures,
-        art,
-        palette,
+        levels: &levels,
+        session: &mut session,
+        map: &mut map,
+        frame: &mut frame,
+        textures: &textures,
+        art: &art,
+        palette: &palette,
     };
     sound::set_enabled(options.sound);
 
@@ -191,10 +203,8 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         .and_then(|block| Demo::open(DemoBytes::Packed(block)).ok());
     let replaying = instruments.replay().is_some();
     let started = match (instruments.replay(), instruments.start_level(options)) {
-        (Some(demo), _) => run
-            .session
-            .start_demo(&run.levels, &mut run.map, demo, true),
-        (None, Some(level)) => run.session.start_game(&run.levels, &mut run.map, level),
+        (Some(demo), _) => run.session.start_demo(run.levels, run.map, demo, true),
+        (None, Some(level)) => run.session.start_game(run.levels, run.map, level),
         (None, None) => Ok(()),
     };
     if started.is_err() {
@@ -208,9 +218,10 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     let mut shown_status: Option<Status> = None;
     let mut message = ([0u8; 20], 0usize, 0u32);
     run.frame.enter_mode();
-    vga::set_palette(&run.palette);
+    vga::set_palette(run.palette);
     keyboard::hook();
     timer::hook();
+    instruments.starting(&mut run);
     let mut last_tics = timer::tics();
     loop {
         let edges = read_keys(&mut decoder, &mut keys);
@@ -228,7 +239,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         let demo = instruments.replay().or(attract.as_ref());
         let outcome = run
             .session
-            .frame(&run.levels, &mut run.map, demo, &input)
+            .frame(run.levels, run.map, demo, &input)
             .unwrap_or_else(|e| pack_failure(e));
         if outcome.quit {
             break;
@@ -238,11 +249,14 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         }
         sound::tick(elapsed);
         let played = tics_since(tics_before, run.session.game.tics);
-        if instruments.played(&run.session, &controls, played) {
+        if instruments.played(run.session, &controls, played) {
             break;
         }
+        run.frame.stage_done(FrameStage::Update);
 
+        // The view's stages mark themselves; the text over it follows.
         run.draw();
+        run.frame.stage_done(FrameStage::Text);
         show_frame_rate ^= edges.frame_rate;
         let rate_changed = frame_rate.frame(elapsed, TICS_PER_SECOND);
         let status = Status {
@@ -251,22 +265,24 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         };
         // The bar is drawn only when it changed (into both pages: see `vga`).
         if shown_status != Some(status) {
-            hud::draw_status_bar(&mut run.frame, &status, &run.art);
+            hud::draw_status_bar(run.frame, &status, run.art);
             shown_status = Some(status);
         } else if rate_changed && show_frame_rate {
-            hud::draw_fps(&mut run.frame, status.fps, &run.art);
+            hud::draw_fps(run.frame, status.fps, run.art);
         }
         if message.2 > 0 {
-            hud::draw_message(&mut run.frame, &run.art, &message.0[..message.1]);
+            hud::draw_message(run.frame, run.art, &message.0[..message.1]);
             message.2 = message.2.saturating_sub(elapsed);
         }
+        run.frame.stage_done(FrameStage::StatusBar);
         if replaying {
             run.frame.flip();
         } else {
             run.frame.present();
         }
+        run.frame.stage_done(FrameStage::Present);
         if edges.screenshot {
-            let number = shot::write_screenshot(&run.frame, &run.palette)
+            let number = segments::write_screenshot(run.frame, run.palette)
                 .unwrap_or_else(|_| fail(ExitCode::WriteFailed, "cannot write the screenshot"));
             message.0[..6].copy_from_slice(b"SAVED ");
             message.0[6..18].copy_from_slice(&shot_name(number));
@@ -279,6 +295,6 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     }
     instruments.ended(&mut run);
     exit::restore();
-    instruments.finish(&run.session);
+    instruments.finish(run.session);
     exit::exit(ExitCode::Ok)
 }

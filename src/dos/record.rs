@@ -13,7 +13,7 @@ use super::far::FarBlock;
 use super::int21::{self, DosError};
 use super::play::{Instruments, Run};
 use super::report::{ReportFile, asciiz};
-use super::shot;
+use super::segments;
 
 /// `/record FILE`: plays one level and writes every tic's controls as a demo.
 pub struct Recorder<'a> {
@@ -73,7 +73,7 @@ impl Instruments for FirstShot {
     }
 
     fn shown(&mut self, run: &mut Run<'_>, _outcome: &Outcome) -> bool {
-        if shot::write_screenshot(&run.frame, &run.palette).is_err() {
+        if segments::write_screenshot(run.frame, run.palette).is_err() {
             fail(ExitCode::WriteFailed, "cannot write the screenshot");
         }
         true

@@ -45,7 +45,7 @@ impl ReportFile {
         text.decimal(b"x", player.x.0 as u32);
         text.decimal(b"y", player.y.0 as u32);
         text.decimal(b"angle", u32::from(player.angle));
-        text.decimal(b"tics", session.game.tics);
+        text.decimal(b"game_tics", session.game.tics);
         text.decimal(b"score", session.world.score);
         text.decimal(b"health", u32::from(session.world.health));
         let canary: &[u8] = if stack::canary_intact() {

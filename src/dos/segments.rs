@@ -51,6 +51,7 @@ use super::far::FarBlock;
 use super::int21::DosError;
 use super::scalers::Scalers;
 use super::textures::WallColumns;
+use super::vga::BackBuffer;
 
 /// Where the program is: what the main image's start-up learnt, handed to the cold image.
 #[derive(Clone, Copy, Debug)]
@@ -174,17 +175,33 @@ pub const SERVICE_SCALERS: u32 = 4;
 /// palette and the HUD's art; the argument is a [`DrawingCall`].
 pub const SERVICE_DRAWING: u32 = 5;
 
-/// The argument of [`SERVICE_DRAWING`].
+/// The argument of [`SERVICE_DRAWING`]: where to put what it reads (the caller's own values,
+/// so that nothing this large is copied on the stack).
 #[repr(C)]
-pub struct DrawingCall<'a> {
+pub struct DrawingCall<'a, 'out> {
     /// The pack to read.
     pub pack: &'a Pack<FarBlock>,
     /// The palette, 256 x RGB.
-    pub palette: [u8; 768],
+    pub palette: &'out mut [u8; 768],
     /// The status bar's and the text's art.
-    pub hud: HudArt,
+    pub hud: &'out mut HudArt,
     /// The wall columns, or why the pack was refused.
     pub result: Result<WallColumns<'a>, PackError>,
+}
+
+/// Save the picture on screen as the next free `SHOTnnnn.BMP` (`shot::write_screenshot`);
+/// the argument is a [`ScreenshotCall`].
+pub const SERVICE_SCREENSHOT: u32 = 6;
+
+/// The argument of [`SERVICE_SCREENSHOT`].
+#[repr(C)]
+pub struct ScreenshotCall<'a> {
+    /// The frame whose shown page is saved.
+    pub frame: &'a BackBuffer,
+    /// The palette, 256 x RGB.
+    pub palette: &'a [u8; 768],
+    /// The screenshot's number, or why it could not be written.
+    pub result: Result<u16, DosError>,
 }
 
 /// What a [`LevelCall`] asks for.
@@ -240,7 +257,15 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<World>(), align_of::<World>()),
         (size_of::<Art>(), align_of::<Art>()),
         (size_of::<OpenPackCall>(), align_of::<OpenPackCall>()),
-        (size_of::<DrawingCall<'_>>(), align_of::<DrawingCall<'_>>()),
+        (
+            size_of::<DrawingCall<'_, '_>>(),
+            align_of::<DrawingCall<'_, '_>>(),
+        ),
+        (
+            size_of::<ScreenshotCall<'_>>(),
+            align_of::<ScreenshotCall<'_>>(),
+        ),
+        (size_of::<BackBuffer>(), align_of::<BackBuffer>()),
         (
             size_of::<Result<Scalers, DosError>>(),
             align_of::<Result<Scalers, DosError>>(),
@@ -274,20 +299,9 @@ mod main_side {
     use core::arch::asm;
     use core::sync::atomic::{AtomicU16, Ordering};
 
-    use magic_rays::map::Map;
-    use magic_rays::pack::{Pack, PackError};
     use magic_rays::session::LevelSource;
-    use magic_rays::world::{Art, World};
 
-    use super::super::far::FarBlock;
-    use super::super::int21::DosError;
-    use super::super::scalers::Scalers;
-    use super::super::textures::WallColumns;
-    use super::{
-        DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
-        SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_SCALERS, STATUS_PANICKED,
-    };
-    use magic_rays::hud::HudArt;
+    use super::*;
 
     /// Paragraphs from the main code segment to each other code segment, written into the
     /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).
@@ -374,20 +388,33 @@ mod main_side {
         call.result
     }
 
-    /// What a run draws with, read from `pack` in the cold segment: the wall columns, the
-    /// palette and the HUD's art.
-    pub fn drawing(
-        pack: &Pack<FarBlock>,
-    ) -> Result<(WallColumns<'_>, [u8; 768], HudArt), PackError> {
+    /// What a run draws with, read from `pack` in the cold segment: the palette into
+    /// `palette`, the HUD's art into `hud`, and the wall columns.
+    pub fn drawing<'a>(
+        pack: &'a Pack<FarBlock>,
+        palette: &mut [u8; 768],
+        hud: &mut HudArt,
+    ) -> Result<WallColumns<'a>, PackError> {
         let mut call = DrawingCall {
             pack,
-            palette: [0; 768],
-            hud: HudArt::new(),
+            palette,
+            hud,
             result: Err(PackError::Truncated),
         };
         call_cold(SERVICE_DRAWING, (&raw mut call) as u32);
         call.result
-            .map(|textures| (textures, call.palette, call.hud))
+    }
+
+    /// Saves the picture on screen as the next free `SHOTnnnn.BMP`, in the cold segment, and
+    /// returns its number.
+    pub fn write_screenshot(frame: &BackBuffer, palette: &[u8; 768]) -> Result<u16, DosError> {
+        let mut call = ScreenshotCall {
+            frame,
+            palette,
+            result: Err(DosError(0)),
+        };
+        call_cold(SERVICE_SCREENSHOT, (&raw mut call) as u32);
+        call.result
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

@@ -46,6 +46,19 @@ impl<const N: usize> TextBuffer<N> {
         self.field(key, magic_rays::hud::decimal(value, 1, &mut digits));
     }
 
+    /// Appends the line `key=N.NN` for a value given in hundredths.
+    pub fn hundredths(&mut self, key: &[u8], hundredths: u32) {
+        let mut digits = [0u8; 10];
+        let mut fraction = *b".00";
+        fraction[1] += (hundredths / 10 % 10) as u8;
+        fraction[2] += (hundredths % 10) as u8;
+        self.push_bytes(key);
+        self.push_bytes(b"=");
+        self.push_bytes(magic_rays::hud::decimal(hundredths / 100, 1, &mut digits));
+        self.push_bytes(&fraction);
+        self.push_bytes(b"\n");
+    }
+
     /// Appends the line `key=value` with `value` in lower-case hexadecimal, `digits` wide.
     pub fn hex(&mut self, key: &[u8], value: u32, digits: usize) {
         let mut text = [0u8; 8];

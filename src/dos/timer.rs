@@ -11,6 +11,7 @@ use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 
 use magic_rays::game::TICS_PER_SECOND;
 use magic_rays::hardware::pit_divisor;
+use magic_rays::screen::FrameStage;
 
 use super::int21;
 use super::port::Port;
@@ -21,8 +22,16 @@ const TIMER_VECTOR: u8 = 0x08;
 const PIT_COMMAND: Port<u8> = Port::new(0x43);
 /// PIT channel 0 data.
 const PIT_CHANNEL_0: Port<u8> = Port::new(0x40);
-/// Channel 0, low byte then high byte, mode 3 (square wave), binary.
-const CHANNEL_0_SQUARE_WAVE: u8 = 0x36;
+/// Channel 0, low byte then high byte, mode 2 (rate generator), binary: the count runs down
+/// from the divisor to 1 once a period, so reading it tells where in a tic the time is
+/// ([`pit_time`]). The interrupt comes at the same rate as in the BIOS's mode 3.
+const CHANNEL_0_RATE_GENERATOR: u8 = 0x34;
+/// Channel 0's count latched, for reading it.
+const CHANNEL_0_LATCH: u8 = 0x00;
+/// The PIT's input clock, in counts a second.
+pub const PIT_HZ: u32 = 1_193_182;
+/// PIT counts in a tic.
+pub const PIT_COUNTS_PER_TIC: u32 = TIC_DIVISOR as u32;
 /// The divisor for the game's tic rate.
 const TIC_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
 
@@ -75,7 +84,7 @@ fn program_pit(divisor: u16) {
     let [low, high] = divisor.to_le_bytes();
     // SAFETY: the documented sequence to load channel 0: command, low byte, high byte.
     unsafe {
-        PIT_COMMAND.write(CHANNEL_0_SQUARE_WAVE);
+        PIT_COMMAND.write(CHANNEL_0_RATE_GENERATOR);
         PIT_CHANNEL_0.write(low);
         PIT_CHANNEL_0.write(high);
     }
@@ -126,4 +135,75 @@ pub fn unhook() {
 /// Tics of 1/70 s since [`hook`]; wraps after about 2 years.
 pub fn tics() -> u32 {
     TIMER_TICS.load(Ordering::Acquire)
+}
+
+/// The time since [`hook`] in PIT counts (1/[`PIT_HZ`] s): the tics so far and the count
+/// run down in this one. Wraps after about an hour; take differences with `wrapping_sub`.
+pub fn pit_time() -> u32 {
+    loop {
+        let before = tics();
+        // SAFETY: the documented sequence to read channel 0: latch its count, then read the
+        // low and the high byte of the latched count.
+        let count = unsafe {
+            PIT_COMMAND.write(CHANNEL_0_LATCH);
+            let low = PIT_CHANNEL_0.read();
+            let high = PIT_CHANNEL_0.read();
+            u16::from_le_bytes([low, high])
+        };
+        // A tic that ended between the two reads makes the count belong to either: read
+        // again.
+        if tics() == before {
+            let run_down = u32::from(TIC_DIVISOR.saturating_sub(count));
+            return before
+                .wrapping_mul(u32::from(TIC_DIVISOR))
+                .wrapping_add(run_down);
+        }
+    }
+}
+
+/// The time each stage of the frames took ([`FrameStage`]), in PIT counts, for the
+/// timedemo: each mark gives the time since the one before to its stage.
+pub struct StageClock {
+    last: u32,
+    counts: [u32; FrameStage::COUNT],
+}
+
+impl StageClock {
+    /// A clock that starts now, every stage at zero.
+    pub fn start() -> Self {
+        Self {
+            last: pit_time(),
+            counts: [0; FrameStage::COUNT],
+        }
+    }
+
+    /// Gives the time since the last mark to `stage`. (Out of line: the frame's stages call
+    /// it from several places, and only a timed run does.)
+    #[inline(never)]
+    pub fn mark(&mut self, stage: FrameStage) {
+        let now = pit_time();
+        let took = now.wrapping_sub(self.last);
+        // A count read in the instant between its reload and the tic's interrupt reads a tic
+        // early; such a mark is dropped rather than counted as most of an hour.
+        if took < u32::MAX / 2 {
+            self.counts[stage as usize] += took;
+        }
+        self.last = now;
+    }
+
+    /// Leaves the time since the last mark out of every stage (a report written between
+    /// frames is not a frame's work).
+    pub fn skip(&mut self) {
+        self.last = pit_time();
+    }
+
+    /// The counts of each stage so far, in [`FrameStage::ALL`] order.
+    pub const fn counts(&self) -> &[u32; FrameStage::COUNT] {
+        &self.counts
+    }
+
+    /// The counts of every stage together.
+    pub fn total(&self) -> u32 {
+        self.counts.iter().sum()
+    }
 }

@@ -31,7 +31,7 @@
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::screen::{Screen, TRANSPARENT};
+use magic_rays::screen::{FrameStage, Screen, TRANSPARENT};
 use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 
@@ -123,6 +123,8 @@ mod drawing {
     use core::arch::asm;
 
     use magic_rays::hash::Fnv1a;
+
+    use super::super::timer::StageClock;
     use magic_rays::screen::{HEIGHT, WIDTH};
     use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
     use magic_rays::view::span_of_half;
@@ -150,6 +152,8 @@ mod drawing {
         pending_texels: TexelColumn,
         /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
         drawn_page: u16,
+        /// The time of each stage of the frames, when they are timed (the timedemo).
+        clock: Option<StageClock>,
     }
 
     impl BackBuffer {
@@ -165,6 +169,7 @@ mod drawing {
                 pending: None,
                 pending_texels: [0; TEXTURE_SIDE],
                 drawn_page: SECOND_PAGE,
+                clock: None,
             })
         }
 
@@ -218,6 +223,16 @@ mod drawing {
             self.draw_pending();
             show_page(self.drawn_page);
             self.drawn_page ^= SECOND_PAGE;
+        }
+
+        /// Times the stages of every frame from now on ([`Screen::stage_done`]).
+        pub fn time_stages(&mut self) {
+            self.clock = Some(StageClock::start());
+        }
+
+        /// The stages' times, if they are timed.
+        pub const fn stage_clock(&mut self) -> Option<&mut StageClock> {
+            self.clock.as_mut()
         }
 
         /// The hash of what is on screen: the 64000 pixels of the shown page, row by row.
@@ -570,6 +585,12 @@ fn far_column(place: FarColumn, out: &mut TexelColumn) {
 
 impl Screen for BackBuffer {
     type Place = FarColumn;
+
+    fn stage_done(&mut self, stage: FrameStage) {
+        if let Some(clock) = self.stage_clock() {
+            clock.mark(stage);
+        }
+    }
 
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         let pen = self.pen();

@@ -19,7 +19,7 @@ use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::map::Map;
 use crate::raycast::NoObstacles;
-use crate::screen::{Screen, WIDTH};
+use crate::screen::{FrameStage, Screen, WIDTH};
 use crate::texture::{SpriteSource, TextureSource};
 use crate::world::World;
 use walls::DepthBuffer;
@@ -61,7 +61,9 @@ pub fn draw_world<
 ) {
     clear::draw_ceiling_and_floor(screen, map);
     let depth = walls::draw_walls(screen, map, world, camera, textures);
+    screen.stage_done(FrameStage::Walls);
     let mut views = [sprites::SpriteView::default(); sprites::MAX_SPRITES_DRAWN];
     let count = world.sprites(camera, &mut views);
     sprites::draw_sprites(screen, camera, &views[..count], &depth, textures);
+    screen.stage_done(FrameStage::Sprites);
 }

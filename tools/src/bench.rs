@@ -1,6 +1,14 @@
-//! `tools bench`: the renderer's speed on the fixed benchmark path, in DOS and on the host.
+//! `tools bench`: the renderer's speed on the fixed benchmark path, in DOS and on the host,
+//! and the game's own speed over the title demo (the timedemo).
 //!
-//! Two figures, both on the 256 cameras of `shared/bench/` (packed into the game):
+//! The timedemo is what a player gets: `MAGICRAY /timedemo LEVEL1.DEM` plays the title demo
+//! (`tools/assets/demos/level1.dem`, made again from its route whenever the levels change)
+//! one tic a frame through the play loop, as fast as the emulated machine allows, and writes
+//! `TIMEDEMO.TXT` (see [`TimedemoReport`]): frames per second over the whole demo and in its
+//! slowest second, and the PIT counts of each stage of the frame, which this module turns
+//! into kilocycles per frame.
+//!
+//! The bench's figures, both on the 256 cameras of `shared/bench/` (packed into the game):
 //! - **DOS**: the EXE is built and run with `/bench` in DOSBox 0.74 (`core=normal`,
 //!   `cycles=fixed 8000`, a 386DX-40). The program times itself with the PIT and writes
 //!   `BENCH.TXT`; this module reads it and prints frames per second for the whole path and
@@ -60,13 +68,13 @@ fn value<'a>(text: &'a str, key: &str) -> Result<&'a str, String> {
     text.lines()
         .find_map(|line| line.strip_prefix(key)?.strip_prefix('='))
         .map(str::trim)
-        .ok_or_else(|| format!("BENCH.TXT has no `{key}=` line:\n{text}"))
+        .ok_or_else(|| format!("the report has no `{key}=` line:\n{text}"))
 }
 
 fn number<T: std::str::FromStr>(text: &str, key: &str) -> Result<T, String> {
     let raw = value(text, key)?;
     raw.parse()
-        .map_err(|_| format!("BENCH.TXT: `{key}={raw}` is not a number"))
+        .map_err(|_| format!("the report's `{key}={raw}` is not a number"))
 }
 
 impl BenchReport {
@@ -93,6 +101,114 @@ impl BenchReport {
         }
         Ok(report)
     }
+}
+
+/// What the DOS program wrote to `TIMEDEMO.TXT`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedemoReport {
+    /// Frames shown.
+    pub frames: u32,
+    /// Tics (1/70 s) the frames took.
+    pub tics: u32,
+    /// Frames per second over the whole demo.
+    pub fps_total: f64,
+    /// Frames per second in the slowest 70 frames in a row.
+    pub fps_worst_second: f64,
+    /// PIT counts a second.
+    pub pit_hz: u32,
+    /// PIT counts of all the frames.
+    pub pit_total: u64,
+    /// PIT counts of each stage, in [`STAGES`] order.
+    pub pit_stages: [u64; STAGES.len()],
+}
+
+/// The stages of a frame, as `TIMEDEMO.TXT` names them (`pit_NAME`), in the frame's order.
+pub const STAGES: [&str; 6] = [
+    "update",
+    "walls",
+    "sprites",
+    "text",
+    "status_bar",
+    "present",
+];
+
+impl TimedemoReport {
+    /// Parses `TIMEDEMO.TXT`; the stages must add up to the whole.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let mut pit_stages = [0; STAGES.len()];
+        for (counts, stage) in pit_stages.iter_mut().zip(STAGES) {
+            *counts = number(text, &format!("pit_{stage}"))?;
+        }
+        let report = Self {
+            frames: number(text, "frames")?,
+            tics: number(text, "tics")?,
+            fps_total: number(text, "fps_total")?,
+            fps_worst_second: number(text, "fps_worst_second")?,
+            pit_hz: number(text, "pit_hz")?,
+            pit_total: number(text, "pit_total")?,
+            pit_stages,
+        };
+        if report.pit_stages.iter().sum::<u64>() != report.pit_total {
+            return Err(format!(
+                "TIMEDEMO.TXT: the stages do not add up:
+{text}"
+            ));
+        }
+        Ok(report)
+    }
+
+    /// Kilocycles a frame that `counts` PIT counts over all the frames make, at `cycles` per
+    /// emulated millisecond.
+    pub fn kilocycles_per_frame(&self, counts: u64, cycles: u32) -> f64 {
+        counts as f64 * f64::from(cycles) / f64::from(self.pit_hz) / f64::from(self.frames.max(1))
+    }
+}
+
+/// Runs `/timedemo` of `exe` (its bytes) on `demo` in DOSBox 0.74 at `cycles` and reads
+/// `TIMEDEMO.TXT` (and its text, with the frame hashes).
+pub fn run_timedemo(
+    exe: &[u8],
+    demo: &[u8],
+    cycles: Cycles,
+) -> Result<(TimedemoReport, String), String> {
+    let mut run = Run::new("MAGICRAY.EXE", exe.to_vec(), "/timedemo LEVEL1.DEM");
+    run.files.push(("LEVEL1.DEM".into(), demo.to_vec()));
+    run.cycles = cycles;
+    run.timeout = Duration::from_secs(900);
+    let outcome = dosbox::run(&run)?;
+    if outcome.exit_code != 0 {
+        return Err(format!(
+            "/timedemo exited with code {}; it printed: {:?}",
+            outcome.exit_code, outcome.stdout
+        ));
+    }
+    let bytes = outcome.files.get("TIMEDEMO.TXT").ok_or_else(|| {
+        format!(
+            "/timedemo wrote no TIMEDEMO.TXT; it printed {:?}",
+            outcome.stdout
+        )
+    })?;
+    let text = String::from_utf8_lossy(bytes).into_owned();
+    Ok((TimedemoReport::parse(&text)?, text))
+}
+
+/// The timedemo's figures as a table: the whole and the slowest second, then kilocycles a
+/// frame by stage (when the speed is fixed).
+pub fn timedemo_table(report: &TimedemoReport, cycles: Cycles) -> String {
+    let mut text = format!(
+        "{} frames in {} tics: {:.2} fps over the demo, {:.2} fps in its slowest second\n",
+        report.frames, report.tics, report.fps_total, report.fps_worst_second
+    );
+    if let Cycles::Fixed(n) = cycles {
+        text.push_str(&format!("{:<16}{:>9}\n", "stage", "kc/frame"));
+        for (stage, &counts) in STAGES.iter().zip(&report.pit_stages) {
+            let kilocycles = report.kilocycles_per_frame(counts, n);
+            text.push_str(&format!("{stage:<16}{kilocycles:>9.1}\n"));
+        }
+        let whole = report.kilocycles_per_frame(report.pit_total, n);
+        text.push_str(&format!("{:<16}{whole:>9.1}\n", "whole frame"));
+    }
+    text
 }
 
 /// Kilocycles per frame at `cycles` per emulated millisecond and `fps` frames per second.
@@ -275,7 +391,7 @@ pub fn cli(args: BenchArgs) -> Result<(), String> {
         Cycles::Fixed(n) => format!("cycles=fixed {n}"),
         Cycles::Max => "cycles=max".to_string(),
     };
-    let bar = progress::steps(if host { 3 } else { 2 });
+    let bar = progress::steps(if host { 4 } else { 3 });
     bar.set_message("building the EXE");
     // Cargo shows its own progress while it builds: the bar stands aside meanwhile.
     let built = bar.suspend(exe::build_exe)?;
@@ -285,8 +401,18 @@ pub fn cli(args: BenchArgs) -> Result<(), String> {
     bar.suspend(|| println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}"));
     let report = run_dos(&built.bytes, cycles)?;
     bar.inc(1);
-    bar.set_message("host: callgrind, twice");
     bar.suspend(|| print!("{}", table(&report, cycles)));
+    bar.set_message(format!("DOSBox: /timedemo at {speed}"));
+    let demo_path = crate::packer::assets_dir().join("demos/level1.dem");
+    let demo = std::fs::read(&demo_path)
+        .map_err(|e| format!("cannot read {}: {e}", demo_path.display()))?;
+    let (timedemo, _) = run_timedemo(&built.bytes, &demo, cycles)?;
+    bar.inc(1);
+    bar.suspend(|| {
+        println!("DOS: /timedemo of the title demo in DOSBox 0.74, core=normal, {speed}");
+        print!("{}", timedemo_table(&timedemo, cycles));
+    });
+    bar.set_message("host: callgrind, twice");
     if host {
         let build = if cfg!(debug_assertions) {
             "debug build: not comparable, use --release"
@@ -313,6 +439,26 @@ mod tests {
     const SAMPLE: &str = "frames=256\ntic_hz=70\ntics_total=300\ntics_run1=60\ntics_run2=70\n\
         tics_run3=100\ntics_run4=70\nfps_total=59.73\nfps_run1=74.67\nfps_run2=64.00\n\
         fps_run3=44.80\nfps_run4=64.00\nlast_frame_hash=0badf00d\nresult=done\n";
+
+    const TIMEDEMO: &str = "frame 0 hash=12345678\nframes=100\ntics=200\nfps_total=35.00\n\
+        fps_worst_second=20.50\npit_hz=1193182\npit_total=3409080\npit_update=9080\n\
+        pit_walls=2000000\npit_sprites=1000000\npit_text=200000\npit_status_bar=100000\n\
+        pit_present=100000\nlevel=2\n";
+
+    #[test]
+    fn parses_a_timedemo_report_and_gives_kilocycles_by_stage() {
+        let report = TimedemoReport::parse(TIMEDEMO).unwrap();
+        assert_eq!(report.frames, 100);
+        assert_eq!(report.pit_stages[1], 2_000_000);
+        // 2,000,000 counts over 100 frames at 8000 cycles a millisecond.
+        let walls = report.kilocycles_per_frame(report.pit_stages[1], 8000);
+        assert!((walls - 134.09).abs() < 0.01, "{walls}");
+        let table = timedemo_table(&report, Cycles::Fixed(8000));
+        assert!(table.contains("35.00 fps over the demo"), "{table}");
+        assert!(table.contains("walls"), "{table}");
+        let short = TIMEDEMO.replace("pit_present=100000", "pit_present=1");
+        assert!(TimedemoReport::parse(&short).is_err(), "stages must add up");
+    }
 
     #[test]
     fn cycles_are_a_number_or_max() {

@@ -152,7 +152,7 @@ pub fn cli() -> Result<(), String> {
         ));
     }
     for (key, host) in [
-        ("tics", session.game.tics.to_string()),
+        ("game_tics", session.game.tics.to_string()),
         ("x", player.x.0.to_string()),
         ("y", player.y.0.to_string()),
         ("angle", player.angle.to_string()),
@@ -171,13 +171,13 @@ pub fn cli() -> Result<(), String> {
     }
     println!(
         "DOSBox 0.74 (dynamic core, max cycles): {} frames in {seconds:.0} s ({:.0} frames/s)",
-        value("tics"),
+        value("game_tics"),
         f64::from(tics) / seconds
     );
     println!(
         "frame hashes compared: {}; final tic {}, position ({}, {}), angle {}, score {}",
         dos_lines.len(),
-        value("tics"),
+        value("game_tics"),
         value("x"),
         value("y"),
         value("angle"),
