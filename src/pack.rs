@@ -97,6 +97,13 @@
 //! A door's cell is empty in the grid (0): the door itself is the thing record. A push-wall's
 //! cell holds the wall it looks like.
 //!
+//! A level's things must fit the game's world, whose arrays have fixed sizes (see
+//! [`crate::world`]): at most `MAX_DOORS` doors, `MAX_PUSH_WALLS` push-walls, `MAX_PROPS`
+//! objects and pickups (keys included) and `MAX_ENEMIES` enemies, the constants of
+//! `crate::world` ([`Capacity::limit`] gives each). The tools refuse a map past one of them;
+//! the world's loader answers [`PackError::TooMany`] for such a level rather than leave
+//! things out.
+//!
 //! A thing record, 8 bytes: `category, x, y, a, b, c, 0, 0`, with `x, y` inside the map:
 //!
 //! ```text
@@ -138,7 +145,7 @@
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::texture::{NoPlace, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
-use crate::things::{SpriteKind, THING_LEN, Thing};
+use crate::things::{SpriteKind, THING_LEN, Thing, ThingKind};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
@@ -215,6 +222,48 @@ pub enum PackError {
     BadSection([u8; 4]),
     /// The level asked for (counted from 1) is not one of the pack's.
     NoSuchLevel(u8),
+    /// A level holds more things of one capacity than the game's world has room for.
+    TooMany(Capacity),
+}
+
+/// One of the world's fixed capacities, which every level's things must fit: each thing
+/// takes room in one of them ([`Capacity::of`]). Their sizes are the constants of
+/// [`crate::world`], where the arrays are ([`Capacity::limit`] is defined there).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Capacity {
+    /// Doors, locked or not.
+    Doors,
+    /// Push-walls.
+    PushWalls,
+    /// Objects and pickups, keys included.
+    Props,
+    /// Enemies.
+    Enemies,
+}
+
+impl Capacity {
+    /// Every capacity.
+    pub const ALL: [Self; 4] = [Self::Doors, Self::PushWalls, Self::Props, Self::Enemies];
+
+    /// The capacity a thing of kind `kind` takes room in.
+    pub const fn of(kind: &ThingKind) -> Self {
+        match kind {
+            ThingKind::Door { .. } => Self::Doors,
+            ThingKind::PushWall => Self::PushWalls,
+            ThingKind::Object(_) | ThingKind::Pickup(_) => Self::Props,
+            ThingKind::Enemy { .. } => Self::Enemies,
+        }
+    }
+
+    /// What it holds, in the plural, for messages.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Doors => "doors",
+            Self::PushWalls => "push-walls",
+            Self::Props => "objects and pickups",
+            Self::Enemies => "enemies",
+        }
+    }
 }
 
 impl PackError {
@@ -231,6 +280,12 @@ impl PackError {
             Self::MissingSection(_) => "the pack lacks a section the game needs",
             Self::BadSection(_) => "a section of the pack is malformed",
             Self::NoSuchLevel(_) => "there is no such level in the pack",
+            Self::TooMany(Capacity::Doors) => "a level has more doors than the game holds",
+            Self::TooMany(Capacity::PushWalls) => "a level has more push-walls than the game holds",
+            Self::TooMany(Capacity::Props) => {
+                "a level has more objects and pickups than the game holds"
+            }
+            Self::TooMany(Capacity::Enemies) => "a level has more enemies than the game holds",
         }
     }
 }

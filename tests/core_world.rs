@@ -434,3 +434,119 @@ fn the_first_level_shows_everything_the_world_has() {
         "every thing fits in the world"
     );
 }
+
+/// A 64x64 text map walled all round, the start in its north-west corner facing east and
+/// `marks` in the cells after it, in reading order.
+fn room_with(marks: &[char]) -> String {
+    let inside = magic_rays::map::MAX_SIDE - 2;
+    let mut cells = vec!['.'; inside * inside];
+    cells[0] = '>';
+    cells[1..=marks.len()].copy_from_slice(marks);
+    let wall = "1".repeat(inside + 2);
+    let mut text = format!("{wall}\n");
+    for row in cells.chunks(inside) {
+        text.push('1');
+        text.extend(row);
+        text.push_str("1\n");
+    }
+    text.push_str(&wall);
+    text.push('\n');
+    text
+}
+
+/// The default pack with one level: a room of `full` (a capacity's limit of such things, as
+/// the tools accept) and one thing of another capacity, whose record is then rewritten into
+/// `extra` and the pack resealed, so that the level holds one thing past the capacity.
+fn pack_past_a_capacity(full: char, limit: usize, extra: ThingKind) -> Vec<u8> {
+    use magic_rays::things::{EnemyKind, Facing, Thing};
+    let (spare_mark, spare) = if full == 'p' {
+        let guard = EnemyKind::Guard;
+        let (kind, facing, patrol) = (guard, Facing::North, false);
+        (
+            'n',
+            ThingKind::Enemy {
+                kind,
+                facing,
+                patrol,
+            },
+        )
+    } else {
+        ('p', ThingKind::Object(ObjectKind::Pillar))
+    };
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("core_past_a_capacity");
+    std::fs::create_dir_all(&dir).unwrap();
+    let map = dir.join(format!("full_of_{}.map", full as u32));
+    let mut marks = vec![full; limit];
+    marks.push(spare_mark);
+    std::fs::write(&map, room_with(&marks)).unwrap();
+    let mut spec = magic_rays_tools::packer::default_spec().unwrap();
+    spec.levels = vec![map];
+    spec.demo = None;
+    let mut bytes = magic_rays_tools::packer::build_pack(&spec).expect("the tools accept it");
+    // The spare thing stands in the cell after the start and the `limit` things.
+    let (x, y) = (1 + (limit + 1) % 62, 1 + (limit + 1) / 62);
+    let spare = Thing {
+        x: x as u8,
+        y: y as u8,
+        kind: spare,
+    }
+    .encode();
+    let levels = Pack::open(bytes.as_slice())
+        .unwrap()
+        .section(magic_rays::pack::TAG_LEVELS)
+        .unwrap();
+    let start = levels.offset as usize;
+    let found = bytes[start..start + levels.len as usize]
+        .windows(spare.len())
+        .position(|record| record == spare)
+        .expect("the spare thing's record is in the level")
+        + start;
+    let replacement = Thing {
+        x: x as u8,
+        y: y as u8,
+        kind: extra,
+    }
+    .encode();
+    bytes[found..found + replacement.len()].copy_from_slice(&replacement);
+    magic_rays_tools::input_checks::reseal(&mut bytes);
+    bytes
+}
+
+#[test]
+fn a_level_past_a_capacity_is_refused_by_the_loader_not_cut_short() {
+    use magic_rays::pack::{Capacity, PackError};
+    use magic_rays::things::{EnemyKind, Facing};
+    let past_each = [
+        (
+            '-',
+            Capacity::Doors,
+            ThingKind::Door {
+                orientation: DoorOrientation::WestEast,
+                lock: Some(Key::Gold),
+            },
+        ),
+        ('%', Capacity::PushWalls, ThingKind::PushWall),
+        ('p', Capacity::Props, ThingKind::Pickup(PickupKind::KeyGold)),
+        (
+            'n',
+            Capacity::Enemies,
+            ThingKind::Enemy {
+                kind: EnemyKind::Guard,
+                facing: Facing::North,
+                patrol: false,
+            },
+        ),
+    ];
+    for (mark, capacity, extra) in past_each {
+        let bytes = pack_past_a_capacity(mark, capacity.limit(), extra);
+        let pack = Pack::open(bytes.as_slice()).unwrap();
+        let mut map = Map::empty(1, 1).unwrap();
+        let info = pack.load_level(0, &mut map).unwrap();
+        assert_eq!(usize::from(info.thing_count), capacity.limit() + 1);
+        let mut world = World::new(Art::from_pack(&pack).unwrap());
+        let refused = world.load(&pack, 0, info.thing_count);
+        assert_eq!(refused, Err(PackError::TooMany(capacity)), "{capacity:?}");
+        let message = refused.unwrap_err().message();
+        assert!(message.contains(capacity.name()), "{message}");
+    }
+}

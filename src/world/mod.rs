@@ -4,8 +4,9 @@
 //! A level's [`Map`] holds only its walls; everything else a level's things describe lives
 //! here, in fixed-capacity arrays (no allocation, about 2.5 KiB in all, so the DOS program
 //! can keep it on its stack): at most [`MAX_DOORS`] doors, [`MAX_PUSH_WALLS`] push-walls,
-//! [`MAX_PROPS`] objects and pickups and [`MAX_ENEMIES`] enemies; things past a capacity are
-//! left out.
+//! [`MAX_PROPS`] objects and pickups and [`MAX_ENEMIES`] enemies ([`Capacity::limit`]). A
+//! level with more things of a kind than its capacity is refused ([`World::load`] answers
+//! [`PackError::TooMany`]), never loaded without the rest.
 //!
 //! # Doors
 //! A door is a slab across the middle of its cell, drawn by the ray caster
@@ -42,7 +43,7 @@ use crate::controls::Controls;
 use crate::fixed::Fixed;
 use crate::game::{Game, Player, Solid, TICS_PER_SECOND};
 use crate::map::{EMPTY, MAX_SIDE, Map};
-use crate::pack::{ByteSource, Pack, PackError};
+use crate::pack::{ByteSource, Capacity, Pack, PackError, TAG_LEVELS};
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
 use crate::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind};
@@ -58,6 +59,19 @@ pub const MAX_PUSH_WALLS: usize = 16;
 pub const MAX_PROPS: usize = 64;
 /// The most enemies a world holds.
 pub const MAX_ENEMIES: usize = 16;
+
+impl Capacity {
+    /// The most things the capacity holds: one of the constants above, the sizes of the
+    /// world's arrays.
+    pub const fn limit(self) -> usize {
+        match self {
+            Self::Doors => MAX_DOORS,
+            Self::PushWalls => MAX_PUSH_WALLS,
+            Self::Props => MAX_PROPS,
+            Self::Enemies => MAX_ENEMIES,
+        }
+    }
+}
 
 /// Tics a door takes to open or to close: 64, a little under a second.
 pub const DOOR_MOVE_TICS: u16 = 64;
@@ -387,7 +401,7 @@ impl World {
 
     /// Empties the world and fills it with the `thing_count` things of level `level` of
     /// `pack` (the count [`Pack::load_level`] reports); the exit switch is the pack's exit
-    /// texture.
+    /// texture. A level whose things do not fit is refused (see [`World::add_thing`]).
     pub fn load<S: ByteSource + ?Sized>(
         &mut self,
         pack: &Pack<S>,
@@ -397,16 +411,32 @@ impl World {
         self.clear();
         self.exit_cell = pack.wall_info()?.exit.map(|index| (index + 1) as u8);
         for index in 0..thing_count {
-            self.add_thing(&pack.thing(level, index)?);
+            self.add_thing(&pack.thing(level, index)?)?;
         }
         Ok(())
     }
 
-    /// Adds a thing of a level at its cell (centred there); `false` if its kind is full.
-    pub fn add_thing(&mut self, thing: &Thing) -> bool {
+    /// How many things the world holds in `capacity`.
+    pub const fn count(&self, capacity: Capacity) -> usize {
+        match capacity {
+            Capacity::Doors => self.door_count,
+            Capacity::PushWalls => self.push_wall_count,
+            Capacity::Props => self.prop_count,
+            Capacity::Enemies => self.enemy_count,
+        }
+    }
+
+    /// Adds a thing of a level at its cell (centred there). Refused with
+    /// [`PackError::TooMany`] when its capacity is full, and as a malformed `LEVL` section
+    /// when it is a second door in one cell or a door off the largest grid.
+    pub fn add_thing(&mut self, thing: &Thing) -> Result<(), PackError> {
+        let capacity = Capacity::of(&thing.kind);
+        if self.count(capacity) == capacity.limit() {
+            return Err(PackError::TooMany(capacity));
+        }
         let centre = |cell: u8| Fixed(Fixed::from_int(i32::from(cell)).0 + Fixed::HALF.0);
         let (x, y) = (centre(thing.x), centre(thing.y));
-        match thing.kind {
+        let added = match thing.kind {
             ThingKind::Door { orientation, lock } => {
                 self.add_door(thing.x, thing.y, orientation, lock, Fixed::ZERO)
             }
@@ -416,6 +446,11 @@ impl World {
             ThingKind::Enemy { facing, patrol, .. } => {
                 self.add_enemy(Enemy::new(x, y, facing.angle(), patrol))
             }
+        };
+        if added {
+            Ok(())
+        } else {
+            Err(PackError::BadSection(TAG_LEVELS))
         }
     }
 

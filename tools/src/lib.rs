@@ -12,6 +12,7 @@ pub mod dosbox_x;
 pub mod exe;
 pub mod import;
 pub mod input_checks;
+pub mod level_checks;
 pub mod mz;
 pub mod packer;
 pub mod palette;

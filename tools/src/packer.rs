@@ -41,6 +41,7 @@ use magic_rays::things::SpriteKind;
 use crate::art::font;
 
 use crate::import::{ArtKind, Importer};
+use crate::level_checks;
 use crate::palette::{game_palette, shade_table};
 use crate::textmap::{self, Cell, Level, MAX_MAP_WALLS, Problem, StartRule};
 use crate::tiled;
@@ -161,7 +162,8 @@ pub fn default_pack_bytes() -> Result<Vec<u8>, String> {
     build_pack(&default_spec()?)
 }
 
-/// Reads a map file of either format; problems name the file.
+/// Reads a map file of either format and checks that its things fit the game (see
+/// [`level_checks::capacity_problems`]); problems name the file.
 pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
     let file = path.display().to_string();
     let extension = path
@@ -171,13 +173,19 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
     let format_problem = |message: &str| vec![Problem::in_file(&file, message)];
     let text = std::fs::read_to_string(path)
         .map_err(|error| format_problem(&format!("cannot read: {error}")))?;
-    match extension.as_str() {
+    let level = match extension.as_str() {
         "map" | "txt" => textmap::parse(&text, &file, rule),
         "tmx" => tiled::parse_tmx(&text, path, &file, rule),
         "tmj" | "json" => tiled::parse_json(&text, &file, rule),
         _ => Err(format_problem(
             "unknown map format (expected .map or .txt for text maps, .tmx, .tmj or .json for Tiled)",
         )),
+    }?;
+    let problems = level_checks::capacity_problems(&level, &file);
+    if problems.is_empty() {
+        Ok(level)
+    } else {
+        Err(problems)
     }
 }
 

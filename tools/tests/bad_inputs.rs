@@ -249,3 +249,96 @@ fn pack_with_a_bad_level_exits_non_zero_without_output() {
     assert!(!out.exists());
     assert_eq!(leftovers(&dir, ""), Vec::<String>::new());
 }
+
+/// A 64x64 text map walled all round, the start in its north-west corner facing east and
+/// `marks` in the cells after it, in reading order.
+fn room_with(marks: &[char]) -> String {
+    let inside = magic_rays::map::MAX_SIDE - 2;
+    let mut cells = vec!['.'; inside * inside];
+    cells[0] = '>';
+    cells[1..=marks.len()].copy_from_slice(marks);
+    let wall = "1".repeat(inside + 2);
+    let mut text = format!("{wall}\n");
+    for row in cells.chunks(inside) {
+        text.push('1');
+        text.extend(row);
+        text.push_str("1\n");
+    }
+    text.push_str(&wall);
+    text.push('\n');
+    text
+}
+
+/// One more thing than each of the world's capacities holds: the capacity, the map mark of
+/// such a thing, and the words `check` must use.
+fn past_each_capacity() -> Vec<(magic_rays::pack::Capacity, char, String)> {
+    use magic_rays::pack::Capacity;
+    use magic_rays::world::{MAX_DOORS, MAX_ENEMIES, MAX_PROPS, MAX_PUSH_WALLS};
+    vec![
+        (
+            Capacity::Doors,
+            '-',
+            format!(
+                "{} doors, the game holds at most {MAX_DOORS}",
+                MAX_DOORS + 1
+            ),
+        ),
+        (
+            Capacity::PushWalls,
+            '%',
+            format!(
+                "{} push-walls, the game holds at most {MAX_PUSH_WALLS}",
+                MAX_PUSH_WALLS + 1
+            ),
+        ),
+        (
+            Capacity::Props,
+            'x',
+            format!(
+                "{} objects and pickups, the game holds at most {MAX_PROPS}",
+                MAX_PROPS + 1
+            ),
+        ),
+        (
+            Capacity::Enemies,
+            'n',
+            format!(
+                "{} enemies, the game holds at most {MAX_ENEMIES}",
+                MAX_ENEMIES + 1
+            ),
+        ),
+    ]
+}
+
+#[test]
+fn check_and_pack_refuse_a_map_past_each_of_the_games_capacities() {
+    let dir = scratch("bad_capacities");
+    for (capacity, mark, words) in past_each_capacity() {
+        let map = dir.join(format!(
+            "too_many_{}.map",
+            capacity.name().replace(' ', "_")
+        ));
+        std::fs::write(&map, room_with(&vec![mark; capacity.limit() + 1])).unwrap();
+        let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+            .arg("check")
+            .arg(&map)
+            .output()
+            .unwrap();
+        assert!(!output.status.success(), "{map:?} passed the check");
+        let errors = String::from_utf8_lossy(&output.stderr);
+        assert!(
+            errors.contains(&format!("{}: {words}", map.display())),
+            "{errors}"
+        );
+        let message = pack_fails(&dir, &spec_with_art(&dir, vec![map.clone()]));
+        assert!(message.contains(&words), "{message}");
+        // At the limit, the map is fine.
+        std::fs::write(&map, room_with(&vec![mark; capacity.limit()])).unwrap();
+        let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+            .arg("check")
+            .arg(&map)
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{output:?}");
+    }
+}
