@@ -276,7 +276,8 @@ pub fn check_tmx(bytes: &[u8], path: &Path) -> Result<(), String> {
 }
 
 /// A map reader's answer to `source`: problems name the file, say something, and are
-/// described (with their line and caret) without a panic, each under its own header line; a
+/// described (with their line and caret) without a panic, each of the first
+/// [`textmap::MAX_SHOWN_PROBLEMS`] under its own header line, the rest counted; a
 /// level keeps every limit (see [`check_level`]).
 fn check_level_answer(
     answer: Result<Level, Vec<Problem>>,
@@ -304,8 +305,12 @@ fn check_level_answer(
                 }
             }
             let described = textmap::describe(&problems, source);
-            for problem in &problems {
+            for problem in problems.iter().take(textmap::MAX_SHOWN_PROBLEMS) {
                 assert!(described.contains(&problem.to_string()), "{described}");
+            }
+            if problems.len() > textmap::MAX_SHOWN_PROBLEMS {
+                let more = problems.len() - textmap::MAX_SHOWN_PROBLEMS;
+                assert!(described.ends_with(&format!("and {more} more problems")));
             }
             Err(described)
         }

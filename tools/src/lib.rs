@@ -13,6 +13,7 @@ pub mod exe;
 pub mod import;
 pub mod input_checks;
 pub mod level_checks;
+pub mod map_input;
 pub mod mz;
 pub mod packer;
 pub mod palette;

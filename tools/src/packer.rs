@@ -42,6 +42,7 @@ use crate::art::font;
 
 use crate::import::{ArtKind, Importer};
 use crate::level_checks;
+use crate::map_input;
 use crate::palette::{game_palette, shade_table};
 use crate::textmap::{self, Cell, Level, MAX_MAP_WALLS, Problem, StartRule};
 use crate::tiled;
@@ -171,8 +172,7 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
         .map(|extension| extension.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     let format_problem = |message: &str| vec![Problem::in_file(&file, message)];
-    let text = std::fs::read_to_string(path)
-        .map_err(|error| format_problem(&format!("cannot read: {error}")))?;
+    let text = map_input::read_text(path).map_err(|message| format_problem(&message))?;
     let level = match extension.as_str() {
         "map" | "txt" => textmap::parse(&text, &file, rule),
         "tmx" => tiled::parse_tmx(&text, path, &file, rule),
@@ -191,9 +191,10 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
 
 /// What [`read_level`] found wrong with the map at `path`, ready to print: each problem with
 /// its line of the map and a caret (see [`textmap::describe`]). The map is read again for
-/// that, on this error path only, so that [`read_level`] keeps its plain answer.
+/// that (as [`read_level`] read it), on this error path only, so that [`read_level`] keeps
+/// its plain answer.
 pub fn describe_problems(path: &Path, problems: &[Problem]) -> String {
-    let source = std::fs::read_to_string(path).unwrap_or_default();
+    let source = map_input::read_text(path).unwrap_or_default();
     textmap::describe(problems, &source)
 }
 

@@ -43,7 +43,9 @@
 //! A playable level needs exactly one start; the bench scene needs none. Every problem is
 //! reported as `file:line:column: message` (columns count from 1), followed, as rustc shows
 //! its own, by the line itself and a caret under the column (see [`describe`]). The parser
-//! reports all of them, not only the first, so that `tools check` can list them in one go.
+//! reports all of them, not only the first, so that `tools check` can list them in one go
+//! (of a grid wider or taller than 64 cells only the size and the first 64x64 cells);
+//! [`describe`] shows the first [`MAX_SHOWN_PROBLEMS`] and counts the rest.
 
 use std::fmt;
 
@@ -186,14 +188,26 @@ impl Problem {
     }
 }
 
+/// The most problems [`describe`] shows of one map; it counts the rest in a last line.
+pub const MAX_SHOWN_PROBLEMS: usize = 100;
+
 /// Joins problems into one message, each as [`Problem::describe`] shows it against `source`,
-/// the text they were found in (a problem without a place is its one line).
+/// the text they were found in (a problem without a place is its one line): the first
+/// [`MAX_SHOWN_PROBLEMS`], then `and N more problems` if there are more.
 pub fn describe(problems: &[Problem], source: &str) -> String {
-    problems
+    let mut lines: Vec<String> = problems
         .iter()
+        .take(MAX_SHOWN_PROBLEMS)
         .map(|problem| problem.describe(source))
-        .collect::<Vec<_>>()
-        .join("\n")
+        .collect();
+    if let Some(more) = problems
+        .len()
+        .checked_sub(MAX_SHOWN_PROBLEMS)
+        .filter(|&n| n > 0)
+    {
+        lines.push(format!("and {more} more problems"));
+    }
+    lines.join("\n")
 }
 
 /// Whether a level must have a start.
@@ -426,10 +440,12 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
         ));
     }
     let pushwall_texture = directives.pushwall.unwrap_or(1);
-    let mut cells = Vec::with_capacity(width * rows.len());
+    // Past the largest grid only the size is reported: the cells there are not read.
+    let read_width = width.min(MAX_SIDE);
+    let mut cells = Vec::with_capacity(read_width * rows.len().min(MAX_SIDE));
     let mut things = Vec::new();
     let mut starts: Vec<(usize, usize, u8, u8, Facing)> = Vec::new();
-    for (y, (line_number, row)) in rows.iter().enumerate() {
+    for (y, (line_number, row)) in rows.iter().take(MAX_SIDE).enumerate() {
         if row.len() != width {
             problems.push(Problem::at(
                 file,
@@ -441,14 +457,13 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
                 ),
             ));
         }
-        for x in 0..width {
+        for x in 0..read_width {
             let column = x + 1;
             let Some(&character) = row.get(x) else {
                 cells.push(Cell::Empty);
                 continue;
             };
-            // Coordinates only matter for maps that fit; oversized ones are already refused.
-            let (cell_x, cell_y) = (x.min(255) as u8, y.min(255) as u8);
+            let (cell_x, cell_y) = (x as u8, y as u8);
             if let Some(texture) = wall_mark(character) {
                 cells.push(Cell::Wall(texture));
                 continue;

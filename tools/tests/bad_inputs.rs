@@ -342,3 +342,81 @@ fn check_and_pack_refuse_a_map_past_each_of_the_games_capacities() {
         assert!(output.status.success(), "{output:?}");
     }
 }
+
+/// Runs the tools binary on `args`, timing it.
+fn timed_tools(args: &[&std::ffi::OsStr]) -> (std::process::Output, std::time::Duration) {
+    let started = std::time::Instant::now();
+    let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(args)
+        .output()
+        .unwrap();
+    (output, started.elapsed())
+}
+
+#[test]
+fn a_map_over_a_mebibyte_is_refused_at_once_by_check_render_and_pack() {
+    let dir = scratch("bad_huge_map");
+    let map = dir.join("huge.map");
+    let row = format!("{}\n", "?".repeat(1023));
+    std::fs::write(&map, row.repeat(10 * 1024)).unwrap();
+    let out = dir.join("out");
+    let commands: [Vec<&std::ffi::OsStr>; 3] = [
+        vec!["check".as_ref(), map.as_ref()],
+        vec![
+            "render".as_ref(),
+            map.as_ref(),
+            "--at=2,2,0".as_ref(),
+            "-o".as_ref(),
+            out.as_ref(),
+        ],
+        vec![
+            "pack".as_ref(),
+            "--out".as_ref(),
+            out.as_ref(),
+            map.as_ref(),
+        ],
+    ];
+    let refusal = format!(
+        "{}: cannot read: the file is larger than 1048576 bytes, the most a map may be",
+        map.display()
+    );
+    for args in commands {
+        let (output, took) = timed_tools(&args);
+        assert!(!output.status.success(), "{args:?}");
+        let errors = String::from_utf8_lossy(&output.stderr);
+        assert!(errors.contains(&refusal), "{args:?}: {errors}");
+        assert!(
+            errors.len() < 1000,
+            "{args:?}: {} bytes of errors",
+            errors.len()
+        );
+        assert!(took.as_secs() < 20, "{args:?} took {took:?}");
+        assert!(!out.exists());
+    }
+}
+
+#[test]
+fn check_shows_a_hundred_problems_of_a_map_and_counts_the_rest() {
+    let dir = scratch("bad_many_problems");
+    let map = dir.join("unknown.map");
+    // Just under a mebibyte: 1000 rows of 1000 unknown characters. Only the largest grid's
+    // cells are read: the size, 64x64 unknown characters and no start are 4099 problems.
+    let row = format!("{}\n", "?".repeat(1000));
+    std::fs::write(&map, row.repeat(1000)).unwrap();
+    let (output, took) = timed_tools(&["check".as_ref(), map.as_ref()]);
+    assert!(!output.status.success());
+    let errors = String::from_utf8_lossy(&output.stderr);
+    let headers = errors
+        .lines()
+        .filter(|line| line.starts_with(&map.display().to_string()))
+        .count();
+    assert_eq!(
+        headers,
+        magic_rays_tools::textmap::MAX_SHOWN_PROBLEMS,
+        "{errors}"
+    );
+    assert!(errors.contains("\nand 3999 more problems\n"), "{errors}");
+    assert!(errors.contains("4099 problem(s) found"), "{errors}");
+    assert!(errors.len() < 64 * 1024, "{} bytes of errors", errors.len());
+    assert!(took.as_secs() < 20, "took {took:?}");
+}

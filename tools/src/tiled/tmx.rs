@@ -16,6 +16,7 @@ use magic_rays::map::MAX_SIDE;
 use tiled::{FiniteTileLayer, LayerType, Loader, ObjectShape, TileLayer};
 
 use super::{LayerData, LayerTile, MapObject, Property, PropertyValue, TiledMap, WallLayer};
+use crate::map_input;
 
 fn properties(properties: &tiled::Properties) -> Vec<Property> {
     properties
@@ -129,7 +130,7 @@ pub(super) fn read(text: &str, path: &Path) -> Result<TiledMap, String> {
         if wanted == path {
             Ok(Cursor::new(map_bytes.to_vec()))
         } else {
-            std::fs::read(wanted).map(Cursor::new)
+            map_input::read_bytes(wanted).map(Cursor::new)
         }
     });
     let map = loader.load_tmx_map(path).map_err(|error| match error {
