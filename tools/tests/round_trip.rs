@@ -288,3 +288,31 @@ fn the_default_pack_builds_reads_back_and_stays_small() {
         "8 walls, door, jamb, locked, exit; lit and shaded"
     );
 }
+
+#[test]
+fn a_byte_order_mark_before_a_map_is_skipped_in_every_format() {
+    use magic_rays_tools::packer::read_level;
+    use magic_rays_tools::textmap::StartRule;
+    let dir = scratch("round_byte_order_mark");
+    let tileset = magic_rays_tools::packer::assets_dir()
+        .join("levels")
+        .join("walls.tsx");
+    for name in ["round.map", "small.tmj", "small.tmx"] {
+        let text = std::fs::read_to_string(fixture(name)).unwrap().replace(
+            "../../assets/levels/walls.tsx",
+            &tileset.display().to_string(),
+        );
+        let plain = dir.join("plain").join(name);
+        let marked = dir.join("marked").join(name);
+        for (path, prefix) in [(&plain, ""), (&marked, "\u{feff}")] {
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(path, format!("{prefix}{text}")).unwrap();
+        }
+        assert_eq!(
+            read_level(&marked, StartRule::Required),
+            read_level(&plain, StartRule::Required),
+            "{name}"
+        );
+        assert!(read_level(&plain, StartRule::Required).is_ok(), "{name}");
+    }
+}
