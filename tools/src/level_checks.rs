@@ -1,13 +1,25 @@
 //! What the game asks of a level beyond its map format, checked on the [`Level`] any map
 //! source becomes: its things must fit the world's fixed capacities, or the game refuses the
-//! level ([`capacity_problems`], errors for `check`, `pack` and `render`).
+//! level ([`capacity_problems`], errors for `check`, `pack` and `render`); and it should be
+//! one a player can finish ([`warnings`], which `check` prints without failing).
+//!
+//! Whether the start reaches the exit is a flood fill over the grid, four ways: through
+//! empty cells, doors and push-walls (pushing one opens its cell), not through walls or
+//! scenery that blocks its cell (everything but the lamp); through a locked door only when
+//! its key lies in a cell reached before it. So the flood is repeated with the keys it
+//! collected until it collects no new one. The exit switch is reached when a cell beside it
+//! (not diagonally) is: that is where the player stands to throw it.
 //!
 //! The capacities are the core's own ([`Capacity::limit`], the sizes of the world's arrays in
 //! `magic_rays::world`), so the tools and the game cannot disagree on them.
 
-use magic_rays::pack::Capacity;
+use std::collections::VecDeque;
 
-use crate::textmap::{Level, Problem};
+use magic_rays::pack::Capacity;
+use magic_rays::things::{Key, PickupKind, ThingKind};
+use magic_rays::world::{Keys, PropKind};
+
+use crate::textmap::{Cell, Level, Problem};
 
 /// A problem for each of the world's capacities that `level`'s things exceed, naming the
 /// count, the limit and the cell of the first thing past it. `file` is the name used in
@@ -35,4 +47,153 @@ pub fn capacity_problems(level: &Level, file: &str) -> Vec<Problem> {
             ))
         })
         .collect()
+}
+
+/// What a cell is to someone walking through the level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Passage {
+    /// Walked through: an empty cell, a door without a lock, a push-wall.
+    Open,
+    /// Never walked through: a wall, the exit switch, blocking scenery.
+    Closed,
+    /// A door that needs a key.
+    Locked(Key),
+}
+
+/// Each cell's [`Passage`], row by row.
+fn passages(level: &Level) -> Vec<Passage> {
+    let mut passages: Vec<Passage> = level
+        .cells
+        .iter()
+        .map(|&cell| match cell {
+            Cell::Empty => Passage::Open,
+            Cell::Wall(_) | Cell::Exit => Passage::Closed,
+        })
+        .collect();
+    for thing in &level.things {
+        let index = usize::from(thing.y) * level.width + usize::from(thing.x);
+        match thing.kind {
+            ThingKind::Door {
+                lock: Some(key), ..
+            } => passages[index] = Passage::Locked(key),
+            ThingKind::Door { lock: None, .. } | ThingKind::PushWall => {
+                passages[index] = Passage::Open;
+            }
+            ThingKind::Object(kind) if PropKind::Object(kind).blocks() => {
+                passages[index] = Passage::Closed;
+            }
+            _ => {}
+        }
+    }
+    passages
+}
+
+/// The cells beside cell (x, y), not diagonally, inside the level.
+fn beside(level: &Level, x: usize, y: usize) -> impl Iterator<Item = (usize, usize)> {
+    let (width, height) = (level.width, level.height);
+    [
+        (x.wrapping_sub(1), y),
+        (x + 1, y),
+        (x, y.wrapping_sub(1)),
+        (x, y + 1),
+    ]
+    .into_iter()
+    .filter(move |&(x, y)| x < width && y < height)
+}
+
+/// The cells (row by row) a player starting at `start` reaches holding `keys`.
+fn flood(level: &Level, passages: &[Passage], start: (usize, usize), keys: Keys) -> Vec<bool> {
+    let mut reached = vec![false; passages.len()];
+    let mut waiting = VecDeque::from([start]);
+    reached[start.1 * level.width + start.0] = true;
+    while let Some((x, y)) = waiting.pop_front() {
+        for (x, y) in beside(level, x, y) {
+            let index = y * level.width + x;
+            let passable = match passages[index] {
+                Passage::Open => true,
+                Passage::Closed => false,
+                Passage::Locked(key) => keys.has(key),
+            };
+            if passable && !reached[index] {
+                reached[index] = true;
+                waiting.push_back((x, y));
+            }
+        }
+    }
+    reached
+}
+
+/// The cells the start reaches with every key it can collect on the way.
+fn reach_collecting_keys(level: &Level, passages: &[Passage], start: (usize, usize)) -> Vec<bool> {
+    let mut keys = Keys::default();
+    loop {
+        let reached = flood(level, passages, start, keys);
+        let mut collected = keys;
+        for thing in &level.things {
+            let key = match thing.kind {
+                ThingKind::Pickup(PickupKind::KeyGold) => Key::Gold,
+                ThingKind::Pickup(PickupKind::KeySilver) => Key::Silver,
+                _ => continue,
+            };
+            if reached[usize::from(thing.y) * level.width + usize::from(thing.x)] {
+                collected.add(key);
+            }
+        }
+        if collected == keys {
+            return reached;
+        }
+        keys = collected;
+    }
+}
+
+/// Whether a cell beside an exit switch (not diagonally) is among `reached`.
+fn reaches_an_exit(level: &Level, reached: &[bool]) -> bool {
+    (0..level.height)
+        .flat_map(|y| (0..level.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| level.cell(x, y) == Cell::Exit)
+        .any(|(x, y)| beside(level, x, y).any(|(x, y)| reached[y * level.width + x]))
+}
+
+/// What may keep `level` from being played to its end, in words, for `tools check` to warn
+/// about: a door on the map's edge (one of its sides is outside the map), and for a level
+/// with a start, no exit switch, or one the start cannot reach.
+pub fn warnings(level: &Level) -> Vec<String> {
+    let mut warnings = Vec::new();
+    for thing in &level.things {
+        let (x, y) = (usize::from(thing.x), usize::from(thing.y));
+        let on_edge = x == 0 || y == 0 || x + 1 == level.width || y + 1 == level.height;
+        if matches!(thing.kind, ThingKind::Door { .. }) && on_edge {
+            warnings.push(format!(
+                "the door at cell ({x}, {y}) is on the map's edge: one side of it is outside \
+                 the map"
+            ));
+        }
+    }
+    let Some((x, y, _)) = level.start else {
+        return warnings;
+    };
+    if !level.cells.contains(&Cell::Exit) {
+        warnings.push("the level has no exit switch, so it cannot be finished".into());
+        return warnings;
+    }
+    let passages = passages(level);
+    let start = (usize::from(x), usize::from(y));
+    let reached = reach_collecting_keys(level, &passages, start);
+    if !reaches_an_exit(level, &reached) {
+        let every_key = {
+            let mut keys = Keys::default();
+            keys.add(Key::Gold);
+            keys.add(Key::Silver);
+            keys
+        };
+        let with_every_key = flood(level, &passages, start, every_key);
+        warnings.push(if reaches_an_exit(level, &with_every_key) {
+            "the start cannot reach the exit switch: a locked door on the way needs a key \
+             that is not to be found before it"
+                .into()
+        } else {
+            "the start cannot reach the exit switch".into()
+        });
+    }
+    warnings
 }

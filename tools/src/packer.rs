@@ -9,7 +9,8 @@
 //! `tools pack [--out FILE] [LEVEL ...]` writes the default pack, or one with the given
 //! levels (in order) and the default art, to `target/dos/MAGICRAY.PAK` unless told otherwise.
 //! `tools check [--scene] MAP...` reads each map as the packer would and prints every problem
-//! (a scene, such as the bench map, needs no start).
+//! (a scene, such as the bench map, needs no start), then warnings about what may keep a
+//! level from being finished.
 //!
 //! The default assets:
 //! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
@@ -674,7 +675,9 @@ pub struct CheckArgs {
 
 /// `tools check [--scene] MAP...`: every problem of every map, against the default wall
 /// textures, each with its line and a caret (see [`describe_problems`]). A map must have a
-/// start unless `--scene` says it is a scene (the bench map has none).
+/// start unless `--scene` says it is a scene (the bench map has none). A map without
+/// problems may still get warnings (`file: warning: ...`, see [`level_checks::warnings`]),
+/// which do not make the check fail.
 pub fn cli_check(args: CheckArgs) -> Result<(), String> {
     let rule = if args.scene {
         StartRule::Optional
@@ -695,13 +698,24 @@ pub fn cli_check(args: CheckArgs) -> Result<(), String> {
                 Err(message) => Err((1, message)),
             });
         match checked {
-            Ok(level) => println!(
-                "{file}: ok, `{}`, {}x{}, {} things",
-                level.name,
-                level.width,
-                level.height,
-                level.things.len()
-            ),
+            Ok(level) => {
+                let warnings = level_checks::warnings(&level);
+                for warning in &warnings {
+                    eprintln!("{file}: warning: {warning}");
+                }
+                let warning_count = match warnings.len() {
+                    0 => "no warnings".to_owned(),
+                    1 => "1 warning".to_owned(),
+                    count => format!("{count} warnings"),
+                };
+                println!(
+                    "{file}: ok, `{}`, {}x{}, {} things, {warning_count}",
+                    level.name,
+                    level.width,
+                    level.height,
+                    level.things.len()
+                );
+            }
             Err((count, message)) => {
                 problem_count += count;
                 eprintln!("{message}");

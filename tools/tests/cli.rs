@@ -212,7 +212,7 @@ fn check_takes_a_scene_without_a_start_only_when_told() {
     assert!(as_scene.status.success(), "{as_scene:?}");
     assert_eq!(
         stdout(&as_scene),
-        format!("{bench}: ok, `bench`, 24x24, 0 things\n")
+        format!("{bench}: ok, `bench`, 24x24, 0 things, no warnings\n")
     );
     // A scene is still checked: a bad map stays bad.
     let unknown = fixture("unknown_char.map").display().to_string();
