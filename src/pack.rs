@@ -98,11 +98,12 @@
 //! cell holds the wall it looks like.
 //!
 //! A level's things must fit the game's world, whose arrays have fixed sizes (see
-//! [`crate::world`]): at most `MAX_DOORS` doors, `MAX_PUSH_WALLS` push-walls, `MAX_PROPS`
-//! objects and pickups (keys included) and `MAX_ENEMIES` enemies, the constants of
-//! `crate::world` ([`Capacity::limit`] gives each). The tools refuse a map past one of them;
-//! the world's loader answers [`PackError::TooMany`] for such a level rather than leave
-//! things out.
+//! [`crate::world`]): at most [`MAX_DOORS`](crate::world::MAX_DOORS) doors,
+//! [`MAX_PUSH_WALLS`](crate::world::MAX_PUSH_WALLS) push-walls,
+//! [`MAX_PROPS`](crate::world::MAX_PROPS) objects and pickups (keys included) and
+//! [`MAX_ENEMIES`](crate::world::MAX_ENEMIES) enemies ([`Capacity::limit`] gives each). The
+//! tools refuse a map past one of them; the world's loader answers
+//! [`PackError::TooMany`] for such a level rather than leave things out.
 //!
 //! A thing record, 8 bytes: `category, x, y, a, b, c, 0, 0`, with `x, y` inside the map:
 //!

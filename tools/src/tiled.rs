@@ -5,8 +5,9 @@
 //! (<https://www.mapeditor.org>) and save it as it comes. What this reader expects:
 //!
 //! - an orthogonal, finite map of at most 64x64 tiles, one tileset, embedded or external
-//!   (a `.tsx` beside a `.tmx`, resolved from the map's folder; a JSON map's external tileset
-//!   is not opened, as only its `firstgid` matters);
+//!   (a `.tsx` beside a `.tmx`, resolved from the map's folder and, like the map, read only
+//!   up to [`crate::map_input::MAX_MAP_BYTES`]; a JSON map's external tileset is not opened,
+//!   as only its `firstgid` matters);
 //! - a tile layer named `walls`: gid 0 is an empty cell; tile id `n` of the tileset (gid
 //!   `firstgid + n`) is wall texture `n + 1`, so the tileset's tiles are the walls in pack
 //!   order (`tools/assets/levels/walls.tsx` and `walls.tsj` are such a tileset, one image a
