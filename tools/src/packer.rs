@@ -9,7 +9,8 @@
 //! `tools pack [--out FILE] [LEVEL ...]` writes the default pack, or one with the given
 //! levels (in order) and the default art, to `target/dos/MAGICRAY.PAK` unless told otherwise.
 //! `tools check [--scene] MAP...` reads each map as the packer would and prints every problem
-//! (a scene, such as the bench map, needs no start).
+//! (a scene, such as the bench map, needs no start), then warnings about what may keep a
+//! level from being finished.
 //!
 //! The default assets:
 //! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
@@ -41,6 +42,8 @@ use magic_rays::things::SpriteKind;
 use crate::art::font;
 
 use crate::import::{ArtKind, Importer};
+use crate::level_checks;
+use crate::map_input;
 use crate::palette::{game_palette, shade_table};
 use crate::textmap::{self, Cell, Level, MAX_MAP_WALLS, Problem, StartRule};
 use crate::tiled;
@@ -161,7 +164,8 @@ pub fn default_pack_bytes() -> Result<Vec<u8>, String> {
     build_pack(&default_spec()?)
 }
 
-/// Reads a map file of either format; problems name the file.
+/// Reads a map file of either format and checks that its things fit the game (see
+/// [`level_checks::capacity_problems`]); problems name the file.
 pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
     let file = path.display().to_string();
     let extension = path
@@ -169,23 +173,29 @@ pub fn read_level(path: &Path, rule: StartRule) -> Result<Level, Vec<Problem>> {
         .map(|extension| extension.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
     let format_problem = |message: &str| vec![Problem::in_file(&file, message)];
-    let text = std::fs::read_to_string(path)
-        .map_err(|error| format_problem(&format!("cannot read: {error}")))?;
-    match extension.as_str() {
+    let text = map_input::read_text(path).map_err(|message| format_problem(&message))?;
+    let level = match extension.as_str() {
         "map" | "txt" => textmap::parse(&text, &file, rule),
         "tmx" => tiled::parse_tmx(&text, path, &file, rule),
         "tmj" | "json" => tiled::parse_json(&text, &file, rule),
         _ => Err(format_problem(
             "unknown map format (expected .map or .txt for text maps, .tmx, .tmj or .json for Tiled)",
         )),
+    }?;
+    let problems = level_checks::capacity_problems(&level, &file);
+    if problems.is_empty() {
+        Ok(level)
+    } else {
+        Err(problems)
     }
 }
 
 /// What [`read_level`] found wrong with the map at `path`, ready to print: each problem with
 /// its line of the map and a caret (see [`textmap::describe`]). The map is read again for
-/// that, on this error path only, so that [`read_level`] keeps its plain answer.
+/// that (as [`read_level`] read it), on this error path only, so that [`read_level`] keeps
+/// its plain answer.
 pub fn describe_problems(path: &Path, problems: &[Problem]) -> String {
-    let source = std::fs::read_to_string(path).unwrap_or_default();
+    let source = map_input::read_text(path).unwrap_or_default();
     textmap::describe(problems, &source)
 }
 
@@ -665,7 +675,9 @@ pub struct CheckArgs {
 
 /// `tools check [--scene] MAP...`: every problem of every map, against the default wall
 /// textures, each with its line and a caret (see [`describe_problems`]). A map must have a
-/// start unless `--scene` says it is a scene (the bench map has none).
+/// start unless `--scene` says it is a scene (the bench map has none). A map without
+/// problems may still get warnings (`file: warning: ...`, see [`level_checks::warnings`]),
+/// which do not make the check fail.
 pub fn cli_check(args: CheckArgs) -> Result<(), String> {
     let rule = if args.scene {
         StartRule::Optional
@@ -686,13 +698,24 @@ pub fn cli_check(args: CheckArgs) -> Result<(), String> {
                 Err(message) => Err((1, message)),
             });
         match checked {
-            Ok(level) => println!(
-                "{file}: ok, `{}`, {}x{}, {} things",
-                level.name,
-                level.width,
-                level.height,
-                level.things.len()
-            ),
+            Ok(level) => {
+                let warnings = level_checks::warnings(&level);
+                for warning in &warnings {
+                    eprintln!("{file}: warning: {warning}");
+                }
+                let warning_count = match warnings.len() {
+                    0 => "no warnings".to_owned(),
+                    1 => "1 warning".to_owned(),
+                    count => format!("{count} warnings"),
+                };
+                println!(
+                    "{file}: ok, `{}`, {}x{}, {} things, {warning_count}",
+                    level.name,
+                    level.width,
+                    level.height,
+                    level.things.len()
+                );
+            }
             Err((count, message)) => {
                 problem_count += count;
                 eprintln!("{message}");
