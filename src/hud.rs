@@ -256,8 +256,20 @@ pub fn fill_rect<S: Screen + ?Sized>(
     }
 }
 
+/// Fills the pixels `y0..y1` of column `x` with `colour`, clipped to the frame.
+fn fill_clipped_column<S: Screen + ?Sized>(screen: &mut S, x: i32, y0: i32, y1: i32, colour: u8) {
+    let (y0, y1) = (y0.max(0), y1.min(HEIGHT as i32));
+    if (0..WIDTH as i32).contains(&x) && y0 < y1 {
+        screen.fill_column(x as u16, y0 as u16, y1 as u16, colour);
+    }
+}
+
 /// Draws `text` with its top-left corner at (`x`, `y`), each font pixel `scale` x `scale`
 /// screen pixels, clipped to the frame. Returns the x just after the last character.
+///
+/// A glyph is drawn column by column, each run of set pixels in a column as one
+/// [`Screen::fill_column`] a screen column: a display draws a column run in a few
+/// instructions a pixel, where a pixel at a time costs it several times that.
 pub fn draw_text<S: Screen + ?Sized>(
     screen: &mut S,
     art: &HudArt,
@@ -268,19 +280,26 @@ pub fn draw_text<S: Screen + ?Sized>(
     scale: u16,
 ) -> i32 {
     let scale = i32::from(scale.max(1));
+    let rows = GLYPH_HEIGHT as usize;
     let mut pen = x;
     for &character in text {
-        for (row, &bits) in art.glyph(character).iter().enumerate() {
-            for column in 0..GLYPH_WIDTH {
-                if bits & (0x80 >> column) == 0 {
+        let glyph = art.glyph(character);
+        for column in 0..GLYPH_WIDTH {
+            let mask = 0x80 >> column;
+            let left = pen + i32::from(column) * scale;
+            let mut row = 0;
+            while row < rows {
+                if glyph[row] & mask == 0 {
+                    row += 1;
                     continue;
                 }
-                let left = pen + i32::from(column) * scale;
-                let top = y + row as i32 * scale;
-                for dy in 0..scale {
-                    for dx in 0..scale {
-                        plot(screen, left + dx, top + dy, colour);
-                    }
+                let first = row;
+                while row < rows && glyph[row] & mask != 0 {
+                    row += 1;
+                }
+                let (top, bottom) = (y + first as i32 * scale, y + row as i32 * scale);
+                for dx in 0..scale {
+                    fill_clipped_column(screen, left + dx, top, bottom, colour);
                 }
             }
         }

@@ -603,6 +603,20 @@ impl Screen for BackBuffer {
         }
     }
 
+    fn fill_column(&mut self, x: u16, y_start: u16, y_end: u16, colour: u8) {
+        let pen = self.pen();
+        pen.select_plane_of(x);
+        let mut offset = pen.offset(x, y_start);
+        for y in y_start..y_end {
+            pen.store(offset, colour);
+            if y >= VIEW_HEIGHT {
+                // The status bar's rows are the same in both pages.
+                pen.store(offset ^ SECOND_PAGE, colour);
+            }
+            offset += ROW_BYTES;
+        }
+    }
+
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
         let pen = self.pen();
         pen.select_planes(ALL_PLANES);
