@@ -138,10 +138,16 @@ impl ScancodeDecoder {
 
 /// Which keys are held now: index `code` for a plain key, [`extended`]`(code)` for the same
 /// code sent after 0xE0. Several keys can be held at once (forward and turn together).
+///
+/// A key pressed since the last frame counts as down for that frame even if it was let go
+/// again before the frame read the table ([`KeyTable::is_down`]): the platform reads the
+/// keys once a frame, and a tap shorter than a frame must still be acted on, once.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct KeyTable {
     /// `held[index]` is true while that key is down.
     held: [bool; 256],
+    /// `pressed[index]` is true if that key went down since [`KeyTable::end_frame`].
+    pressed: [bool; 256],
 }
 
 impl Default for KeyTable {
@@ -153,12 +159,35 @@ impl Default for KeyTable {
 impl KeyTable {
     /// A table with no key held.
     pub const fn new() -> Self {
-        Self { held: [false; 256] }
+        Self {
+            held: [false; 256],
+            pressed: [false; 256],
+        }
     }
 
     /// Records a decoded key event.
     pub const fn apply(&mut self, event: KeyEvent) {
         self.held[event.index as usize] = event.pressed;
+        if event.pressed {
+            self.pressed[event.index as usize] = true;
+        }
+    }
+
+    /// Forgets the presses latched for the frame just made: call it once the frame's
+    /// controls are taken.
+    pub const fn end_frame(&mut self) {
+        self.pressed = [false; 256];
+    }
+
+    /// Whether the key at `index` is down for this frame: held, or pressed since the last
+    /// [`KeyTable::end_frame`] (a tap shorter than a frame).
+    pub const fn is_down(&self, index: u8) -> bool {
+        self.held[index as usize] || self.pressed[index as usize]
+    }
+
+    /// [`KeyTable::is_down`], plain or with the 0xE0 prefix.
+    pub const fn is_down_either(&self, code: u8) -> bool {
+        self.is_down(code) || self.is_down(extended(code))
     }
 
     /// Marks the key at `index` held or released.
@@ -180,6 +209,7 @@ impl KeyTable {
     /// Releases every key (for instance when the game regains the keyboard).
     pub const fn clear(&mut self) {
         self.held = [false; 256];
+        self.pressed = [false; 256];
     }
 }
 
@@ -224,7 +254,7 @@ const RUN_BIT: u8 = 1 << 6;
 const USE_BIT: u8 = 1 << 7;
 
 impl Controls {
-    /// The controls the held keys ask for.
+    /// The controls the keys down this frame ask for ([`KeyTable::is_down`]).
     ///
     /// Up/W and Down/S walk; Left/A and Right/D turn, or strafe while either Alt is held;
     /// `,` and `.` always strafe; either Shift runs; Space uses; Esc quits. Arrows count from
@@ -232,19 +262,19 @@ impl Controls {
     /// sends around grey keys do not count as Shift, or NumLock would make the arrows run.
     pub const fn from_keys(keys: &KeyTable) -> Self {
         use scancode::*;
-        let strafing = keys.is_held_either(ALT);
-        let left = keys.is_held_either(LEFT) || keys.is_held(A);
-        let right = keys.is_held_either(RIGHT) || keys.is_held(D);
+        let strafing = keys.is_down_either(ALT);
+        let left = keys.is_down_either(LEFT) || keys.is_down(A);
+        let right = keys.is_down_either(RIGHT) || keys.is_down(D);
         Self {
-            forward: keys.is_held_either(UP) || keys.is_held(W),
-            backward: keys.is_held_either(DOWN) || keys.is_held(S),
+            forward: keys.is_down_either(UP) || keys.is_down(W),
+            backward: keys.is_down_either(DOWN) || keys.is_down(S),
             turn_left: left && !strafing,
             turn_right: right && !strafing,
-            strafe_left: (left && strafing) || keys.is_held(COMMA),
-            strafe_right: (right && strafing) || keys.is_held(PERIOD),
-            run: keys.is_held(LEFT_SHIFT) || keys.is_held(RIGHT_SHIFT),
-            use_action: keys.is_held(SPACE),
-            quit: keys.is_held(ESC),
+            strafe_left: (left && strafing) || keys.is_down(COMMA),
+            strafe_right: (right && strafing) || keys.is_down(PERIOD),
+            run: keys.is_down(LEFT_SHIFT) || keys.is_down(RIGHT_SHIFT),
+            use_action: keys.is_down(SPACE),
+            quit: keys.is_down(ESC),
         }
     }
 
@@ -310,6 +340,28 @@ mod tests {
             }
         }
         keys
+    }
+
+    #[test]
+    fn a_tap_shorter_than_a_frame_acts_once() {
+        // Esc and Space pressed and let go before the frame reads the table.
+        let mut keys = table_after(&[ESC, ESC | 0x80, SPACE, SPACE | 0x80]);
+        assert!(!keys.is_held(ESC) && !keys.is_held(SPACE));
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.quit, "the tap of Esc is seen");
+        assert!(controls.use_action, "the tap of Space is seen");
+        keys.end_frame();
+        let next = Controls::from_keys(&keys);
+        assert!(!next.quit && !next.use_action, "and acted on once");
+    }
+
+    #[test]
+    fn a_held_key_stays_down_across_frames() {
+        let mut keys = table_after(&[UP]);
+        keys.end_frame();
+        assert!(Controls::from_keys(&keys).forward);
+        keys.end_frame();
+        assert!(Controls::from_keys(&keys).forward);
     }
 
     #[test]
@@ -391,7 +443,9 @@ mod tests {
         let controls = Controls::from_keys(&keys);
         assert!(controls.forward && controls.turn_left && controls.run);
         assert!(!controls.backward && !controls.turn_right && !controls.quit);
-        let released = table_after(&[0x11, 0xE0, 0x4B, 0x91, 0xE0, 0xCB]);
+        // Let go: after the frame that saw the presses, nothing is down.
+        let mut released = table_after(&[0x11, 0xE0, 0x4B, 0x91, 0xE0, 0xCB]);
+        released.end_frame();
         assert_eq!(Controls::from_keys(&released), Controls::default());
     }
 

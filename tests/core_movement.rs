@@ -270,10 +270,14 @@ fn keys_through_the_decoder_drive_the_game() {
             }
         }
     };
+    // Each frame takes its controls and then forgets the presses it latched, as the play
+    // loop does.
     press(&[0xE0, 0x4D], &mut keys);
     update(&mut game, &map, &Controls::from_keys(&keys), 35);
+    keys.end_frame();
     press(&[0xE0, 0xCD, 0xE0, 0x48], &mut keys);
     update(&mut game, &map, &Controls::from_keys(&keys), 70);
+    keys.end_frame();
     press(&[0xE0, 0xC8, 0x01], &mut keys);
     let last = Controls::from_keys(&keys);
     assert!(last.quit);

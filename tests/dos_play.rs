@@ -124,3 +124,32 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     assert_eq!(String::from_utf8_lossy(&read("ALIVE.TXT")).trim(), "ALIVE");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_tap_of_esc_shorter_than_a_frame_ends_the_game() {
+    // Esc pressed and let go in the same instant: at 3000 cycles a frame of play takes about
+    // a tenth of a second, so the press and the release reach the key ring in one frame.
+    let dir = scratch_dir("tap").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        "MAGICRAY.EXE /level 1\r\nECHO ALIVE >ALIVE.TXT\r\n",
+    )
+    .unwrap();
+    let mut request = Request::new(&dir, "CALL GO.BAT");
+    request.cycles = dosbox_x::Cycles::Fixed(3000);
+    request.timeout = std::time::Duration::from_secs(30);
+    request.keys = vec![
+        key(3000, glfw::ESCAPE, KeyAction::Down),
+        key(3000, glfw::ESCAPE, KeyAction::Up),
+    ];
+    let outcome = dosbox_x::run(&request)
+        .unwrap_or_else(|e| panic!("the game did not end on the tap of Esc: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    assert!(
+        dir.join("ALIVE.TXT").exists(),
+        "DOS went on after the game: {}",
+        outcome.stdout
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -229,6 +229,8 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         let elapsed = tics_since(last_tics, now);
         last_tics = now;
         let controls = Controls::from_keys(&keys);
+        // A tap shorter than a frame counted for this one frame.
+        keys.end_frame();
         let input = Input {
             controls,
             key_pressed: edges.any && !replaying,
