@@ -1,7 +1,8 @@
 //! Magic Rays tools: everything the host does for the game.
 //!
 //! Level designers use `pack`, `check` and `render`; the build uses `exe` (compile the DOS
-//! program, pack the data, wrap both in an MZ header); the tests use the DOSBox harnesses.
+//! program, pack the data, wrap both in an MZ header); `web` puts the game in a web page;
+//! the tests use the DOSBox harnesses.
 #![forbid(unsafe_code)]
 
 pub mod art;
@@ -18,5 +19,7 @@ pub mod palette;
 pub mod preview;
 pub mod progress;
 pub mod soak;
+pub mod static_server;
+pub mod stored_zip;
 pub mod textmap;
 pub mod tiled;
