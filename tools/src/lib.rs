@@ -1,7 +1,7 @@
 //! Magic Rays tools: everything the host does for the game.
 //!
 //! Level designers use `pack`, `check` and `render`; the build uses `exe` (compile the DOS
-//! program, pack the data, wrap both in an MZ header); `web` puts the game in a web page;
+//! program, pack the data, wrap both in an MZ header) and `web` (the game in a web page);
 //! the tests use the DOSBox harnesses.
 #![forbid(unsafe_code)]
 
@@ -23,3 +23,4 @@ pub mod static_server;
 pub mod stored_zip;
 pub mod textmap;
 pub mod tiled;
+pub mod web;

@@ -7,7 +7,7 @@
 use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
-use magic_rays_tools::{art, autopilot, bench, exe, packer, preview, soak};
+use magic_rays_tools::{art, autopilot, bench, exe, packer, preview, soak, web};
 
 /// Host tools for Magic Rays: build the game, pack and check maps, preview, run DOSBox.
 #[derive(Debug, Parser)]
@@ -23,6 +23,8 @@ enum Command {
     Exe,
     /// Build the EXE and start it in DOSBox in a window
     Play(exe::PlayArgs),
+    /// Build the EXE and target/web, a page that plays it in the browser; --serve serves it
+    Web(web::WebArgs),
     /// Pack maps and textures into a pack file
     Pack(packer::PackArgs),
     /// Check maps and report every problem, with its line and a caret
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
     let result = match tools.command {
         Command::Exe => exe::cli_exe(),
         Command::Play(args) => exe::cli_play(args),
+        Command::Web(args) => web::cli(args),
         Command::Pack(args) => packer::cli_pack(args),
         Command::Check(args) => packer::cli_check(args),
         Command::Render(args) => preview::cli(args),

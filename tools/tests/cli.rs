@@ -26,9 +26,10 @@ fn stderr(output: &Output) -> String {
 }
 
 /// Every command a user can see, with what its help must name.
-const COMMANDS: [(&str, &[&str]); 9] = [
+const COMMANDS: [(&str, &[&str]); 10] = [
     ("exe", &["Usage: tools exe"]),
     ("play", &["[GAME_ARGS]..."]),
+    ("web", &["--serve [<PORT>]"]),
     ("pack", &["--out <FILE>", "-o", "[LEVEL]..."]),
     ("check", &["<MAP>...", "--scene"]),
     (
