@@ -1,0 +1,236 @@
+//! The game in the browser: the site `tools web` writes, served by the tools' static server
+//! on a free port of 127.0.0.1 and played in headless Chromium by
+//! `tests/node/play-in-browser.mjs` (npm `puppeteer-core` driving Debian's
+//! `/usr/bin/chromium`, a fresh profile). The script reports what it saw; this test judges:
+//! the title shows, Enter starts level 1, held keys walk and turn, Tab shows the automap, F11
+//! and F12 reach the game, the keys the browser would take are kept from it, `?selftest`
+//! passes with the host core's scene hashes, and no request leaves 127.0.0.1. A passing run
+//! saves the page's screenshot as `tests/screenshots/browser.png` for the README.
+//!
+//! It needs `apt-get install chromium`, `npm ci --prefix web` (js-dos) and
+//! `npm ci --prefix tests/node` (puppeteer-core); without them it fails saying so.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use magic_rays::map::Map;
+use magic_rays::mock_vga::MockVga;
+use magic_rays::pack::{Pack, PackTextures};
+use magic_rays::scenes::{self, SCENES};
+use magic_rays::screen::{HEIGHT, WIDTH};
+use magic_rays_tools::exe::{self, project_root};
+use magic_rays_tools::static_server::StaticServer;
+use magic_rays_tools::web;
+use serde_json::Value;
+
+/// Debian's Chromium, which the script drives.
+const CHROMIUM: &str = "/usr/bin/chromium";
+/// What the script may take, Chromium's start and both pages included.
+const SCRIPT_TIMEOUT_MS: u64 = 100_000;
+/// The most colours the automap's view can hold: its background, walls, floors, doors and
+/// the player's marker (src/render/automap.rs).
+const AUTOMAP_COLOURS: u64 = 5;
+
+/// What must be installed, or what to install.
+fn check_prerequisites() -> PathBuf {
+    assert!(
+        Path::new(CHROMIUM).is_file(),
+        "{CHROMIUM} is missing: the browser test needs Debian's Chromium (`apt-get install chromium`)"
+    );
+    let harness = project_root().join("tests/node");
+    assert!(
+        harness
+            .join("node_modules/puppeteer-core/package.json")
+            .is_file(),
+        "the npm package puppeteer-core is not installed in {}: run `npm ci --prefix tests/node`",
+        harness.display()
+    );
+    web::js_dos_dist().unwrap_or_else(|error| panic!("{error}"));
+    harness.join("play-in-browser.mjs")
+}
+
+/// Each scene's hash on the host core, from the pack the EXE carries (as tests/dos_scenes.rs).
+fn host_scene_hashes(pack_bytes: &[u8]) -> BTreeMap<String, u32> {
+    let pack = Pack::open(pack_bytes).expect("the built pack opens");
+    let textures = PackTextures::new(&pack).expect("the pack has textures");
+    let mut bench = Map::empty(1, 1).unwrap();
+    pack.load_bench_map(&mut bench)
+        .expect("the pack has the bench map");
+    let mut map = bench.clone();
+    SCENES
+        .iter()
+        .map(|scene| {
+            let mut vga = Box::new(MockVga::new());
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
+            (scene.name.to_owned(), vga.hash())
+        })
+        .collect()
+}
+
+/// The `scene NAME hash=HEX` lines of SELFTEST.TXT, and its `result=` value.
+fn parse_selftest(text: &str) -> (BTreeMap<String, u32>, Option<&str>) {
+    let mut scenes = BTreeMap::new();
+    let mut result = None;
+    for line in text.lines() {
+        if let Some(rest) = line.strip_prefix("scene ") {
+            let (name, hash) = rest.split_once(" hash=").expect("scene NAME hash=HEX");
+            let hash = u32::from_str_radix(hash, 16).expect("a hex hash");
+            scenes.insert(name.to_owned(), hash);
+        } else if let Some(value) = line.strip_prefix("result=") {
+            result = Some(value);
+        }
+    }
+    (scenes, result)
+}
+
+/// A frame summary's field as a number.
+fn field(frame: &Value, name: &str) -> u64 {
+    frame[name]
+        .as_u64()
+        .unwrap_or_else(|| panic!("frame summary without {name}: {frame}"))
+}
+
+#[test]
+fn the_page_plays_the_game_in_headless_chromium() {
+    let script = check_prerequisites();
+    let built = exe::build_exe().unwrap_or_else(|error| panic!("cannot build the EXE: {error}"));
+    let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join("web-page");
+    let _ = std::fs::remove_dir_all(&scratch); // an earlier run's, if any
+    let site = scratch.join("site");
+    let profile = scratch.join("profile");
+    let screenshot = scratch.join("browser.png");
+    std::fs::create_dir_all(&profile).unwrap();
+    web::build_site(&built.bytes, &site).unwrap_or_else(|error| panic!("{error}"));
+    let server = StaticServer::bind(&site, 0).unwrap_or_else(|error| panic!("{error}"));
+    let address = server.address().unwrap();
+    server.spawn();
+
+    let output = Command::new("node")
+        .arg(&script)
+        .args(["--url", &format!("http://{address}/")])
+        .args(["--chromium", CHROMIUM])
+        .arg("--profile")
+        .arg(&profile)
+        .arg("--screenshot")
+        .arg(&screenshot)
+        .args(["--timeout-ms", &SCRIPT_TIMEOUT_MS.to_string()])
+        .output()
+        .unwrap_or_else(|error| panic!("cannot start `node` (Node 20 is needed): {error}"));
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        output.status.success(),
+        "the browser script failed ({})\n{stderr}",
+        output.status
+    );
+    let json = stdout
+        .lines()
+        .find_map(|line| line.strip_prefix("@@magic-rays-browser "))
+        .unwrap_or_else(|| panic!("the browser script printed no result\n{stdout}\n{stderr}"));
+    let seen: Value = serde_json::from_str(json).expect("the result is JSON");
+    let frames = &seen["frames"];
+    let hash = |name: &str| field(&frames[name], "hash");
+    let view_colours = |name: &str| field(&frames[name], "viewColours");
+
+    // The title: the game in mode 13h, not a blank screen.
+    let title = &frames["title"];
+    assert_eq!(
+        (field(title, "width"), field(title, "height")),
+        (WIDTH as u64, HEIGHT as u64),
+        "{title}"
+    );
+    assert!(field(title, "colours") > 1, "a blank title: {title}");
+    // Enter: level 1's view once its name has gone, a rendered scene of many shades.
+    assert_ne!(hash("level"), hash("title"), "Enter changed nothing");
+    assert!(view_colours("still") > 2 * AUTOMAP_COLOURS, "{frames}");
+    // With no key held the frame stays; held keys move and turn the view.
+    assert_eq!(
+        hash("still"),
+        hash("stillAgain"),
+        "the view moves by itself"
+    );
+    assert_ne!(hash("walked"), hash("stillAgain"), "Up held: no step");
+    assert_ne!(hash("turned"), hash("walked"), "Left held: no turn");
+    // Tab held: the automap's few flat colours over the view; released: the view again.
+    assert!(
+        view_colours("automap") <= AUTOMAP_COLOURS,
+        "Tab held but no automap: {frames}"
+    );
+    assert_eq!(
+        hash("afterAutomap"),
+        hash("turned"),
+        "the view after the automap"
+    );
+    // F11: the frame-rate counter; F12: a screenshot file in the emulator's C:.
+    assert_ne!(
+        hash("frameRate"),
+        hash("afterAutomap"),
+        "F11 did not reach the game"
+    );
+    let files: Vec<&str> = seen["filesAfterF12"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert!(
+        files
+            .iter()
+            .any(|name| name.starts_with("SHOT") && name.ends_with(".BMP")),
+        "F12 saved no SHOTnnnn.BMP: {files:?}"
+    );
+    // The keys the browser would take for itself were kept from it.
+    for key in ["Tab", "F11", "F12", "ControlLeft"] {
+        let kept = seen["keysSeen"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|event| event["code"] == key)
+            .map(|event| event["prevented"].as_bool() == Some(true))
+            .collect::<Vec<_>>();
+        assert!(
+            !kept.is_empty() && kept.iter().all(|&prevented| prevented),
+            "{key} reached the browser: {}",
+            seen["keysSeen"]
+        );
+    }
+
+    // /selftest in the page: a pass, and every scene as the host core renders it.
+    let report = seen["selftest"].as_str().expect("SELFTEST.TXT's text");
+    let (scenes, result) = parse_selftest(report);
+    assert_eq!(result, Some("pass"), "{report}");
+    assert_eq!(scenes, host_scene_hashes(&built.pack), "{report}");
+
+    // Every request stayed on 127.0.0.1, and the requests were seen at all.
+    assert_eq!(
+        seen["outside"],
+        Value::Array(Vec::new()),
+        "requests left 127.0.0.1"
+    );
+    let requests = seen["requests"].to_string();
+    for wanted in [
+        web::PLAY_BUNDLE,
+        web::SELFTEST_BUNDLE,
+        "wdosbox.wasm",
+        "wlibzip.wasm",
+    ] {
+        assert!(
+            requests.contains(wanted),
+            "no request for {wanted}: {requests}"
+        );
+    }
+    assert_eq!(
+        seen["pageErrors"],
+        Value::Array(Vec::new()),
+        "errors in the page"
+    );
+
+    let readme_picture = project_root().join("tests/screenshots/browser.png");
+    std::fs::copy(&screenshot, &readme_picture).expect("save the screenshot for the README");
+    eprintln!(
+        "the browser part took {} ms; the page's screenshot is {}",
+        seen["elapsedMs"],
+        readme_picture.display()
+    );
+}
