@@ -11,15 +11,17 @@
 // What it does, in one browser with a fresh profile (js-dos keeps what a program wrote in
 // the browser's storage, per bundle):
 //   1. opens the page and waits for the emulator's handle (window.magicRays.ci) and for the
-//      first frame in mode 13h (320x200): the title screen;
+//      first frame in mode 13h (320x200): the title screen; notes where the game's area and
+//      the player's canvas are, then again with the page made smaller for a moment;
 //   2. presses Enter (level 1 starts), waits for the level's name to go, takes two frames
-//      with no key held, then holds Up, then Left, taking a frame after each;
-//   3. saves a screenshot of the whole page (OUT.PNG);
-//   4. holds Tab (a frame while it is held, one after), taps F11 twice (a frame between),
+//      with no key held and saves a screenshot of the whole page (OUT.PNG), then holds Up,
+//      then Left, taking a frame after each;
+//   3. holds Tab (a frame while it is held, one after), taps F11 twice (a frame between),
 //      taps F12 (the game saves SHOTnnnn.BMP: the files in the emulator's C: are listed)
 //      and Ctrl, noting for each key whether the page kept it from the browser
-//      (defaultPrevented, seen by a listener added after the page's own);
-//   5. opens the page again with `?selftest` and waits for SELFTEST.TXT's `result=` line.
+//      (defaultPrevented, seen by a listener added after the page's own), then clicks the
+//      fullscreen button and notes what went fullscreen and where the canvas is;
+//   4. opens the page again with `?selftest` and waits for SELFTEST.TXT's `result=` line.
 // Every request the pages make is noted; any that is not for 127.0.0.1 (or a data: or
 // blob: address) is aborted and listed under "outside".
 //
@@ -43,6 +45,9 @@ const EXIT_TIMEOUT = 3;
 const POLL_MS = 150;
 /** The level's name shows over the view for two seconds after it starts. */
 const LEVEL_NAME_MS = 2500;
+/** The page's size, and the smaller one it is resized to for a while. */
+const VIEWPORT = { width: 960, height: 800 };
+const SMALL_VIEWPORT = { width: 640, height: 600 };
 
 class UsageError extends Error {}
 
@@ -104,6 +109,21 @@ async function frameSummaryInPage() {
   return { width, height, hash, colours: colours.size, viewColours: viewColours.size };
 }
 
+/** Runs in the page: where the game's area and the player's canvas are, and how it scales. */
+function layoutInPage() {
+  const box = (element) => {
+    const { x, y, width, height } = element.getBoundingClientRect();
+    return { x, y, width, height };
+  };
+  const canvas = document.querySelector("#screen canvas");
+  return {
+    window: { width: window.innerWidth, height: window.innerHeight },
+    screen: box(document.getElementById("screen")),
+    canvas: canvas === null ? null : box(canvas),
+    imageRendering: canvas === null ? null : getComputedStyle(canvas).imageRendering,
+  };
+}
+
 /** Runs in the page: every file in the emulator's C:, "/"-separated, upper case. */
 async function filesInPage() {
   const tree = await window.magicRays.ci.fsTree();
@@ -145,7 +165,7 @@ async function main() {
     executablePath: options.chromium,
     headless: true,
     userDataDir: options.profile,
-    defaultViewport: { width: 960, height: 800 },
+    defaultViewport: VIEWPORT,
     args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--no-first-run", "--mute-audio"],
   });
 
@@ -198,6 +218,11 @@ async function main() {
     30000,
   );
   log("the title is up");
+  const layouts = { large: await page.evaluate(layoutInPage) };
+  await page.setViewport(SMALL_VIEWPORT);
+  await sleep(300);
+  layouts.small = await page.evaluate(layoutInPage);
+  await page.setViewport(VIEWPORT);
 
   // A listener added now runs after the page's own capture listener on window.
   await page.evaluate(() => {
@@ -215,6 +240,8 @@ async function main() {
   frames.still = await frame(page);
   await sleep(400);
   frames.stillAgain = await frame(page);
+  // Level 1 as it starts, with nothing moving: the same picture every run.
+  await page.screenshot({ path: options.screenshot });
   await hold(page, "ArrowUp", 600);
   await sleep(200);
   frames.walked = await frame(page);
@@ -222,8 +249,6 @@ async function main() {
   await sleep(200);
   frames.turned = await frame(page);
   log("walked and turned");
-
-  await page.screenshot({ path: options.screenshot });
 
   await page.keyboard.down("Tab");
   await sleep(500);
@@ -240,6 +265,12 @@ async function main() {
   await sleep(1000);
   const filesAfterF12 = await page.evaluate(filesInPage);
   const keysSeen = await page.evaluate(() => window.magicRaysKeysSeen);
+  await page.click("#fullscreen");
+  await sleep(300);
+  const fullscreen = {
+    element: await page.evaluate(() => document.fullscreenElement?.id ?? null),
+    layout: await page.evaluate(layoutInPage),
+  };
   log("automap, frame rate, screenshot keys done");
   await page.close();
 
@@ -256,6 +287,8 @@ async function main() {
   const result = {
     frames,
     filesAfterF12,
+    layouts,
+    fullscreen,
     keysSeen,
     selftest,
     requests,

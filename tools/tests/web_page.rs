@@ -2,7 +2,8 @@
 //! on a free port of 127.0.0.1 and played in headless Chromium by
 //! `tests/node/play-in-browser.mjs` (npm `puppeteer-core` driving Debian's
 //! `/usr/bin/chromium`, a fresh profile). The script reports what it saw; this test judges:
-//! the title shows, Enter starts level 1, held keys walk and turn, Tab shows the automap, F11
+//! the title shows in a 4:3 area that scales with the window (and fills the screen after the
+//! fullscreen button), Enter starts level 1, held keys walk and turn, Tab shows the automap, F11
 //! and F12 reach the game, the keys the browser would take are kept from it, `?selftest`
 //! passes with the host core's scene hashes, and no request leaves 127.0.0.1. A passing run
 //! saves the page's screenshot as `tests/screenshots/browser.png` for the README.
@@ -84,6 +85,31 @@ fn parse_selftest(text: &str) -> (BTreeMap<String, u32>, Option<&str>) {
     (scenes, result)
 }
 
+/// A number in the script's report.
+fn number(value: &Value) -> f64 {
+    value
+        .as_f64()
+        .unwrap_or_else(|| panic!("not a number: {value}"))
+}
+
+/// Checks that the player's canvas is a 4:3 area inside the window, its pixels scaled
+/// crisply, and returns its width.
+fn assert_four_by_three(layout: &Value) -> f64 {
+    let canvas = &layout["canvas"];
+    let (width, height) = (number(&canvas["width"]), number(&canvas["height"]));
+    assert!(
+        (width * 3.0 - height * 4.0).abs() <= 4.0,
+        "the game is not 4:3: {layout}"
+    );
+    let window = &layout["window"];
+    assert!(
+        width <= number(&window["width"]) && height <= number(&window["height"]),
+        "the game does not fit the window: {layout}"
+    );
+    assert_eq!(layout["imageRendering"], "pixelated", "{layout}");
+    width
+}
+
 /// A frame summary's field as a number.
 fn field(frame: &Value, name: &str) -> u64 {
     frame[name]
@@ -141,6 +167,29 @@ fn the_page_plays_the_game_in_headless_chromium() {
         "{title}"
     );
     assert!(field(title, "colours") > 1, "a blank title: {title}");
+    // The game's area: 4:3, as wide as the page allows, smaller in a smaller window, and
+    // the whole screen (still 4:3) after the fullscreen button.
+    let layouts = &seen["layouts"];
+    let large = assert_four_by_three(&layouts["large"]);
+    let small = assert_four_by_three(&layouts["small"]);
+    assert_eq!(
+        large,
+        number(&layouts["large"]["window"]["width"]),
+        "{layouts}"
+    );
+    assert!(
+        small < large,
+        "the game does not scale with the window: {layouts}"
+    );
+    let fullscreen = &seen["fullscreen"];
+    assert_eq!(fullscreen["element"], "screen", "{fullscreen}");
+    let full_width = assert_four_by_three(&fullscreen["layout"]);
+    assert_eq!(
+        full_width,
+        number(&fullscreen["layout"]["window"]["width"]),
+        "{fullscreen}"
+    );
+
     // Enter: level 1's view once its name has gone, a rendered scene of many shades.
     assert_ne!(hash("level"), hash("title"), "Enter changed nothing");
     assert!(view_colours("still") > 2 * AUTOMAP_COLOURS, "{frames}");
