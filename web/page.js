@@ -11,9 +11,11 @@
   const selftest = new URLSearchParams(window.location.search).has("selftest");
   const bundle = selftest ? "selftest.jsdos" : "magicray.jsdos";
 
-  // F11 (frame-rate counter), F12 (screenshot), Tab (automap) and Ctrl are the game's, not
-  // the browser's fullscreen, developer tools, focus change or shortcuts. preventDefault
-  // keeps them from the browser; the event still reaches the player.
+  // F11 (frame-rate counter), F12 (screenshot) and Tab (automap) are the game's, not the
+  // browser's fullscreen, developer tools or focus change; Ctrl, the key such games fire
+  // with, is kept too, with the Ctrl+key shortcuts a page may keep (the browser keeps a few,
+  // such as Ctrl+W, whatever the page does). preventDefault keeps them from the browser;
+  // the event still reaches the player.
   const gameKeys = new Set(["F11", "F12", "Tab", "ControlLeft", "ControlRight"]);
   const keepFromBrowser = (event) => {
     if (gameKeys.has(event.code) || event.ctrlKey) event.preventDefault();
