@@ -1,10 +1,10 @@
 //! `tools web`: the game in a web page, played in the browser through the js-dos player.
 //!
 //! [`build_site`] writes a folder a static web server can serve as it is (`target/web/`):
-//! - the page (`index.html`, `page.js`, `page.css` from `web/`), which starts the player on
+//! - the page (`index.html`, `page.js`, `page.css` from `tools/web/`), which starts the player on
 //!   the play bundle, or on the self-test bundle when its address ends in `?selftest`;
-//! - the player: the files of the npm package `js-dos` (pinned in `web/package-lock.json`,
-//!   installed with `npm ci --prefix web`) that the page loads, and only those: the player
+//! - the player: the files of the npm package `js-dos` (pinned in `tools/web/package-lock.json`,
+//!   installed with `npm ci --prefix tools/web`) that the page loads, and only those: the player
 //!   itself, its DOSBox core and its zip library;
 //! - two bundles (`.jsdos`, stored zips of `MAGICRAY.EXE` and `.jsdos/dosbox.conf`):
 //!   `magicray.jsdos` starts the game at a 386DX-40's speed with the PC speaker on,
@@ -28,7 +28,7 @@ use crate::stored_zip::StoredZip;
 pub const PLAY_BUNDLE: &str = "magicray.jsdos";
 /// The self-test bundle's name in the site.
 pub const SELFTEST_BUNDLE: &str = "selftest.jsdos";
-/// The page's own files, in `web/`.
+/// The page's own files, in `tools/web/`.
 const PAGE_FILES: [&str; 3] = ["index.html", "page.js", "page.css"];
 /// The files of the js-dos package the page loads, relative to its `dist/`; they go to
 /// `js-dos/` in the site. The DOSBox-X core (8 MB) and the networking and file-explorer
@@ -105,9 +105,9 @@ impl Bundle {
     }
 }
 
-/// The folder of the page's sources and its npm package (`web/`).
+/// The folder of the page's sources and its npm package (`tools/web/`).
 pub fn web_dir() -> PathBuf {
-    project_root().join("web")
+    project_root().join("tools/web")
 }
 
 /// Where `tools web` writes the site.
@@ -122,7 +122,7 @@ pub fn js_dos_dist() -> Result<PathBuf, String> {
         Ok(dist)
     } else {
         Err(format!(
-            "the npm package js-dos is not installed in {}: run `npm ci --prefix web`",
+            "the npm package js-dos is not installed in {}: run `npm ci --prefix tools/web`",
             web_dir().display()
         ))
     }

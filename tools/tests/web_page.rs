@@ -8,7 +8,7 @@
 //! passes with the host core's scene hashes, and no request leaves 127.0.0.1. A passing run
 //! saves the page's screenshot as `tests/screenshots/browser.png` for the README.
 //!
-//! It needs `apt-get install chromium`, `npm ci --prefix web` (js-dos) and
+//! It needs `apt-get install chromium`, `npm ci --prefix tools/web` (js-dos) and
 //! `npm ci --prefix tests/node` (puppeteer-core); without them it fails saying so.
 
 use std::collections::BTreeMap;
