@@ -10,6 +10,57 @@ pub const fn paragraphs(bytes: u32) -> u32 {
     bytes.div_ceil(16)
 }
 
+/// The pages of VGA memory a frame goes through in turn: drawn into, then shown (the CRTC
+/// takes a new start address at the next vertical retrace), then on screen until the next
+/// page is taken.
+///
+/// With three pages the page drawn into is never the one just shown nor the one before it,
+/// so it is never on screen, whenever the retrace comes, as long as a retrace comes between
+/// two pages shown: the play loop shows at most one frame a tic, and a tic (1/70 s) is
+/// longer than mode 13h's refresh (1/70.09 s). No frame waits for the retrace.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PageRing {
+    drawn: u8,
+    shown: u8,
+}
+
+impl Default for PageRing {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PageRing {
+    /// How many pages there are.
+    pub const PAGES: u8 = 3;
+
+    /// Page 0 on screen, page 1 drawn into.
+    pub const fn new() -> Self {
+        Self { drawn: 1, shown: 0 }
+    }
+
+    /// The page being drawn into.
+    pub const fn drawn(&self) -> u8 {
+        self.drawn
+    }
+
+    /// The page last shown: on screen from the next retrace on.
+    pub const fn shown(&self) -> u8 {
+        self.shown
+    }
+
+    /// The page shown before the last one: on screen until the next retrace.
+    pub const fn shown_before(&self) -> u8 {
+        (self.shown + Self::PAGES - 1) % Self::PAGES
+    }
+
+    /// The drawn page is shown; the next one is drawn into.
+    pub const fn flip(&mut self) {
+        self.shown = self.drawn;
+        self.drawn = (self.drawn + 1) % Self::PAGES;
+    }
+}
+
 /// The PIT's input clock in Hz (the 14.31818 MHz crystal divided by 12).
 pub const PIT_CLOCK_HZ: u32 = 1_193_182;
 
@@ -55,6 +106,23 @@ pub const fn speaker_divisor(hz: u16) -> u16 {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_page_drawn_into_is_never_one_that_may_be_on_screen() {
+        let mut pages = PageRing::new();
+        let mut drawn = [0u32; PageRing::PAGES as usize];
+        for _ in 0..100 {
+            assert_ne!(pages.drawn(), pages.shown(), "{pages:?}");
+            assert_ne!(pages.drawn(), pages.shown_before(), "{pages:?}");
+            assert!(pages.drawn() < PageRing::PAGES);
+            drawn[usize::from(pages.drawn())] += 1;
+            pages.flip();
+        }
+        assert!(
+            drawn.iter().all(|&count| count >= 33),
+            "each page in turn: {drawn:?}"
+        );
+    }
+
     use super::*;
 
     #[test]

@@ -21,6 +21,7 @@
 use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::game::TICS_PER_SECOND;
+use magic_rays::hardware::PageRing;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError};
 use magic_rays::scenes::STATUS_BAR_COLOUR;
@@ -95,7 +96,11 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
 
     frame.enter_mode();
     vga::set_palette(&palette);
-    frame.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+    // The status bar's rows, filled once into every page (as the game leaves them alone).
+    for _ in 0..PageRing::PAGES {
+        frame.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+        frame.flip();
+    }
     timer::hook();
     let mut run_tics = [0u32; RUNS];
     let mut run_start = next_tic_edge();

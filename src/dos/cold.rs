@@ -11,19 +11,25 @@ use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicU32, Ordering};
 
 use magic_rays::cli::{self, Command};
+use magic_rays::hardware::PIT_CLOCK_HZ;
 use magic_rays::pack::Pack;
-use magic_rays::session::LevelSource;
+use magic_rays::screen::FrameStage;
+use magic_rays::session::{LevelSource, Session};
 
 use super::exit::{self, ExitCode, pack_failure, require_vga};
+use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
     Boot, DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
-    SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_RUN_MODE, SERVICE_SCALERS,
-    SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
+    REPORT_TAIL, ReportCall, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_REPORT,
+    SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED,
+    ScreenshotCall,
 };
 use super::text::Console;
+use super::text::TextBuffer;
 use super::textures::WallColumns;
+use super::timer::TIC_DIVISOR;
 use super::{bench, selftest, shot};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
@@ -103,6 +109,15 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             // VGA memory's segment, as the main image set it (no Rust code changes GS).
             let call = unsafe { &mut *(argument as *mut ScreenshotCall<'_>) };
             call.result = shot::write_screenshot(call.frame, call.palette);
+        }
+        SERVICE_REPORT => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `ReportCall`, whose references are the caller's live values.
+            let call = unsafe { &mut *(argument as *mut ReportCall<'_>) };
+            if let Some(figures) = call.figures {
+                write_timedemo(call.text, figures);
+            }
+            write_state(call.text, call.session);
         }
         SERVICE_SCALERS => {
             // SAFETY: for this service the argument is a pointer to the caller's result,
@@ -233,4 +248,43 @@ pub fn return_panicked(text: &[u8]) -> ! {
             options(noreturn, att_syntax),
         );
     }
+}
+
+/// Appends the timedemo's figures: `frames`, `tics`, `fps_total`, `fps_worst_second`,
+/// `pit_hz`, `pit_total` and each stage's PIT counts (`pit_update`, ...).
+pub fn write_timedemo(text: &mut TextBuffer<REPORT_TAIL>, figures: &TimedemoFigures) {
+    let frames = figures.frames;
+    let total: u32 = figures.counts.iter().sum();
+    // Frames a second, in hundredths, for `frames` frames in `counts` PIT counts (from the
+    // counts a frame, which keeps to 32 bits: a frame is over 1,000 counts).
+    let rate = |frames: u32, counts: u32| PIT_CLOCK_HZ * 100 / (counts / frames.max(1)).max(1);
+    text.decimal(b"frames", frames);
+    text.decimal(b"tics", total / u32::from(TIC_DIVISOR));
+    text.hundredths(b"fps_total", rate(frames, total));
+    let worst = if frames > WORST_FRAMES {
+        rate(WORST_FRAMES, figures.worst)
+    } else {
+        rate(frames, total)
+    };
+    text.hundredths(b"fps_worst_second", worst);
+    text.decimal(b"pit_hz", PIT_CLOCK_HZ);
+    text.decimal(b"pit_total", total);
+    for (stage, &counts) in FrameStage::ALL.iter().zip(&figures.counts) {
+        text.push_bytes(b"pit_");
+        text.decimal(stage.name(), counts);
+    }
+}
+
+/// Appends the final state of a run, for the host to compare with its replay: `level`,
+/// `phase`, `x`, `y`, `angle`, `game_tics`, `score`, `health`.
+pub fn write_state(text: &mut TextBuffer<REPORT_TAIL>, session: &Session) {
+    let player = session.game.player;
+    text.decimal(b"level", u32::from(session.level()));
+    text.decimal(b"phase", session.phase() as u32);
+    text.decimal(b"x", player.x.0 as u32);
+    text.decimal(b"y", player.y.0 as u32);
+    text.decimal(b"angle", u32::from(player.angle));
+    text.decimal(b"game_tics", session.game.tics);
+    text.decimal(b"score", session.world.score);
+    text.decimal(b"health", u32::from(session.world.health));
 }

@@ -27,6 +27,7 @@ pub mod cold;
 pub mod demo_bytes;
 pub mod exit;
 pub mod far;
+pub mod figures;
 #[cfg(not(feature = "cold"))]
 pub mod instruments;
 pub mod int21;

@@ -3,9 +3,10 @@
 //! One frame, as data: the keyboard ring is decoded into the table of keys held, the table
 //! becomes the core's session [`Input`] (controls, a key pressed, the tics since the last
 //! frame from the 70 Hz timer), the session plays those tics and draws the frame into the back
-//! buffer (the VGA page not on screen), the status bar is redrawn when it changed, and the
-//! page is flipped onto the screen at the next vertical retrace. F12 saves the frame as a
-//! BMP, F11 switches the frame-rate counter, Tab shows the automap.
+//! buffer (a VGA page not on screen), the status bar is drawn into each page after it
+//! changed, and the page is shown from the next vertical retrace on; at most one frame a
+//! tic. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab shows the
+//! automap.
 //!
 //! What watches or steers a run from outside (replaying a demo, recording one, taking the
 //! first frame's picture) is an [`Instruments`] value (see [`super::instruments`]); a
@@ -15,6 +16,7 @@ use magic_rays::cli::Options;
 use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
 use magic_rays::demo::Demo;
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
+use magic_rays::hardware::PageRing;
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError, TAG_DEMO};
@@ -216,6 +218,8 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     let mut frame_rate = FrameRate::new();
     let mut show_frame_rate = false;
     let mut shown_status: Option<Status> = None;
+    // Pages still to draw the whole status bar, or its frame-rate panel, into.
+    let (mut bar_pages_left, mut fps_pages_left) = (0, 0);
     let mut message = ([0u8; 20], 0usize, 0u32);
     run.frame.enter_mode();
     vga::set_palette(run.palette);
@@ -224,6 +228,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     instruments.starting(&mut run);
     let mut last_tics = timer::tics();
     loop {
+        // At most one frame a tic, as Wolfenstein 3D showed them: then a vertical retrace
+        // comes between any two pages shown (see `vga`). A replay shows its frames at once.
+        while !replaying && timer::tics() == last_tics {}
         let edges = read_keys(&mut decoder, &mut keys);
         let now = timer::tics();
         let elapsed = tics_since(last_tics, now);
@@ -265,23 +272,28 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
             fps: show_frame_rate.then(|| frame_rate.rate()).flatten(),
             ..run.session.status()
         };
-        // The bar is drawn only when it changed (into both pages: see `vga`).
+        // The bar is drawn only after it changed, into each page in turn (every write goes to
+        // the page being drawn into: see `vga`).
         if shown_status != Some(status) {
-            hud::draw_status_bar(run.frame, &status, run.art);
             shown_status = Some(status);
+            bar_pages_left = PageRing::PAGES;
+            fps_pages_left = 0;
         } else if rate_changed && show_frame_rate {
+            fps_pages_left = PageRing::PAGES;
+        }
+        if bar_pages_left > 0 {
+            hud::draw_status_bar(run.frame, &status, run.art);
+            bar_pages_left -= 1;
+        } else if fps_pages_left > 0 {
             hud::draw_fps(run.frame, status.fps, run.art);
+            fps_pages_left -= 1;
         }
         if message.2 > 0 {
             hud::draw_message(run.frame, run.art, &message.0[..message.1]);
             message.2 = message.2.saturating_sub(elapsed);
         }
         run.frame.stage_done(FrameStage::StatusBar);
-        if replaying {
-            run.frame.flip();
-        } else {
-            run.frame.present();
-        }
+        run.frame.flip();
         run.frame.stage_done(FrameStage::Present);
         if edges.screenshot {
             let number = segments::write_screenshot(run.frame, run.palette)

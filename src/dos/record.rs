@@ -55,7 +55,7 @@ impl Instruments for Recorder<'_> {
         if written.is_err() {
             fail(ExitCode::WriteFailed, "cannot write the recording");
         }
-        ReportFile::create(b"STATE.TXT\0").finish(session);
+        ReportFile::create(b"STATE.TXT\0").finish(session, None);
     }
 }
 

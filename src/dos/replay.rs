@@ -13,22 +13,18 @@
 
 use magic_rays::demo::Demo;
 use magic_rays::hud;
-use magic_rays::screen::FrameStage;
 use magic_rays::session::{Outcome, Session};
 
 use super::demo_bytes::{DemoBytes, FileBytes};
 use super::exit::{ExitCode, fail, pack_failure};
+use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::play::{Instruments, Run};
 use super::report::{ReportFile, asciiz};
 use super::sound;
 use super::text::TextBuffer;
-use super::timer::{PIT_COUNTS_PER_TIC, PIT_HZ};
 
 /// Frames between two hashes written by `/play`.
 pub const PLAY_HASH_INTERVAL: u32 = 35;
-
-/// Frames in the timedemo's slowest stretch: a second at 70 fps.
-const WORST_FRAMES: usize = 70;
 
 /// `/play FILE` or `/timedemo FILE`: replays a demo file and reports how it went.
 pub struct Replay {
@@ -43,11 +39,9 @@ pub struct Replay {
 /// What a timedemo keeps while it runs.
 struct Timing {
     /// The clock's total after each of the last frames, by frame number modulo the length.
-    totals: [u32; WORST_FRAMES + 1],
-    /// The most PIT counts any [`WORST_FRAMES`] frames in a row took.
-    worst: u32,
-    /// The stages' counts at the end of the demo.
-    counts: [u32; FrameStage::COUNT],
+    totals: [u32; WORST_FRAMES as usize + 1],
+    /// The figures so far.
+    figures: TimedemoFigures,
 }
 
 impl Replay {
@@ -59,9 +53,8 @@ impl Replay {
     /// Opens the demo file `name` to replay it timed, reporting in `TIMEDEMO.TXT`.
     pub fn timed(name: &[u8]) -> Self {
         let timing = Timing {
-            totals: [0; WORST_FRAMES + 1],
-            worst: 0,
-            counts: [0; FrameStage::COUNT],
+            totals: [0; WORST_FRAMES as usize + 1],
+            figures: TimedemoFigures::default(),
         };
         Self::new(name, b"TIMEDEMO.TXT\0", Some(timing))
     }
@@ -100,11 +93,11 @@ impl Instruments for Replay {
     fn shown(&mut self, run: &mut Run<'_>, outcome: &Outcome) -> bool {
         if let (Some(timing), Some(clock)) = (&mut self.timing, run.frame.stage_clock()) {
             let total = clock.total();
-            let frame = self.frames as usize;
-            timing.totals[frame % (WORST_FRAMES + 1)] = total;
-            if frame >= WORST_FRAMES {
-                let before = timing.totals[(frame - WORST_FRAMES) % (WORST_FRAMES + 1)];
-                timing.worst = timing.worst.max(total - before);
+            let (frame, ring) = (self.frames as usize, timing.totals.len());
+            timing.totals[frame % ring] = total;
+            if frame >= WORST_FRAMES as usize {
+                let before = timing.totals[(frame - WORST_FRAMES as usize) % ring];
+                timing.figures.worst = timing.figures.worst.max(total - before);
             }
         }
         if self.frames.is_multiple_of(PLAY_HASH_INTERVAL) {
@@ -124,7 +117,8 @@ impl Instruments for Replay {
 
     fn ended(&mut self, run: &mut Run<'_>) {
         if let (Some(timing), Some(clock)) = (&mut self.timing, run.frame.stage_clock()) {
-            timing.counts = *clock.counts();
+            timing.figures.counts = *clock.counts();
+            timing.figures.frames = self.frames;
         }
         if run.next_level().unwrap_or_else(|e| pack_failure(e)) {
             run.draw();
@@ -138,43 +132,13 @@ impl Instruments for Replay {
     }
 
     fn finish(self, session: &Session) {
-        if let Some(timing) = &self.timing {
-            self.report.write(&timing.report(self.frames));
-        }
+        let figures = self.timing.as_ref().map(|timing| &timing.figures);
         let mut line = TextBuffer::<256>::new();
         line.field(
             b"speaker_at_end",
             if self.speaker_at_end { b"on" } else { b"off" },
         );
         self.report.write(&line);
-        self.report.finish(session);
-    }
-}
-
-impl Timing {
-    /// The timedemo's figures for `frames` frames: `frames`, `tics`, `fps_total`,
-    /// `fps_worst_second` and each stage's PIT counts (`pit_update`, ...), with `pit_hz`.
-    fn report(&self, frames: u32) -> TextBuffer<256> {
-        let mut text = TextBuffer::<256>::new();
-        let total: u32 = self.counts.iter().sum();
-        // Frames a second, in hundredths, for `frames` frames in `counts` PIT counts (from
-        // the counts a frame, which keeps to 32 bits: a frame is over 1,000 counts).
-        let rate = |frames: u32, counts: u32| PIT_HZ * 100 / (counts / frames.max(1)).max(1);
-        text.decimal(b"frames", frames);
-        text.decimal(b"tics", total / PIT_COUNTS_PER_TIC);
-        text.hundredths(b"fps_total", rate(frames, total));
-        let worst = if frames as usize > WORST_FRAMES {
-            rate(WORST_FRAMES as u32, self.worst)
-        } else {
-            rate(frames, total)
-        };
-        text.hundredths(b"fps_worst_second", worst);
-        text.decimal(b"pit_hz", PIT_HZ);
-        text.decimal(b"pit_total", total);
-        for (stage, &counts) in FrameStage::ALL.iter().zip(&self.counts) {
-            text.push_bytes(b"pit_");
-            text.decimal(stage.name(), counts);
-        }
-        text
+        self.report.finish(session, figures);
     }
 }

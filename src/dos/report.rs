@@ -3,7 +3,9 @@
 use magic_rays::session::Session;
 
 use super::exit::{ExitCode, fail};
+use super::figures::TimedemoFigures;
 use super::int21;
+use super::segments::{self, REPORT_TAIL};
 use super::stack;
 use super::text::TextBuffer;
 
@@ -28,26 +30,18 @@ impl ReportFile {
     }
 
     /// Writes a line, or exits.
-    pub fn write(&self, text: &TextBuffer<256>) {
+    pub fn write<const N: usize>(&self, text: &TextBuffer<N>) {
         if int21::write(self.0, text.as_bytes()).is_err() {
             fail(ExitCode::WriteFailed, "cannot write a report file");
         }
     }
 
-    /// Writes the final state of the run, for the host to compare with its replay, and
-    /// closes the file. Built for size: it runs once.
-    #[optimize(size)]
-    pub fn finish(self, session: &Session) {
-        let mut text = TextBuffer::<256>::new();
-        let player = session.game.player;
-        text.decimal(b"level", u32::from(session.level()));
-        text.decimal(b"phase", session.phase() as u32);
-        text.decimal(b"x", player.x.0 as u32);
-        text.decimal(b"y", player.y.0 as u32);
-        text.decimal(b"angle", u32::from(player.angle));
-        text.decimal(b"game_tics", session.game.tics);
-        text.decimal(b"score", session.world.score);
-        text.decimal(b"health", u32::from(session.world.health));
+    /// Writes the timedemo's `figures` (if any) and the final state of the run, for the host
+    /// to compare with its replay (formatted by the cold segment), then
+    /// the stack's health, and closes the file.
+    pub fn finish(self, session: &Session, figures: Option<&TimedemoFigures>) {
+        let mut text = TextBuffer::<REPORT_TAIL>::new();
+        segments::format_report(&mut text, session, figures);
         let canary: &[u8] = if stack::canary_intact() {
             b"intact"
         } else {

@@ -45,11 +45,14 @@ use core::mem::{align_of, size_of};
 use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError};
+use magic_rays::session::Session;
 use magic_rays::world::{Art, World};
 
 use super::far::FarBlock;
+use super::figures::TimedemoFigures;
 use super::int21::DosError;
 use super::scalers::Scalers;
+use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::BackBuffer;
 
@@ -204,6 +207,26 @@ pub struct ScreenshotCall<'a> {
     pub result: Result<u16, DosError>,
 }
 
+/// Format a report's closing lines (the timedemo's figures and the final state, by
+/// `cold.rs`'s `write_timedemo` and `write_state`);
+/// the argument is a [`ReportCall`].
+pub const SERVICE_REPORT: u32 = 7;
+
+/// Bytes of a report's closing lines: the timedemo's figures, the final state and the
+/// stack's health, with room to spare.
+pub const REPORT_TAIL: usize = 512;
+
+/// The argument of [`SERVICE_REPORT`].
+#[repr(C)]
+pub struct ReportCall<'a> {
+    /// The run's end.
+    pub session: &'a Session,
+    /// A timedemo's figures, written first, if the run was one.
+    pub figures: Option<&'a TimedemoFigures>,
+    /// The lines are appended here.
+    pub text: &'a mut TextBuffer<REPORT_TAIL>,
+}
+
 /// What a [`LevelCall`] asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
@@ -266,6 +289,13 @@ const fn layout_fingerprint() -> u32 {
             align_of::<ScreenshotCall<'_>>(),
         ),
         (size_of::<BackBuffer>(), align_of::<BackBuffer>()),
+        (size_of::<ReportCall<'_>>(), align_of::<ReportCall<'_>>()),
+        (size_of::<Session>(), align_of::<Session>()),
+        (size_of::<TimedemoFigures>(), align_of::<TimedemoFigures>()),
+        (
+            size_of::<TextBuffer<REPORT_TAIL>>(),
+            align_of::<TextBuffer<REPORT_TAIL>>(),
+        ),
         (
             size_of::<Result<Scalers, DosError>>(),
             align_of::<Result<Scalers, DosError>>(),
@@ -415,6 +445,21 @@ mod main_side {
         };
         call_cold(SERVICE_SCREENSHOT, (&raw mut call) as u32);
         call.result
+    }
+
+    /// Appends a report's closing lines to `text`, formatted in the cold segment: the
+    /// timedemo's `figures` if any, then the final state of `session`.
+    pub fn format_report(
+        text: &mut TextBuffer<REPORT_TAIL>,
+        session: &Session,
+        figures: Option<&TimedemoFigures>,
+    ) {
+        let mut call = ReportCall {
+            session,
+            figures,
+            text,
+        };
+        call_cold(SERVICE_REPORT, (&raw mut call) as u32);
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

@@ -47,6 +47,7 @@ impl<const N: usize> TextBuffer<N> {
     }
 
     /// Appends the line `key=N.NN` for a value given in hundredths.
+    #[cfg(feature = "cold")]
     pub fn hundredths(&mut self, key: &[u8], hundredths: u32) {
         let mut digits = [0u8; 10];
         let mut fraction = *b".00";

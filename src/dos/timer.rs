@@ -28,12 +28,9 @@ const PIT_CHANNEL_0: Port<u8> = Port::new(0x40);
 const CHANNEL_0_RATE_GENERATOR: u8 = 0x34;
 /// Channel 0's count latched, for reading it.
 const CHANNEL_0_LATCH: u8 = 0x00;
-/// The PIT's input clock, in counts a second.
-pub const PIT_HZ: u32 = 1_193_182;
-/// PIT counts in a tic.
-pub const PIT_COUNTS_PER_TIC: u32 = TIC_DIVISOR as u32;
-/// The divisor for the game's tic rate.
-const TIC_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
+
+/// The divisor for the game's tic rate: PIT counts in a tic.
+pub const TIC_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
 
 /// Tics since the handler was installed.
 #[unsafe(no_mangle)]
@@ -137,7 +134,7 @@ pub fn tics() -> u32 {
     TIMER_TICS.load(Ordering::Acquire)
 }
 
-/// The time since [`hook`] in PIT counts (1/[`PIT_HZ`] s): the tics so far and the count
+/// The time since [`hook`] in PIT counts (1/[`PIT_CLOCK_HZ`](magic_rays::hardware::PIT_CLOCK_HZ) s): the tics so far and the count
 /// run down in this one. Wraps after about an hour; take differences with `wrapping_sub`.
 pub fn pit_time() -> u32 {
     loop {

@@ -1,4 +1,4 @@
-//! The VGA in unchained 256-colour mode ("mode Y"): the DAC palette, two pages, page flips.
+//! The VGA in unchained 256-colour mode ("mode Y"): the DAC palette, three pages, page flips.
 //!
 //! Mode 13h as the BIOS sets it shows one 64000-byte page through "chain 4", which spreads
 //! consecutive bytes over the four memory planes. With chain 4 switched off (three register
@@ -6,18 +6,19 @@
 //! `y * 80 + x / 4`, and the 256 KiB of VGA memory hold several pages. Frames are drawn into
 //! the page not on screen, the back buffer, and shown by pointing the CRTC's start address at
 //! it (a page flip): no 64000-byte copy, and never a half-drawn frame on screen, since the
-//! CRTC takes the new start only at the vertical retrace and the program waits for that
-//! before drawing into the page it left. (Copying a whole frame in the retrace, as mode 13h
-//! would need, outlasts the blank on a real VGA.)
+//! CRTC takes the new start only at the vertical retrace. There are three pages, used in turn
+//! ([`PageRing`]): the one on screen, the one shown last (on screen from the next retrace),
+//! and the one drawn into, so no frame waits for the retrace. (Copying a whole frame in the
+//! retrace, as mode 13h would need, outlasts the blank on a real VGA.)
 //!
 //! The sequencer's map mask picks the planes a write goes to: a column is one plane, so a wall
 //! or sprite column costs one `out` and then the same stores as in mode 13h, 80 bytes apart;
 //! with all four planes enabled a byte store fills four pixels, so clearing the view is a
 //! quarter of the stores.
 //!
-//! The rows below the 3D view (the status bar) are the same in both pages: every write there
-//! goes to both, so the play loop redraws the bar only when it changed, whichever page is
-//! shown. The picture on screen is read back a row at a time, for hashes and screenshots, by
+//! Every write goes to the page being drawn into, the status bar's too: the play loop draws
+//! the bar into each page in turn after it changed, never into a page on screen. The picture
+//! on screen is read back a row at a time, for hashes and screenshots, by
 //! [`BackBuffer::shown_row`], which gathers the row's pixels from the four planes.
 //!
 //! Wall columns are drawn by the compiled scalers of [`super::scalers`]; those of walls taller
@@ -30,7 +31,7 @@
 
 use core::arch::asm;
 
-use magic_rays::hardware::dac_level;
+use magic_rays::hardware::{PageRing, dac_level};
 use magic_rays::screen::{FrameStage, Screen, TRANSPARENT};
 use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
@@ -47,9 +48,6 @@ pub const VGA_SEGMENT: u16 = 0xA000;
 const DAC_WRITE_INDEX: Port<u8> = Port::new(0x3C8);
 /// DAC data port: red, green, blue in turn, 6 bits each.
 const DAC_DATA: Port<u8> = Port::new(0x3C9);
-/// Input status register 1 (colour): bit 3 is set during vertical retrace.
-const INPUT_STATUS_1: Port<u8> = Port::new(0x3DA);
-const VERTICAL_RETRACE: u8 = 0x08;
 /// The sequencer's index port; a 16-bit write sets the register in the low byte to the value
 /// in the high byte.
 const SEQUENCER: Port<u16> = Port::new(0x3C4);
@@ -77,9 +75,14 @@ const START_ADDRESS_LOW: u16 = 0x0D;
 /// All four planes, for a map mask.
 const ALL_PLANES: u8 = 0x0F;
 
-/// Where the two pages start in a plane (16000 bytes used of 16 KiB each): one is at 0, the
-/// other at this, so switching between them is an exclusive or with it.
-const SECOND_PAGE: u16 = 0x4000;
+/// The bytes of a plane each page takes: 16000 used of 16 KiB.
+const PAGE_BYTES: u16 = 0x4000;
+
+/// Where page `page` of the [`PageRing`] starts in a plane: page 0 at 0, the next ones
+/// [`PAGE_BYTES`] apart.
+const fn page_start(page: u8) -> u16 {
+    page as u16 * PAGE_BYTES
+}
 
 /// Loads 256 colours (8-bit RGB triples) into the DAC.
 pub fn set_palette(rgb: &[u8; 768]) {
@@ -89,16 +92,6 @@ pub fn set_palette(rgb: &[u8; 768]) {
         for &component in rgb {
             DAC_DATA.write(dac_level(component));
         }
-    }
-}
-
-/// Waits for the start of the next vertical retrace.
-fn wait_for_retrace() {
-    // SAFETY: reading input status 1 only reports the retrace (and resets the attribute
-    // controller's flip-flop, which this program never relies on).
-    unsafe {
-        while INPUT_STATUS_1.read() & VERTICAL_RETRACE != 0 {}
-        while INPUT_STATUS_1.read() & VERTICAL_RETRACE == 0 {}
     }
 }
 
@@ -132,9 +125,9 @@ mod drawing {
     use super::super::int21::DosError;
     use super::{
         ALL_PLANES, CRTC, FarColumn, GRAPHICS_CONTROLLER, MAP_MASK, MEMORY_MODE_UNCHAINED,
-        MODE_CONTROL_BYTES, PendingRun, READ_MAP_SELECT, ROW_BYTES, SECOND_PAGE, SEQUENCER,
+        MODE_CONTROL_BYTES, PageRing, PendingRun, READ_MAP_SELECT, ROW_BYTES, SEQUENCER,
         START_ADDRESS_HIGH, START_ADDRESS_LOW, ScalerEntry, Scalers, UNDERLINE_OFF, VGA_SEGMENT,
-        exit, far_column, page_offset, plane_of, wait_for_retrace,
+        exit, far_column, page_offset, page_start, plane_of,
     };
 
     /// The off-screen page of VGA memory, drawn into while the other page is shown.
@@ -150,7 +143,9 @@ mod drawing {
         /// A near copy of the pending column's texels, for the run-length code, which reads them
         /// at DS:SI.
         pending_texels: TexelColumn,
-        /// Where the page drawn into starts (0 or [`SECOND_PAGE`]; the other is on screen).
+        /// Which page is drawn into, which shown (see [`PageRing`]).
+        pages: PageRing,
+        /// Where the page drawn into starts.
         drawn_page: u16,
         /// The time of each stage of the frames, when they are timed (the timedemo).
         clock: Option<StageClock>,
@@ -168,7 +163,8 @@ mod drawing {
                 scalers: Scalers::generate()?,
                 pending: None,
                 pending_texels: [0; TEXTURE_SIDE],
-                drawn_page: SECOND_PAGE,
+                pages: PageRing::new(),
+                drawn_page: page_start(PageRing::new().drawn()),
                 clock: None,
             })
         }
@@ -180,7 +176,7 @@ mod drawing {
         }
 
         /// Sets mode 13h (remembered, so that [`exit`] puts the old mode back), unchains it,
-        /// clears both pages to colour 0 and shows page 0 while page 1 is drawn.
+        /// clears every page to colour 0 and shows page 0 while page 1 is drawn.
         pub fn enter_mode(&mut self) {
             exit::enter_mode_13h();
             // SAFETY: these are the documented register values that switch mode 13h's chain 4
@@ -206,23 +202,22 @@ mod drawing {
                     inout("cx") 0x4000u16 => _,
                 );
             }
-            self.drawn_page = SECOND_PAGE;
-            show_page(0);
-        }
-        /// Shows the page just drawn and waits for the vertical retrace, when the CRTC takes
-        /// the new start address, so the page it leaves (drawn into next) is no longer on screen.
-        pub fn present(&mut self) {
-            self.flip();
-            wait_for_retrace();
+            self.pages = PageRing::new();
+            self.drawn_page = page_start(self.pages.drawn());
+            show_page(page_start(self.pages.shown()));
         }
 
-        /// Shows the page just drawn at once, without waiting for the retrace (for the benchmark,
-        /// which shows frames as the play loop does but measures the work alone, and for demo
-        /// playback, which runs as fast as it can).
+        /// Shows the page just drawn (the CRTC takes it at the next vertical retrace) and
+        /// draws into the next one, which is on screen neither now nor after that retrace
+        /// ([`PageRing`]): nothing waits for the retrace. The play loop shows at most one
+        /// frame a tic, so a retrace comes between any two pages shown and no page drawn
+        /// into is ever on screen; the bench and demo playback, which show frames as fast as
+        /// they can, may show a frame torn, never a different one.
         pub fn flip(&mut self) {
             self.draw_pending();
-            show_page(self.drawn_page);
-            self.drawn_page ^= SECOND_PAGE;
+            self.pages.flip();
+            show_page(page_start(self.pages.shown()));
+            self.drawn_page = page_start(self.pages.drawn());
         }
 
         /// Times the stages of every frame from now on ([`Screen::stage_done`]).
@@ -249,7 +244,7 @@ mod drawing {
         /// Row `y` (below 200) of the picture on screen, pixel `x` at `row[x]`, gathered from the
         /// four planes (for hashes and screenshots).
         pub fn shown_row(&self, y: u16, row: &mut [u8; WIDTH]) {
-            let shown = (self.drawn_page ^ SECOND_PAGE) + y * ROW_BYTES;
+            let shown = page_start(self.pages.shown()) + y * ROW_BYTES;
             for plane in 0..4u16 {
                 // SAFETY: the read map only chooses the plane VGA memory reads come from. The
                 // loop reads the row's 80 bytes of this plane through GS (VGA memory, see
@@ -595,24 +590,15 @@ impl Screen for BackBuffer {
     fn put_pixel(&mut self, x: u16, y: u16, colour: u8) {
         let pen = self.pen();
         pen.select_plane_of(x);
-        let offset = pen.offset(x, y);
-        pen.store(offset, colour);
-        if y >= VIEW_HEIGHT {
-            // The status bar's rows are the same in both pages.
-            pen.store(offset ^ SECOND_PAGE, colour);
-        }
+        pen.store(pen.offset(x, y), colour);
     }
 
     fn fill_column(&mut self, x: u16, y_start: u16, y_end: u16, colour: u8) {
         let pen = self.pen();
         pen.select_plane_of(x);
         let mut offset = pen.offset(x, y_start);
-        for y in y_start..y_end {
+        for _ in y_start..y_end {
             pen.store(offset, colour);
-            if y >= VIEW_HEIGHT {
-                // The status bar's rows are the same in both pages.
-                pen.store(offset ^ SECOND_PAGE, colour);
-            }
             offset += ROW_BYTES;
         }
     }
@@ -620,15 +606,8 @@ impl Screen for BackBuffer {
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
         let pen = self.pen();
         pen.select_planes(ALL_PLANES);
-        let view_end = y_end.min(VIEW_HEIGHT);
-        if y_start < view_end {
-            pen.fill(pen.offset(0, y_start), view_end - y_start, colour);
-        }
-        let bar_start = y_start.max(VIEW_HEIGHT);
-        if bar_start < y_end {
-            for page in [0, SECOND_PAGE] {
-                pen.fill(page + bar_start * ROW_BYTES, y_end - bar_start, colour);
-            }
+        if y_start < y_end {
+            pen.fill(pen.offset(0, y_start), y_end - y_start, colour);
         }
     }
 
