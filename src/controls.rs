@@ -167,10 +167,12 @@ impl KeyTable {
 
     /// Records a decoded key event.
     pub const fn apply(&mut self, event: KeyEvent) {
-        self.held[event.index as usize] = event.pressed;
-        if event.pressed {
-            self.pressed[event.index as usize] = true;
+        let index = event.index as usize;
+        // Only a key going down is latched, not the keyboard's repeats of a held one.
+        if event.pressed && !self.held[index] {
+            self.pressed[index] = true;
         }
+        self.held[index] = event.pressed;
     }
 
     /// Forgets the presses latched for the frame just made: call it once the frame's
@@ -353,6 +355,21 @@ mod tests {
         keys.end_frame();
         let next = Controls::from_keys(&keys);
         assert!(!next.quit && !next.use_action, "and acted on once");
+    }
+
+    #[test]
+    fn a_held_keys_repeats_are_not_presses() {
+        // Right held, the keyboard repeating it, then let go in the frame Up goes down.
+        let mut keys = table_after(&[0xE0, 0x4D]);
+        keys.end_frame();
+        let mut decoder = ScancodeDecoder::new();
+        for byte in [0xE0, 0x4D, 0xE0, 0xCD, 0xE0, 0x48] {
+            if let Some(event) = decoder.feed(byte) {
+                keys.apply(event);
+            }
+        }
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.forward && !controls.turn_right, "{controls:?}");
     }
 
     #[test]

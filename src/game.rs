@@ -28,28 +28,25 @@ use crate::trig;
 /// Timer tics per second: the PIT is set to 70 Hz, the VGA's refresh rate.
 pub const TICS_PER_SECOND: u32 = 70;
 
-/// Walking speed, in tiles per second.
-pub const WALK_TILES_PER_SECOND: i32 = 3;
-/// Running speed (Shift held), in tiles per second.
-pub const RUN_TILES_PER_SECOND: i32 = 6;
-/// Turning speed while walking, in degrees per second.
-pub const WALK_TURN_DEGREES_PER_SECOND: i32 = 180;
-/// Turning speed while running, in degrees per second.
-pub const RUN_TURN_DEGREES_PER_SECOND: i32 = 270;
+// Movement is Wolfenstein 3D's, in its own units (WL_PLAY.C, WL_AGENT.C): a tic moves
+// BASEMOVE 35 (RUNMOVE 70 running) times MOVESCALE 150 (BACKMOVESCALE 100 backing up)
+// 1/65536 tiles, and turns BASEMOVE / ANGLESCALE 20 = 1.75 degrees (3.5 running).
 
-/// Distance walked in one tic: [`WALK_TILES_PER_SECOND`] / 70, rounded to the nearest
-/// 1/65536 tile (2809, so 3.0003 tiles per second).
-pub const WALK_STEP: Fixed = step_per_tic(WALK_TILES_PER_SECOND);
-/// Distance run in one tic: [`RUN_TILES_PER_SECOND`] / 70, rounded to the nearest 1/65536
-/// tile (5617, so 5.9997 tiles per second).
-pub const RUN_STEP: Fixed = step_per_tic(RUN_TILES_PER_SECOND);
-/// Fine angle steps turned in one tic while walking: [`WALK_TURN_DEGREES_PER_SECOND`]
-/// rounded to a whole number of fine steps per tic (29, so 178.4 degrees per second). A
-/// whole number keeps turning exact: the angle never gathers rounding errors.
-pub const WALK_TURN_STEP: u16 = turn_per_tic(WALK_TURN_DEGREES_PER_SECOND);
-/// Fine angle steps turned in one tic while running: [`RUN_TURN_DEGREES_PER_SECOND`]
-/// rounded to a whole number of fine steps per tic (44, so 271.6 degrees per second).
-pub const RUN_TURN_STEP: u16 = turn_per_tic(RUN_TURN_DEGREES_PER_SECOND);
+/// Distance walked in one tic: 35 x 150 = 5250/65536 tile, 5.61 tiles a second.
+pub const WALK_STEP: Fixed = Fixed(35 * 150);
+/// Distance run in one tic (Shift held): 70 x 150 = 10500/65536 tile, 11.2 tiles a second.
+pub const RUN_STEP: Fixed = Fixed(70 * 150);
+/// Distance backed up in one tic: 35 x 100 = 3500/65536 tile, 3.74 tiles a second.
+pub const BACK_STEP: Fixed = Fixed(35 * 100);
+/// Distance backed up in one tic while running: 70 x 100, 7.48 tiles a second.
+pub const RUN_BACK_STEP: Fixed = Fixed(70 * 100);
+/// Fine angle steps turned in one tic while walking: 1.75 degrees is 19.9 of the 4096 a
+/// turn, so 20 (123.0 degrees a second). A whole number keeps turning exact: the angle
+/// never gathers rounding errors.
+pub const WALK_TURN_STEP: u16 = 20;
+/// Fine angle steps turned in one tic while running: 3.5 degrees, 39.8 steps, so 40
+/// (246.1 degrees a second).
+pub const RUN_TURN_STEP: u16 = 40;
 
 /// Half the side of the square the player occupies: 0.3 tile (19660/65536), the bench's
 /// nose-to-wall distance. The eye is never nearer a wall than this, which keeps the wall
@@ -60,13 +57,6 @@ pub const PLAYER_RADIUS: Fixed = Fixed::from_ratio(3, 10);
 pub const fn step_per_tic(tiles_per_second: i32) -> Fixed {
     let tics = TICS_PER_SECOND as i32;
     Fixed((tiles_per_second * Fixed::ONE.0 + tics / 2) / tics)
-}
-
-/// One tic's share of `degrees_per_second`, in whole fine angle steps, rounded to nearest.
-const fn turn_per_tic(degrees_per_second: i32) -> u16 {
-    let steps_per_second_x360 = degrees_per_second * trig::ANGLES as i32;
-    let divisor = 360 * TICS_PER_SECOND as i32;
-    ((steps_per_second_x360 + divisor / 2) / divisor) as u16
 }
 
 /// The player: a position in tiles and a facing in fine angle steps.
@@ -125,10 +115,12 @@ impl Player {
 
     /// One tic of the controls: turn, then move along the new facing, stopped by `solid`.
     pub fn tic<W: Solid + ?Sized>(&mut self, solid: &W, controls: &Controls) {
-        let (step, turn_step) = if controls.run {
-            (RUN_STEP, RUN_TURN_STEP as i16)
-        } else {
-            (WALK_STEP, WALK_TURN_STEP as i16)
+        let backing_up = controls.backward && !controls.forward;
+        let (step, turn_step) = match (controls.run, backing_up) {
+            (true, false) => (RUN_STEP, RUN_TURN_STEP as i16),
+            (true, true) => (RUN_BACK_STEP, RUN_TURN_STEP as i16),
+            (false, false) => (WALK_STEP, WALK_TURN_STEP as i16),
+            (false, true) => (BACK_STEP, WALK_TURN_STEP as i16),
         };
         let turning = i16::from(controls.turn_right) - i16::from(controls.turn_left);
         self.turn(turning * turn_step);
@@ -241,13 +233,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn per_tic_speeds_match_the_per_second_figures() {
-        // 3 tiles x 65536 / 70 = 2808.7; 6 x 65536 / 70 = 5617.4.
-        assert_eq!(WALK_STEP, Fixed(2809));
-        assert_eq!(RUN_STEP, Fixed(5617));
-        // 180 degrees = 2048 fine steps, / 70 = 29.3; 270 degrees = 3072, / 70 = 43.9.
-        assert_eq!(WALK_TURN_STEP, 29);
-        assert_eq!(RUN_TURN_STEP, 44);
+    fn per_tic_speeds_are_wolfenstein_3ds() {
+        // Tiles a second: 5250 x 70 / 65536 = 5.61, 11.2 running, 3.74 backing up.
+        let per_second = |step: Fixed| f64::from(step.0) * 70.0 / 65536.0;
+        assert!((per_second(WALK_STEP) - 5.61).abs() < 0.01);
+        assert!((per_second(RUN_STEP) - 11.21).abs() < 0.01);
+        assert!((per_second(BACK_STEP) - 3.74).abs() < 0.01);
+        // Degrees a second: 1.75 x 70 = 122.5, within a fine step a tic.
+        let degrees = |steps: u16| f64::from(steps) * 360.0 / 4096.0 * 70.0;
+        assert!((degrees(WALK_TURN_STEP) - 122.5).abs() < 360.0 / 4096.0 * 70.0);
+        assert!((degrees(RUN_TURN_STEP) - 245.0).abs() < 360.0 / 4096.0 * 70.0);
     }
 
     #[test]

@@ -117,7 +117,7 @@ fn walking_into_a_wall_at_thirty_degrees_slides_along_it() {
     let thirty_degrees = trig::angle_from_degrees_x10000(30_0000);
     let mut game = game_at(2, 2, thirty_degrees);
     let face = Fixed::from_int(4) - PLAYER_RADIUS;
-    // sin 30 = 1/2: 1.2 tiles to the face at 1.5 tiles a second takes under a second.
+    // sin 30 = 1/2: 1.2 tiles to the face at 2.8 tiles a second takes under a second.
     update(&mut game, &map, &forward(), TICS_PER_SECOND);
     assert_eq!(game.player.y, face);
     let per_tic_along = trig::cos(thirty_degrees).mul(WALK_STEP);
@@ -127,8 +127,8 @@ fn walking_into_a_wall_at_thirty_degrees_slides_along_it() {
         assert_eq!(game.player.y, face);
         assert_eq!(game.player.x, before.x + per_tic_along);
     }
-    // Along the wall at 3 x cos 30 = 2.598 tiles a second.
-    assert!((per_tic_along.0 * TICS_PER_SECOND as i32 - tiles(2598, 1000).0).abs() < 100);
+    // Along the wall at 5.6076 x cos 30 = 4.8563 tiles a second (Wolfenstein 3D's walk).
+    assert!((per_tic_along.0 * TICS_PER_SECOND as i32 - tiles(48563, 10000).0).abs() < 100);
 }
 
 #[test]
@@ -141,17 +141,18 @@ fn walking_diagonally_into_an_inner_corner_stops_against_both_faces() {
 }
 
 #[test]
-fn two_seconds_of_walking_cover_six_tiles_and_running_twelve() {
+fn a_second_of_walking_covers_5_6_tiles_and_running_11_2() {
     let map = map_from_rows(&[
         "###################",
         "#.................#",
         "###################",
     ]);
     let mut walker = game_at(1, 1, 0);
-    update(&mut walker, &map, &forward(), 2 * TICS_PER_SECOND);
+    // Wolfenstein 3D's 5250/65536 tile a tic: 5.6076 tiles a second, twice that running.
+    update(&mut walker, &map, &forward(), TICS_PER_SECOND);
     let walked = walker.player.x - tiles(3, 2);
     assert!(
-        (walked - Fixed::from_int(6)).abs() < tiles(1, 100),
+        (walked - tiles(56076, 10000)).abs() < tiles(1, 100),
         "{walked:?}"
     );
     let mut runner = game_at(1, 1, 0);
@@ -159,9 +160,24 @@ fn two_seconds_of_walking_cover_six_tiles_and_running_twelve() {
         run: true,
         ..forward()
     };
-    update(&mut runner, &map, &running, 2 * TICS_PER_SECOND);
+    update(&mut runner, &map, &running, TICS_PER_SECOND);
     let run = runner.player.x - tiles(3, 2);
-    assert!((run - Fixed::from_int(12)).abs() < tiles(1, 100), "{run:?}");
+    assert!(
+        (run - tiles(112152, 10000)).abs() < tiles(1, 100),
+        "{run:?}"
+    );
+    // Backing up is slower, at 3500/65536 tile a tic: 3.7384 tiles a second.
+    let mut backer = game_at(17, 1, 0);
+    let back = Controls {
+        backward: true,
+        ..Controls::default()
+    };
+    update(&mut backer, &map, &back, TICS_PER_SECOND);
+    let backed = tiles(35, 2) - backer.player.x;
+    assert!(
+        (backed - tiles(37384, 10000)).abs() < tiles(1, 100),
+        "{backed:?}"
+    );
 }
 
 #[test]
@@ -184,8 +200,9 @@ fn strafing_is_sideways_and_diagonals_are_not_faster() {
     update(&mut game, &map, &diagonal, TICS_PER_SECOND / 2);
     let (dx, dy) = (game.player.x - tiles(3, 2), game.player.y - tiles(3, 2));
     assert_eq!(dx, dy);
-    // Half a second at 3 tiles a second along 45 degrees: 1.5 / sqrt 2 = 1.0607 each way.
-    assert!((dx - tiles(10607, 10000)).abs() < tiles(1, 100), "{dx:?}");
+    // Half a second at 5.6076 tiles a second along 45 degrees: 2.8038 / sqrt 2 = 1.9826
+    // each way.
+    assert!((dx - tiles(19826, 10000)).abs() < tiles(1, 100), "{dx:?}");
 }
 
 #[test]
@@ -197,11 +214,12 @@ fn turning_speeds_and_full_circles() {
     };
     let mut game = game_at(1, 1, 100);
     update(&mut game, &map, &right, TICS_PER_SECOND);
-    // About 180 degrees (2048 fine steps) a second: whole fine steps per tic allow an error
-    // of half a step a tic, 35 steps or 3 degrees a second; the nearest whole step does better.
+    // Wolfenstein 3D's 1.75 degrees a tic, 122.5 degrees (1393.8 fine steps) a second: whole
+    // fine steps per tic allow an error of half a step a tic, 35 steps or 3 degrees a second;
+    // the nearest whole step does better.
     let turned = i32::from(game.player.angle) - 100;
     assert!(
-        (turned - 2048).abs() <= 23,
+        (turned - 1394).abs() <= 23,
         "{turned} fine steps, over 2 degrees off"
     );
     assert_eq!((game.player.x, game.player.y), (tiles(3, 2), tiles(3, 2)));
@@ -273,21 +291,21 @@ fn keys_through_the_decoder_drive_the_game() {
     // Each frame takes its controls and then forgets the presses it latched, as the play
     // loop does.
     press(&[0xE0, 0x4D], &mut keys);
-    update(&mut game, &map, &Controls::from_keys(&keys), 35);
+    update(&mut game, &map, &Controls::from_keys(&keys), 51);
     keys.end_frame();
     press(&[0xE0, 0xCD, 0xE0, 0x48], &mut keys);
-    update(&mut game, &map, &Controls::from_keys(&keys), 70);
+    update(&mut game, &map, &Controls::from_keys(&keys), 35);
     keys.end_frame();
     press(&[0xE0, 0xC8, 0x01], &mut keys);
     let last = Controls::from_keys(&keys);
     assert!(last.quit);
     assert_eq!(last.to_byte(), 0);
-    // Half a second of turning right is about 90 degrees, toward the south ...
-    assert_eq!(game.player.angle, 35 * WALK_TURN_STEP);
-    // ... and a second of walking then covers about 3 tiles southward.
-    assert!((game.player.y - tiles(7, 2)).abs() < tiles(5, 100));
+    // 51 tics of turning right is about 90 degrees, toward the south ...
+    assert_eq!(game.player.angle, 51 * WALK_TURN_STEP);
+    // ... and half a second of walking then covers about 2.8 tiles southward.
+    assert!((game.player.y - tiles(330, 100)).abs() < tiles(5, 100));
     assert!((game.player.x - tiles(3, 2)).abs() < tiles(5, 100));
-    assert_eq!(game.tics, 105);
+    assert_eq!(game.tics, 86);
 }
 
 /// Whether the player's square, centred at (x, y), overlaps a wall cell or reaches beyond

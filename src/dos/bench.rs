@@ -32,6 +32,7 @@ use magic_rays::{render, view::VIEW_HEIGHT};
 use super::exit::{self, ExitCode};
 use super::exit::{fail, pack_failure};
 use super::far::FarBlock;
+use super::scalers::Scalers;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
@@ -89,7 +90,8 @@ pub fn run(pack: &Pack<FarBlock>) -> ! {
         fail(ExitCode::BadPack, "the bench path must have 256 cameras");
     }
     let cameras = load_cameras(pack).unwrap_or_else(|e| pack_failure(e));
-    let mut frame = BackBuffer::allocate()
+    let mut frame = Scalers::generate()
+        .map(BackBuffer::new)
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
     // The bench has walls only: an empty world, drawn by the game's own frame code.
     let world = World::new(Art::NONE);

@@ -185,7 +185,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     let levels = ColdLevels(pack);
     let mut session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));
-    let mut frame = BackBuffer::allocate()
+    // The main image has the cold segment generate the scalers (see `segments`).
+    let mut frame = segments::generate_scalers()
+        .map(BackBuffer::new)
         .unwrap_or_else(|_| fail(ExitCode::NoMemory, "not enough memory for the frame"));
     let mut run = Run {
         levels: &levels,

@@ -13,6 +13,7 @@ use magic_rays::scenes::{self, SCENES};
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::int21::{self, MIN_DOS_MAJOR};
+use super::scalers::Scalers;
 use super::segments::{self, NearLayout, Startup};
 use super::text::TextBuffer;
 use super::textures::WallColumns;
@@ -138,7 +139,9 @@ fn render_scenes<const N: usize>(
     let mut bench = Map::empty(1, 1).map_err(|_| "no map")?;
     pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
     let mut map = bench.clone();
-    let mut frame = BackBuffer::allocate().map_err(|_| "no memory for the back buffer")?;
+    let mut frame = Scalers::generate()
+        .map(BackBuffer::new)
+        .map_err(|_| "no memory for the back buffer")?;
     let scalers: &[u8] = if frame.clipped_scalers() {
         b"all"
     } else {

@@ -122,7 +122,6 @@ mod drawing {
     use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
     use magic_rays::view::span_of_half;
 
-    use super::super::int21::DosError;
     use super::{
         ALL_PLANES, CRTC, FarColumn, GRAPHICS_CONTROLLER, MAP_MASK, MEMORY_MODE_UNCHAINED,
         MODE_CONTROL_BYTES, PageRing, PendingRun, READ_MAP_SELECT, ROW_BYTES, SEQUENCER,
@@ -152,21 +151,18 @@ mod drawing {
     }
 
     impl BackBuffer {
-        /// The drawing state, with the compiled scalers its wall columns are drawn by (in a DOS
-        /// block of their own). Call [`BackBuffer::enter_mode`] before drawing.
-        pub fn allocate() -> Result<Self, DosError> {
-            Ok(Self {
-                // The main image has the cold segment generate them (see `segments`).
-                #[cfg(not(feature = "cold"))]
-                scalers: super::super::segments::generate_scalers()?,
-                #[cfg(feature = "cold")]
-                scalers: Scalers::generate()?,
+        /// The drawing state, with the compiled `scalers` its wall columns are drawn by (in a
+        /// DOS block of their own: [`Scalers::generate`]). Call [`BackBuffer::enter_mode`]
+        /// before drawing.
+        pub const fn new(scalers: Scalers) -> Self {
+            Self {
+                scalers,
                 pending: None,
                 pending_texels: [0; TEXTURE_SIDE],
                 pages: PageRing::new(),
                 drawn_page: page_start(PageRing::new().drawn()),
                 clock: None,
-            })
+            }
         }
 
         /// Whether the clipped walls have compiled scalers too (see [`Scalers::clipped_too`]).
