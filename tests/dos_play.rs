@@ -138,10 +138,12 @@ fn a_tap_of_esc_shorter_than_a_frame_ends_the_game() {
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
     request.cycles = dosbox_x::Cycles::Fixed(3000);
-    request.timeout = std::time::Duration::from_secs(30);
+    request.timeout = std::time::Duration::from_secs(45);
+    // Well after the game is playing (its start-up takes about two seconds at 3000 cycles,
+    // longer on a loaded host), and so long before the timeout that a lost tap shows.
     request.keys = vec![
-        key(3000, glfw::ESCAPE, KeyAction::Down),
-        key(3000, glfw::ESCAPE, KeyAction::Up),
+        key(8000, glfw::ESCAPE, KeyAction::Down),
+        key(8000, glfw::ESCAPE, KeyAction::Up),
     ];
     let outcome = dosbox_x::run(&request)
         .unwrap_or_else(|e| panic!("the game did not end on the tap of Esc: {e}"));
