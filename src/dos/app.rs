@@ -1,22 +1,22 @@
 //! The main image's flow: read the command line, check the machine, then play, or hand
 //! whatever else the command line asks for to the cold segment (see [`super::segments`]).
 
-use magic_rays::cli::{self, Command};
+use magic_rays::cli::Command;
 
 use super::exit::{ExitCode, fail, pack_failure, require_vga};
 use super::instruments::Instrument;
 use super::int21::{self, MIN_DOS_MAJOR};
-use super::play;
 use super::record::{FirstShot, Recorder};
 use super::replay::Replay;
 use super::segments::{self, Boot, NearLayout, SERVICE_RUN_MODE, Startup};
+use super::{breaks, play};
 
 /// Runs the program; never returns. Built for size (it runs once, and the code segment is
 /// the scarce resource: see README.md, "Memory map of the running program").
 #[optimize(size)]
 pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     let (tail, length) = startup.command_tail();
-    let options = cli::parse(&tail[..length]);
+    let options = segments::parse_command_line(&tail[..length]);
     if !memory_shrunk {
         fail(
             ExitCode::NoMemory,
@@ -27,7 +27,8 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
         fail(ExitCode::OldDos, "DOS 3.0 or later is needed");
     }
     match options {
-        Ok(options) if matches!(options.command, Command::Play | Command::Shot) => {
+        Some(options) if matches!(options.command, Command::Play | Command::Shot) => {
+            breaks::hook();
             require_vga();
             let pack = segments::open_pack(startup.far_data).unwrap_or_else(|e| pack_failure(e));
             // Before the frame, which leaves the scalers of clipped walls out when DOS

@@ -22,15 +22,15 @@ use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
     Boot, DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
-    REPORT_TAIL, ReportCall, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_REPORT,
-    SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED,
-    ScreenshotCall,
+    ParseCall, REPORT_TAIL, ReportCall, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK,
+    SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT,
+    STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
 };
 use super::text::Console;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::timer::TIC_DIVISOR;
-use super::{bench, selftest, shot};
+use super::{bench, breaks, selftest, shot};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
 #[unsafe(no_mangle)]
@@ -119,6 +119,12 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             }
             write_state(call.text, call.session);
         }
+        SERVICE_PARSE => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `ParseCall`, whose tail is the caller's live command line.
+            let call = unsafe { &mut *(argument as *mut ParseCall<'_>) };
+            call.options = cli::parse(call.tail).ok();
+        }
         SERVICE_SCALERS => {
             // SAFETY: for this service the argument is a pointer to the caller's result,
             // which nothing else touches during the call.
@@ -172,6 +178,7 @@ impl NearLayout {
 /// Runs the mode the command line asks for. Built for size: it runs once.
 #[optimize(size)]
 fn run_mode(boot: &Boot) -> ! {
+    breaks::hook();
     let near = boot.near;
     let words = [
         near.code,
@@ -229,6 +236,7 @@ fn report_cli_error(error: &cli::CliError<'_>) {
 /// with `text`, from wherever the panic happened.
 pub fn return_panicked(text: &[u8]) -> ! {
     exit::restore();
+    breaks::unhook();
     let call = CURRENT_CALL.load(Ordering::Relaxed) as *mut FarCall;
     let len = text.len().min(PANIC_TEXT_LEN);
     // SAFETY: `dispatch` stored the live call's pointer before running any service, and a

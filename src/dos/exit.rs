@@ -2,6 +2,8 @@
 //!
 //! Normal exit, Esc, a refused pack and a panic all end in [`exit`], so the video mode (and
 //! whatever else gets hooked) is restored on each of them, and DOS gets a meaningful code.
+//! The Ctrl-C, Ctrl-Break and critical-error handlers ([`breaks`]) stay until that very
+//! end, so that the report files written after [`restore`] still meet them.
 
 use core::sync::atomic::{AtomicU8, Ordering};
 
@@ -9,7 +11,7 @@ use magic_rays::pack::PackError;
 
 #[cfg(not(feature = "cold"))]
 use super::text::Console;
-use super::{bios, int21, keyboard, sound, timer};
+use super::{bios, breaks, int21, keyboard, sound, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,9 +67,10 @@ pub fn restore() {
     }
 }
 
-/// Restores everything and ends the program with `code`.
+/// Restores everything, the break handlers last, and ends the program with `code`.
 pub fn exit(code: ExitCode) -> ! {
     restore();
+    breaks::unhook();
     int21::terminate(code as u8)
 }
 

@@ -16,11 +16,11 @@ use super::replay::Replay;
     clippy::large_enum_variant,
     reason = "no heap; one value for the whole run"
 )]
-pub enum Instrument<'a> {
+pub enum Instrument {
     /// `/play FILE`.
     Replay(Replay),
     /// `/record FILE`.
-    Record(Recorder<'a>),
+    Record(Recorder),
     /// `/shot`.
     Shot(FirstShot),
 }
@@ -36,7 +36,7 @@ macro_rules! each_instrument {
     };
 }
 
-impl Instruments for Instrument<'_> {
+impl Instruments for Instrument {
     fn replay(&self) -> Option<&Demo<DemoBytes>> {
         each_instrument!(self, instrument => instrument.replay())
     }

@@ -109,17 +109,117 @@ pub fn close(handle: u16) -> Result<(), DosError> {
     unsafe { call(0x3E00, handle, 0, 0) }.map(|_| ())
 }
 
-#[cfg(feature = "cold")]
-/// Writes a whole file: creates it, writes `bytes`, closes it.
-pub fn write_file(name: &[u8], bytes: &[u8]) -> Result<(), DosError> {
-    let handle = create(name)?;
-    let written = write(handle, bytes);
-    close(handle)?;
-    match written {
-        Ok(n) if usize::from(n) == bytes.len() => Ok(()),
-        Ok(_) => Err(DosError(0x1D)),
-        Err(error) => Err(error),
+/// Deletes the file named by the NUL-terminated `name` (AH=41h); error 2 means there was none.
+pub fn delete(name: &[u8]) -> Result<(), DosError> {
+    if name.last() != Some(&0) {
+        return Err(DosError(2));
     }
+    // SAFETY: AH=41h reads the ASCIIZ name at DS:DX, which ends in NUL inside `name`.
+    unsafe { call(0x4100, 0, 0, near_offset(name.as_ptr())) }.map(|_| ())
+}
+
+/// Renames the file `from` to `to` (AH=56h, both NUL-terminated); fails if `to` exists.
+pub fn rename(from: &[u8], to: &[u8]) -> Result<(), DosError> {
+    if from.last() != Some(&0) || to.last() != Some(&0) {
+        return Err(DosError(2));
+    }
+    let ax: u16;
+    let carry: u8;
+    // SAFETY: AH=56h reads the ASCIIZ names at DS:DX and ES:DI (ES = DS, the near segment),
+    // which end in NUL inside `from` and `to`.
+    unsafe {
+        asm!(
+            "int 0x21",
+            "setc {carry}",
+            carry = out(reg_byte) carry,
+            inout("ax") 0x5600u16 => ax,
+            in("dx") near_offset(from.as_ptr()),
+            in("di") near_offset(to.as_ptr()),
+        );
+    }
+    if carry != 0 {
+        Err(DosError(ax))
+    } else {
+        Ok(())
+    }
+}
+
+/// DOS's "file not found".
+pub const FILE_NOT_FOUND: DosError = DosError(2);
+
+/// The error reported for a write that wrote less than asked (a full disk): "write fault".
+pub const SHORT_WRITE: DosError = DosError(0x1D);
+
+/// A file written whole or not at all: the bytes go to a temporary name beside the target
+/// (the target's last character turned into `$`, or `~` if it is one), and only
+/// [`AtomicFile::commit`] puts the file in the target's place, deleting the old one first
+/// (a rename onto an existing name fails). A failed write deletes the temporary file, so a
+/// full disk never leaves a partial file under either name.
+pub struct AtomicFile {
+    handle: u16,
+    target: [u8; 64],
+    temporary: [u8; 64],
+}
+
+impl AtomicFile {
+    /// Creates the temporary file for the NUL-terminated `target` (at most 64 bytes).
+    pub fn create(target: &[u8]) -> Result<Self, DosError> {
+        let mut file = Self {
+            handle: 0,
+            target: [0; 64],
+            temporary: [0; 64],
+        };
+        let len = target.len();
+        if !(2..=64).contains(&len) {
+            return Err(DosError(2));
+        }
+        file.target[..len].copy_from_slice(target);
+        file.temporary = file.target;
+        let last = &mut file.temporary[len - 2];
+        *last = if *last == b'$' { b'~' } else { b'$' };
+        file.handle = create(&file.temporary[..len])?;
+        Ok(file)
+    }
+
+    /// Writes `bytes`; a write DOS refuses or cuts short deletes the temporary file.
+    pub fn write(&self, bytes: &[u8]) -> Result<(), DosError> {
+        match write(self.handle, bytes) {
+            Ok(written) if usize::from(written) == bytes.len() => Ok(()),
+            result => {
+                self.abandon();
+                Err(result.err().unwrap_or(SHORT_WRITE))
+            }
+        }
+    }
+
+    /// Closes the file and renames it over the target; if that fails, the temporary file
+    /// is deleted and the target is as it was, or gone.
+    pub fn commit(self) -> Result<(), DosError> {
+        let result = close(self.handle)
+            .and_then(|()| match delete(&self.target) {
+                Ok(()) | Err(FILE_NOT_FOUND) => Ok(()),
+                Err(error) => Err(error),
+            })
+            .and_then(|()| rename(&self.temporary, &self.target));
+        if result.is_err() {
+            let _ = delete(&self.temporary);
+        }
+        result
+    }
+
+    /// Closes and deletes the temporary file.
+    fn abandon(&self) {
+        let _ = close(self.handle);
+        let _ = delete(&self.temporary);
+    }
+}
+
+#[cfg(feature = "cold")]
+/// Writes a whole file `name` (NUL-terminated) as an [`AtomicFile`].
+pub fn write_file(name: &[u8], bytes: &[u8]) -> Result<(), DosError> {
+    let file = AtomicFile::create(name)?;
+    file.write(bytes)?;
+    file.commit()
 }
 
 /// The DOS version as (major, minor).

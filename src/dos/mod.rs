@@ -21,6 +21,7 @@ pub mod app;
 #[cfg(feature = "cold")]
 pub mod bench;
 pub mod bios;
+pub mod breaks;
 #[cfg(feature = "cold")]
 pub mod cold;
 #[cfg(not(feature = "cold"))]

@@ -1,7 +1,9 @@
 //! `/record FILE` and `/shot`: instruments of the play loop.
 //!
-//! `/record` keeps the controls of every tic in far memory and writes them as a demo, with
-//! the final state in `STATE.TXT`; `/shot` saves the level's first frame as a screenshot.
+//! `/record` creates its file before play starts (a name DOS refuses ends the run at once,
+//! with [`ExitCode::WriteFailed`]), keeps the controls of every tic in far memory and writes
+//! them as a demo at the end, with the final state in `STATE.TXT`; `/shot` saves the level's
+//! first frame as a screenshot.
 
 use magic_rays::cli::Options;
 use magic_rays::controls::Controls;
@@ -10,32 +12,36 @@ use magic_rays::session::{Outcome, Phase, Session};
 
 use super::exit::{ExitCode, fail};
 use super::far::FarBlock;
-use super::int21::{self, DosError};
+use super::int21::{self, AtomicFile, DosError};
 use super::play::{Instruments, Run};
 use super::report::{ReportFile, asciiz};
 use super::segments;
 
 /// `/record FILE`: plays one level and writes every tic's controls as a demo.
-pub struct Recorder<'a> {
+pub struct Recorder {
     recording: Recording,
-    name: &'a [u8],
+    file: AtomicFile,
 }
 
-impl<'a> Recorder<'a> {
-    /// Takes the far memory for the recording (before the frame takes what DOS has left:
+impl Recorder {
+    /// Creates the file `name` (under its temporary name: see [`AtomicFile`]), or exits, and
+    /// takes the far memory for the recording (before the frame takes what DOS has left:
     /// the frame leaves the clipped walls' scalers out when DOS cannot give their memory).
-    pub fn new(name: &'a [u8]) -> Self {
+    pub fn new(name: &[u8]) -> Self {
+        let mut buffer = [0u8; 64];
+        let file = AtomicFile::create(asciiz(name, &mut buffer))
+            .unwrap_or_else(|_| fail(ExitCode::WriteFailed, "cannot create the recording"));
         Self {
             recording: Recording {
                 block: recording_block(),
                 tics: 0,
             },
-            name,
+            file,
         }
     }
 }
 
-impl Instruments for Recorder<'_> {
+impl Instruments for Recorder {
     fn start_level(&self, options: &Options<'_>) -> Option<u8> {
         options.level.or(Some(1))
     }
@@ -48,11 +54,7 @@ impl Instruments for Recorder<'_> {
     }
 
     fn finish(self, session: &Session) {
-        let mut buffer = [0u8; 64];
-        let written = self
-            .recording
-            .write(asciiz(self.name, &mut buffer), session.level());
-        if written.is_err() {
+        if self.recording.write(self.file, session.level()).is_err() {
             fail(ExitCode::WriteFailed, "cannot write the recording");
         }
         ReportFile::create(b"STATE.TXT\0").finish(session, None);
@@ -113,21 +115,18 @@ impl Recording {
         }
     }
 
-    /// Writes the demo (header and tics) to the file `name` (NUL-terminated).
-    fn write(&self, name: &[u8], level: u8) -> Result<(), DosError> {
+    /// Writes the demo (header and tics) to `file` and puts it in its place.
+    fn write(&self, file: AtomicFile, level: u8) -> Result<(), DosError> {
         let _ = self.block.copy_in(0, &demo::header(level, self.tics));
-        let handle = int21::create(name)?;
         let mut chunk = [0u8; 512];
         let mut offset = 0;
         let end = demo::HEADER_LEN + self.tics;
-        let mut result = Ok(());
-        while offset < end && result.is_ok() {
+        while offset < end {
             let n = (end - offset).min(chunk.len() as u32) as usize;
             let _ = self.block.copy_out(offset, &mut chunk[..n]);
-            result = int21::write(handle, &chunk[..n]).map(|_| ());
+            file.write(&chunk[..n])?;
             offset += n as u32;
         }
-        int21::close(handle)?;
-        result
+        file.commit()
     }
 }

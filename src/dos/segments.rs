@@ -42,6 +42,7 @@
 
 use core::mem::{align_of, size_of};
 
+use magic_rays::cli::Options;
 use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError};
@@ -227,6 +228,19 @@ pub struct ReportCall<'a> {
     pub text: &'a mut TextBuffer<REPORT_TAIL>,
 }
 
+/// Parse the command line (the core's `cli::parse`); the argument is a [`ParseCall`].
+pub const SERVICE_PARSE: u32 = 8;
+
+/// The argument of [`SERVICE_PARSE`].
+#[repr(C)]
+pub struct ParseCall<'a> {
+    /// The command tail.
+    pub tail: &'a [u8],
+    /// What it asks for, or `None` when it is refused (the cold mode that prints the usage
+    /// parses it again to say why).
+    pub options: Option<Options<'a>>,
+}
+
 /// What a [`LevelCall`] asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
@@ -290,6 +304,8 @@ const fn layout_fingerprint() -> u32 {
         ),
         (size_of::<BackBuffer>(), align_of::<BackBuffer>()),
         (size_of::<ReportCall<'_>>(), align_of::<ReportCall<'_>>()),
+        (size_of::<ParseCall<'_>>(), align_of::<ParseCall<'_>>()),
+        (size_of::<Options<'_>>(), align_of::<Options<'_>>()),
         (size_of::<Session>(), align_of::<Session>()),
         (size_of::<TimedemoFigures>(), align_of::<TimedemoFigures>()),
         (
@@ -460,6 +476,17 @@ mod main_side {
             text,
         };
         call_cold(SERVICE_REPORT, (&raw mut call) as u32);
+    }
+
+    /// The command line `tail` parsed, in the cold segment (the parser runs once); `None`
+    /// when it is refused.
+    pub fn parse_command_line(tail: &[u8]) -> Option<Options<'_>> {
+        let mut call = ParseCall {
+            tail,
+            options: None,
+        };
+        call_cold(SERVICE_PARSE, (&raw mut call) as u32);
+        call.options
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

@@ -4,37 +4,31 @@
 //! The file format is the core's ([`magic_rays::screenshot`]); this module finds a free name
 //! by trying to open each in turn (AH=3Dh: "file not found" means free), then streams the
 //! header and the rows, bottom row first, read back from VGA memory through a 320-byte near
-//! buffer: the file holds exactly what the player saw.
+//! buffer: the file holds exactly what the player saw. It is an [`AtomicFile`]: a full disk
+//! leaves no partial picture.
 
 use core::sync::atomic::{AtomicU16, Ordering};
 
 use magic_rays::screen::WIDTH;
 use magic_rays::screenshot::{ByteSink, MAX_SHOT_NUMBER, shot_name, write_bmp};
 
-use super::int21::{self, DosError};
+use super::int21::{self, AtomicFile, DosError, FILE_NOT_FOUND};
 use super::vga::BackBuffer;
 
-/// DOS's "file not found".
-const FILE_NOT_FOUND: DosError = DosError(2);
 /// The error reported when every name up to [`MAX_SHOT_NUMBER`] is taken: "file exists".
 const NO_FREE_NAME: DosError = DosError(0x50);
-/// The error reported for a write that wrote less than asked: "write fault".
-const SHORT_WRITE: DosError = DosError(0x1D);
 
 /// The first number worth trying next time: numbers below it were taken.
 static NEXT_NUMBER: AtomicU16 = AtomicU16::new(1);
 
-/// An open DOS file as a [`ByteSink`].
-struct DosFile(u16);
+/// The file being written, as a [`ByteSink`].
+struct ShotFile(AtomicFile);
 
-impl ByteSink for DosFile {
+impl ByteSink for ShotFile {
     type Error = DosError;
 
     fn write(&mut self, bytes: &[u8]) -> Result<(), DosError> {
-        match int21::write(self.0, bytes)? {
-            written if usize::from(written) == bytes.len() => Ok(()),
-            _ => Err(SHORT_WRITE),
-        }
+        self.0.write(bytes)
     }
 }
 
@@ -61,13 +55,11 @@ fn free_number() -> Result<u16, DosError> {
 /// free `SHOTnnnn.BMP` and returns its number.
 pub fn write_screenshot(frame: &BackBuffer, palette: &[u8; 768]) -> Result<u16, DosError> {
     let number = free_number()?;
-    let mut file = DosFile(int21::create(&file_name(number))?);
-    let written = write_bmp(&mut file, palette, |y, row: &mut [u8; WIDTH]| {
+    let mut file = ShotFile(AtomicFile::create(&file_name(number))?);
+    write_bmp(&mut file, palette, |y, row: &mut [u8; WIDTH]| {
         frame.shown_row(y, row);
-    });
-    let closed = int21::close(file.0);
-    written?;
-    closed?;
+    })?;
+    file.0.commit()?;
     NEXT_NUMBER.store(number + 1, Ordering::Relaxed);
     Ok(number)
 }
