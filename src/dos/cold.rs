@@ -178,7 +178,6 @@ impl NearLayout {
 /// Runs the mode the command line asks for. Built for size: it runs once.
 #[optimize(size)]
 fn run_mode(boot: &Boot) -> ! {
-    breaks::hook();
     let near = boot.near;
     let words = [
         near.code,
@@ -200,6 +199,10 @@ fn run_mode(boot: &Boot) -> ! {
             exit::exit(ExitCode::Usage)
         }
     };
+    // The probe reports the vectors as the program found them.
+    if options.command != Command::Probe {
+        breaks::hook();
+    }
     match options.command {
         Command::Panic => panic!("forced by the /panic switch"),
         Command::Probe => selftest::probe(),

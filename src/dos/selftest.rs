@@ -22,8 +22,9 @@ use super::{bios, stack};
 
 /// The report's capacity: far more than the lines it has.
 const REPORT_BYTES: usize = 4096;
-/// The interrupt vectors the program hooks: the timer (IRQ 0) and the keyboard (IRQ 1).
-pub const HOOKED_VECTORS: [u8; 2] = [0x08, 0x09];
+/// The interrupt vectors the program hooks: the timer (IRQ 0), the keyboard (IRQ 1),
+/// Ctrl-Break, Ctrl-C and critical errors (see [`super::breaks`]).
+pub const HOOKED_VECTORS: [u8; 5] = [0x08, 0x09, 0x1B, 0x23, 0x24];
 
 /// Hashes `len` bytes of a far block from its start, in chunks.
 fn far_hash(block: &FarBlock, len: u32) -> u32 {

@@ -132,6 +132,9 @@ fn read_files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 
 /// The batch file that runs the program and records its exit code in RC.TXT.
 ///
+/// Its output and exit code go to C: by full path, so that a `before` command may change
+/// to another drive (a full one, say) for the program to write on.
+///
 /// DOSBox opens a redirection before it tests an `IF`, so `IF ERRORLEVEL n ECHO n >RC.TXT`
 /// would empty the file each time; the tests jump to one label per code instead, highest
 /// first, as `IF ERRORLEVEL n` means "n or more".
@@ -141,13 +144,13 @@ fn batch_file(run: &Run) -> String {
         batch.push_str(line);
         batch.push_str("\r\n");
     }
-    batch.push_str(&format!("{} {} >OUT.TXT\r\n", run.program, run.args));
+    batch.push_str(&format!("{} {} >C:\\OUT.TXT\r\n", run.program, run.args));
     for code in (1..=255).rev() {
         batch.push_str(&format!("IF ERRORLEVEL {code} GOTO RC{code}\r\n"));
     }
     for code in 0..=255 {
         batch.push_str(&format!(
-            ":RC{code}\r\nECHO {code} >RC.TXT\r\nGOTO AFTER\r\n"
+            ":RC{code}\r\nECHO {code} >C:\\RC.TXT\r\nGOTO AFTER\r\n"
         ));
     }
     batch.push_str(":AFTER\r\n");
