@@ -29,6 +29,7 @@ pub mod hud;
 pub mod map;
 pub mod mock_vga;
 pub mod pack;
+pub mod program_file;
 pub mod raycast;
 pub mod render;
 pub mod scenes;

@@ -3,10 +3,11 @@
 //! nothing hangs (every run is under the harness's timeout).
 //!
 //! The pack is the far data at the front of the load module, right after the 32-byte MZ
-//! header, so each corruption is made to the built EXE's bytes: a flipped byte inside the
-//! pack, a flipped magic, the pack cut short inside the file (the near image kept whole and
-//! the MZ header moved to match), and the whole file cut short with its header left as it
-//! was (what a broken download gives).
+//! header and the load guard, so each corruption is made to the built EXE's bytes: a
+//! flipped byte inside the pack, a flipped magic, the pack cut short inside the file (the
+//! near image kept whole and the MZ header moved to match), each file then sealed again so
+//! that start-up's check of the whole file lets it through to the pack's own checks; and the
+//! whole file cut short with its header left as it was (what a broken download gives).
 
 mod common;
 
@@ -26,7 +27,8 @@ const SELF_TEST_FAILED: u8 = 5;
 fn with_flipped_pack_byte(at: usize, mask: u8) -> Vec<u8> {
     let mut bytes = built().bytes.clone();
     assert!(at < built().pack.len());
-    bytes[mz::HEADER_LEN + at] ^= mask;
+    bytes[mz::PACK_AT + at] ^= mask;
+    mz::seal(&mut bytes);
     bytes
 }
 
@@ -36,22 +38,25 @@ fn with_flipped_pack_byte(at: usize, mask: u8) -> Vec<u8> {
 fn with_pack_cut_short(paragraphs: u16) -> Vec<u8> {
     let exe = &built().bytes;
     let header = MzHeader::parse(exe).expect("the built EXE has a valid header");
-    let near_start = mz::HEADER_LEN + usize::from(header.cs) * 16;
+    let near_start = built().code_ranges[0].0;
     let cut = usize::from(paragraphs) * 16;
     assert!(
-        near_start - mz::HEADER_LEN - cut < built().pack.len(),
+        near_start - mz::PACK_AT - cut < built().pack.len(),
         "the cut must reach into the pack, not only its padding"
     );
     let moved = MzHeader {
         file_len: header.file_len - cut as u32,
-        cs: header.cs - paragraphs,
         ss: header.ss - paragraphs,
         ..header
     };
+    let code_paragraph = ((near_start - mz::HEADER_LEN - cut) / 16) as u16;
+    let guard = mz::load_guard(code_paragraph, built().entry, built().end_marker);
     let mut bytes = moved.to_bytes().to_vec();
-    bytes.extend_from_slice(&exe[mz::HEADER_LEN..near_start - cut]);
+    bytes.extend_from_slice(&guard);
+    bytes.extend_from_slice(&exe[mz::PACK_AT..near_start - cut]);
     bytes.extend_from_slice(&exe[near_start..]);
     assert_eq!(MzHeader::parse(&bytes), Ok(moved));
+    mz::seal(&mut bytes);
     bytes
 }
 

@@ -5,7 +5,7 @@ mod common;
 
 use common::{Report, built, file, run_game};
 use magic_rays::hash::fnv1a;
-use magic_rays_tools::mz::MzHeader;
+use magic_rays_tools::mz::{self, MzHeader};
 
 #[test]
 fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
@@ -17,11 +17,13 @@ fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
         exe.len() > 65536,
         "the packed data makes the file larger than a segment"
     );
+    assert_eq!((header.cs, header.ip), (0, 0), "DOS starts the load guard");
+    let code_paragraph = ((built().code_ranges[0].0 - mz::HEADER_LEN) / 16) as u16;
     assert!(
-        header.ss > header.cs,
+        header.ss > code_paragraph,
         "the data segment follows the code segment"
     );
-    let code_paragraphs = u32::from(header.ss - header.cs);
+    let code_paragraphs = u32::from(header.ss - code_paragraph);
     let sizes = built().sizes;
     assert_eq!(
         code_paragraphs,

@@ -26,6 +26,13 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
     if int21::version().0 < MIN_DOS_MAJOR {
         fail(ExitCode::OldDos, "DOS 3.0 or later is needed");
     }
+    // Before anything reads the pack or runs a mode: the whole file, as the tools sealed it.
+    if !segments::program_file_is_intact(startup.psp) {
+        fail(
+            ExitCode::Damaged,
+            "the program file is damaged or cut short",
+        );
+    }
     match options {
         Ok(options) if matches!(options.command, Command::Play | Command::Shot) => {
             require_vga();

@@ -21,16 +21,16 @@ use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
-    Boot, DrawingCall, FarCall, LevelCall, LevelWork, NearLayout, OpenPackCall, PANIC_TEXT_LEN,
-    REPORT_TAIL, ReportCall, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_REPORT,
-    SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED,
-    ScreenshotCall,
+    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, NearLayout, OpenPackCall,
+    PANIC_TEXT_LEN, REPORT_TAIL, ReportCall, SERVICE_CHECK_FILE, SERVICE_DRAWING, SERVICE_LEVELS,
+    SERVICE_OPEN_PACK, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT,
+    STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
 };
 use super::text::Console;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::timer::TIC_DIVISOR;
-use super::{bench, selftest, shot};
+use super::{bench, file_check, selftest, shot};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
 #[unsafe(no_mangle)]
@@ -124,6 +124,12 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             // which nothing else touches during the call.
             let result = unsafe { &mut *(argument as *mut Result<Scalers, DosError>) };
             *result = Scalers::generate();
+        }
+        SERVICE_CHECK_FILE => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `FileCheckCall`, which nothing else touches during the call.
+            let call = unsafe { &mut *(argument as *mut FileCheckCall) };
+            call.intact = file_check::program_file_is_intact(call.psp);
         }
         _ => panic!("a service the cold segment does not have"),
     }

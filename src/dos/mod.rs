@@ -28,6 +28,8 @@ pub mod demo_bytes;
 pub mod exit;
 pub mod far;
 pub mod figures;
+#[cfg(feature = "cold")]
+pub mod file_check;
 #[cfg(not(feature = "cold"))]
 pub mod instruments;
 pub mod int21;

@@ -260,6 +260,19 @@ pub struct LevelCall {
     pub result: Result<(), PackError>,
 }
 
+/// Check the program file: its length against its header and its seal (the cold image's
+/// `file_check`); the argument is a [`FileCheckCall`].
+pub const SERVICE_CHECK_FILE: u32 = 8;
+
+/// The argument of [`SERVICE_CHECK_FILE`].
+#[repr(C)]
+pub struct FileCheckCall {
+    /// The PSP's segment: its environment names the program file.
+    pub psp: u16,
+    /// Whether the file is whole.
+    pub intact: bool,
+}
+
 /// The call returned normally.
 #[cfg(feature = "cold")]
 pub const STATUS_DONE: u32 = 0;
@@ -290,6 +303,7 @@ const fn layout_fingerprint() -> u32 {
         ),
         (size_of::<BackBuffer>(), align_of::<BackBuffer>()),
         (size_of::<ReportCall<'_>>(), align_of::<ReportCall<'_>>()),
+        (size_of::<FileCheckCall>(), align_of::<FileCheckCall>()),
         (size_of::<Session>(), align_of::<Session>()),
         (size_of::<TimedemoFigures>(), align_of::<TimedemoFigures>()),
         (
@@ -460,6 +474,14 @@ mod main_side {
             text,
         };
         call_cold(SERVICE_REPORT, (&raw mut call) as u32);
+    }
+
+    /// Whether the program file is whole (its length and its seal), checked in the cold
+    /// segment, which reads the file.
+    pub fn program_file_is_intact(psp: u16) -> bool {
+        let mut call = FileCheckCall { psp, intact: false };
+        call_cold(SERVICE_CHECK_FILE, (&raw mut call) as u32);
+        call.intact
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

@@ -5,18 +5,21 @@
 //! holds the packed far data first, then the two near segments, each up to 64 KiB:
 //!
 //! ```text
-//! PSP (256 bytes) | far data (the pack) | code segment | data segment: rodata, data | bss | stack
-//! ^psp            ^psp + 0x10           ^CS            ^DS = ES = SS
+//! PSP (256 bytes) | load guard | far data (the pack) | code segments | data segment: rodata, data | bss | stack
+//! ^psp            ^psp + 0x10  ^psp + 0x18           ^CS             ^DS = ES = SS
 //! ```
 //!
-//! `_start` points DS and ES at the data segment, keeps it in the code segment for the
-//! interrupt handlers, checks the marker at the very end of the file's data (a file cut
-//! short exits at once with code 9 and a message), clears the high half of ESP, fills the stack with the canary byte (see
-//! [`super::stack`]), zeroes the bss and calls [`dos_main`] with the PSP segment.
+//! DOS starts the load guard (written by `tools exe`, see `tools/src/mz.rs`), which checks
+//! the end marker at the very end of the file's data (a file cut short exits at once with
+//! code 9 and a message) and jumps to `_start`. `_start` points DS and ES at the data
+//! segment, keeps it in the code segment for the interrupt handlers, clears the high half of
+//! ESP, fills the stack with the canary byte (see [`super::stack`]), zeroes the bss and
+//! calls [`dos_main`] with the PSP segment.
 
 use core::arch::{asm, global_asm};
 
-use super::exit::ExitCode;
+use magic_rays::program_file::{END_MARKER, LOAD_GUARD_PARAGRAPHS};
+
 use super::far::FarBlock;
 use super::int21;
 use super::segments::{NearLayout, Startup};
@@ -31,11 +34,6 @@ global_asm!(
     "movw %ax, %ds",
     "movw %ax, %es",
     "movw %ax, %cs:isr_data_segment",
-    // A file cut short lacks its last bytes: the marker at the end of the data.
-    // It is wiped once seen, so a cut copy later loaded at the same place cannot find it.
-    "cmpl ${marker}, image_end_marker",
-    "jne 3f",
-    "movl $0, image_end_marker",
     "cli",
     "movw %ax, %ss",
     "movl $__stack_top, %esp",
@@ -57,33 +55,21 @@ global_asm!(
     "2:",
     "hlt",
     "jmp 2b",
-    "3:",
-    "pushw %cs",
-    "popw %ds",
-    "movw $damaged, %dx",
-    "movb $0x09, %ah",
-    "int $0x21",
-    "movw ${damaged_exit}, %ax",
-    "int $0x21",
-    "damaged:",
-    ".ascii \"MAGICRAY: the program file is damaged or cut short\\r\\n$\"",
     // The data segment, kept in the code segment for the interrupt handlers: they interrupt
     // code whose DS is anybody's, and reach their own data by loading DS from here.
     ".globl isr_data_segment",
     "isr_data_segment:",
     ".word 0",
+    // The load guard checks that this was loaded: a file cut short lacks its last bytes.
     ".section .image_end_marker, \"aw\"",
+    ".globl image_end_marker",
     "image_end_marker:",
     ".long {marker}",
     main = sym dos_main,
     canary = const stack::CANARY_BYTE,
-    marker = const IMAGE_END_MARKER,
-    damaged_exit = const 0x4C00 | ExitCode::Damaged as u16,
+    marker = const END_MARKER,
     options(att_syntax),
 );
-
-/// The last four bytes of the data image ("MRND"), checked before anything else runs.
-const IMAGE_END_MARKER: u32 = u32::from_le_bytes(*b"MRND");
 
 /// The code and data segments: CS and DS.
 fn segments() -> (u16, u16) {
@@ -111,7 +97,7 @@ extern "C" fn dos_main(psp: u32) -> ! {
     // stack, is its last part; shrinking it to end right after the stack frees only memory
     // the program never uses.
     let shrunk = unsafe { int21::resize_block(psp, data + data_paragraphs - psp) };
-    let far_start = psp + 0x10;
+    let far_start = psp + 0x10 + LOAD_GUARD_PARAGRAPHS;
     // SAFETY: DOS loaded the whole load module from PSP + 0x10 on; the far data is the part
     // of it below the code segment.
     let far_data = unsafe { FarBlock::new(far_start, u32::from(code - far_start) * 16) };

@@ -10,7 +10,7 @@
 //!    check that both images agree on the layout of what crosses between them and that every
 //!    segment fits in 64 KiB, write where the cold segment lies into the main image's segment
 //!    table, and wrap the far data, both code segments and the data segment in an MZ header
-//!    ([`crate::mz`]). `src/dos/segments.rs` says why the program is two images.
+//!    behind the load guard, sealed with the file's sum ([`crate::mz`]). `src/dos/segments.rs` says why the program is two images.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -119,6 +119,10 @@ pub struct BuiltExe {
     /// Offsets in the file of each code segment's first byte and of its end: the main
     /// segment, then the cold one.
     pub code_ranges: Vec<(usize, usize)>,
+    /// The entry point's offset in the main code segment, which the load guard jumps to.
+    pub entry: u16,
+    /// The end marker's offset in the data segment, which the load guard checks.
+    pub end_marker: u16,
 }
 
 /// Makes sure the nightly's `rust-src` is installed, adding it when it is missing.
@@ -366,9 +370,11 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
         entry: entry as u16,
         stack_top: stack_top as u16,
         data_total: stack_top,
+        end_marker: symbol("image_end_marker")? as u16,
     };
+    let (entry, end_marker) = (segments.entry, segments.end_marker);
     let bytes = mz::build(pack, &segments);
-    let code_start = mz::HEADER_LEN + mz::paragraph_len(pack.len());
+    let code_start = mz::PACK_AT + mz::paragraph_len(pack.len());
     let code_ranges = code
         .iter()
         .zip(&starts)
@@ -386,6 +392,8 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
         bytes,
         pack: pack.to_vec(),
         code_ranges,
+        entry,
+        end_marker,
     })
 }
 

@@ -1,10 +1,14 @@
 //! The MZ executable format: the header DOS reads to load and start MAGICRAY.EXE.
 //!
 //! The game needs no relocations: the code finds its far data from the PSP's segment and its
-//! data segment from SS, so the header is the 28 fixed bytes padded to two paragraphs. The
-//! load module is the far data, then the code segment's image, then the data segment's image
-//! (each paragraph-aligned). CS points at the code, SS at the data, and `min_alloc` adds room
-//! for the bss and the stack after the data.
+//! data segment from SS, so the header is the 28 fixed bytes padded to two paragraphs, and
+//! the padding holds the file's seal (`magic_rays::program_file`). The load module is the
+//! load guard, the far data, the code segments' images, then the data segment's image (each
+//! paragraph-aligned). CS:IP points at the guard, which checks that the data's last bytes
+//! (the end marker) were loaded and jumps to the program's entry; SS points at the data, and
+//! `min_alloc` adds room for the bss and the stack after the data.
+
+use magic_rays::program_file::{END_MARKER, LOAD_GUARD_PARAGRAPHS, SEAL_AT, SEAL_LEN, seal_of};
 
 /// Bytes of the header this tool writes: two paragraphs.
 pub const HEADER_LEN: usize = 32;
@@ -125,11 +129,87 @@ pub struct Segments<'a> {
     pub stack_top: u16,
     /// The data segment's whole size: data, bss and stack.
     pub data_total: u32,
+    /// The offset in the data segment of the end marker, the data's last four bytes.
+    pub end_marker: u16,
 }
 
-/// Builds the whole .EXE from the far data and the two near segments.
+/// Bytes of the load guard.
+pub const GUARD_LEN: usize = LOAD_GUARD_PARAGRAPHS as usize * 16;
+/// Where the far data (the pack) starts in the file: after the header and the guard.
+pub const PACK_AT: usize = HEADER_LEN + GUARD_LEN;
+/// Where the guard's message starts in it.
+const GUARD_MESSAGE_AT: usize = 0x30;
+/// What the guard prints when the end marker is missing, for DOS's AH=09h.
+pub const DAMAGED_MESSAGE: &[u8] = b"MAGICRAY: the program file is damaged or cut short\r\n$";
+
+/// The load guard: 16-bit code run first, with CS at the load module's start and SS at the
+/// data segment. It checks the end marker at `SS:end_marker`, wipes it (so a cut copy later
+/// loaded at the same place cannot find it) and jumps to `entry` in the code segment
+/// `code_paragraph` paragraphs on, DS and ES still the PSP; without the marker it prints
+/// [`DAMAGED_MESSAGE`] and exits with code 9 (`ExitCode::Damaged`).
+pub fn load_guard(code_paragraph: u16, entry: u16, end_marker: u16) -> [u8; GUARD_LEN] {
+    let [marker_lo, marker_hi] = end_marker.to_le_bytes();
+    let [code_lo, code_hi] = code_paragraph.to_le_bytes();
+    let [entry_lo, entry_hi] = entry.to_le_bytes();
+    let [m0, m1, m2, m3] = END_MARKER.to_le_bytes();
+    let code: [u8; 0x2E] = [
+        0x66,
+        0x36,
+        0x81,
+        0x3E,
+        marker_lo,
+        marker_hi,
+        m0,
+        m1,
+        m2,
+        m3, // cmp dword ss:[marker], MRND
+        0x75,
+        0x14, // jne damaged (0x20)
+        0x66,
+        0x36,
+        0xC7,
+        0x06,
+        marker_lo,
+        marker_hi,
+        0,
+        0,
+        0,
+        0, // mov dword ss:[marker], 0
+        0x8C,
+        0xC8, // mov ax, cs
+        0x05,
+        code_lo,
+        code_hi, // add ax, code_paragraph
+        0x50,    // push ax
+        0x68,
+        entry_lo,
+        entry_hi, // push entry
+        0xCB,     // retf
+        0x0E,     // damaged: push cs
+        0x1F,     // pop ds
+        0xBA,
+        GUARD_MESSAGE_AT as u8,
+        0, // mov dx, message
+        0xB4,
+        0x09, // mov ah, 9
+        0xCD,
+        0x21, // int 21h
+        0xB8,
+        0x09,
+        0x4C, // mov ax, 4C09h
+        0xCD,
+        0x21, // int 21h
+    ];
+    let mut guard = [0u8; GUARD_LEN];
+    guard[..code.len()].copy_from_slice(&code);
+    guard[GUARD_MESSAGE_AT..GUARD_MESSAGE_AT + DAMAGED_MESSAGE.len()]
+        .copy_from_slice(DAMAGED_MESSAGE);
+    guard
+}
+
+/// Builds the whole .EXE from the far data and the near segments, guarded and sealed.
 pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
-    let far_len = paragraph_len(far_data.len());
+    let far_len = GUARD_LEN + paragraph_len(far_data.len());
     let code_len: usize = segments
         .code
         .iter()
@@ -147,12 +227,14 @@ pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
         max_alloc: 0xFFFF,
         ss: data_paragraph,
         sp: segments.stack_top,
-        ip: segments.entry,
-        cs: code_paragraph,
+        ip: 0,
+        cs: 0,
     };
+    let guard = load_guard(code_paragraph, segments.entry, segments.end_marker);
     let mut file = Vec::with_capacity(file_len);
     file.extend_from_slice(&header.to_bytes());
-    let parts = std::iter::once(far_data)
+    let parts = [guard.as_slice(), far_data]
+        .into_iter()
         .chain(segments.code.iter().copied())
         .chain(std::iter::once(segments.data));
     for part in parts {
@@ -160,7 +242,15 @@ pub fn build(far_data: &[u8], segments: &Segments<'_>) -> Vec<u8> {
         file.extend_from_slice(part);
         file.resize(end, 0);
     }
+    seal(&mut file);
     file
+}
+
+/// Writes the seal of `file` (its sum, the seal's bytes read as zero) into its header: after
+/// `build`, and again by a test that changes a file on purpose and wants only the change seen.
+pub fn seal(file: &mut [u8]) {
+    let seal = seal_of(file);
+    file[SEAL_AT..SEAL_AT + SEAL_LEN].copy_from_slice(&seal.to_le_bytes());
 }
 
 /// `bytes` rounded up to whole paragraphs of 16.
@@ -192,18 +282,22 @@ mod tests {
             entry: 0,
             stack_top: 0x8000,
             data_total: 0x8000,
+            end_marker: 36,
         };
         let exe = build(&[7; 100], &segments);
         let header = MzHeader::parse(&exe).unwrap();
         assert_eq!(header.file_len as usize, exe.len());
-        assert_eq!(exe.len(), 32 + 112 + 1008 + 48);
-        assert_eq!(header.cs, 7, "code right after the far data");
-        assert_eq!(header.ss, 7 + 63, "data right after the code");
+        assert_eq!(exe.len(), PACK_AT + 112 + 1008 + 48);
+        assert_eq!((header.cs, header.ip), (0, 0), "the guard runs first");
+        assert_eq!(exe[HEADER_LEN..PACK_AT], load_guard(8 + 7, 0, 36));
+        assert_eq!(header.ss, 8 + 7 + 63, "data right after the code");
         assert_eq!(header.sp, 0x8000);
         assert_eq!(header.min_alloc, (0x8000 - 48_u32).div_ceil(16) as u16);
-        assert_eq!(&exe[32..132], &[7; 100]);
-        assert_eq!(exe[32 + 112], 0x90);
-        assert_eq!(exe[32 + 112 + 1008], 5);
+        assert_eq!(&exe[PACK_AT..PACK_AT + 100], &[7; 100]);
+        assert_eq!(exe[PACK_AT + 112], 0x90);
+        assert_eq!(exe[PACK_AT + 112 + 1008], 5);
+        let seal = u32::from_le_bytes(exe[SEAL_AT..SEAL_AT + SEAL_LEN].try_into().unwrap());
+        assert_eq!(seal, seal_of(&exe), "sealed");
     }
 
     #[test]
@@ -214,18 +308,19 @@ mod tests {
             entry: 0,
             stack_top: 0x8000,
             data_total: 0x8000,
+            end_marker: 36,
         };
         let exe = build(&[7; 100], &segments);
         let header = MzHeader::parse(&exe).unwrap();
         assert_eq!(code_paragraphs(segments.code), [0, 63]);
-        assert_eq!(header.ss, 7 + 63 + 2, "data after both code segments");
+        assert_eq!(header.ss, 8 + 7 + 63 + 2, "data after both code segments");
         assert_eq!(
-            exe[32 + 112 + 1008],
+            exe[PACK_AT + 112 + 1008],
             0xC3,
             "the second segment at its paragraph"
         );
-        assert_eq!(exe[32 + 112 + 1008 + 32], 5);
-        assert_eq!(exe.len(), 32 + 112 + 1008 + 32 + 48);
+        assert_eq!(exe[PACK_AT + 112 + 1008 + 32], 5);
+        assert_eq!(exe.len(), PACK_AT + 112 + 1008 + 32 + 48);
     }
 
     #[test]
@@ -236,6 +331,7 @@ mod tests {
             entry: 0,
             stack_top: 0x1000,
             data_total: 0x1000,
+            end_marker: 0,
         };
         let mut exe = build(&[], &segments);
         exe.push(0);
