@@ -79,6 +79,27 @@ fn every_scene_hashes_the_same_when_dos_has_room_only_for_the_whole_walls_scaler
     panic!("no memory size left room for the whole walls' scalers alone: {tried:#?}");
 }
 
+#[test]
+fn the_self_test_without_memory_for_the_frame_exits_as_the_game_does() {
+    // More memory kept than above, until DOS still loads the program but has no room left
+    // for the whole walls' scalers: then the self-test, like the game, exits with code 6
+    // (past that DOS cannot load the program at all).
+    let mut tried = Vec::new();
+    for kept in (136..=264).step_by(8) {
+        let outcome = selftest_with_less_memory(kept);
+        if outcome.exit_code == 6 {
+            assert!(
+                outcome.stdout.contains("not enough memory for the frame"),
+                "{:?}",
+                outcome.stdout
+            );
+            return;
+        }
+        tried.push(format!("{kept} KiB kept: exit {}", outcome.exit_code));
+    }
+    panic!("no memory size gave exit code 6: {tried:#?}");
+}
+
 /// Checks that `/selftest` passed and that each of its scenes hashes as the host's.
 fn assert_scenes_match_the_host(report: &Report) {
     assert_eq!(report.get("result"), "pass", "{}", report.text);

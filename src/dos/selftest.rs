@@ -140,9 +140,11 @@ fn render_scenes<const N: usize>(
     let mut bench = Map::empty(1, 1).map_err(|_| "no map")?;
     pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
     let mut map = bench.clone();
+    // Without memory for even the whole walls' scalers the game cannot run: nor can the
+    // test of its frames, which says so as the game would (exit code 6).
     let mut frame = Scalers::generate()
         .map(BackBuffer::new)
-        .map_err(|_| "no memory for the back buffer")?;
+        .unwrap_or_else(|_| exit::fail(ExitCode::NoMemory, "not enough memory for the frame"));
     let scalers: &[u8] = if frame.clipped_scalers() {
         b"all"
     } else {
