@@ -8,28 +8,12 @@ mod common;
 use std::time::Duration;
 
 use common::{Report, built, file, run_game};
-use magic_rays::map::Map;
-use magic_rays::mock_vga::MockVga;
-use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::scenes::{self, SCENES};
 use magic_rays_tools::dosbox::{self, Cycles, Outcome, Run};
+use magic_rays_tools::scene_hashes::host_scene_hashes;
 
 /// Each scene's hash on the host, rendered from the same pack the EXE carries.
 fn host_hashes() -> Vec<(&'static str, u32)> {
-    let pack = Pack::open(&built().pack[..]).expect("the built pack opens");
-    let textures = PackTextures::new(&pack).expect("the pack has textures");
-    let mut bench = Map::empty(1, 1).unwrap();
-    pack.load_bench_map(&mut bench)
-        .expect("the pack has the bench map");
-    let mut map = bench.clone();
-    SCENES
-        .iter()
-        .map(|scene| {
-            let mut vga = Box::new(MockVga::new());
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
-            (scene.name, vga.hash())
-        })
-        .collect()
+    host_scene_hashes(&built().pack).expect("the built pack renders its scenes")
 }
 
 #[test]

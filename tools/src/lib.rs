@@ -20,6 +20,7 @@ pub mod packer;
 pub mod palette;
 pub mod preview;
 pub mod progress;
+pub mod scene_hashes;
 pub mod soak;
 pub mod static_server;
 pub mod stored_zip;

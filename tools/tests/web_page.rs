@@ -15,12 +15,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use magic_rays::map::Map;
-use magic_rays::mock_vga::MockVga;
-use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::scenes::{self, SCENES};
 use magic_rays::screen::{HEIGHT, WIDTH};
 use magic_rays_tools::exe::{self, project_root};
+use magic_rays_tools::scene_hashes;
 use magic_rays_tools::static_server::StaticServer;
 use magic_rays_tools::web;
 use serde_json::Value;
@@ -51,21 +48,12 @@ fn check_prerequisites() -> PathBuf {
     harness.join("play-in-browser.mjs")
 }
 
-/// Each scene's hash on the host core, from the pack the EXE carries (as tests/dos_scenes.rs).
+/// Each scene's hash on the host core, from the pack the EXE carries.
 fn host_scene_hashes(pack_bytes: &[u8]) -> BTreeMap<String, u32> {
-    let pack = Pack::open(pack_bytes).expect("the built pack opens");
-    let textures = PackTextures::new(&pack).expect("the pack has textures");
-    let mut bench = Map::empty(1, 1).unwrap();
-    pack.load_bench_map(&mut bench)
-        .expect("the pack has the bench map");
-    let mut map = bench.clone();
-    SCENES
-        .iter()
-        .map(|scene| {
-            let mut vga = Box::new(MockVga::new());
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
-            (scene.name.to_owned(), vga.hash())
-        })
+    scene_hashes::host_scene_hashes(pack_bytes)
+        .expect("the built pack renders its scenes")
+        .into_iter()
+        .map(|(name, hash)| (name.to_owned(), hash))
         .collect()
 }
 
