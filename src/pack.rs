@@ -935,6 +935,24 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
         let ordinal = WallColumnId::new(index, column, shaded).ordinal();
         self.first_column + u32::from(ordinal) * TEXTURE_SIDE as u32
     }
+
+    /// How many sprites there are: 0 if the pack has no (well-formed) `SPRT` section.
+    pub fn sprite_count(&self) -> u16 {
+        self.sprites.map_or(0, |(_, count, _)| count)
+    }
+
+    /// Where in the pack's source column `column` (taken modulo 64) of sprite `index`
+    /// starts, if there is such a sprite: what [`crate::texture::SpriteSource::sprite_column`]
+    /// reads. The columns lie [`TEXTURE_SIDE`] bytes apart, sprite after sprite.
+    pub fn sprite_column_offset(&self, index: u16, column: u8) -> Option<u32> {
+        let (section, count, data_offset) = self.sprites?;
+        (index < count).then(|| {
+            section.offset
+                + data_offset
+                + u32::from(index) * TEXTURE_BYTES
+                + u32::from(column & 63) * TEXTURE_SIDE as u32
+        })
+    }
 }
 
 impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
@@ -955,15 +973,11 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
 
 impl<S: ByteSource + ?Sized> crate::texture::SpriteSource for PackTextures<'_, S> {
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
-        let Some((section, count, data_offset)) = self.sprites else {
-            out.fill(crate::screen::TRANSPARENT);
-            return;
-        };
-        let offset = data_offset
-            + u32::from(index) * TEXTURE_BYTES
-            + u32::from(column & 63) * TEXTURE_SIDE as u32;
-        if index >= count || self.pack.read_section(section, offset, out).is_err() {
-            out.fill(crate::screen::TRANSPARENT);
+        match self.sprite_column_offset(index, column) {
+            // The `SPRT` section is exactly its sprites long (`sprite_layout` checked), and
+            // the column is one of them: the source is read directly.
+            Some(offset) => self.pack.source().read(offset, out),
+            None => out.fill(crate::texture::TRANSPARENT),
         }
     }
 }

@@ -15,9 +15,6 @@ pub const WIDTH: usize = 320;
 pub const HEIGHT: usize = 200;
 /// Bytes in one frame: one palette index per pixel.
 pub const FRAME_BYTES: usize = WIDTH * HEIGHT;
-/// The palette index that marks a transparent sprite texel: [`Screen::sprite_column`]
-/// leaves the pixel under it as it was.
-pub const TRANSPARENT: u8 = 255;
 
 /// The stages of a frame, in the order a frame goes through them: what a screen that times
 /// its frames (the DOS timedemo) counts the time since the last mark towards.
@@ -131,25 +128,6 @@ pub trait Screen {
     /// default never can.
     fn wall_column_from(&mut self, _x: u16, _half: u16, _place: Self::Place) -> bool {
         false
-    }
-
-    /// Draws the pixels `y_start..y_end` of column `x` from a sprite column, walking the
-    /// texels exactly as [`Screen::texture_column`] does but leaving every pixel whose texel
-    /// is [`TRANSPARENT`] untouched, so what was drawn before shows through.
-    fn sprite_column(
-        &mut self,
-        x: u16,
-        y_start: u16,
-        y_end: u16,
-        texels: &TexelColumn,
-        v: u32,
-        v_step: u32,
-    ) {
-        for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
-            if texel != TRANSPARENT {
-                self.put_pixel(x, y, texel);
-            }
-        }
     }
 }
 

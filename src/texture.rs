@@ -14,6 +14,10 @@
 /// Side of a square texture in texels (walls, doors and sprites).
 pub const TEXTURE_SIDE: usize = 64;
 
+/// The palette index that marks a transparent sprite texel: the sprite stage leaves the
+/// pixel under it as it was.
+pub const TRANSPARENT: u8 = 255;
+
 /// One column of 64 texels, top to bottom, as stored in a pack.
 pub type TexelColumn = [u8; TEXTURE_SIDE];
 
@@ -85,9 +89,69 @@ impl WallColumnId {
 pub enum NoPlace {}
 
 /// A set of 64x64 sprites, stored column by column like wall textures, with
-/// [`crate::screen::TRANSPARENT`] marking the texels that are not part of the figure.
+/// [`TRANSPARENT`] marking the texels that are not part of the figure.
 pub trait SpriteSource {
     /// Copies column `column` (0..64, left to right) of sprite `index` into `out`. A sprite
     /// that does not exist reads as fully transparent, so a bad index draws nothing.
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn);
+
+    /// Copies column `column` of sprite `index` into `out`, as [`SpriteSource::sprite_column`]
+    /// does, and its runs of opaque texels into `runs` ([`OpaqueRuns::of`], which a source
+    /// may find faster its own way).
+    fn sprite_column_runs(
+        &self,
+        index: u16,
+        column: u8,
+        out: &mut TexelColumn,
+        runs: &mut OpaqueRuns,
+    ) {
+        self.sprite_column(index, column, out);
+        *runs = OpaqueRuns::of(out);
+    }
+}
+
+/// The most runs of opaque texels a sprite column can have: every other texel.
+pub const MAX_OPAQUE_RUNS: usize = TEXTURE_SIDE / 2;
+
+/// The runs of opaque texels of one sprite column (those not
+/// [`TRANSPARENT`]), top to bottom: `[first, end]` for texel rows
+/// `first..end`, each run as long as it goes, the first `count` of `runs`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OpaqueRuns {
+    /// The runs, `[first, end]` each, in order, none empty, none touching the next.
+    pub runs: [[u8; 2]; MAX_OPAQUE_RUNS],
+    /// How many of `runs` there are (at most [`MAX_OPAQUE_RUNS`]).
+    pub count: usize,
+}
+
+impl OpaqueRuns {
+    /// No runs: a fully transparent column.
+    pub const NONE: Self = Self {
+        runs: [[0; 2]; MAX_OPAQUE_RUNS],
+        count: 0,
+    };
+
+    /// The runs of opaque texels in `texels`.
+    pub fn of(texels: &TexelColumn) -> Self {
+        let mut found = Self::NONE;
+        let mut texel = 0;
+        while texel < TEXTURE_SIDE {
+            if texels[texel] == TRANSPARENT {
+                texel += 1;
+                continue;
+            }
+            let first = texel;
+            while texel < TEXTURE_SIDE && texels[texel] != TRANSPARENT {
+                texel += 1;
+            }
+            found.runs[found.count] = [first as u8, texel as u8];
+            found.count += 1;
+        }
+        found
+    }
+
+    /// The runs, in order.
+    pub fn runs(&self) -> &[[u8; 2]] {
+        &self.runs[..self.count]
+    }
 }

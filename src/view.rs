@@ -82,8 +82,8 @@ pub const fn span_of_half(half: u16) -> WallSpan {
 
 /// The texel each row of a column shows: `(y, texels[(v >> 16) & 63])` for each row `y` of
 /// `rows`, with `v` (16.16) starting at `v` and growing by `v_step` a row, wrapping. This
-/// walk defines the pixels of every textured column ([`crate::screen::Screen::texture_column`],
-/// [`crate::screen::Screen::sprite_column`]); a screen's faster code must give the same.
+/// walk defines the pixels of every textured column, walls' and sprites'
+/// ([`crate::screen::Screen::texture_column`]); a screen's faster code must give the same.
 pub fn texel_walk(
     texels: &TexelColumn,
     rows: Range<u16>,

@@ -11,9 +11,9 @@ use magic_rays::render::draw_frame_with_depth;
 use magic_rays::render::sprites::{SpriteView, draw_sprites, project};
 use magic_rays::render::walls::DepthBuffer;
 use magic_rays::render::walls::wall_span;
-use magic_rays::screen::{TRANSPARENT, WIDTH};
+use magic_rays::screen::WIDTH;
 use magic_rays::texture::SpriteSource;
-use magic_rays::texture::TexelColumn;
+use magic_rays::texture::{TRANSPARENT, TexelColumn};
 
 /// Sprite 0: opaque, each texel `200 + column / 8` (so a pixel tells its texture column to
 /// within 8). Sprite 1: opaque, all 240. Sprite 2: transparent but for its middle 16 columns

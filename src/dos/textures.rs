@@ -9,14 +9,18 @@
 //! [`WallColumnId`] order, a column's segment is the first one's plus 4 for each column before
 //! it: its id times 4. So [`WallColumns`] locates the first column once, checks once that the
 //! last lies inside the pack, and then hands out a column's far pointer (for the screen to
-//! draw a wall from, with no copy) or fetches it with the 16-dword copy. Sprites, rarer,
-//! are read through the pack as they are.
+//! draw a wall from, with no copy) or fetches it with the 16-dword copy. Sprite columns are
+//! located the same way, and fetched with the same copy.
+
+use core::arch::asm;
 
 use magic_rays::pack::PackTextures;
 // Opening the columns is the cold image's work (see `super::segments`).
 #[cfg(feature = "cold")]
-use magic_rays::pack::{Pack, PackError, TAG_WALLS};
-use magic_rays::texture::{SpriteSource, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
+use magic_rays::pack::{Pack, PackError, TAG_SPRITES, TAG_WALLS};
+use magic_rays::texture::{
+    OpaqueRuns, SpriteSource, TEXTURE_SIDE, TRANSPARENT, TexelColumn, TextureSource, WallColumnId,
+};
 
 use super::far::{self, FarBlock, FarColumn};
 
@@ -32,6 +36,12 @@ pub struct WallColumns<'a> {
     offset: u16,
     /// One past the last column's id: every id below is a column of the pack.
     id_end: u16,
+    /// The segment of sprite 0's column 0 (sprite columns follow each other like walls').
+    sprite_segment: u16,
+    /// Every sprite column's offset within its segment (below 16).
+    sprite_offset: u16,
+    /// How many sprites there are (0 if the pack has none it can draw).
+    sprite_count: u16,
 }
 
 #[cfg(feature = "cold")]
@@ -49,10 +59,23 @@ impl<'a> WallColumns<'a> {
             .far_pointer(last, TEXTURE_SIDE)
             .and(source.far_pointer(first, TEXTURE_SIDE));
         let (first_segment, offset) = located.ok_or(PackError::BadSection(TAG_WALLS))?;
+        let sprite_count = textures.sprite_count();
+        let (sprite_segment, sprite_offset) = match sprite_count {
+            0 => (0, 0),
+            count => textures
+                .sprite_column_offset(count - 1, 63)
+                .and_then(|last| source.far_pointer(last, TEXTURE_SIDE))
+                .and(textures.sprite_column_offset(0, 0))
+                .and_then(|first| source.far_pointer(first, TEXTURE_SIDE))
+                .ok_or(PackError::BadSection(TAG_SPRITES))?,
+        };
         Ok(Self {
             first_segment,
             offset,
             id_end: WallColumnId::new(textures.wall_count(), 0, false).ordinal(),
+            sprite_segment,
+            sprite_offset,
+            sprite_count,
             textures,
         })
     }
@@ -101,7 +124,70 @@ impl WallColumns<'_> {
 }
 
 impl SpriteSource for WallColumns<'_> {
+    /// A sprite column found by one segment addition, as a wall's is.
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
-        self.textures.sprite_column(index, column, out);
+        if index >= self.sprite_count {
+            out.fill(TRANSPARENT);
+            return;
+        }
+        // At most 96 sprites of 64 columns, 4 paragraphs each: no sum wraps.
+        let ordinal = index * TEXTURE_SIDE as u16 + u16::from(column & 63);
+        let segment = self.sprite_segment + ordinal * COLUMN_PARAGRAPHS;
+        // SAFETY: the segment is one of the sprite columns between the first and the last,
+        // which `open` found inside the pack's block, at the offset (below 16) they all share.
+        unsafe { far::copy_column(segment, self.sprite_offset, out) }
+    }
+
+    /// The copy, then its runs found by the string instructions: `repe scasb` passes the
+    /// transparent texels before a run, `repne scasb` the run's opaque ones: a DOSBox cycle
+    /// a texel, where the core's loop ([`OpaqueRuns::of`]) takes about ten.
+    fn sprite_column_runs(
+        &self,
+        index: u16,
+        column: u8,
+        out: &mut TexelColumn,
+        runs: &mut OpaqueRuns,
+    ) {
+        self.sprite_column(index, column, out);
+        let first_run = runs.runs.as_mut_ptr() as usize as u16;
+        let runs_end: u16;
+        // SAFETY: the scans read the 64 near bytes of `out` at ES:DI (ES = DS, the direction
+        // flag clear, as the ABI keeps them): CX counts them down, so DI never passes the
+        // column's end. Each run found is one `[first, end]` pair stored at BX, at most
+        // 32 of them (a run and the transparent texel after it take two texels), inside
+        // `runs.runs`. SI is saved and restored.
+        unsafe {
+            asm!(
+                "push si",
+                "mov si, di",
+                "2:",
+                "jcxz 4f",
+                // Past the transparent texels: ZF set if the column ended on one.
+                "repe scasb",
+                "je 4f",
+                "lea dx, [di - 1]",
+                "sub dx, si",
+                "mov byte ptr [bx], dl",
+                // Past the run: ZF set if a transparent texel ended it (at DI - 1), clear if
+                // the column did (at DI).
+                "repne scasb",
+                "mov dx, di",
+                "jne 3f",
+                "dec dx",
+                "3:",
+                "sub dx, si",
+                "mov byte ptr [bx + 1], dl",
+                "add bx, 2",
+                "jmp 2b",
+                "4:",
+                "pop si",
+                in("al") TRANSPARENT,
+                inout("cx") TEXTURE_SIDE as u16 => _,
+                inout("di") out.as_ptr() as usize as u16 => _,
+                inout("bx") first_run => runs_end,
+                out("dx") _,
+            );
+        }
+        runs.count = usize::from((runs_end - first_run) / 2);
     }
 }

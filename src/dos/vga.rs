@@ -26,12 +26,14 @@
 //! all the rows it covers: one instruction a pixel and eight a texel. Neighbouring columns of
 //! a clipped wall that show the same texels are drawn together, by one scaler call or one
 //! run-length pass with all their planes enabled.
-//! Sprite columns have a loop of their own that skips transparent texels.
+//! Sprites come as runs of opaque rows (the sprite stage leaves their transparent texels
+//! out) and are drawn as texture columns: by the same run-length code, or by a pixel loop
+//! where their walk steps a texel or more a pixel.
 
 use core::arch::asm;
 
 use magic_rays::hardware::dac_level;
-use magic_rays::screen::{FrameStage, Screen, TRANSPARENT};
+use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
 use magic_rays::view::{VIEW_HEIGHT, span_of_half, texel_walk};
 
@@ -492,13 +494,14 @@ impl Pen<'_> {
             );
         }
     }
-    /// Draws `count` (1..=160) pixels of a sprite column from page offset `start` down, leaving
-    /// the pixels whose texel is [`TRANSPARENT`] as they were: ten instructions a pixel.
+    /// Draws `count` (1..=160) pixels of a column from page offset `start` down, each texel as
+    /// the walk from `v` by `v_step` reads it: eight instructions a pixel, for the walks the
+    /// run-length code does not take (a sprite no taller than its texture).
     ///
     /// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
     /// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every
     /// step as the `Screen` contract says; the count runs down in AH, beside the texel in AL.
-    fn sprite_pixels(self, start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
+    fn walked_pixels(self, start: u16, count: u16, texels: &TexelColumn, v: u32, v_step: u32) {
         let [texels_low, texels_high] = (texels.as_ptr() as usize as u16).to_le_bytes();
         let pointer_and_step = u32::from_le_bytes([
             texels_low,
@@ -524,10 +527,7 @@ impl Pen<'_> {
                 "mov ah, al",
                 "2:",
                 "mov al, byte ptr [bx + si]",
-                "cmp al, {transparent}",
-                "je 3f",
                 "mov byte ptr gs:[di], al",
-                "3:",
                 "add di, {row_bytes}",
                 "add cx, dx",
                 "adc bx, bp",
@@ -536,7 +536,6 @@ impl Pen<'_> {
                 "jnz 2b",
                 "pop si",
                 "pop ebp",
-                transparent = const TRANSPARENT,
                 row_bytes = const ROW_BYTES,
                 row_mask = const TEXTURE_SIDE - 1,
                 inout("eax") pointer_and_step => _,
@@ -679,42 +678,17 @@ impl Screen for BackBuffer {
         if fits_run_length(y_end, count, v, v_step) {
             pen.select_plane_of(x);
             pen.run_length_column(pen.offset(x, y_start), count, texels, v, v_step);
+        } else if y_end <= VIEW_HEIGHT {
+            // A walk of a texel or more a pixel (a sprite no taller than its texture).
+            pen.select_plane_of(x);
+            pen.walked_pixels(pen.offset(x, y_start), count, texels, v, v_step);
         } else {
-            // The `Screen` contract's walk, pixel by pixel: for walks no wall of the view
-            // has (one that leaves the texture, reaches the status bar or steps a texel or
-            // more a pixel).
+            // The `Screen` contract's walk, pixel by pixel: for walks no wall or sprite of
+            // the view has (one that reaches the status bar).
             for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
                 self.put_pixel(x, y, texel);
             }
         }
-    }
-
-    fn sprite_column(
-        &mut self,
-        x: u16,
-        y_start: u16,
-        y_end: u16,
-        texels: &TexelColumn,
-        v: u32,
-        v_step: u32,
-    ) {
-        let pen = self.pen();
-        let count = y_end.saturating_sub(y_start);
-        if count == 0 {
-            return;
-        }
-        if y_end > VIEW_HEIGHT {
-            // The `Screen` contract's walk, pixel by pixel, for a column that reaches the
-            // status bar (the renderer clips sprites to the view).
-            for (y, texel) in texel_walk(texels, y_start..y_end, v, v_step) {
-                if texel != TRANSPARENT {
-                    self.put_pixel(x, y, texel);
-                }
-            }
-            return;
-        }
-        pen.select_plane_of(x);
-        pen.sprite_pixels(pen.offset(x, y_start), count, texels, v, v_step);
     }
 }
 

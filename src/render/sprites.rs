@@ -19,15 +19,19 @@
 //! sprite's depth is less than `depth[x]`, the wall distance that column saw: a sprite
 //! behind a wall's edge is hidden exactly up to that edge, column by column, whatever the
 //! heights. Sprites are drawn from the farthest to the nearest, so nearer ones cover
-//! farther ones; transparent texels leave what is behind them
-//! ([`Screen::sprite_column`]). Sprites are drawn with their own colours, like the lit
-//! (north and south) faces of walls: there is no shading by distance anywhere.
+//! farther ones; transparent texels leave what is behind them: of each column only the rows
+//! that show a run of opaque texels are drawn, each run as a texture column
+//! ([`Screen::texture_column`], [`OpaqueRuns`]). Sprites are drawn with their own colours,
+//! like the lit (north and south) faces of walls: there is no shading by distance anywhere.
+
+use core::ops::Range;
 
 use crate::camera::Camera;
 use crate::fixed::{FRACTION_BITS, Fixed};
 use crate::render::walls::{DepthBuffer, wall_span};
 use crate::screen::{Screen, WIDTH};
-use crate::texture::{SpriteSource, TEXTURE_SIDE, TexelColumn};
+use crate::texture::{OpaqueRuns, SpriteSource, TEXTURE_SIDE, TexelColumn};
+use crate::view::WallSpan;
 
 /// The most sprites one frame draws; more are ignored (the nearest are kept).
 pub const MAX_SPRITES_DRAWN: usize = 80;
@@ -175,7 +179,29 @@ pub fn draw_sprites<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     }
 }
 
-/// Draws one projected sprite, column by column.
+/// The rows of `span` that show the texels `first..end` of its texture column, and the walk's
+/// `v` (16.16) at the first of them; an empty range if none does.
+///
+/// The span's walk stays inside the texture ([`wall_span`] starts it in `0..64` and never
+/// reaches row 64), so `v` only grows and row `i` of the span shows texel `t` or a later one
+/// exactly when `v_start + i * v_step >= t << 16`: the rows before texel `t` are the ceiling of
+/// `((t << 16) - v_start) / v_step`, cut to the span's rows.
+fn rows_showing(span: &WallSpan, first: u8, end: u8) -> (Range<u16>, u32) {
+    let rows = u32::from(span.y_end - span.y_start);
+    let rows_before = |texel: u8| {
+        let row_start = u32::from(texel) << FRACTION_BITS;
+        row_start
+            .saturating_sub(span.v_start)
+            .div_ceil(span.v_step)
+            .min(rows) as u16
+    };
+    let (skipped, shown) = (rows_before(first), rows_before(end));
+    let v = span.v_start + u32::from(skipped) * span.v_step;
+    (span.y_start + skipped..span.y_start + shown, v)
+}
+
+/// Draws one projected sprite, column by column: of each screen column only the rows that
+/// show opaque texels, a run of them at a time.
 fn draw_sprite<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     screen: &mut S,
     index: u16,
@@ -189,26 +215,32 @@ fn draw_sprite<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     }
     let first = projection.x_start.max(0);
     let end = projection.x_end.min(WIDTH as i32);
+    let visible = |x: i32| projection.depth < depth[x as usize];
+    let column_of = |u: i32| (u >> FRACTION_BITS).clamp(0, TEXTURE_SIDE as i32 - 1) as u8;
+    // The texture column position (16.16) of column `x`'s centre: never negative (the
+    // projection's `u_start` is not) and only growing, so a sum held at `i32::MAX` names the
+    // same column (the last) as the exact one.
+    let u_step = projection.u_step;
+    let u_first =
+        i64::from(projection.u_start) + i64::from(first - projection.x_start) * i64::from(u_step);
+    let mut u = u_first.min(i64::from(i32::MAX)) as i32;
     let mut texels: TexelColumn = [0; TEXTURE_SIDE];
+    let mut runs = OpaqueRuns::NONE;
     let mut loaded = None;
     for x in first..end {
-        if projection.depth >= depth[x as usize] {
-            continue;
+        if visible(x) {
+            let column = column_of(u);
+            if loaded != Some(column) {
+                textures.sprite_column_runs(index, column, &mut texels, &mut runs);
+                loaded = Some(column);
+            }
+            for &[first, end] in runs.runs() {
+                let (rows, v) = rows_showing(&span, first, end);
+                if !rows.is_empty() {
+                    screen.texture_column(x as u16, rows.start, rows.end, &texels, v, span.v_step);
+                }
+            }
         }
-        let u = i64::from(projection.u_start)
-            + i64::from(x - projection.x_start) * i64::from(projection.u_step);
-        let column = (u >> FRACTION_BITS).clamp(0, TEXTURE_SIDE as i64 - 1) as u8;
-        if loaded != Some(column) {
-            textures.sprite_column(index, column, &mut texels);
-            loaded = Some(column);
-        }
-        screen.sprite_column(
-            x as u16,
-            span.y_start,
-            span.y_end,
-            &texels,
-            span.v_start,
-            span.v_step,
-        );
+        u = u.saturating_add(u_step);
     }
 }
