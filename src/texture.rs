@@ -113,9 +113,9 @@ pub trait SpriteSource {
 /// The most runs of opaque texels a sprite column can have: every other texel.
 pub const MAX_OPAQUE_RUNS: usize = TEXTURE_SIDE / 2;
 
-/// The runs of opaque texels of one sprite column (those not
-/// [`TRANSPARENT`]), top to bottom: `[first, end]` for texel rows
-/// `first..end`, each run as long as it goes, the first `count` of `runs`.
+/// The runs of opaque texels (those not [`TRANSPARENT`]) of one sprite column, top to
+/// bottom: `[first, end]` for texel rows `first..end`, each run as long as it goes, the first
+/// `count` of `runs`. The sprite stage draws these rows alone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct OpaqueRuns {
     /// The runs, `[first, end]` each, in order, none empty, none touching the next.

@@ -12,7 +12,7 @@ use magic_rays::render::sprites::{SpriteView, draw_sprites, project};
 use magic_rays::render::walls::DepthBuffer;
 use magic_rays::render::walls::wall_span;
 use magic_rays::screen::WIDTH;
-use magic_rays::texture::SpriteSource;
+use magic_rays::texture::{OpaqueRuns, SpriteSource};
 use magic_rays::texture::{TRANSPARENT, TexelColumn};
 
 /// Sprite 0: opaque, each texel `200 + column / 8` (so a pixel tells its texture column to
@@ -184,4 +184,33 @@ fn sprites_behind_or_in_the_eye_are_not_drawn() {
     assert_eq!(project(&camera, tenths(45), tenths(55)), None);
     assert_eq!(project(&camera, tenths(56), tenths(55)), None);
     assert!(project(&camera, tenths(57), tenths(55)).is_some());
+}
+
+#[test]
+fn opaque_runs_are_the_longest_stretches_of_opaque_texels() {
+    let patterns: [fn(usize) -> bool; 5] = [
+        |_| false,
+        |_| true,
+        |row| row % 2 == 0,
+        |row| row % 2 == 1,
+        |row| (3..9).contains(&row) || row == 20 || row >= 60,
+    ];
+    for opaque in patterns {
+        let texels: TexelColumn =
+            core::array::from_fn(|row| if opaque(row) { 7 } else { TRANSPARENT });
+        let runs = OpaqueRuns::of(&texels);
+        let mut covered = [false; 64];
+        let mut last_end = None;
+        for &[first, end] in runs.runs() {
+            assert!(first < end, "{:?}", runs.runs());
+            assert!(
+                last_end.is_none_or(|last| last < first),
+                "runs touch or overlap"
+            );
+            covered[usize::from(first)..usize::from(end)].fill(true);
+            last_end = Some(end);
+        }
+        let expected: [bool; 64] = core::array::from_fn(opaque);
+        assert_eq!(covered, expected);
+    }
 }

@@ -27,8 +27,7 @@
 //! a clipped wall that show the same texels are drawn together, by one scaler call or one
 //! run-length pass with all their planes enabled.
 //! Sprites come as runs of opaque rows (the sprite stage leaves their transparent texels
-//! out) and are drawn as texture columns: by the same run-length code, or by a pixel loop
-//! where their walk steps a texel or more a pixel.
+//! out) and are drawn as texture columns, by a pixel loop.
 
 use core::arch::asm;
 
@@ -495,8 +494,8 @@ impl Pen<'_> {
         }
     }
     /// Draws `count` (1..=160) pixels of a column from page offset `start` down, each texel as
-    /// the walk from `v` by `v_step` reads it: eight instructions a pixel, for the walks the
-    /// run-length code does not take (a sprite no taller than its texture).
+    /// the walk from `v` by `v_step` reads it: eight instructions a pixel (texture columns:
+    /// sprites' opaque runs, and walls the faster paths turned down).
     ///
     /// The walk is the exact 16.16 sum `add cx, dx` / `adc bx, bp` (row in BX, fraction in CX,
     /// the step's integer in BP and fraction in DX), with the row masked to 0..64 after every
@@ -675,11 +674,9 @@ impl Screen for BackBuffer {
         if count == 0 {
             return;
         }
-        if fits_run_length(y_end, count, v, v_step) {
-            pen.select_plane_of(x);
-            pen.run_length_column(pen.offset(x, y_start), count, texels, v, v_step);
-        } else if y_end <= VIEW_HEIGHT {
-            // A walk of a texel or more a pixel (a sprite no taller than its texture).
+        if y_end <= VIEW_HEIGHT {
+            // Pixel by pixel in the loop: the run-length code gave other pixels than the
+            // walk for some of the sprites' runs (which start inside their texture).
             pen.select_plane_of(x);
             pen.walked_pixels(pen.offset(x, y_start), count, texels, v, v_step);
         } else {
