@@ -142,6 +142,11 @@
 //! `DEMO` ([`TAG_DEMO`], optional): the title screen's attract demo, a whole demo file in
 //! the format of [`crate::demo`] (header, then one controls byte a tic), to the section's
 //! end; its level must be one of the pack's. [`Pack::demo`] opens it (in `src/demo.rs`).
+//!
+//! `SCNH` ([`TAG_SCENE_HASHES`], optional): for each test scene of [`crate::scenes`], in
+//! order, the `u32` FNV-1a hash of its frame as the host core renders it from this pack, so
+//! that the DOS self-test can compare its own pixels with no host at hand.
+//! [`Pack::scene_hash`] reads it (in `src/scenes.rs`).
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
@@ -486,6 +491,8 @@ pub const TAG_BENCH: [u8; 4] = *b"BNCH";
 pub const TAG_HUD: [u8; 4] = *b"HUD ";
 /// Tag of the attract demo section.
 pub const TAG_DEMO: [u8; 4] = *b"DEMO";
+/// The test scenes' hashes.
+pub const TAG_SCENE_HASHES: [u8; 4] = *b"SCNH";
 
 /// Bytes of the palette section.
 pub const PALETTE_LEN: u32 = 768;

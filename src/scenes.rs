@@ -18,7 +18,7 @@ use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::game::Player;
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::pack::Pack;
+use crate::pack::{Pack, PackError, TAG_SCENE_HASHES};
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
 use crate::texture::{SpriteSource, TextureSource};
@@ -489,4 +489,17 @@ pub fn render_scene<S, B, T>(
     scene.setup_world(map_buf, &mut world);
     render::draw_world(screen, map_buf, &world, &camera, textures);
     screen.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
+}
+
+/// The `SCNH` section is read here, by the module that owns the scenes; the pack only finds
+/// the section.
+impl<S: crate::pack::ByteSource + ?Sized> Pack<S> {
+    /// The host's hash of scene `index` of [`SCENES`], from the `SCNH` section.
+    pub fn scene_hash(&self, index: usize) -> Result<u32, PackError> {
+        let section = self.fixed_section(TAG_SCENE_HASHES, (SCENES.len() * 4) as u32)?;
+        let mut bytes = [0u8; 4];
+        let at = section.offset + (index.min(SCENES.len() - 1) * 4) as u32;
+        crate::pack::ByteSource::read(self.source(), at, &mut bytes);
+        Ok(u32::from_le_bytes(bytes))
+    }
 }

@@ -145,3 +145,56 @@ fn a_program_file_cut_short_at_its_end_says_so() {
         );
     }
 }
+
+/// The built EXE with section `tag` of its pack changed by `change`, the pack's checksum
+/// and the whole file sealed again, so that only what reads the section can tell.
+fn with_section_changed(tag: [u8; 4], change: impl Fn(&mut [u8])) -> Vec<u8> {
+    let pack = magic_rays::pack::Pack::open(&built().pack[..]).expect("the built pack opens");
+    let section = pack
+        .sections()
+        .iter()
+        .find(|section| section.tag == tag)
+        .copied()
+        .unwrap_or_else(|| panic!("the built pack has a {tag:?} section"));
+    let mut bytes = built().bytes.clone();
+    let pack_bytes = &mut bytes[mz::PACK_AT..mz::PACK_AT + built().pack.len()];
+    let start = section.offset as usize;
+    change(&mut pack_bytes[start..start + section.len as usize]);
+    magic_rays_tools::input_checks::reseal(pack_bytes);
+    mz::seal(&mut bytes);
+    bytes
+}
+
+#[test]
+fn a_section_the_game_reads_zeroed_and_resealed_fails_the_self_test() {
+    for tag in [*b"LEVL", *b"SPRT"] {
+        let exe = with_section_changed(tag, |section| section.fill(0));
+        let outcome = run(exe, "/selftest");
+        assert_eq!(
+            outcome.exit_code, SELF_TEST_FAILED,
+            "{tag:?} zeroed: {}",
+            outcome.stdout
+        );
+        let report = Report::parse(
+            outcome
+                .files
+                .get("SELFTEST.TXT")
+                .expect("SELFTEST.TXT written"),
+        );
+        assert_eq!(report.get("result"), "fail", "{}", report.text);
+    }
+}
+
+#[test]
+fn a_pack_whose_scene_hashes_are_wrong_fails_the_self_test() {
+    let exe = with_section_changed(*b"SCNH", |hashes| hashes[0] ^= 1);
+    let outcome = run(exe, "/selftest");
+    assert_eq!(outcome.exit_code, SELF_TEST_FAILED, "{}", outcome.stdout);
+    let report = Report::parse(
+        outcome
+            .files
+            .get("SELFTEST.TXT")
+            .expect("SELFTEST.TXT written"),
+    );
+    assert!(report.get("scenes").contains("differ"), "{}", report.text);
+}

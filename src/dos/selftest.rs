@@ -6,9 +6,12 @@
 //! another run and see that everything was put back.
 
 use magic_rays::hash::Fnv1a;
+use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
-use magic_rays::pack::{ByteSource, Pack};
+use magic_rays::pack::{ByteSource, Pack, PackError, TAG_DEMO, TAG_LEVELS};
 use magic_rays::scenes::{self, SCENES};
+use magic_rays::session::LevelSource;
+use magic_rays::world::World;
 
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
@@ -90,6 +93,15 @@ pub fn run(startup: &Startup) -> ! {
                 report.push_bytes(b"pack_section_");
                 report.decimal(tag, section.len);
             }
+            // Every section the game reads, read as the game reads it.
+            match read_as_the_game_does(&pack) {
+                Ok(()) => report.field(b"game_sections", b"ok"),
+                Err(error) => {
+                    pass = false;
+                    report.field(b"game_sections", b"bad");
+                    report.field(b"game_sections_error", error.message().as_bytes());
+                }
+            }
             let scenes = if vga {
                 render_scenes(&pack, &mut report)
             } else {
@@ -153,15 +165,41 @@ fn render_scenes<const N: usize>(
     report.field(b"scalers", scalers);
     frame.enter_mode();
     vga::set_palette(&palette);
-    for scene in SCENES {
+    // Each scene's hash against the host's, which the tools put in the pack.
+    let mut all_match = true;
+    for (index, scene) in SCENES.iter().enumerate() {
         scenes::render_scene(scene, &bench, &mut map, &mut frame, pack, &textures);
         frame.flip();
         let hash = frame.shown_hash();
         report.push_bytes(b"scene ");
         report.push_bytes(scene.name.as_bytes());
         report.hex(b" hash", hash, 8);
+        all_match &= pack.scene_hash(index) == Ok(hash);
     }
     exit::restore();
+    if all_match {
+        Ok(())
+    } else {
+        Err("a scene's pixels differ from the host's (SCNH)")
+    }
+}
+
+/// Reads every section the game reads, as the game reads it (the palette, the HUD, the art
+/// every level shares, each level with its things, the attract demo), so that a pack the
+/// game would refuse fails the self-test too.
+fn read_as_the_game_does(pack: &Pack<FarBlock>) -> Result<(), PackError> {
+    let mut palette = [0u8; 768];
+    pack.palette(&mut palette)?;
+    pack.load_hud(&mut HudArt::new())?;
+    WallColumns::open(pack)?;
+    let mut world = World::new(LevelSource::art(pack)?);
+    let mut map = Map::empty(1, 1).map_err(|_| PackError::BadSection(TAG_LEVELS))?;
+    for index in 0..LevelSource::level_count(pack) {
+        LevelSource::load(pack, index, &mut map, &mut world)?;
+    }
+    if pack.section(TAG_DEMO).is_ok() {
+        pack.demo()?;
+    }
     Ok(())
 }
 

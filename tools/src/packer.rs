@@ -36,7 +36,7 @@ use magic_rays::pack::{
     TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION, WALL_HEADER_LEN, sprite_header_len,
     wall_section_len,
 };
-use magic_rays::pack::{TAG_DEMO, TAG_HUD};
+use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_SCENE_HASHES};
 use magic_rays::things::SpriteKind;
 
 use crate::art::font;
@@ -586,6 +586,16 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     ));
     if let Some(path) = &spec.demo {
         sections.push((TAG_DEMO, demo_section(path, spec.levels.len())?));
+    }
+    if spec.bench.is_some() {
+        // The test scenes are drawn over the bench map: their hashes, as this very pack
+        // renders them on the host (the section is not one they read), for the self-test.
+        let hashes = crate::scene_hashes::host_scene_hashes(&assemble(&sections))?;
+        let bytes = hashes
+            .iter()
+            .flat_map(|(_, hash)| hash.to_le_bytes())
+            .collect();
+        sections.push((TAG_SCENE_HASHES, bytes));
     }
     Ok(assemble(&sections))
 }
