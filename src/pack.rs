@@ -98,12 +98,13 @@
 //! cell holds the wall it looks like.
 //!
 //! A level's things must fit the game's world, whose arrays have fixed sizes (see
-//! [`crate::world`]): at most [`MAX_DOORS`](crate::world::MAX_DOORS) doors,
-//! [`MAX_PUSH_WALLS`](crate::world::MAX_PUSH_WALLS) push-walls,
-//! [`MAX_PROPS`](crate::world::MAX_PROPS) objects and pickups (keys included) and
-//! [`MAX_ENEMIES`](crate::world::MAX_ENEMIES) enemies ([`Capacity::limit`] gives each). The
-//! tools refuse a map past one of them; the world's loader answers
-//! [`PackError::TooMany`] for such a level rather than leave things out.
+//! [`crate::world`]), Wolfenstein 3D's own: at most 64 doors
+//! ([`MAX_DOORS`](crate::world::MAX_DOORS)), 400 objects and pickups, keys included
+//! ([`MAX_PROPS`](crate::world::MAX_PROPS)), and 150 enemies
+//! ([`MAX_ENEMIES`](crate::world::MAX_ENEMIES)); [`Capacity::limit`] gives each. Push-walls
+//! have no limit: every cell a level marks is one. The tools refuse a map past a limit; the
+//! world's loader answers [`PackError::TooMany`] for such a level rather than leave things
+//! out.
 //!
 //! A thing record, 8 bytes: `category, x, y, a, b, c, 0, 0`, with `x, y` inside the map:
 //!
@@ -233,14 +234,13 @@ pub enum PackError {
 }
 
 /// One of the world's fixed capacities, which every level's things must fit: each thing
-/// takes room in one of them ([`Capacity::of`]). Their sizes are the constants of
-/// [`crate::world`], where the arrays are ([`Capacity::limit`] is defined there).
+/// but a push-wall takes room in one of them ([`Capacity::of`]). Their sizes are the
+/// constants of [`crate::world`], where the arrays are ([`Capacity::limit`] is defined
+/// there).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Capacity {
     /// Doors, locked or not.
     Doors,
-    /// Push-walls.
-    PushWalls,
     /// Objects and pickups, keys included.
     Props,
     /// Enemies.
@@ -249,15 +249,16 @@ pub enum Capacity {
 
 impl Capacity {
     /// Every capacity.
-    pub const ALL: [Self; 4] = [Self::Doors, Self::PushWalls, Self::Props, Self::Enemies];
+    pub const ALL: [Self; 3] = [Self::Doors, Self::Props, Self::Enemies];
 
-    /// The capacity a thing of kind `kind` takes room in.
-    pub const fn of(kind: &ThingKind) -> Self {
+    /// The capacity a thing of kind `kind` takes room in; `None` for a push-wall, which is
+    /// a mark on its cell (a level may mark as many as it has cells).
+    pub const fn of(kind: &ThingKind) -> Option<Self> {
         match kind {
-            ThingKind::Door { .. } => Self::Doors,
-            ThingKind::PushWall => Self::PushWalls,
-            ThingKind::Object(_) | ThingKind::Pickup(_) => Self::Props,
-            ThingKind::Enemy { .. } => Self::Enemies,
+            ThingKind::Door { .. } => Some(Self::Doors),
+            ThingKind::PushWall => None,
+            ThingKind::Object(_) | ThingKind::Pickup(_) => Some(Self::Props),
+            ThingKind::Enemy { .. } => Some(Self::Enemies),
         }
     }
 
@@ -265,7 +266,6 @@ impl Capacity {
     pub const fn name(self) -> &'static str {
         match self {
             Self::Doors => "doors",
-            Self::PushWalls => "push-walls",
             Self::Props => "objects and pickups",
             Self::Enemies => "enemies",
         }
@@ -286,12 +286,14 @@ impl PackError {
             Self::MissingSection(_) => "the pack lacks a section the game needs",
             Self::BadSection(_) => "a section of the pack is malformed",
             Self::NoSuchLevel(_) => "there is no such level in the pack",
-            Self::TooMany(Capacity::Doors) => "a level has more doors than the game holds",
-            Self::TooMany(Capacity::PushWalls) => "a level has more push-walls than the game holds",
+            // The numbers are `Capacity::limit`'s (tests/core_world.rs checks them).
+            Self::TooMany(Capacity::Doors) => "a level has more than 64 doors, the game's limit",
             Self::TooMany(Capacity::Props) => {
-                "a level has more objects and pickups than the game holds"
+                "a level has more than 400 objects and pickups, the game's limit"
             }
-            Self::TooMany(Capacity::Enemies) => "a level has more enemies than the game holds",
+            Self::TooMany(Capacity::Enemies) => {
+                "a level has more than 150 enemies, the game's limit"
+            }
         }
     }
 }

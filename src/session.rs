@@ -14,7 +14,7 @@ use crate::controls::Controls;
 use crate::demo::Demo;
 use crate::game::{Game, TICS_PER_SECOND};
 use crate::hud::{self, HudArt, Status};
-use crate::map::Map;
+use crate::map::{Map, Start};
 use crate::pack::{ByteSource, Pack, PackError};
 use crate::render;
 use crate::render::automap::{self, Seen};
@@ -180,23 +180,48 @@ pub struct Session {
 impl Session {
     /// A session at the title screen, with level 1 loaded behind it.
     pub fn new<L: LevelSource + ?Sized>(levels: &L, map: &mut Map) -> Result<Self, PackError> {
-        let mut session = Self {
+        let mut session = Self::unloaded(levels.art()?);
+        session.open(levels, map)?;
+        Ok(session)
+    }
+
+    /// A session of a pack drawn with `art`, no level loaded yet: [`Session::open`] comes
+    /// next. With [`Session::new`] this is a session in two steps, for a caller that keeps
+    /// it where it is made: a session is about 14 KiB (the world's arrays), and the DOS
+    /// program's stack holds it once rather than once for each `Result` it passes through.
+    pub fn unloaded(art: Art) -> Self {
+        Self {
             phase: Phase::Title,
             phase_tics: 0,
             level: 1,
-            level_count: levels.level_count().min(255) as u8,
+            level_count: 0,
             demo_only: false,
             demo_tic: 0,
             carried_score: 0,
             carried_health: FULL_HEALTH,
-            game: Game::new(map.start),
-            world: World::new(levels.art()?),
+            game: Game::new(Start {
+                x: 0,
+                y: 0,
+                angle: 0,
+            }),
+            world: World::new(art),
             seen: Seen::new(),
             observed: Observed::default(),
             show_automap: false,
-        };
-        session.load_level(levels, map, 1)?;
-        Ok(session)
+        }
+    }
+
+    /// Goes to the title screen of `levels`, with level 1 loaded behind it, in place.
+    pub fn open<L: LevelSource + ?Sized>(
+        &mut self,
+        levels: &L,
+        map: &mut Map,
+    ) -> Result<(), PackError> {
+        self.level_count = levels.level_count().min(255) as u8;
+        self.carried_score = 0;
+        self.carried_health = FULL_HEALTH;
+        self.enter(Phase::Title);
+        self.load_level(levels, map, 1)
     }
 
     /// Where the game is.

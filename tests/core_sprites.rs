@@ -8,7 +8,7 @@ use magic_rays::camera::Camera;
 use magic_rays::fixed::Fixed;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::render::draw_frame_with_depth;
-use magic_rays::render::sprites::{SpriteView, draw_sprites, project};
+use magic_rays::render::sprites::{MAX_SPRITES_DRAWN, SpriteView, draw_sprites, project};
 use magic_rays::render::walls::DepthBuffer;
 use magic_rays::render::walls::wall_span;
 use magic_rays::screen::WIDTH;
@@ -54,7 +54,13 @@ fn render(camera: &Camera, sprites: &[SpriteView]) -> (Box<MockVga>, DepthBuffer
     let mut vga = Box::new(MockVga::new());
     let mut depth = [Fixed::MAX; WIDTH];
     draw_frame_with_depth(&mut *vga, &map, camera, &textures, &mut depth);
-    draw_sprites(&mut *vga, camera, sprites, &depth, &TestSprites);
+    draw_sprites(
+        &mut *vga,
+        camera,
+        sprites.iter().copied(),
+        &depth,
+        &TestSprites,
+    );
     (vga, depth)
 }
 
@@ -184,6 +190,73 @@ fn sprites_behind_or_in_the_eye_are_not_drawn() {
     assert_eq!(project(&camera, tenths(45), tenths(55)), None);
     assert_eq!(project(&camera, tenths(56), tenths(55)), None);
     assert!(project(&camera, tenths(57), tenths(55)).is_some());
+}
+
+#[test]
+fn a_sprite_wholly_beside_the_view_is_passed_over_and_one_whose_edge_shows_is_not() {
+    // At depth 2 a sprite is 121.2 pixels wide and its centre is at 160 + 160 * dy / 1.32:
+    // its near edge leaves the screen at dy = 1.32 * (160 + 60.6) / 160 = 1.82 tiles. The
+    // projection passes it over, before its division, from dy = 0.66 * (2 + 1) = 1.98.
+    let camera = Camera::new(tenths(55), tenths(55), 0);
+    for hundredths in (0..300).step_by(5) {
+        if (178..=186).contains(&hundredths) {
+            continue; // within rounding of the edge
+        }
+        for side in [-1, 1] {
+            let y = tenths(55) + Fixed::from_ratio(side * hundredths, 100);
+            let projection = project(&camera, tenths(75), y);
+            let on_screen =
+                projection.is_some_and(|seen| seen.x_end > 0 && seen.x_start < WIDTH as i32);
+            let at = format!("{side} * {hundredths}/100");
+            assert_eq!(on_screen, hundredths < 182, "{at}");
+            assert_eq!(projection.is_none(), hundredths > 198, "{at}");
+        }
+    }
+    // Just inside: its last columns are drawn at the right edge.
+    let sprite = SpriteView {
+        x: tenths(75),
+        y: tenths(55) + Fixed::from_ratio(175, 100),
+        index: 1,
+    };
+    let (vga, _) = render(&camera, &[sprite]);
+    assert!(column_has(&vga, WIDTH as u16 - 1, |colour| colour == 240));
+}
+
+/// Opaque sprites of any index, each column fetch recorded.
+#[derive(Default)]
+struct RecordingSprites(core::cell::RefCell<std::collections::BTreeSet<u16>>);
+
+impl SpriteSource for RecordingSprites {
+    fn sprite_column(&self, index: u16, _column: u8, out: &mut TexelColumn) {
+        self.0.borrow_mut().insert(index);
+        out.fill(240);
+    }
+}
+
+#[test]
+fn of_more_sprites_in_view_than_a_frame_draws_the_nearest_are_kept() {
+    // One more sprite than a frame draws, all straight ahead at depths 1.0, 1.1, ... (sprite
+    // k at depth 1 + k / 10), listed in a shuffled order; only the farthest is left out.
+    let camera = Camera::new(tenths(15), tenths(55), 0);
+    let count = MAX_SPRITES_DRAWN as u16 + 1;
+    let sprites: Vec<SpriteView> = (0..count)
+        .map(|slot| (slot * 37) % count)
+        .map(|k| SpriteView {
+            x: tenths(25 + i32::from(k)),
+            y: tenths(55),
+            index: k,
+        })
+        .collect();
+    let map = map_from_rows(ROOM);
+    let textures = TestTextures::new(Pattern::Rows, false);
+    let mut vga = Box::new(MockVga::new());
+    let mut depth = [Fixed::MAX; WIDTH];
+    draw_frame_with_depth(&mut *vga, &map, &camera, &textures, &mut depth);
+    let source = RecordingSprites::default();
+    draw_sprites(&mut *vga, &camera, sprites, &depth, &source);
+    let drawn = source.0.into_inner();
+    let nearest: std::collections::BTreeSet<u16> = (0..count - 1).collect();
+    assert_eq!(drawn, nearest);
 }
 
 #[test]

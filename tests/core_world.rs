@@ -315,8 +315,8 @@ fn each_rotation_shows_its_own_frame_of_the_guard() {
     let mut world = World::new(art);
     world.add_enemy(Enemy::new(tenths(45), tenths(25), 0, false));
     let camera = magic_rays::camera::Camera::new(tenths(85), tenths(25), trig::HALF_TURN);
-    let mut views = [Default::default(); 4];
-    assert_eq!(world.sprites(&camera, &mut views), 1);
+    let views: Vec<_> = world.sprites(&camera).collect();
+    assert_eq!(views.len(), 1);
     assert_eq!(views[0].index, 50); // rotation 0, standing frame
 }
 
@@ -525,7 +525,6 @@ fn a_level_past_a_capacity_is_refused_by_the_loader_not_cut_short() {
                 lock: Some(Key::Gold),
             },
         ),
-        ('%', Capacity::PushWalls, ThingKind::PushWall),
         ('p', Capacity::Props, ThingKind::Pickup(PickupKind::KeyGold)),
         (
             'n',
@@ -547,6 +546,56 @@ fn a_level_past_a_capacity_is_refused_by_the_loader_not_cut_short() {
         let refused = world.load(&pack, 0, info.thing_count);
         assert_eq!(refused, Err(PackError::TooMany(capacity)), "{capacity:?}");
         let message = refused.unwrap_err().message();
+        let limit = capacity.limit().to_string();
         assert!(message.contains(capacity.name()), "{message}");
+        assert!(message.contains(&limit), "{message} names {limit}");
     }
+}
+
+#[test]
+fn the_capacities_are_wolfenstein_3ds_at_least() {
+    use magic_rays::pack::Capacity;
+    assert!(Capacity::Doors.limit() >= 64);
+    assert!(Capacity::Props.limit() >= 400);
+    assert!(Capacity::Enemies.limit() >= 150);
+}
+
+#[test]
+fn every_push_wall_a_level_marks_is_loaded_and_each_can_be_pushed() {
+    // Every other cell of the room's top rows a push-wall: 1,000 of them.
+    let mut marks = vec!['.'; 2000];
+    for (index, mark) in marks.iter_mut().enumerate() {
+        if index % 2 == 1 {
+            *mark = '%';
+        }
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("core_push_walls");
+    std::fs::create_dir_all(&dir).unwrap();
+    let map_file = dir.join("push_walls.map");
+    std::fs::write(&map_file, room_with(&marks)).unwrap();
+    let mut spec = magic_rays_tools::packer::default_spec().unwrap();
+    spec.levels = vec![map_file];
+    spec.demo = None;
+    let bytes = magic_rays_tools::packer::build_pack(&spec).expect("the tools accept it");
+    let pack = Pack::open(bytes.as_slice()).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let info = pack.load_level(0, &mut map).unwrap();
+    let mut world = World::new(Art::from_pack(&pack).unwrap());
+    world.load(&pack, 0, info.thing_count).unwrap();
+    assert_eq!(world.push_walls().len(), 1000);
+    // The last one (cell 2000 after the start: row 1 + 2000 / 62, column 1 + 2000 % 62)
+    // slides east into the empty cell beside it.
+    let (x, y) = (1 + 2000 % 62, 1 + 2000 / 62);
+    assert!(world.push_walls().contains(x, y));
+    assert!(
+        world.push(&mut map, x, y, (1, 0)),
+        "the last push-wall moves"
+    );
+    assert!(!world.push_walls().contains(x, y));
+    assert_eq!(world.push_walls().len(), 999);
+    // A second push-wall in one cell is a malformed level, like a second door.
+    let mut twice = World::new(Art::NONE);
+    assert!(twice.add_push_wall(3, 4));
+    assert!(!twice.add_push_wall(3, 4));
+    assert!(!twice.add_push_wall(64, 0), "off the largest grid");
 }

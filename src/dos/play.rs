@@ -22,7 +22,7 @@ use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackError, TAG_DEMO};
 use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::screenshot::shot_name;
-use magic_rays::session::{Input, Outcome, Session};
+use magic_rays::session::{Input, LevelSource, Outcome, Session};
 
 use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};
@@ -184,7 +184,11 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         segments::drawing(pack, &mut palette, &mut art).unwrap_or_else(|e| pack_failure(e));
     let mut map = Map::empty(1, 1).unwrap_or_else(|_| fail(ExitCode::BadPack, "no map"));
     let levels = ColdLevels(pack);
-    let mut session = Session::new(&levels, &mut map).unwrap_or_else(|e| pack_failure(e));
+    // Made where it stays (`Session::new` would hand its 14 KiB through a `Result`).
+    let mut session = Session::unloaded(levels.art().unwrap_or_else(|e| pack_failure(e)));
+    session
+        .open(&levels, &mut map)
+        .unwrap_or_else(|e| pack_failure(e));
     // The main image has the cold segment generate the scalers (see `segments`).
     let mut frame = segments::generate_scalers()
         .map(BackBuffer::new)

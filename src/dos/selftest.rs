@@ -141,7 +141,10 @@ pub fn run(startup: &Startup) -> ! {
 /// Renders every named scene into the back buffer, shows it, reads it back from VGA memory
 /// and reports its hash (the host test renders the same scenes and compares), after
 /// `scalers=`: `all`, or `whole` when DOS had no room for the clipped walls' compiled scalers
-/// (see [`super::scalers`]), whose walls are then drawn by other code.
+/// (see [`super::scalers`]), whose walls are then drawn by other code. Out of line, like
+/// [`read_as_the_game_does`]: each holds a world and maps, and inlined into [`run`] their
+/// frames would be on the stack at once.
+#[inline(never)]
 fn render_scenes<const N: usize>(
     pack: &Pack<FarBlock>,
     report: &mut TextBuffer<N>,
@@ -187,6 +190,7 @@ fn render_scenes<const N: usize>(
 /// Reads every section the game reads, as the game reads it (the palette, the HUD, the art
 /// every level shares, each level with its things, the attract demo), so that a pack the
 /// game would refuse fails the self-test too.
+#[inline(never)]
 fn read_as_the_game_does(pack: &Pack<FarBlock>) -> Result<(), PackError> {
     let mut palette = [0u8; 768];
     pack.palette(&mut palette)?;

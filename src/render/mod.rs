@@ -62,8 +62,6 @@ pub fn draw_world<
     clear::draw_ceiling_and_floor(screen, map);
     let depth = walls::draw_walls(screen, map, world, camera, textures);
     screen.stage_done(FrameStage::Walls);
-    let mut views = [sprites::SpriteView::default(); sprites::MAX_SPRITES_DRAWN];
-    let count = world.sprites(camera, &mut views);
-    sprites::draw_sprites(screen, camera, &views[..count], &depth, textures);
+    sprites::draw_sprites(screen, camera, world.sprites(camera), &depth, textures);
     screen.stage_done(FrameStage::Sprites);
 }

@@ -14,6 +14,12 @@
 //! divisions: `1 / depth` here and the one inside `wall_span`; across the screen the texture
 //! column grows by `0.264 * depth` texels a pixel, a multiplication.
 //!
+//! # Which sprites
+//! A level holds up to 550 things, most of them out of sight. Before the division a sprite
+//! costs, one that lies wholly beside the field of view (`|lateral| > depth + 1`: its
+//! half-width of 0.76 tiles at depth 1 in plane units, with a margin) is passed over. Of the
+//! rest at most [`MAX_SPRITES_DRAWN`] are drawn a frame: the nearest, should more be in view.
+//!
 //! # Clipping and order
 //! Columns are clipped to the screen's edges, and column `x` is drawn only where the
 //! sprite's depth is less than `depth[x]`, the wall distance that column saw: a sprite
@@ -33,7 +39,8 @@ use crate::screen::{Screen, WIDTH};
 use crate::texture::{OpaqueRuns, SpriteSource, TEXTURE_SIDE, TexelColumn};
 use crate::view::WallSpan;
 
-/// The most sprites one frame draws; more are ignored (the nearest are kept).
+/// The most sprites one frame draws (Wolfenstein 3D drew 50); should more be in view, the
+/// nearest are kept.
 pub const MAX_SPRITES_DRAWN: usize = 80;
 
 /// Sprites nearer than this depth (1/8 tile) are not drawn: they would be behind or in the
@@ -97,7 +104,8 @@ impl Projector {
         }
     }
 
-    /// Projects a sprite at (x, y); `None` if it is too near or behind the eye.
+    /// Projects a sprite at (x, y); `None` if it is too near or behind the eye, or wholly
+    /// beside the field of view.
     fn project(&self, x: Fixed, y: Fixed) -> Option<SpriteProjection> {
         let rx = i64::from((x - self.camera.x).0);
         let ry = i64::from((y - self.camera.y).0);
@@ -108,6 +116,9 @@ impl Projector {
         }
         let lateral = ((self.dir.0 * ry - self.dir.1 * rx) >> 16) * self.inverse_determinant;
         let lateral = lateral >> 16;
+        if lateral.abs() > depth + i64::from(Fixed::ONE.0) {
+            return None;
+        }
         let inverse_depth = (1i64 << 40) / depth;
         let half_screen = (WIDTH as i64 / 2) << FRACTION_BITS;
         let centre = half_screen + (((lateral * inverse_depth) >> 24) * (WIDTH as i64 / 2));
@@ -131,18 +142,19 @@ impl Projector {
 }
 
 /// Where a sprite at (x, y) falls on the screen seen from `camera`; `None` if it is nearer
-/// than [`MIN_SPRITE_DEPTH`] or behind the eye.
+/// than [`MIN_SPRITE_DEPTH`], behind the eye, or wholly beside the field of view.
 pub fn project(camera: &Camera, x: Fixed, y: Fixed) -> Option<SpriteProjection> {
     Projector::new(camera).project(x, y)
 }
 
 /// Draws `sprites` seen from `camera`, farthest first, each column clipped against the
-/// screen's edges and hidden where `depth` (the walls' distances) is not farther.
+/// screen's edges and hidden where `depth` (the walls' distances) is not farther; of more
+/// than [`MAX_SPRITES_DRAWN`] in view, the nearest.
 #[optimize(speed)]
 pub fn draw_sprites<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     screen: &mut S,
     camera: &Camera,
-    sprites: &[SpriteView],
+    sprites: impl IntoIterator<Item = SpriteView>,
     depth: &DepthBuffer,
     textures: &T,
 ) {
@@ -156,25 +168,30 @@ pub fn draw_sprites<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
     };
     let mut order = [(unseen, 0u16); MAX_SPRITES_DRAWN];
     let mut count = 0;
-    for sprite in sprites.iter().take(MAX_SPRITES_DRAWN) {
-        if let Some(projection) = projector.project(sprite.x, sprite.y) {
-            let visible = projection.x_end > 0 && projection.x_start < WIDTH as i32;
-            if visible {
-                order[count] = (projection, sprite.index);
-                count += 1;
-            }
+    for sprite in sprites {
+        let Some(projection) = projector.project(sprite.x, sprite.y) else {
+            continue;
+        };
+        if projection.x_end <= 0 || projection.x_start >= WIDTH as i32 {
+            continue;
+        }
+        // Kept farthest first: a new sprite goes in before the first one nearer than it (so
+        // equal depths keep the list's order); when the list is full the farthest gives way,
+        // unless the new one is farther still.
+        let place = order[..count]
+            .iter()
+            .position(|(kept, _)| kept.depth < projection.depth)
+            .unwrap_or(count);
+        if count < MAX_SPRITES_DRAWN {
+            order.copy_within(place..count, place + 1);
+            order[place] = (projection, sprite.index);
+            count += 1;
+        } else if place > 0 {
+            order.copy_within(1..place, 0);
+            order[place - 1] = (projection, sprite.index);
         }
     }
-    let order = &mut order[..count];
-    // Insertion sort, farthest first; equal depths keep the list's order.
-    for i in 1..order.len() {
-        let mut j = i;
-        while j > 0 && order[j - 1].0.depth < order[j].0.depth {
-            order.swap(j - 1, j);
-            j -= 1;
-        }
-    }
-    for (projection, index) in order.iter() {
+    for (projection, index) in order[..count].iter() {
         draw_sprite(screen, *index, projection, depth, textures);
     }
 }

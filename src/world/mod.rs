@@ -2,10 +2,12 @@
 //! they change tic by tic.
 //!
 //! A level's [`Map`] holds only its walls; everything else a level's things describe lives
-//! here, in fixed-capacity arrays (no allocation, about 2.5 KiB in all, so the DOS program
-//! can keep it on its stack): at most [`MAX_DOORS`] doors, [`MAX_PUSH_WALLS`] push-walls,
-//! [`MAX_PROPS`] objects and pickups and [`MAX_ENEMIES`] enemies ([`Capacity::limit`]). A
-//! level with more things of a kind than its capacity is refused ([`World::load`] answers
+//! here, in fixed-capacity arrays (no allocation, about 13 KiB in all, so the DOS program
+//! can keep it on its stack). The capacities are Wolfenstein 3D's or above, for the fights
+//! to come: at most [`MAX_DOORS`] doors (Wolf3D's 64), [`MAX_PROPS`] objects and pickups
+//! (its 400 statics) and [`MAX_ENEMIES`] enemies (its 150 actors) ([`Capacity::limit`]), and
+//! every push-wall a level marks (a set of cells, one moving at a time). A level with more
+//! things of a kind than its capacity is refused ([`World::load`] answers
 //! [`PackError::TooMany`]), never loaded without the rest.
 //!
 //! # Doors
@@ -51,14 +53,13 @@ use crate::trig;
 
 pub use enemies::Enemy;
 
-/// The most doors a world holds.
+/// The most doors a world holds (Wolfenstein 3D's `MAXDOORS`; a cell's mark has room for
+/// door numbers up to 127).
 pub const MAX_DOORS: usize = 64;
-/// The most push-walls a world holds.
-pub const MAX_PUSH_WALLS: usize = 16;
-/// The most objects and pickups a world holds.
-pub const MAX_PROPS: usize = 64;
-/// The most enemies a world holds.
-pub const MAX_ENEMIES: usize = 16;
+/// The most objects and pickups a world holds (Wolfenstein 3D's `MAXSTATS`).
+pub const MAX_PROPS: usize = 400;
+/// The most enemies a world holds (Wolfenstein 3D's `MAXACTORS`).
+pub const MAX_ENEMIES: usize = 150;
 
 impl Capacity {
     /// The most things the capacity holds: one of the constants above, the sizes of the
@@ -66,7 +67,6 @@ impl Capacity {
     pub const fn limit(self) -> usize {
         match self {
             Self::Doors => MAX_DOORS,
-            Self::PushWalls => MAX_PUSH_WALLS,
             Self::Props => MAX_PROPS,
             Self::Enemies => MAX_ENEMIES,
         }
@@ -294,6 +294,61 @@ fn square_overlaps_cell(x: Fixed, y: Fixed, cx: i32, cy: i32) -> bool {
         && cell_y < y + Fixed::ONE
 }
 
+/// A set of cells of the largest grid, a bit each (512 bytes): membership is one load, so
+/// the world can ask it of every cell it meets without walking a list.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CellSet([u64; MAX_SIDE]);
+
+impl CellSet {
+    /// No cells.
+    pub const EMPTY: Self = Self([0; MAX_SIDE]);
+
+    /// The row word and bit of cell (x, y); `None` off the largest grid.
+    const fn place(x: i32, y: i32) -> Option<(usize, u64)> {
+        if x < 0 || y < 0 || x >= MAX_SIDE as i32 || y >= MAX_SIDE as i32 {
+            None
+        } else {
+            Some((y as usize, 1 << x))
+        }
+    }
+
+    /// Whether cell (x, y) is in the set (never, off the largest grid).
+    pub const fn contains(&self, x: i32, y: i32) -> bool {
+        match Self::place(x, y) {
+            Some((row, bit)) => self.0[row] & bit != 0,
+            None => false,
+        }
+    }
+
+    /// Adds cell (x, y); `false` if it is off the largest grid or already in the set.
+    pub const fn insert(&mut self, x: i32, y: i32) -> bool {
+        match Self::place(x, y) {
+            Some((row, bit)) if self.0[row] & bit == 0 => {
+                self.0[row] |= bit;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Takes cell (x, y) out of the set.
+    pub const fn remove(&mut self, x: i32, y: i32) {
+        if let Some((row, bit)) = Self::place(x, y) {
+            self.0[row] &= !bit;
+        }
+    }
+
+    /// How many cells are in the set.
+    pub fn len(&self) -> usize {
+        self.0.iter().map(|row| row.count_ones() as usize).sum()
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.0.iter().all(|&row| row == 0)
+    }
+}
+
 /// Everything in a level besides its walls and the player; see the module documentation.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -304,11 +359,13 @@ pub struct World {
     /// door, or 0; [`ON_SLIDE_PATH`] while the sliding push-wall's path covers the cell. So
     /// it is the ray caster's [`Obstacles::stops`] as it is, and a door is one load.
     marks: CellStops,
-    push_walls: [(u8, u8); MAX_PUSH_WALLS],
-    push_wall_count: usize,
+    /// The push-walls not yet pushed.
+    push_walls: CellSet,
     sliding: Option<Sliding>,
     props: [Prop; MAX_PROPS],
     prop_count: usize,
+    /// The cells that solid scenery blocks ([`PropKind::blocks`]; it is never taken).
+    solid_props: CellSet,
     enemies: [Enemy; MAX_ENEMIES],
     enemy_count: usize,
     /// Points from treasure picked up.
@@ -328,31 +385,39 @@ pub struct World {
 impl World {
     /// An empty world drawn with `art`: no things, full health, no score, no keys.
     pub const fn new(art: Art) -> Self {
+        // The fillers are all zero bytes (a lock of `None` is not), so the arrays below
+        // are cleared by a memset, with no constant in the data segment.
         const CLOSED: Door = Door {
             x: 0,
             y: 0,
             orientation: DoorOrientation::WestEast,
-            lock: None,
+            lock: Some(Key::Gold),
             open: Fixed::ZERO,
             motion: DoorMotion::Closed,
         };
         const NOTHING: Prop = Prop {
             x: Fixed::ZERO,
             y: Fixed::ZERO,
-            kind: PropKind::Object(ObjectKind::Lamp),
-            taken: true,
+            kind: PropKind::Object(ObjectKind::Pillar),
+            taken: false,
         };
+        // The arrays' fillers (never read past the counts) as whole constants: written
+        // straight into the world, where the repeat expressions were built in a temporary
+        // of 8 KiB on the stack and copied.
+        const DOORS: [Door; MAX_DOORS] = [CLOSED; MAX_DOORS];
+        const PROPS: [Prop; MAX_PROPS] = [NOTHING; MAX_PROPS];
+        const ENEMIES: [Enemy; MAX_ENEMIES] = [Enemy::STANDING; MAX_ENEMIES];
         Self {
             art,
-            doors: [CLOSED; MAX_DOORS],
+            doors: DOORS,
             door_count: 0,
             marks: [0; MAX_SIDE * MAX_SIDE],
-            push_walls: [(0, 0); MAX_PUSH_WALLS],
-            push_wall_count: 0,
+            push_walls: CellSet::EMPTY,
             sliding: None,
-            props: [NOTHING; MAX_PROPS],
+            props: PROPS,
             prop_count: 0,
-            enemies: [Enemy::STANDING; MAX_ENEMIES],
+            solid_props: CellSet::EMPTY,
+            enemies: ENEMIES,
             enemy_count: 0,
             score: 0,
             health: FULL_HEALTH,
@@ -367,9 +432,10 @@ impl World {
     pub fn clear(&mut self) {
         self.door_count = 0;
         self.marks = [0; MAX_SIDE * MAX_SIDE];
-        self.push_wall_count = 0;
+        self.push_walls = CellSet::EMPTY;
         self.sliding = None;
         self.prop_count = 0;
+        self.solid_props = CellSet::EMPTY;
         self.enemy_count = 0;
         self.score = 0;
         self.health = FULL_HEALTH;
@@ -420,7 +486,6 @@ impl World {
     pub const fn count(&self, capacity: Capacity) -> usize {
         match capacity {
             Capacity::Doors => self.door_count,
-            Capacity::PushWalls => self.push_wall_count,
             Capacity::Props => self.prop_count,
             Capacity::Enemies => self.enemy_count,
         }
@@ -428,10 +493,11 @@ impl World {
 
     /// Adds a thing of a level at its cell (centred there). Refused with
     /// [`PackError::TooMany`] when its capacity is full, and as a malformed `LEVL` section
-    /// when it is a second door in one cell or a door off the largest grid.
+    /// when it is a second door or push-wall in one cell or one off the largest grid.
     pub fn add_thing(&mut self, thing: &Thing) -> Result<(), PackError> {
-        let capacity = Capacity::of(&thing.kind);
-        if self.count(capacity) == capacity.limit() {
+        if let Some(capacity) = Capacity::of(&thing.kind)
+            && self.count(capacity) == capacity.limit()
+        {
             return Err(PackError::TooMany(capacity));
         }
         let centre = |cell: u8| Fixed(Fixed::from_int(i32::from(cell)).0 + Fixed::HALF.0);
@@ -490,14 +556,10 @@ impl World {
         true
     }
 
-    /// Marks the wall in cell (x, y) as a push-wall; `false` if the push-walls are full.
+    /// Marks the wall in cell (x, y) as a push-wall; `false` if it is off the largest grid
+    /// or already one.
     pub fn add_push_wall(&mut self, x: u8, y: u8) -> bool {
-        if self.push_wall_count == MAX_PUSH_WALLS {
-            return false;
-        }
-        self.push_walls[self.push_wall_count] = (x, y);
-        self.push_wall_count += 1;
-        true
+        self.push_walls.insert(i32::from(x), i32::from(y))
     }
 
     /// Adds an object or pickup centred at (x, y); `false` if the props are full.
@@ -505,12 +567,17 @@ impl World {
         if self.prop_count == MAX_PROPS {
             return false;
         }
-        self.props[self.prop_count] = Prop {
+        let prop = Prop {
             x,
             y,
             kind,
             taken: false,
         };
+        if kind.blocks() {
+            let (column, row) = prop.cell();
+            self.solid_props.insert(column, row);
+        }
+        self.props[self.prop_count] = prop;
         self.prop_count += 1;
         true
     }
@@ -530,9 +597,9 @@ impl World {
         &self.doors[..self.door_count]
     }
 
-    /// The push-walls not yet pushed.
-    pub fn push_walls(&self) -> &[(u8, u8)] {
-        &self.push_walls[..self.push_wall_count]
+    /// The cells of the push-walls not yet pushed.
+    pub const fn push_walls(&self) -> &CellSet {
+        &self.push_walls
     }
 
     /// The objects and pickups (taken pickups included, marked).
@@ -596,9 +663,7 @@ impl World {
         {
             return true;
         }
-        self.props()
-            .iter()
-            .any(|prop| !prop.taken && prop.kind.blocks() && prop.cell() == (x, y))
+        self.solid_props.contains(x, y)
     }
 
     /// Starts the push-wall in cell (x, y) sliding one way along `step` (a unit step):
@@ -606,13 +671,9 @@ impl World {
     /// it are empty floor with no door or thing. `false` (and nothing happens) if the cell
     /// is not an unpushed push-wall, a push-wall is already moving, or there is no room.
     pub fn push(&mut self, map: &mut Map, x: i32, y: i32, step: (i32, i32)) -> bool {
-        let Some(slot) = self
-            .push_walls()
-            .iter()
-            .position(|&(px, py)| (i32::from(px), i32::from(py)) == (x, y))
-        else {
+        if !self.push_walls.contains(x, y) {
             return false;
-        };
+        }
         let Some(cell) = map.cell(x, y) else {
             return false;
         };
@@ -635,9 +696,7 @@ impl World {
             return false;
         }
         map.set(x as usize, y as usize, EMPTY);
-        self.push_walls
-            .copy_within(slot + 1..self.push_wall_count, slot);
-        self.push_wall_count -= 1;
+        self.push_walls.remove(x, y);
         let sliding = Sliding {
             cell,
             from: (x, y),
@@ -820,10 +879,10 @@ impl World {
         }
     }
 
-    /// Lists the sprites to draw seen from `camera` into `out`: every prop not taken and
-    /// every enemy (in the rotation that faces `camera` and its current frame); returns how
-    /// many were written. Things whose art the pack lacks are left out.
-    pub fn sprites(&self, camera: &Camera, out: &mut [SpriteView]) -> usize {
+    /// The sprites to draw seen from `camera`: every prop not taken and every enemy (in the
+    /// rotation that faces `camera` and its current frame). Things whose art the pack lacks
+    /// are left out.
+    pub fn sprites(&self, camera: &Camera) -> impl Iterator<Item = SpriteView> {
         let props = self
             .props()
             .iter()
@@ -836,8 +895,9 @@ impl World {
                     index,
                 })
             });
-        let enemies = self.enemies().iter().filter_map(|enemy| {
-            let frame = enemy.sprite_frame(camera.x, camera.y);
+        let (viewer_x, viewer_y) = (camera.x, camera.y);
+        let enemies = self.enemies().iter().filter_map(move |enemy| {
+            let frame = enemy.sprite_frame(viewer_x, viewer_y);
             let index = self.art.sprite(SpriteKind::Guard, frame)?;
             Some(SpriteView {
                 x: enemy.x,
@@ -845,12 +905,7 @@ impl World {
                 index,
             })
         });
-        let mut count = 0;
-        for (slot, view) in out.iter_mut().zip(props.chain(enemies)) {
-            *slot = view;
-            count += 1;
-        }
-        count
+        props.chain(enemies)
     }
 }
 

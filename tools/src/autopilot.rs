@@ -300,10 +300,7 @@ impl Pilot {
         if self.recorded.last().is_some_and(|last| last.use_action) {
             self.wait(1);
         }
-        let push_wall = u8::try_from(x)
-            .ok()
-            .zip(u8::try_from(y).ok())
-            .is_some_and(|cell| self.run.world.push_walls().contains(&cell));
+        let push_wall = self.run.world.push_walls().contains(x, y);
         self.play(Controls {
             use_action: true,
             run: self.running,

@@ -32,7 +32,7 @@ pub fn capacity_problems(level: &Level, file: &str) -> Vec<Problem> {
             let mut of_capacity = level
                 .things
                 .iter()
-                .filter(|thing| Capacity::of(&thing.kind) == capacity);
+                .filter(|thing| Capacity::of(&thing.kind) == Some(capacity));
             let first_past = of_capacity.nth(limit)?;
             let count = limit + 1 + of_capacity.count();
             Some(Problem::in_file(

@@ -273,7 +273,7 @@ fn room_with(marks: &[char]) -> String {
 /// such a thing, and the words `check` must use.
 fn past_each_capacity() -> Vec<(magic_rays::pack::Capacity, char, String)> {
     use magic_rays::pack::Capacity;
-    use magic_rays::world::{MAX_DOORS, MAX_ENEMIES, MAX_PROPS, MAX_PUSH_WALLS};
+    use magic_rays::world::{MAX_DOORS, MAX_ENEMIES, MAX_PROPS};
     vec![
         (
             Capacity::Doors,
@@ -281,14 +281,6 @@ fn past_each_capacity() -> Vec<(magic_rays::pack::Capacity, char, String)> {
             format!(
                 "{} doors, the game holds at most {MAX_DOORS}",
                 MAX_DOORS + 1
-            ),
-        ),
-        (
-            Capacity::PushWalls,
-            '%',
-            format!(
-                "{} push-walls, the game holds at most {MAX_PUSH_WALLS}",
-                MAX_PUSH_WALLS + 1
             ),
         ),
         (
