@@ -1,5 +1,8 @@
 //! Files written on a full disk, a `/record` name DOS refuses, and the breaks kept out.
 //!
+//! `/record` plays until a key ends the level, so its run is in DOSBox-X, which can press
+//! Esc: a demo longer than the free space.
+//!
 //! A full disk is a FAT12 floppy image mounted as D: (DOSBox 0.74's `mount -freesize` only
 //! changes the free space DOS reports; writes to a folder never run out), with every cluster
 //! but a few marked bad. The program runs from C: with D: as its current drive; whatever it
@@ -11,7 +14,8 @@
 mod common;
 
 use common::built;
-use magic_rays_tools::dosbox::{self, Outcome, Run};
+use magic_rays_tools::dosbox::{self, Outcome, Run, scratch_dir};
+use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 use magic_rays_tools::packer;
 
 /// Bytes in a sector of the image.
@@ -213,4 +217,58 @@ fn a_recording_dos_cannot_create_is_refused_before_play() {
         "{}",
         outcome.stdout
     );
+}
+
+/// `/record RUN.DEM` in DOSBox-X on a floppy full as `full` says as D:, the current drive,
+/// Esc pressed `esc_at_ms` after the start: the exit code, what the game printed (and the
+/// console) and the names left on D: (the fillers of a full directory left out).
+fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) {
+    let dir = scratch_dir("record_full").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(dir.join("FULL.IMG"), nearly_full_floppy(full)).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        "IMGMOUNT D C:\\FULL.IMG -t floppy\r\nD:\r\n\
+         C:\\MAGICRAY.EXE /record RUN.DEM /nosound >C:\\OUT.TXT\r\n\
+         IF ERRORLEVEL 9 GOTO OTHER\r\nIF ERRORLEVEL 8 GOTO EIGHT\r\n\
+         :OTHER\r\nECHO other >C:\\RC.TXT\r\nGOTO END\r\n\
+         :EIGHT\r\nECHO 8 >C:\\RC.TXT\r\n:END\r\nC:\r\nIMGMOUNT -u D\r\n",
+    )
+    .unwrap();
+    let mut request = Request::new(&dir, "CALL GO.BAT");
+    request.timeout = std::time::Duration::from_secs(60);
+    request.keys = vec![KeyEvent {
+        at_ms: esc_at_ms,
+        key: glfw::ESCAPE,
+        action: KeyAction::Press,
+    }];
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));
+    let read = |name: &str| std::fs::read(dir.join(name)).unwrap_or_default();
+    let code = String::from_utf8_lossy(&read("RC.TXT")).trim().to_string();
+    // The batch file writes 8 for exit code 8 and `other` for anything else (DOSBox-X's
+    // shell truncates a redirection's file even when its IF is false, hence the GOTOs).
+    let exit_code = code.parse().unwrap_or(255);
+    let printed = format!(
+        "printed {:?}; the console: {}",
+        String::from_utf8_lossy(&read("OUT.TXT")),
+        outcome.stdout
+    );
+    let image = read("FULL.IMG");
+    let fillers: Vec<String> = (0..ROOT_ENTRIES).map(filler_name).collect();
+    let names = root_names(&image)
+        .into_iter()
+        .filter(|name| !fillers.contains(name))
+        .collect();
+    assert!(!image.is_empty(), "the image came back: {}", outcome.stdout);
+    let _ = std::fs::remove_dir_all(&dir);
+    (exit_code, printed, names)
+}
+
+#[test]
+fn a_recording_longer_than_the_free_space_fails_with_code_8_and_leaves_no_file() {
+    // About 14 s of play: over 1,000 tics, a byte each, on a disk with 1 KiB free.
+    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(1), 16_000);
+    assert_eq!(exit_code, 8, "{printed}");
+    assert!(printed.contains("cannot write the recording"), "{printed}");
+    assert!(names.is_empty(), "left {names:?} on the full disk");
 }

@@ -48,9 +48,11 @@ impl Instruments for Recorder {
 
     fn played(&mut self, session: &Session, controls: &Controls, tics: u32) -> bool {
         // Exactly the tics the level played: all of the frame's, or up to the exit.
-        self.recording.push(controls, tics);
-        // A demo is one level: the recording ends where the level does.
-        session.phase() != Phase::Playing
+        let kept = self.recording.push(controls, tics);
+        // A demo is one level: the recording ends where the level does, or where its
+        // memory does, after 15 minutes (the run ends there too; the frame that filled it
+        // may have played up to 63 tics more than the demo holds).
+        !kept || session.phase() != Phase::Playing
     }
 
     fn finish(self, session: &Session) {
@@ -100,19 +102,21 @@ struct Recording {
 }
 
 impl Recording {
-    /// Appends `tics` tics of `controls`; what does not fit is dropped.
-    fn push(&mut self, controls: &Controls, tics: u32) {
+    /// Appends `tics` tics of `controls`; `false` if they did not all fit (the block is
+    /// full: the recording must end).
+    fn push(&mut self, controls: &Controls, tics: u32) -> bool {
         let run = [controls.to_byte(); 64];
         let mut left = tics;
         while left > 0 {
             let n = left.min(run.len() as u32);
             let offset = demo::HEADER_LEN + self.tics;
             if self.block.copy_in(offset, &run[..n as usize]).is_err() {
-                return;
+                return false;
             }
             self.tics += n;
             left -= n;
         }
+        true
     }
 
     /// Writes the demo (header and tics) to `file` and puts it in its place.

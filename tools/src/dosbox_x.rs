@@ -56,6 +56,8 @@ pub mod glfw {
     pub const LEFT_CONTROL: u16 = 341;
     /// Left Alt.
     pub const LEFT_ALT: u16 = 342;
+    /// Pause (Break with Control held), GLFW's published number.
+    pub const PAUSE: u16 = 284;
 
     /// The code of a letter or digit key: its uppercase ASCII code (`letter(b'w')` is 87).
     pub const fn letter(ascii: u8) -> u16 {

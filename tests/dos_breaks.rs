@@ -1,0 +1,115 @@
+//! Ctrl-C and Ctrl-Break during play, in DOSBox-X with keys sent through the emulator's
+//! keyboard: neither ends the game behind its back (it ends on its own Esc, writing its
+//! recording and state), and after it DOS works and the BIOS clock runs at 18.2 Hz again.
+//!
+//! A control run first shows that the emulator delivers a break to DOS at all: a program
+//! that only asks DOS whether a key is waiting (INT 21h AH=0Bh, which checks for a break) and
+//! never ends by itself is ended by Ctrl-Break, or the run times out. (DOSBox-X's own DOS
+//! does not end it on a Ctrl-C typed to it, seen here; the game gets both anyway.)
+//!
+//! DOSBox-X puts a key in the BIOS's buffer for Ctrl-Break even while the game's keyboard
+//! handler has the keyboard (seen here: a wait for a key after the game ended at once), so
+//! the buffer is emptied before the wait that times the clock.
+
+mod common;
+
+use std::time::Duration;
+
+use common::built;
+use magic_rays::demo::Demo;
+use magic_rays_tools::dosbox::scratch_dir;
+use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
+
+/// `mov ah, 0Bh` / `int 21h` / `jmp` back: polls DOS for a key, forever, until a break.
+const POLL_UNTIL_BREAK_COM: &[u8] = &[0xB4, 0x0B, 0xCD, 0x21, 0xEB, 0xFA];
+/// Reads keys from the BIOS's buffer while there are any (INT 16h AH=1, then AH=0), then
+/// exits.
+const EMPTY_KEY_BUFFER_COM: &[u8] = &[
+    0xB4, 0x01, 0xCD, 0x16, 0x74, 0x06, 0xB4, 0x00, 0xCD, 0x16, 0xEB, 0xF4, 0xB8, 0x00, 0x4C, 0xCD,
+    0x21,
+];
+/// `mov ah, 0` / `int 16h` (wait for a key) / `mov ax, 4C00h` / `int 21h`.
+const WAIT_FOR_KEY_COM: &[u8] = &[0xB4, 0x00, 0xCD, 0x16, 0xB8, 0x00, 0x4C, 0xCD, 0x21];
+
+fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
+    KeyEvent { at_ms, key, action }
+}
+
+/// Ctrl held from `at_ms` while C is pressed, then Pause (Ctrl-Break).
+fn ctrl_c_and_break(at_ms: u32) -> [KeyEvent; 4] {
+    [
+        key(at_ms, glfw::LEFT_CONTROL, KeyAction::Down),
+        key(at_ms + 200, glfw::letter(b'c'), KeyAction::Press),
+        key(at_ms + 500, glfw::PAUSE, KeyAction::Press),
+        key(at_ms + 800, glfw::LEFT_CONTROL, KeyAction::Up),
+    ]
+}
+
+/// Seconds after midnight of a `TIME /T` line such as `12:00:06`.
+fn seconds(text: &str) -> i64 {
+    let parts: Vec<i64> = text
+        .trim()
+        .split(':')
+        .map(|part| part.trim().parse().expect("a number"))
+        .collect();
+    parts[0] * 3600 + parts[1] * 60 + parts[2]
+}
+
+#[test]
+fn the_emulator_delivers_ctrl_break_to_dos() {
+    let dir = scratch_dir("ctrl_break").unwrap();
+    std::fs::write(dir.join("POLL.COM"), POLL_UNTIL_BREAK_COM).unwrap();
+    let mut request = Request::new(&dir, "POLL.COM");
+    request.timeout = Duration::from_secs(30);
+    request.keys = ctrl_c_and_break(2000).to_vec();
+    dosbox_x::run(&request).unwrap_or_else(|e| panic!("Ctrl-Break did not end the poll: {e}"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn ctrl_c_and_ctrl_break_in_play_neither_end_the_game_nor_outlive_it() {
+    let dir = scratch_dir("breaks").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(dir.join("EMPTY.COM"), EMPTY_KEY_BUFFER_COM).unwrap();
+    std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        "MAGICRAY.EXE /record RUN.DEM /nosound\r\nCOPY STATE.TXT PLAYED.TXT\r\nEMPTY.COM\r\n\
+         TIME 12:00:00\r\nWAIT.COM\r\nTIME /T >AFTER.TXT\r\nECHO ALIVE >ALIVE.TXT\r\n",
+    )
+    .unwrap();
+    let mut request = Request::new(&dir, "CALL GO.BAT");
+    request.timeout = Duration::from_secs(60);
+    // The game has started well before 5 s and plays on through both breaks until Esc at
+    // 8 s; the wait after it ends on Esc at 14 s.
+    request.keys = ctrl_c_and_break(5000)
+        .into_iter()
+        .chain([
+            key(8000, glfw::ESCAPE, KeyAction::Press),
+            key(14_000, glfw::ESCAPE, KeyAction::Press),
+        ])
+        .collect();
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));
+    let read = |name: &str| {
+        std::fs::read(dir.join(name))
+            .unwrap_or_else(|_| panic!("no {name}; output: {}", outcome.stdout))
+    };
+    // The game ended on its Esc: its recording and state were written, so no break ended it.
+    let demo_bytes = read("RUN.DEM");
+    let demo = Demo::open(&demo_bytes[..]).expect("RUN.DEM is a demo");
+    assert!(
+        demo.tics() > 70,
+        "the game played on through the breaks: {} tics",
+        demo.tics()
+    );
+    assert!(!read("PLAYED.TXT").is_empty());
+    // DOS works after it, and its clock runs true: the wait took about 6 s of the host's
+    // clock (a timer left at 70 Hz would make it about 23 s).
+    assert!(dir.join("ALIVE.TXT").exists(), "{}", outcome.stdout);
+    let waited = seconds(&String::from_utf8_lossy(&read("AFTER.TXT"))) - seconds("12:00:00");
+    assert!(
+        (3..=10).contains(&waited),
+        "the wait took {waited} s by the BIOS clock"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
