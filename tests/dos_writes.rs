@@ -1,7 +1,8 @@
 //! Files written on a full disk, a `/record` name DOS refuses, and the breaks kept out.
 //!
-//! `/record` plays until a key ends the level, so its run is in DOSBox-X, which can press
-//! Esc: a demo longer than the free space.
+//! `/record` plays until a key ends the level, so its runs are in DOSBox-X, which can press
+//! Esc: a demo longer than the free space, and a demo that fits the last free cluster with
+//! no room left for `STATE.TXT` after it.
 //!
 //! A full disk is a FAT12 floppy image mounted as D: (DOSBox 0.74's `mount -freesize` only
 //! changes the free space DOS reports; writes to a folder never run out), with every cluster
@@ -271,4 +272,17 @@ fn a_recording_longer_than_the_free_space_fails_with_code_8_and_leaves_no_file()
     assert_eq!(exit_code, 8, "{printed}");
     assert!(printed.contains("cannot write the recording"), "{printed}");
     assert!(names.is_empty(), "left {names:?} on the full disk");
+}
+
+#[test]
+fn a_state_with_no_room_after_its_recording_fails_with_code_8_and_leaves_no_state_file() {
+    // Two seconds of play or so: the demo fits the one free KiB; STATE.TXT finds no room.
+    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(1), 4_000);
+    assert_eq!(exit_code, 8, "{printed}");
+    assert!(printed.contains("cannot write a report file"), "{printed}");
+    assert_eq!(
+        names,
+        vec!["RUN     DEM".to_string()],
+        "the demo, whole, and nothing else"
+    );
 }
