@@ -142,6 +142,12 @@ fn a_panic_returns_to_text_mode_with_its_message_and_dos_still_works() {
         String::from_utf8_lossy(file(&outcome, "ALIVE.TXT")).trim(),
         "ALIVE"
     );
+    // The switch opens PANIC.TXT (as PANIC.TX$) before it panics: the way out deleted it.
+    let names: Vec<&String> = outcome.files.keys().collect();
+    assert!(
+        !names.iter().any(|name| name.starts_with("PANIC.")),
+        "a file half written at the panic was left: {names:?}"
+    );
 }
 
 #[test]

@@ -210,7 +210,12 @@ fn run_mode(boot: &Boot) -> ! {
         breaks::hook();
     }
     match options.command {
-        Command::Panic => panic!("forced by the /panic switch"),
+        Command::Panic => {
+            // With a file half written, as a panic in a report's formatting would leave it:
+            // the way out deletes its temporary name (`int21::abandon_pending`).
+            let _half_written = int21::AtomicFile::create(b"PANIC.TXT\0");
+            panic!("forced by the /panic switch")
+        }
         Command::Probe => selftest::probe(),
         Command::SelfTest => selftest::run(&boot.startup),
         Command::Bench => {
@@ -245,6 +250,7 @@ fn report_cli_error(error: &cli::CliError<'_>) {
 /// with `text`, from wherever the panic happened.
 pub fn return_panicked(text: &[u8]) -> ! {
     exit::restore();
+    int21::abandon_pending();
     breaks::unhook();
     let call = CURRENT_CALL.load(Ordering::Relaxed) as *mut FarCall;
     let len = text.len().min(PANIC_TEXT_LEN);

@@ -67,9 +67,11 @@ pub fn restore() {
     }
 }
 
-/// Restores everything, the break handlers last, and ends the program with `code`.
+/// Restores everything, deletes the temporary file of any write not finished, puts the
+/// break handlers back last, and ends the program with `code`.
 pub fn exit(code: ExitCode) -> ! {
     restore();
+    int21::abandon_pending();
     breaks::unhook();
     int21::terminate(code as u8)
 }

@@ -150,11 +150,49 @@ pub const FILE_NOT_FOUND: DosError = DosError(2);
 /// The error reported for a write that wrote less than asked (a full disk): "write fault".
 pub const SHORT_WRITE: DosError = DosError(0x1D);
 
+/// The open [`AtomicFile`]: its handle (0: none) and its temporary name. One is enough: an
+/// image has one file open at a time (the main image's recording is committed before its
+/// state is written; a screenshot during play is written by the cold image, which has its own
+/// copy of this); a second one open at once would not be deleted on the way out.
+struct Pending {
+    handle: u16,
+    name: [u8; 64],
+}
+
+/// Plain memory, not atomics (whose byte-by-byte copies cost the code segment bytes): only
+/// the program's one flow of control touches it, never an interrupt handler, and each use
+/// is a short borrow ([`pending`]) that ends before the next.
+static mut PENDING: Pending = Pending {
+    handle: 0,
+    name: [0; 64],
+};
+
+/// The open file's record, for one short use.
+fn pending() -> &'static mut Pending {
+    let place = &raw mut PENDING;
+    // SAFETY: see `PENDING`: a DOS program has one flow of control, no interrupt handler
+    // touches `PENDING`, and every caller drops the borrow before another is made.
+    unsafe { &mut *place }
+}
+
+/// Closes and deletes the temporary file of an [`AtomicFile`] still open: called on the way
+/// out ([`super::exit::exit`], and the cold image's panic), so that a panic or a failure
+/// while a file is being written leaves no temporary file behind.
+pub fn abandon_pending() {
+    let open = pending();
+    if open.handle != 0 {
+        let _ = close(open.handle);
+        let _ = delete(&open.name);
+        open.handle = 0;
+    }
+}
+
 /// A file written whole or not at all: the bytes go to a temporary name beside the target
 /// (the target's last character turned into `$`, or `~` if it is one), and only
 /// [`AtomicFile::commit`] puts the file in the target's place, deleting the old one first
 /// (a rename onto an existing name fails). A failed write deletes the temporary file, so a
-/// full disk never leaves a partial file under either name.
+/// full disk never leaves a partial file under either name; one still open on the way out
+/// is deleted too ([`abandon_pending`]).
 pub struct AtomicFile {
     handle: u16,
     target: [u8; 64],
@@ -178,7 +216,20 @@ impl AtomicFile {
         let last = &mut file.temporary[len - 2];
         *last = if *last == b'$' { b'~' } else { b'$' };
         file.handle = create(&file.temporary[..len])?;
+        let open = pending();
+        if open.handle == 0 {
+            open.handle = file.handle;
+            open.name = file.temporary;
+        }
         Ok(file)
+    }
+
+    /// Takes the file off the record [`abandon_pending`] deletes.
+    fn settled(&self) {
+        let open = pending();
+        if open.handle == self.handle {
+            open.handle = 0;
+        }
     }
 
     /// Writes `bytes`; a write DOS refuses or cuts short deletes the temporary file.
@@ -195,6 +246,7 @@ impl AtomicFile {
     /// Closes the file and renames it over the target; if that fails, the temporary file
     /// is deleted and the target is as it was, or gone.
     pub fn commit(self) -> Result<(), DosError> {
+        self.settled();
         let result = close(self.handle)
             .and_then(|()| match delete(&self.target) {
                 Ok(()) | Err(FILE_NOT_FOUND) => Ok(()),
@@ -209,6 +261,7 @@ impl AtomicFile {
 
     /// Closes and deletes the temporary file.
     fn abandon(&self) {
+        self.settled();
         let _ = close(self.handle);
         let _ = delete(&self.temporary);
     }
