@@ -15,7 +15,7 @@ mod common;
 
 use std::time::Duration;
 
-use common::built;
+use common::{WAIT_FOR_KEY_COM, built, seconds_after_midnight};
 use magic_rays::demo::Demo;
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
@@ -28,8 +28,6 @@ const EMPTY_KEY_BUFFER_COM: &[u8] = &[
     0xB4, 0x01, 0xCD, 0x16, 0x74, 0x06, 0xB4, 0x00, 0xCD, 0x16, 0xEB, 0xF4, 0xB8, 0x00, 0x4C, 0xCD,
     0x21,
 ];
-/// `mov ah, 0` / `int 16h` (wait for a key) / `mov ax, 4C00h` / `int 21h`.
-const WAIT_FOR_KEY_COM: &[u8] = &[0xB4, 0x00, 0xCD, 0x16, 0xB8, 0x00, 0x4C, 0xCD, 0x21];
 
 fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
     KeyEvent { at_ms, key, action }
@@ -43,16 +41,6 @@ fn ctrl_c_and_break(at_ms: u32) -> [KeyEvent; 4] {
         key(at_ms + 500, glfw::PAUSE, KeyAction::Press),
         key(at_ms + 800, glfw::LEFT_CONTROL, KeyAction::Up),
     ]
-}
-
-/// Seconds after midnight of a `TIME /T` line such as `12:00:06`.
-fn seconds(text: &str) -> i64 {
-    let parts: Vec<i64> = text
-        .trim()
-        .split(':')
-        .map(|part| part.trim().parse().expect("a number"))
-        .collect();
-    parts[0] * 3600 + parts[1] * 60 + parts[2]
 }
 
 #[test]
@@ -106,7 +94,8 @@ fn ctrl_c_and_ctrl_break_in_play_neither_end_the_game_nor_outlive_it() {
     // DOS works after it, and its clock runs true: the wait took about 6 s of the host's
     // clock (a timer left at 70 Hz would make it about 23 s).
     assert!(dir.join("ALIVE.TXT").exists(), "{}", outcome.stdout);
-    let waited = seconds(&String::from_utf8_lossy(&read("AFTER.TXT"))) - seconds("12:00:00");
+    let waited = seconds_after_midnight(&String::from_utf8_lossy(&read("AFTER.TXT")))
+        - seconds_after_midnight("12:00:00");
     assert!(
         (3..=10).contains(&waited),
         "the wait took {waited} s by the BIOS clock"

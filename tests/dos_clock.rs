@@ -9,22 +9,9 @@
 
 mod common;
 
-use common::built;
+use common::{WAIT_FOR_KEY_COM, built, seconds_after_midnight};
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
-
-/// `mov ah, 0` / `int 16h` (wait for a key) / `mov ax, 4C00h` / `int 21h`.
-const WAIT_FOR_KEY_COM: &[u8] = &[0xB4, 0x00, 0xCD, 0x16, 0xB8, 0x00, 0x4C, 0xCD, 0x21];
-
-/// Seconds after midnight of a `TIME /T` line such as `0:00:03` or `23:59:58`.
-fn seconds(text: &str) -> i64 {
-    let parts: Vec<i64> = text
-        .trim()
-        .split(':')
-        .map(|part| part.trim().parse().expect("a number"))
-        .collect();
-    parts[0] * 3600 + parts[1] * 60 + parts[2]
-}
 
 #[test]
 fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
@@ -56,9 +43,9 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
         std::fs::read_to_string(dir.join(name))
             .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))
     };
-    let start = seconds("23:59:50");
-    let after_game = seconds(&read("AFTER1.TXT"));
-    let after_wait = seconds(&read("AFTER2.TXT"));
+    let start = seconds_after_midnight("23:59:50");
+    let after_game = seconds_after_midnight(&read("AFTER1.TXT"));
+    let after_wait = seconds_after_midnight(&read("AFTER2.TXT"));
     let day = 24 * 3600;
     let game_stretch = (after_game - start).rem_euclid(day);
     let wait_stretch = (after_wait - after_game).rem_euclid(day);

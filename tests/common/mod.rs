@@ -85,3 +85,17 @@ pub fn file<'a>(outcome: &'a Outcome, name: &str) -> &'a [u8] {
         )
     })
 }
+
+/// A DOS program that waits for a key and exits: `mov ah, 0` / `int 16h` /
+/// `mov ax, 4C00h` / `int 21h`. A stretch of time the clock tests measure.
+pub const WAIT_FOR_KEY_COM: &[u8] = &[0xB4, 0x00, 0xCD, 0x16, 0xB8, 0x00, 0x4C, 0xCD, 0x21];
+
+/// Seconds after midnight of a `TIME /T` line such as `0:00:03` or `23:59:58`.
+pub fn seconds_after_midnight(text: &str) -> i64 {
+    let parts: Vec<i64> = text
+        .trim()
+        .split(':')
+        .map(|part| part.trim().parse().expect("a number"))
+        .collect();
+    parts[0] * 3600 + parts[1] * 60 + parts[2]
+}
