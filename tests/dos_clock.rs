@@ -51,7 +51,7 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
             action: KeyAction::Press,
         },
     ];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed {e}"));
     let read = |name: &str| {
         std::fs::read_to_string(dir.join(name))
             .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))

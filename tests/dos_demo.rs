@@ -26,7 +26,7 @@ fn the_level_one_demo_plays_the_same_in_dos_and_reaches_level_two() {
     run.files.push(("LEVEL1.DEM".into(), demo.clone()));
     run.after = vec!["MAGICRAY.EXE /probe".into()];
     run.timeout = std::time::Duration::from_secs(120);
-    let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox: {e}"));
+    let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("the demo's run failed {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     let text = String::from_utf8_lossy(file(&outcome, "PLAY.TXT")).into_owned();
     let report = Report::parse(text.as_bytes());

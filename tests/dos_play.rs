@@ -48,7 +48,7 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
         key(3500, glfw::UP, KeyAction::Up),
         key(4000, glfw::ESCAPE, KeyAction::Press),
     ];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X run failed: {e}"));
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed {e}"));
     let read = |name: &str| {
         std::fs::read(dir.join(name))
             .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))

@@ -35,7 +35,7 @@ fn selftest_with_less_memory(kept: u32) -> Outcome {
     run.before = vec![format!("LOADFIX -{kept}")];
     run.cycles = Cycles::Max;
     run.timeout = Duration::from_secs(90);
-    dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox run failed: {e}"))
+    dosbox::run(&run).unwrap_or_else(|e| panic!("the self-test's run failed {e}"))
 }
 
 #[test]

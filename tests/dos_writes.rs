@@ -128,7 +128,7 @@ fn run_on_full_disk(args: &str, full: Full, files: &[(&str, Vec<u8>)]) -> (Outco
     ];
     run.after = vec!["C:".into(), "IMGMOUNT -u D >NUL".into()];
     run.timeout = std::time::Duration::from_secs(120);
-    let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox run of `{args}`: {e}"));
+    let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("the run of `{args}` failed {e}"));
     let image = outcome
         .files
         .get("FULL.IMG")

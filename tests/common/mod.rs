@@ -1,29 +1,52 @@
 //! Shared by the emulator tests: the game built once per test binary, and DOSBox runs of it.
 //!
-//! The tests need DOSBox 0.74 (the `dosbox` package). Without it they fail with a message
-//! that says so; they are never skipped.
+//! The runs go to the machine's DOSBox (`magic_rays_tools::emulator`): DOSBox 0.74 where
+//! `dosbox` is on PATH, else DOSBox in WebAssembly in Node, which installs itself from
+//! tests/node's lockfile; the tests that press keys run on DOSBox-X in Node everywhere.
+//! Without Node they fail saying what to install; they are never skipped. Each emulator is
+//! named on stderr the first time a test binary runs it, and a failed test's message ends
+//! with the emulators its binary ran on.
 #![allow(dead_code)] // each test binary uses its own part of this module
 
 use std::collections::BTreeMap;
-use std::sync::OnceLock;
+use std::sync::{Once, OnceLock};
 use std::time::Duration;
 
 use magic_rays_tools::dosbox::{self, Cycles, Outcome, Run};
+use magic_rays_tools::emulator;
 use magic_rays_tools::exe::{self, BuiltExe};
 
 /// The game, built once for all the tests of one test binary.
 pub fn built() -> &'static BuiltExe {
     static BUILT: OnceLock<BuiltExe> = OnceLock::new();
+    name_the_emulators_in_failures();
     BUILT.get_or_init(|| exe::build_exe().unwrap_or_else(|e| panic!("cannot build the EXE: {e}")))
 }
 
-/// Runs MAGICRAY.EXE with `args` in DOSBox (then the `after` commands in the same session).
+/// Makes every failure of this test binary end with the emulators it has run on, so that an
+/// assertion about what a DOS program did says where it ran.
+fn name_the_emulators_in_failures() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            previous(info);
+            eprintln!(
+                "(the emulators this test binary ran on: {})",
+                emulator::used_names()
+            );
+        }));
+    });
+}
+
+/// Runs MAGICRAY.EXE with `args` on the machine's DOSBox (then the `after` commands in the
+/// same session).
 pub fn run_game(args: &str, after: &[&str]) -> Outcome {
     let mut run = Run::new("MAGICRAY.EXE", built().bytes.clone(), args);
     run.after = after.iter().map(|line| line.to_string()).collect();
     run.cycles = Cycles::Max;
     run.timeout = Duration::from_secs(90);
-    dosbox::run(&run).unwrap_or_else(|e| panic!("DOSBox run of `{args}` failed: {e}"))
+    dosbox::run(&run).unwrap_or_else(|e| panic!("the run of `{args}` failed {e}"))
 }
 
 /// The `key=value` lines of a report, and the `scene NAME hash=HEX` lines by name.

@@ -7,7 +7,8 @@
 // Usage:
 //   node tests/node/run-dosbox-x.mjs --dir DIR --cmd "MAGICRAY.EXE /selftest"
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
-//        [--keys SCHEDULE] [--screenshot OUT.PNG] [--screenshot-at MS]
+//        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
+//        [--screenshot-at MS]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -20,6 +21,9 @@
 //                   far, prints what the emulator showed to stderr and exits with 3.
 // --backend NAME    dosboxx (default) or dosbox (the js-dos DOSBox 0.74-based core).
 // --cycles VALUE    The [cpu] cycles setting (default "max"), e.g. "fixed 8000".
+// --setting S.K=V   One more line of the emulator's configuration: KEY=VALUE in [SECTION],
+//                   e.g. cpu.core=normal or dosbox.memsize=16 (repeat it for more). It
+//                   overrides the runner's own: cpu.cycles (--cycles) and mixer.nosound=true.
 // --keys SCHEDULE   Key events, comma-separated, each CODE:ACTION@MS:
 //                     CODE    a GLFW key code or one of the names in KEY_NAMES below;
 //                     ACTION  down (press and hold), up (release) or press (down at MS,
@@ -58,8 +62,9 @@
 //
 // Output: the runner's stdout is what the program printed (between the two markers, ANSI
 // colour codes removed), then one last line `@@magic-rays-result {JSON}` with exitCode,
-// files (the paths written, relative, "/"-separated), screenshot (path or null) and
-// elapsedMs. Exit status: 0 when the program ran to its end (whatever its own exit code),
+// files (the paths written, relative, "/"-separated), present (every file on C: at the end,
+// the runner's own left out: those given and not deleted, and those written), screenshot
+// (path or null) and elapsedMs. Exit status: 0 when the program ran to its end (whatever its own exit code),
 // 2 for bad arguments, 3 on timeout, 1 for any other failure; messages go to stderr.
 
 import { createRequire } from "node:module";
@@ -104,6 +109,7 @@ function parseArgs(argv) {
     timeoutMs: 30000,
     backend: "dosboxx",
     cycles: "max",
+    settings: [],
     keys: [],
     screenshot: null,
     screenshotAtMs: null,
@@ -124,6 +130,7 @@ function parseArgs(argv) {
         options.backend = value;
         break;
       case "--cycles": options.cycles = value; break;
+      case "--setting": options.settings.push(parseSetting(value)); break;
       case "--keys": options.keys = parseKeySchedule(value); break;
       case "--screenshot": options.screenshot = value; break;
       case "--screenshot-at": options.screenshotAtMs = parseMs(flag, value); break;
@@ -138,6 +145,15 @@ function parseArgs(argv) {
   }
   options.out ??= options.dir;
   return options;
+}
+
+/** Turns "cpu.core=normal" into { section: "cpu", key: "core", value: "normal" }. */
+function parseSetting(text) {
+  const match = /^([a-z]+)\.([a-z_]+)=(.*)$/.exec(text);
+  if (match === null) throw new UsageError(`bad --setting "${text}" (want SECTION.KEY=VALUE)`);
+  const [, section, key, value] = match;
+  if (/[\r\n]/.test(value)) throw new UsageError("a --setting value must be one line");
+  return { section, key, value };
 }
 
 function parseMs(flag, text) {
@@ -196,18 +212,24 @@ function batchFile(command) {
   return lines.join("\r\n") + "\r\n";
 }
 
-function dosboxConf(cycles) {
-  return [
-    "[cpu]",
-    `cycles=${cycles}`,
-    "[mixer]",
-    "nosound=true",
-    "[autoexec]",
-    "mount c .",
-    "c:",
-    BATCH_NAME,
-    "",
-  ].join("\n");
+/** The emulator's configuration: the runner's own settings, the --setting lines over them,
+ *  and the [autoexec] that runs the batch file. */
+function dosboxConf(cycles, settings) {
+  const sections = new Map([
+    ["cpu", new Map([["cycles", cycles]])],
+    ["mixer", new Map([["nosound", "true"]])],
+  ]);
+  for (const { section, key, value } of settings) {
+    if (!sections.has(section)) sections.set(section, new Map());
+    sections.get(section).set(key, value);
+  }
+  const lines = [];
+  for (const [section, values] of sections) {
+    lines.push(`[${section}]`);
+    for (const [key, value] of values) lines.push(`${key}=${value}`);
+  }
+  lines.push("[autoexec]", "mount c .", "c:", BATCH_NAME, "");
+  return lines.join("\n");
 }
 
 /** A copy in a buffer of its own: the emulator reads `.buffer` whole, so a view into Node's
@@ -302,7 +324,7 @@ async function main() {
       contents: ownBytes(inputs.get(relative.toUpperCase())),
     })),
     { path: BATCH_NAME, contents: ownBytes(Buffer.from(batchFile(options.cmd), "latin1")) },
-    { dosboxConf: dosboxConf(options.cycles), jsdosConf: { version: emulators.version } },
+    { dosboxConf: dosboxConf(options.cycles, options.settings), jsdosConf: { version: emulators.version } },
   ];
   const start = options.backend === "dosboxx" ? emulators.dosboxXNode : emulators.dosboxNode;
   const ci = await start.call(emulators, init);
@@ -383,6 +405,7 @@ async function main() {
   const result = {
     exitCode,
     files: written.files,
+    present: written.present,
     screenshot: options.screenshot !== null && shot !== null ? options.screenshot : null,
     elapsedMs: Date.now() - startedAt,
   };
@@ -397,11 +420,13 @@ function withoutExitCodeEchoes(output, exitCode) {
   return output.endsWith(echoes) ? output.slice(0, output.length - echoes.length) : output;
 }
 
-/** Copies new or changed files to `outDir`; reads the exit code from the runner's file. */
+/** Copies new or changed files to `outDir`; reads the exit code from the runner's file;
+ *  lists every file present but the runner's own. */
 async function copyWrittenFiles(ci, inputs, outDir) {
   // fsTree() first: reading a missing file rejects, and a second read of it then throws.
   const present = treeFiles(await ci.fsTree()).filter((relative) => !relative.startsWith(".jsdos/"));
   const files = [];
+  const onDrive = [];
   let exitCode = null;
   for (const relative of present) {
     const upper = relative.toUpperCase();
@@ -413,6 +438,7 @@ async function copyWrittenFiles(ci, inputs, outDir) {
       exitCode = last === undefined ? null : Number(last);
       continue;
     }
+    onDrive.push(relative);
     const given = inputs.get(upper);
     if (given !== undefined && given.equals(contents)) continue;
     const target = path.join(outDir, ...relative.split("/"));
@@ -420,7 +446,7 @@ async function copyWrittenFiles(ci, inputs, outDir) {
     fs.writeFileSync(target, contents);
     files.push(relative);
   }
-  return { exitCode, files };
+  return { exitCode, files, present: onDrive };
 }
 
 main().catch((error) => {

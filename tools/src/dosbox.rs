@@ -1,9 +1,14 @@
-//! DOSBox 0.74: run the game headless for the tests and the bench, or in a window to play.
+//! DOSBox: run the game headless for the tests and the bench, or in a window to play.
 //!
-//! A headless run copies the EXE (and any extra files) into a fresh folder, mounts it as C:,
-//! and runs a batch file that starts the program with its switches, records its exit code
-//! (one `IF ERRORLEVEL n` line per code) and exits DOSBox. The run has a timeout: a program
-//! that hangs is killed and its test fails with what it wrote so far.
+//! A headless run ([`run`]) copies the EXE (and any extra files) into a fresh folder, mounts
+//! it as C:, and runs a batch file that starts the program with its switches and records its
+//! exit code (one `IF ERRORLEVEL n` line per code). It runs on the machine's DOSBox
+//! ([`Emulator::machine_dosbox`]): DOSBox 0.74 where `dosbox` is on PATH, else js-dos's
+//! DOSBox in WebAssembly in Node (through [`crate::dosbox_x`]); [`run_on`] takes any of the
+//! emulators. Each emulates the same PC ([`machine_settings`]) and gives the same
+//! [`Outcome`]. The run has a timeout: a program that hangs is killed and its test fails with
+//! what it wrote so far. Errors name the emulator. [`play`] starts the native DOSBox in a
+//! window.
 
 use std::collections::BTreeMap;
 use std::io::ErrorKind;
@@ -12,6 +17,9 @@ use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
+use crate::dosbox_x::{self, Backend, Request};
+use crate::emulator::{self, Emulator};
+
 /// How fast the emulated CPU runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Cycles {
@@ -19,6 +27,16 @@ pub enum Cycles {
     Max,
     /// About N instructions per emulated millisecond (the bench uses 8000: a 386DX-40).
     Fixed(u32),
+}
+
+impl Cycles {
+    /// The value of the `[cpu] cycles=` setting.
+    pub fn setting(self) -> String {
+        match self {
+            Cycles::Max => "max".to_owned(),
+            Cycles::Fixed(per_ms) => format!("fixed {per_ms}"),
+        }
+    }
 }
 
 /// One headless run of a DOS program.
@@ -88,19 +106,54 @@ fn spawn_dosbox(config: &Path, headless: bool) -> Result<Child, String> {
     })
 }
 
-fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
-    // Fixed cycles are a measurement (the bench): the normal core, about one cycle an
-    // instruction. At full speed the tests want throughput: the dynamic (recompiling) core.
-    let (cycles, core) = match cycles {
-        Cycles::Max => ("max".to_string(), "dynamic"),
-        Cycles::Fixed(n) => (format!("fixed {n}"), "normal"),
+/// The PC a run emulates, whichever the emulator, as (`SECTION.KEY`, value), its speed
+/// (`cpu.cycles`) apart: an S3 SVGA card, 16 MiB, a 386, and the core for the speed. Fixed
+/// cycles are a measurement (the bench): the normal core, about one cycle an instruction. At
+/// full speed the tests want throughput: the dynamic (recompiling) core, which js-dos's
+/// WebAssembly build has too (its timedemo runs about 1.4 times as fast on it as on the
+/// normal core).
+pub fn machine_settings(cycles: Cycles) -> Vec<(&'static str, String)> {
+    let core = match cycles {
+        Cycles::Max => "dynamic",
+        Cycles::Fixed(_) => "normal",
     };
-    let mut text = format!(
-        "[sdl]\nfullscreen=false\n[dosbox]\nmachine=svga_s3\nmemsize=16\n\
-         [render]\nframeskip=0\naspect=true\n[cpu]\ncore={core}\ncputype=386\ncycles={cycles}\n\
-         [mixer]\nnosound=false\n[speaker]\npcspeaker=true\n[autoexec]\nmount c \"{}\"\nc:\n",
-        mount.display()
-    );
+    vec![
+        ("dosbox.machine", "svga_s3".to_owned()),
+        ("dosbox.memsize", "16".to_owned()),
+        ("cpu.core", core.to_owned()),
+        ("cpu.cputype", "386".to_owned()),
+    ]
+}
+
+/// A native DOSBox configuration: a window that is not full screen, every frame drawn, the
+/// PC of [`machine_settings`] at `cycles`, the PC speaker on, and `autoexec` after mounting
+/// `mount` as C:.
+fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
+    let mut settings = vec![
+        ("sdl.fullscreen", "false".to_owned()),
+        ("render.frameskip", "0".to_owned()),
+        ("render.aspect", "true".to_owned()),
+    ];
+    settings.extend(machine_settings(cycles));
+    settings.extend([
+        ("cpu.cycles", cycles.setting()),
+        ("mixer.nosound", "false".to_owned()),
+        ("speaker.pcspeaker", "true".to_owned()),
+    ]);
+    let mut sections: Vec<(&str, Vec<String>)> = Vec::new();
+    for (name, value) in settings {
+        let (section, key) = name.split_once('.').expect("SECTION.KEY");
+        let line = format!("{key}={value}");
+        match sections.iter_mut().find(|(known, _)| *known == section) {
+            Some((_, lines)) => lines.push(line),
+            None => sections.push((section, vec![line])),
+        }
+    }
+    let mut text = String::new();
+    for (section, lines) in sections {
+        text.push_str(&format!("[{section}]\n{}\n", lines.join("\n")));
+    }
+    text.push_str(&format!("[autoexec]\nmount c \"{}\"\nc:\n", mount.display()));
     for line in autoexec {
         text.push_str(line);
         text.push('\n');
@@ -130,7 +183,11 @@ fn read_files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     files
 }
 
-/// The batch file that runs the program and records its exit code in RC.TXT.
+/// The batch file's name on C:.
+const BATCH_NAME: &str = "RUN.BAT";
+
+/// The batch file that runs the program and records its exit code in RC.TXT. It returns to
+/// whatever called it (`CALL RUN.BAT`).
 ///
 /// Its output and exit code go to C: by full path, so that a `before` command may change
 /// to another drive (a full one, say) for the program to write on.
@@ -158,25 +215,61 @@ fn batch_file(run: &Run) -> String {
         batch.push_str(line);
         batch.push_str("\r\n");
     }
-    batch.push_str("EXIT\r\n");
     batch
 }
 
-/// Runs a program headless in DOSBox 0.74 and returns its exit code and files.
+/// Runs a program headless on the machine's DOSBox ([`Emulator::machine_dosbox`]) and
+/// returns its exit code and files.
 pub fn run(run: &Run) -> Result<Outcome, String> {
+    run_on(Emulator::machine_dosbox(), run)
+}
+
+/// Runs a program headless on `emulator` and returns its exit code and files. The error of
+/// a run that failed names the emulator.
+pub fn run_on(emulator: Emulator, run: &Run) -> Result<Outcome, String> {
     let dir = scratch_dir("dosbox")?;
     let drive = dir.join("c");
     std::fs::create_dir_all(&drive).map_err(|e| e.to_string())?;
     for (name, bytes) in &run.files {
         std::fs::write(drive.join(name), bytes).map_err(|e| format!("cannot write {name}: {e}"))?;
     }
-    std::fs::write(drive.join("RUN.BAT"), batch_file(run)).map_err(|e| e.to_string())?;
+    std::fs::write(drive.join(BATCH_NAME), batch_file(run)).map_err(|e| e.to_string())?;
+    let files = match emulator {
+        Emulator::NativeDosbox => run_native(&dir, &drive, run)
+            .map_err(|error| format!("on {}: {error}", emulator.name())),
+        // dosbox_x's errors name the emulator themselves.
+        Emulator::DosboxInNode => run_in_node(Backend::Dosbox, &dir, &drive, run),
+        Emulator::DosboxXInNode => run_in_node(Backend::DosboxX, &dir, &drive, run),
+    };
+    let _ = std::fs::remove_dir_all(&dir);
+    let files = files?;
+    let stdout = files
+        .get("OUT.TXT")
+        .map(|bytes| String::from_utf8_lossy(bytes).into_owned())
+        .unwrap_or_default();
+    let exit_code = files
+        .get("RC.TXT")
+        .and_then(|bytes| String::from_utf8_lossy(bytes).trim().parse().ok())
+        .ok_or_else(|| {
+            format!(
+                "on {}: the batch file did not record an exit code; output: {stdout:?}",
+                emulator.name()
+            )
+        })?;
+    Ok(Outcome {
+        exit_code,
+        stdout,
+        files,
+    })
+}
+
+/// Runs the batch file in the native DOSBox and returns the files on C: afterwards.
+fn run_native(dir: &Path, drive: &Path, run: &Run) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    emulator::announce(Emulator::NativeDosbox);
     let config = dir.join("dosbox.conf");
-    std::fs::write(
-        &config,
-        config_text(&drive, run.cycles, &["RUN.BAT".into()]),
-    )
-    .map_err(|e| e.to_string())?;
+    let autoexec = [format!("CALL {BATCH_NAME}"), "EXIT".to_owned()];
+    std::fs::write(&config, config_text(drive, run.cycles, &autoexec))
+        .map_err(|e| e.to_string())?;
 
     let mut child = spawn_dosbox(&config, true)?;
     let started = Instant::now();
@@ -192,13 +285,12 @@ pub fn run(run: &Run) -> Result<Outcome, String> {
             Err(error) => return Err(format!("cannot wait for DOSBox: {error}")),
         }
     };
-    let files = read_files(&drive);
-    let _ = std::fs::remove_dir_all(&dir);
-    let stdout = files
-        .get("OUT.TXT")
-        .map(|bytes| String::from_utf8_lossy(bytes).into_owned())
-        .unwrap_or_default();
+    let files = read_files(drive);
     if !finished {
+        let stdout = files
+            .get("OUT.TXT")
+            .map(|bytes| String::from_utf8_lossy(bytes).into_owned())
+            .unwrap_or_default();
         return Err(format!(
             "{} {} did not finish within {:?}; it printed: {stdout:?}; files: {:?}",
             run.program,
@@ -207,15 +299,43 @@ pub fn run(run: &Run) -> Result<Outcome, String> {
             files.keys().collect::<Vec<_>>()
         ));
     }
-    let exit_code = files
-        .get("RC.TXT")
-        .and_then(|bytes| String::from_utf8_lossy(bytes).trim().parse().ok())
-        .ok_or_else(|| format!("the batch file did not record an exit code; output: {stdout:?}"))?;
-    Ok(Outcome {
-        exit_code,
-        stdout,
-        files,
-    })
+    Ok(files)
+}
+
+/// Runs the batch file in one of the emulators in Node and returns the files on C:
+/// afterwards: those the program wrote from the runner's output folder, the others as given.
+fn run_in_node(
+    backend: Backend,
+    dir: &Path,
+    drive: &Path,
+    run: &Run,
+) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let written = dir.join("written");
+    let mut request = Request::new(drive, format!("CALL {BATCH_NAME}"));
+    request.out_dir = Some(written.clone());
+    request.backend = backend;
+    request.cycles = run.cycles;
+    request.settings = machine_settings(run.cycles)
+        .into_iter()
+        .map(|(name, value)| (name.to_owned(), value))
+        .collect();
+    request.timeout = run.timeout;
+    let outcome = dosbox_x::run(&request).map_err(|error| {
+        format!("{} {}: {error}", run.program, run.args)
+    })?;
+    let mut files = BTreeMap::new();
+    // Like the native run's: the files in C:'s root, by upper-case name.
+    for path in outcome.files_present.iter().filter(|path| path.components().count() == 1) {
+        let from = if outcome.files_written.contains(path) {
+            written.join(path)
+        } else {
+            drive.join(path)
+        };
+        let bytes = std::fs::read(&from)
+            .map_err(|error| format!("cannot read {}: {error}", from.display()))?;
+        files.insert(path.display().to_string().to_uppercase(), bytes);
+    }
+    Ok(files)
 }
 
 /// Starts `exe` in DOSBox in a window, as a player would, and waits until DOSBox closes.

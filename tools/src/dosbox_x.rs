@@ -1,14 +1,17 @@
-//! DOSBox-X in Node: run a DOS program headless in a second emulator, for the tests.
+//! DOSBox-X and DOSBox in Node: run a DOS program headless in js-dos's WebAssembly builds.
 //!
 //! DOSBox 0.74 is the reference (the bench is measured there), but a program that works in
 //! one emulator only is a program with a bug one emulator forgives. This module runs a
-//! command in DOSBox-X (or the js-dos DOSBox core) through the Node script
-//! `tests/node/run-dosbox-x.mjs` and the npm package `emulators`, which need no display.
-//! It can press keys on a schedule, so a test can play the game, and save a screenshot.
+//! command in DOSBox-X (or the js-dos DOSBox core, which [`crate::dosbox::run`] uses where
+//! there is no native DOSBox) through the Node script `tests/node/run-dosbox-x.mjs` and the
+//! npm package `emulators`, which need no display. It can press keys on a schedule, so a
+//! test can play the game, and save a screenshot.
 //!
 //! The script does the work inside the emulator and documents the details (the batch file,
-//! the exit-code trick, the key clock); this side finds `node` and the script, passes the
-//! request as arguments, enforces a hard timeout on the child and reads back the result line.
+//! the exit-code trick, the key clock); this side finds `node`, installs the locked npm
+//! packages when they are missing ([`crate::npm`]), names the emulator the first time it
+//! runs ([`crate::emulator::announce`]), passes the request as arguments, enforces a hard
+//! timeout on the child and reads back the result line. Its errors name the emulator.
 
 use std::ffi::OsString;
 use std::fmt::Write as _;
@@ -17,6 +20,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::thread::{self, JoinHandle};
 use std::time::{Duration, Instant};
+
+use crate::emulator::{self, Emulator};
+use crate::npm;
 
 /// The line the runner prints last, followed by its result as JSON.
 const RESULT_PREFIX: &str = "@@magic-rays-result ";
@@ -80,26 +86,18 @@ impl Backend {
             Backend::Dosbox => "dosbox",
         }
     }
-}
 
-/// How fast the emulated CPU runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Cycles {
-    /// As fast as the host allows (tests).
-    Max,
-    /// About N instructions per emulated millisecond.
-    Fixed(u32),
-}
-
-impl Cycles {
-    /// The value of the `[cpu] cycles=` setting.
-    pub fn setting(self) -> String {
+    /// The emulator it is, among all the tests use.
+    pub fn emulator(self) -> Emulator {
         match self {
-            Cycles::Max => "max".to_owned(),
-            Cycles::Fixed(per_ms) => format!("fixed {per_ms}"),
+            Backend::DosboxX => Emulator::DosboxXInNode,
+            Backend::Dosbox => Emulator::DosboxInNode,
         }
     }
 }
+
+/// How fast the emulated CPU runs: the same setting as the native DOSBox runs'.
+pub use crate::dosbox::Cycles;
 
 /// What a scheduled key event does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -158,6 +156,8 @@ pub struct Request {
     pub backend: Backend,
     /// Emulated speed.
     pub cycles: Cycles,
+    /// More configuration lines, as (`SECTION.KEY`, value): `("cpu.core", "normal")`.
+    pub settings: Vec<(String, String)>,
     /// How long the program may take, counted from the emulator's start (boot included).
     pub timeout: Duration,
     /// Keys to press while it runs.
@@ -167,8 +167,8 @@ pub struct Request {
 }
 
 impl Request {
-    /// A request with the defaults: DOSBox-X, cycles=max, a 30 s timeout, no keys, no
-    /// screenshot, written files going back into `dir`.
+    /// A request with the defaults: DOSBox-X, cycles=max and the emulator's own other
+    /// settings, a 30 s timeout, no keys, no screenshot, written files going back into `dir`.
     pub fn new(dir: impl Into<PathBuf>, command: impl Into<String>) -> Self {
         Request {
             dir: dir.into(),
@@ -176,6 +176,7 @@ impl Request {
             command: command.into(),
             backend: Backend::DosboxX,
             cycles: Cycles::Max,
+            settings: Vec::new(),
             timeout: Duration::from_secs(30),
             keys: Vec::new(),
             screenshot: None,
@@ -190,6 +191,9 @@ pub struct RunOutcome {
     pub exit_code: u8,
     /// The files the program created or changed, relative to the output folder.
     pub files_written: Vec<PathBuf>,
+    /// Every file on C: after the run (those given and not deleted, and those written),
+    /// the runner's own left out.
+    pub files_present: Vec<PathBuf>,
     /// What the program printed to the console, without ANSI colour codes.
     pub stdout: String,
     /// The saved screenshot, if one was asked for and a frame had been shown.
@@ -241,6 +245,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
         "--timeout-ms".into(),
         request.timeout.as_millis().to_string().into(),
     ];
+    for (name, value) in &request.settings {
+        args.extend(["--setting".into(), format!("{name}={value}").into()]);
+    }
     if let Some(out_dir) = &request.out_dir {
         args.extend(["--out".into(), out_dir.clone().into()]);
     }
@@ -258,28 +265,25 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
 
 /// Runs the request's command in the emulator and waits for it to end.
 ///
-/// Errors: `node` or the npm package missing (the message says what to run), the program
-/// not ending within the timeout, or the runner failing; each error carries what the
-/// runner printed so far.
+/// Errors, each naming the emulator: Node missing (the message says what to install), the
+/// npm packages failing to install, the program not ending within the timeout, or the
+/// runner failing; each error carries what the runner printed so far.
 pub fn run(request: &Request) -> Result<RunOutcome, String> {
-    let node = find_on_path("node").ok_or(
-        "`node` is not on PATH: the DOSBox-X harness needs Node 20 (and `npm ci --prefix tests/node`)",
-    )?;
-    let script = runner_script();
-    let package = harness_dir().join("node_modules/emulators/package.json");
-    if !package.is_file() {
-        return Err(format!(
-            "the npm package `emulators` is not installed in {}: run `npm ci --prefix tests/node`",
-            harness_dir().display()
-        ));
-    }
+    let emulator = request.backend.emulator();
+    run_in_node(request).map_err(|error| format!("on {}: {error}", emulator.name()))
+}
+
+fn run_in_node(request: &Request) -> Result<RunOutcome, String> {
+    let (node, _) = npm::node()?;
+    npm::ensure_installed(&harness_dir())?;
     if !request.dir.is_dir() {
         return Err(format!("{} is not a folder", request.dir.display()));
     }
+    emulator::announce(request.backend.emulator());
 
     let started = Instant::now();
-    let mut child = Command::new(&node)
-        .arg(&script)
+    let mut child = Command::new(node)
+        .arg(runner_script())
         .args(runner_args(request))
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
@@ -340,33 +344,29 @@ pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
         .as_u64()
         .and_then(|code| u8::try_from(code).ok())
         .ok_or("the result line has no exit code from 0 to 255")?;
-    let files_written = result["files"]
-        .as_array()
-        .ok_or("the result line has no file list")?
-        .iter()
-        .map(|file| {
-            file.as_str()
-                .map(|name| name.split('/').collect::<PathBuf>())
-                .ok_or("a written file's name is not a string")
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let paths = |key: &str| {
+        result[key]
+            .as_array()
+            .ok_or_else(|| format!("the result line has no `{key}` list"))?
+            .iter()
+            .map(|file| {
+                file.as_str()
+                    .map(|name| name.split('/').collect::<PathBuf>())
+                    .ok_or_else(|| format!("a name in `{key}` is not a string"))
+            })
+            .collect::<Result<Vec<_>, _>>()
+    };
+    let files_written = paths("files")?;
+    let files_present = paths("present")?;
     let screenshot = result["screenshot"].as_str().map(PathBuf::from);
     Ok(RunOutcome {
         exit_code,
         files_written,
+        files_present,
         stdout: program_output.to_owned(),
         screenshot,
         elapsed: Duration::ZERO,
     })
-}
-
-/// The first file named `program` (with the platform's executable suffix) in a PATH folder.
-fn find_on_path(program: &str) -> Option<PathBuf> {
-    let name = format!("{program}{}", std::env::consts::EXE_SUFFIX);
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|folder| folder.join(&name))
-        .find(|candidate| candidate.is_file())
 }
 
 /// Reads a child's pipe to its end on a thread of its own, so neither pipe can fill up and

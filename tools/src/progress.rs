@@ -1,4 +1,5 @@
-//! Progress on stderr for the commands that take minutes: `tools soak`, `bench` and `art`.
+//! Progress on stderr for the commands that take minutes: `tools soak`, `bench` and `art`;
+//! and [`notice`], a line for the user that shows wherever the tools run.
 //!
 //! [`steps`] is a bar over a command's steps (the art files, the bench's stages);
 //! [`during`] shows a spinner with a stage's name and the time it has taken, for one long
@@ -7,6 +8,7 @@
 //! logs and test output stay as they were. A command that prints on stdout while its bar is
 //! up does it inside [`ProgressBar::suspend`], so that the bar is not torn.
 
+use std::io::Write as _;
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -39,4 +41,14 @@ pub fn during<T>(stage: &str, work: impl FnOnce() -> T) -> T {
     let result = work();
     spinner.finish_and_clear();
     result
+}
+
+/// Writes `line` to stderr straight through the file, not through `eprintln!`: the test
+/// harness captures `eprintln!` and shows it only for a failed test, and this is for what a
+/// plain `cargo test` must show too (which emulator runs the DOS tests, an npm install under
+/// way). A tool run from a terminal sees it as any other line on stderr.
+pub fn notice(line: &str) {
+    let mut stderr = std::io::stderr().lock();
+    // A closed stderr leaves nobody to tell.
+    let _ = writeln!(stderr, "{line}");
 }

@@ -196,6 +196,10 @@ fn hello_program_writes_its_file_and_exit_code() {
 
     assert_eq!(outcome.exit_code, 7, "console: {}", outcome.stdout);
     assert_eq!(outcome.files_written, vec![PathBuf::from("OUT.TXT")]);
+    assert_eq!(
+        outcome.files_present,
+        vec![PathBuf::from("HELLO.COM"), PathBuf::from("OUT.TXT")]
+    );
     assert_eq!(std::fs::read(dir.join("OUT.TXT")).unwrap(), b"hello");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -272,7 +276,7 @@ fn key_schedule_lists_events_in_the_runners_syntax() {
 #[test]
 fn runner_stdout_splits_into_program_output_and_result() {
     let stdout = "hi there\r\n@@magic-rays-result \
-                  {\"exitCode\":7,\"files\":[\"OUT.TXT\",\"SUB/LOG.TXT\"],\"screenshot\":null,\"elapsedMs\":9}\n";
+                  {\"exitCode\":7,\"files\":[\"OUT.TXT\",\"SUB/LOG.TXT\"],\"present\":[\"HELLO.COM\",\"OUT.TXT\",\"SUB/LOG.TXT\"],\"screenshot\":null,\"elapsedMs\":9}\n";
     let outcome = parse_runner_stdout(stdout).unwrap();
     assert_eq!(outcome.exit_code, 7);
     assert_eq!(outcome.stdout, "hi there\r\n");
@@ -283,6 +287,8 @@ fn runner_stdout_splits_into_program_output_and_result() {
             ["SUB", "LOG.TXT"].iter().collect()
         ]
     );
+    assert_eq!(outcome.files_present.len(), 3);
+    assert_eq!(outcome.files_present[0], PathBuf::from("HELLO.COM"));
     assert_eq!(outcome.screenshot, None);
     assert!(parse_runner_stdout("no result here").is_err());
 }
