@@ -126,7 +126,15 @@ fn run_on_full_disk(args: &str, full: Full, files: &[(&str, Vec<u8>)]) -> (Outco
         "IMGMOUNT D C:\\FULL.IMG -t floppy >C:\\MOUNT.TXT".into(),
         "D:".into(),
     ];
-    run.after = vec!["C:".into(), "IMGMOUNT -u D >NUL".into()];
+    // DOSBox writes the image through a buffered file and keeps its last sector in the buffer
+    // until the disk is used again (IMGMOUNT -u does not close the file): the native DOSBox
+    // flushes it as it exits, but the emulators in Node hand over C:'s files while they still
+    // run. Listing D: makes the buffer go to the image first.
+    run.after = vec![
+        "DIR D:\\ >NUL".into(),
+        "C:".into(),
+        "IMGMOUNT -u D >NUL".into(),
+    ];
     run.timeout = std::time::Duration::from_secs(120);
     let outcome = dosbox::run(&run).unwrap_or_else(|e| panic!("the run of `{args}` failed {e}"));
     let image = outcome

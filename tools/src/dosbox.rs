@@ -153,7 +153,10 @@ fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
     for (section, lines) in sections {
         text.push_str(&format!("[{section}]\n{}\n", lines.join("\n")));
     }
-    text.push_str(&format!("[autoexec]\nmount c \"{}\"\nc:\n", mount.display()));
+    text.push_str(&format!(
+        "[autoexec]\nmount c \"{}\"\nc:\n",
+        mount.display()
+    ));
     for line in autoexec {
         text.push_str(line);
         text.push('\n');
@@ -320,12 +323,15 @@ fn run_in_node(
         .map(|(name, value)| (name.to_owned(), value))
         .collect();
     request.timeout = run.timeout;
-    let outcome = dosbox_x::run(&request).map_err(|error| {
-        format!("{} {}: {error}", run.program, run.args)
-    })?;
+    let outcome = dosbox_x::run(&request)
+        .map_err(|error| format!("{} {}: {error}", run.program, run.args))?;
     let mut files = BTreeMap::new();
     // Like the native run's: the files in C:'s root, by upper-case name.
-    for path in outcome.files_present.iter().filter(|path| path.components().count() == 1) {
+    for path in outcome
+        .files_present
+        .iter()
+        .filter(|path| path.components().count() == 1)
+    {
         let from = if outcome.files_written.contains(path) {
             written.join(path)
         } else {

@@ -86,7 +86,10 @@ pub fn available() -> Vec<Emulator> {
 
 /// The emulators this process has run a program on so far, in [`Emulator::ALL`]'s order.
 pub fn used() -> Vec<Emulator> {
-    let mut used = USED.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).clone();
+    let mut used = USED
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+        .clone();
     used.sort();
     used
 }

@@ -1,4 +1,5 @@
-//! `tools exe` and `tools play`: build MAGICRAY.EXE and start it in DOSBox.
+//! `tools exe` and `tools play`: build MAGICRAY.EXE and start it in DOSBox (or, without
+//! DOSBox, in the browser).
 //!
 //! The build has four steps:
 //! 1. compile the DOS program's cold image (the `cold` feature, `src/dos/cold.ld`) for
@@ -18,7 +19,8 @@ use std::process::Command;
 
 use object::{Object, ObjectSection, ObjectSymbol, SectionKind};
 
-use crate::{mz, packer};
+use crate::emulator::Emulator;
+use crate::{mz, packer, web};
 
 /// The near segment's limit; the stack top must stay below it.
 const NEAR_LIMIT: u32 = 0x10000;
@@ -421,7 +423,14 @@ pub fn cli_exe() -> Result<(), String> {
 /// The arguments of `tools play`.
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {
-    /// Arguments for MAGICRAY.EXE itself, such as `/bench` or `/play FILE.DEM`
+    /// Without DOSBox: serve the web page on this port of 127.0.0.1 (0 for any free port;
+    /// a taken 8000 gives way to a free one)
+    #[arg(long, value_name = "PORT", default_value_t = web::DEFAULT_PORT)]
+    pub port: u16,
+    /// Without DOSBox: print the web page's address, do not open a browser
+    #[arg(long)]
+    pub no_browser: bool,
+    /// Arguments for MAGICRAY.EXE itself, such as `/bench` or `/play FILE.DEM` (DOSBox only)
     #[arg(
         value_name = "GAME_ARGS",
         trailing_var_arg = true,
@@ -430,9 +439,23 @@ pub struct PlayArgs {
     pub game_args: Vec<String>,
 }
 
-/// `tools play`: build the game and start it in DOSBox in a window.
+/// `tools play`: build the game and start it in DOSBox in a window; where DOSBox is not on
+/// PATH, build the web page, serve it and open it in the browser.
 pub fn cli_play(args: PlayArgs) -> Result<(), String> {
     let built = build_exe()?;
     println!("{}", built.sizes);
-    crate::dosbox::play(&exe_path(), &args.game_args)
+    if Emulator::machine_dosbox() == Emulator::NativeDosbox {
+        return crate::dosbox::play(&exe_path(), &args.game_args);
+    }
+    if !args.game_args.is_empty() {
+        return Err(format!(
+            "`{}` needs DOSBox (apt-get install dosbox): the web page, which plays the game \
+             where DOSBox is not on PATH, starts it without switches",
+            args.game_args.join(" ")
+        ));
+    }
+    println!(
+        "DOSBox is not on PATH: the game plays in the browser (DOSBox would give it a window)"
+    );
+    web::play_in_browser(&built.bytes, args.port, !args.no_browser)
 }

@@ -144,7 +144,9 @@ pub fn ensure_installed(folder: &Path) -> Result<(), String> {
 /// `folder` relative to the project's root when it is inside it (`tests/node`).
 fn shown_path(folder: &Path) -> String {
     let root = crate::exe::project_root();
-    let folder = folder.canonicalize().unwrap_or_else(|_| folder.to_path_buf());
+    let folder = folder
+        .canonicalize()
+        .unwrap_or_else(|_| folder.to_path_buf());
     let root = root.canonicalize().unwrap_or(root);
     folder
         .strip_prefix(&root)

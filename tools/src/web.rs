@@ -4,8 +4,8 @@
 //! - the page (`index.html`, `page.js`, `page.css` from `tools/web/`), which starts the player on
 //!   the play bundle, or on the self-test bundle when its address ends in `?selftest`;
 //! - the player: the files of the npm package `js-dos` (pinned in `tools/web/package-lock.json`,
-//!   installed with `npm ci --prefix tools/web`) that the page loads, and only those: the player
-//!   itself, its DOSBox core and its zip library;
+//!   installed with `npm ci --prefix tools/web` when it is missing, [`crate::npm`]) that the
+//!   page loads, and only those: the player itself, its DOSBox core and its zip library;
 //! - two bundles (`.jsdos`, stored zips of `MAGICRAY.EXE` and `.jsdos/dosbox.conf`):
 //!   `magicray.jsdos` starts the game at a 386DX-40's speed with the PC speaker on,
 //!   `selftest.jsdos` runs `MAGICRAY /selftest` as fast as the emulator goes;
@@ -14,13 +14,16 @@
 //!
 //! The page asks no other server for anything: the player's `pathPrefix` is the page's own
 //! copy. `tools web --serve [PORT]` then serves the folder on 127.0.0.1
-//! ([`crate::static_server`]).
+//! ([`crate::static_server`]); `tools play` on a machine without DOSBox builds it, serves it
+//! and opens it in the user's browser ([`play_in_browser`]).
 
 use std::fmt;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
 
 use crate::exe::{self, project_root};
+use crate::npm;
 use crate::static_server::StaticServer;
 use crate::stored_zip::StoredZip;
 
@@ -42,6 +45,9 @@ const PLAYER_FILES: [&str; 7] = [
     "emulators/wlibzip.js",
     "emulators/wlibzip.wasm",
 ];
+/// The port `tools web --serve` and `tools play` serve on unless told otherwise (the
+/// `--serve` flag spells it out too).
+pub const DEFAULT_PORT: u16 = 8000;
 /// The name the EXE has in the bundles.
 const EXE_NAME: &str = "MAGICRAY.EXE";
 
@@ -115,8 +121,9 @@ pub fn site_dir() -> PathBuf {
     project_root().join("target/web")
 }
 
-/// The installed npm package's `dist/` folder, or what to run to install it.
+/// The npm package's `dist/` folder, installed from the lockfile first if it is missing.
 pub fn js_dos_dist() -> Result<PathBuf, String> {
+    npm::ensure_installed(&web_dir())?;
     let dist = web_dir().join("node_modules/js-dos/dist");
     if dist.join("js-dos.js").is_file() {
         Ok(dist)
@@ -297,13 +304,69 @@ pub fn cli(args: WebArgs) -> Result<(), String> {
     let size = build_site(&built.bytes, &out)?;
     println!("{}\nwrote {}: {size}", built.sizes, out.display());
     if let Some(port) = args.serve {
-        let server = StaticServer::bind(&out, port)?;
-        println!(
-            "serving {} at http://{}/ (Ctrl-C stops)",
-            out.display(),
-            server.address()?
-        );
-        server.run()?;
+        serve(StaticServer::bind(&out, port)?, false)?;
     }
     Ok(())
+}
+
+/// `tools play` without DOSBox: builds the site for `exe`, serves it on 127.0.0.1:`port`
+/// (any free port when [`DEFAULT_PORT`] is taken; 0 asks for one), prints the address, and
+/// opens it in the user's browser when `open` is set. Serves until the process ends.
+pub fn play_in_browser(exe: &[u8], port: u16, open: bool) -> Result<(), String> {
+    let out = site_dir();
+    let size = build_site(exe, &out)?;
+    println!("wrote {}: {size}", out.display());
+    let server = match StaticServer::bind(&out, port) {
+        Err(_) if port == DEFAULT_PORT => StaticServer::bind(&out, 0)?,
+        bound => bound?,
+    };
+    serve(server, open)
+}
+
+/// Prints the server's address (the line `tools play`'s test reads), opens it in the
+/// browser when asked, and answers requests.
+fn serve(server: StaticServer, open: bool) -> Result<(), String> {
+    let url = format!("http://{}/", server.address()?);
+    println!("serving the game at {url} (Ctrl-C stops)");
+    if open {
+        match open_in_browser(&url) {
+            Ok(opener) => println!("asked {opener} to open it in your browser"),
+            Err(why) => println!("open {url} in a browser ({why})"),
+        }
+    }
+    server.run()
+}
+
+/// Asks the desktop to open `url` in the user's browser: `open` on macOS, `start` on
+/// Windows, `xdg-open` elsewhere, and there only with a display (on a text console it may
+/// start a text-mode browser in this very terminal). Returns the command asked; a failure
+/// it reports later is printed then.
+fn open_in_browser(url: &str) -> Result<&'static str, String> {
+    let (opener, args): (&'static str, Vec<&str>) = if cfg!(target_os = "macos") {
+        ("open", vec![url])
+    } else if cfg!(windows) {
+        ("cmd", vec!["/C", "start", "", url])
+    } else if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some()
+    {
+        ("xdg-open", vec![url])
+    } else {
+        return Err("no display to open a browser on".to_owned());
+    };
+    let mut child = Command::new(opener)
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .map_err(|error| format!("cannot run {opener}: {error}"))?;
+    // Some openers return at once, some only when the browser closes: wait on a thread.
+    let url = url.to_owned();
+    std::thread::spawn(move || {
+        if let Ok(status) = child.wait()
+            && !status.success()
+        {
+            println!("{opener} failed ({status}): open {url} in a browser");
+        }
+    });
+    Ok(opener)
 }

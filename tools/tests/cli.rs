@@ -28,7 +28,7 @@ fn stderr(output: &Output) -> String {
 /// Every command a user can see, with what its help must name.
 const COMMANDS: [(&str, &[&str]); 10] = [
     ("exe", &["Usage: tools exe"]),
-    ("play", &["[GAME_ARGS]..."]),
+    ("play", &["[GAME_ARGS]...", "--port <PORT>", "--no-browser"]),
     ("web", &["--serve [<PORT>]"]),
     ("pack", &["--out <FILE>", "-o", "[LEVEL]..."]),
     ("check", &["<MAP>...", "--scene"]),

@@ -4,22 +4,13 @@
 
 mod common;
 
-use std::io::{Read, Write};
-use std::net::{SocketAddr, TcpStream};
+use std::net::SocketAddr;
 
 use magic_rays_tools::static_server::StaticServer;
 
 /// Sends one request and returns the whole response as text (bodies here are ASCII).
 fn request(address: SocketAddr, method: &str, path: &str) -> String {
-    let mut stream = TcpStream::connect(address).expect("connect to the server");
-    write!(
-        stream,
-        "{method} {path} HTTP/1.1\r\nHost: {address}\r\n\r\n"
-    )
-    .unwrap();
-    let mut response = String::new();
-    stream.read_to_string(&mut response).unwrap();
-    response
+    String::from_utf8_lossy(&common::http_request(address, method, path)).into_owned()
 }
 
 fn header<'a>(response: &'a str, name: &str) -> Option<&'a str> {

@@ -8,8 +8,9 @@
 //! passes with the host core's scene hashes, and no request leaves 127.0.0.1. A passing run
 //! saves the page's screenshot as `tests/screenshots/browser.png` for the README.
 //!
-//! It needs `apt-get install chromium`, `npm ci --prefix tools/web` (js-dos) and
-//! `npm ci --prefix tests/node` (puppeteer-core); without them it fails saying so.
+//! It needs Node and a Chromium-family browser (Debian's `chromium`, or Chrome): without
+//! them it fails saying what to install. The npm packages (js-dos in tools/web,
+//! puppeteer-core in tests/node) install themselves from their lockfiles when missing.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -17,35 +18,39 @@ use std::process::Command;
 
 use magic_rays::screen::{HEIGHT, WIDTH};
 use magic_rays_tools::exe::{self, project_root};
-use magic_rays_tools::scene_hashes;
 use magic_rays_tools::static_server::StaticServer;
-use magic_rays_tools::web;
+use magic_rays_tools::{dosbox_x, npm, scene_hashes, web};
 use serde_json::Value;
 
-/// Debian's Chromium, which the script drives.
-const CHROMIUM: &str = "/usr/bin/chromium";
+/// The browsers the script can drive, looked for on PATH in this order.
+const CHROMIUM_NAMES: [&str; 4] = [
+    "chromium",
+    "chromium-browser",
+    "google-chrome",
+    "google-chrome-stable",
+];
 /// What the script may take, Chromium's start and both pages included.
 const SCRIPT_TIMEOUT_MS: u64 = 100_000;
 /// The most colours the automap's view can hold: its background, walls, floors, doors and
 /// the player's marker (src/render/automap.rs).
 const AUTOMAP_COLOURS: u64 = 5;
 
-/// What must be installed, or what to install.
-fn check_prerequisites() -> PathBuf {
-    assert!(
-        Path::new(CHROMIUM).is_file(),
-        "{CHROMIUM} is missing: the browser test needs Debian's Chromium (`apt-get install chromium`)"
-    );
-    let harness = project_root().join("tests/node");
-    assert!(
-        harness
-            .join("node_modules/puppeteer-core/package.json")
-            .is_file(),
-        "the npm package puppeteer-core is not installed in {}: run `npm ci --prefix tests/node`",
-        harness.display()
-    );
+/// The script and the browser it drives, once the npm packages are installed; or a failure
+/// that says what to install.
+fn check_prerequisites() -> (PathBuf, PathBuf) {
+    let chromium = CHROMIUM_NAMES
+        .iter()
+        .find_map(|name| npm::find_on_path(name))
+        .unwrap_or_else(|| {
+            panic!(
+                "none of {CHROMIUM_NAMES:?} is on PATH: the browser test needs Chromium \
+                 (`apt-get install chromium`) or Chrome"
+            )
+        });
+    let harness = dosbox_x::harness_dir();
+    npm::ensure_installed(&harness).unwrap_or_else(|error| panic!("{error}"));
     web::js_dos_dist().unwrap_or_else(|error| panic!("{error}"));
-    harness.join("play-in-browser.mjs")
+    (harness.join("play-in-browser.mjs"), chromium)
 }
 
 /// Each scene's hash on the host core, from the pack the EXE carries.
@@ -107,7 +112,7 @@ fn field(frame: &Value, name: &str) -> u64 {
 
 #[test]
 fn the_page_plays_the_game_in_headless_chromium() {
-    let script = check_prerequisites();
+    let (script, chromium) = check_prerequisites();
     let built = exe::build_exe().unwrap_or_else(|error| panic!("cannot build the EXE: {error}"));
     let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join("web-page");
     let _ = std::fs::remove_dir_all(&scratch); // an earlier run's, if any
@@ -120,17 +125,19 @@ fn the_page_plays_the_game_in_headless_chromium() {
     let address = server.address().unwrap();
     server.spawn();
 
-    let output = Command::new("node")
+    let (node, _) = npm::node().unwrap_or_else(|error| panic!("{error}"));
+    let output = Command::new(node)
         .arg(&script)
         .args(["--url", &format!("http://{address}/")])
-        .args(["--chromium", CHROMIUM])
+        .arg("--chromium")
+        .arg(&chromium)
         .arg("--profile")
         .arg(&profile)
         .arg("--screenshot")
         .arg(&screenshot)
         .args(["--timeout-ms", &SCRIPT_TIMEOUT_MS.to_string()])
         .output()
-        .unwrap_or_else(|error| panic!("cannot start `node` (Node 20 is needed): {error}"));
+        .unwrap_or_else(|error| panic!("cannot start {}: {error}", node.display()));
     let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(

@@ -1,7 +1,11 @@
 //! Helpers shared by the tools' integration tests: generated PNG art whose palette indices
-//! are known in advance, a pack spec around it, and scratch directories.
+//! are known in advance, a pack spec around it, scratch directories, one HTTP request to a
+//! local server, and a PATH without a given program.
 #![allow(dead_code)] // Each test binary uses its own subset of these helpers.
 
+use std::ffi::OsString;
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream};
 use std::path::{Path, PathBuf};
 
 use magic_rays::things::SpriteKind;
@@ -108,4 +112,43 @@ pub fn leftovers(dir: &Path, prefix: &str) -> Vec<String> {
         .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
         .filter(|name| name.starts_with(prefix) || name.contains(".tmp"))
         .collect()
+}
+
+/// Sends one request (`Connection: close`) and returns the whole response, head and body.
+pub fn http_request(address: SocketAddr, method: &str, path: &str) -> Vec<u8> {
+    let mut stream = TcpStream::connect(address).expect("connect to the server");
+    write!(
+        stream,
+        "{method} {path} HTTP/1.1\r\nHost: {address}\r\n\r\n"
+    )
+    .unwrap();
+    let mut response = Vec::new();
+    stream.read_to_end(&mut response).unwrap();
+    response
+}
+
+/// This process's PATH with each folder that holds `program` replaced by a copy without it
+/// under `scratch`: a folder of symbolic links to the folder's other entries. A child given
+/// it finds everything else where it was, and `program` nowhere.
+#[cfg(unix)]
+pub fn path_without(program: &str, scratch: &Path) -> OsString {
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    let folders: Vec<PathBuf> = std::env::split_paths(&path)
+        .enumerate()
+        .map(|(index, folder)| {
+            if !folder.join(program).exists() {
+                return folder;
+            }
+            let copy = scratch.join(format!("path-{index}"));
+            let _ = std::fs::remove_dir_all(&copy);
+            std::fs::create_dir_all(&copy).unwrap();
+            for entry in std::fs::read_dir(&folder).unwrap().flatten() {
+                if entry.file_name() != program {
+                    std::os::unix::fs::symlink(entry.path(), copy.join(entry.file_name())).unwrap();
+                }
+            }
+            copy
+        })
+        .collect();
+    std::env::join_paths(folders).expect("PATH's folders join again")
 }
