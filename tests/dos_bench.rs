@@ -3,7 +3,10 @@
 //! Speed is not checked here (the emulator runs at `cycles=max`, and speed targets belong to
 //! the benchmark, `tools bench`); what is checked is that every frame was drawn, that the
 //! figures are consistent with each other, and that the last frame on screen is the very one
-//! the host core renders for the last camera, so the bench times the real renderer.
+//! the host core renders for the last camera, so the bench times the real renderer. Nothing
+//! here depends on which DOSBox runs it, so it holds on the WebAssembly build in Node too;
+//! at the bench's own setting (`core=normal`, `cycles=fixed 8000`) that build writes
+//! DOSBox 0.74's `BENCH.TXT` byte for byte (docs/speed.md).
 
 mod common;
 

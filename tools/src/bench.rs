@@ -9,8 +9,9 @@
 //! into kilocycles per frame.
 //!
 //! The bench's figures, both on the 256 cameras of `shared/bench/` (packed into the game):
-//! - **DOS**: the EXE is built and run with `/bench` in DOSBox 0.74 (`core=normal`,
-//!   `cycles=fixed 8000`, a 386DX-40). The program times itself with the PIT and writes
+//! - **DOS**: the EXE is built and run with `/bench` on the machine's DOSBox (`core=normal`,
+//!   `cycles=fixed 8000`, a 386DX-40): DOSBox 0.74, or where it is missing js-dos's
+//!   WebAssembly build in Node, which gives the very same figures (docs/speed.md). The program times itself with the PIT and writes
 //!   `BENCH.TXT`; this module reads it and prints frames per second for the whole path and
 //!   each run of 64 frames, and kilocycles per frame (`cycles per ms / fps`: the emulated
 //!   instructions one frame cost, since the normal core counts one cycle an instruction).
@@ -36,6 +37,7 @@ use magic_rays::screen::{HEIGHT, Screen};
 use magic_rays::{render, view::VIEW_HEIGHT};
 
 use crate::dosbox::{self, Cycles, Run};
+use crate::emulator::Emulator;
 use crate::{exe, progress};
 
 /// Frames of the bench path, and of one run of it.
@@ -164,7 +166,7 @@ impl TimedemoReport {
     }
 }
 
-/// Runs `/timedemo` of `exe` (its bytes) on `demo` in DOSBox 0.74 at `cycles` and reads
+/// Runs `/timedemo` of `exe` (its bytes) on `demo` on the machine's DOSBox at `cycles` and reads
 /// `TIMEDEMO.TXT` (and its text, with the frame hashes).
 pub fn run_timedemo(
     exe: &[u8],
@@ -216,7 +218,8 @@ pub fn kilocycles_per_frame(cycles: u32, fps: f64) -> f64 {
     f64::from(cycles) / fps
 }
 
-/// Runs `/bench` of `exe` (its bytes) in DOSBox 0.74 at `cycles` and reads `BENCH.TXT`.
+/// Runs `/bench` of `exe` (its bytes) on the machine's DOSBox at `cycles` and reads
+/// `BENCH.TXT`.
 pub fn run_dos(exe: &[u8], cycles: Cycles) -> Result<BenchReport, String> {
     let mut run = Run::new("MAGICRAY.EXE", exe.to_vec(), "/bench");
     run.cycles = cycles;
@@ -387,10 +390,12 @@ fn parse_cycles(text: &str) -> Result<Cycles, String> {
 pub fn cli(args: BenchArgs) -> Result<(), String> {
     let cycles = args.cycles.unwrap_or(Cycles::Fixed(BENCH_CYCLES));
     let host = !args.no_host;
-    let speed = match cycles {
-        Cycles::Fixed(n) => format!("cycles=fixed {n}"),
-        Cycles::Max => "cycles=max".to_string(),
-    };
+    let speed = format!("cycles={}", cycles.setting());
+    let machine = format!(
+        "on {}, core={}, {speed}",
+        Emulator::machine_dosbox().name(),
+        cycles.core()
+    );
     let bar = progress::steps(if host { 4 } else { 3 });
     bar.set_message("building the EXE");
     // Cargo shows its own progress while it builds: the bar stands aside meanwhile.
@@ -398,7 +403,7 @@ pub fn cli(args: BenchArgs) -> Result<(), String> {
     bar.inc(1);
     bar.set_message(format!("DOSBox: /bench at {speed}"));
     bar.suspend(|| println!("{}", built.sizes));
-    bar.suspend(|| println!("DOS: /bench in DOSBox 0.74, core=normal, {speed}"));
+    bar.suspend(|| println!("DOS: /bench {machine}"));
     let report = run_dos(&built.bytes, cycles)?;
     bar.inc(1);
     bar.suspend(|| print!("{}", table(&report, cycles)));
@@ -409,7 +414,7 @@ pub fn cli(args: BenchArgs) -> Result<(), String> {
     let (timedemo, _) = run_timedemo(&built.bytes, &demo, cycles)?;
     bar.inc(1);
     bar.suspend(|| {
-        println!("DOS: /timedemo of the title demo in DOSBox 0.74, core=normal, {speed}");
+        println!("DOS: /timedemo of the title demo {machine}");
         print!("{}", timedemo_table(&timedemo, cycles));
     });
     bar.set_message("host: callgrind, twice");

@@ -30,6 +30,17 @@ pub enum Cycles {
 }
 
 impl Cycles {
+    /// The `[cpu] core=` that goes with the speed: at fixed cycles (a measurement, the
+    /// bench) the normal core, about one cycle an instruction; at full speed the tests want
+    /// throughput, from the dynamic (recompiling) core, which js-dos's WebAssembly build has
+    /// too (the timedemo runs about 1.4 times as fast on it there as on the normal core).
+    pub fn core(self) -> &'static str {
+        match self {
+            Cycles::Max => "dynamic",
+            Cycles::Fixed(_) => "normal",
+        }
+    }
+
     /// The value of the `[cpu] cycles=` setting.
     pub fn setting(self) -> String {
         match self {
@@ -107,20 +118,13 @@ fn spawn_dosbox(config: &Path, headless: bool) -> Result<Child, String> {
 }
 
 /// The PC a run emulates, whichever the emulator, as (`SECTION.KEY`, value), its speed
-/// (`cpu.cycles`) apart: an S3 SVGA card, 16 MiB, a 386, and the core for the speed. Fixed
-/// cycles are a measurement (the bench): the normal core, about one cycle an instruction. At
-/// full speed the tests want throughput: the dynamic (recompiling) core, which js-dos's
-/// WebAssembly build has too (its timedemo runs about 1.4 times as fast on it as on the
-/// normal core).
+/// (`cpu.cycles`) apart: an S3 SVGA card, 16 MiB, a 386, and the core for the speed
+/// ([`Cycles::core`]).
 pub fn machine_settings(cycles: Cycles) -> Vec<(&'static str, String)> {
-    let core = match cycles {
-        Cycles::Max => "dynamic",
-        Cycles::Fixed(_) => "normal",
-    };
     vec![
         ("dosbox.machine", "svga_s3".to_owned()),
         ("dosbox.memsize", "16".to_owned()),
-        ("cpu.core", core.to_owned()),
+        ("cpu.core", cycles.core().to_owned()),
         ("cpu.cputype", "386".to_owned()),
     ]
 }

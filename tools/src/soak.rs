@@ -18,6 +18,7 @@ use magic_rays::session::{Input, Session};
 
 use crate::autopilot::{self, Step};
 use crate::dosbox::{self, Cycles, Run};
+use crate::emulator::Emulator;
 use crate::{exe, progress};
 
 /// The fewest frames the soak plays.
@@ -170,7 +171,8 @@ pub fn cli() -> Result<(), String> {
         problems.push(format!("vectors or video mode changed:\n{before}\n{after}"));
     }
     println!(
-        "DOSBox 0.74 (dynamic core, max cycles): {} frames in {seconds:.0} s ({:.0} frames/s)",
+        "{} (dynamic core, max cycles): {} frames in {seconds:.0} s ({:.0} frames/s)",
+        Emulator::machine_dosbox().name(),
         value("game_tics"),
         f64::from(tics) / seconds
     );
