@@ -6,7 +6,7 @@
 //! the host core renders for the last camera, so the bench times the real renderer. Nothing
 //! here depends on which DOSBox runs it, so it holds on the WebAssembly build in Node too;
 //! at the bench's own setting (`core=normal`, `cycles=fixed 8000`) that build writes
-//! DOSBox 0.74's `BENCH.TXT` byte for byte (docs/speed.md).
+//! DOSBox 0.74's `BENCH.TXT` byte for byte (docs/testing.md).
 
 mod common;
 

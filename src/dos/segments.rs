@@ -34,11 +34,13 @@
 //! - the main image finds the cold segment through [`SEGMENT_TABLE`], which `tools exe`
 //!   writes when it lays out the EXE: the segments follow each other after the main code.
 //!
-//! Adding a third segment takes the same steps (README.md, "How the build works", says them
-//! in order): a feature and a linker script like `cold`'s whose data starts where the cold
-//! window ends, its build in `tools exe` after the cold one (the main image's data then
-//! starts after both windows), a second entry in [`SEGMENT_TABLE`], an entry thunk like
-//! `cold_entry`, and a `call_*` like [`call_cold`] that reads that entry.
+//! Adding a third segment takes the same steps, in order: a feature (`menus`, say) and a
+//! linker script like `cold`'s whose data starts where the cold window ends (an origin
+//! passed with `--defsym`), its build in `tools exe` after the cold one (the main image's
+//! `__cold_window` then covering both windows), a second entry in [`SEGMENT_TABLE`], which
+//! `link` fills from `mz::code_paragraphs` as it does the first, an entry thunk like
+//! `cold_entry`, and a `call_*` like [`call_cold`] that reads that entry. The disassembly
+//! test then checks the new segment's branches too, once `code_ranges` lists it.
 
 use core::mem::{align_of, size_of};
 

@@ -11,10 +11,11 @@
 //! The bench's figures, both on the 256 cameras of `shared/bench/` (packed into the game):
 //! - **DOS**: the EXE is built and run with `/bench` on the machine's DOSBox (`core=normal`,
 //!   `cycles=fixed 8000`, a 386DX-40): DOSBox 0.74, or where it is missing js-dos's
-//!   WebAssembly build in Node, which gives the very same figures (docs/speed.md). The program times itself with the PIT and writes
-//!   `BENCH.TXT`; this module reads it and prints frames per second for the whole path and
-//!   each run of 64 frames, and kilocycles per frame (`cycles per ms / fps`: the emulated
-//!   instructions one frame cost, since the normal core counts one cycle an instruction).
+//!   WebAssembly build in Node, which writes the very same `BENCH.TXT` (docs/testing.md).
+//!   The program times itself with the PIT and writes that file; this module reads it and
+//!   prints frames per second for the whole path and each run of 64 frames, and kilocycles
+//!   per frame (`cycles per ms / fps`: the emulated instructions one frame cost, since the
+//!   normal core counts one cycle an instruction).
 //! - **Host**: instructions per frame of the core on the same path, counted by
 //!   `valgrind --tool=callgrind`. The tools binary renders the path into a mock VGA (the
 //!   hidden `tools bench-workload PACK FRAMES` command) once with 256 frames and once with

@@ -7,8 +7,8 @@
 //! - **DOSBox in WebAssembly, in Node**: js-dos's build of DOSBox, from the npm package
 //!   `emulators` that `tests/node/package-lock.json` pins. [`crate::dosbox::run`] uses it
 //!   where there is no native DOSBox, so a machine with Rust and Node needs nothing else.
-//!   At `core=normal`, `cycles=fixed 8000` its `/bench` figures are DOSBox 0.74's, frame
-//!   for frame (docs/testing.md).
+//!   At `core=normal`, `cycles=fixed 8000` its `/bench` writes DOSBox 0.74's `BENCH.TXT`
+//!   byte for byte (docs/testing.md).
 //! - **DOSBox-X in WebAssembly, in Node**, from the same package: the second emulator, and
 //!   the one the tests that press keys use (through [`crate::dosbox_x`]).
 //!
