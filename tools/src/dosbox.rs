@@ -327,8 +327,7 @@ fn run_in_node(
         .map(|(name, value)| (name.to_owned(), value))
         .collect();
     request.timeout = run.timeout;
-    let outcome = dosbox_x::run(&request)
-        .map_err(|error| format!("{} {}: {error}", run.program, run.args))?;
+    let outcome = dosbox_x::run(&request)?;
     let mut files = BTreeMap::new();
     // Like the native run's: the files in C:'s root, by upper-case name.
     for path in outcome
