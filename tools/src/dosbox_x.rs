@@ -87,7 +87,7 @@ impl Backend {
         }
     }
 
-    /// The emulator it is, among all the tests use.
+    /// The emulator this backend is, as [`crate::emulator`] names them.
     pub fn emulator(self) -> Emulator {
         match self {
             Backend::DosboxX => Emulator::DosboxXInNode,
@@ -273,6 +273,7 @@ pub fn run(request: &Request) -> Result<RunOutcome, String> {
     run_in_node(request).map_err(|error| format!("on {}: {error}", emulator.name()))
 }
 
+/// [`run`], its errors not yet naming the emulator.
 fn run_in_node(request: &Request) -> Result<RunOutcome, String> {
     let (node, _) = npm::node()?;
     npm::ensure_installed(&harness_dir())?;
