@@ -68,13 +68,13 @@ fn ctrl_c_and_ctrl_break_in_play_neither_end_the_game_nor_outlive_it() {
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
     request.timeout = Duration::from_secs(60);
-    // The game has started well before 5 s and plays on through both breaks until Esc at
-    // 8 s; the wait after it ends on Esc at 14 s.
-    request.keys = ctrl_c_and_break(5000)
+    // The game has started well before 6 s (about 2 s on a loaded host) and plays on
+    // through both breaks until Esc at 9 s; the wait after it ends on Esc at 15 s.
+    request.keys = ctrl_c_and_break(6000)
         .into_iter()
         .chain([
-            key(8000, glfw::ESCAPE, KeyAction::Press),
-            key(14_000, glfw::ESCAPE, KeyAction::Press),
+            key(9000, glfw::ESCAPE, KeyAction::Press),
+            key(15_000, glfw::ESCAPE, KeyAction::Press),
         ])
         .collect();
     let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));

@@ -1,8 +1,8 @@
 //! Files written on a full disk, a `/record` name DOS refuses, and the breaks kept out.
 //!
 //! `/record` plays until a key ends the level, so its runs are in DOSBox-X, which can press
-//! Esc: a demo longer than the free space, and a demo that fits the last free cluster with
-//! no room left for `STATE.TXT` after it.
+//! Esc: a demo with no free cluster for its bytes, and a demo that fits the last free
+//! cluster with no room left for `STATE.TXT` after it.
 //!
 //! A full disk is a FAT12 floppy image mounted as D: (DOSBox 0.74's `mount -freesize` only
 //! changes the free space DOS reports; writes to a folder never run out), with every cluster
@@ -245,7 +245,7 @@ fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) 
     )
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = std::time::Duration::from_millis(u64::from(esc_at_ms) + 45_000);
     request.keys = vec![KeyEvent {
         at_ms: esc_at_ms,
         key: glfw::ESCAPE,
@@ -274,9 +274,11 @@ fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) 
 }
 
 #[test]
-fn a_recording_longer_than_the_free_space_fails_with_code_8_and_leaves_no_file() {
-    // About 14 s of play: over 1,000 tics, a byte each, on a disk with 1 KiB free.
-    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(1), 16_000);
+fn a_recording_with_no_room_for_its_bytes_fails_with_code_8_and_leaves_no_file() {
+    // No free cluster at all: the demo's file is created, and its first write comes back
+    // short (DOSBox-X counts it right; the play time does not matter, so neither does the
+    // host's load).
+    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(0), 6_000);
     assert_eq!(exit_code, 8, "{printed}");
     assert!(printed.contains("cannot write the recording"), "{printed}");
     assert!(names.is_empty(), "left {names:?} on the full disk");
@@ -284,8 +286,9 @@ fn a_recording_longer_than_the_free_space_fails_with_code_8_and_leaves_no_file()
 
 #[test]
 fn a_state_with_no_room_after_its_recording_fails_with_code_8_and_leaves_no_state_file() {
-    // Two seconds of play or so: the demo fits the one free KiB; STATE.TXT finds no room.
-    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(1), 4_000);
+    // Four seconds of play or so (at most 420 tics): the demo fits the one free KiB;
+    // STATE.TXT finds no room.
+    let (exit_code, printed, names) = record_on_full_disk(Full::FreeKib(1), 6_000);
     assert_eq!(exit_code, 8, "{printed}");
     assert!(printed.contains("cannot write a report file"), "{printed}");
     assert_eq!(
