@@ -37,6 +37,7 @@ pub mod screen;
 pub mod screenshot;
 pub mod session;
 pub mod sound;
+pub mod sound_cards;
 pub mod texture;
 pub mod things;
 pub mod trig;

@@ -216,7 +216,7 @@ fn run_mode(boot: &Boot) -> ! {
             let _half_written = int21::AtomicFile::create(b"PANIC.TXT\0");
             panic!("forced by the /panic switch")
         }
-        Command::Probe => selftest::probe(),
+        Command::Probe => selftest::probe(boot.startup.psp),
         Command::SelfTest => selftest::run(&boot.startup),
         Command::Bench => {
             require_vga();

@@ -1,19 +1,13 @@
 //! The program file checked at start, in the cold segment: its length against its MZ header
 //! and its seal against its bytes (see `magic_rays::program_file`).
 //!
-//! DOS 3.0 and later put the program's full path after the environment: the PSP's word at
-//! 0x2C is the environment's segment, whose `NAME=value` strings end with an empty one (a
-//! double NUL), followed by a word (the count of strings after, 1) and the path, ASCIIZ.
+//! DOS 3.0 and later put the program's full path after the environment's strings
+//! ([`environment`]): a word (the count of strings after, 1), then the path, ASCIIZ.
 
 use magic_rays::program_file::{FileSum, SEAL_AT, SEAL_LEN};
 
-use super::far::FarBlock;
-use super::int21;
+use super::{environment, int21};
 
-/// Where the PSP keeps the environment's segment.
-const ENVIRONMENT_SEGMENT: u32 = 0x2C;
-/// The most bytes DOS gives an environment block.
-const ENVIRONMENT_LIMIT: u32 = 0x8000;
 /// The longest path DOS hands a program (67 bytes in DOS 3, 128 to be generous).
 const PATH_LIMIT: usize = 128;
 /// Bytes read from the file at a time.
@@ -40,27 +34,8 @@ pub fn program_file_is_intact(psp: u16) -> bool {
 /// Copies the program's path (ASCIIZ) from the environment of `psp` into `path` and
 /// returns where its NUL is; `None` if there is none or it is too long.
 fn program_path(psp: u16, path: &mut [u8; PATH_LIMIT + 1]) -> Option<usize> {
-    // SAFETY: the PSP is the 256-byte block DOS made for this program.
-    let psp = unsafe { FarBlock::new(psp, 256) };
-    let mut word = [0u8; 2];
-    psp.copy_out(ENVIRONMENT_SEGMENT, &mut word).ok()?;
-    // SAFETY: the environment is a block DOS made for this program; reading memory up to
-    // the block's largest size has no effect even past its end, and the scan stops at the
-    // path's NUL.
-    let environment = unsafe { FarBlock::new(u16::from_le_bytes(word), ENVIRONMENT_LIMIT) };
-    let mut byte = [0u8; 1];
-    let mut previous = 0xFF;
-    let mut at = 0;
-    // The strings' end: a NUL right after another (or at the very start, an empty block).
-    loop {
-        environment.copy_out(at, &mut byte).ok()?;
-        at += 1;
-        if byte[0] == 0 && (previous == 0 || at == 1) {
-            break;
-        }
-        previous = byte[0];
-    }
-    at += 2; // the count of strings after the environment
+    let environment = environment::block(psp)?;
+    let at = environment::strings_end(&environment)? + 2; // the count of strings after them
     environment.copy_out(at, &mut path[..]).ok()?;
     path.iter().position(|&byte| byte == 0)
 }

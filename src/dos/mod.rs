@@ -26,6 +26,8 @@ pub mod breaks;
 pub mod cold;
 #[cfg(not(feature = "cold"))]
 pub mod demo_bytes;
+#[cfg(feature = "cold")]
+pub mod environment;
 pub mod exit;
 pub mod far;
 pub mod figures;
@@ -53,6 +55,8 @@ pub mod selftest;
 #[cfg(feature = "cold")]
 pub mod shot;
 pub mod sound;
+#[cfg(feature = "cold")]
+pub mod sound_cards;
 pub mod stack;
 #[cfg(not(feature = "cold"))]
 pub mod start;

@@ -18,6 +18,7 @@ use super::far::FarBlock;
 use super::int21::{self, MIN_DOS_MAJOR};
 use super::scalers::Scalers;
 use super::segments::{self, NearLayout, Startup};
+use super::sound_cards::SoundCards;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
@@ -125,6 +126,7 @@ pub fn run(startup: &Startup) -> ! {
     report.field(b"stack_canary", if canary { b"intact" } else { b"broken" });
     report.decimal(b"stack_deepest", used);
     report.decimal(b"stack_margin", near.stack.saturating_sub(used));
+    report.push_bytes(SoundCards::find(startup.psp).report().as_bytes());
 
     pass &= !report.overflowed();
     report.field(b"result", if pass { b"pass" } else { b"fail" });
@@ -208,7 +210,7 @@ fn read_as_the_game_does(pack: &Pack<FarBlock>) -> Result<(), PackError> {
 }
 
 /// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
-pub fn probe() -> ! {
+pub fn probe(psp: u16) -> ! {
     let mut report = TextBuffer::<256>::new();
     report.hex(b"video_mode", u32::from(bios::mode()), 2);
     let speaker: &[u8] = if super::sound::is_sounding() {
@@ -223,6 +225,7 @@ pub fn probe() -> ! {
         name[7..].copy_from_slice(super::text::hex_digits(u32::from(number), 2, &mut [0; 8]));
         report.hex(&name, u32::from(segment) << 16 | u32::from(offset), 8);
     }
+    report.push_bytes(SoundCards::find(psp).report().as_bytes());
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
         exit::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
     }

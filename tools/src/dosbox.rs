@@ -68,6 +68,9 @@ pub struct Run {
     pub cycles: Cycles,
     /// Kill DOSBox after this long.
     pub timeout: Duration,
+    /// Settings past the machine's own, `SECTION.KEY` and value (say `sblaster.sbtype`,
+    /// `none`, for a PC without a Sound Blaster).
+    pub settings: Vec<(&'static str, String)>,
 }
 
 /// What a run left behind.
@@ -92,6 +95,7 @@ impl Run {
             after: Vec::new(),
             cycles: Cycles::Max,
             timeout: Duration::from_secs(60),
+            settings: Vec::new(),
         }
     }
 }
@@ -130,9 +134,14 @@ pub fn machine_settings(cycles: Cycles) -> Vec<(&'static str, String)> {
 }
 
 /// A native DOSBox configuration: a window that is not full screen, every frame drawn, the
-/// PC of [`machine_settings`] at `cycles`, the PC speaker on, and `autoexec` after mounting
-/// `mount` as C:.
-fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
+/// PC of [`machine_settings`] at `cycles`, the PC speaker on, the `extra` settings, and
+/// `autoexec` after mounting `mount` as C:.
+fn config_text(
+    mount: &Path,
+    cycles: Cycles,
+    extra: &[(&'static str, String)],
+    autoexec: &[String],
+) -> String {
     let mut settings = vec![
         ("sdl.fullscreen", "false".to_owned()),
         ("render.frameskip", "0".to_owned()),
@@ -144,6 +153,7 @@ fn config_text(mount: &Path, cycles: Cycles, autoexec: &[String]) -> String {
         ("mixer.nosound", "false".to_owned()),
         ("speaker.pcspeaker", "true".to_owned()),
     ]);
+    settings.extend(extra.iter().cloned());
     let mut sections: Vec<(&str, Vec<String>)> = Vec::new();
     for (name, value) in settings {
         let (section, key) = name.split_once('.').expect("SECTION.KEY");
@@ -275,8 +285,11 @@ fn run_native(dir: &Path, drive: &Path, run: &Run) -> Result<BTreeMap<String, Ve
     emulator::announce(Emulator::NativeDosbox);
     let config = dir.join("dosbox.conf");
     let autoexec = [format!("CALL {BATCH_NAME}"), "EXIT".to_owned()];
-    std::fs::write(&config, config_text(drive, run.cycles, &autoexec))
-        .map_err(|e| e.to_string())?;
+    std::fs::write(
+        &config,
+        config_text(drive, run.cycles, &run.settings, &autoexec),
+    )
+    .map_err(|e| e.to_string())?;
 
     let mut child = spawn_dosbox(&config, true)?;
     let started = Instant::now();
@@ -324,6 +337,7 @@ fn run_in_node(
     request.cycles = run.cycles;
     request.settings = machine_settings(run.cycles)
         .into_iter()
+        .chain(run.settings.iter().cloned())
         .map(|(name, value)| (name.to_owned(), value))
         .collect();
     request.timeout = run.timeout;
@@ -359,7 +373,7 @@ pub fn play(exe: &Path, args: &[String]) -> Result<(), String> {
     let command = format!("{name} {}", args.join(" "));
     std::fs::write(
         &config,
-        config_text(dir, Cycles::Fixed(8000), &[command, "exit".into()]),
+        config_text(dir, Cycles::Fixed(8000), &[], &[command, "exit".into()]),
     )
     .map_err(|e| e.to_string())?;
     let mut child = spawn_dosbox(&config, false)?;
