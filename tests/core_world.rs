@@ -17,6 +17,7 @@ use magic_rays::world::enemies::{octant, rotation};
 use magic_rays::world::{
     Art, DOOR_MOVE_TICS, DOOR_OPEN_TICS, DoorMotion, Enemy, PUSH_TICS_PER_TILE, PropKind, World,
 };
+use magic_rays_tools::textmap;
 
 const ART: Art = Art {
     door: 5,
@@ -435,25 +436,6 @@ fn the_first_level_shows_everything_the_world_has() {
     );
 }
 
-/// A 64x64 text map walled all round, the start in its north-west corner facing east and
-/// `marks` in the cells after it, in reading order.
-fn room_with(marks: &[char]) -> String {
-    let inside = magic_rays::map::MAX_SIDE - 2;
-    let mut cells = vec!['.'; inside * inside];
-    cells[0] = '>';
-    cells[1..=marks.len()].copy_from_slice(marks);
-    let wall = "1".repeat(inside + 2);
-    let mut text = format!("{wall}\n");
-    for row in cells.chunks(inside) {
-        text.push('1');
-        text.extend(row);
-        text.push_str("1\n");
-    }
-    text.push_str(&wall);
-    text.push('\n');
-    text
-}
-
 /// The default pack with one level: a room of `full` (a capacity's limit of such things, as
 /// the tools accept) and one thing of another capacity, whose record is then rewritten into
 /// `extra` and the pack resealed, so that the level holds one thing past the capacity.
@@ -478,7 +460,7 @@ fn pack_past_a_capacity(full: char, limit: usize, extra: ThingKind) -> Vec<u8> {
     let map = dir.join(format!("full_of_{}.map", full as u32));
     let mut marks = vec![full; limit];
     marks.push(spare_mark);
-    std::fs::write(&map, room_with(&marks)).unwrap();
+    std::fs::write(&map, textmap::room_with(&marks)).unwrap();
     let mut spec = magic_rays_tools::packer::default_spec().unwrap();
     spec.levels = vec![map];
     spec.demo = None;
@@ -572,7 +554,7 @@ fn every_push_wall_a_level_marks_is_loaded_and_each_can_be_pushed() {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("core_push_walls");
     std::fs::create_dir_all(&dir).unwrap();
     let map_file = dir.join("push_walls.map");
-    std::fs::write(&map_file, room_with(&marks)).unwrap();
+    std::fs::write(&map_file, textmap::room_with(&marks)).unwrap();
     let mut spec = magic_rays_tools::packer::default_spec().unwrap();
     spec.levels = vec![map_file];
     spec.demo = None;

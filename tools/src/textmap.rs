@@ -529,6 +529,26 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
     })
 }
 
+/// The text of the largest map, 64x64, walled all round, with the start in its north-west
+/// corner facing east and `marks` (at most 3,843) in the cells after it, in reading order: a
+/// room to hold many things, for the tests of the capacities.
+pub fn room_with(marks: &[char]) -> String {
+    let inside = MAX_SIDE - 2;
+    let mut cells = vec!['.'; inside * inside];
+    cells[0] = '>';
+    cells[1..=marks.len()].copy_from_slice(marks);
+    let wall = "1".repeat(inside + 2);
+    let mut text = format!("{wall}\n");
+    for row in cells.chunks(inside) {
+        text.push('1');
+        text.extend(row);
+        text.push_str("1\n");
+    }
+    text.push_str(&wall);
+    text.push('\n');
+    text
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use magic_rays_tools::packer::{PackSpec, pack_to_file, write_atomically};
+use magic_rays_tools::textmap;
 
 use common::{fixture, leftovers, scratch, spec_with_art, write_png};
 
@@ -250,25 +251,6 @@ fn pack_with_a_bad_level_exits_non_zero_without_output() {
     assert_eq!(leftovers(&dir, ""), Vec::<String>::new());
 }
 
-/// A 64x64 text map walled all round, the start in its north-west corner facing east and
-/// `marks` in the cells after it, in reading order.
-fn room_with(marks: &[char]) -> String {
-    let inside = magic_rays::map::MAX_SIDE - 2;
-    let mut cells = vec!['.'; inside * inside];
-    cells[0] = '>';
-    cells[1..=marks.len()].copy_from_slice(marks);
-    let wall = "1".repeat(inside + 2);
-    let mut text = format!("{wall}\n");
-    for row in cells.chunks(inside) {
-        text.push('1');
-        text.extend(row);
-        text.push_str("1\n");
-    }
-    text.push_str(&wall);
-    text.push('\n');
-    text
-}
-
 /// One more thing than each of the world's capacities holds: the capacity, the map mark of
 /// such a thing, and the words `check` must use.
 fn past_each_capacity() -> Vec<(magic_rays::pack::Capacity, char, String)> {
@@ -310,7 +292,7 @@ fn check_and_pack_refuse_a_map_past_each_of_the_games_capacities() {
             "too_many_{}.map",
             capacity.name().replace(' ', "_")
         ));
-        std::fs::write(&map, room_with(&vec![mark; capacity.limit() + 1])).unwrap();
+        std::fs::write(&map, textmap::room_with(&vec![mark; capacity.limit() + 1])).unwrap();
         let output = Command::new(env!("CARGO_BIN_EXE_tools"))
             .arg("check")
             .arg(&map)
@@ -325,7 +307,7 @@ fn check_and_pack_refuse_a_map_past_each_of_the_games_capacities() {
         let message = pack_fails(&dir, &spec_with_art(&dir, vec![map.clone()]));
         assert!(message.contains(&words), "{message}");
         // At the limit, the map is fine.
-        std::fs::write(&map, room_with(&vec![mark; capacity.limit()])).unwrap();
+        std::fs::write(&map, textmap::room_with(&vec![mark; capacity.limit()])).unwrap();
         let output = Command::new(env!("CARGO_BIN_EXE_tools"))
             .arg("check")
             .arg(&map)
