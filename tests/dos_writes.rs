@@ -234,14 +234,13 @@ fn a_recording_dos_cannot_create_is_refused_before_play() {
 fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) {
     let dir = scratch_dir("record_full").unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
-    std::fs::write(dir.join("FULL.IMG"), nearly_full_floppy(full)).unwrap();
     std::fs::write(
         dir.join("GO.BAT"),
         "IMGMOUNT D C:\\FULL.IMG -t floppy\r\nD:\r\n\
          C:\\MAGICRAY.EXE /record RUN.DEM /nosound >C:\\OUT.TXT\r\n\
          IF ERRORLEVEL 9 GOTO OTHER\r\nIF ERRORLEVEL 8 GOTO EIGHT\r\n\
          :OTHER\r\nECHO other >C:\\RC.TXT\r\nGOTO END\r\n\
-         :EIGHT\r\nECHO 8 >C:\\RC.TXT\r\n:END\r\nC:\r\nIMGMOUNT -u D\r\n",
+         :EIGHT\r\nECHO 8 >C:\\RC.TXT\r\n:END\r\nDIR D:\\ >NUL\r\nC:\r\nIMGMOUNT -u D\r\n",
     )
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
@@ -251,7 +250,21 @@ fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) 
         key: glfw::ESCAPE,
         action: KeyAction::Press,
     }];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("DOSBox-X: {e}"));
+    // The WebAssembly DOSBox-X once stopped with `RuntimeError: unreachable` in this run (a
+    // crash of the emulator's own code, seen once in CI): such a crash, and only that, gets
+    // one more run, from the same floppy, and says so. The game's outcome is never retried.
+    let mut retried = false;
+    let outcome = loop {
+        std::fs::write(dir.join("FULL.IMG"), nearly_full_floppy(full)).unwrap();
+        match dosbox_x::run(&request) {
+            Ok(outcome) => break outcome,
+            Err(error) if error.contains("RuntimeError") && !retried => {
+                eprintln!("DOSBox-X crashed; running the test once more: {error:.300}");
+                retried = true;
+            }
+            Err(error) => panic!("DOSBox-X: {error}"),
+        }
+    };
     let read = |name: &str| std::fs::read(dir.join(name)).unwrap_or_default();
     let code = String::from_utf8_lossy(&read("RC.TXT")).trim().to_string();
     // The batch file writes 8 for exit code 8 and `other` for anything else (DOSBox-X's
