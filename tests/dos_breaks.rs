@@ -8,8 +8,8 @@
 //! does not end it on a Ctrl-C typed to it, seen here; the game gets both anyway.)
 //!
 //! DOSBox-X puts a key in the BIOS's buffer for Ctrl-Break even while the game's keyboard
-//! handler has the keyboard (seen here: a wait for a key after the game ended at once), so
-//! the buffer is emptied before the wait that times the clock.
+//! handler has the keyboard (seen here: a wait for a key after the game ended at once); the
+//! game empties that buffer as it leaves, so the wait after it waits for its own key.
 
 mod common;
 
@@ -22,13 +22,6 @@ use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 
 /// `mov ah, 0Bh` / `int 21h` / `jmp` back: polls DOS for a key, forever, until a break.
 const POLL_UNTIL_BREAK_COM: &[u8] = &[0xB4, 0x0B, 0xCD, 0x21, 0xEB, 0xFA];
-/// Reads keys from the BIOS's buffer while there are any (INT 16h AH=1, then AH=0), then
-/// exits.
-const EMPTY_KEY_BUFFER_COM: &[u8] = &[
-    0xB4, 0x01, 0xCD, 0x16, 0x74, 0x06, 0xB4, 0x00, 0xCD, 0x16, 0xEB, 0xF4, 0xB8, 0x00, 0x4C, 0xCD,
-    0x21,
-];
-
 fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
     KeyEvent { at_ms, key, action }
 }
@@ -58,11 +51,10 @@ fn the_emulator_delivers_ctrl_break_to_dos() {
 fn ctrl_c_and_ctrl_break_in_play_neither_end_the_game_nor_outlive_it() {
     let dir = scratch_dir("breaks").unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
-    std::fs::write(dir.join("EMPTY.COM"), EMPTY_KEY_BUFFER_COM).unwrap();
     std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
     std::fs::write(
         dir.join("GO.BAT"),
-        "MAGICRAY.EXE /record RUN.DEM /nosound\r\nCOPY STATE.TXT PLAYED.TXT\r\nEMPTY.COM\r\n\
+        "MAGICRAY.EXE /record RUN.DEM /nosound\r\nCOPY STATE.TXT PLAYED.TXT\r\n\
          TIME 12:00:00\r\nWAIT.COM\r\nTIME /T >AFTER.TXT\r\nECHO ALIVE >ALIVE.TXT\r\n",
     )
     .unwrap();

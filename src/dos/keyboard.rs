@@ -11,6 +11,7 @@
 use core::arch::global_asm;
 use core::sync::atomic::{AtomicBool, AtomicU8, AtomicU16, Ordering};
 
+use super::far::FarBlock;
 use super::int21;
 
 /// Bytes the ring holds; a power of two so the index wraps with a mask.
@@ -95,6 +96,27 @@ pub fn unhook() {
             );
         }
         HOOKED.store(false, Ordering::Relaxed);
+        empty_bios_buffer();
+    }
+}
+
+/// Where the BIOS keeps its keyboard buffer's head and tail (offsets 0x1A and 0x1C of the
+/// BIOS data area at segment 0x40): the buffer is empty when they are equal.
+const BIOS_DATA_SEGMENT: u16 = 0x40;
+const BIOS_KEYS_HEAD: u32 = 0x1A;
+const BIOS_KEYS_TAIL: u32 = 0x1C;
+
+/// Empties the BIOS's keyboard buffer, as the game leaves, so that nothing put there while
+/// it played reaches the DOS prompt (the BIOS never sees the keys, but DOSBox-X puts one in
+/// for Ctrl-Break even so: `tests/dos_breaks.rs`).
+fn empty_bios_buffer() {
+    // SAFETY: the BIOS data area is always there; setting the buffer's head to its tail is
+    // what the BIOS does when it takes the last key, and no interrupt handler but the
+    // BIOS's, which was just put back, writes them.
+    let data = unsafe { FarBlock::new(BIOS_DATA_SEGMENT, 256) };
+    let mut tail = [0u8; 2];
+    if data.copy_out(BIOS_KEYS_TAIL, &mut tail).is_ok() {
+        let _ = data.copy_in(BIOS_KEYS_HEAD, &tail);
     }
 }
 
