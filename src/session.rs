@@ -218,10 +218,9 @@ impl Session {
         map: &mut Map,
     ) -> Result<(), PackError> {
         self.level_count = levels.level_count().min(255) as u8;
-        self.carried_score = 0;
-        self.carried_health = FULL_HEALTH;
+        self.start_game(levels, map, 1)?;
         self.enter(Phase::Title);
-        self.load_level(levels, map, 1)
+        Ok(())
     }
 
     /// Where the game is.

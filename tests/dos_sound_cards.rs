@@ -39,14 +39,9 @@ fn the_emulators_sound_blaster_16_and_adlib_are_found() {
 #[test]
 fn a_pc_without_the_cards_has_none_found() {
     let without = [("sblaster.sbtype", "none"), ("sblaster.oplmode", "none")];
+    // `SET BLASTER=` with nothing after it removes the variable.
     let probe = |blaster: &str| {
-        let set = format!("SET BLASTER={blaster}");
-        let before: Vec<&str> = if blaster.is_empty() {
-            vec!["SET BLASTER="]
-        } else {
-            vec![&set]
-        };
-        let outcome = run("/probe", &before, &without);
+        let outcome = run("/probe", &[&format!("SET BLASTER={blaster}")], &without);
         Report::parse(file(&outcome, "PROBE.TXT"))
     };
     let unset = probe("");
