@@ -106,7 +106,8 @@
 //! world's loader answers [`PackError::TooMany`] for such a level rather than leave things
 //! out.
 //!
-//! A thing record, 8 bytes: `category, x, y, a, b, c, 0, 0`, with `x, y` inside the map:
+//! A thing record, 8 bytes: `category, x, y, a, b, c, d, 0`, with `x, y` inside the map
+//! and `d` zero but for enemies:
 //!
 //! ```text
 //! category 0  door      a = orientation (0 slab runs west-east, 1 north-south),
@@ -114,9 +115,10 @@
 //! category 1  push-wall a = b = c = 0
 //! category 2  object    a = ObjectKind (0 pillar, 1 lamp, 2 plant, 3 barrel, 4 table)
 //! category 3  pickup    a = PickupKind (0 treasure, 1 chest, 2 health, 3 gold key,
-//!                       4 silver key)
-//! category 4  enemy     a = EnemyKind (0 guard), b = facing (0 east, 1 south, 2 west,
-//!                       3 north), c = 1 if it patrols, else 0
+//!                       4 silver key, 5 clip, 6 machine gun, 7 chain gun, 8 food)
+//! category 4  enemy     a = EnemyKind (0 guard, 1 elite), b = facing (0 east, 1 south,
+//!                       2 west, 3 north), c = 1 if it patrols, else 0, d = the easiest
+//!                       Difficulty it appears at (0 easy .. 3 hardest)
 //! ```
 //!
 //! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (1808 bytes, copied whole

@@ -93,13 +93,53 @@ pub enum PickupKind {
     KeyGold,
     /// The silver key.
     KeySilver,
+    /// An ammunition clip: 8 rounds (4 when a guard dropped it).
+    Clip,
+    /// The machine gun, with 6 rounds.
+    MachineGun,
+    /// The chain gun, with 6 rounds.
+    ChainGun,
+    /// A meal: 10 health.
+    Food,
 }
 
 /// Enemies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EnemyKind {
-    /// The guard.
+    /// The guard: a pistol, 25 hit points.
     Guard,
+    /// The elite guard: a machine gun fired in bursts, 100 hit points, faster on its feet.
+    Elite,
+}
+
+/// How hard a game is: which enemies a level holds and how much their shots hurt.
+/// Ordered from the easiest, so `a <= b` reads "a is no harder than b".
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Difficulty {
+    /// Enemies' shots do a quarter of their damage.
+    Easy,
+    /// The level as its easiest enemies and full damage.
+    Medium,
+    /// More enemies.
+    Hard,
+    /// Every enemy the level marks.
+    Hardest,
+}
+
+impl Difficulty {
+    /// Every difficulty, easiest first.
+    pub const ALL: [Self; 4] = [Self::Easy, Self::Medium, Self::Hard, Self::Hardest];
+
+    /// The difficulty from its code, 0 (easy) to 3 (hardest).
+    pub const fn from_code(code: u8) -> Option<Self> {
+        match code {
+            0 => Some(Self::Easy),
+            1 => Some(Self::Medium),
+            2 => Some(Self::Hard),
+            3 => Some(Self::Hardest),
+            _ => None,
+        }
+    }
 }
 
 /// What a thing is, with what each kind needs.
@@ -126,6 +166,8 @@ pub enum ThingKind {
         facing: Facing,
         /// Whether it walks a patrol (starting in its facing) rather than standing.
         patrol: bool,
+        /// The easiest difficulty it appears at: a game played easier leaves it out.
+        from_difficulty: Difficulty,
     },
 }
 
@@ -158,6 +200,10 @@ const fn pickup_from_code(code: u8) -> Option<PickupKind> {
         2 => Some(PickupKind::Health),
         3 => Some(PickupKind::KeyGold),
         4 => Some(PickupKind::KeySilver),
+        5 => Some(PickupKind::Clip),
+        6 => Some(PickupKind::MachineGun),
+        7 => Some(PickupKind::ChainGun),
+        8 => Some(PickupKind::Food),
         _ => None,
     }
 }
@@ -165,32 +211,39 @@ const fn pickup_from_code(code: u8) -> Option<PickupKind> {
 impl Thing {
     /// The thing's 8-byte record (layout in the module documentation).
     pub const fn encode(&self) -> [u8; THING_LEN] {
-        let (category, a, b, c) = match self.kind {
+        let (category, a, b, c, d) = match self.kind {
             ThingKind::Door { orientation, lock } => {
                 let lock = match lock {
                     None => 0,
                     Some(Key::Gold) => 1,
                     Some(Key::Silver) => 2,
                 };
-                (0, orientation as u8, lock, 0)
+                (0, orientation as u8, lock, 0, 0)
             }
-            ThingKind::PushWall => (1, 0, 0, 0),
-            ThingKind::Object(kind) => (2, kind as u8, 0, 0),
-            ThingKind::Pickup(kind) => (3, kind as u8, 0, 0),
+            ThingKind::PushWall => (1, 0, 0, 0, 0),
+            ThingKind::Object(kind) => (2, kind as u8, 0, 0, 0),
+            ThingKind::Pickup(kind) => (3, kind as u8, 0, 0, 0),
             ThingKind::Enemy {
                 kind,
                 facing,
                 patrol,
-            } => (4, kind as u8, facing.code(), patrol as u8),
+                from_difficulty,
+            } => (
+                4,
+                kind as u8,
+                facing.code(),
+                patrol as u8,
+                from_difficulty as u8,
+            ),
         };
-        [category, self.x, self.y, a, b, c, 0, 0]
+        [category, self.x, self.y, a, b, c, d, 0]
     }
 
     /// Reads a record written by [`Thing::encode`]; `None` for any unknown code or a
     /// reserved byte that is not zero.
     pub const fn decode(record: &[u8; THING_LEN]) -> Option<Self> {
-        let [category, x, y, a, b, c, reserved0, reserved1] = *record;
-        if reserved0 != 0 || reserved1 != 0 {
+        let [category, x, y, a, b, c, d, reserved] = *record;
+        if reserved != 0 || (d != 0 && category != 4) {
             return None;
         }
         let kind = match (category, a, b, c) {
@@ -217,13 +270,18 @@ impl Thing {
                 Some(kind) => ThingKind::Pickup(kind),
                 None => return None,
             },
-            (4, 0, _, 0 | 1) => match Facing::from_code(b) {
-                Some(facing) => ThingKind::Enemy {
-                    kind: EnemyKind::Guard,
+            (4, 0 | 1, _, 0 | 1) => match (Facing::from_code(b), Difficulty::from_code(d)) {
+                (Some(facing), Some(from_difficulty)) => ThingKind::Enemy {
+                    kind: if a == 0 {
+                        EnemyKind::Guard
+                    } else {
+                        EnemyKind::Elite
+                    },
                     facing,
                     patrol: c == 1,
+                    from_difficulty,
                 },
-                None => return None,
+                _ => return None,
             },
             _ => return None,
         };
@@ -248,6 +306,10 @@ impl Thing {
                 PickupKind::Health => SpriteKind::Health,
                 PickupKind::KeyGold => SpriteKind::KeyGold,
                 PickupKind::KeySilver => SpriteKind::KeySilver,
+                // Drawn with the nearest art there is until the fight's own art lands.
+                PickupKind::Clip | PickupKind::MachineGun => SpriteKind::Treasure,
+                PickupKind::ChainGun => SpriteKind::Chest,
+                PickupKind::Food => SpriteKind::Health,
             }),
             ThingKind::Enemy { .. } => Some(SpriteKind::Guard),
         }

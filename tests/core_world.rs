@@ -440,7 +440,7 @@ fn the_first_level_shows_everything_the_world_has() {
 /// the tools accept) and one thing of another capacity, whose record is then rewritten into
 /// `extra` and the pack resealed, so that the level holds one thing past the capacity.
 fn pack_past_a_capacity(full: char, limit: usize, extra: ThingKind) -> Vec<u8> {
-    use magic_rays::things::{EnemyKind, Facing, Thing};
+    use magic_rays::things::{Difficulty, EnemyKind, Facing, Thing};
     let (spare_mark, spare) = if full == 'p' {
         let guard = EnemyKind::Guard;
         let (kind, facing, patrol) = (guard, Facing::North, false);
@@ -450,6 +450,7 @@ fn pack_past_a_capacity(full: char, limit: usize, extra: ThingKind) -> Vec<u8> {
                 kind,
                 facing,
                 patrol,
+                from_difficulty: Difficulty::Easy,
             },
         )
     } else {
@@ -497,7 +498,7 @@ fn pack_past_a_capacity(full: char, limit: usize, extra: ThingKind) -> Vec<u8> {
 #[test]
 fn a_level_past_a_capacity_is_refused_by_the_loader_not_cut_short() {
     use magic_rays::pack::{Capacity, PackError};
-    use magic_rays::things::{EnemyKind, Facing};
+    use magic_rays::things::{Difficulty, EnemyKind, Facing};
     let past_each = [
         (
             '-',
@@ -515,6 +516,7 @@ fn a_level_past_a_capacity_is_refused_by_the_loader_not_cut_short() {
                 kind: EnemyKind::Guard,
                 facing: Facing::North,
                 patrol: false,
+                from_difficulty: Difficulty::Easy,
             },
         ),
     ];

@@ -16,7 +16,7 @@ use common::Report;
 use magic_rays::controls::Controls;
 use magic_rays::map::MAX_SIDE;
 use magic_rays::pack::{Capacity, Pack, TAG_LEVELS};
-use magic_rays::things::{EnemyKind, Facing, PickupKind, Thing, ThingKind};
+use magic_rays::things::{Difficulty, EnemyKind, Facing, PickupKind, Thing, ThingKind};
 use magic_rays::{demo, world};
 use magic_rays_tools::dosbox::{self, Cycles, Outcome, Run};
 use magic_rays_tools::soak::play_on_host;
@@ -101,6 +101,7 @@ fn one_enemy_past(pack: &[u8]) -> Vec<u8> {
             kind: EnemyKind::Guard,
             facing: Facing::North,
             patrol: false,
+            from_difficulty: Difficulty::Easy,
         },
         ..spare
     };

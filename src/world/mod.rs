@@ -206,6 +206,10 @@ impl PropKind {
                 PickupKind::Health => SpriteKind::Health,
                 PickupKind::KeyGold => SpriteKind::KeyGold,
                 PickupKind::KeySilver => SpriteKind::KeySilver,
+                // Drawn with the nearest art there is until the fight's own art lands.
+                PickupKind::Clip | PickupKind::MachineGun => SpriteKind::Treasure,
+                PickupKind::ChainGun => SpriteKind::Chest,
+                PickupKind::Food => SpriteKind::Health,
             },
         }
     }
@@ -795,6 +799,10 @@ impl World {
                     self.keys.add(Key::Silver);
                     true
                 }
+                PickupKind::Clip
+                | PickupKind::MachineGun
+                | PickupKind::ChainGun
+                | PickupKind::Food => false,
             };
             self.props[index].taken = taken;
         }

@@ -53,7 +53,7 @@ use annotate_snippets::{AnnotationKind, Group, Renderer, Snippet};
 use magic_rays::map::MAX_SIDE;
 use magic_rays::pack::MAX_NAME_LEN;
 use magic_rays::things::{
-    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
+    Difficulty, DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
 
 use crate::palette::{Ramp, ramp};
@@ -246,6 +246,7 @@ fn guard(facing: Facing, patrol: bool) -> Mark {
         kind: EnemyKind::Guard,
         facing,
         patrol,
+        from_difficulty: Difficulty::Easy,
     })
 }
 

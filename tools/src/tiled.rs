@@ -39,7 +39,7 @@ use std::path::Path;
 
 use magic_rays::map::MAX_SIDE;
 use magic_rays::things::{
-    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
+    Difficulty, DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
 
 use crate::textmap::{
@@ -427,6 +427,7 @@ fn level_from(map: &TiledMap, file: &str, rule: StartRule) -> Result<Level, Vec<
                     kind: EnemyKind::Guard,
                     facing,
                     patrol,
+                    from_difficulty: Difficulty::Easy,
                 })
             }
             other => match thing_named(other) {

@@ -7,7 +7,8 @@ use magic_rays::map::Map;
 use magic_rays::pack::{Pack, PackTextures, TEXTURE_BYTES};
 use magic_rays::texture::TextureSource;
 use magic_rays::things::{
-    DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind,
+    Difficulty, DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, SpriteKind, Thing,
+    ThingKind,
 };
 use magic_rays_tools::packer::{GUARD_FRAMES, GUARD_ROTATIONS, build_pack, default_pack_bytes};
 use magic_rays_tools::palette::{game_palette, shade_table};
@@ -23,6 +24,7 @@ fn guard(x: u8, y: u8, facing: Facing, patrol: bool) -> Thing {
             kind: EnemyKind::Guard,
             facing,
             patrol,
+            from_difficulty: Difficulty::Easy,
         },
     }
 }
