@@ -45,6 +45,8 @@ pub mod scancode {
     pub const ALT: u8 = 0x38;
     /// Space bar.
     pub const SPACE: u8 = 0x39;
+    /// The 1 key of the top row (2, 3 and 4 follow it: 0x03, 0x04, 0x05).
+    pub const ONE: u8 = 0x02;
     /// Up arrow: keypad 8, or with the 0xE0 prefix the grey arrow.
     pub const UP: u8 = 0x48;
     /// Left arrow: keypad 4, or with the 0xE0 prefix the grey arrow.
@@ -232,13 +234,17 @@ pub struct Controls {
     pub strafe_right: bool,
     /// Move and turn at running speed.
     pub run: bool,
-    /// Use what is in front (doors, in a later issue).
+    /// Use what is in front: open a door, push a push-wall, throw the exit switch.
     pub use_action: bool,
-    /// Leave the game. Not part of [`Controls::to_byte`]: a recording simply ends.
+    /// Attack with the weapon in hand.
+    pub fire: bool,
+    /// The weapon key held: 1 (knife) to 4 (chain gun), 0 for none.
+    pub weapon: u8,
+    /// Leave the game. Not part of [`Controls::to_bytes`]: a recording simply ends.
     pub quit: bool,
 }
 
-/// [`Controls::to_byte`]'s bit for each movement control, in field order.
+/// [`Controls::to_bytes`]'s bit for each movement control, in field order.
 const FORWARD_BIT: u8 = 1 << 0;
 /// Bit of [`Controls::backward`].
 const BACKWARD_BIT: u8 = 1 << 1;
@@ -254,12 +260,17 @@ const STRAFE_RIGHT_BIT: u8 = 1 << 5;
 const RUN_BIT: u8 = 1 << 6;
 /// Bit of [`Controls::use_action`].
 const USE_BIT: u8 = 1 << 7;
+/// Bit of [`Controls::fire`], in the second byte; the weapon key is in its bits 1 to 3.
+const FIRE_BIT: u8 = 1 << 0;
+/// Bits of the second byte that hold [`Controls::weapon`].
+const WEAPON_BITS: u8 = 0b1110;
 
 impl Controls {
     /// The controls the keys down this frame ask for ([`KeyTable::is_down`]).
     ///
     /// Up/W and Down/S walk; Left/A and Right/D turn, or strafe while either Alt is held;
-    /// `,` and `.` always strafe; either Shift runs; Space uses; Esc quits. Arrows count from
+    /// `,` and `.` always strafe; either Shift runs; Space uses; either Ctrl fires; 1 to 4
+    /// choose a weapon (the lowest number held counts); Esc quits. Arrows count from
     /// the keypad and from the grey block alike. The prefixed ("fake") shifts the controller
     /// sends around grey keys do not count as Shift, or NumLock would make the arrows run.
     pub const fn from_keys(keys: &KeyTable) -> Self {
@@ -267,6 +278,13 @@ impl Controls {
         let strafing = keys.is_down_either(ALT);
         let left = keys.is_down_either(LEFT) || keys.is_down(A);
         let right = keys.is_down_either(RIGHT) || keys.is_down(D);
+        let mut weapon = 0;
+        while weapon < 4 {
+            if keys.is_down(ONE + weapon) {
+                break;
+            }
+            weapon += 1;
+        }
         Self {
             forward: keys.is_down_either(UP) || keys.is_down(W),
             backward: keys.is_down_either(DOWN) || keys.is_down(S),
@@ -276,13 +294,21 @@ impl Controls {
             strafe_right: (right && strafing) || keys.is_down(PERIOD),
             run: keys.is_down(LEFT_SHIFT) || keys.is_down(RIGHT_SHIFT),
             use_action: keys.is_down(SPACE),
+            fire: keys.is_down_either(CTRL),
+            weapon: if weapon < 4 { weapon + 1 } else { 0 },
             quit: keys.is_down(ESC),
         }
     }
 
-    /// The eight movement controls (everything but [`Controls::quit`]) as one byte, one bit
-    /// each, for recording a demo as one byte per tic.
-    pub const fn to_byte(&self) -> u8 {
+    /// Whether the controls ask to walk or strafe.
+    pub const fn moves(&self) -> bool {
+        self.forward || self.backward || self.strafe_left || self.strafe_right
+    }
+
+    /// Everything but [`Controls::quit`] as two bytes, for recording a demo as two bytes a
+    /// tic: the eight movement controls a bit each, then fire (bit 0) and the weapon key
+    /// (bits 1 to 3).
+    pub const fn to_bytes(&self) -> [u8; 2] {
         let mut byte = 0;
         if self.forward {
             byte |= FORWARD_BIT;
@@ -308,11 +334,15 @@ impl Controls {
         if self.use_action {
             byte |= USE_BIT;
         }
-        byte
+        let fire = if self.fire { FIRE_BIT } else { 0 };
+        [byte, fire | ((self.weapon << 1) & WEAPON_BITS)]
     }
 
-    /// The controls a [`Controls::to_byte`] byte stands for, with `quit` false.
-    pub const fn from_byte(byte: u8) -> Self {
+    /// The controls [`Controls::to_bytes`] bytes stand for, with `quit` false (a weapon key
+    /// past 4 reads as none).
+    pub const fn from_bytes(bytes: [u8; 2]) -> Self {
+        let [byte, actions] = bytes;
+        let weapon = (actions & WEAPON_BITS) >> 1;
         Self {
             forward: byte & FORWARD_BIT != 0,
             backward: byte & BACKWARD_BIT != 0,
@@ -322,6 +352,8 @@ impl Controls {
             strafe_right: byte & STRAFE_RIGHT_BIT != 0,
             run: byte & RUN_BIT != 0,
             use_action: byte & USE_BIT != 0,
+            fire: actions & FIRE_BIT != 0,
+            weapon: if weapon <= 4 { weapon } else { 0 },
             quit: false,
         }
     }
@@ -507,9 +539,12 @@ mod tests {
     }
 
     #[test]
-    fn every_byte_round_trips() {
+    fn every_byte_pair_round_trips() {
         for byte in 0..=u8::MAX {
-            assert_eq!(Controls::from_byte(byte).to_byte(), byte);
+            for actions in 0..=0b1001 {
+                let bytes = [byte, actions];
+                assert_eq!(Controls::from_bytes(bytes).to_bytes(), bytes);
+            }
         }
         let all = Controls {
             forward: true,
@@ -520,9 +555,28 @@ mod tests {
             strafe_right: true,
             run: true,
             use_action: true,
+            fire: true,
+            weapon: 4,
             quit: true,
         };
-        assert_eq!(all.to_byte(), 0xFF);
-        assert!(!Controls::from_byte(0xFF).quit);
+        assert_eq!(all.to_bytes(), [0xFF, 0b1001]);
+        assert!(!Controls::from_bytes([0xFF, 0xFF]).quit);
+        assert_eq!(Controls::from_bytes([0, 0b1010]).weapon, 0);
+    }
+
+    #[test]
+    fn ctrl_fires_and_number_keys_choose_weapons() {
+        let mut keys = KeyTable::new();
+        keys.set(extended(CTRL), true);
+        keys.set(ONE + 2, true);
+        let controls = Controls::from_keys(&keys);
+        assert!(controls.fire);
+        assert_eq!(controls.weapon, 3);
+        keys.clear();
+        keys.set(ONE + 1, true);
+        keys.set(ONE + 3, true);
+        assert_eq!(Controls::from_keys(&keys).weapon, 2);
+        keys.clear();
+        assert_eq!(Controls::from_keys(&keys), Controls::default());
     }
 }

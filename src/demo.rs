@@ -1,7 +1,7 @@
 //! Demos: the controls of every tic of a run, so that the same run comes out again.
 //!
-//! A demo is the start level and one [`Controls`] byte per tic (see
-//! [`Controls::to_byte`]). The game's update is a pure function of the state and one tic's
+//! A demo is the start level and two [`Controls`] bytes per tic (see
+//! [`Controls::to_bytes`]). The game's update is a pure function of the state and one tic's
 //! controls, so replaying the bytes from the level's start reproduces the run exactly, tic for
 //! tic, on the host and in DOS alike. The file, little-endian:
 //!
@@ -9,18 +9,22 @@
 //! 0   magic     b"MRDM"
 //! 4   version   u8 (VERSION)
 //! 5   level     u8, 1-based
-//! 6   reserved  u16, zero
+//! 6   difficulty u8, 0 (easy) to 3 (hardest): the game the demo was played at
+//! 7   reserved  u8, zero
 //! 8   tics      u32
-//! 12  controls  tics bytes
+//! 12  controls  tics x 2 bytes
 //! ```
 
 use crate::controls::Controls;
 use crate::pack::{ByteSource, Pack, PackError, SectionBytes, TAG_DEMO, read_u32};
+use crate::things::Difficulty;
 
 /// The first four bytes of a demo.
 pub const MAGIC: [u8; 4] = *b"MRDM";
 /// The demo format this build reads and writes.
-pub const VERSION: u8 = 1;
+pub const VERSION: u8 = 2;
+/// Bytes of one tic's controls.
+pub const TIC_BYTES: u32 = 2;
 /// Bytes before the controls.
 pub const HEADER_LEN: u32 = 12;
 
@@ -43,11 +47,12 @@ impl DemoError {
     }
 }
 
-/// The header of a demo.
-pub const fn header(level: u8, tics: u32) -> [u8; HEADER_LEN as usize] {
+/// The header of a demo of `tics` tics played from the start of `level` at `difficulty`.
+pub const fn header(level: u8, difficulty: Difficulty, tics: u32) -> [u8; HEADER_LEN as usize] {
     let t = tics.to_le_bytes();
+    let d = difficulty as u8;
     [
-        MAGIC[0], MAGIC[1], MAGIC[2], MAGIC[3], VERSION, level, 0, 0, t[0], t[1], t[2], t[3],
+        MAGIC[0], MAGIC[1], MAGIC[2], MAGIC[3], VERSION, level, d, 0, t[0], t[1], t[2], t[3],
     ]
 }
 
@@ -55,6 +60,7 @@ pub const fn header(level: u8, tics: u32) -> [u8; HEADER_LEN as usize] {
 pub struct Demo<S: ByteSource> {
     source: S,
     level: u8,
+    difficulty: Difficulty,
     tics: u32,
 }
 
@@ -66,16 +72,22 @@ impl<S: ByteSource> Demo<S> {
             return Err(DemoError::Truncated);
         }
         source.read(0, &mut head);
-        if head[0..4] != MAGIC || head[4] != VERSION || head[5] == 0 || head[6..8] != [0, 0] {
+        let difficulty = Difficulty::from_code(head[6]);
+        if head[0..4] != MAGIC || head[4] != VERSION || head[5] == 0 || head[7] != 0 {
             return Err(DemoError::BadHeader);
         }
+        let Some(difficulty) = difficulty else {
+            return Err(DemoError::BadHeader);
+        };
         let tics = read_u32(&head, 8);
-        if u64::from(source.len()) < u64::from(HEADER_LEN) + u64::from(tics) {
+        if u64::from(source.len()) < u64::from(HEADER_LEN) + u64::from(TIC_BYTES) * u64::from(tics)
+        {
             return Err(DemoError::Truncated);
         }
         Ok(Self {
             source,
             level: head[5],
+            difficulty,
             tics,
         })
     }
@@ -83,6 +95,11 @@ impl<S: ByteSource> Demo<S> {
     /// The level the demo starts on (1-based).
     pub const fn level(&self) -> u8 {
         self.level
+    }
+
+    /// The difficulty it was played at.
+    pub const fn difficulty(&self) -> Difficulty {
+        self.difficulty
     }
 
     /// How many tics it holds.
@@ -95,9 +112,9 @@ impl<S: ByteSource> Demo<S> {
         if tic >= self.tics {
             return Controls::default();
         }
-        let mut byte = [0u8; 1];
-        self.source.read(HEADER_LEN + tic, &mut byte);
-        Controls::from_byte(byte[0])
+        let mut bytes = [0u8; TIC_BYTES as usize];
+        self.source.read(HEADER_LEN + TIC_BYTES * tic, &mut bytes);
+        Controls::from_bytes(bytes)
     }
 }
 
@@ -120,10 +137,13 @@ impl<S: ByteSource + ?Sized> Pack<S> {
 mod tests {
     use super::*;
 
-    fn demo_bytes(level: u8, controls: &[u8]) -> [u8; 32] {
+    fn demo_bytes(level: u8, controls: &[Controls]) -> [u8; 32] {
         let mut bytes = [0u8; 32];
-        bytes[..12].copy_from_slice(&header(level, controls.len() as u32));
-        bytes[12..12 + controls.len()].copy_from_slice(controls);
+        let difficulty = Difficulty::Hard;
+        bytes[..12].copy_from_slice(&header(level, difficulty, controls.len() as u32));
+        for (tic, controls) in controls.iter().enumerate() {
+            bytes[12 + 2 * tic..14 + 2 * tic].copy_from_slice(&controls.to_bytes());
+        }
         bytes
     }
 
@@ -133,13 +153,19 @@ mod tests {
             forward: true,
             ..Controls::default()
         };
-        let bytes = demo_bytes(2, &[forward.to_byte(), 0, forward.to_byte()]);
+        let firing = Controls {
+            fire: true,
+            weapon: 3,
+            ..Controls::default()
+        };
+        let bytes = demo_bytes(2, &[forward, Controls::default(), firing]);
         let demo = Demo::open(&bytes[..]).unwrap();
         assert_eq!(demo.level(), 2);
+        assert_eq!(demo.difficulty(), Difficulty::Hard);
         assert_eq!(demo.tics(), 3);
         assert_eq!(demo.controls(0), forward);
         assert_eq!(demo.controls(1), Controls::default());
-        assert_eq!(demo.controls(2), forward);
+        assert_eq!(demo.controls(2), firing);
         assert_eq!(
             demo.controls(3),
             Controls::default(),
@@ -149,7 +175,9 @@ mod tests {
 
     #[test]
     fn bad_demos_are_refused() {
-        let bytes = demo_bytes(1, &[0; 4]);
+        let bytes = demo_bytes(1, &[Controls::default(); 4]);
+        assert!(Demo::open(&bytes[..19]).is_err(), "4 tics are 8 bytes");
+        assert!(Demo::open(&bytes[..20]).is_ok());
         assert_eq!(Demo::open(&bytes[..8]).err(), Some(DemoError::Truncated));
         let mut claims_more = bytes;
         claims_more[8] = 200;
@@ -160,6 +188,12 @@ mod tests {
         let mut bad_magic = bytes;
         bad_magic[0] = b'X';
         assert_eq!(Demo::open(&bad_magic[..]).err(), Some(DemoError::BadHeader));
+        let mut no_difficulty = bytes;
+        no_difficulty[6] = 4;
+        assert_eq!(
+            Demo::open(&no_difficulty[..]).err(),
+            Some(DemoError::BadHeader)
+        );
         let mut level_zero = bytes;
         level_zero[5] = 0;
         assert_eq!(

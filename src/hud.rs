@@ -87,12 +87,14 @@ pub struct HudColours {
     pub map_door: u8,
     /// The player's marker and facing line on the automap.
     pub map_player: u8,
+    /// The red the view turns when the player is killed.
+    pub damage: u8,
 }
 
 /// Bytes of [`HudColours`] in a pack: one a role, then zeros up to 16.
 pub const HUD_COLOUR_BYTES: usize = 16;
 /// How many colour roles [`HudColours`] has.
-const COLOUR_ROLES: usize = 13;
+const COLOUR_ROLES: usize = 14;
 
 impl HudColours {
     /// The pack's bytes: the roles in field order, then zeros.
@@ -111,7 +113,7 @@ impl HudColours {
             self.map_wall,
             self.map_door,
             self.map_player,
-            0,
+            self.damage,
             0,
             0,
         ]
@@ -136,6 +138,7 @@ impl HudColours {
             map_wall: bytes[10],
             map_door: bytes[11],
             map_player: bytes[12],
+            damage: bytes[13],
         })
     }
 }
@@ -215,6 +218,7 @@ impl HudArt {
                 map_wall: 0,
                 map_door: 0,
                 map_player: 0,
+                damage: 0,
             },
         }
     }

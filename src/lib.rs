@@ -30,6 +30,7 @@ pub mod map;
 pub mod mock_vga;
 pub mod pack;
 pub mod program_file;
+pub mod random;
 pub mod raycast;
 pub mod render;
 pub mod scenes;

@@ -441,9 +441,13 @@ impl Scene {
         for figure in self.extras.figures {
             match figure.look {
                 Look::Prop(kind) => world.add_prop(figure.x, figure.y, kind),
-                Look::Guard(facing) => {
-                    world.add_enemy(Enemy::new(figure.x, figure.y, facing, false))
-                }
+                Look::Guard(facing) => world.add_enemy(Enemy::new(
+                    crate::things::EnemyKind::Guard,
+                    figure.x,
+                    figure.y,
+                    facing,
+                    false,
+                )),
             };
         }
         if let Some(push) = self.extras.push {

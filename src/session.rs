@@ -18,11 +18,12 @@ use crate::map::{Map, Start};
 use crate::pack::{ByteSource, Pack, PackError};
 use crate::render;
 use crate::render::automap::{self, Seen};
-use crate::screen::Screen;
+use crate::screen::{Screen, WIDTH};
 use crate::sound::Effect;
 use crate::texture::{SpriteSource, TextureSource};
+use crate::things::Difficulty;
 use crate::view::VIEW_HEIGHT;
-use crate::world::{Art, DoorMotion, FULL_HEALTH, Keys, World};
+use crate::world::{Arsenal, Art, DoorMotion, FULL_HEALTH, Keys, Tally, Weapon, World};
 
 /// How long the title waits for a key before the attract demo starts.
 pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
@@ -32,6 +33,18 @@ pub const LEVEL_NAME_TICS: u32 = 2 * TICS_PER_SECOND;
 pub const SCREEN_HOLD_TICS: u32 = TICS_PER_SECOND / 2;
 /// Tics between two updates of the automap's seen cells.
 pub const SEEN_EVERY_TICS: u32 = TICS_PER_SECOND / 8;
+/// Tics from the player's death to the level's new start (or the end of the game).
+pub const DEATH_TICS: u32 = 2 * TICS_PER_SECOND;
+/// Lives a game starts with.
+pub const START_LIVES: u8 = 3;
+/// The most lives the player can have.
+pub const MAX_LIVES: u8 = 9;
+/// Points between two extra lives.
+pub const EXTRA_LIFE_POINTS: u32 = 40_000;
+/// Bonus points for each of the tally's ratios at 100%.
+pub const PERFECT_RATIO_BONUS: u32 = 10_000;
+/// Bonus points for each second under the level's par.
+pub const PAR_SECOND_BONUS: u32 = 500;
 
 /// Where a session's levels come from: the pack itself, or (in the DOS program) a loader in
 /// another code segment that reads the pack, so that the code which decodes a level need not
@@ -84,10 +97,15 @@ pub enum Phase {
     Demo,
     /// The player plays.
     Playing,
-    /// The exit switch was thrown; a key goes on to the next level.
+    /// The exit switch was thrown: the tally; a key goes on to the next level.
     LevelComplete,
-    /// The last level is done; a key goes back to the title.
+    /// The last level is done: its tally; a key goes back to the title.
     Victory,
+    /// The player was killed: the view turns red, then the level starts again (or the game
+    /// ends).
+    Died,
+    /// The last life is lost; a key goes back to the title.
+    GameOver,
 }
 
 /// What the platform saw during one frame.
@@ -117,8 +135,10 @@ pub struct Outcome {
 /// What the world looked like at the end of the last tic, to tell what changed (and sound it).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 struct Observed {
-    score: u32,
+    treasures: u16,
     health: u8,
+    ammo: u8,
+    weapons: [bool; 4],
     keys: Keys,
     doors_moving: usize,
     block_moving: bool,
@@ -127,8 +147,10 @@ struct Observed {
 impl Observed {
     fn of(world: &World) -> Self {
         Self {
-            score: world.score,
+            treasures: world.tally.treasures,
             health: world.health,
+            ammo: world.arsenal.ammo(),
+            weapons: Weapon::ALL.map(|weapon| world.arsenal.has(weapon)),
             keys: world.keys,
             doors_moving: world
                 .doors()
@@ -139,11 +161,32 @@ impl Observed {
         }
     }
 
-    /// The sound for the change from `self` to `now`, the most important first.
-    fn sound_for(&self, now: &Self) -> Option<Effect> {
-        if now.keys != self.keys {
+    /// The sound for the tic that changed `self` to `now` with `events`, the most important
+    /// first.
+    fn sound_for(&self, now: &Self, events: &crate::world::Events) -> Option<Effect> {
+        if now.health == 0 && self.health > 0 {
+            Some(Effect::PlayerDeath)
+        } else if events.player_hurt {
+            Some(Effect::Hurt)
+        } else if events.enemy_killed {
+            Some(Effect::EnemyDeath)
+        } else if let Some(weapon) = events.attack {
+            Some(if weapon.is_gun() {
+                Effect::Shot
+            } else {
+                Effect::Knife
+            })
+        } else if events.enemy_fired {
+            Some(Effect::EnemyShot)
+        } else if events.alert {
+            Some(Effect::Alert)
+        } else if now.keys != self.keys {
             Some(Effect::Key)
-        } else if now.score > self.score || now.health > self.health {
+        } else if now.treasures > self.treasures
+            || now.health > self.health
+            || now.ammo > self.ammo
+            || now.weapons != self.weapons
+        {
             Some(Effect::Pickup)
         } else if now.block_moving && !self.block_moving {
             Some(Effect::PushWall)
@@ -165,8 +208,20 @@ pub struct Session {
     /// title (the attract demo).
     demo_only: bool,
     demo_tic: u32,
+    /// The score, health and weapons the player had on entering the level: what a new
+    /// start of it after a death gives back.
     carried_score: u32,
     carried_health: u8,
+    carried_arsenal: Arsenal,
+    /// Lives left besides the one being played.
+    lives: u8,
+    /// The score at which the next extra life comes.
+    next_life_at: u32,
+    /// How hard the game is.
+    difficulty: Difficulty,
+    /// The last level's tally and its bonus, for the screen after it.
+    last_tally: Tally,
+    last_bonus: u32,
     /// The player.
     pub game: Game,
     /// Doors, push-walls, things.
@@ -199,6 +254,19 @@ impl Session {
             demo_tic: 0,
             carried_score: 0,
             carried_health: FULL_HEALTH,
+            carried_arsenal: Arsenal::new(),
+            lives: START_LIVES,
+            next_life_at: EXTRA_LIFE_POINTS,
+            difficulty: Difficulty::Medium,
+            last_tally: Tally {
+                kills: 0,
+                kill_total: 0,
+                secrets: 0,
+                secret_total: 0,
+                treasures: 0,
+                treasure_total: 0,
+            },
+            last_bonus: 0,
             game: Game::new(Start {
                 x: 0,
                 y: 0,
@@ -233,6 +301,27 @@ impl Session {
         self.level
     }
 
+    /// Lives left besides the one being played.
+    pub const fn lives(&self) -> u8 {
+        self.lives
+    }
+
+    /// How hard the game is.
+    pub const fn difficulty(&self) -> Difficulty {
+        self.difficulty
+    }
+
+    /// Chooses how hard the games started from now on are (the level loaded keeps its
+    /// enemies until the next start).
+    pub const fn set_difficulty(&mut self, difficulty: Difficulty) {
+        self.difficulty = difficulty;
+    }
+
+    /// The last finished level's tally and the bonus it gave.
+    pub const fn last_tally(&self) -> (Tally, u32) {
+        (self.last_tally, self.last_bonus)
+    }
+
     /// The camera of the current frame.
     pub const fn camera(&self) -> Camera {
         self.game.player.camera()
@@ -259,6 +348,7 @@ impl Session {
         levels.load(u16::from(level) - 1, map, &mut self.world)?;
         self.world.score = self.carried_score;
         self.world.health = self.carried_health;
+        self.world.arsenal = self.carried_arsenal;
         self.game = Game::new(map.start);
         self.seen.clear();
         self.level = level;
@@ -281,8 +371,12 @@ impl Session {
         if level == 0 || level > self.level_count {
             return Err(PackError::NoSuchLevel(level));
         }
+        self.world.set_difficulty(self.difficulty);
         self.carried_score = 0;
         self.carried_health = FULL_HEALTH;
+        self.carried_arsenal = Arsenal::new();
+        self.lives = START_LIVES;
+        self.next_life_at = EXTRA_LIFE_POINTS;
         self.load_level(levels, map, level)?;
         self.enter(Phase::Playing);
         Ok(())
@@ -297,24 +391,47 @@ impl Session {
         demo: &Demo<D>,
         demo_only: bool,
     ) -> Result<(), PackError> {
-        self.start_game(levels, map, demo.level())?;
+        let chosen = self.difficulty;
+        self.difficulty = demo.difficulty();
+        let started = self.start_game(levels, map, demo.level());
+        self.difficulty = chosen;
+        started?;
         self.demo_only = demo_only;
         self.demo_tic = 0;
         self.enter(Phase::Demo);
         Ok(())
     }
 
-    /// One tic of play with `controls`; true when the level's exit was thrown.
+    /// One tic of play with `controls`; true when the level ended (the exit thrown, or the
+    /// player killed: [`Session::finish_level`] or [`Phase::Died`] follow).
     fn play_tic(&mut self, map: &mut Map, controls: &Controls) -> (bool, Option<Effect>) {
         self.world.update(&mut self.game, map, controls, 1);
         let now = Observed::of(&self.world);
-        let mut sound = self.observed.sound_for(&now);
+        let mut sound = self.observed.sound_for(&now, &self.world.events());
         self.observed = now;
+        self.award_lives();
         let complete = self.world.level_complete();
         if complete {
             sound = Some(Effect::Exit);
         }
-        (complete, sound)
+        (complete || self.world.player_dead(), sound)
+    }
+
+    /// An extra life for each [`EXTRA_LIFE_POINTS`] the score has passed.
+    fn award_lives(&mut self) {
+        while self.world.score >= self.next_life_at {
+            self.lives = (self.lives + 1).min(MAX_LIVES);
+            self.next_life_at = self.next_life_at.saturating_add(EXTRA_LIFE_POINTS);
+        }
+    }
+
+    /// After a tic that ended the level: the tally, or the player's death.
+    fn end_level(&mut self) {
+        if self.world.player_dead() {
+            self.enter(Phase::Died);
+        } else {
+            self.finish_level();
+        }
     }
 
     /// Advances the session by one frame of `input`, reading the attract demo from `demo`.
@@ -360,10 +477,10 @@ impl Session {
                     }
                     let controls = demo.controls(self.demo_tic);
                     self.demo_tic += 1;
-                    let (complete, sound) = self.play_tic(map, &controls);
+                    let (ended, sound) = self.play_tic(map, &controls);
                     outcome.sound = sound.or(outcome.sound);
-                    if complete {
-                        self.finish_level();
+                    if ended {
+                        self.end_level();
                         break;
                     }
                 }
@@ -377,10 +494,10 @@ impl Session {
             }
             Phase::Playing => {
                 for _ in 0..input.tics {
-                    let (complete, sound) = self.play_tic(map, &input.controls);
+                    let (ended, sound) = self.play_tic(map, &input.controls);
                     outcome.sound = sound.or(outcome.sound);
-                    if complete {
-                        self.finish_level();
+                    if ended {
+                        self.end_level();
                         break;
                     }
                 }
@@ -397,10 +514,22 @@ impl Session {
                     self.next_level(levels, map)?;
                 }
             }
-            Phase::Victory => {
+            Phase::Victory | Phase::GameOver => {
                 if held && input.key_pressed {
                     self.load_level(levels, map, 1)?;
                     self.enter(Phase::Title);
+                }
+            }
+            Phase::Died => {
+                if self.phase_tics.saturating_add(input.tics) >= DEATH_TICS {
+                    if self.lives > 0 {
+                        self.lives -= 1;
+                        self.load_level(levels, map, self.level)?;
+                        self.enter(Phase::Playing);
+                    } else {
+                        self.enter(Phase::GameOver);
+                    }
+                    return Ok(outcome);
                 }
             }
         }
@@ -423,10 +552,25 @@ impl Session {
         Ok(true)
     }
 
-    /// The exit was thrown: the screen after the level, or the victory after the last.
+    /// The exit was thrown: the tally and its bonus, then the screen after the level, or
+    /// the victory after the last.
     fn finish_level(&mut self) {
+        let tally = self.world.tally;
+        let perfect = [
+            (tally.kills, tally.kill_total),
+            (tally.secrets, tally.secret_total),
+            (tally.treasures, tally.treasure_total),
+        ]
+        .iter()
+        .filter(|&&(done, total)| Tally::percent(done, total) == 100)
+        .count() as u32;
+        self.last_tally = tally;
+        self.last_bonus = perfect * PERFECT_RATIO_BONUS;
+        self.world.score = self.world.score.saturating_add(self.last_bonus);
+        self.award_lives();
         self.carried_score = self.world.score;
         self.carried_health = self.world.health;
+        self.carried_arsenal = self.world.arsenal;
         if self.level >= self.level_count {
             self.enter(Phase::Victory);
         } else {
@@ -452,7 +596,6 @@ impl Session {
         }
         render::draw_world(screen, map, &self.world, &camera, textures);
         let colour = art.colours.text;
-        let mut digits = [0u8; 10];
         match self.phase {
             Phase::Title => {
                 title_line(screen, art, 30, b"MAGIC RAYS", 4, colour);
@@ -461,30 +604,95 @@ impl Session {
             }
             Phase::Demo => title_line(screen, art, 8, b"DEMO", 2, colour),
             Phase::Playing if self.phase_tics < LEVEL_NAME_TICS => {
-                let mut line = [0u8; 16];
-                line[..6].copy_from_slice(b"LEVEL ");
-                let number = hud::decimal(u32::from(self.level), 1, &mut digits);
-                line[6..6 + number.len()].copy_from_slice(number);
-                title_line(screen, art, 40, &line[..6 + number.len()], 2, colour);
+                let mut line = Line::new();
+                line.text(b"LEVEL ").number(u32::from(self.level), 1);
+                title_line(screen, art, 40, line.bytes(), 2, colour);
             }
             Phase::Playing => {}
+            Phase::Died => {
+                // The view fills with red from the top, over the first half of the wait.
+                let fill = (self.phase_tics * 2).min(DEATH_TICS);
+                let rows = u32::from(VIEW_HEIGHT) * fill / DEATH_TICS;
+                hud::fill_rect(screen, 0, 0, WIDTH as u16, rows as u16, art.colours.damage);
+            }
+            Phase::GameOver => {
+                title_line(screen, art, 50, b"GAME OVER", 3, colour);
+                let mut line = Line::new();
+                line.text(b"SCORE ").number(self.world.score, 1);
+                title_line(screen, art, 90, line.bytes(), 2, colour);
+                if self.phase_tics >= SCREEN_HOLD_TICS {
+                    title_line(screen, art, 124, b"PRESS A KEY", 1, colour);
+                }
+            }
             Phase::LevelComplete | Phase::Victory => {
                 let heading: &[u8] = if self.phase == Phase::Victory {
                     b"YOU HAVE WON"
                 } else {
                     b"LEVEL COMPLETE"
                 };
-                title_line(screen, art, 40, heading, 2, colour);
-                let mut line = [0u8; 16];
-                line[..6].copy_from_slice(b"SCORE ");
-                let score = hud::decimal(self.world.score, 1, &mut digits);
-                line[6..6 + score.len()].copy_from_slice(score);
-                title_line(screen, art, 76, &line[..6 + score.len()], 2, colour);
+                title_line(screen, art, 12, heading, 2, colour);
+                let tally = &self.last_tally;
+                let ratios: [(&[u8], u16, u16); 3] = [
+                    (b"KILLS    ", tally.kills, tally.kill_total),
+                    (b"SECRETS  ", tally.secrets, tally.secret_total),
+                    (b"TREASURE ", tally.treasures, tally.treasure_total),
+                ];
+                for (row, (label, done, total)) in ratios.into_iter().enumerate() {
+                    let mut line = Line::new();
+                    let percent = Tally::percent(done, total);
+                    line.text(label).number(u32::from(percent), 3).text(b"%");
+                    title_line(screen, art, 40 + 16 * row as i32, line.bytes(), 1, colour);
+                }
+                let seconds = self.game.tics / TICS_PER_SECOND;
+                let mut line = Line::new();
+                line.text(b"TIME     ")
+                    .number(seconds / 60, 1)
+                    .text(b":")
+                    .number(seconds % 60, 2);
+                title_line(screen, art, 88, line.bytes(), 1, colour);
+                let mut line = Line::new();
+                line.text(b"BONUS ").number(self.last_bonus, 1);
+                title_line(screen, art, 104, line.bytes(), 1, colour);
+                let mut line = Line::new();
+                line.text(b"SCORE ").number(self.world.score, 1);
+                title_line(screen, art, 120, line.bytes(), 1, colour);
                 if self.phase_tics >= SCREEN_HOLD_TICS {
-                    title_line(screen, art, 112, b"PRESS A KEY", 1, colour);
+                    title_line(screen, art, 144, b"PRESS A KEY", 1, colour);
                 }
             }
         }
+    }
+}
+
+/// A line of text built from pieces and numbers, up to 32 characters (more are dropped).
+struct Line {
+    bytes: [u8; 32],
+    len: usize,
+}
+
+impl Line {
+    const fn new() -> Self {
+        Self {
+            bytes: [0; 32],
+            len: 0,
+        }
+    }
+
+    fn text(&mut self, text: &[u8]) -> &mut Self {
+        let room = (self.bytes.len() - self.len).min(text.len());
+        self.bytes[self.len..self.len + room].copy_from_slice(&text[..room]);
+        self.len += room;
+        self
+    }
+
+    fn number(&mut self, value: u32, min_digits: usize) -> &mut Self {
+        let mut digits = [0u8; 10];
+        let digits = hud::decimal(value, min_digits, &mut digits);
+        self.text(digits)
+    }
+
+    fn bytes(&self) -> &[u8] {
+        &self.bytes[..self.len]
     }
 }
 

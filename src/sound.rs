@@ -36,11 +36,25 @@ pub enum Effect {
     Locked,
     /// The level's exit switch is thrown: a rising fanfare.
     Exit,
+    /// The player fires a gun: a sharp crack.
+    Shot,
+    /// The player swings the knife: a short swish.
+    Knife,
+    /// An enemy fires: a duller crack.
+    EnemyShot,
+    /// An enemy notices the player: a barked high-low call.
+    Alert,
+    /// An enemy is killed: a falling cry.
+    EnemyDeath,
+    /// The player is hit: a low grunt.
+    Hurt,
+    /// The player is killed: a long fall.
+    PlayerDeath,
 }
 
 impl Effect {
     /// How many effects there are.
-    pub const COUNT: usize = 6;
+    pub const COUNT: usize = 13;
     /// Every effect, in declaration order.
     pub const ALL: [Effect; Effect::COUNT] = [
         Effect::Door,
@@ -49,6 +63,13 @@ impl Effect {
         Effect::PushWall,
         Effect::Locked,
         Effect::Exit,
+        Effect::Shot,
+        Effect::Knife,
+        Effect::EnemyShot,
+        Effect::Alert,
+        Effect::EnemyDeath,
+        Effect::Hurt,
+        Effect::PlayerDeath,
     ];
 }
 
@@ -81,6 +102,27 @@ const EXIT: [Note; 5] = [
     note(1047, 12),
 ];
 
+const SHOT: [Note; 3] = [note(1760, 1), note(440, 1), note(220, 2)];
+const KNIFE: [Note; 2] = [note(3136, 1), note(2637, 1)];
+const ENEMY_SHOT: [Note; 3] = [note(880, 1), note(294, 1), note(147, 2)];
+const ALERT: [Note; 3] = [note(988, 4), note(0, 1), note(659, 6)];
+const ENEMY_DEATH: [Note; 5] = [
+    note(784, 3),
+    note(659, 3),
+    note(523, 4),
+    note(392, 5),
+    note(262, 8),
+];
+const HURT: [Note; 2] = [note(131, 3), note(110, 4)];
+const PLAYER_DEATH: [Note; 6] = [
+    note(392, 6),
+    note(330, 6),
+    note(262, 8),
+    note(196, 10),
+    note(147, 14),
+    note(98, 24),
+];
+
 /// The notes of `effect`, in order.
 pub const fn notes(effect: Effect) -> &'static [Note] {
     match effect {
@@ -90,6 +132,13 @@ pub const fn notes(effect: Effect) -> &'static [Note] {
         Effect::PushWall => &PUSH_WALL,
         Effect::Locked => &LOCKED,
         Effect::Exit => &EXIT,
+        Effect::Shot => &SHOT,
+        Effect::Knife => &KNIFE,
+        Effect::EnemyShot => &ENEMY_SHOT,
+        Effect::Alert => &ALERT,
+        Effect::EnemyDeath => &ENEMY_DEATH,
+        Effect::Hurt => &HURT,
+        Effect::PlayerDeath => &PLAYER_DEATH,
     }
 }
 

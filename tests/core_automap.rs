@@ -136,6 +136,7 @@ fn colours() -> HudColours {
         map_wall: 3,
         map_door: 4,
         map_player: 5,
+        damage: 6,
         ..HudColours::default()
     }
 }

@@ -39,6 +39,8 @@ const NOTHING: Controls = Controls {
     strafe_right: false,
     run: false,
     use_action: false,
+    fire: false,
+    weapon: 0,
     quit: false,
 };
 

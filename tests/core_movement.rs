@@ -299,7 +299,7 @@ fn keys_through_the_decoder_drive_the_game() {
     press(&[0xE0, 0xC8, 0x01], &mut keys);
     let last = Controls::from_keys(&keys);
     assert!(last.quit);
-    assert_eq!(last.to_byte(), 0);
+    assert_eq!(last.to_bytes(), [0, 0]);
     // 51 tics of turning right is about 90 degrees, toward the south ...
     assert_eq!(game.player.angle, 51 * WALK_TURN_STEP);
     // ... and half a second of walking then covers about 2.8 tiles southward.
@@ -351,7 +351,7 @@ proptest! {
     ) {
         let mut game = game_at(3, 3, angle);
         for (byte, tics) in play {
-            update(&mut game, &map, &Controls::from_byte(byte), tics);
+            update(&mut game, &map, &Controls::from_bytes([byte, 0]), tics);
             prop_assert!(
                 !overlaps_a_wall(&map, game.player.x, game.player.y),
                 "inside a wall at {:?}",
@@ -370,7 +370,7 @@ proptest! {
         let mut whole = game_at(3, 3, 0);
         let mut in_frames = game_at(3, 3, 0);
         for (byte, tics) in play {
-            let controls = Controls::from_byte(byte);
+            let controls = Controls::from_bytes([byte, 0]);
             update(&mut whole, &map, &controls, tics);
             let mut left = tics;
             while left > 0 {

@@ -11,9 +11,11 @@ use magic_rays::game::{Game, Player};
 use magic_rays::map::{Map, Start};
 use magic_rays::pack::Pack;
 use magic_rays::raycast::{Face, MAX_DISTANCE, cast_ray_among};
-use magic_rays::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, ThingKind};
+use magic_rays::things::{
+    DoorOrientation, EnemyKind, Key, ObjectKind, PickupKind, SpriteKind, ThingKind,
+};
 use magic_rays::trig;
-use magic_rays::world::enemies::{octant, rotation};
+use magic_rays::world::enemies::{State, octant, rotation};
 use magic_rays::world::{
     Art, DOOR_MOVE_TICS, DOOR_OPEN_TICS, DoorMotion, Enemy, PUSH_TICS_PER_TILE, PropKind, World,
 };
@@ -314,7 +316,13 @@ fn each_rotation_shows_its_own_frame_of_the_guard() {
         ..ART
     };
     let mut world = World::new(art);
-    world.add_enemy(Enemy::new(tenths(45), tenths(25), 0, false));
+    world.add_enemy(Enemy::new(
+        EnemyKind::Guard,
+        tenths(45),
+        tenths(25),
+        0,
+        false,
+    ));
     let camera = magic_rays::camera::Camera::new(tenths(85), tenths(25), trig::HALF_TURN);
     let views: Vec<_> = world.sprites(&camera).collect();
     assert_eq!(views.len(), 1);
@@ -322,7 +330,7 @@ fn each_rotation_shows_its_own_frame_of_the_guard() {
 }
 
 #[test]
-fn a_patrolling_guard_walks_back_and_forth_and_stops_to_face_a_seen_player() {
+fn a_patrolling_guard_walks_back_and_forth_and_notices_a_seen_player() {
     let rows: &[&[u8]] = &[
         b"1111111111",
         b"1........1",
@@ -332,7 +340,13 @@ fn a_patrolling_guard_walks_back_and_forth_and_stops_to_face_a_seen_player() {
     ];
     let mut map = map_from_rows(rows);
     let mut world = World::new(ART);
-    world.add_enemy(Enemy::new(tenths(25), tenths(15), 0, true));
+    world.add_enemy(Enemy::new(
+        EnemyKind::Guard,
+        tenths(25),
+        tenths(15),
+        0,
+        true,
+    ));
     // The player is in the other corridor, behind a wall: never seen.
     let player = Player {
         x: tenths(55),
@@ -341,23 +355,28 @@ fn a_patrolling_guard_walks_back_and_forth_and_stops_to_face_a_seen_player() {
     };
     let mut xs = Vec::new();
     let mut frames = std::collections::BTreeSet::new();
-    for _ in 0..1200 {
+    // 0.55 tiles a second: 2400 tics take it east 6 tiles, west 7 and east again.
+    for _ in 0..2400 {
         world.tic(&mut map, &player);
         let guard = world.enemies()[0];
         xs.push(guard.x);
         // Seen from the east, walking shows frames 1..=4 of rotation 0 or 4.
         frames.insert(guard.sprite_frame(guard.x + Fixed::ONE, guard.y) % 5);
-        assert!(!world.enemies()[0].sees_player);
+        assert!(!guard.noticed && guard.state == State::Patrol);
     }
+    // From cell centre to cell centre, end to end of the corridor.
     let (low, high) = (*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
-    assert!(
-        low < tenths(14) && high > tenths(86),
-        "patrol {low:?}..{high:?}"
-    );
-    assert_eq!(frames.into_iter().collect::<Vec<_>>(), [0, 1, 2, 3, 4]);
-    // In the same corridor, ahead of it: seen, it stops and turns to face him.
+    assert_eq!((low, high), (tenths(15), tenths(85)));
+    assert_eq!(frames.into_iter().collect::<Vec<_>>(), [1, 2, 3, 4]);
+    // In the same corridor, ahead of it: seen, it reacts after its delay and chases.
     let mut world = World::new(ART);
-    world.add_enemy(Enemy::new(tenths(25), tenths(15), 0, true));
+    world.add_enemy(Enemy::new(
+        EnemyKind::Guard,
+        tenths(25),
+        tenths(15),
+        0,
+        true,
+    ));
     let player = Player {
         x: tenths(75),
         y: tenths(15),
@@ -365,22 +384,30 @@ fn a_patrolling_guard_walks_back_and_forth_and_stops_to_face_a_seen_player() {
     };
     world.tic(&mut map, &player);
     let guard = world.enemies()[0];
-    assert!(guard.sees_player && guard.walked_tics == 0);
-    world.tic(&mut map, &player);
-    assert_eq!(world.enemies()[0].x, guard.x);
-    // Behind it, it turns round towards him once it has seen him.
-    let mut world = World::new(ART);
-    world.add_enemy(Enemy::new(tenths(55), tenths(15), trig::HALF_TURN, false));
-    assert!(!world.enemies()[0].sees(&map, &world, &player));
-    let ahead = Player {
-        x: tenths(25),
-        y: tenths(15),
-        angle: 0,
-    };
-    for _ in 0..200 {
-        world.tic(&mut map, &ahead);
+    assert!(guard.noticed && guard.reaction > 0 && guard.state == State::Patrol);
+    for _ in 0..guard.reaction {
+        world.tic(&mut map, &player);
     }
-    assert_eq!(world.enemies()[0].angle, trig::HALF_TURN);
+    assert_ne!(world.enemies()[0].state, State::Patrol);
+    // Behind a standing guard, farther than 1.5 tiles: never noticed; nearer: noticed.
+    let mut world = World::new(ART);
+    world.add_enemy(Enemy::new(
+        EnemyKind::Guard,
+        tenths(55),
+        tenths(15),
+        trig::HALF_TURN,
+        false,
+    ));
+    assert!(!world.enemies()[0].sees(&map, &world, &player));
+    for _ in 0..200 {
+        world.tic(&mut map, &player);
+    }
+    assert!(!world.enemies()[0].noticed);
+    let near = Player {
+        x: tenths(65),
+        ..player
+    };
+    assert!(world.enemies()[0].sees(&map, &world, &near));
 }
 
 #[test]

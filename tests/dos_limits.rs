@@ -129,11 +129,11 @@ fn walk_demo() -> Vec<u8> {
         forward: true,
         ..Controls::default()
     };
-    let controls: Vec<u8> = std::iter::repeat_n(turn.to_byte(), 45)
-        .chain(std::iter::repeat_n(walk.to_byte(), 200))
+    let controls: Vec<[u8; 2]> = std::iter::repeat_n(turn.to_bytes(), 45)
+        .chain(std::iter::repeat_n(walk.to_bytes(), 200))
         .collect();
-    let mut bytes = demo::header(1, controls.len() as u32).to_vec();
-    bytes.extend(controls);
+    let mut bytes = demo::header(1, Difficulty::Hardest, controls.len() as u32).to_vec();
+    bytes.extend(controls.into_iter().flatten());
     bytes
 }
 

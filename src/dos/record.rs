@@ -9,6 +9,7 @@ use magic_rays::cli::Options;
 use magic_rays::controls::Controls;
 use magic_rays::demo;
 use magic_rays::session::{Outcome, Phase, Session};
+use magic_rays::things::Difficulty;
 
 use super::exit::{ExitCode, fail};
 use super::far::FarBlock;
@@ -50,13 +51,18 @@ impl Instruments for Recorder {
         // Exactly the tics the level played: all of the frame's, or up to the exit.
         let kept = self.recording.push(controls, tics);
         // A demo is one level: the recording ends where the level does, or where its
-        // memory does, after 15 minutes (the run ends there too; the frame that filled it
+        // memory does, after 7.8 minutes (the run ends there too; the frame that filled it
         // may have played up to 63 tics more than the demo holds).
         !kept || session.phase() != Phase::Playing
     }
 
     fn finish(self, session: &Session) {
-        if self.recording.write(self.file, session.level()).is_err() {
+        let difficulty = session.world.difficulty();
+        if self
+            .recording
+            .write(self.file, session.level(), difficulty)
+            .is_err()
+        {
             fail(ExitCode::WriteFailed, "cannot write the recording");
         }
         ReportFile::create(b"STATE.TXT\0").finish(session, None);
@@ -84,7 +90,7 @@ impl Instruments for FirstShot {
     }
 }
 
-/// Paragraphs asked of DOS for a recording: 64 KiB, one byte a tic, over 15 minutes.
+/// Paragraphs asked of DOS for a recording: 64 KiB, two bytes a tic, 7.8 minutes.
 const RECORDING_PARAGRAPHS: u16 = 0x1000;
 
 /// A far block of [`RECORDING_PARAGRAPHS`] from DOS.
@@ -105,12 +111,17 @@ impl Recording {
     /// Appends `tics` tics of `controls`; `false` if they did not all fit (the block is
     /// full: the recording must end).
     fn push(&mut self, controls: &Controls, tics: u32) -> bool {
-        let run = [controls.to_byte(); 64];
+        let [byte, actions] = controls.to_bytes();
+        let mut run = [byte; 64];
+        for pair in run.chunks_exact_mut(2) {
+            pair[1] = actions;
+        }
         let mut left = tics;
         while left > 0 {
-            let n = left.min(run.len() as u32);
-            let offset = demo::HEADER_LEN + self.tics;
-            if self.block.copy_in(offset, &run[..n as usize]).is_err() {
+            let n = left.min(run.len() as u32 / demo::TIC_BYTES);
+            let offset = demo::HEADER_LEN + demo::TIC_BYTES * self.tics;
+            let bytes = &run[..(n * demo::TIC_BYTES) as usize];
+            if self.block.copy_in(offset, bytes).is_err() {
                 return false;
             }
             self.tics += n;
@@ -120,11 +131,13 @@ impl Recording {
     }
 
     /// Writes the demo (header and tics) to `file` and puts it in its place.
-    fn write(&self, file: AtomicFile, level: u8) -> Result<(), DosError> {
-        let _ = self.block.copy_in(0, &demo::header(level, self.tics));
+    fn write(&self, file: AtomicFile, level: u8, difficulty: Difficulty) -> Result<(), DosError> {
+        let _ = self
+            .block
+            .copy_in(0, &demo::header(level, difficulty, self.tics));
         let mut chunk = [0u8; 512];
         let mut offset = 0;
-        let end = demo::HEADER_LEN + self.tics;
+        let end = demo::HEADER_LEN + demo::TIC_BYTES * self.tics;
         while offset < end {
             let n = (end - offset).min(chunk.len() as u32) as usize;
             let _ = self.block.copy_out(offset, &mut chunk[..n]);

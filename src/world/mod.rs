@@ -39,6 +39,8 @@
 //! further tics, so the platform can load the next level at that very tic.
 
 pub mod enemies;
+pub mod fighting;
+pub mod weapons;
 
 use crate::camera::Camera;
 use crate::controls::Controls;
@@ -46,12 +48,17 @@ use crate::fixed::Fixed;
 use crate::game::{Game, Player, Solid, TICS_PER_SECOND};
 use crate::map::{EMPTY, MAX_SIDE, Map};
 use crate::pack::{ByteSource, Capacity, Pack, PackError, TAG_LEVELS};
+use crate::random::Dice;
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
-use crate::things::{DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind};
+use crate::things::{
+    Difficulty, DoorOrientation, EnemyKind, Key, ObjectKind, PickupKind, SpriteKind, Thing,
+    ThingKind,
+};
 use crate::trig;
 
 pub use enemies::Enemy;
+pub use weapons::{Arsenal, Weapon};
 
 /// The most doors a world holds (Wolfenstein 3D's `MAXDOORS`; a cell's mark has room for
 /// door numbers up to 127).
@@ -95,6 +102,12 @@ const PUSH_STEP: Fixed = Fixed(Fixed::ONE.0 / PUSH_TICS_PER_TILE);
 pub const FULL_HEALTH: u8 = 100;
 /// Health a first-aid kit gives.
 pub const HEALTH_KIT: u8 = 25;
+/// Health a meal gives.
+pub const FOOD_HEALTH: u8 = 10;
+/// Rounds in a clip found in a level.
+pub const CLIP_ROUNDS: u8 = 8;
+/// Rounds in a clip an enemy dropped.
+pub const DROPPED_CLIP_ROUNDS: u8 = 4;
 /// Points for a treasure.
 pub const TREASURE_POINTS: u32 = 100;
 /// Points for a chest.
@@ -231,6 +244,8 @@ pub struct Prop {
     pub kind: PropKind,
     /// Whether it has been picked up (and is gone).
     pub taken: bool,
+    /// Whether an enemy dropped it (a dropped clip holds fewer rounds).
+    pub dropped: bool,
 }
 
 impl Prop {
@@ -372,7 +387,7 @@ pub struct World {
     solid_props: CellSet,
     enemies: [Enemy; MAX_ENEMIES],
     enemy_count: usize,
-    /// Points from treasure picked up.
+    /// Points from treasure picked up and enemies killed.
     pub score: u32,
     /// The player's health, 0..=100.
     pub health: u8,
@@ -384,6 +399,66 @@ pub struct World {
     exit_cell: Option<u8>,
     /// Whether the player has used the exit switch.
     level_complete: bool,
+    /// The player's weapons and rounds.
+    pub arsenal: Arsenal,
+    /// The game's dice (part of the state, so a demo replays the same fight).
+    dice: Dice,
+    /// How hard the game is: which enemies [`World::load`] adds, how much their shots hurt.
+    difficulty: Difficulty,
+    /// The cells living enemies stand in or walk to (they block the player and each other).
+    occupied: CellSet,
+    /// Whether the player ran in the last tic (enemies hit a running player less often).
+    player_running: bool,
+    /// What happened in the last tic.
+    events: Events,
+    /// The level's kills, secrets and treasure so far, and their totals.
+    pub tally: Tally,
+}
+
+/// What happened in one tic, for the sounds and the screen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Events {
+    /// The player struck or fired with this weapon.
+    pub attack: Option<Weapon>,
+    /// An enemy noticed the player and comes for him.
+    pub alert: bool,
+    /// An enemy fired.
+    pub enemy_fired: bool,
+    /// An enemy was hit and lives.
+    pub enemy_hurt: bool,
+    /// An enemy was killed.
+    pub enemy_killed: bool,
+    /// The player was hit.
+    pub player_hurt: bool,
+}
+
+/// What the end-of-level screen counts: kills, secrets found, treasure taken, each against
+/// the level's total.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Tally {
+    /// Enemies killed.
+    pub kills: u16,
+    /// Enemies the level holds at this difficulty.
+    pub kill_total: u16,
+    /// Push-walls pushed.
+    pub secrets: u16,
+    /// Push-walls the level marks.
+    pub secret_total: u16,
+    /// Treasures and chests taken.
+    pub treasures: u16,
+    /// Treasures and chests the level holds.
+    pub treasure_total: u16,
+}
+
+impl Tally {
+    /// `done` of `total` in whole percent, rounded down; 100 when there are none.
+    pub const fn percent(done: u16, total: u16) -> u8 {
+        if total == 0 {
+            100
+        } else {
+            (done as u32 * 100 / total as u32) as u8
+        }
+    }
 }
 
 impl World {
@@ -404,13 +479,14 @@ impl World {
             y: Fixed::ZERO,
             kind: PropKind::Object(ObjectKind::Pillar),
             taken: false,
+            dropped: false,
         };
         // The arrays' fillers (never read past the counts) as whole constants: written
         // straight into the world, where the repeat expressions were built in a temporary
         // of 8 KiB on the stack and copied.
         const DOORS: [Door; MAX_DOORS] = [CLOSED; MAX_DOORS];
         const PROPS: [Prop; MAX_PROPS] = [NOTHING; MAX_PROPS];
-        const ENEMIES: [Enemy; MAX_ENEMIES] = [Enemy::STANDING; MAX_ENEMIES];
+        const ENEMIES: [Enemy; MAX_ENEMIES] = [Enemy::EMPTY_SLOT; MAX_ENEMIES];
         Self {
             art,
             doors: DOORS,
@@ -429,10 +505,32 @@ impl World {
             use_held: false,
             exit_cell: None,
             level_complete: false,
+            arsenal: Arsenal::new(),
+            dice: Dice::new(),
+            difficulty: Difficulty::Hardest,
+            occupied: CellSet::EMPTY,
+            player_running: false,
+            events: Events {
+                attack: None,
+                alert: false,
+                enemy_fired: false,
+                enemy_hurt: false,
+                enemy_killed: false,
+                player_hurt: false,
+            },
+            tally: Tally {
+                kills: 0,
+                kill_total: 0,
+                secrets: 0,
+                secret_total: 0,
+                treasures: 0,
+                treasure_total: 0,
+            },
         }
     }
 
-    /// Empties the world (keeping its art), in place: [`World::new`] without a temporary.
+    /// Empties the world (keeping its art, its difficulty and the player's arsenal), in
+    /// place: [`World::new`] without a temporary.
     pub fn clear(&mut self) {
         self.door_count = 0;
         self.marks = [0; MAX_SIDE * MAX_SIDE];
@@ -446,6 +544,32 @@ impl World {
         self.keys = Keys(0);
         self.use_held = false;
         self.level_complete = false;
+        self.dice = Dice::new();
+        self.occupied = CellSet::EMPTY;
+        self.player_running = false;
+        self.events = Events::default();
+        self.tally = Tally::default();
+    }
+
+    /// How hard the game is.
+    pub const fn difficulty(&self) -> Difficulty {
+        self.difficulty
+    }
+
+    /// Sets how hard the game is: [`World::load`] then adds the enemies marked for it, and
+    /// enemies' shots do a quarter of their damage on [`Difficulty::Easy`].
+    pub const fn set_difficulty(&mut self, difficulty: Difficulty) {
+        self.difficulty = difficulty;
+    }
+
+    /// What happened in the last tic played.
+    pub const fn events(&self) -> Events {
+        self.events
+    }
+
+    /// Whether the player has been killed: no tic is played any more.
+    pub const fn player_dead(&self) -> bool {
+        self.health == 0
     }
 
     /// The art the world is drawn with.
@@ -483,6 +607,7 @@ impl World {
         for index in 0..thing_count {
             self.add_thing(&pack.thing(level, index)?)?;
         }
+        self.mark_occupied();
         Ok(())
     }
 
@@ -495,10 +620,23 @@ impl World {
         }
     }
 
-    /// Adds a thing of a level at its cell (centred there). Refused with
-    /// [`PackError::TooMany`] when its capacity is full, and as a malformed `LEVL` section
-    /// when it is a second door or push-wall in one cell or one off the largest grid.
+    /// Adds a thing of a level at its cell (centred there), and counts it in the tally's
+    /// totals; an enemy marked for a harder game than [`World::difficulty`] is left out.
+    /// Refused with [`PackError::TooMany`] when its capacity is full, and as a malformed
+    /// `LEVL` section when it is a second door or push-wall in one cell or one off the
+    /// largest grid.
     pub fn add_thing(&mut self, thing: &Thing) -> Result<(), PackError> {
+        match thing.kind {
+            ThingKind::Enemy {
+                from_difficulty, ..
+            } if from_difficulty > self.difficulty => return Ok(()),
+            ThingKind::Enemy { .. } => self.tally.kill_total += 1,
+            ThingKind::PushWall => self.tally.secret_total += 1,
+            ThingKind::Pickup(PickupKind::Treasure | PickupKind::Chest) => {
+                self.tally.treasure_total += 1;
+            }
+            _ => {}
+        }
         if let Some(capacity) = Capacity::of(&thing.kind)
             && self.count(capacity) == capacity.limit()
         {
@@ -513,9 +651,12 @@ impl World {
             ThingKind::PushWall => self.add_push_wall(thing.x, thing.y),
             ThingKind::Object(kind) => self.add_prop(x, y, PropKind::Object(kind)),
             ThingKind::Pickup(kind) => self.add_prop(x, y, PropKind::Pickup(kind)),
-            ThingKind::Enemy { facing, patrol, .. } => {
-                self.add_enemy(Enemy::new(x, y, facing.angle(), patrol))
-            }
+            ThingKind::Enemy {
+                kind,
+                facing,
+                patrol,
+                ..
+            } => self.add_enemy(Enemy::new(kind, x, y, facing.angle(), patrol)),
         };
         if added {
             Ok(())
@@ -576,6 +717,7 @@ impl World {
             y,
             kind,
             taken: false,
+            dropped: false,
         };
         if kind.blocks() {
             let (column, row) = prop.cell();
@@ -649,8 +791,9 @@ impl World {
             .map(|sliding| sliding.corner(sliding.travelled))
     }
 
-    /// Whether cell (x, y) blocks movement: a wall or outside the grid, a door not fully
-    /// open, the moving push-wall, or solid scenery.
+    /// Whether cell (x, y) blocks the player: a wall or outside the grid, a door not fully
+    /// open, the moving push-wall, solid scenery, or a living enemy standing in it or walking
+    /// into it.
     pub fn blocks(&self, map: &Map, x: i32, y: i32) -> bool {
         if map.cell(x, y) != Some(EMPTY) {
             return true;
@@ -667,7 +810,7 @@ impl World {
         {
             return true;
         }
-        self.solid_props.contains(x, y)
+        self.solid_props.contains(x, y) || self.occupied.contains(x, y)
     }
 
     /// Starts the push-wall in cell (x, y) sliding one way along `step` (a unit step):
@@ -701,6 +844,7 @@ impl World {
         }
         map.set(x as usize, y as usize, EMPTY);
         self.push_walls.remove(x, y);
+        self.tally.secrets += 1;
         let sliding = Sliding {
             cell,
             from: (x, y),
@@ -714,17 +858,24 @@ impl World {
     }
 
     /// Plays `tics` tics: each moves the player by `controls` (stopped by everything that
-    /// blocks), then uses what is in front of them if Space went down, picks up what they
-    /// walked onto, and moves the doors, the push-wall and the enemies. Once the level is
-    /// complete no tic is played: the tic that used the exit is the level's last.
+    /// blocks), plays the weapon's attack, uses what is in front of them if Space went down,
+    /// picks up what they walked onto, and moves the doors, the push-wall and the enemies.
+    /// Once the level is complete or the player is dead no tic is played: the tic that used
+    /// the exit, or that killed him, is the level's last.
     pub fn update(&mut self, game: &mut Game, map: &mut Map, controls: &Controls, tics: u32) {
         for _ in 0..tics {
-            if self.level_complete {
+            if self.level_complete || self.player_dead() {
                 return;
             }
+            self.events = Events::default();
             game.player
                 .tic(&Surroundings { map, world: self }, controls);
             game.tics = game.tics.wrapping_add(1);
+            self.player_running = controls.run && controls.moves();
+            if let Some(weapon) = self.arsenal.tic(controls.fire, controls.weapon) {
+                self.events.attack = Some(weapon);
+                self.player_attacks(weapon, map, &game.player);
+            }
             if controls.use_action && !self.use_held {
                 self.use_in_front(map, &game.player);
             }
@@ -734,14 +885,14 @@ impl World {
         }
     }
 
-    /// One tic of everything that moves by itself: doors, the push-wall, enemies.
+    /// One tic of everything that moves by itself: doors, the push-wall, enemies (which
+    /// first mark the cells they hold, for each other and for the player's next move).
     pub fn tic(&mut self, map: &mut Map, player: &Player) {
+        self.mark_occupied();
         self.move_doors(player);
         self.move_push_wall(map, player);
         for index in 0..self.enemy_count {
-            let mut enemy = self.enemies[index];
-            enemy.tic(map, &*self, &Surroundings { map, world: self }, player);
-            self.enemies[index] = enemy;
+            self.enemy_tic(index, map, player);
         }
     }
 
@@ -780,10 +931,12 @@ impl World {
             let taken = match kind {
                 PickupKind::Treasure => {
                     self.score = self.score.saturating_add(TREASURE_POINTS);
+                    self.tally.treasures += 1;
                     true
                 }
                 PickupKind::Chest => {
                     self.score = self.score.saturating_add(CHEST_POINTS);
+                    self.tally.treasures += 1;
                     true
                 }
                 PickupKind::Health if self.health < FULL_HEALTH => {
@@ -799,10 +952,24 @@ impl World {
                     self.keys.add(Key::Silver);
                     true
                 }
-                PickupKind::Clip
-                | PickupKind::MachineGun
-                | PickupKind::ChainGun
-                | PickupKind::Food => false,
+                PickupKind::Clip => self.arsenal.add_ammo(if prop.dropped {
+                    DROPPED_CLIP_ROUNDS
+                } else {
+                    CLIP_ROUNDS
+                }),
+                PickupKind::MachineGun => {
+                    self.arsenal.add_weapon(Weapon::MachineGun);
+                    true
+                }
+                PickupKind::ChainGun => {
+                    self.arsenal.add_weapon(Weapon::ChainGun);
+                    true
+                }
+                PickupKind::Food if self.health < FULL_HEALTH => {
+                    self.health = self.health.saturating_add(FOOD_HEALTH).min(FULL_HEALTH);
+                    true
+                }
+                PickupKind::Food => false,
             };
             self.props[index].taken = taken;
         }
@@ -906,7 +1073,12 @@ impl World {
         let (viewer_x, viewer_y) = (camera.x, camera.y);
         let enemies = self.enemies().iter().filter_map(move |enemy| {
             let frame = enemy.sprite_frame(viewer_x, viewer_y);
-            let index = self.art.sprite(SpriteKind::Guard, frame)?;
+            let kind = match enemy.kind {
+                EnemyKind::Guard => SpriteKind::Guard,
+                // Drawn as the guard until the elite's own art lands.
+                EnemyKind::Elite => SpriteKind::Guard,
+            };
+            let index = self.art.sprite(kind, frame)?;
             Some(SpriteView {
                 x: enemy.x,
                 y: enemy.y,

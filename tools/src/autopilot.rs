@@ -20,6 +20,16 @@
 //! | `wait:N` | stand still for N tics (70 a second) |
 //! | `run`, `walk` | move at running or walking pace from here on (walking at first) |
 //!
+//! # Fighting
+//! Before every tic of every step the autopilot looks for an enemy to fight: the nearest
+//! living one within [`FIGHT_RANGE`] tiles with a clear line to the player that has noticed
+//! him or stands within [`WALK_CONE_DEGREES`] of his facing. While there is one it turns
+//! to it and fires once it is aimed within half the game's aiming columns (holding fire
+//! with the machine gun and the chain gun, pressing it every other tic with the pistol,
+//! walking up to it with the knife), with the best gun that has rounds; then the step goes
+//! on. A fight that lasts longer than [`STEP_TIC_LIMIT`], or the player's death, is an
+//! error naming the step.
+//!
 //! # Steering
 //! Each tic the autopilot compares the headings the player can have after the tic (turned
 //! left, right, or not at all, by the turn step of the current pace) and takes the one that
@@ -41,8 +51,11 @@ use magic_rays::fixed::Fixed;
 use magic_rays::game::{Game, RUN_TURN_STEP, WALK_TURN_STEP};
 use magic_rays::map::Map;
 use magic_rays::pack::Pack;
+use magic_rays::render::sprites;
+use magic_rays::things::Difficulty;
 use magic_rays::trig;
-use magic_rays::world::{Art, DoorMotion, World};
+use magic_rays::world::fighting::AIM_COLUMNS;
+use magic_rays::world::{Art, DoorMotion, Weapon, World};
 
 use crate::packer::{build_pack, default_spec, write_atomically};
 
@@ -53,6 +66,8 @@ pub const WALK_CONE_DEGREES: i64 = 30;
 pub const ARRIVAL_RADIUS: Fixed = Fixed(Fixed::ONE.0 / 8);
 /// The most tics any step may take before the route counts as stuck: 30 seconds.
 pub const STEP_TIC_LIMIT: u32 = 30 * 70;
+/// How far the autopilot looks for enemies to fight, in tiles.
+pub const FIGHT_RANGE: i32 = 10;
 
 /// One step of a route; see the module documentation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -131,8 +146,8 @@ pub struct Run {
 }
 
 impl Run {
-    /// Level `level` (1-based) of `pack`, at its start.
-    pub fn start(pack: &Pack<&[u8]>, level: u8) -> Result<Self, String> {
+    /// Level `level` (1-based) of `pack` played at `difficulty`, at its start.
+    pub fn start(pack: &Pack<&[u8]>, level: u8, difficulty: Difficulty) -> Result<Self, String> {
         let index = u16::from(level)
             .checked_sub(1)
             .filter(|&index| index < pack.level_count())
@@ -146,6 +161,7 @@ impl Run {
         let mut map = Map::empty(1, 1).map_err(|_| "cannot make a map".to_owned())?;
         let info = pack.load_level(index, &mut map).map_err(describe)?;
         let mut world = World::new(Art::from_pack(pack).map_err(describe)?);
+        world.set_difficulty(difficulty);
         world
             .load(pack, index, info.thing_count)
             .map_err(describe)?;
@@ -211,10 +227,81 @@ impl Pilot {
         }
     }
 
-    /// Plays and records one tic.
+    /// Fights whatever there is to fight (see the module documentation), then plays and
+    /// records one tic of `controls`. Nothing is played once the player is dead.
     fn play(&mut self, controls: Controls) {
+        let mut fought = 0;
+        while let Some(enemy) = self.enemy_to_fight() {
+            if self.run.world.player_dead() || fought == STEP_TIC_LIMIT {
+                return;
+            }
+            let fight = self.fight(enemy);
+            self.play_tic(fight);
+            fought += 1;
+        }
+        if !self.run.world.player_dead() {
+            self.play_tic(controls);
+        }
+    }
+
+    /// Plays and records one tic.
+    fn play_tic(&mut self, controls: Controls) {
         self.run.tic(&controls);
         self.recorded.push(controls);
+    }
+
+    /// The index of the enemy to fight now, if there is one.
+    fn enemy_to_fight(&self) -> Option<usize> {
+        let player = self.run.game.player;
+        let cone = trig::angle_from_degrees_x10000(WALK_CONE_DEGREES * 10_000);
+        let world = &self.run.world;
+        world
+            .enemies()
+            .iter()
+            .enumerate()
+            .filter(|(_, enemy)| enemy.is_alive() && enemy.cells_to(&player) <= FIGHT_RANGE)
+            .filter(|(_, enemy)| {
+                enemy.noticed
+                    || within_cone(player.angle, enemy.x - player.x, enemy.y - player.y, cone)
+            })
+            .filter(|(_, enemy)| enemy.has_clear_line(&self.run.map, world, &player))
+            .min_by_key(|(_, enemy)| {
+                let (dx, dy) = (enemy.x - player.x, enemy.y - player.y);
+                i64::from(dx.0).pow(2) + i64::from(dy.0).pow(2)
+            })
+            .map(|(index, _)| index)
+    }
+
+    /// One tic's controls against enemy `index`: choose the best weapon with rounds, turn
+    /// to it, fire when aimed.
+    fn fight(&self, index: usize) -> Controls {
+        let player = self.run.game.player;
+        let enemy = self.run.world.enemies()[index];
+        let arsenal = &self.run.world.arsenal;
+        let best = Weapon::ALL
+            .into_iter()
+            .rev()
+            .find(|&weapon| arsenal.has(weapon) && (!weapon.is_gun() || arsenal.ammo() > 0))
+            .unwrap_or(Weapon::Knife);
+        let mut controls = self.steer(enemy.x - player.x, enemy.y - player.y);
+        if best != arsenal.current() {
+            controls.weapon = best as u8 + 1;
+            return controls;
+        }
+        let aimed = sprites::project(&player.camera(), enemy.x, enemy.y).is_some_and(|seen| {
+            let centre = (seen.x_start + seen.x_end) / 2;
+            (centre - 160).abs() <= AIM_COLUMNS / 2
+        });
+        let held_before = self.recorded.last().is_some_and(|last| last.fire);
+        controls.fire = aimed
+            && match best {
+                Weapon::MachineGun | Weapon::ChainGun => true,
+                Weapon::Pistol | Weapon::Knife => !held_before,
+            };
+        if best == Weapon::Knife && aimed && enemy.cells_to(&player) > 1 {
+            controls.forward = true;
+        }
+        controls
     }
 
     /// Turns on the spot until the heading is the nearest it can be to (dx, dy).
@@ -335,22 +422,30 @@ pub struct Flight {
     pub controls: Vec<Controls>,
     /// Whether the route ended the level at its exit (on its last tic).
     pub completed: bool,
+    /// The difficulty it was flown at.
+    pub difficulty: Difficulty,
 }
 
 impl Flight {
-    /// The demo file: [`demo::header`] and one [`Controls::to_byte`] a tic.
+    /// The demo file: [`demo::header`] and [`Controls::to_bytes`] a tic.
     pub fn demo_bytes(&self, level: u8) -> Vec<u8> {
-        let mut bytes = demo::header(level, self.controls.len() as u32).to_vec();
-        bytes.extend(self.controls.iter().map(Controls::to_byte));
+        let mut bytes = demo::header(level, self.difficulty, self.controls.len() as u32).to_vec();
+        bytes.extend(self.controls.iter().flat_map(Controls::to_bytes));
         bytes
     }
 }
 
-/// Flies `route` through level `level` (1-based) of `pack` from its start. The flight ends
-/// when the route does, or at the tic the exit is used (a step after that is an error).
-pub fn fly(pack: &Pack<&[u8]>, level: u8, route: &[Step]) -> Result<Flight, String> {
+/// Flies `route` through level `level` (1-based) of `pack` from its start, at
+/// `difficulty`. The flight ends when the route does, or at the tic the exit is used (a step
+/// after that is an error); the player's death is an error.
+pub fn fly(
+    pack: &Pack<&[u8]>,
+    level: u8,
+    difficulty: Difficulty,
+    route: &[Step],
+) -> Result<Flight, String> {
     let mut pilot = Pilot {
-        run: Run::start(pack, level)?,
+        run: Run::start(pack, level, difficulty)?,
         running: false,
         recorded: Vec::new(),
     };
@@ -374,6 +469,13 @@ pub fn fly(pack: &Pack<&[u8]>, level: u8, route: &[Step]) -> Result<Flight, Stri
                 Ok(())
             }
         };
+        let outcome = outcome.and_then(|()| {
+            if pilot.run.world.player_dead() {
+                Err("the player was killed".to_owned())
+            } else {
+                Ok(())
+            }
+        });
         outcome.map_err(|message| {
             format!(
                 "route step {} ({step:?}), tic {}: {message}",
@@ -385,6 +487,7 @@ pub fn fly(pack: &Pack<&[u8]>, level: u8, route: &[Step]) -> Result<Flight, Stri
     Ok(Flight {
         completed: pilot.run.world.level_complete(),
         controls: pilot.recorded,
+        difficulty,
     })
 }
 
@@ -396,11 +499,25 @@ pub fn pack_for_flying() -> Result<Vec<u8>, String> {
     build_pack(&spec)
 }
 
-/// Flies `route` through level `level` of the default levels and returns the flight.
-pub fn fly_default(level: u8, route: &[Step]) -> Result<Flight, String> {
+/// Flies `route` through level `level` of the default levels at `difficulty` and returns
+/// the flight.
+pub fn fly_default(level: u8, difficulty: Difficulty, route: &[Step]) -> Result<Flight, String> {
     let bytes = pack_for_flying()?;
     let pack = Pack::open(bytes.as_slice()).map_err(|error| error.message().to_owned())?;
-    fly(&pack, level, route)
+    fly(&pack, level, difficulty, route)
+}
+
+/// A difficulty by its name: `easy`, `medium`, `hard` or `hardest`.
+pub fn parse_difficulty(name: &str) -> Result<Difficulty, String> {
+    match name {
+        "easy" => Ok(Difficulty::Easy),
+        "medium" => Ok(Difficulty::Medium),
+        "hard" => Ok(Difficulty::Hard),
+        "hardest" => Ok(Difficulty::Hardest),
+        _ => Err(format!(
+            "`{name}` is not a difficulty: easy, medium, hard or hardest"
+        )),
+    }
 }
 
 /// The route file of the default demo of level 1.
@@ -426,6 +543,9 @@ pub struct DemoArgs {
     /// The demo file to write
     #[arg(short, long, value_name = "FILE")]
     pub out: PathBuf,
+    /// The difficulty to play at: easy, medium, hard or hardest
+    #[arg(long, value_name = "NAME", default_value = "medium", value_parser = parse_difficulty)]
+    pub difficulty: Difficulty,
 }
 
 /// `tools demo LEVEL (--route "STEPS" | --route-file FILE) -o FILE`: flies the route, writes
@@ -436,6 +556,7 @@ pub fn cli(args: DemoArgs) -> Result<(), String> {
         route,
         route_file,
         out,
+        difficulty,
     } = args;
     let route = match (route, route_file) {
         (Some(route), _) => route,
@@ -443,7 +564,7 @@ pub fn cli(args: DemoArgs) -> Result<(), String> {
             .map_err(|error| format!("{}: cannot read: {error}", path.display()))?,
         (None, None) => return Err("no route given (--route or --route-file)".into()),
     };
-    let flight = fly_default(level, &parse_route(&route)?)?;
+    let flight = fly_default(level, difficulty, &parse_route(&route)?)?;
     write_atomically(&out, &flight.demo_bytes(level))?;
     let tics = flight.controls.len();
     println!(

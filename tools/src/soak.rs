@@ -15,6 +15,7 @@ use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::session::{Input, Session};
+use magic_rays::things::Difficulty;
 
 use crate::autopilot::{self, Step};
 use crate::dosbox::{self, Cycles, Run};
@@ -31,11 +32,14 @@ pub fn soak_demo() -> Result<Vec<u8>, String> {
     let path = crate::packer::assets_dir().join("demos/soak.route");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let lap = autopilot::parse_route(&text)?;
-    let one_lap = autopilot::fly_default(1, &lap)?.controls.len().max(1);
+    let one_lap = autopilot::fly_default(1, Difficulty::Medium, &lap)?
+        .controls
+        .len()
+        .max(1);
     let mut laps = SOAK_FRAMES.div_ceil(one_lap);
     loop {
         let route: Vec<Step> = lap.iter().copied().cycle().take(lap.len() * laps).collect();
-        let flight = autopilot::fly_default(1, &route)?;
+        let flight = autopilot::fly_default(1, Difficulty::Medium, &route)?;
         if flight.controls.len() >= SOAK_FRAMES {
             return Ok(flight.demo_bytes(1));
         }

@@ -9,7 +9,7 @@ use magic_rays::fixed::Fixed;
 use magic_rays::game::Game;
 use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackError, TAG_DEMO};
-use magic_rays::things::Key;
+use magic_rays::things::{Difficulty, Key};
 use magic_rays::world::{Art, DoorMotion, World};
 use magic_rays_tools::autopilot::{self, Step};
 use magic_rays_tools::packer;
@@ -87,7 +87,7 @@ fn the_level_one_demo_finishes_the_level_in_its_last_seconds() {
 fn the_autopilot_remakes_the_demo_from_its_route() {
     let route_text = std::fs::read_to_string(autopilot::level1_route_path()).unwrap();
     let route = autopilot::parse_route(&route_text).unwrap();
-    let flight = autopilot::fly_default(1, &route).unwrap();
+    let flight = autopilot::fly_default(1, Difficulty::Medium, &route).unwrap();
     assert!(flight.completed);
     assert_eq!(
         flight.demo_bytes(1),
@@ -123,7 +123,7 @@ fn a_pack_refuses_a_demo_of_a_level_it_lacks() {
     let dir = std::env::temp_dir().join(format!("magic-rays-demo-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("level9.dem");
-    let mut bytes = demo::header(9, 1).to_vec();
+    let mut bytes = demo::header(9, magic_rays::things::Difficulty::Easy, 1).to_vec();
     bytes.push(0);
     std::fs::write(&path, &bytes).unwrap();
     let mut spec = packer::default_spec().unwrap();
@@ -167,15 +167,21 @@ fn a_route_into_a_wall_or_at_nothing_is_an_error() {
     let pack_bytes = autopilot::pack_for_flying().unwrap();
     let pack = Pack::open(pack_bytes.as_slice()).unwrap();
     // Level 1 starts at (5.5, 4.5) in a hall whose west wall is at x = 0.
-    let into_wall = autopilot::fly(&pack, 1, &[Step::WalkTo(Fixed::HALF, Fixed::HALF)])
-        .map(|flight| flight.controls.len());
+    let into_wall = autopilot::fly(
+        &pack,
+        1,
+        Difficulty::Medium,
+        &[Step::WalkTo(Fixed::HALF, Fixed::HALF)],
+    )
+    .map(|flight| flight.controls.len());
     assert!(into_wall.is_err(), "{into_wall:?}");
-    let nothing_there = autopilot::fly(&pack, 1, &[Step::Use(5, 3)]);
+    let nothing_there = autopilot::fly(&pack, 1, Difficulty::Medium, &[Step::Use(5, 3)]);
     assert!(nothing_there.unwrap_err().contains("nothing to use"));
     // Walking a short way and waiting makes a demo that does not finish the level.
     let stroll = autopilot::fly(
         &pack,
         1,
+        Difficulty::Medium,
         &[
             Step::WalkTo(Fixed::from_ratio(15, 2), Fixed::from_ratio(9, 2)),
             Step::Wait(10),
@@ -225,7 +231,13 @@ fn every_default_level_has_the_features_and_can_be_finished() {
             .join("demos")
             .join(format!("level{level_number}.route"));
         let route = autopilot::parse_route(&std::fs::read_to_string(&route_file).unwrap());
-        let flight = autopilot::fly(&pack, level_number as u8, &route.unwrap()).unwrap();
+        let flight = autopilot::fly(
+            &pack,
+            level_number as u8,
+            Difficulty::Medium,
+            &route.unwrap(),
+        )
+        .unwrap();
         assert!(flight.completed, "level {level_number} is finished");
     }
 }

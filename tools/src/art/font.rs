@@ -279,6 +279,7 @@ pub const fn hud_colours() -> HudColours {
         map_wall: ramp(Ramp::Stone, 11),
         map_door: Extra::Cyan.index(),
         map_player: Extra::BrightGreen.index(),
+        damage: Extra::DarkRed.index(),
     }
 }
 
