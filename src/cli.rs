@@ -3,6 +3,8 @@
 //! Parsed here, not in the platform code, so that every switch and every error is tested on
 //! the host. Switches start with `/` or `-` and are case-insensitive, as DOS users expect.
 
+use crate::things::Difficulty;
+
 /// What the program was asked to do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Command {
@@ -40,6 +42,9 @@ pub struct Options<'a> {
     pub level: Option<u8>,
     /// `/nosound`: keep the PC speaker quiet.
     pub sound: bool,
+    /// `/difficulty NAME` (`easy`, `medium`, `hard`, `hardest`): how hard the games started
+    /// are (a demo plays at its own).
+    pub difficulty: Option<Difficulty>,
 }
 
 /// Why a command tail was refused.
@@ -64,6 +69,7 @@ pub const USAGE: &str = concat!(
     "usage: MAGICRAY [switches]\r\n",
     "  (none)        play, from the title screen\r\n",
     "  /level N      start at level N\r\n",
+    "  /difficulty D easy, medium (the default), hard or hardest\r\n",
     "  /record FILE  record the input of every tic to FILE\r\n",
     "  /play FILE    play the demo in FILE, write PLAY.TXT\r\n",
     "  /timedemo FILE  play the demo in FILE timed, write TIMEDEMO.TXT\r\n",
@@ -87,6 +93,7 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
         timedemo: None,
         level: None,
         sound: true,
+        difficulty: None,
     };
     let mut words = tail
         .split(|&b| b == b' ' || b == b'\t' || b == b'\r')
@@ -115,6 +122,14 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
         } else if is(b"level") {
             let value = words.next().ok_or(CliError::MissingValue(word))?;
             options.level = Some(parse_level(value).ok_or(CliError::BadValue(value))?);
+        } else if is(b"difficulty") {
+            let value = words.next().ok_or(CliError::MissingValue(word))?;
+            let names: [&[u8]; 4] = [b"easy", b"medium", b"hard", b"hardest"];
+            let code = names
+                .iter()
+                .position(|name| name.eq_ignore_ascii_case(value));
+            let difficulty = code.and_then(|code| Difficulty::from_code(code as u8));
+            options.difficulty = Some(difficulty.ok_or(CliError::BadValue(value))?);
         } else if is(b"nosound") {
             options.sound = false;
         } else {
@@ -207,6 +222,11 @@ mod tests {
         assert_eq!(parse(b"/level 0"), Err(CliError::BadValue(b"0")));
         assert_eq!(parse(b"/level x1"), Err(CliError::BadValue(b"x1")));
         assert_eq!(parse(b"/level 300"), Err(CliError::BadValue(b"300")));
+        let options = parse(b"/difficulty HARDEST /level 1").unwrap();
+        assert_eq!(options.difficulty, Some(Difficulty::Hardest));
+        assert_eq!(parse(b"/difficulty").ok(), None);
+        assert_eq!(parse(b"/difficulty x"), Err(CliError::BadValue(b"x")));
+        assert_eq!(parse(b"").unwrap().difficulty, None);
         let long = [b'A'; 64];
         let mut tail = b"/record ".to_vec();
         tail.extend_from_slice(&long);

@@ -203,6 +203,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         palette: &palette,
     };
     sound::set_enabled(options.sound);
+    if let Some(difficulty) = options.difficulty {
+        run.session.set_difficulty(difficulty);
+    }
 
     let attract = pack
         .section(TAG_DEMO)
