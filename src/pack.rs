@@ -49,16 +49,42 @@
 //! level textures first and the door, jamb, locked and exit textures after them, so an exit
 //! switch is simply a cell whose value is `exit + 1`.
 //!
-//! `SPRT` ([`TAG_SPRITES`]): the sprites, 64x64 column-major like walls, palette index 255
-//! meaning transparent.
+//! `SPRT` ([`TAG_SPRITES`]): the sprites, 64x64 pictures with palette index 255 meaning
+//! transparent, each stored as its columns' posts alone: the runs of opaque texels
+//! ([`OpaqueRuns`]) with their texels, so that the transparent texels, most of a sprite, take
+//! no room, and a column is drawn from its posts without looking at the rest.
 //!
 //! ```text
 //! 0   count        u16, 0..=MAX_SPRITES
 //! 2   kinds        u16, must be SpriteKind::COUNT
 //! 4   table        kinds x { first u16, frames u16 }, in SpriteKind order
-//! ..  zero padding up to the next multiple of 16 (48 bytes for 11 kinds)
-//! ..  sprites      count x 4096 bytes
+//! 48  records      count x u16: sprite i's record starts 16 x this many bytes after the
+//!                  section's start (SPRITE_TABLE_AT; 48 for 11 kinds)
+//! ..  zero padding up to the next multiple of 16 (sprite_header_len)
+//! ..  the records, in sprite order: the first right after the header, each ending where
+//!     the next starts, the last at the section's end
 //! ```
+//!
+//! A sprite's record (offsets from its start, a 16-byte boundary):
+//!
+//! ```text
+//! 0   columns      64 x u16: where each column's posts start; column 0's at 128, and
+//!                  each other's where the previous column's end
+//! 128 posts        column after column, each a list of posts then END_OF_POSTS (255):
+//!                  a post is { first u8, end u8, texels (end - first) bytes }, the rows
+//!                  first..end of the column, top first; first < end <= 64, no texel 255,
+//!                  and each post starts below the previous one's end (the runs are as long
+//!                  as they go, so a column has at most 32)
+//! ..  zero padding up to the next multiple of 16 (at most 15 bytes)
+//! ```
+//!
+//! The layout is for the DOS reader, which reads through a far pointer: a record starts on
+//! a paragraph, so the record table's word is a segment to add, and the whole record (at
+//! most MAX_SPRITE_RECORD_LEN bytes) lies in that one segment; a column is two word reads
+//! away (the record's place, the column's), and its posts come in the order they are
+//! drawn, each run's place ahead of its texels, so that they are copied by string
+//! instructions in one pass with nothing to scan. [`Pack::check_sprites`] checks every
+//! record once; [`PackTextures::new`] calls it, so a reader afterwards trusts the tables.
 //!
 //! A kind's frames are the sprites `first..first + frames`, in the order the packer lists
 //! them. The guard's are rotation-major, 8 rotations of 5 frames: rotation `r`, frame `f` is
@@ -151,13 +177,16 @@
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
-use crate::texture::{NoPlace, TEXTURE_SIDE, TexelColumn, TextureSource, WallColumnId};
+use crate::texture::{
+    MAX_OPAQUE_RUNS, NoPlace, OpaqueRuns, TEXTURE_SIDE, TRANSPARENT, TexelColumn, TextureSource,
+    WallColumnId,
+};
 use crate::things::{SpriteKind, THING_LEN, Thing, ThingKind};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
-/// The pack format version this build reads (3: each wall texture lit, then shaded).
-pub const VERSION: u16 = 3;
+/// The pack format version this build reads (4: sprites stored as their posts alone).
+pub const VERSION: u16 = 4;
 /// Bytes before the section table.
 pub const HEADER_LEN: u32 = 16;
 /// Bytes of one section table entry.
@@ -514,8 +543,27 @@ pub const fn wall_section_len(count: u16) -> u32 {
 pub const MAX_WALL_TEXTURES_TOTAL: u16 = 255;
 /// The value of a `WALL` header slot that names no texture.
 pub const NO_TEXTURE: u16 = 0xFFFF;
-/// The most sprites the `SPRT` section may hold.
-pub const MAX_SPRITES: u16 = 96;
+/// The most sprites the `SPRT` section may hold. The layout itself would allow about 5,400
+/// (the smallest record, a sprite with no opaque texel, is 192 bytes, and a record's place is
+/// a `u16` of paragraphs); 4,096 of the smallest already take 768 KiB, more than DOS's
+/// conventional memory, and keep the record table, which the DOS reader reads in the
+/// section's first segment, at most 8 KiB.
+pub const MAX_SPRITES: u16 = 4096;
+/// Where the `SPRT` section's record table starts: after the count, the kinds and the kinds'
+/// table.
+pub const SPRITE_TABLE_AT: u32 = 4 + 4 * SpriteKind::COUNT as u32;
+/// Bytes of a sprite record's column table: 64 words.
+pub const SPRITE_COLUMN_TABLE_LEN: u32 = 2 * TEXTURE_SIDE as u32;
+/// The byte that ends a column's posts (never a row, which is below 64).
+pub const END_OF_POSTS: u8 = 255;
+/// The most bytes one column's posts take: `k` posts have `2k` bytes of rows and at most
+/// `64 - (k - 1)` texels (a transparent row between each two), and the end mark makes
+/// `k + 66` bytes, the most at 32 posts.
+pub const MAX_POSTS_LEN: usize = MAX_OPAQUE_RUNS + TEXTURE_SIDE + 2;
+/// The longest sprite record: its column table and 64 columns of the longest posts, rounded
+/// up to a paragraph.
+pub const MAX_SPRITE_RECORD_LEN: u32 =
+    (SPRITE_COLUMN_TABLE_LEN + (TEXTURE_SIDE * MAX_POSTS_LEN) as u32).next_multiple_of(16);
 /// The most levels the `LEVL` section may hold.
 pub const MAX_LEVELS: u16 = 64;
 /// Bytes before a level record's cells.
@@ -640,56 +688,169 @@ impl<S: ByteSource + ?Sized> Pack<S> {
         })
     }
 
-    /// How many sprites the `SPRT` section holds and where its sprites start.
-    fn sprite_layout(&self) -> Result<(Section, u16, u32), PackError> {
+    /// The `SPRT` header checked: the kinds, and a record table that fits the section.
+    fn sprite_layout(&self) -> Result<SpriteLayout, PackError> {
         let section = self.section(TAG_SPRITES)?;
-        let bad = PackError::BadSection(TAG_SPRITES);
         let mut head = [0u8; 4];
         self.read_section(section, 0, &mut head)?;
         let count = read_u16(&head, 0);
-        if count > MAX_SPRITES || usize::from(read_u16(&head, 2)) != SpriteKind::COUNT {
+        if count > MAX_SPRITES
+            || usize::from(read_u16(&head, 2)) != SpriteKind::COUNT
+            || sprite_header_len(count) > section.len
+        {
+            return Err(PackError::BadSection(TAG_SPRITES));
+        }
+        Ok(SpriteLayout { section, count })
+    }
+
+    /// Where sprite `index`'s record lies in the section, `(start, len)`, as the record table
+    /// says, checked to lie after the header and before the next record or the section's end.
+    fn sprite_record(&self, layout: SpriteLayout, index: u16) -> Result<(u32, u32), PackError> {
+        let bad = PackError::BadSection(TAG_SPRITES);
+        if index >= layout.count {
             return Err(bad);
         }
-        let data_offset = sprite_header_len();
-        if section.len != data_offset + u32::from(count) * TEXTURE_BYTES {
+        let record_start = |index: u16| -> Result<u32, PackError> {
+            let mut word = [0u8; 2];
+            let at = SPRITE_TABLE_AT + 2 * u32::from(index);
+            self.read_section(layout.section, at, &mut word)?;
+            Ok(16 * u32::from(read_u16(&word, 0)))
+        };
+        let start = record_start(index)?;
+        let end = if index + 1 < layout.count {
+            record_start(index + 1)?
+        } else {
+            layout.section.len
+        };
+        let header_len = sprite_header_len(layout.count);
+        let in_place = if index == 0 {
+            start == header_len
+        } else {
+            start >= header_len
+        };
+        if !in_place || end <= start || end > layout.section.len {
             return Err(bad);
         }
-        Ok((section, count, data_offset))
+        Ok((start, end - start))
+    }
+
+    /// Decodes column `column` (0..64) of the sprite record at `record` into `out` and
+    /// `runs` ([`decode_posts`]), its posts found through the record's column table.
+    fn sprite_posts(
+        &self,
+        section: Section,
+        (start, len): (u32, u32),
+        column: u8,
+        out: &mut TexelColumn,
+        runs: &mut OpaqueRuns,
+    ) -> Result<(), PackError> {
+        let bad = PackError::BadSection(TAG_SPRITES);
+        let mut word = [0u8; 2];
+        if usize::from(column) >= TEXTURE_SIDE || len < SPRITE_COLUMN_TABLE_LEN {
+            return Err(bad);
+        }
+        self.read_section(section, start + 2 * u32::from(column), &mut word)?;
+        let at = u32::from(read_u16(&word, 0));
+        let mut posts = [0u8; MAX_POSTS_LEN];
+        let available = len.saturating_sub(at).min(MAX_POSTS_LEN as u32) as usize;
+        self.read_section(section, start + at, &mut posts[..available])?;
+        decode_posts(&posts[..available], out, runs).ok_or(bad)?;
+        Ok(())
+    }
+
+    /// Checks every byte of sprite record `(start, len)`: its column table, each column's
+    /// posts ([`decode_posts`]) right after the previous column's, and at most 15 zero bytes
+    /// of padding after the last.
+    fn check_sprite_record(
+        &self,
+        section: Section,
+        (start, len): (u32, u32),
+    ) -> Result<(), PackError> {
+        let bad = PackError::BadSection(TAG_SPRITES);
+        if !(SPRITE_COLUMN_TABLE_LEN..=MAX_SPRITE_RECORD_LEN).contains(&len) {
+            return Err(bad);
+        }
+        let mut table = [0u8; SPRITE_COLUMN_TABLE_LEN as usize];
+        self.read_section(section, start, &mut table)?;
+        let mut at = SPRITE_COLUMN_TABLE_LEN;
+        let mut texels = [TRANSPARENT; TEXTURE_SIDE];
+        let mut runs = OpaqueRuns::NONE;
+        let mut posts = [0u8; MAX_POSTS_LEN];
+        for column in 0..TEXTURE_SIDE {
+            if u32::from(read_u16(&table, 2 * column)) != at {
+                return Err(bad);
+            }
+            let available = (len - at).min(MAX_POSTS_LEN as u32) as usize;
+            self.read_section(section, start + at, &mut posts[..available])?;
+            let used = decode_posts(&posts[..available], &mut texels, &mut runs).ok_or(bad)?;
+            at += used as u32;
+        }
+        let padding = len - at;
+        let mut zeros = [0u8; 15];
+        if padding > 15 {
+            return Err(bad);
+        }
+        self.read_section(section, start + at, &mut zeros[..padding as usize])?;
+        if zeros.iter().any(|&byte| byte != 0) {
+            return Err(bad);
+        }
+        Ok(())
+    }
+
+    /// Checks the whole `SPRT` section: its header and its padding, the record table, and
+    /// every record ([`Pack::check_sprite_record`]). Returns the sprite count. Readers that
+    /// trust the tables afterwards ([`PackTextures`], the DOS renderer's) call it once.
+    pub fn check_sprites(&self) -> Result<u16, PackError> {
+        let layout = self.sprite_layout()?;
+        let table_end = SPRITE_TABLE_AT + 2 * u32::from(layout.count);
+        let mut padding = [0u8; 15];
+        let padding = &mut padding[..(sprite_header_len(layout.count) - table_end) as usize];
+        self.read_section(layout.section, table_end, padding)?;
+        if padding.iter().any(|&byte| byte != 0) {
+            return Err(PackError::BadSection(TAG_SPRITES));
+        }
+        if layout.count == 0 && layout.section.len != sprite_header_len(0) {
+            return Err(PackError::BadSection(TAG_SPRITES));
+        }
+        for index in 0..layout.count {
+            let record = self.sprite_record(layout, index)?;
+            self.check_sprite_record(layout.section, record)?;
+        }
+        Ok(layout.count)
     }
 
     /// How many sprites the pack holds.
     pub fn sprite_count(&self) -> Result<u16, PackError> {
-        self.sprite_layout().map(|(_, count, _)| count)
+        self.sprite_layout().map(|layout| layout.count)
     }
 
     /// The sprites of one kind: `(first, frames)`, checked to lie inside the section.
     pub fn sprite_frames(&self, kind: SpriteKind) -> Result<(u16, u16), PackError> {
-        let (section, count, _) = self.sprite_layout()?;
+        let layout = self.sprite_layout()?;
         let mut entry = [0u8; 4];
-        self.read_section(section, 4 + 4 * kind as u32, &mut entry)?;
+        self.read_section(layout.section, 4 + 4 * kind as u32, &mut entry)?;
         let first = read_u16(&entry, 0);
         let frames = read_u16(&entry, 2);
-        if u32::from(first) + u32::from(frames) > u32::from(count) {
+        if u32::from(first) + u32::from(frames) > u32::from(layout.count) {
             return Err(PackError::BadSection(TAG_SPRITES));
         }
         Ok((first, frames))
     }
 
-    /// Copies column `column` (0..64) of sprite `index`; 255 marks a transparent texel.
+    /// Copies column `column` (0..64) of sprite `index`, the rows outside its posts as 255
+    /// (transparent); the sprite's record is checked whole first.
     pub fn sprite_column(
         &self,
         index: u16,
         column: u8,
         out: &mut TexelColumn,
     ) -> Result<(), PackError> {
-        let (section, count, data_offset) = self.sprite_layout()?;
-        if index >= count || usize::from(column) >= TEXTURE_SIDE {
-            return Err(PackError::BadSection(TAG_SPRITES));
-        }
-        let offset = data_offset
-            + u32::from(index) * TEXTURE_BYTES
-            + u32::from(column) * TEXTURE_SIDE as u32;
-        self.read_section(section, offset, out)
+        let layout = self.sprite_layout()?;
+        let record = self.sprite_record(layout, index)?;
+        self.check_sprite_record(layout.section, record)?;
+        out.fill(TRANSPARENT);
+        let mut runs = OpaqueRuns::NONE;
+        self.sprite_posts(layout.section, record, column, out, &mut runs)
     }
 
     /// How many levels the pack holds; 0 if its `LEVL` section is missing or malformed.
@@ -899,33 +1060,80 @@ impl<S: ByteSource + ?Sized> Pack<S> {
     }
 }
 
-/// Bytes before the first sprite of the `SPRT` section: its table, rounded up to 16.
-pub const fn sprite_header_len() -> u32 {
-    (4 + 4 * SpriteKind::COUNT as u32).next_multiple_of(16)
+/// Bytes before the first sprite record of a `SPRT` section of `count` sprites: its tables,
+/// rounded up to 16.
+pub const fn sprite_header_len(count: u16) -> u32 {
+    (SPRITE_TABLE_AT + 2 * count as u32).next_multiple_of(16)
+}
+
+/// Where the `SPRT` section is and how many sprites its header says it holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct SpriteLayout {
+    section: Section,
+    count: u16,
+}
+
+/// Decodes one sprite column's posts (see the module docs) from the start of `bytes`:
+/// each post's texels into `out` at their rows (the other rows are left as they were) and
+/// the runs into `runs`. Returns how many bytes they took, up to and with the end mark;
+/// `None` if they do not end inside `bytes` or break a rule: rows out of order, touching
+/// or past 64, an empty post, a texel 255.
+fn decode_posts(bytes: &[u8], out: &mut TexelColumn, runs: &mut OpaqueRuns) -> Option<usize> {
+    *runs = OpaqueRuns::NONE;
+    let mut at = 0;
+    // The first row the next post may start at: one past the previous post's end.
+    let mut lowest_first = 0;
+    loop {
+        let first = *bytes.get(at)?;
+        if first == END_OF_POSTS {
+            return Some(at + 1);
+        }
+        let end = *bytes.get(at + 1)?;
+        if first < lowest_first || end <= first || usize::from(end) > TEXTURE_SIDE {
+            return None;
+        }
+        let rows = usize::from(first)..usize::from(end);
+        let texels = bytes.get(at + 2..at + 2 + rows.len())?;
+        if texels.contains(&TRANSPARENT) {
+            return None;
+        }
+        out[rows].copy_from_slice(texels);
+        // Post k (from 0) starts at row 2k or later, below 64: at most 32, as `runs` holds.
+        *runs.runs.get_mut(runs.count)? = [first, end];
+        runs.count += 1;
+        at += 2 + texels.len();
+        lowest_first = end + 1;
+    }
 }
 
 /// The wall textures of a pack, as the renderer's [`TextureSource`]: texture columns are
-/// read from the pack on demand, shaded ones from each texture's shaded copy.
+/// read from the pack on demand, shaded ones from each texture's shaded copy. Its sprites,
+/// the renderer's [`crate::texture::SpriteSource`], are read from their posts the same way.
 pub struct PackTextures<'a, S: ByteSource + ?Sized> {
     pack: &'a Pack<S>,
     /// Where the first wall texture's first column starts in the pack.
     first_column: u32,
     wall_count: u16,
-    /// The `SPRT` section, its sprite count and where its sprites start; `None` if the pack
-    /// has no (well-formed) sprites, in which case every sprite reads as transparent.
-    sprites: Option<(Section, u16, u32)>,
+    /// The `SPRT` section, checked whole ([`Pack::check_sprites`]); `None` if the pack has
+    /// none, in which case every sprite reads as transparent.
+    sprites: Option<SpriteLayout>,
 }
 
 impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
-    /// Checks the `WALL` section; notes where the sprites are, if the pack has a
-    /// well-formed `SPRT` section.
+    /// Checks the `WALL` section, and the `SPRT` section if there is one: a pack without
+    /// sprites draws none, a malformed `SPRT` is refused.
     pub fn new(pack: &'a Pack<S>) -> Result<Self, PackError> {
         let info = pack.wall_info()?;
+        let sprites = match pack.check_sprites() {
+            Ok(_) => Some(pack.sprite_layout()?),
+            Err(PackError::MissingSection(_)) => None,
+            Err(error) => return Err(error),
+        };
         Ok(Self {
             pack,
             first_column: pack.section(TAG_WALLS)?.offset + WALL_HEADER_LEN,
             wall_count: info.count,
-            sprites: pack.sprite_layout().ok(),
+            sprites,
         })
     }
 }
@@ -945,22 +1153,15 @@ impl<'a, S: ByteSource + ?Sized> PackTextures<'a, S> {
         self.first_column + u32::from(ordinal) * TEXTURE_SIDE as u32
     }
 
-    /// How many sprites there are: 0 if the pack has no (well-formed) `SPRT` section.
+    /// How many sprites there are: 0 if the pack has no `SPRT` section.
     pub fn sprite_count(&self) -> u16 {
-        self.sprites.map_or(0, |(_, count, _)| count)
+        self.sprites.map_or(0, |layout| layout.count)
     }
 
-    /// Where in the pack's source column `column` (taken modulo 64) of sprite `index`
-    /// starts, if there is such a sprite: what [`crate::texture::SpriteSource::sprite_column`]
-    /// reads. The columns lie [`TEXTURE_SIDE`] bytes apart, sprite after sprite.
-    pub fn sprite_column_offset(&self, index: u16, column: u8) -> Option<u32> {
-        let (section, count, data_offset) = self.sprites?;
-        (index < count).then(|| {
-            section.offset
-                + data_offset
-                + u32::from(index) * TEXTURE_BYTES
-                + u32::from(column & 63) * TEXTURE_SIDE as u32
-        })
+    /// The `SPRT` section, checked whole, if the pack has one: for a reader of its own (the
+    /// DOS renderer's) that trusts its tables.
+    pub fn sprite_section(&self) -> Option<Section> {
+        self.sprites.map(|layout| layout.section)
     }
 }
 
@@ -982,11 +1183,32 @@ impl<S: ByteSource + ?Sized> TextureSource for PackTextures<'_, S> {
 
 impl<S: ByteSource + ?Sized> crate::texture::SpriteSource for PackTextures<'_, S> {
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
-        match self.sprite_column_offset(index, column) {
-            // The `SPRT` section is exactly its sprites long (`sprite_layout` checked), and
-            // the column is one of them: the source is read directly.
-            Some(offset) => self.pack.source().read(offset, out),
-            None => out.fill(crate::texture::TRANSPARENT),
+        out.fill(TRANSPARENT);
+        let mut runs = OpaqueRuns::NONE;
+        self.sprite_column_runs(index, column, out, &mut runs);
+    }
+
+    /// The runs straight from the posts, with their texels: the other rows of `out` are left
+    /// as they were.
+    fn sprite_column_runs(
+        &self,
+        index: u16,
+        column: u8,
+        out: &mut TexelColumn,
+        runs: &mut OpaqueRuns,
+    ) {
+        *runs = OpaqueRuns::NONE;
+        let Some(layout) = self.sprites else {
+            return;
+        };
+        // `new` checked every record, so these reads fail only for an index past the count
+        // (which draws nothing).
+        let posts = self.pack.sprite_record(layout, index).and_then(|record| {
+            self.pack
+                .sprite_posts(layout.section, record, column & 63, out, runs)
+        });
+        if posts.is_err() {
+            *runs = OpaqueRuns::NONE;
         }
     }
 }

@@ -10,6 +10,8 @@
 //!
 //! Sprites come the same way, one 64-texel column at a time, through [`SpriteSource`]: a
 //! separate trait so that a source of walls alone (the bench, most tests) need not have any.
+//! The pack keeps a sprite column as its runs of opaque texels alone, so a source can hand
+//! out the runs and their texels without the transparent rest.
 
 /// Side of a square texture in texels (walls, doors and sprites).
 pub const TEXTURE_SIDE: usize = 64;
@@ -95,9 +97,11 @@ pub trait SpriteSource {
     /// that does not exist reads as fully transparent, so a bad index draws nothing.
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn);
 
-    /// Copies column `column` of sprite `index` into `out`, as [`SpriteSource::sprite_column`]
-    /// does, and its runs of opaque texels into `runs` ([`OpaqueRuns::of`], which a source
-    /// may find faster its own way).
+    /// The runs of opaque texels of column `column` of sprite `index` into `runs`
+    /// ([`OpaqueRuns::of`] of what [`SpriteSource::sprite_column`] gives, which a source may
+    /// find faster its own way, or keep), and the texels of those runs into `out` at their
+    /// rows. The other rows of `out` need not be written: the sprite stage reads only the
+    /// runs' rows. The default copies the whole column and scans it.
     fn sprite_column_runs(
         &self,
         index: u16,

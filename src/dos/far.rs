@@ -10,7 +10,7 @@
 use core::arch::asm;
 
 use magic_rays::pack::ByteSource;
-use magic_rays::texture::{TEXTURE_SIDE, TexelColumn};
+use magic_rays::texture::{MAX_OPAQUE_RUNS, TEXTURE_SIDE, TexelColumn};
 
 /// A chunk copied by one `rep movsb`: well below 64 KiB minus the in-segment offset (< 16).
 const CHUNK: usize = 0x8000;
@@ -189,6 +189,88 @@ pub unsafe fn copy_column(segment: u16, offset: u16, out: &mut TexelColumn) {
             inout("cx") (TEXTURE_SIDE / 4) as u16 => _,
         );
     }
+}
+
+/// Reads the little-endian word at `segment:offset`.
+///
+/// # Safety
+/// The two bytes must be memory this program may read (inside a [`FarBlock`]), and `offset`
+/// below `0xFFFF`.
+#[inline(always)]
+pub unsafe fn read_word(segment: u16, offset: u16) -> u16 {
+    let word: u16;
+    // SAFETY: the word is readable (the caller's promise); FS is free for this use.
+    unsafe {
+        asm!(
+            "mov fs, {segment:x}",
+            "mov {word:x}, word ptr fs:[{offset:e}]",
+            segment = in(reg) segment,
+            offset = in(reg) u32::from(offset),
+            word = lateout(reg) word,
+            options(nostack, readonly, preserves_flags),
+        );
+    }
+    word
+}
+
+/// Copies the posts of one sprite column at `segment:offset` (the `SPRT` layout of
+/// [`magic_rays::pack`]: `first, end, texels` each, then the end mark) into `out`, each
+/// post's texels at its rows (the other rows are left as they were), and each post's
+/// `[first, end]` into `runs`; returns how many posts there were. Per post: its two rows
+/// stored as one word, then the texels by `rep movsd` and `rep movsb`.
+///
+/// # Safety
+/// The posts must be readable memory (inside a [`FarBlock`]) and well formed as
+/// [`magic_rays::pack::Pack::check_sprites`] checks them: at most 32 posts, rows in order
+/// below 64, the end mark after the last; `offset` no closer to `0xFFFF` than their length.
+#[inline(always)]
+pub unsafe fn copy_posts(
+    segment: u16,
+    offset: u16,
+    out: &mut TexelColumn,
+    runs: &mut [[u8; 2]; MAX_OPAQUE_RUNS],
+) -> usize {
+    let first_run = runs.as_mut_ptr() as usize as u16;
+    let runs_end: u16;
+    // SAFETY: the posts are readable and well formed (the caller's promise), so each post's
+    // rows `first < end <= 64` put its texels inside `out`, a near array in ES = DS, and the
+    // at most 32 posts' rows, stored at BX, inside `runs`. The loop ends at the first byte
+    // that is not a row (the end mark). FS is free for this use; DF is clear as the ABI
+    // requires. SI is saved and restored.
+    unsafe {
+        asm!(
+            "push si",
+            "mov fs, ax",
+            "mov si, cx",
+            "2:",
+            "lods al, byte ptr fs:[si]",
+            "cmp al, {rows}",
+            "jae 3f",
+            "mov ah, byte ptr fs:[si]",
+            "inc si",
+            "mov word ptr [bx], ax",
+            "add bx, 2",
+            "movzx di, al",
+            "add di, dx",
+            "sub ah, al",
+            "movzx cx, ah",
+            "shr cx, 2",
+            "rep movsd dword ptr es:[di], dword ptr fs:[si]",
+            "movzx cx, ah",
+            "and cx, 3",
+            "rep movsb byte ptr es:[di], byte ptr fs:[si]",
+            "jmp 2b",
+            "3:",
+            "pop si",
+            rows = const TEXTURE_SIDE,
+            inout("ax") segment => _,
+            inout("cx") offset => _,
+            in("dx") out.as_mut_ptr() as usize as u16,
+            inout("bx") first_run => runs_end,
+            out("di") _,
+        );
+    }
+    usize::from((runs_end - first_run) / 2)
 }
 
 impl ByteSource for FarBlock {

@@ -1,5 +1,5 @@
 //! The pack's textures as the DOS renderer reads them: a wall column found by one segment
-//! addition, and drawn from where it lies.
+//! addition, and drawn from where it lies; a sprite column's posts copied out in one pass.
 //!
 //! The renderer needs a wall texture column for most screen columns. Read through the
 //! pack ([`PackTextures`] on a [`FarBlock`]), each fetch works out a 32-bit offset, checks it
@@ -9,12 +9,15 @@
 //! [`WallColumnId`] order, a column's segment is the first one's plus 4 for each column before
 //! it: its id times 4. So [`WallColumns`] locates the first column once, checks once that the
 //! last lies inside the pack, and then hands out a column's far pointer (for the screen to
-//! draw a wall from, with no copy) or fetches it with the 16-dword copy. Sprite columns are
-//! located the same way, and fetched with the same copy.
+//! draw a wall from, with no copy) or fetches it with the 16-dword copy.
+//!
+//! Sprites are stored as their posts (the runs of opaque texels with their texels, see
+//! [`magic_rays::pack`]), each sprite's record on a paragraph: the `SPRT` section is located
+//! once, [`PackTextures::new`] has checked all of it, and a column is then two far word reads
+//! (the record's paragraph from the record table, the column's place from the record's
+//! column table) and [`far::copy_posts`], with no scan.
 
-use core::arch::asm;
-
-use magic_rays::pack::PackTextures;
+use magic_rays::pack::{PackTextures, SPRITE_TABLE_AT};
 // Opening the columns is the cold image's work (see `super::segments`).
 #[cfg(feature = "cold")]
 use magic_rays::pack::{Pack, PackError, TAG_SPRITES, TAG_WALLS};
@@ -36,11 +39,12 @@ pub struct WallColumns<'a> {
     offset: u16,
     /// One past the last column's id: every id below is a column of the pack.
     id_end: u16,
-    /// The segment of sprite 0's column 0 (sprite columns follow each other like walls').
+    /// The segment of the `SPRT` section's start.
     sprite_segment: u16,
-    /// Every sprite column's offset within its segment (below 16).
+    /// The section's offset within that segment (below 16): every sprite record, on a
+    /// paragraph of the section, has the same offset within its own segment.
     sprite_offset: u16,
-    /// How many sprites there are (0 if the pack has none it can draw).
+    /// How many sprites there are (0 if the pack has none).
     sprite_count: u16,
 }
 
@@ -60,13 +64,10 @@ impl<'a> WallColumns<'a> {
             .and(source.far_pointer(first, TEXTURE_SIDE));
         let (first_segment, offset) = located.ok_or(PackError::BadSection(TAG_WALLS))?;
         let sprite_count = textures.sprite_count();
-        let (sprite_segment, sprite_offset) = match sprite_count {
-            0 => (0, 0),
-            count => textures
-                .sprite_column_offset(count - 1, 63)
-                .and_then(|last| source.far_pointer(last, TEXTURE_SIDE))
-                .and(textures.sprite_column_offset(0, 0))
-                .and_then(|first| source.far_pointer(first, TEXTURE_SIDE))
+        let (sprite_segment, sprite_offset) = match textures.sprite_section() {
+            None => (0, 0),
+            Some(section) => source
+                .far_pointer(section.offset, section.len as usize)
                 .ok_or(PackError::BadSection(TAG_SPRITES))?,
         };
         Ok(Self {
@@ -124,23 +125,16 @@ impl WallColumns<'_> {
 }
 
 impl SpriteSource for WallColumns<'_> {
-    /// A sprite column found by one segment addition, as a wall's is.
+    /// The column's posts on a transparent column.
     fn sprite_column(&self, index: u16, column: u8, out: &mut TexelColumn) {
-        if index >= self.sprite_count {
-            out.fill(TRANSPARENT);
-            return;
-        }
-        // At most 96 sprites of 64 columns, 4 paragraphs each: no sum wraps.
-        let ordinal = index * TEXTURE_SIDE as u16 + u16::from(column & 63);
-        let segment = self.sprite_segment + ordinal * COLUMN_PARAGRAPHS;
-        // SAFETY: the segment is one of the sprite columns between the first and the last,
-        // which `open` found inside the pack's block, at the offset (below 16) they all share.
-        unsafe { far::copy_column(segment, self.sprite_offset, out) }
+        out.fill(TRANSPARENT);
+        let mut runs = OpaqueRuns::NONE;
+        self.sprite_column_runs(index, column, out, &mut runs);
     }
 
-    /// The copy, then its runs found by the string instructions: `repe scasb` passes the
-    /// transparent texels before a run, `repne scasb` the run's opaque ones: a DOSBox cycle
-    /// a texel, where the core's loop ([`OpaqueRuns::of`]) takes about ten.
+    /// The record's paragraph and the column's place, two word reads, then the posts
+    /// copied: each run's rows stored as they are, its texels at their rows (the other rows
+    /// of `out` are not written).
     fn sprite_column_runs(
         &self,
         index: u16,
@@ -148,46 +142,26 @@ impl SpriteSource for WallColumns<'_> {
         out: &mut TexelColumn,
         runs: &mut OpaqueRuns,
     ) {
-        self.sprite_column(index, column, out);
-        let first_run = runs.runs.as_mut_ptr() as usize as u16;
-        let runs_end: u16;
-        // SAFETY: the scans read the 64 near bytes of `out` at ES:DI (ES = DS, the direction
-        // flag clear, as the ABI keeps them): CX counts them down, so DI never passes the
-        // column's end. Each run found is one `[first, end]` pair stored at BX, at most
-        // 32 of them (a run and the transparent texel after it take two texels), inside
-        // `runs.runs`. SI is saved and restored.
-        unsafe {
-            asm!(
-                "push si",
-                "mov si, di",
-                "2:",
-                "jcxz 4f",
-                // Past the transparent texels: ZF set if the column ended on one.
-                "repe scasb",
-                "je 4f",
-                "lea dx, [di - 1]",
-                "sub dx, si",
-                "mov byte ptr [bx], dl",
-                // Past the run: ZF set if a transparent texel ended it (at DI - 1), clear if
-                // the column did (at DI).
-                "repne scasb",
-                "mov dx, di",
-                "jne 3f",
-                "dec dx",
-                "3:",
-                "sub dx, si",
-                "mov byte ptr [bx + 1], dl",
-                "add bx, 2",
-                "jmp 2b",
-                "4:",
-                "pop si",
-                in("al") TRANSPARENT,
-                inout("cx") TEXTURE_SIDE as u16 => _,
-                inout("di") out.as_ptr() as usize as u16 => _,
-                inout("bx") first_run => runs_end,
-                out("dx") _,
-            );
+        if index >= self.sprite_count {
+            runs.count = 0;
+            return;
         }
-        runs.count = usize::from((runs_end - first_run) / 2);
+        // At most MAX_SPRITES (4096) words after a 48-byte header: inside the section's
+        // first segment, with no sum wrapping.
+        let table_word = self.sprite_offset + SPRITE_TABLE_AT as u16 + 2 * index;
+        // SAFETY: `index` is below the count, so the word is one of the record table's, in
+        // the section, which `open` found inside the pack's block.
+        let paragraph = unsafe { far::read_word(self.sprite_segment, table_word) };
+        // The record's segment: inside the section (checked whole by `PackTextures::new`),
+        // inside the first megabyte, so no sum wraps; its offset is the section's.
+        let record = self.sprite_segment + paragraph;
+        let column_word = self.sprite_offset + 2 * u16::from(column & 63);
+        // SAFETY: the record's column table is its first 128 bytes, inside the section.
+        let posts = unsafe { far::read_word(record, column_word) };
+        // SAFETY: the column table gives where the column's posts start in the record (at
+        // most 6,400 bytes long, so no offset comes near 0xFFFF), and `check_sprites` found
+        // them well formed there.
+        runs.count =
+            unsafe { far::copy_posts(record, self.sprite_offset + posts, out, &mut runs.runs) };
     }
 }

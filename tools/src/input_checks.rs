@@ -185,20 +185,22 @@ fn check_loaded_map(map: &Map, wall_count: u16, has_start: bool) {
     }
 }
 
-/// Every sprite frame a kind names can be read; every other index is refused.
+/// Every sprite frame a kind names can be read if the whole section checks; every other
+/// index is refused.
 fn check_sprites<S: magic_rays::pack::ByteSource + ?Sized>(pack: &Pack<S>) {
     let Ok(count) = pack.sprite_count() else {
         return;
     };
+    let whole = pack.check_sprites().is_ok();
     let mut column = [0u8; 64];
     for kind in SpriteKind::ALL {
         if let Ok((first, frames)) = pack.sprite_frames(kind) {
             assert!(u32::from(first) + u32::from(frames) <= u32::from(count));
             for frame in first..first + frames {
-                pack.sprite_column(frame, 0, &mut column)
-                    .expect("a frame the table names");
-                pack.sprite_column(frame, 63, &mut column)
-                    .expect("a frame the table names");
+                for texel_column in [0, 63] {
+                    let read = pack.sprite_column(frame, texel_column, &mut column);
+                    assert!(read.is_ok() || !whole, "a frame the table names");
+                }
                 assert!(pack.sprite_column(frame, 64, &mut column).is_err());
             }
         }

@@ -30,13 +30,15 @@ use magic_rays::demo::Demo;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HUD_LEN;
 use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
+use magic_rays::pack::END_OF_POSTS;
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
-    MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, TAG_BENCH, TAG_LEVELS, TAG_PALETTE, TAG_SHADE,
-    TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION, WALL_HEADER_LEN, sprite_header_len,
-    wall_section_len,
+    MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SPRITE_COLUMN_TABLE_LEN, SPRITE_TABLE_AT,
+    TAG_BENCH, TAG_LEVELS, TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION,
+    WALL_HEADER_LEN, sprite_header_len, wall_section_len,
 };
 use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_SCENE_HASHES};
+use magic_rays::texture::{OpaqueRuns, TEXTURE_SIDE, TexelColumn};
 use magic_rays::things::SpriteKind;
 
 use crate::art::font;
@@ -422,7 +424,8 @@ fn wall_section(
     Ok((section, layout))
 }
 
-/// The `SPRT` section.
+/// The `SPRT` section: the header with its tables, then each sprite's record
+/// ([`sprite_record`]), each on a 16-byte boundary.
 fn sprite_section(spec: &PackSpec, importer: &mut Importer) -> Result<Vec<u8>, String> {
     let total: usize = spec.sprites.iter().map(|set| set.frames.len()).sum();
     if total > usize::from(MAX_SPRITES) {
@@ -430,7 +433,7 @@ fn sprite_section(spec: &PackSpec, importer: &mut Importer) -> Result<Vec<u8>, S
             "too many sprites: {total} (a pack holds at most {MAX_SPRITES})"
         ));
     }
-    let header_len = sprite_header_len() as usize;
+    let header_len = sprite_header_len(total as u16) as usize;
     let mut section = vec![0u8; header_len];
     section[0..2].copy_from_slice(&(total as u16).to_le_bytes());
     section[2..4].copy_from_slice(&(SpriteKind::COUNT as u16).to_le_bytes());
@@ -445,11 +448,36 @@ fn sprite_section(spec: &PackSpec, importer: &mut Importer) -> Result<Vec<u8>, S
         section[entry..entry + 2].copy_from_slice(&next.to_le_bytes());
         section[entry + 2..entry + 4].copy_from_slice(&(frames.len() as u16).to_le_bytes());
         for path in frames {
-            section.extend(importer.import_file(path, ArtKind::Sprite)?);
+            let paragraph = u16::try_from(section.len() / 16)
+                .map_err(|_| format!("too much sprite art: {total} sprites over 1 MiB"))?;
+            let at = SPRITE_TABLE_AT as usize + 2 * usize::from(next);
+            section[at..at + 2].copy_from_slice(&paragraph.to_le_bytes());
+            section.extend(sprite_record(&importer.import_file(path, ArtKind::Sprite)?));
+            next += 1;
         }
-        next += frames.len() as u16;
     }
     Ok(section)
+}
+
+/// One sprite's record of the `SPRT` section, from its 4096 texels (column-major, 255
+/// transparent): the table of where each column's posts start, then each column's runs of
+/// opaque texels ([`OpaqueRuns::of`]) as posts (first row, end row, texels) and the end
+/// mark, then zeros up to a multiple of 16.
+fn sprite_record(texels: &[u8]) -> Vec<u8> {
+    debug_assert_eq!(texels.len(), TEXTURE_BYTES as usize);
+    let mut record = vec![0u8; SPRITE_COLUMN_TABLE_LEN as usize];
+    for (index, column) in texels.chunks_exact(TEXTURE_SIDE).enumerate() {
+        let start = record.len() as u16;
+        record[2 * index..2 * index + 2].copy_from_slice(&start.to_le_bytes());
+        let column: &TexelColumn = column.try_into().expect("a whole column");
+        for &[first, end] in OpaqueRuns::of(column).runs() {
+            record.extend([first, end]);
+            record.extend_from_slice(&column[usize::from(first)..usize::from(end)]);
+        }
+        record.push(END_OF_POSTS);
+    }
+    record.resize(record.len().next_multiple_of(16), 0);
+    record
 }
 
 /// Whether a pixel of a font or icon sheet is set: anything but black.
