@@ -27,10 +27,26 @@ fn every_scene_hashes_the_same_in_dos_as_on_the_host() {
 /// Conventional memory (KiB) kept from the game by `LOADFIX`, tried in turn until one leaves it
 /// room for the whole walls' scalers but not for the clipped walls' too: about 100 KiB is
 /// left for the scalers (110 KiB all, 45 KiB the whole walls'), so the first usually does.
+/// Found for a program of [`PROGRAM_KIB_WHEN_TUNED`]; [`selftest_with_less_memory`] keeps
+/// as much more as the built program is smaller, so that the scalers get the same room.
 const MEMORY_KEPT_KIB: [u32; 5] = [136, 120, 152, 104, 168];
 
-/// `/selftest` with `kept` KiB of conventional memory kept from it by `LOADFIX`.
+/// What the program took ([`program_kib`]) when the amounts kept here were found.
+const PROGRAM_KIB_WHEN_TUNED: u32 = 466;
+
+/// KiB of conventional memory the built program takes, scalers aside: the PSP, the load
+/// module and the bss and stack past it (`min_alloc`), as the README counts them.
+fn program_kib() -> u32 {
+    let bytes = &built().bytes;
+    let header = magic_rays_tools::mz::MzHeader::parse(bytes).expect("the built EXE's header");
+    let load_module = bytes.len() as u32 - 16 * u32::from(header.header_paragraphs);
+    (256 + load_module + 16 * u32::from(header.min_alloc)) / 1024
+}
+
+/// `/selftest` with `kept` KiB of conventional memory kept from it by `LOADFIX`, for a
+/// program of [`PROGRAM_KIB_WHEN_TUNED`]: more by as much as the built one is smaller.
 fn selftest_with_less_memory(kept: u32) -> Outcome {
+    let kept = (kept + PROGRAM_KIB_WHEN_TUNED).saturating_sub(program_kib());
     let mut run = Run::new("MAGICRAY.EXE", built().bytes.clone(), "/selftest");
     run.before = vec![format!("LOADFIX -{kept}")];
     run.cycles = Cycles::Max;
