@@ -7,6 +7,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use magic_rays::pack::MAX_SPRITES;
 use magic_rays_tools::packer::{PackSpec, pack_to_file, write_atomically};
 use magic_rays_tools::textmap;
 
@@ -152,9 +153,15 @@ fn too_many_textures_are_refused() {
     let message = pack_fails(&dir, &spec);
     assert!(message.starts_with("too many wall textures: 36 (maps can name at most 35"));
     let mut spec = spec_with_art(&dir, vec![fixture("round.map")]);
-    spec.sprites[1].frames = vec![dir.join("guard_a.png"); 96];
+    spec.sprites[1].frames = vec![dir.join("guard_a.png"); usize::from(MAX_SPRITES)];
     let message = pack_fails(&dir, &spec);
-    assert_eq!(message, "too many sprites: 97 (a pack holds at most 96)");
+    assert_eq!(
+        message,
+        format!(
+            "too many sprites: {} (a pack holds at most {MAX_SPRITES})",
+            MAX_SPRITES + 1
+        )
+    );
 }
 
 #[test]
