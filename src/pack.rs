@@ -73,8 +73,8 @@
 //! 128 posts        column after column, each a list of posts then END_OF_POSTS (255):
 //!                  a post is { first u8, end u8, texels (end - first) bytes }, the rows
 //!                  first..end of the column, top first; first < end <= 64, no texel 255,
-//!                  and each post starts below the previous one's end (the runs are as long
-//!                  as they go, so a column has at most 32)
+//!                  and each post starts at least one row past the previous one's end (the
+//!                  runs are as long as they go, so a column has at most 32)
 //! ..  zero padding up to the next multiple of 16 (at most 15 bytes)
 //! ```
 //!
@@ -734,8 +734,9 @@ impl<S: ByteSource + ?Sized> Pack<S> {
         Ok((start, end - start))
     }
 
-    /// Decodes column `column` (0..64) of the sprite record at `record` into `out` and
-    /// `runs` ([`decode_posts`]), its posts found through the record's column table.
+    /// Decodes column `column` (0..64) of the sprite record `(start, len)` of `section` into
+    /// `out` and `runs` ([`decode_posts`]), its posts found through the record's column
+    /// table.
     fn sprite_posts(
         &self,
         section: Section,
