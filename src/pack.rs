@@ -1095,10 +1095,12 @@ fn decode_posts(bytes: &[u8], out: &mut TexelColumn, runs: &mut OpaqueRuns) -> O
         }
         let rows = usize::from(first)..usize::from(end);
         let texels = bytes.get(at + 2..at + 2 + rows.len())?;
-        if texels.contains(&TRANSPARENT) {
-            return None;
+        for (slot, &texel) in out[rows].iter_mut().zip(texels) {
+            if texel == TRANSPARENT {
+                return None;
+            }
+            *slot = texel;
         }
-        out[rows].copy_from_slice(texels);
         // Post k (from 0) starts at row 2k or later, below 64: at most 32, as `runs` holds.
         *runs.runs.get_mut(runs.count)? = [first, end];
         runs.count += 1;
