@@ -461,7 +461,7 @@ impl Scene {
                 angle: self.camera.angle,
             };
             for _ in 0..push.tics {
-                world.tic(map, &camera);
+                world.move_push_wall(map, &camera);
             }
         }
     }

@@ -57,23 +57,13 @@ impl World {
     /// step free of walls, scenery and doors.
     fn way(&self, map: &Map, player: &Player, from: (i32, i32), step: (i32, i32)) -> Way {
         let (x, y) = (from.0 + step.0, from.1 + step.1);
-        let floor = |x: i32, y: i32| {
-            map.cell(x, y) == Some(EMPTY)
-                && !self.solid_props.contains(x, y)
-                && !self.sliding_corner().is_some_and(|(corner_x, corner_y)| {
-                    super::square_overlaps_cell(corner_x, corner_y, x, y)
-                })
-        };
-        if step == (0, 0) || !floor(x, y) || self.occupied.contains(x, y) {
-            return Way::Blocked;
-        }
-        if player.overlaps_cell(x, y) {
+        if step == (0, 0) || !self.walkable(map, player, x, y) || self.occupied.contains(x, y) {
             return Way::Blocked;
         }
         if step.0 != 0 && step.1 != 0 {
             let beside = [(from.0 + step.0, from.1), (from.0, from.1 + step.1)];
             let clear = beside.iter().all(|&(bx, by)| {
-                floor(bx, by) && self.door_index(bx, by).is_none() && !player.overlaps_cell(bx, by)
+                self.walkable(map, player, bx, by) && self.door_index(bx, by).is_none()
             });
             if !clear || self.door_index(x, y).is_some() {
                 return Way::Blocked;
@@ -85,6 +75,18 @@ impl World {
             Some(door) if self.doors[door].open < Fixed::ONE => Way::Door(door),
             _ => Way::Open,
         }
+    }
+
+    /// Whether cell (x, y) is floor an enemy could walk on: no wall, no solid scenery, not
+    /// the sliding push-wall, not where the player stands (doors are the caller's).
+    #[inline(never)]
+    fn walkable(&self, map: &Map, player: &Player, x: i32, y: i32) -> bool {
+        map.cell(x, y) == Some(EMPTY)
+            && !self.solid_props.contains(x, y)
+            && !player.overlaps_cell(x, y)
+            && !self.sliding_corner().is_some_and(|(corner_x, corner_y)| {
+                super::square_overlaps_cell(corner_x, corner_y, x, y)
+            })
     }
 
     /// Rebuilds the cells the living enemies stand in or head for.

@@ -1030,7 +1030,9 @@ impl World {
         }
     }
 
-    fn move_push_wall(&mut self, map: &mut Map, player: &Player) {
+    /// One tic of the sliding push-wall alone (waiting while `player` is in its way): what
+    /// a scene set mid-slide plays, without the rest of [`World::tic`].
+    pub fn move_push_wall(&mut self, map: &mut Map, player: &Player) {
         let Some(mut sliding) = self.sliding else {
             return;
         };
