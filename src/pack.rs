@@ -87,7 +87,7 @@
 //! 37  start_y      u8
 //! 38  start_angle  u16 in fine steps, 0..4096 (0 east, 1024 south, ...)
 //! 40  flags        u8: bit 0 set = the level has a start; other bits zero
-//! 41  reserved     u8
+//! 41  par          u8: the par time in units of 5 seconds, 0 = no par (at most 21:15)
 //! 42  things       u16, at most 64 * 64
 //! 44  cells        width x height bytes, row by row, north first: 0 empty, n = wall texture
 //!                  n - 1 (n at most WALL's count)
@@ -524,6 +524,10 @@ pub const MAX_LEVELS: u16 = 64;
 pub const LEVEL_HEADER_LEN: u32 = 44;
 /// The longest level name, in bytes.
 pub const MAX_NAME_LEN: usize = 31;
+/// The seconds in one unit of a level record's par byte.
+pub const PAR_UNIT_SECONDS: u16 = 5;
+/// The longest par a level record holds: 255 units, 21:15.
+pub const MAX_PAR_SECONDS: u16 = u8::MAX as u16 * PAR_UNIT_SECONDS;
 /// The most things a level may hold: one a cell.
 pub const MAX_THINGS: u16 = (MAX_SIDE * MAX_SIDE) as u16;
 /// Bytes before the cameras of the `BNCH` section.
@@ -559,6 +563,9 @@ pub struct LevelInfo {
     pub has_start: bool,
     /// How many things [`Pack::thing`] can read.
     pub thing_count: u16,
+    /// The level's par time in seconds, a multiple of 5 up to 1275 (21:15); 0 when it has
+    /// none. The end-of-level tally compares the time taken with it.
+    pub par_seconds: u16,
 }
 
 impl LevelInfo {
@@ -775,7 +782,6 @@ impl<S: ByteSource + ?Sized> Pack<S> {
             || !size_ok
             || !start_ok
             || flags & !1 != 0
-            || header[41] != 0
             || things > MAX_THINGS
             || len != expected_len
         {
@@ -823,6 +829,7 @@ impl<S: ByteSource + ?Sized> Pack<S> {
             name_len: header[0],
             has_start: header[40] & 1 != 0,
             thing_count: record.thing_count(),
+            par_seconds: u16::from(header[41]) * PAR_UNIT_SECONDS,
         })
     }
 
