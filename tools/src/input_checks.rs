@@ -16,7 +16,10 @@ use std::path::Path;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HudArt;
 use magic_rays::map::{MAX_SIDE, Map};
-use magic_rays::pack::{FINE_TURN, HEADER_LEN, MAX_THINGS, Pack, PackError, PackTextures};
+use magic_rays::pack::{
+    FINE_TURN, HEADER_LEN, MAX_PAR_SECONDS, MAX_THINGS, PAR_UNIT_SECONDS, Pack, PackError,
+    PackTextures,
+};
 use magic_rays::texture::TextureSource;
 use magic_rays::things::{SpriteKind, ThingKind};
 
@@ -320,7 +323,7 @@ fn check_level_answer(
 /// The limits every accepted level keeps: a valid name, 1..=64 cells either way, walls that
 /// name textures 1..=`max_wall`, the start (when there is one, and there must be one under
 /// [`StartRule::Required`]) and every thing inside the map, on a cell of the right kind, one a
-/// cell.
+/// cell; a par a level record holds.
 pub fn check_level(level: &Level, rule: StartRule, max_wall: u8) {
     assert!(check_name(&level.name).is_ok(), "bad name {:?}", level.name);
     assert!((1..=MAX_SIDE).contains(&level.width));
@@ -341,6 +344,11 @@ pub fn check_level(level: &Level, rule: StartRule, max_wall: u8) {
         }
         None => assert_eq!(rule, StartRule::Optional, "no start, yet one is required"),
     }
+    assert!(
+        level.par_seconds.is_multiple_of(PAR_UNIT_SECONDS) && level.par_seconds <= MAX_PAR_SECONDS,
+        "a par of {} seconds",
+        level.par_seconds
+    );
     assert!(level.things.len() <= usize::from(MAX_THINGS));
     for thing in &level.things {
         let (x, y) = (usize::from(thing.x), usize::from(thing.y));

@@ -1,7 +1,8 @@
 //! What the game asks of a level beyond its map format, checked on the [`Level`] any map
 //! source becomes: its things must fit the world's fixed capacities, or the game refuses the
 //! level ([`capacity_problems`], errors for `check`, `pack` and `render`); and it should be
-//! one a player can finish ([`warnings`], which `check` prints without failing).
+//! one a player can finish and fight through ([`warnings`], which `check` prints without
+//! failing).
 //!
 //! Whether the start reaches the exit is a flood fill over the grid, four ways: through
 //! empty cells, doors and push-walls (pushing one opens its cell), not through walls or
@@ -16,14 +17,15 @@
 use std::collections::VecDeque;
 
 use magic_rays::pack::Capacity;
-use magic_rays::things::{Key, PickupKind, ThingKind};
+use magic_rays::things::{Difficulty, Key, PickupKind, ThingKind};
 use magic_rays::world::{Keys, PropKind};
 
 use crate::textmap::{Cell, Level, Problem};
 
 /// A problem for each of the world's capacities that `level`'s things exceed, naming the
 /// count, the limit and the cell of the first thing past it. `file` is the name used in
-/// messages.
+/// messages. Enemies are counted at the hardest difficulty, where every one the level marks
+/// appears; the message also gives the count at each easier difficulty.
 pub fn capacity_problems(level: &Level, file: &str) -> Vec<Problem> {
     Capacity::ALL
         .into_iter()
@@ -35,18 +37,59 @@ pub fn capacity_problems(level: &Level, file: &str) -> Vec<Problem> {
                 .filter(|thing| Capacity::of(&thing.kind) == Some(capacity));
             let first_past = of_capacity.nth(limit)?;
             let count = limit + 1 + of_capacity.count();
+            let counted = if capacity == Capacity::Enemies {
+                let [easy, medium, hard, _] = enemies_by_difficulty(level);
+                format!(
+                    "{count} {} at the hardest difficulty (easy {easy}, medium {medium}, hard \
+                     {hard})",
+                    capacity.name()
+                )
+            } else {
+                format!("{count} {}", capacity.name())
+            };
             Some(Problem::in_file(
                 file,
                 format!(
-                    "{count} {}, the game holds at most {limit} (the first past that is at \
+                    "{counted}, the game holds at most {limit} (the first past that is at \
                      cell ({}, {}))",
-                    capacity.name(),
-                    first_past.x,
-                    first_past.y
+                    first_past.x, first_past.y
                 ),
             ))
         })
         .collect()
+}
+
+/// How many enemies a game of each difficulty meets in `level`, easiest first: those that
+/// appear from that difficulty or an easier one.
+pub fn enemies_by_difficulty(level: &Level) -> [usize; 4] {
+    Difficulty::ALL.map(|difficulty| {
+        level
+            .things
+            .iter()
+            .filter(|thing| {
+                matches!(thing.kind, ThingKind::Enemy { from_difficulty, .. }
+                    if from_difficulty <= difficulty)
+            })
+            .count()
+    })
+}
+
+/// Pickups that give the player ammunition.
+fn is_ammo(kind: ThingKind) -> bool {
+    matches!(
+        kind,
+        ThingKind::Pickup(PickupKind::Clip | PickupKind::MachineGun | PickupKind::ChainGun)
+    )
+}
+
+/// The pickup's name in a warning, for those whose place `check` cares about.
+fn weapon_or_ammo_name(kind: ThingKind) -> Option<&'static str> {
+    match kind {
+        ThingKind::Pickup(PickupKind::Clip) => Some("ammo clip"),
+        ThingKind::Pickup(PickupKind::MachineGun) => Some("machine gun"),
+        ThingKind::Pickup(PickupKind::ChainGun) => Some("chain gun"),
+        _ => None,
+    }
 }
 
 /// What a cell is to someone walking through the level.
@@ -155,8 +198,9 @@ fn reaches_an_exit(level: &Level, reached: &[bool]) -> bool {
 }
 
 /// What may keep `level` from being played to its end, in words, for `tools check` to warn
-/// about: a door on the map's edge (one of its sides is outside the map), and for a level
-/// with a start, no exit switch, or one the start cannot reach.
+/// about: a door on the map's edge (one of its sides is outside the map); enemies but no
+/// ammunition to pick up anywhere; and for a level with a start, a weapon or ammo clip the
+/// start cannot reach, no exit switch, or one the start cannot reach.
 pub fn warnings(level: &Level) -> Vec<String> {
     let mut warnings = Vec::new();
     for thing in &level.things {
@@ -169,16 +213,34 @@ pub fn warnings(level: &Level) -> Vec<String> {
             ));
         }
     }
+    let enemies = enemies_by_difficulty(level)[Difficulty::Hardest as usize];
+    if enemies > 0 && !level.things.iter().any(|thing| is_ammo(thing.kind)) {
+        warnings.push(format!(
+            "the level has {enemies} enemies but no ammunition to pick up (no ammo clip, \
+             machine gun or chain gun)"
+        ));
+    }
     let Some((x, y, _)) = level.start else {
         return warnings;
     };
+    let passages = passages(level);
+    let start = (usize::from(x), usize::from(y));
+    let reached = reach_collecting_keys(level, &passages, start);
+    for thing in &level.things {
+        let Some(name) = weapon_or_ammo_name(thing.kind) else {
+            continue;
+        };
+        if !reached[usize::from(thing.y) * level.width + usize::from(thing.x)] {
+            warnings.push(format!(
+                "the {name} at cell ({}, {}) cannot be reached from the start",
+                thing.x, thing.y
+            ));
+        }
+    }
     if !level.cells.contains(&Cell::Exit) {
         warnings.push("the level has no exit switch, so it cannot be finished".into());
         return warnings;
     }
-    let passages = passages(level);
-    let start = (usize::from(x), usize::from(y));
-    let reached = reach_collecting_keys(level, &passages, start);
     if !reaches_an_exit(level, &reached) {
         let every_key = {
             let mut keys = Keys::default();

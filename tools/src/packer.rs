@@ -30,6 +30,7 @@ use magic_rays::demo::Demo;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HUD_LEN;
 use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
+use magic_rays::pack::PAR_UNIT_SECONDS;
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, TAG_BENCH, TAG_LEVELS, TAG_PALETTE, TAG_SHADE,
@@ -250,6 +251,11 @@ fn level_record(level: &Level, layout: &WallLayout, file: &str) -> Result<Vec<u8
         record[37] = y;
         record[38..40].copy_from_slice(&facing.angle().to_le_bytes());
         record[40] = 1;
+    }
+    if level.par_seconds != 0 {
+        let seconds = textmap::check_par(level.par_seconds.into())
+            .map_err(|message| format!("{file}: {message}"))?;
+        record[41] = (seconds / PAR_UNIT_SECONDS) as u8;
     }
     record[42..44].copy_from_slice(&(level.things.len() as u16).to_le_bytes());
     record.extend(cell_bytes(level, layout, file)?);
@@ -687,7 +693,8 @@ pub struct CheckArgs {
 /// textures, each with its line and a caret (see [`describe_problems`]). A map must have a
 /// start unless `--scene` says it is a scene (the bench map has none). A map without
 /// problems may still get warnings (`file: warning: ...`, see [`level_checks::warnings`]),
-/// which do not make the check fail.
+/// which do not make the check fail; its `ok` line gives its size, things, enemies at each
+/// difficulty (when it has any) and par (when it has one).
 pub fn cli_check(args: CheckArgs) -> Result<(), String> {
     let rule = if args.scene {
         StartRule::Optional
@@ -718,8 +725,20 @@ pub fn cli_check(args: CheckArgs) -> Result<(), String> {
                     1 => "1 warning".to_owned(),
                     count => format!("{count} warnings"),
                 };
+                let enemies = level_checks::enemies_by_difficulty(&level);
+                let enemy_counts = if enemies[3] == 0 {
+                    String::new()
+                } else {
+                    let [easy, medium, hard, hardest] = enemies;
+                    format!(", enemies {easy}/{medium}/{hard}/{hardest} from easy to hardest")
+                };
+                let par = if level.par_seconds == 0 {
+                    String::new()
+                } else {
+                    format!(", par {}", textmap::par_text(level.par_seconds.into()))
+                };
                 println!(
-                    "{file}: ok, `{}`, {}x{}, {} things, {warning_count}",
+                    "{file}: ok, `{}`, {}x{}, {} things{enemy_counts}{par}, {warning_count}",
                     level.name,
                     level.width,
                     level.height,

@@ -9,21 +9,33 @@
 //! floor: 90
 //! ceiling: 22
 //! pushwall: 3
+//! par: 1:30
+//! mark: E = elite standing south from hard
 //! 1111111
-//! 1^..p.1                    <- the grid: one line a row, north first
+//! 1^..pE1                    <- the grid: one line a row, north first
 //! 1111111
 //! ```
 //!
-//! Directives (each at most once, all before the first grid row):
+//! Directives (all before the first grid row; each at most once but `mark`):
 //! - `name: TEXT`: the level's name, printable ASCII, at most 31 characters (default: the
 //!   file's stem);
 //! - `floor: N`, `ceiling: N`: palette indices 0..=255 (defaults [`DEFAULT_FLOOR`] and
 //!   [`DEFAULT_CEILING`], mid and dark grey);
-//! - `pushwall: M`: the wall mark (`1`..`9`, `A`..`Z`) that push-walls look like (default `1`).
+//! - `pushwall: M`: the wall mark (`1`..`9`, `A`..`Z`) that push-walls look like (default `1`);
+//! - `par: M:SS`: the par time the end-of-level tally compares the time taken with, a
+//!   multiple of 5 seconds from 0:05 to 21:15 (default: no par);
+//! - `mark: C = KIND STANCE FACING [from DIFFICULTY]`: the character `C` marks an enemy in
+//!   this map. KIND is `guard` or `elite`; STANCE `standing` or `patrol` (setting off in its
+//!   facing); FACING `north`, `east`, `south` or `west`; DIFFICULTY `easy`, `medium`, `hard`
+//!   or `hardest`, the easiest difficulty at which the enemy appears (default `easy`: at
+//!   all). `C` is any one character but the format's own marks below, `#`, `:` and control
+//!   characters; a wall mark may be taken (`E`, say), and is then no wall in this map, so it
+//!   cannot be the `pushwall` mark, and a cell of it on the map's edge is refused. Each
+//!   character is defined once.
 //!
 //! The grid: every row has the same length; at most 64 rows of at most 64 cells. Row 0 is
 //! the north edge, column 0 the west edge. Trailing spaces are ignored; any other character
-//! not listed here is an error.
+//! not listed here (or defined by a `mark`) is an error.
 //!
 //! | mark | cell |
 //! |------|------|
@@ -37,8 +49,10 @@
 //! | `~` `;` | door locked with the silver key (`~` west-east, `;` north-south) |
 //! | `p` `o` `f` `b` `t` | object: pillar, lamp (overhead light), plant (fern), barrel, table |
 //! | `x` `c` `h` `g` `a` | pickup: treasure, chest, health, gold key, silver key (Ag) |
-//! | `n` `e` `s` `w` | guard standing, facing north, east, south, west |
+//! | `i` `m` `z` `y` | pickup: ammo clip, machine gun, chain gun (the last gun), food (yum) |
+//! | `n` `e` `s` `w` | guard standing, facing north, east, south, west (from easy) |
 //! | `u` `r` `d` `l` | guard on patrol, setting off up (north), right, down, left |
+//! | any `mark:` | the enemy its directive defines |
 //!
 //! A playable level needs exactly one start; the bench scene needs none. Every problem is
 //! reported as `file:line:column: message` (columns count from 1), followed, as rustc shows
@@ -51,7 +65,7 @@ use std::fmt;
 
 use annotate_snippets::{AnnotationKind, Group, Renderer, Snippet};
 use magic_rays::map::MAX_SIDE;
-use magic_rays::pack::MAX_NAME_LEN;
+use magic_rays::pack::{MAX_NAME_LEN, MAX_PAR_SECONDS, PAR_UNIT_SECONDS};
 use magic_rays::things::{
     Difficulty, DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, Thing, ThingKind,
 };
@@ -95,6 +109,9 @@ pub struct Level {
     pub start: Option<(u8, u8, Facing)>,
     /// Doors, push-walls, objects, pickups and enemies, in reading order.
     pub things: Vec<Thing>,
+    /// The par time in seconds, a multiple of [`PAR_UNIT_SECONDS`] up to
+    /// [`MAX_PAR_SECONDS`]; 0 when the level has none.
+    pub par_seconds: u16,
 }
 
 impl Level {
@@ -277,6 +294,10 @@ fn mark(character: char) -> Option<Mark> {
         'h' => Mark::Thing(ThingKind::Pickup(PickupKind::Health)),
         'g' => Mark::Thing(ThingKind::Pickup(PickupKind::KeyGold)),
         'a' => Mark::Thing(ThingKind::Pickup(PickupKind::KeySilver)),
+        'i' => Mark::Thing(ThingKind::Pickup(PickupKind::Clip)),
+        'm' => Mark::Thing(ThingKind::Pickup(PickupKind::MachineGun)),
+        'z' => Mark::Thing(ThingKind::Pickup(PickupKind::ChainGun)),
+        'y' => Mark::Thing(ThingKind::Pickup(PickupKind::Food)),
         'n' => guard(North, false),
         'e' => guard(East, false),
         's' => guard(South, false),
@@ -321,25 +342,209 @@ pub fn name_from_file(file: &str) -> String {
     }
 }
 
+/// The par time in seconds that `seconds` makes, or why a level record cannot hold it: more
+/// than zero, a multiple of [`PAR_UNIT_SECONDS`], at most [`MAX_PAR_SECONDS`] (21:15).
+pub fn check_par(seconds: u64) -> Result<u16, String> {
+    let unit = u64::from(PAR_UNIT_SECONDS);
+    if seconds == 0 {
+        return Err("a par of 0:00 is no par (leave it out instead)".into());
+    }
+    if seconds > u64::from(MAX_PAR_SECONDS) {
+        return Err(format!(
+            "the par {} is past {}, the longest a level holds",
+            par_text(seconds),
+            par_text(MAX_PAR_SECONDS.into())
+        ));
+    }
+    if !seconds.is_multiple_of(unit) {
+        return Err(format!(
+            "the par {} is not a multiple of {unit} seconds",
+            par_text(seconds)
+        ));
+    }
+    Ok(seconds as u16)
+}
+
+/// A par written `M:SS` (minutes, then two digits of seconds under 60), checked as
+/// [`check_par`] does.
+pub fn parse_par(text: &str) -> Result<u16, String> {
+    let malformed = || format!("a par is written M:SS, such as 1:30, not `{text}`");
+    let (minutes, seconds) = text.split_once(':').ok_or_else(malformed)?;
+    let all_digits = |part: &str| !part.is_empty() && part.bytes().all(|b| b.is_ascii_digit());
+    if !all_digits(minutes) || !all_digits(seconds) || seconds.len() != 2 {
+        return Err(malformed());
+    }
+    let minutes: u64 = minutes.parse().map_err(|_| malformed())?;
+    let seconds: u64 = seconds.parse().map_err(|_| malformed())?;
+    if seconds >= 60 {
+        return Err(malformed());
+    }
+    check_par(minutes.saturating_mul(60).saturating_add(seconds))
+}
+
+/// Seconds written `M:SS`.
+pub fn par_text(seconds: u64) -> String {
+    format!("{}:{:02}", seconds / 60, seconds % 60)
+}
+
+/// An enemy mark that a `mark:` directive defines for one map.
+struct DefinedMark {
+    character: char,
+    enemy: ThingKind,
+    /// The directive's line, for messages.
+    line: usize,
+}
+
 /// The directives a map may set before its grid.
+#[derive(Default)]
 struct Directives {
     name: Option<String>,
     floor: Option<u8>,
     ceiling: Option<u8>,
-    pushwall: Option<u8>,
+    /// The push-walls' wall mark, its texture and the directive's line.
+    pushwall: Option<(char, u8, usize)>,
+    par: Option<u16>,
+    marks: Vec<DefinedMark>,
 }
 
-/// Reads one `key: value` directive into `directives`, or says what is wrong with it.
-fn directive(directives: &mut Directives, key: &str, value: &str) -> Result<(), String> {
-    let colour = |value: &str| {
-        value
-            .parse::<u8>()
-            .map_err(|_| format!("`{key}` wants a palette index 0..=255, not `{value}`"))
+impl Directives {
+    fn defined_mark(&self, character: char) -> Option<&DefinedMark> {
+        self.marks.iter().find(|mark| mark.character == character)
+    }
+}
+
+/// The words of `text`, each with the column (counted from 1) it starts at, given that
+/// `text` starts at column `first_column`.
+fn words_with_columns(text: &str, first_column: usize) -> Vec<(usize, &str)> {
+    let mut words = Vec::new();
+    let mut start = None;
+    for (column, (offset, character)) in (first_column..).zip(text.char_indices()) {
+        match (character.is_whitespace(), start) {
+            (false, None) => start = Some((column, offset)),
+            (true, Some((word_column, word_start))) => {
+                words.push((word_column, &text[word_start..offset]));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some((word_column, word_start)) = start {
+        words.push((word_column, &text[word_start..]));
+    }
+    words
+}
+
+/// What a `mark:` directive should look like, for its messages.
+const MARK_FORM: &str = "`mark: C = guard|elite standing|patrol north|east|south|west`, \
+                         optionally followed by `from easy|medium|hard|hardest`";
+
+/// Reads the value of a `mark:` directive, which starts at `column` of its line: the
+/// character and the enemy it marks, or the column and words of what is wrong.
+fn mark_definition(value: &str, column: usize) -> Result<(char, ThingKind), (usize, String)> {
+    let Some((character_part, definition)) = value.split_once('=') else {
+        return Err((column, format!("`mark` wants {MARK_FORM}")));
     };
-    let twice = || format!("`{key}` is given twice");
+    let mut characters = character_part.trim_end().chars();
+    let character = match (characters.next(), characters.next()) {
+        (Some(character), None) => character,
+        _ => {
+            return Err((
+                column,
+                "`mark` defines one character: the one before `=`".into(),
+            ));
+        }
+    };
+    let refusal = match character {
+        '#' => Some("it starts a comment"),
+        ':' => Some("it makes a line a directive"),
+        _ if character.is_control() => Some("it is a control character"),
+        _ if mark(character).is_some() => Some("it is one of the map format's own marks"),
+        _ => None,
+    };
+    if let Some(reason) = refusal {
+        return Err((
+            column,
+            format!("`{}` cannot be a mark: {reason}", character.escape_debug()),
+        ));
+    }
+    let definition_column = column + character_part.chars().count() + 1;
+    let words = words_with_columns(definition, definition_column);
+    let end_column = definition_column + definition.trim_end().chars().count();
+    let word = |index: usize| words.get(index).copied().unwrap_or((end_column, ""));
+    let wrong = |(column, word): (usize, &str), wanted: &str| {
+        let found = if word.is_empty() {
+            "nothing".to_owned()
+        } else {
+            format!("`{word}`")
+        };
+        Err((column, format!("`mark` wants {wanted} here, not {found}")))
+    };
+    let kind = match word(0) {
+        (_, "guard") => EnemyKind::Guard,
+        (_, "elite") => EnemyKind::Elite,
+        other => return wrong(other, "`guard` or `elite`"),
+    };
+    let patrol = match word(1) {
+        (_, "standing") => false,
+        (_, "patrol") => true,
+        other => return wrong(other, "`standing` or `patrol`"),
+    };
+    let facing = match word(2) {
+        (_, "north") => Facing::North,
+        (_, "east") => Facing::East,
+        (_, "south") => Facing::South,
+        (_, "west") => Facing::West,
+        other => return wrong(other, "a facing (`north`, `east`, `south` or `west`)"),
+    };
+    let from_difficulty = match word(3) {
+        (_, "") => Difficulty::Easy,
+        (_, "from") => match word(4) {
+            (_, "easy") => Difficulty::Easy,
+            (_, "medium") => Difficulty::Medium,
+            (_, "hard") => Difficulty::Hard,
+            (_, "hardest") => Difficulty::Hardest,
+            other => {
+                return wrong(
+                    other,
+                    "a difficulty (`easy`, `medium`, `hard` or `hardest`)",
+                );
+            }
+        },
+        other => return wrong(other, "`from` and a difficulty, or the line's end"),
+    };
+    if let Some(&extra) = words.get(5) {
+        return wrong(extra, "the line's end");
+    }
+    let enemy = ThingKind::Enemy {
+        kind,
+        facing,
+        patrol,
+        from_difficulty,
+    };
+    Ok((character, enemy))
+}
+
+/// Reads one `key: value` directive of line `line`, whose value starts at `value_column`,
+/// into `directives`, or says where (a column) and what is wrong with it.
+fn directive(
+    directives: &mut Directives,
+    key: &str,
+    value: &str,
+    line: usize,
+    value_column: usize,
+) -> Result<(), (usize, String)> {
+    let at_start = |message: String| (1, message);
+    let colour = |value: &str| {
+        value.parse::<u8>().map_err(|_| {
+            at_start(format!(
+                "`{key}` wants a palette index 0..=255, not `{value}`"
+            ))
+        })
+    };
+    let twice = || at_start(format!("`{key}` is given twice"));
     match key {
         "name" => {
-            check_name(value)?;
+            check_name(value).map_err(at_start)?;
             if directives.name.replace(value.to_owned()).is_some() {
                 return Err(twice());
             }
@@ -356,40 +561,80 @@ fn directive(directives: &mut Directives, key: &str, value: &str) -> Result<(), 
         }
         "pushwall" => {
             let mut chars = value.chars();
-            let texture = match (chars.next(), chars.next()) {
-                (Some(mark), None) => wall_mark(mark),
+            let (mark, texture) = match (chars.next(), chars.next()) {
+                (Some(mark), None) => wall_mark(mark).map(|texture| (mark, texture)),
                 _ => None,
             }
-            .ok_or_else(|| format!("`pushwall` wants one wall mark (1-9, A-Z), not `{value}`"))?;
-            if directives.pushwall.replace(texture).is_some() {
+            .ok_or_else(|| {
+                at_start(format!(
+                    "`pushwall` wants one wall mark (1-9, A-Z), not `{value}`"
+                ))
+            })?;
+            if directives.pushwall.replace((mark, texture, line)).is_some() {
                 return Err(twice());
             }
         }
+        "par" => {
+            let seconds = parse_par(value).map_err(|message| (value_column, message))?;
+            if directives.par.replace(seconds).is_some() {
+                return Err(twice());
+            }
+        }
+        "mark" => {
+            let (character, enemy) = mark_definition(value, value_column)?;
+            if let Some(first) = directives.defined_mark(character) {
+                return Err((
+                    value_column,
+                    format!(
+                        "`{character}` is already marked, by the `mark` on line {}",
+                        first.line
+                    ),
+                ));
+            }
+            directives.marks.push(DefinedMark {
+                character,
+                enemy,
+                line,
+            });
+        }
         _ => {
-            return Err(format!(
-                "unknown directive `{key}` (known: name, floor, ceiling, pushwall)"
-            ));
+            return Err(at_start(format!(
+                "unknown directive `{key}` (known: name, floor, ceiling, pushwall, par, mark)"
+            )));
         }
     }
     Ok(())
 }
 
-/// Whether a line before the grid is a directive: a lowercase word, a colon.
-fn split_directive(line: &str) -> Option<(&str, &str)> {
-    let (key, value) = line.split_once(':')?;
+/// Whether a line before the grid is a directive: a lowercase word, a colon. Gives the key,
+/// the value (trimmed) and the column the value starts at.
+fn split_directive(line: &str) -> Option<(&str, &str, usize)> {
+    let (key, rest) = line.split_once(':')?;
     let is_word = !key.is_empty() && key.bytes().all(|byte| byte.is_ascii_lowercase());
-    is_word.then(|| (key, value.trim()))
+    let value = rest.trim();
+    let value_column = key.len() + 2 + (rest.chars().count() - rest.trim_start().chars().count());
+    is_word.then_some((key, value, value_column))
+}
+
+/// A problem for a `mark:` directive that defines the `pushwall:` wall mark.
+fn pushwall_mark_problem(directives: &Directives, file: &str) -> Option<Problem> {
+    let (pushwall, _, pushwall_line) = directives.pushwall?;
+    let taken = directives.defined_mark(pushwall)?;
+    Some(Problem::at(
+        file,
+        taken.line,
+        1,
+        format!(
+            "`{pushwall}` cannot be a mark: it is the push-walls' wall mark (the `pushwall` \
+             on line {pushwall_line})"
+        ),
+    ))
 }
 
 /// Parses a text map. `file` is the name used in messages. Returns every problem found.
 pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Problem>> {
     let mut problems = Vec::new();
-    let mut directives = Directives {
-        name: None,
-        floor: None,
-        ceiling: None,
-        pushwall: None,
-    };
+    let mut directives = Directives::default();
     let mut rows: Vec<(usize, Vec<char>)> = Vec::new();
     for (index, raw) in text.lines().enumerate() {
         let line_number = index + 1;
@@ -398,9 +643,11 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
             continue;
         }
         if rows.is_empty() {
-            if let Some((key, value)) = split_directive(line) {
-                if let Err(message) = directive(&mut directives, key, value) {
-                    problems.push(Problem::at(file, line_number, 1, message));
+            if let Some((key, value, value_column)) = split_directive(line) {
+                if let Err((column, message)) =
+                    directive(&mut directives, key, value, line_number, value_column)
+                {
+                    problems.push(Problem::at(file, line_number, column, message));
                 }
                 continue;
             }
@@ -415,6 +662,7 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
         }
         rows.push((line_number, line.chars().collect()));
     }
+    problems.extend(pushwall_mark_problem(&directives, file));
     let Some((first_line, first_row)) = rows.first() else {
         problems.push(Problem::in_file(file, "the map has no grid rows"));
         return Err(problems);
@@ -440,7 +688,8 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
             ),
         ));
     }
-    let pushwall_texture = directives.pushwall.unwrap_or(1);
+    let pushwall_texture = directives.pushwall.map_or(1, |(_, texture, _)| texture);
+    let height = rows.len();
     // Past the largest grid only the size is reported: the cells there are not read.
     let read_width = width.min(MAX_SIDE);
     let mut cells = Vec::with_capacity(read_width * rows.len().min(MAX_SIDE));
@@ -465,6 +714,28 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
                 continue;
             };
             let (cell_x, cell_y) = (x as u8, y as u8);
+            if let Some(defined) = directives.defined_mark(character) {
+                let on_edge = x == 0 || y == 0 || x + 1 == width || y + 1 == height;
+                if on_edge && wall_mark(character).is_some() {
+                    problems.push(Problem::at(
+                        file,
+                        *line_number,
+                        column,
+                        format!(
+                            "an enemy on the map's edge: `{character}` marks an enemy here (the \
+                             `mark` on line {}), so it is no wall in this map",
+                            defined.line
+                        ),
+                    ));
+                }
+                cells.push(Cell::Empty);
+                things.push(Thing {
+                    x: cell_x,
+                    y: cell_y,
+                    kind: defined.enemy,
+                });
+                continue;
+            }
             if let Some(texture) = wall_mark(character) {
                 cells.push(Cell::Wall(texture));
                 continue;
@@ -521,12 +792,13 @@ pub fn parse(text: &str, file: &str, rule: StartRule) -> Result<Level, Vec<Probl
     Ok(Level {
         name: directives.name.unwrap_or_else(|| name_from_file(file)),
         width,
-        height: rows.len(),
+        height,
         cells,
         floor: directives.floor.unwrap_or(DEFAULT_FLOOR),
         ceiling: directives.ceiling.unwrap_or(DEFAULT_CEILING),
         start: starts.first().map(|&(.., x, y, facing)| (x, y, facing)),
         things,
+        par_seconds: directives.par.unwrap_or(0),
     })
 }
 
@@ -629,5 +901,171 @@ mod tests {
         assert_eq!(no_place.describe(text), "a.map: the map has no start");
         let past_the_text = Problem::at("a.map", 9, 1, "nowhere");
         assert_eq!(past_the_text.describe(text), "a.map:9:1: nowhere");
+    }
+    #[test]
+    fn the_fights_pickups_have_marks() {
+        let level = parse(
+            "11111\n1>im1\n1zy.1\n11111\n",
+            "guns.map",
+            StartRule::Required,
+        )
+        .unwrap();
+        let kinds: Vec<ThingKind> = level.things.iter().map(|thing| thing.kind).collect();
+        assert_eq!(
+            kinds,
+            [
+                PickupKind::Clip,
+                PickupKind::MachineGun,
+                PickupKind::ChainGun,
+                PickupKind::Food
+            ]
+            .map(ThingKind::Pickup)
+        );
+    }
+
+    #[test]
+    fn a_mark_directive_defines_an_enemy_with_its_difficulty() {
+        let text = "mark: E = elite standing south from hard\n\
+                    mark: @ = guard patrol west\n\
+                    mark:\u{e9}=elite patrol north from hardest\n\
+                    par: 1:30\n\
+                    11111\n1>E@1\n1\u{e9}..1\n11111\n";
+        let level = parse(text, "marks.map", StartRule::Required).unwrap();
+        let enemy = |kind, facing, patrol, from_difficulty| ThingKind::Enemy {
+            kind,
+            facing,
+            patrol,
+            from_difficulty,
+        };
+        let kinds: Vec<ThingKind> = level.things.iter().map(|thing| thing.kind).collect();
+        assert_eq!(
+            kinds,
+            [
+                enemy(EnemyKind::Elite, Facing::South, false, Difficulty::Hard),
+                enemy(EnemyKind::Guard, Facing::West, true, Difficulty::Easy),
+                enemy(EnemyKind::Elite, Facing::North, true, Difficulty::Hardest),
+            ]
+        );
+        assert_eq!(level.cell(2, 1), Cell::Empty, "`E` is no wall in this map");
+        assert_eq!(level.par_seconds, 90);
+    }
+
+    #[test]
+    fn a_bad_mark_directive_is_refused_at_the_word_that_is_wrong() {
+        let cases = [
+            (
+                "mark: E = elite sitting south",
+                17,
+                "`standing` or `patrol` here, not `sitting`",
+            ),
+            (
+                "mark: E = elite standing",
+                25,
+                "a facing (`north`, `east`, `south` or `west`) here, not nothing",
+            ),
+            ("mark: E = elite standing south from", 36, "a difficulty"),
+            (
+                "mark: E = elite standing south from easy now",
+                42,
+                "the line's end here, not `now`",
+            ),
+            (
+                "mark: E = boss standing south",
+                11,
+                "`guard` or `elite` here, not `boss`",
+            ),
+            (
+                "mark: E = guard patrol east to hard",
+                29,
+                "`from` and a difficulty",
+            ),
+            ("mark: E elite", 7, "`mark` wants `mark: C = "),
+            ("mark: EE = elite standing south", 7, "one character"),
+            (
+                "mark: s = guard standing south",
+                7,
+                "`s` cannot be a mark: it is one of the map format's own marks",
+            ),
+            (
+                "mark: # = guard standing south",
+                7,
+                "`#` cannot be a mark: it starts a comment",
+            ),
+        ];
+        for (directive, column, words) in cases {
+            let text = format!("{directive}\n111\n1>1\n111\n");
+            let problems = parse(&text, "bad.map", StartRule::Required).unwrap_err();
+            assert_eq!(problems.len(), 1, "{directive}: {problems:?}");
+            assert_eq!(
+                problems[0].at,
+                Some((1, column)),
+                "{directive}: {problems:?}"
+            );
+            assert!(
+                problems[0].message.contains(words),
+                "{directive}: {problems:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_mark_may_not_be_taken_twice_nor_be_the_pushwall_nor_stand_on_the_edge() {
+        let twice =
+            "mark: E = elite standing south\nmark: E = guard standing north\n111\n1>1\n111\n";
+        let problems = parse(twice, "twice.map", StartRule::Required).unwrap_err();
+        assert_eq!(
+            problems[0].to_string(),
+            "twice.map:2:7: `E` is already marked, by the `mark` on line 1"
+        );
+        let pushwall = "pushwall: E\nmark: E = elite standing south\n111\n1>1\n111\n";
+        let problems = parse(pushwall, "pushwall.map", StartRule::Required).unwrap_err();
+        assert_eq!(
+            problems[0].to_string(),
+            "pushwall.map:2:1: `E` cannot be a mark: it is the push-walls' wall mark (the \
+             `pushwall` on line 1)"
+        );
+        let edge = "mark: E = elite standing south\nEEE\nE>E\nEEE\n";
+        let problems = parse(edge, "edge.map", StartRule::Required).unwrap_err();
+        assert_eq!(problems.len(), 8, "every cell of the border: {problems:?}");
+        assert!(
+            problems[0]
+                .to_string()
+                .starts_with("edge.map:2:1: an enemy on the map's edge: `E`")
+        );
+    }
+
+    #[test]
+    fn a_par_is_minutes_and_seconds_in_steps_of_five_up_to_twenty_one_fifteen() {
+        assert_eq!(parse_par("0:05"), Ok(5));
+        assert_eq!(parse_par("21:15"), Ok(1275));
+        assert_eq!(parse_par("2:30"), Ok(150));
+        assert!(parse_par("21:20").unwrap_err().contains("past 21:15"));
+        assert!(
+            parse_par("1:32")
+                .unwrap_err()
+                .contains("not a multiple of 5 seconds")
+        );
+        assert!(parse_par("0:00").unwrap_err().contains("no par"));
+        for malformed in [
+            "90",
+            "1:5",
+            "1:60",
+            ":30",
+            "-1:30",
+            "1:30:00",
+            "a:bc",
+            "99999999999999999999:00",
+        ] {
+            assert!(
+                parse_par(malformed).unwrap_err().contains("written M:SS"),
+                "{malformed}"
+            );
+        }
+        let problems =
+            parse("par: 1:32\n111\n1>1\n111\n", "par.map", StartRule::Required).unwrap_err();
+        assert_eq!(
+            problems[0].to_string(),
+            "par.map:1:6: the par 1:32 is not a multiple of 5 seconds"
+        );
     }
 }

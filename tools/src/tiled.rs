@@ -15,14 +15,18 @@
 //!   (a plain array of gids). Flip flags are ignored;
 //! - an object layer named `things`, whose objects have a class (Tiled 1.9+, `type` before)
 //!   of `start`, `door`, `pushwall`, `exit` or a thing kind: `pillar`, `lamp`, `plant`,
-//!   `barrel`, `table`, `treasure`, `chest`, `health`, `key_gold`, `key_silver`, `guard`.
+//!   `barrel`, `table`, `treasure`, `chest`, `health`, `key_gold`, `key_silver`, `clip`,
+//!   `machine_gun`, `chain_gun`, `food`, or an enemy: `guard`, `elite`.
 //!   An object belongs to the cell under its centre (tile objects are anchored at their
 //!   bottom-left, as Tiled draws them);
-//! - custom properties: on `start` and `guard`, `facing` = `north`, `east`, `south` or `west`
-//!   (default `east`); on `guard`, `patrol` = true or false; on `door`, `orientation` =
-//!   `west-east` or `north-south` (required) and `lock` = `gold` or `silver` (optional);
+//! - custom properties: on `start` and the enemies, `facing` = `north`, `east`, `south` or
+//!   `west` (default `east`); on an enemy, `patrol` = true or false and `difficulty` =
+//!   `easy`, `medium`, `hard` or `hardest`, the easiest difficulty it appears at (default
+//!   `easy`: always); on `door`, `orientation` = `west-east` or `north-south` (required) and
+//!   `lock` = `gold` or `silver` (optional);
 //! - optional map properties `name` (string), `floor` and `ceiling` (palette indices: whole
-//!   numbers 0..=255, of type int or float).
+//!   numbers 0..=255, of type int or float) and `par`, the par time: a string `M:SS` as the
+//!   text map's `par:` has it, or an int of seconds (a multiple of 5, at most 21:15).
 //!
 //! Doors, things and the start must stand on empty cells; a push-wall on a wall; an exit
 //! replaces its cell with the exit switch. Like [`crate::textmap`], the reader reports every
@@ -43,7 +47,8 @@ use magic_rays::things::{
 };
 
 use crate::textmap::{
-    Cell, DEFAULT_CEILING, DEFAULT_FLOOR, Level, Problem, StartRule, check_name, name_from_file,
+    self, Cell, DEFAULT_CEILING, DEFAULT_FLOOR, Level, Problem, StartRule, check_name,
+    name_from_file,
 };
 
 /// The tile size assumed when a map gives none (the size `walls.tsx` uses).
@@ -199,8 +204,38 @@ fn thing_named(class: &str) -> Option<ThingKind> {
         "health" => ThingKind::Pickup(PickupKind::Health),
         "key_gold" => ThingKind::Pickup(PickupKind::KeyGold),
         "key_silver" => ThingKind::Pickup(PickupKind::KeySilver),
+        "clip" => ThingKind::Pickup(PickupKind::Clip),
+        "machine_gun" => ThingKind::Pickup(PickupKind::MachineGun),
+        "chain_gun" => ThingKind::Pickup(PickupKind::ChainGun),
+        "food" => ThingKind::Pickup(PickupKind::Food),
         _ => return None,
     })
+}
+
+fn difficulty_named(name: &str) -> Option<Difficulty> {
+    match name {
+        "easy" => Some(Difficulty::Easy),
+        "medium" => Some(Difficulty::Medium),
+        "hard" => Some(Difficulty::Hard),
+        "hardest" => Some(Difficulty::Hardest),
+        _ => None,
+    }
+}
+
+/// The map property `par`: `M:SS` as a string, or whole seconds as an int; 0 when unset.
+fn par_property(map: &TiledMap) -> Result<u16, String> {
+    let in_words = |message: String| format!("map property `par`: {message}");
+    match property(&map.properties, "par") {
+        None => Ok(0),
+        Some(PropertyValue::Text(text)) => textmap::parse_par(text).map_err(in_words),
+        Some(&PropertyValue::Int(seconds)) => u64::try_from(seconds)
+            .map_err(|_| format!("a par cannot be {seconds} seconds"))
+            .and_then(textmap::check_par)
+            .map_err(in_words),
+        Some(_) => Err(in_words(
+            "wants a string M:SS, such as 1:30, or an int of seconds".into(),
+        )),
+    }
 }
 
 /// A map property that must be a palette index.
@@ -363,6 +398,9 @@ fn level_from(map: &TiledMap, file: &str, rule: StartRule) -> Result<Level, Vec<
     let ceiling = colour_property(map, "ceiling", DEFAULT_CEILING)
         .map_err(|message| problems.push(Problem::in_file(file, message)))
         .unwrap_or(DEFAULT_CEILING);
+    let par_seconds = par_property(map)
+        .map_err(|message| problems.push(Problem::in_file(file, message)))
+        .unwrap_or(0);
     let (Some((width, height, mut cells)), Some(objects)) = (walls, &map.things) else {
         return Err(problems);
     };
@@ -416,18 +454,36 @@ fn level_from(map: &TiledMap, file: &str, rule: StartRule) -> Result<Level, Vec<
                 };
                 Some(ThingKind::Door { orientation, lock })
             }
-            "guard" => {
+            "guard" | "elite" => {
                 let Some(facing) = facing else {
                     report("`facing` must be north, east, south or west".into());
                     continue;
                 };
                 let patrol =
                     property(&object.properties, "patrol") == Some(&PropertyValue::Bool(true));
+                let from_difficulty = match text_property("difficulty") {
+                    None | Some("") => Difficulty::Easy,
+                    Some(name) => match difficulty_named(name) {
+                        Some(difficulty) => difficulty,
+                        None => {
+                            report(format!(
+                                "`difficulty` must be easy, medium, hard or hardest, not \
+                                 `{name}`"
+                            ));
+                            continue;
+                        }
+                    },
+                };
+                let kind = if class == "elite" {
+                    EnemyKind::Elite
+                } else {
+                    EnemyKind::Guard
+                };
                 Some(ThingKind::Enemy {
-                    kind: EnemyKind::Guard,
+                    kind,
                     facing,
                     patrol,
-                    from_difficulty: Difficulty::Easy,
+                    from_difficulty,
                 })
             }
             other => match thing_named(other) {
@@ -494,5 +550,6 @@ fn level_from(map: &TiledMap, file: &str, rule: StartRule) -> Result<Level, Vec<
         ceiling,
         start,
         things,
+        par_seconds,
     })
 }

@@ -268,6 +268,7 @@ fn the_level_checks_catch_a_thing_outside_the_map() {
             y: 0,
             kind: magic_rays::things::ThingKind::PushWall,
         }],
+        par_seconds: 0,
     };
     check_level(&level, StartRule::Required, 35);
 }
