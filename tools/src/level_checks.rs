@@ -215,9 +215,13 @@ pub fn warnings(level: &Level) -> Vec<String> {
     }
     let enemies = enemies_by_difficulty(level)[Difficulty::Hardest as usize];
     if enemies > 0 && !level.things.iter().any(|thing| is_ammo(thing.kind)) {
+        let enemies = match enemies {
+            1 => "an enemy".to_owned(),
+            count => format!("{count} enemies"),
+        };
         warnings.push(format!(
-            "the level has {enemies} enemies but no ammunition to pick up (no ammo clip, \
-             machine gun or chain gun)"
+            "the level has {enemies} but no ammunition to pick up (no ammo clip, machine gun \
+             or chain gun)"
         ));
     }
     let Some((x, y, _)) = level.start else {

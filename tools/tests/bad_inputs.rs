@@ -277,7 +277,8 @@ fn past_each_capacity() -> Vec<(magic_rays::pack::Capacity, char, String)> {
             Capacity::Enemies,
             'n',
             format!(
-                "{} enemies, the game holds at most {MAX_ENEMIES}",
+                "{0} enemies at the hardest difficulty (easy {0}, medium {0}, hard {0}), the game \
+                 holds at most {MAX_ENEMIES}",
                 MAX_ENEMIES + 1
             ),
         ),
@@ -315,6 +316,101 @@ fn check_and_pack_refuse_a_map_past_each_of_the_games_capacities() {
             .unwrap();
         assert!(output.status.success(), "{output:?}");
     }
+}
+
+#[test]
+fn enemies_past_the_limit_are_counted_at_each_difficulty() {
+    use magic_rays::world::MAX_ENEMIES;
+    let dir = scratch("bad_enemies_by_difficulty");
+    let map = dir.join("hardest.map");
+    // 100 guards at every difficulty, and 51 that only the hardest meets: too many there.
+    let mut marks = vec!['n'; 100];
+    marks.extend(['$'; 51]);
+    let text = format!(
+        "mark: $ = elite patrol south from hardest\n{}",
+        textmap::room_with(&marks)
+    );
+    std::fs::write(&map, text).unwrap();
+    let message = pack_fails(&dir, &spec_with_art(&dir, vec![map.clone()]));
+    assert_eq!(
+        message,
+        format!(
+            "{}: 151 enemies at the hardest difficulty (easy 100, medium 100, hard 100), the \
+             game holds at most {MAX_ENEMIES} (the first past that is at cell (28, 3))",
+            map.display()
+        )
+    );
+}
+
+#[test]
+fn a_malformed_mark_directive_is_shown_with_a_caret_under_the_wrong_word() {
+    let message = level_fails("bad_mark", "bad_mark.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}:1:17: `mark` wants `standing` or `patrol` here, not `sitting`\n  |\n1 | mark: \
+             E = elite sitting south\n  |                 ^",
+            name("bad_mark.map")
+        )
+    );
+}
+
+#[test]
+fn check_refuses_a_mark_that_takes_a_character_already_taken() {
+    let dir = scratch("bad_mark_taken");
+    let cases = [
+        (
+            "mark: s = elite standing south\n",
+            "1:7: `s` cannot be a mark: it is one of the map format's own marks",
+        ),
+        (
+            "mark: : = elite standing south\n",
+            "1:7: `:` cannot be a mark: it makes a line a directive",
+        ),
+        (
+            "pushwall: 3\nmark: 3 = elite standing south\n",
+            "2:1: `3` cannot be a mark: it is the push-walls' wall mark (the `pushwall` on line 1)",
+        ),
+        (
+            "mark: @ = elite standing south\nmark: @ = guard patrol east\n",
+            "2:7: `@` is already marked, by the `mark` on line 1",
+        ),
+    ];
+    for (index, (directives, words)) in cases.into_iter().enumerate() {
+        let map = dir.join(format!("taken{index}.map"));
+        std::fs::write(&map, format!("{directives}11111\n1>..1\n11111\n")).unwrap();
+        let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+            .arg("check")
+            .arg(&map)
+            .output()
+            .unwrap();
+        assert!(!output.status.success(), "{directives}");
+        let errors = String::from_utf8_lossy(&output.stderr);
+        assert!(
+            errors.starts_with(&format!("{}:{words}\n", map.display())),
+            "{errors}"
+        );
+        assert!(errors.contains("1 problem(s) found"), "{errors}");
+    }
+}
+
+#[test]
+fn check_and_pack_refuse_a_par_the_level_record_cannot_hold() {
+    let message = level_fails("bad_par", "bad_par.map");
+    assert_eq!(
+        message,
+        format!(
+            "{}:2:6: the par 22:00 is past 21:15, the longest a level holds\n  |\n2 | par: \
+             22:00\n  |      ^",
+            name("bad_par.map")
+        )
+    );
+    let output = Command::new(env!("CARGO_BIN_EXE_tools"))
+        .args(["check", &name("bad_par.map")])
+        .output()
+        .unwrap();
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("the par 22:00 is past 21:15"));
 }
 
 /// Runs the tools binary on `args`, timing it.

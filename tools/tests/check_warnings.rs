@@ -1,7 +1,8 @@
 //! `tools check` warnings: what may keep a level from being finished (no exit switch, one
-//! the start cannot reach, keys out of order, scenery in the way) and a door on the map's
-//! edge, printed as `file: warning: ...` without failing the check; and none for the
-//! default levels.
+//! the start cannot reach, keys out of order, scenery in the way) or fought through
+//! (enemies but no ammunition, a gun or clip out of reach) and a door on the map's edge,
+//! printed as `file: warning: ...` without failing the check; the `ok` line's counts; and
+//! no warning for the default levels.
 
 mod common;
 
@@ -13,6 +14,11 @@ use common::scratch;
 /// Checks the map `text`, written to `dir/name`; returns the warnings (stderr), after
 /// asserting that the check passed and that its ok line counts them.
 fn check(dir: &Path, name: &str, text: &str) -> Vec<String> {
+    check_with_ok_line(dir, name, text).0
+}
+
+/// As [`check`], also giving the `ok` line.
+fn check_with_ok_line(dir: &Path, name: &str, text: &str) -> (Vec<String>, String) {
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     let output = Command::new(env!("CARGO_BIN_EXE_tools"))
@@ -40,7 +46,7 @@ fn check(dir: &Path, name: &str, text: &str) -> Vec<String> {
     };
     let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(stdout.trim_end().ends_with(&count), "{stdout}");
-    warnings
+    (warnings, stdout.trim_end().to_owned())
 }
 
 const UNREACHABLE: &str = "the start cannot reach the exit switch";
@@ -108,6 +114,87 @@ fn a_door_on_the_maps_edge_is_warned_about() {
     assert_eq!(
         warnings,
         ["the door at cell (1, 0) is on the map's edge: one side of it is outside the map"]
+    );
+}
+
+const NO_AMMO: &str = "but no ammunition to pick up (no ammo clip, machine gun or chain gun)";
+
+#[test]
+fn enemies_without_ammunition_anywhere_are_warned_about() {
+    let dir = scratch("warn_no_ammo");
+    assert_eq!(
+        check(&dir, "one.map", "111111\n1>.s.*\n111111\n"),
+        [format!("the level has an enemy {NO_AMMO}")]
+    );
+    let hardest = "mark: E = elite standing west from hardest\n111111\n1>.sE*\n111111\n";
+    assert_eq!(
+        check(&dir, "two.map", hardest),
+        [format!("the level has 2 enemies {NO_AMMO}")],
+        "an enemy of the hardest difficulty counts"
+    );
+    // Any of the three gives ammunition; food does not; without enemies none is needed.
+    for ammo in ['i', 'm', 'z'] {
+        let text = format!("1111111\n1>{ammo}.s.*\n1111111\n");
+        assert_eq!(
+            check(&dir, "armed.map", &text),
+            Vec::<String>::new(),
+            "{ammo}"
+        );
+    }
+    assert_eq!(
+        check(&dir, "food.map", "1111111\n1>y.s.*\n1111111\n"),
+        [format!("the level has an enemy {NO_AMMO}")]
+    );
+    assert_eq!(
+        check(&dir, "quiet.map", "111111\n1>...*\n111111\n"),
+        Vec::<String>::new()
+    );
+}
+
+#[test]
+fn a_gun_or_clip_the_start_cannot_reach_is_warned_about() {
+    let dir = scratch("warn_unreachable_gun");
+    let walled = "111111111\n1>.*1m.z1\n1111111i1\n111111111\n";
+    assert_eq!(
+        check(&dir, "walled.map", walled),
+        [
+            "the machine gun at cell (5, 1) cannot be reached from the start",
+            "the chain gun at cell (7, 1) cannot be reached from the start",
+            "the ammo clip at cell (7, 2) cannot be reached from the start",
+        ]
+    );
+    // Behind a push-wall (a secret room) is within reach; behind a locked door whose key
+    // lies behind it is not.
+    let secret = "11111111\n1>...%m1\n1*111111\n11111111\n";
+    assert_eq!(check(&dir, "secret.map", secret), Vec::<String>::new());
+    let locked = "11111111\n1>..!m.1\n1*11111g\n11111111\n";
+    assert_eq!(
+        check(&dir, "locked.map", locked),
+        ["the machine gun at cell (5, 1) cannot be reached from the start"]
+    );
+}
+
+#[test]
+fn the_ok_line_counts_enemies_at_each_difficulty_and_gives_the_par() {
+    let dir = scratch("warn_ok_line");
+    let text = "par: 1:30\n\
+                mark: M = guard standing south from medium\n\
+                mark: H = elite patrol north from hard\n\
+                mark: X = elite standing east from hardest\n\
+                111111111\n1>isMHHX*\n111111111\n";
+    let (warnings, ok) = check_with_ok_line(&dir, "counted.map", text);
+    assert_eq!(warnings, Vec::<String>::new());
+    assert!(
+        ok.ends_with(
+            ": ok, `counted`, 9x3, 6 things, enemies 1/2/4/5 from easy to hardest, par 1:30, \
+             no warnings"
+        ),
+        "{ok}"
+    );
+    let (_, ok) = check_with_ok_line(&dir, "plain.map", "11111\n1>.*1\n11111\n");
+    assert!(
+        ok.ends_with(": ok, `plain`, 5x3, 0 things, no warnings"),
+        "{ok}"
     );
 }
 

@@ -17,14 +17,25 @@ use magic_rays_tools::textmap::wall_mark;
 use common::{expected_texel, fixture, scratch, spec_with_art};
 
 fn guard(x: u8, y: u8, facing: Facing, patrol: bool) -> Thing {
+    enemy(x, y, EnemyKind::Guard, facing, patrol, Difficulty::Easy)
+}
+
+fn enemy(
+    x: u8,
+    y: u8,
+    kind: EnemyKind,
+    facing: Facing,
+    patrol: bool,
+    from_difficulty: Difficulty,
+) -> Thing {
     Thing {
         x,
         y,
         kind: ThingKind::Enemy {
-            kind: EnemyKind::Guard,
+            kind,
             facing,
             patrol,
-            from_difficulty: Difficulty::Easy,
+            from_difficulty,
         },
     }
 }
@@ -56,13 +67,15 @@ fn a_text_map_comes_back_cell_for_cell_with_its_things() {
     let info = pack.load_level(0, &mut map).unwrap();
     assert_eq!(info.name(), "Round Trip");
     assert!(info.has_start);
+    assert_eq!(info.par_seconds, 125, "`par: 2:05`");
     assert_eq!((map.width(), map.height()), (8, 9));
     assert_eq!((map.floor, map.ceiling), (40, 200));
     assert_eq!((map.start.x, map.start.y, map.start.angle), (1, 1, 0));
 
     // Cells, straight from the fixture's text: walls by their marks, the push-wall as its
     // `pushwall: 7` texture, the exit as the exit texture (8 walls, then door, jamb, locked,
-    // exit: index 11, cell value 12), everything else empty.
+    // exit: index 11, cell value 12), everything else empty (the `mark:` characters are
+    // none of the wall marks).
     let text = std::fs::read_to_string(fixture("round.map")).unwrap();
     let rows: Vec<&str> = text
         .lines()
@@ -85,6 +98,10 @@ fn a_text_map_comes_back_cell_for_cell_with_its_things() {
 
     use DoorOrientation::{NorthSouth, WestEast};
     let expected = vec![
+        at(2, 1, ThingKind::Pickup(PickupKind::Clip)),
+        at(3, 1, ThingKind::Pickup(PickupKind::MachineGun)),
+        at(4, 1, ThingKind::Pickup(PickupKind::ChainGun)),
+        at(5, 1, ThingKind::Pickup(PickupKind::Food)),
         at(6, 1, ThingKind::Object(ObjectKind::Pillar)),
         door(0, 2, NorthSouth, None),
         door(2, 2, WestEast, None),
@@ -110,6 +127,30 @@ fn a_text_map_comes_back_cell_for_cell_with_its_things() {
         guard(5, 6, Facing::East, true),
         guard(1, 7, Facing::South, true),
         guard(2, 7, Facing::West, true),
+        enemy(
+            4,
+            7,
+            EnemyKind::Elite,
+            Facing::East,
+            false,
+            Difficulty::Medium,
+        ),
+        enemy(
+            5,
+            7,
+            EnemyKind::Elite,
+            Facing::South,
+            true,
+            Difficulty::Hard,
+        ),
+        enemy(
+            6,
+            7,
+            EnemyKind::Guard,
+            Facing::North,
+            false,
+            Difficulty::Hardest,
+        ),
     ];
     assert_eq!(info.thing_count as usize, expected.len());
     assert_eq!(things_of(&pack, 0, info.thing_count), expected);
@@ -127,6 +168,7 @@ fn a_tiled_map_comes_back_with_its_walls_objects_and_properties() {
     let info = pack.load_level(1, &mut map).unwrap();
     assert_eq!(info.name(), "Tiled Fixture");
     assert_eq!(map.floor, 12);
+    assert_eq!(info.par_seconds, 90, "map property `par` = `1:30`");
     // Facing south: a quarter turn from east.
     assert_eq!((map.start.x, map.start.y, map.start.angle), (1, 3, 1024));
     let grid = ["33333", "3...3", "3.2.*", "3...3", "31113"];
@@ -149,6 +191,16 @@ fn a_tiled_map_comes_back_with_its_walls_objects_and_properties() {
         door(2, 1, DoorOrientation::NorthSouth, Some(Key::Gold)),
         at(2, 2, ThingKind::PushWall),
         at(3, 3, ThingKind::Object(ObjectKind::Barrel)),
+        enemy(
+            1,
+            1,
+            EnemyKind::Elite,
+            Facing::North,
+            false,
+            Difficulty::Hard,
+        ),
+        at(1, 2, ThingKind::Pickup(PickupKind::Clip)),
+        at(3, 2, ThingKind::Pickup(PickupKind::Food)),
     ];
     assert_eq!(things_of(&pack, 1, info.thing_count), expected);
 }

@@ -1,6 +1,7 @@
 //! Tiled's two map formats give one level: a TMX map (Tiled's default XML format, with an
 //! external `.tsx` tileset) packs, loads in the game's own pack loader and renders exactly as
-//! its JSON twin does; and a TMX map's problems name the map.
+//! its JSON twin does, the fight's classes and properties (`elite`, `difficulty`, `clip`,
+//! `food`, the map's `par`) included; and a map's problems name the map, in either format.
 
 mod common;
 
@@ -65,7 +66,7 @@ fn a_tmx_map_packs_and_loads_exactly_as_its_tmj_twin() {
     assert_eq!(xml_things, json_things);
     // The twins are the whole fixture, not two empty levels that happen to agree.
     assert_eq!(json_name, "Tiled Fixture");
-    assert_eq!(json_things.len(), 4);
+    assert_eq!(json_things.len(), 7);
     assert_eq!((json_map.start.x, json_map.start.y), (1, 3));
     // Nothing else in the packs differs either.
     assert!(from_xml == from_json, "the two packs differ");
@@ -144,4 +145,126 @@ fn check_pack_and_render_take_a_tmx_map() {
     ]);
     assert!(output.status.success(), "{output:?}");
     assert!(Path::new(&view).exists());
+}
+
+/// The problems of the JSON fixture and of its TMX twin, each edited by its own `edit`.
+fn twin_problems(
+    edit_json: impl Fn(&str) -> String,
+    edit_xml: impl Fn(&str) -> String,
+) -> (String, String) {
+    let json = std::fs::read_to_string(fixture("small.tmj")).unwrap();
+    let xml = std::fs::read_to_string(fixture("small.tmx")).unwrap();
+    let (json_edited, xml_edited) = (edit_json(&json), edit_xml(&xml));
+    assert_ne!(json_edited, json, "the JSON edit changed nothing");
+    assert_ne!(xml_edited, xml, "the TMX edit changed nothing");
+    let from_json = magic_rays_tools::tiled::parse_json(&json_edited, "f.tmj", StartRule::Required)
+        .unwrap_err();
+    let from_xml = parse_tmx(
+        &xml_edited,
+        &fixture("small.tmx"),
+        "f.tmx",
+        StartRule::Required,
+    )
+    .unwrap_err();
+    (describe(&from_json, ""), describe(&from_xml, ""))
+}
+
+#[test]
+fn an_enemys_difficulty_must_be_one_of_the_four_in_either_format() {
+    let (json, xml) = twin_problems(
+        |text| text.replace("\"value\": \"hard\"", "\"value\": \"impossible\""),
+        |text| {
+            text.replace(
+                "name=\"difficulty\" value=\"hard\"",
+                "name=\"difficulty\" value=\"impossible\"",
+            )
+        },
+    );
+    let words = "object 7 (`elite`): `difficulty` must be easy, medium, hard or hardest, not \
+                 `impossible`";
+    assert_eq!(json, format!("f.tmj: {words}"));
+    assert_eq!(xml, format!("f.tmx: {words}"));
+}
+
+#[test]
+fn a_par_must_be_whole_five_seconds_up_to_twenty_one_fifteen_in_either_format() {
+    let (json, xml) = twin_problems(
+        |text| text.replace("\"value\": \"1:30\"", "\"value\": \"1:32\""),
+        |text| {
+            text.replace(
+                "name=\"par\" type=\"int\" value=\"90\"",
+                "name=\"par\" type=\"int\" value=\"92\"",
+            )
+        },
+    );
+    let words = "map property `par`: the par 1:32 is not a multiple of 5 seconds";
+    assert_eq!(json, format!("f.tmj: {words}"));
+    assert_eq!(xml, format!("f.tmx: {words}"));
+    let (json, xml) = twin_problems(
+        |text| text.replace("\"value\": \"1:30\"", "\"value\": \"21:20\""),
+        |text| {
+            text.replace(
+                "name=\"par\" type=\"int\" value=\"90\"",
+                "name=\"par\" type=\"int\" value=\"1280\"",
+            )
+        },
+    );
+    let words = "map property `par`: the par 21:20 is past 21:15, the longest a level holds";
+    assert_eq!(json, format!("f.tmj: {words}"));
+    assert_eq!(xml, format!("f.tmx: {words}"));
+    let (json, xml) = twin_problems(
+        |text| text.replace("\"value\": \"1:30\"", "\"value\": \"90 s\""),
+        |text| {
+            text.replace(
+                "name=\"par\" type=\"int\" value=\"90\"",
+                "name=\"par\" type=\"bool\" value=\"true\"",
+            )
+        },
+    );
+    assert_eq!(
+        json,
+        "f.tmj: map property `par`: a par is written M:SS, such as 1:30, not `90 s`"
+    );
+    assert_eq!(
+        xml,
+        "f.tmx: map property `par`: wants a string M:SS, such as 1:30, or an int of seconds"
+    );
+}
+
+#[test]
+fn a_pickup_of_the_fight_in_a_wall_is_refused_in_either_format() {
+    // The clip moved from cell (1, 2) to the wall at (0, 2).
+    let (json, xml) = twin_problems(
+        |text| {
+            text.replacen(
+                "\"x\": 96,\n     \"y\": 160",
+                "\"x\": 32,\n     \"y\": 160",
+                1,
+            )
+        },
+        |text| text.replace("class=\"clip\" x=\"96\"", "class=\"clip\" x=\"32\""),
+    );
+    let words = "object 8 (`clip`): must stand on an empty cell, cell (0, 2) is not";
+    assert_eq!(json, format!("f.tmj: {words}"));
+    assert_eq!(xml, format!("f.tmx: {words}"));
+    for class in ["machine_gun", "chain_gun", "food"] {
+        let (json, xml) = twin_problems(
+            |text| {
+                text.replace(
+                    "\"type\": \"clip\",\n     \"x\": 96",
+                    &format!("\"type\": \"{class}\",\n     \"x\": 32"),
+                )
+            },
+            |text| {
+                text.replace(
+                    "class=\"clip\" x=\"96\"",
+                    &format!("class=\"{class}\" x=\"32\""),
+                )
+            },
+        );
+        let words =
+            format!("object 8 (`{class}`): must stand on an empty cell, cell (0, 2) is not");
+        assert_eq!(json, format!("f.tmj: {words}"));
+        assert_eq!(xml, format!("f.tmx: {words}"));
+    }
 }
