@@ -268,3 +268,81 @@ fn a_pickup_of_the_fight_in_a_wall_is_refused_in_either_format() {
         assert_eq!(xml, format!("f.tmx: {words}"));
     }
 }
+
+#[test]
+fn every_pickup_class_and_difficulty_of_the_fight_reads_alike_in_either_format() {
+    use magic_rays::things::{Difficulty, PickupKind, ThingKind};
+    let json = std::fs::read_to_string(fixture("small.tmj")).unwrap();
+    let xml = std::fs::read_to_string(fixture("small.tmx")).unwrap();
+    let both = |json: &str, xml: &str| {
+        let from_json =
+            magic_rays_tools::tiled::parse_json(json, "f.tmj", StartRule::Required).unwrap();
+        let from_xml = parse_tmx(xml, &fixture("small.tmx"), "f.tmx", StartRule::Required).unwrap();
+        assert_eq!(from_json, from_xml);
+        from_json
+    };
+    let pickups = [
+        ("clip", PickupKind::Clip),
+        ("machine_gun", PickupKind::MachineGun),
+        ("chain_gun", PickupKind::ChainGun),
+        ("food", PickupKind::Food),
+    ];
+    for (class, kind) in pickups {
+        let level = both(
+            &json.replace("\"type\": \"clip\"", &format!("\"type\": \"{class}\"")),
+            &xml.replace("class=\"clip\"", &format!("class=\"{class}\"")),
+        );
+        let at_clip = level
+            .things
+            .iter()
+            .find(|thing| (thing.x, thing.y) == (1, 2));
+        assert_eq!(
+            at_clip.map(|thing| thing.kind),
+            Some(ThingKind::Pickup(kind))
+        );
+    }
+    let difficulties = [
+        ("easy", Difficulty::Easy),
+        ("medium", Difficulty::Medium),
+        ("hard", Difficulty::Hard),
+        ("hardest", Difficulty::Hardest),
+    ];
+    for (name, difficulty) in difficulties {
+        let level = both(
+            &json.replace("\"value\": \"hard\"", &format!("\"value\": \"{name}\"")),
+            &xml.replace(
+                "name=\"difficulty\" value=\"hard\"",
+                &format!("name=\"difficulty\" value=\"{name}\""),
+            ),
+        );
+        let elite = level
+            .things
+            .iter()
+            .find(|thing| (thing.x, thing.y) == (1, 1));
+        assert!(
+            matches!(elite.map(|thing| thing.kind), Some(ThingKind::Enemy { from_difficulty, .. })
+                if from_difficulty == difficulty),
+            "{name}: {elite:?}"
+        );
+    }
+    // Without the property an enemy appears at every difficulty.
+    let level = both(
+        &json.replace(
+            "{\n       \"name\": \"difficulty\",\n       \"type\": \"string\",\n       \"value\": \"hard\"\n      },\n",
+            "",
+        ),
+        &xml.replace("    <property name=\"difficulty\" value=\"hard\"/>\n", ""),
+    );
+    let elite = level
+        .things
+        .iter()
+        .find(|thing| (thing.x, thing.y) == (1, 1));
+    assert!(matches!(
+        elite.map(|thing| thing.kind),
+        Some(ThingKind::Enemy {
+            from_difficulty: Difficulty::Easy,
+            ..
+        })
+    ));
+    assert_eq!(level.par_seconds, 90);
+}
