@@ -326,6 +326,7 @@ fn the_default_pack_builds_reads_back_and_stays_small() {
     for level in 0..pack.level_count() {
         let info = pack.load_level(level, &mut map).unwrap();
         assert!(info.has_start);
+        assert!(info.par_seconds > 0, "level {} has no par", level + 1);
         for i in 0..info.thing_count {
             pack.thing(level, i).unwrap();
         }
