@@ -43,7 +43,7 @@ pub const MAX_LIVES: u8 = 9;
 pub const EXTRA_LIFE_POINTS: u32 = 40_000;
 /// Bonus points for each of the tally's ratios at 100%.
 pub const PERFECT_RATIO_BONUS: u32 = 10_000;
-/// Bonus points for each second under the level's par.
+/// Bonus points for each second under the level's par (Wolfenstein 3D's 500).
 pub const PAR_SECOND_BONUS: u32 = 500;
 
 /// Where a session's levels come from: the pack itself, or (in the DOS program) a loader in
@@ -70,7 +70,9 @@ impl<S: ByteSource + ?Sized> LevelSource for Pack<S> {
 
     fn load(&self, index: u16, map: &mut Map, world: &mut World) -> Result<(), PackError> {
         let info = self.load_level(index, map)?;
-        world.load(self, index, info.thing_count)
+        world.load(self, index, info.thing_count)?;
+        world.tally.par_seconds = info.par_seconds;
+        Ok(())
     }
 }
 
@@ -265,6 +267,7 @@ impl Session {
                 secret_total: 0,
                 treasures: 0,
                 treasure_total: 0,
+                par_seconds: 0,
             },
             last_bonus: 0,
             game: Game::new(Start {
@@ -564,8 +567,10 @@ impl Session {
         .iter()
         .filter(|&&(done, total)| Tally::percent(done, total) == 100)
         .count() as u32;
+        let seconds = self.game.tics / TICS_PER_SECOND;
+        let under_par = u32::from(tally.par_seconds).saturating_sub(seconds);
         self.last_tally = tally;
-        self.last_bonus = perfect * PERFECT_RATIO_BONUS;
+        self.last_bonus = perfect * PERFECT_RATIO_BONUS + under_par * PAR_SECOND_BONUS;
         self.world.score = self.world.score.saturating_add(self.last_bonus);
         self.award_lives();
         self.carried_score = self.world.score;
@@ -644,11 +649,12 @@ impl Session {
                     title_line(screen, art, 40 + 16 * row as i32, line.bytes(), 1, colour);
                 }
                 let seconds = self.game.tics / TICS_PER_SECOND;
+                let par = u32::from(tally.par_seconds);
                 let mut line = Line::new();
-                line.text(b"TIME     ")
-                    .number(seconds / 60, 1)
-                    .text(b":")
-                    .number(seconds % 60, 2);
+                line.text(b"TIME ").minutes(seconds);
+                if par > 0 {
+                    line.text(b"  PAR ").minutes(par);
+                }
                 title_line(screen, art, 88, line.bytes(), 1, colour);
                 let mut line = Line::new();
                 line.text(b"BONUS ").number(self.last_bonus, 1);
@@ -689,6 +695,12 @@ impl Line {
         let mut digits = [0u8; 10];
         let digits = hud::decimal(value, min_digits, &mut digits);
         self.text(digits)
+    }
+
+    fn minutes(&mut self, seconds: u32) -> &mut Self {
+        self.number(seconds / 60, 1)
+            .text(b":")
+            .number(seconds % 60, 2)
     }
 
     fn bytes(&self) -> &[u8] {

@@ -417,3 +417,43 @@ proptest! {
         prop_assert_eq!(&runs[0], &runs[1]);
     }
 }
+
+#[test]
+fn the_title_demo_ends_with_a_tally_and_its_bonus() {
+    let bytes = default_pack();
+    let pack = Pack::open(bytes.as_slice()).unwrap();
+    let demo = pack.demo().unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    session.start_demo(&pack, &mut map, &demo, true).unwrap();
+    let mut kills = 0;
+    while session.phase() == Phase::Demo {
+        let input = Input {
+            tics: 1,
+            ..Input::default()
+        };
+        session.frame(&pack, &mut map, Some(&demo), &input).unwrap();
+        kills = session
+            .world
+            .enemies()
+            .iter()
+            .filter(|enemy| !enemy.is_alive())
+            .count();
+    }
+    assert_eq!(session.phase(), Phase::LevelComplete);
+    let (tally, bonus) = session.last_tally();
+    assert_eq!(usize::from(tally.kills), kills);
+    assert!(tally.kills > 0 && tally.treasures > 0);
+    assert_eq!(tally.par_seconds, 90, "level 1's par is 1:30");
+    let seconds = session.game.tics / 70;
+    assert!(seconds < 90, "the demo beats the par");
+    let perfect = [
+        (tally.kills, tally.kill_total),
+        (tally.secrets, tally.secret_total),
+        (tally.treasures, tally.treasure_total),
+    ]
+    .iter()
+    .filter(|(done, total)| done == total)
+    .count() as u32;
+    assert_eq!(bonus, 10_000 * perfect + 500 * (90 - seconds));
+}

@@ -448,6 +448,8 @@ pub struct Tally {
     pub treasures: u16,
     /// Treasures and chests the level holds.
     pub treasure_total: u16,
+    /// The level's par time in seconds (0: none), from its pack record.
+    pub par_seconds: u16,
 }
 
 impl Tally {
@@ -525,6 +527,7 @@ impl World {
                 secret_total: 0,
                 treasures: 0,
                 treasure_total: 0,
+                par_seconds: 0,
             },
         }
     }

@@ -304,9 +304,19 @@ impl Pilot {
         controls
     }
 
+    /// An error once the player is dead: no step can go on.
+    fn alive(&self) -> Result<(), String> {
+        if self.run.world.player_dead() {
+            Err("the player was killed".into())
+        } else {
+            Ok(())
+        }
+    }
+
     /// Turns on the spot until the heading is the nearest it can be to (dx, dy).
     fn turn_towards(&mut self, dx: Fixed, dy: Fixed) -> Result<(), String> {
         for _ in 0..STEP_TIC_LIMIT {
+            self.alive()?;
             let controls = self.steer(dx, dy);
             if !controls.turn_left && !controls.turn_right {
                 return Ok(());
@@ -321,6 +331,7 @@ impl Pilot {
         let cone = trig::angle_from_degrees_x10000(WALK_CONE_DEGREES * 10_000);
         let radius_squared = i64::from(ARRIVAL_RADIUS.0).pow(2);
         for _ in 0..STEP_TIC_LIMIT {
+            self.alive()?;
             let player = self.run.game.player;
             let (dx, dy) = (x - player.x, y - player.y);
             if i64::from(dx.0).pow(2) + i64::from(dy.0).pow(2) <= radius_squared {
@@ -354,6 +365,7 @@ impl Pilot {
     /// Stands still until door `index` is fully open.
     fn wait_for_door(&mut self, index: usize) -> Result<(), String> {
         for _ in 0..STEP_TIC_LIMIT {
+            self.alive()?;
             if matches!(self.run.world.doors()[index].motion, DoorMotion::Open(_)) {
                 return Ok(());
             }
@@ -469,13 +481,7 @@ pub fn fly(
                 Ok(())
             }
         };
-        let outcome = outcome.and_then(|()| {
-            if pilot.run.world.player_dead() {
-                Err("the player was killed".to_owned())
-            } else {
-                Ok(())
-            }
-        });
+        let outcome = outcome.and_then(|()| pilot.alive());
         outcome.map_err(|message| {
             format!(
                 "route step {} ({step:?}), tic {}: {message}",

@@ -30,13 +30,13 @@ use magic_rays::demo::Demo;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HUD_LEN;
 use magic_rays::hud::{GLYPH_HEIGHT, GLYPH_UNUSED_BITS, ICON_SIDE, ICON_TRANSPARENT, Icon};
-use magic_rays::pack::{END_OF_POSTS, PAR_UNIT_SECONDS};
 use magic_rays::pack::{
     BENCH_HEADER_LEN, ENTRY_LEN, FINE_TURN, HEADER_LEN, LEVEL_HEADER_LEN, MAGIC, MAX_BENCH_CAMERAS,
     MAX_LEVELS, MAX_SPRITES, MAX_THINGS, NO_TEXTURE, SPRITE_COLUMN_TABLE_LEN, SPRITE_TABLE_AT,
     TAG_BENCH, TAG_LEVELS, TAG_PALETTE, TAG_SHADE, TAG_SPRITES, TAG_WALLS, TEXTURE_BYTES, VERSION,
     WALL_HEADER_LEN, sprite_header_len, wall_section_len,
 };
+use magic_rays::pack::{END_OF_POSTS, PAR_UNIT_SECONDS};
 use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_SCENE_HASHES};
 use magic_rays::texture::{OpaqueRuns, TEXTURE_SIDE, TexelColumn};
 use magic_rays::things::SpriteKind;

@@ -22,10 +22,11 @@ fn demo_file() -> Vec<u8> {
 }
 
 /// Level `index` (0-based) of `pack` at its start, as the play loop sets it up.
-fn level(pack: &Pack<&[u8]>, index: u16) -> (Map, World, Game) {
+fn level(pack: &Pack<&[u8]>, index: u16, difficulty: Difficulty) -> (Map, World, Game) {
     let mut map = Map::empty(1, 1).unwrap();
     let info = pack.load_level(index, &mut map).unwrap();
     let mut world = World::new(Art::from_pack(pack).unwrap());
+    world.set_difficulty(difficulty);
     world.load(pack, index, info.thing_count).unwrap();
     let game = Game::new(map.start);
     (map, world, game)
@@ -38,7 +39,7 @@ fn the_level_one_demo_finishes_the_level_in_its_last_seconds() {
     assert_eq!(demo.level(), 1);
     let pack_bytes = packer::default_pack_bytes().unwrap();
     let pack = Pack::open(pack_bytes.as_slice()).unwrap();
-    let (mut map, mut world, mut game) = level(&pack, 0);
+    let (mut map, mut world, mut game) = level(&pack, 0, demo.difficulty());
     let locked_door = world
         .doors()
         .iter()
@@ -74,7 +75,7 @@ fn the_level_one_demo_finishes_the_level_in_its_last_seconds() {
     assert!(pack.level_count() >= 2);
     world.clear();
     assert!(!world.level_complete());
-    let (map2, world2, game2) = level(&pack, 1);
+    let (map2, world2, game2) = level(&pack, 1, Difficulty::Medium);
     assert!(!world2.level_complete());
     assert_eq!(game2.tics, 0);
     assert_eq!(
@@ -240,4 +241,34 @@ fn every_default_level_has_the_features_and_can_be_finished() {
         .unwrap();
         assert!(flight.completed, "level {level_number} is finished");
     }
+}
+
+#[test]
+fn level_one_is_fought_through_to_its_exit_at_every_difficulty() {
+    let pack_bytes = autopilot::pack_for_flying().unwrap();
+    let pack = Pack::open(pack_bytes.as_slice()).unwrap();
+    let text = std::fs::read_to_string(autopilot::level1_route_path()).unwrap();
+    let route = autopilot::parse_route(&text).unwrap();
+    let mut enemies = Vec::new();
+    for difficulty in Difficulty::ALL {
+        let flight = autopilot::fly(&pack, 1, difficulty, &route)
+            .unwrap_or_else(|error| panic!("{difficulty:?}: {error}"));
+        assert!(flight.completed, "{difficulty:?}: the exit is reached");
+        assert!(
+            flight.controls.iter().any(|controls| controls.fire),
+            "{difficulty:?}: the way there is a fight"
+        );
+        let mut run = autopilot::Run::start(&pack, 1, difficulty).unwrap();
+        enemies.push(run.world.enemies().len());
+        for controls in &flight.controls {
+            run.tic(controls);
+        }
+        let tally = run.world.tally;
+        assert!(tally.kills > 0, "{difficulty:?}: {tally:?}");
+        assert!(run.world.health > 0);
+    }
+    assert!(
+        enemies.windows(2).all(|pair| pair[0] < pair[1]),
+        "each difficulty meets more enemies: {enemies:?}"
+    );
 }
