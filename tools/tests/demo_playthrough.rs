@@ -244,31 +244,36 @@ fn every_default_level_has_the_features_and_can_be_finished() {
 }
 
 #[test]
-fn level_one_is_fought_through_to_its_exit_at_every_difficulty() {
+fn every_level_is_fought_through_to_its_exit_at_every_difficulty() {
     let pack_bytes = autopilot::pack_for_flying().unwrap();
     let pack = Pack::open(pack_bytes.as_slice()).unwrap();
-    let text = std::fs::read_to_string(autopilot::level1_route_path()).unwrap();
-    let route = autopilot::parse_route(&text).unwrap();
-    let mut enemies = Vec::new();
-    for difficulty in Difficulty::ALL {
-        let flight = autopilot::fly(&pack, 1, difficulty, &route)
-            .unwrap_or_else(|error| panic!("{difficulty:?}: {error}"));
-        assert!(flight.completed, "{difficulty:?}: the exit is reached");
-        assert!(
-            flight.controls.iter().any(|controls| controls.fire),
-            "{difficulty:?}: the way there is a fight"
-        );
-        let mut run = autopilot::Run::start(&pack, 1, difficulty).unwrap();
-        enemies.push(run.world.enemies().len());
-        for controls in &flight.controls {
-            run.tic(controls);
+    for level in 1..=pack.level_count() as u8 {
+        let route_file = packer::assets_dir()
+            .join("demos")
+            .join(format!("level{level}.route"));
+        let text = std::fs::read_to_string(route_file).unwrap();
+        let route = autopilot::parse_route(&text).unwrap();
+        let mut enemies = Vec::new();
+        for difficulty in Difficulty::ALL {
+            let flight = autopilot::fly(&pack, level, difficulty, &route)
+                .unwrap_or_else(|error| panic!("level {level}, {difficulty:?}: {error}"));
+            assert!(flight.completed, "level {level}, {difficulty:?}: the exit");
+            assert!(
+                flight.controls.iter().any(|controls| controls.fire),
+                "level {level}, {difficulty:?}: the way there is a fight"
+            );
+            let mut run = autopilot::Run::start(&pack, level, difficulty).unwrap();
+            enemies.push(run.world.enemies().len());
+            for controls in &flight.controls {
+                run.tic(controls);
+            }
+            let tally = run.world.tally;
+            assert!(tally.kills > 0, "level {level}, {difficulty:?}: {tally:?}");
+            assert!(run.world.health > 0);
         }
-        let tally = run.world.tally;
-        assert!(tally.kills > 0, "{difficulty:?}: {tally:?}");
-        assert!(run.world.health > 0);
+        assert!(
+            enemies.windows(2).all(|pair| pair[0] < pair[1]),
+            "level {level}: each difficulty meets more enemies: {enemies:?}"
+        );
     }
-    assert!(
-        enemies.windows(2).all(|pair| pair[0] < pair[1]),
-        "each difficulty meets more enemies: {enemies:?}"
-    );
 }
