@@ -22,9 +22,10 @@ use crate::pack::{Pack, PackError, TAG_SCENE_HASHES};
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
 use crate::texture::{SpriteSource, TextureSource};
-use crate::things::{DoorOrientation, ObjectKind, PickupKind};
+use crate::things::{DoorOrientation, EnemyKind, ObjectKind, PickupKind};
 use crate::trig;
 use crate::view::VIEW_HEIGHT;
+use crate::world::enemies::State;
 use crate::world::{Art, Enemy, PropKind, World};
 
 /// Where a scene's map comes from.
@@ -47,6 +48,8 @@ pub enum Look {
     Prop(PropKind),
     /// A standing guard with this heading (fine angle steps).
     Guard(u16),
+    /// An enemy of this kind facing west (towards the scenes' cameras) in this state.
+    Fighter(EnemyKind, State),
 }
 
 /// A figure standing at an exact position in a scene.
@@ -370,6 +373,26 @@ pub const SCENES: &[Scene] = &[
     guard_scene("guard_r5", &GUARD_R5),
     guard_scene("guard_r6", &GUARD_R6),
     guard_scene("guard_r7", &GUARD_R7),
+    // The fight: a guard firing, one falling, one dead by its dropped clip, an elite.
+    guard_scene(
+        "guard_firing",
+        &[figure(85, 65, Look::Fighter(EnemyKind::Guard, State::Fire { shots: 0 }))],
+    ),
+    guard_scene(
+        "guard_dying",
+        &[figure(85, 65, Look::Fighter(EnemyKind::Guard, State::Dying(1)))],
+    ),
+    guard_scene(
+        "guard_dead",
+        &[
+            figure(85, 65, Look::Fighter(EnemyKind::Guard, State::Dead)),
+            figure(75, 72, Look::Prop(PropKind::Pickup(PickupKind::Clip))),
+        ],
+    ),
+    guard_scene(
+        "elite_standing",
+        &[figure(85, 65, Look::Fighter(EnemyKind::Elite, State::Stand))],
+    ),
 ];
 
 /// The scene called `name`.
@@ -442,12 +465,16 @@ impl Scene {
             match figure.look {
                 Look::Prop(kind) => world.add_prop(figure.x, figure.y, kind),
                 Look::Guard(facing) => world.add_enemy(Enemy::new(
-                    crate::things::EnemyKind::Guard,
+                    EnemyKind::Guard,
                     figure.x,
                     figure.y,
                     facing,
                     false,
                 )),
+                Look::Fighter(kind, state) => world.add_enemy(Enemy {
+                    state,
+                    ..Enemy::new(kind, figure.x, figure.y, trig::HALF_TURN, false)
+                }),
             };
         }
         if let Some(push) = self.extras.push {
