@@ -56,13 +56,14 @@
 //! 0   count        u16, 0..=MAX_SPRITES
 //! 2   kinds        u16, must be SpriteKind::COUNT
 //! 4   table        kinds x { first u16, frames u16 }, in SpriteKind order
-//! ..  zero padding up to the next multiple of 16 (48 bytes for 11 kinds)
+//! ..  zero padding up to the next multiple of 16 (80 bytes for 17 kinds)
 //! ..  sprites      count x 4096 bytes
 //! ```
 //!
 //! A kind's frames are the sprites `first..first + frames`, in the order the packer lists
-//! them. The guard's are rotation-major, 8 rotations of 5 frames: rotation `r`, frame `f` is
-//! sprite `first + r * 5 + f`. A kind with no art has `frames` 0.
+//! them. The guard's (and the elite's) begin rotation-major, 8 rotations of 5 frames: rotation
+//! `r`, frame `f` is sprite `first + r * 5 + f`; `SpriteKind::frames` and the frame constants
+//! of `things` give every kind's layout. A kind with no art has `frames` 0.
 //!
 //! `LEVL` ([`TAG_LEVELS`]): the levels, in playing order.
 //!
@@ -515,7 +516,7 @@ pub const MAX_WALL_TEXTURES_TOTAL: u16 = 255;
 /// The value of a `WALL` header slot that names no texture.
 pub const NO_TEXTURE: u16 = 0xFFFF;
 /// The most sprites the `SPRT` section may hold.
-pub const MAX_SPRITES: u16 = 96;
+pub const MAX_SPRITES: u16 = 160;
 /// The most levels the `LEVL` section may hold.
 pub const MAX_LEVELS: u16 = 64;
 /// Bytes before a level record's cells.

@@ -254,6 +254,49 @@ impl Thing {
     }
 }
 
+/// Rotations of an enemy's walking figure (Guard and Elite): 45-degree steps, 0 facing the
+/// viewer (the convention is in `tools/assets/sprites/README.md`).
+pub const GUARD_ROTATIONS: u16 = 8;
+/// Frames of each rotation: 0 standing, 1 to 4 the walking cycle.
+pub const GUARD_WALK_FRAMES: u16 = 5;
+/// Guard and Elite: aiming at the viewer. This and every later frame faces the viewer, with
+/// no rotations.
+pub const GUARD_AIM_FRAME: u16 = GUARD_ROTATIONS * GUARD_WALK_FRAMES;
+/// Guard and Elite: firing, with the muzzle flash.
+pub const GUARD_FIRE_FRAME: u16 = GUARD_AIM_FRAME + 1;
+/// Guard and Elite: the first pain frame (hit, flinching to one side).
+pub const GUARD_PAIN_A_FRAME: u16 = GUARD_AIM_FRAME + 2;
+/// Guard and Elite: the second pain frame (flinching to the other side).
+pub const GUARD_PAIN_B_FRAME: u16 = GUARD_AIM_FRAME + 3;
+/// Guard and Elite: the first of the dying frames, played in order.
+pub const GUARD_DYING_FRAME: u16 = GUARD_AIM_FRAME + 4;
+/// How many dying frames there are.
+pub const GUARD_DYING_FRAMES: u16 = 3;
+/// Guard and Elite: the corpse, lying on the floor; it stays.
+pub const GUARD_DEAD_FRAME: u16 = GUARD_DYING_FRAME + GUARD_DYING_FRAMES;
+/// Frames of each enemy kind.
+pub const GUARD_FRAMES: u16 = GUARD_DEAD_FRAME + 1;
+
+/// The frame of an enemy's walking figure in rotation `rotation` (0..8), walking frame `walk`
+/// (0 standing, 1..=4 walking).
+pub const fn guard_walk_frame(rotation: u16, walk: u16) -> u16 {
+    rotation * GUARD_WALK_FRAMES + walk
+}
+
+/// How many weapons the player has, in [`SpriteKind::Weapon`] order: knife 0, pistol 1,
+/// machine gun 2, chain gun 3.
+pub const WEAPON_COUNT: u16 = 4;
+/// Frames of each weapon: 0 ready, 1 to 4 the attack.
+pub const WEAPON_FRAMES: u16 = 5;
+/// The frame of an attack at which the shot goes off (the muzzle flash, or the knife's stab).
+pub const WEAPON_SHOT_FRAME: u16 = 2;
+
+/// The [`SpriteKind::Weapon`] frame of weapon `weapon` (0 knife .. 3 chain gun) at frame
+/// `frame` (0 ready, 1..=4 the attack): the frames are weapon-major.
+pub const fn weapon_frame(weapon: u16, frame: u16) -> u16 {
+    weapon * WEAPON_FRAMES + frame
+}
+
 /// The named groups of sprites in the `SPRT` section, in table order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SpriteKind {
@@ -277,13 +320,31 @@ pub enum SpriteKind {
     KeyGold,
     /// `key_silver.png`.
     KeySilver,
-    /// `guard_r{R}_f{F}.png`, R in 0..8 and F in 0..5, rotation-major.
+    /// The guard, [`GUARD_FRAMES`] frames: `guard_r{R}_f{F}.png` (R in 0..8, F in 0..5,
+    /// rotation-major, see [`guard_walk_frame`]), then `guard_aim.png`, `guard_fire.png`,
+    /// `guard_pain_a.png`, `guard_pain_b.png`, `guard_die_1.png`..`guard_die_3.png` and
+    /// `guard_dead.png` (from [`GUARD_AIM_FRAME`] on).
     Guard,
+    /// The elite guard: the guard's figure in another uniform, the same frames as
+    /// [`SpriteKind::Guard`] in files named `elite_...`.
+    Elite,
+    /// `clip.png`: an ammunition clip (pickup).
+    Clip,
+    /// `machine_gun.png`: the machine gun (pickup).
+    MachineGun,
+    /// `chain_gun.png`: the chain gun (pickup).
+    ChainGun,
+    /// `food.png`: a plate of food (pickup).
+    Food,
+    /// The player's weapons drawn over the view, [`WEAPON_COUNT`] x [`WEAPON_FRAMES`]
+    /// frames, weapon-major (see [`weapon_frame`]): `weapon_knife_f{F}.png`,
+    /// `weapon_pistol_f{F}.png`, `weapon_machine_gun_f{F}.png`, `weapon_chain_gun_f{F}.png`.
+    Weapon,
 }
 
 impl SpriteKind {
     /// How many kinds there are.
-    pub const COUNT: usize = 11;
+    pub const COUNT: usize = 17;
 
     /// Every kind, in table order.
     pub const ALL: [Self; Self::COUNT] = [
@@ -298,6 +359,12 @@ impl SpriteKind {
         Self::KeyGold,
         Self::KeySilver,
         Self::Guard,
+        Self::Elite,
+        Self::Clip,
+        Self::MachineGun,
+        Self::ChainGun,
+        Self::Food,
+        Self::Weapon,
     ];
 
     /// The kind's name, which is also the stem of its art's file names.
@@ -314,6 +381,21 @@ impl SpriteKind {
             Self::KeyGold => "key_gold",
             Self::KeySilver => "key_silver",
             Self::Guard => "guard",
+            Self::Elite => "elite",
+            Self::Clip => "clip",
+            Self::MachineGun => "machine_gun",
+            Self::ChainGun => "chain_gun",
+            Self::Food => "food",
+            Self::Weapon => "weapon",
+        }
+    }
+
+    /// How many frames the kind's art has (the layouts are in the variants' documentation).
+    pub const fn frames(self) -> u16 {
+        match self {
+            Self::Guard | Self::Elite => GUARD_FRAMES,
+            Self::Weapon => WEAPON_COUNT * WEAPON_FRAMES,
+            _ => 1,
         }
     }
 }

@@ -7,9 +7,11 @@
 //! seed, so regenerating gives byte-identical files (a test checks the committed ones).
 //!
 //! What is drawn where: [`walls`] has the wall, door and exit textures, [`objects`] the
-//! decorations and pickups, [`guard`] the enemy in 8 rotations and 5 frames, [`font`] the
-//! status bar's font and icons (under `hud/`). The rotation
-//! convention is documented in [`guard`] and in `tools/assets/sprites/README.md`.
+//! decorations and pickups, [`guard`] the two enemies (8 rotations of 5 walking frames, then
+//! the fighting frames), [`weapons`] the player's weapons over the view, [`font`] the status
+//! bar's font and icons (under `hud/`). Each sprite kind's files are named as
+//! `packer::sprite_stems` says, in its frame order ([`sprite`] draws each frame). The
+//! rotation convention is documented in [`guard`] and in `tools/assets/sprites/README.md`.
 //!
 //! `tools art --sheet FILE` also writes a contact sheet of the images, scaled up, to look at.
 
@@ -18,12 +20,14 @@ pub mod font;
 pub mod guard;
 pub mod objects;
 pub mod walls;
+pub mod weapons;
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
 use canvas::{Canvas, SIDE};
 use indicatif::ProgressBar;
+use magic_rays::things::SpriteKind;
 
 use crate::palette::{Rgb, TRANSPARENT, game_palette};
 use crate::progress;
@@ -91,37 +95,42 @@ pub fn all_artwork() -> Vec<Artwork> {
         ("locked", walls::locked_door()),
         ("exit", walls::exit_switch()),
     ];
-    let objects = [
-        ("pillar", objects::pillar()),
-        ("lamp", objects::lamp()),
-        ("plant", objects::plant()),
-        ("barrel", objects::barrel()),
-        ("table", objects::table()),
-        ("treasure", objects::treasure()),
-        ("chest", objects::chest()),
-        ("health", objects::health()),
-        ("key_gold", objects::key(objects::KeyMetal::Gold)),
-        ("key_silver", objects::key(objects::KeyMetal::Silver)),
-    ];
     let mut artwork: Vec<Artwork> = textures
         .into_iter()
         .map(|(name, image)| Artwork::texture(name, image))
         .collect();
-    artwork.extend(
-        objects
-            .into_iter()
-            .map(|(name, image)| Artwork::sprite(name, image)),
-    );
-    for rotation in 0..guard::ROTATIONS {
-        for frame in 0..guard::FRAMES {
-            let name = format!("guard_r{rotation}_f{frame}");
-            artwork.push(Artwork::sprite(&name, guard::guard(rotation, frame)));
+    for kind in SpriteKind::ALL {
+        for (frame, stem) in crate::packer::sprite_stems(kind).iter().enumerate() {
+            artwork.push(Artwork::sprite(stem, sprite(kind, frame as u16)));
         }
     }
     artwork.push(Artwork::hud("font_lo", font::font_sheet(0)));
     artwork.push(Artwork::hud("font_hi", font::font_sheet(1)));
     artwork.push(Artwork::hud("icons", font::icon_sheet()));
     artwork
+}
+
+/// Frame `frame` of sprite kind `kind`, in the frame layout of `magic_rays::things`.
+pub fn sprite(kind: SpriteKind, frame: u16) -> Canvas {
+    match kind {
+        SpriteKind::Pillar => objects::pillar(),
+        SpriteKind::Lamp => objects::lamp(),
+        SpriteKind::Plant => objects::plant(),
+        SpriteKind::Barrel => objects::barrel(),
+        SpriteKind::Table => objects::table(),
+        SpriteKind::Treasure => objects::treasure(),
+        SpriteKind::Chest => objects::chest(),
+        SpriteKind::Health => objects::health(),
+        SpriteKind::KeyGold => objects::key(objects::KeyMetal::Gold),
+        SpriteKind::KeySilver => objects::key(objects::KeyMetal::Silver),
+        SpriteKind::Guard => guard::guard(&guard::GUARD, frame),
+        SpriteKind::Elite => guard::guard(&guard::ELITE, frame),
+        SpriteKind::Clip => objects::clip(),
+        SpriteKind::MachineGun => objects::machine_gun(),
+        SpriteKind::ChainGun => objects::chain_gun(),
+        SpriteKind::Food => objects::food(),
+        SpriteKind::Weapon => weapons::weapon(frame),
+    }
 }
 
 /// The PNG file of one image: RGB for a texture, RGBA for a sprite, 64x64, 8 bits a channel.

@@ -16,8 +16,9 @@
 //! - `tools/assets/levels/LEVELS`: the level files in playing order, one a line (`#` comments);
 //! - `tools/assets/textures/wall1.png`..`wall8.png`, `door.png`, `jamb.png`, `locked.png`,
 //!   `exit.png`;
-//! - `tools/assets/sprites/<kind>.png` for each object and pickup kind, and
-//!   `guard_r{R}_f{F}.png` for R in 0..8, F in 0..5 (rotation-major);
+//! - `tools/assets/sprites/`: each sprite kind's frames as [`sprite_stems`] names them
+//!   (`<kind>.png` for an object or pickup, the guard's and the elite's 48 frames, the
+//!   player's weapons' 20);
 //! - `tools/assets/bench/bench.map` and `bench.path`;
 //! - `tools/assets/demos/level1.dem`: the title screen's attract demo (made by `tools demo`,
 //!   see `autopilot`), packed as the `DEMO` section;
@@ -37,7 +38,9 @@ use magic_rays::pack::{
     wall_section_len,
 };
 use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_SCENE_HASHES};
-use magic_rays::things::SpriteKind;
+use magic_rays::things::{
+    GUARD_ROTATIONS, GUARD_WALK_FRAMES, SpriteKind, WEAPON_COUNT, WEAPON_FRAMES,
+};
 
 use crate::art::font;
 
@@ -61,10 +64,36 @@ pub const DEFAULT_WALLS: [&str; 8] = [
     "wall7.png",
     "wall8.png",
 ];
-/// Rotations of the guard's art.
-pub const GUARD_ROTATIONS: usize = 8;
-/// Frames of each guard rotation.
-pub const GUARD_FRAMES: usize = 5;
+/// The file names (without `.png`) of the facing frames of an enemy kind, after its walking
+/// figure, in frame order from `GUARD_AIM_FRAME` (see `magic_rays::things`).
+const GUARD_FACING_STEMS: [&str; 8] = [
+    "aim", "fire", "pain_a", "pain_b", "die_1", "die_2", "die_3", "dead",
+];
+/// The weapons' names in their files, in `SpriteKind::Weapon` order.
+const WEAPON_STEMS: [&str; WEAPON_COUNT as usize] = ["knife", "pistol", "machine_gun", "chain_gun"];
+
+/// The file names (without `.png`) of the art of `kind`, in frame order: as many as
+/// [`SpriteKind::frames`] says, laid out as its documentation says.
+pub fn sprite_stems(kind: SpriteKind) -> Vec<String> {
+    let name = kind.name();
+    let stems: Vec<String> = match kind {
+        SpriteKind::Guard | SpriteKind::Elite => (0..GUARD_ROTATIONS)
+            .flat_map(|r| (0..GUARD_WALK_FRAMES).map(move |f| format!("{name}_r{r}_f{f}")))
+            .chain(
+                GUARD_FACING_STEMS
+                    .iter()
+                    .map(|stem| format!("{name}_{stem}")),
+            )
+            .collect(),
+        SpriteKind::Weapon => WEAPON_STEMS
+            .iter()
+            .flat_map(|weapon| (0..WEAPON_FRAMES).map(move |f| format!("{name}_{weapon}_f{f}")))
+            .collect(),
+        _ => vec![name.to_owned()],
+    };
+    debug_assert_eq!(stems.len(), usize::from(kind.frames()));
+    stems
+}
 
 /// The art of one sprite kind, its frames in order.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -129,14 +158,10 @@ pub fn default_spec() -> Result<PackSpec, String> {
     let sprites = SpriteKind::ALL
         .iter()
         .map(|&kind| {
-            let frames = if kind == SpriteKind::Guard {
-                (0..GUARD_ROTATIONS)
-                    .flat_map(|r| (0..GUARD_FRAMES).map(move |f| (r, f)))
-                    .map(|(r, f)| sprites_dir.join(format!("guard_r{r}_f{f}.png")))
-                    .collect()
-            } else {
-                vec![sprites_dir.join(format!("{}.png", kind.name()))]
-            };
+            let frames = sprite_stems(kind)
+                .iter()
+                .map(|stem| sprites_dir.join(format!("{stem}.png")))
+                .collect();
             SpriteSet { kind, frames }
         })
         .collect();

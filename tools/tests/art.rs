@@ -32,12 +32,28 @@ fn expected_paths() -> Vec<String> {
         "health",
         "key_gold",
         "key_silver",
+        "clip",
+        "machine_gun",
+        "chain_gun",
+        "food",
     ] {
         paths.push(format!("sprites/{name}.png"));
     }
-    for rotation in 0..8 {
+    for enemy in ["guard", "elite"] {
+        for rotation in 0..8 {
+            for frame in 0..5 {
+                paths.push(format!("sprites/{enemy}_r{rotation}_f{frame}.png"));
+            }
+        }
+        for pose in [
+            "aim", "fire", "pain_a", "pain_b", "die_1", "die_2", "die_3", "dead",
+        ] {
+            paths.push(format!("sprites/{enemy}_{pose}.png"));
+        }
+    }
+    for weapon in ["knife", "pistol", "machine_gun", "chain_gun"] {
         for frame in 0..5 {
-            paths.push(format!("sprites/guard_r{rotation}_f{frame}.png"));
+            paths.push(format!("sprites/weapon_{weapon}_f{frame}.png"));
         }
     }
     for name in ["font_lo", "font_hi", "icons"] {
@@ -184,4 +200,74 @@ fn walking_frames_move_the_legs_and_the_back_view_differs_from_the_front() {
     let back = decode(&assets_dir().join("sprites/guard_r4_f0.png")).3;
     let head_differences = (4 * 64..16 * 64).filter(|&i| front[i] != back[i]).count();
     assert!(head_differences > 20, "the back view shows no face");
+}
+
+/// How many pixels of two committed sprites differ in colour or in being drawn.
+fn pixels_differing(a: &str, b: &str) -> usize {
+    let (a, b) = (
+        decode(&assets_dir().join(format!("sprites/{a}.png"))).3,
+        decode(&assets_dir().join(format!("sprites/{b}.png"))).3,
+    );
+    a.iter().zip(&b).filter(|(a, b)| a != b).count()
+}
+
+#[test]
+fn the_elite_has_the_guards_figure_in_another_uniform() {
+    for name in ["r0_f0", "r3_f2", "aim", "dead"] {
+        let (guard, elite) = (format!("guard_{name}"), format!("elite_{name}"));
+        // The same figure: the same pixels drawn.
+        assert_eq!(opaque_mask(&guard), opaque_mask(&elite), "{name}");
+        // Another uniform: most of the drawn pixels change colour.
+        let drawn = opaque_mask(&guard).iter().filter(|&&o| o).count();
+        let differing = pixels_differing(&guard, &elite);
+        assert!(
+            differing * 2 > drawn,
+            "{name}: only {differing} of {drawn} differ"
+        );
+    }
+}
+
+/// The lowest row above which `name` draws nothing: its drawn height, from the bottom.
+fn drawn_height(name: &str) -> usize {
+    let mask = opaque_mask(name);
+    let top = (0..64)
+        .find(|&row| mask[row * 64..row * 64 + 64].iter().any(|&o| o))
+        .expect("something drawn");
+    64 - top
+}
+
+#[test]
+fn a_dying_guard_falls_lower_frame_by_frame_and_lies_flat_when_dead() {
+    let heights: Vec<usize> = ["r0_f0", "die_1", "die_2", "die_3", "dead"]
+        .iter()
+        .map(|frame| drawn_height(&format!("guard_{frame}")))
+        .collect();
+    assert!(
+        heights.windows(2).all(|pair| pair[0] > pair[1]),
+        "{heights:?}"
+    );
+    // Lying on his side, the corpse is lower than half the standing figure.
+    assert!(heights[4] * 2 < heights[0], "{heights:?}");
+}
+
+/// Whether a committed sprite has a pixel of colour `rgb`.
+fn has_colour(name: &str, rgb: [u8; 3]) -> bool {
+    let pixels = decode(&assets_dir().join(format!("sprites/{name}.png"))).3;
+    pixels.iter().any(|p| p[3] == 255 && p[..3] == rgb)
+}
+
+#[test]
+fn guns_flash_in_their_shot_frame_only() {
+    let yellow = game_palette()[usize::from(magic_rays_tools::palette::Extra::Yellow.index())];
+    assert!(has_colour("guard_fire", yellow));
+    assert!(!has_colour("guard_aim", yellow));
+    for weapon in ["pistol", "machine_gun", "chain_gun"] {
+        for frame in 0..5 {
+            let name = format!("weapon_{weapon}_f{frame}");
+            assert_eq!(has_colour(&name, yellow), frame == 2, "{name}");
+        }
+    }
+    for frame in 0..5 {
+        assert!(!has_colour(&format!("weapon_knife_f{frame}"), yellow));
+    }
 }

@@ -9,7 +9,7 @@ use magic_rays::texture::TextureSource;
 use magic_rays::things::{
     DoorOrientation, EnemyKind, Facing, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind,
 };
-use magic_rays_tools::packer::{GUARD_FRAMES, GUARD_ROTATIONS, build_pack, default_pack_bytes};
+use magic_rays_tools::packer::{build_pack, default_pack_bytes};
 use magic_rays_tools::palette::{game_palette, shade_table};
 use magic_rays_tools::textmap::wall_mark;
 
@@ -265,7 +265,9 @@ fn the_bench_scene_reads_as_it_is_with_exact_cameras() {
 #[test]
 fn the_default_pack_builds_reads_back_and_stays_small() {
     let bytes = default_pack_bytes().unwrap();
-    assert!(bytes.len() < 500 * 1024, "{} bytes", bytes.len());
+    // 130 raw 64x64 sprites (the fighting art) make it about 627 KiB until the sprites are
+    // stored compactly; the limit goes back down with that.
+    assert!(bytes.len() < 650 * 1024, "{} bytes", bytes.len());
     let pack = Pack::open(bytes.as_slice()).unwrap();
     assert!(pack.level_count() >= 2);
     let mut map = Map::empty(1, 1).unwrap();
@@ -279,8 +281,8 @@ fn the_default_pack_builds_reads_back_and_stays_small() {
     pack.load_bench_map(&mut map).unwrap();
     assert_eq!(pack.bench_camera_count().unwrap(), 256);
     assert_eq!(
-        usize::from(pack.sprite_frames(SpriteKind::Guard).unwrap().1),
-        GUARD_ROTATIONS * GUARD_FRAMES
+        pack.sprite_frames(SpriteKind::Guard).unwrap().1,
+        SpriteKind::Guard.frames()
     );
     assert_eq!(
         pack.section(*b"WALL").unwrap().len,

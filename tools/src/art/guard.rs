@@ -1,5 +1,6 @@
-//! The enemy guard: a small 3D figure of lit ellipsoids and tubes, drawn from 8 directions
-//! in a standing pose and 4 walking frames.
+//! The enemies, the guard and the elite guard: one small 3D figure of lit ellipsoids and
+//! tubes in two uniforms ([`GUARD`], [`ELITE`]), drawn from 8 directions in a standing pose
+//! and 4 walking frames, then facing the viewer aiming, firing, in pain, dying and dead.
 //!
 //! ## Rotation convention
 //! `guard_r{R}_f{F}.png`: `R` counts 45-degree steps, clockwise as seen from above, from
@@ -18,6 +19,13 @@
 //! ahead while the right leg trails with its heel up, 3 and 4 are the same with the legs
 //! swapped. The arm without the gun swings against the legs.
 //!
+//! ## The frames that face the viewer
+//! After the 40 walking frames come, in the order of `magic_rays::things` (from
+//! `GUARD_AIM_FRAME`): aiming (the gun raised to the shoulder and pointed at the viewer),
+//! firing (the same with a muzzle flash), two pain frames (flinching back and to either side,
+//! mouth open, a wound on the tunic), three dying frames (buckling and toppling over to the
+//! image's right) and the corpse, lying on its side in a pool of blood.
+//!
 //! ## How it is drawn
 //! Every body part is a surface (ellipsoid, tube or tapered column) in the guard's own
 //! frame: x to his right, y up from the floor, z forward, in pixels. Points are sampled
@@ -27,12 +35,15 @@
 //! on the front of the head), then is lit from the upper left through the palette ramps.
 
 use super::canvas::{Canvas, SIDE, Tone, light, sin_cos};
-use crate::palette::{Ramp, TRANSPARENT};
+use crate::palette::{Extra, Ramp, TRANSPARENT};
 
 /// Number of view directions drawn.
 pub const ROTATIONS: u8 = 8;
 /// Number of frames per direction: standing, then four walking frames.
 pub const FRAMES: u8 = 5;
+/// The frames facing the viewer, after the walking ones: aim, fire, pain A and B, three dying
+/// frames and the corpse (the layout of `magic_rays::things`).
+const FACING_FRAMES: u16 = 8;
 
 /// A point or direction in the guard's frame: x to his right, y up, z forward.
 type Vec3 = [f64; 3];
@@ -46,16 +57,66 @@ struct Figure {
     closeness: Vec<f64>,
     sine: f64,
     cosine: f64,
+    /// How the whole body is turned and moved off its upright stance, if it is.
+    tilt: Option<Tilt>,
+}
+
+/// A body leaning back and toppling sideways, pivoting on the floor under its feet.
+#[derive(Clone, Copy)]
+struct Tilt {
+    /// Sine and cosine of the lean backwards, about the guard's x axis.
+    lean: (f64, f64),
+    /// Sine and cosine of the fall to his left (the image's right when he faces the
+    /// viewer), about the guard's z axis.
+    fall: (f64, f64),
+    /// How far the body is moved to his right, in pixels, to keep it centred as it falls.
+    shift: f64,
+    /// How far the body is raised, so nothing ends up below the floor before it is settled.
+    raise: f64,
+}
+
+impl Tilt {
+    fn new(lean_degrees: f64, fall_degrees: f64) -> Tilt {
+        let fall = sin_cos(fall_degrees);
+        Tilt {
+            lean: sin_cos(lean_degrees),
+            fall,
+            shift: 28.0 * fall.0,
+            raise: 12.0 * fall.0.abs() + 1.0,
+        }
+    }
+
+    /// Turns a direction in the upright body's frame (lean, then fall).
+    fn turn(&self, v: Vec3) -> Vec3 {
+        let (sine, cosine) = self.lean;
+        let leaned = [
+            v[0],
+            v[1] * cosine - v[2] * sine,
+            v[1] * sine + v[2] * cosine,
+        ];
+        let (sine, cosine) = self.fall;
+        [
+            leaned[0] * cosine - leaned[1] * sine,
+            leaned[0] * sine + leaned[1] * cosine,
+            leaned[2],
+        ]
+    }
+
+    /// Moves a point of the upright body to where the tilted body has it.
+    fn place(&self, point: Vec3) -> Vec3 {
+        add(self.turn(point), [self.shift, self.raise, 0.0])
+    }
 }
 
 impl Figure {
-    fn new(rotation: u8) -> Figure {
+    fn new(rotation: u8, tilt: Option<Tilt>) -> Figure {
         let (sine, cosine) = sin_cos(f64::from(rotation) * 45.0);
         Figure {
             canvas: Canvas::transparent(),
             closeness: vec![f64::NEG_INFINITY; (SIDE * SIDE) as usize],
             sine,
             cosine,
+            tilt,
         }
     }
 
@@ -69,8 +130,20 @@ impl Figure {
         ]
     }
 
+    /// Where a point of the body lands on the image (column, row from the top), before the
+    /// figure is settled on the floor.
+    fn image_point(&self, point: Vec3) -> (f64, f64) {
+        let placed = self.tilt.map_or(point, |tilt| tilt.place(point));
+        let view = self.to_view(placed);
+        (32.0 + view[0], 64.0 - view[1])
+    }
+
     /// Draws one surface point with its outward normal, if nothing nearer is there yet.
     fn plot(&mut self, point: Vec3, normal: Vec3, tone: Tone) {
+        let (point, normal) = match self.tilt {
+            Some(tilt) => (tilt.place(point), tilt.turn(normal)),
+            None => (point, normal),
+        };
         let view = self.to_view(point);
         let x = (32.0 + view[0]).floor() as i32;
         let y = (64.0 - view[1]).floor() as i32;
@@ -161,6 +234,33 @@ impl Figure {
         }
     }
 
+    /// Moves the drawing down so its lowest pixel stands on the bottom row (for a tilted
+    /// body, which was raised to keep it clear of the floor); returns how far it moved.
+    fn settle(&mut self) -> i32 {
+        let lowest = (0..SIDE)
+            .rev()
+            .find(|&y| (0..SIDE).any(|x| self.canvas.get(x, y) != Some(TRANSPARENT)))
+            .unwrap_or(SIDE - 1);
+        let drop = SIDE - 1 - lowest;
+        if drop > 0 {
+            let before = self.canvas.clone();
+            let closeness = self.closeness.clone();
+            for y in (0..SIDE).rev() {
+                for x in 0..SIDE {
+                    let (index, near) = if y >= drop {
+                        let from = ((y - drop) * SIDE + x) as usize;
+                        (before.pixels()[from], closeness[from])
+                    } else {
+                        (TRANSPARENT, f64::NEG_INFINITY)
+                    };
+                    self.canvas.set(x, y, index);
+                    self.closeness[(y * SIDE + x) as usize] = near;
+                }
+            }
+        }
+        drop
+    }
+
     /// Darkens pixels next to a much nearer one (a contact shadow that separates an arm
     /// from the body) and then outlines the whole figure.
     fn finish(mut self) -> Canvas {
@@ -221,8 +321,8 @@ fn limb(from: Vec3, length: f64, degrees: f64, outward: f64) -> Vec3 {
     add(from, [outward, -length * cosine, length * sine])
 }
 
-/// The uniform's colours.
-struct Colours {
+/// The colours of a uniform, and of the man and the gun in it.
+pub struct Uniform {
     tunic: Tone,
     trousers: Tone,
     boots: Tone,
@@ -230,13 +330,16 @@ struct Colours {
     brass: Tone,
     skin: Tone,
     helmet: Tone,
+    /// The band round the lower edge of the helmet, if it has one.
+    helmet_band: Option<Tone>,
     hair: Tone,
     eyes: Tone,
     gun: Tone,
     stock: Tone,
 }
 
-const COLOURS: Colours = Colours {
+/// The guard: a khaki uniform and a moss-green helmet.
+pub const GUARD: Uniform = Uniform {
     tunic: Tone::new(Ramp::Khaki, 9),
     trousers: Tone::new(Ramp::Khaki, 6),
     boots: Tone::new(Ramp::Grey, 3),
@@ -244,27 +347,128 @@ const COLOURS: Colours = Colours {
     brass: Tone::new(Ramp::Gold, 11),
     skin: Tone::new(Ramp::Flesh, 10),
     helmet: Tone::new(Ramp::Moss, 6),
+    helmet_band: None,
     hair: Tone::new(Ramp::Brown, 4),
     eyes: Tone::new(Ramp::Grey, 1),
     gun: Tone::new(Ramp::Steel, 4),
     stock: Tone::new(Ramp::Brown, 6),
 };
 
-/// The pose of one frame: leg and arm angles in degrees forward of straight down.
+/// The elite guard: a blue-grey uniform, black boots and belt, and a dark cap with a white
+/// band, so he stands apart from the khaki guard at a glance.
+pub const ELITE: Uniform = Uniform {
+    tunic: Tone::new(Ramp::Steel, 9),
+    trousers: Tone::new(Ramp::Steel, 5),
+    boots: Tone::new(Ramp::Grey, 1),
+    belt: Tone::new(Ramp::Grey, 2),
+    brass: Tone::new(Ramp::Grey, 14),
+    skin: Tone::new(Ramp::Flesh, 10),
+    helmet: Tone::new(Ramp::Steel, 3),
+    helmet_band: Some(Tone::new(Ramp::Grey, 15)),
+    hair: Tone::new(Ramp::Tan, 9),
+    eyes: Tone::new(Ramp::Grey, 1),
+    gun: Tone::new(Ramp::Steel, 4),
+    stock: Tone::new(Ramp::Grey, 3),
+};
+
+/// Where the arms are.
+#[derive(Clone, Copy, PartialEq)]
+enum Arms {
+    /// The gun held at the hip by the right hand; the left arm hangs, swinging this many
+    /// degrees forward of straight down.
+    GunAtHip { left_arm: f64 },
+    /// The gun raised to the right shoulder and pointed forward, the left hand under its
+    /// barrel.
+    Aiming,
+}
+
+/// The pose of one frame: leg angles in degrees forward of straight down, the arms, and how
+/// the whole body is tilted.
 struct Pose {
     thighs: [f64; 2],
     knees: [f64; 2],
-    left_arm: f64,
+    arms: Arms,
+    /// Lean backwards and fall sideways, in degrees (see [`Tilt`]).
+    tilt: Option<(f64, f64)>,
+    /// The mouth wide open, in pain.
+    pained: bool,
+    /// Where a wound shows on the front of the tunic: (x, height above the hips).
+    wound: Option<(f64, f64)>,
+}
+
+/// What is drawn over a finished figure.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Extras {
+    None,
+    /// The muzzle flash in front of the gun.
+    MuzzleFlash,
+    /// A pool of blood on the floor around the body.
+    BloodPool,
 }
 
 impl Pose {
+    /// Standing still, or a walking frame: the rotations' frames.
+    fn standing() -> Pose {
+        Pose {
+            thighs: [0.0, 0.0],
+            knees: [0.0, 0.0],
+            arms: Arms::GunAtHip { left_arm: 4.0 },
+            tilt: None,
+            pained: false,
+            wound: None,
+        }
+    }
+
+    /// The facing frame `facing` (0 aim .. 7 dead) and what is drawn over it.
+    fn facing(facing: u16) -> (Pose, Extras) {
+        let hurt = |fall: f64, wound: (f64, f64)| Pose {
+            thighs: [4.0, -4.0],
+            knees: [8.0, 8.0],
+            arms: Arms::GunAtHip { left_arm: -30.0 },
+            tilt: Some((-10.0, fall)),
+            pained: true,
+            wound: Some(wound),
+        };
+        let dying = |fall: f64, knees: f64| Pose {
+            thighs: [knees * 0.6, knees * 0.4],
+            knees: [knees, knees * 0.8],
+            arms: Arms::GunAtHip {
+                left_arm: -40.0 - fall,
+            },
+            tilt: Some((-8.0, fall)),
+            pained: true,
+            wound: Some((-3.0, 11.0)),
+        };
+        match facing {
+            0 | 1 => (
+                Pose {
+                    arms: Arms::Aiming,
+                    ..Pose::standing()
+                },
+                if facing == 1 {
+                    Extras::MuzzleFlash
+                } else {
+                    Extras::None
+                },
+            ),
+            2 => (hurt(7.0, (-3.0, 11.0)), Extras::None),
+            3 => (hurt(-7.0, (4.0, 14.0)), Extras::None),
+            4 => (dying(18.0, 30.0), Extras::None),
+            5 => (dying(48.0, 40.0), Extras::None),
+            6 => (dying(74.0, 30.0), Extras::None),
+            _ => (
+                Pose {
+                    pained: false,
+                    ..dying(90.0, 12.0)
+                },
+                Extras::BloodPool,
+            ),
+        }
+    }
+
     fn of_frame(frame: u8) -> Pose {
         if frame == 0 {
-            return Pose {
-                thighs: [0.0, 0.0],
-                knees: [0.0, 0.0],
-                left_arm: 4.0,
-            };
+            return Pose::standing();
         }
         // Phase 0 has the left leg passing under the body, 90 degrees later it is ahead.
         let (ahead, moving) = sin_cos(f64::from(frame - 1) * 90.0);
@@ -275,7 +479,10 @@ impl Pose {
             // [left, right]
             thighs: [26.0 * ahead, -26.0 * ahead],
             knees: [knee(ahead, moving), knee(-ahead, -moving)],
-            left_arm: -24.0 * ahead,
+            arms: Arms::GunAtHip {
+                left_arm: -24.0 * ahead,
+            },
+            ..Pose::standing()
         }
     }
 }
@@ -284,12 +491,26 @@ const THIGH: f64 = 12.5;
 const SHIN: f64 = 11.0;
 const ANKLE_HEIGHT: f64 = 4.0;
 
-/// The guard seen from direction `rotation` (0..8) in frame `frame` (0..5), as described
-/// in the module documentation.
-pub fn guard(rotation: u8, frame: u8) -> Canvas {
-    let mut figure = Figure::new(rotation % ROTATIONS);
-    let pose = Pose::of_frame(frame % FRAMES);
-    let c = &COLOURS;
+/// Frame `frame` of an enemy in `uniform`, in the frame layout of `magic_rays::things`
+/// (`GUARD_FRAMES` frames): the walking figure from direction `frame / 5` (0..8) in walking
+/// frame `frame % 5`, then from frame 40 the frames facing the viewer, as described in the
+/// module documentation.
+pub fn guard(uniform: &Uniform, frame: u16) -> Canvas {
+    let walking = u16::from(ROTATIONS) * u16::from(FRAMES);
+    if frame < walking {
+        let rotation = (frame / u16::from(FRAMES)) as u8;
+        let walk = (frame % u16::from(FRAMES)) as u8;
+        return figure(uniform, rotation, &Pose::of_frame(walk), Extras::None);
+    }
+    let (pose, extras) = Pose::facing((frame - walking).min(FACING_FRAMES - 1));
+    figure(uniform, 0, &pose, extras)
+}
+
+/// The figure in `uniform` seen from direction `rotation` in `pose`, with `extras` drawn
+/// over it.
+fn figure(c: &Uniform, rotation: u8, pose: &Pose, extras: Extras) -> Canvas {
+    let tilt = pose.tilt.map(|(lean, fall)| Tilt::new(lean, fall));
+    let mut figure = Figure::new(rotation % ROTATIONS, tilt);
 
     // Legs: find the ankles relative to the hips, then lift the body so the lower foot
     // stands on the floor.
@@ -325,7 +546,13 @@ pub fn guard(rotation: u8, frame: u8) -> Canvas {
         (8.6, 4.6),
         |p, n| {
             let front = n[2] > 0.75;
-            if (belt_low..belt_high).contains(&p[1]) {
+            let wounded = pose.wound.is_some_and(|(x, height)| {
+                let (dx, dy) = (p[0] - x, p[1] - hip_height - height);
+                n[2] > 0.5 && dx * dx + dy * dy < 3.2
+            });
+            if wounded {
+                Tone::new(Ramp::Red, 6)
+            } else if (belt_low..belt_high).contains(&p[1]) {
                 if front && p[0].abs() < 1.6 {
                     c.brass
                 } else {
@@ -371,6 +598,8 @@ pub fn guard(rotation: u8, frame: u8) -> Canvas {
             c.hair
         } else if n[2] > 0.55 && (-0.05..0.22).contains(&n[1]) && (n[0].abs() - 0.38).abs() < 0.17 {
             c.eyes
+        } else if pose.pained && n[2] > 0.6 && (-0.7..-0.35).contains(&n[1]) && n[0].abs() < 0.3 {
+            Tone::new(Ramp::Red, 2)
         } else if n[2] > 0.6 && (-0.6..-0.42).contains(&n[1]) && n[0].abs() < 0.3 {
             c.skin.shifted(-3)
         } else {
@@ -378,17 +607,39 @@ pub fn guard(rotation: u8, frame: u8) -> Canvas {
         })
     });
     figure.ellipsoid(add(head, [0.0, 1.4, -0.4]), [5.0, 4.4, 5.4], |n| {
-        (n[1] > 0.12).then_some(if n[1] < 0.3 {
-            c.helmet.shifted(-1)
-        } else {
-            c.helmet
+        (n[1] > 0.12).then_some(match c.helmet_band {
+            Some(band) if n[1] < 0.34 => band,
+            _ if n[1] < 0.3 => c.helmet.shifted(-1),
+            _ => c.helmet,
         })
     });
 
-    // Left arm, swinging; right arm, holding the gun at the hip.
+    let muzzle = match pose.arms {
+        Arms::GunAtHip { left_arm } => gun_at_hip(&mut figure, c, shoulder_height, left_arm),
+        Arms::Aiming => gun_aimed(&mut figure, c, shoulder_height),
+    };
+    let (muzzle_x, muzzle_y) = figure.image_point(muzzle);
+    let drop = if figure.tilt.is_some() {
+        figure.settle()
+    } else {
+        0
+    };
+    match extras {
+        Extras::None => {}
+        Extras::MuzzleFlash => {
+            muzzle_flash(&mut figure.canvas, muzzle_x, muzzle_y + f64::from(drop))
+        }
+        Extras::BloodPool => blood_pool(&mut figure.canvas),
+    }
+    figure.finish()
+}
+
+/// The left arm swinging `left_arm` degrees; the right arm holding the gun at the hip,
+/// pointing forward. Returns the muzzle.
+fn gun_at_hip(figure: &mut Figure, c: &Uniform, shoulder_height: f64, left_arm: f64) -> Vec3 {
     let left_shoulder = [-8.6, shoulder_height - 1.0, 0.0];
-    let left_elbow = limb(left_shoulder, 9.0, pose.left_arm, -0.6);
-    let left_wrist = limb(left_elbow, 8.0, pose.left_arm + 18.0, 0.0);
+    let left_elbow = limb(left_shoulder, 9.0, left_arm, -0.6);
+    let left_wrist = limb(left_elbow, 8.0, left_arm + 18.0, 0.0);
     figure.tube(left_shoulder, left_elbow, 2.6, 2.3, c.tunic);
     figure.tube(left_elbow, left_wrist, 2.3, 2.0, c.tunic);
     figure.ellipsoid(left_wrist, [1.8, 2.0, 1.8], |_| Some(c.skin));
@@ -399,6 +650,13 @@ pub fn guard(rotation: u8, frame: u8) -> Canvas {
     figure.tube(right_shoulder, right_elbow, 2.6, 2.3, c.tunic);
     figure.tube(right_elbow, right_wrist, 2.3, 2.0, c.tunic);
     let grip = add(right_wrist, [-0.4, 0.0, 0.8]);
+    gun(figure, c, grip);
+    figure.ellipsoid(grip, [1.9, 2.0, 1.9], |_| Some(c.skin));
+    add(grip, [0.0, 2.0, 13.0])
+}
+
+/// The rifle held at `grip`, pointing along z: receiver, barrel, magazine and stock.
+fn gun(figure: &mut Figure, c: &Uniform, grip: Vec3) {
     figure.tube(
         add(grip, [0.0, 1.2, -5.0]),
         add(grip, [0.0, 1.6, 8.0]),
@@ -427,7 +685,55 @@ pub fn guard(rotation: u8, frame: u8) -> Canvas {
         1.5,
         c.stock,
     );
+}
+
+/// Both arms raising the gun to the right shoulder, pointed straight ahead at the viewer.
+/// Returns the muzzle.
+fn gun_aimed(figure: &mut Figure, c: &Uniform, shoulder_height: f64) -> Vec3 {
+    let grip = [3.4, shoulder_height - 5.0, 9.5];
+    let right_shoulder = [8.6, shoulder_height - 1.0, 0.0];
+    let right_elbow = [9.0, shoulder_height - 8.0, 4.5];
+    figure.tube(right_shoulder, right_elbow, 2.6, 2.3, c.tunic);
+    figure.tube(right_elbow, grip, 2.3, 2.0, c.tunic);
+    gun(figure, c, grip);
     figure.ellipsoid(grip, [1.9, 2.0, 1.9], |_| Some(c.skin));
 
-    figure.finish()
+    let support = add(grip, [-0.6, -0.4, 6.5]);
+    let left_shoulder = [-8.6, shoulder_height - 1.0, 0.0];
+    let left_elbow = [-6.5, shoulder_height - 9.0, 6.0];
+    figure.tube(left_shoulder, left_elbow, 2.6, 2.3, c.tunic);
+    figure.tube(left_elbow, support, 2.3, 2.0, c.tunic);
+    figure.ellipsoid(support, [1.8, 2.0, 1.8], |_| Some(c.skin));
+    add(grip, [0.0, 2.0, 13.0])
+}
+
+/// A star of fire around (`x`, `y`): a white-hot core in yellow, rays of orange.
+fn muzzle_flash(canvas: &mut Canvas, x: f64, y: f64) {
+    let (cx, cy) = (x.floor() as i32, y.floor() as i32);
+    let ray = Tone::new(Ramp::Orange, 12).index();
+    for (dx, dy) in [(1, 0), (0, 1), (1, 1), (1, -1)] {
+        for sign in [-1, 1] {
+            let length = if dx != 0 && dy != 0 { 4 } else { 6 };
+            canvas.line(
+                cx,
+                cy,
+                cx + sign * dx * length,
+                cy + sign * dy * length,
+                ray,
+            );
+        }
+    }
+    canvas.ellipse(x, y, 3.2, 3.2, Extra::Yellow.index());
+    canvas.ellipse(x, y, 1.7, 1.7, Extra::LampLight.index());
+}
+
+/// A dark red pool on the floor under and around the lying body, where nothing else is.
+fn blood_pool(canvas: &mut Canvas) {
+    let before = canvas.clone();
+    let blood = Extra::DarkRed.index();
+    canvas.for_ellipse(30.0, 62.0, 22.0, 2.6, |canvas, x, y, _| {
+        if before.get(x, y) == Some(TRANSPARENT) {
+            canvas.set(x, y, blood);
+        }
+    });
 }

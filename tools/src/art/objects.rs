@@ -259,3 +259,126 @@ pub fn key(metal: KeyMetal) -> Canvas {
     canvas.outline(OUTLINE);
     canvas
 }
+
+/// An ammunition clip: a dark steel magazine standing on the floor, brass rounds showing at
+/// its mouth, two loose rounds beside it.
+pub fn clip() -> Canvas {
+    let mut canvas = Canvas::transparent();
+    let steel = Tone::new(Ramp::Steel, 5);
+    let brass = Tone::new(Ramp::Gold, 10);
+    // The magazine leans a little: each row a pixel further right every six rows.
+    for y in 40..64 {
+        let left = 26 + (63 - y) / 6;
+        canvas.fill_rect(left, y, left + 10, y + 1, steel.index());
+        canvas.shift(left, y, 3);
+        canvas.shift(left + 9, y, -3);
+    }
+    for y in [46, 52, 58] {
+        canvas.shift_rect(27, y, 38, y + 1, -2);
+    }
+    canvas.shaded_ellipse(34.5, 39.0, 3.5, 2.2, brass);
+    canvas.shaded_ellipse(34.5, 36.5, 1.8, 1.6, Tone::new(Ramp::Orange, 9));
+    for left in [42, 46] {
+        canvas.fill_rect(left, 60, left + 3, 64, brass.index());
+        canvas.bevel(left, 60, left + 3, 64, 1, 2);
+        canvas.fill_rect(left, 58, left + 3, 60, Tone::new(Ramp::Orange, 9).index());
+    }
+    canvas.outline(OUTLINE);
+    canvas
+}
+
+/// A gun lying on the floor in profile, muzzle to the right: its receiver from `body.0` to
+/// `body.1` (columns) over rows `top..top + depth`, a barrel to `muzzle`, a grip and a
+/// magazine under the receiver, and a stock to the left.
+fn gun_in_profile(canvas: &mut Canvas, body: (i32, i32), top: i32, depth: i32, muzzle: i32) {
+    let steel = Tone::new(Ramp::Steel, 6);
+    let dark = Tone::new(Ramp::Steel, 3);
+    let (left, right) = body;
+    let barrel_y = top + depth / 2;
+    canvas.fill_rect(right, barrel_y - 1, muzzle, barrel_y + 1, dark.index());
+    canvas.shift_rect(right, barrel_y - 1, muzzle, barrel_y, 3);
+    canvas.fill_rect(
+        muzzle - 2,
+        barrel_y - 3,
+        muzzle - 1,
+        barrel_y - 1,
+        dark.index(),
+    );
+    canvas.fill_rect(left, top, right, top + depth, steel.index());
+    canvas.bevel(left, top, right, top + depth, 1, 3);
+    // The grip behind the magazine, the magazine ahead of it, both down to the floor.
+    let grip = left + (right - left) / 4;
+    canvas.fill_rect(
+        grip,
+        top + depth,
+        grip + 4,
+        64,
+        Tone::new(Ramp::Brown, 5).index(),
+    );
+    canvas.bevel(grip, top + depth, grip + 4, 64, 1, 2);
+    let magazine = left + (right - left) / 2;
+    canvas.fill_rect(magazine, top + depth, magazine + 4, 63, dark.index());
+    canvas.bevel(magazine, top + depth, magazine + 4, 63, 1, 2);
+    // A folding stock of steel struts back to a shoulder plate.
+    let stock = (left - 12).max(2);
+    canvas.line(left, top + 1, stock, top + 2, dark.index());
+    canvas.line(left, top + depth - 2, stock, top + depth + 1, dark.index());
+    canvas.fill_rect(stock, top, stock + 2, top + depth + 3, dark.index());
+}
+
+/// The machine gun as a pickup: a submachine gun lying on the floor in profile.
+pub fn machine_gun() -> Canvas {
+    let mut canvas = Canvas::transparent();
+    gun_in_profile(&mut canvas, (20, 44), 50, 6, 56);
+    canvas.outline(OUTLINE);
+    canvas
+}
+
+/// The chain gun as a pickup: a heavy gun in profile, four barrels in a bundle ahead of a
+/// deep body with a carrying handle and an ammunition drum.
+pub fn chain_gun() -> Canvas {
+    let mut canvas = Canvas::transparent();
+    let steel = Tone::new(Ramp::Steel, 6);
+    for (row, lift) in [(0, 3), (1, 1), (2, -1), (3, -3)] {
+        let y = 51 + row * 2;
+        canvas.fill_rect(36, y, 60, y + 2, steel.shifted(lift).index());
+    }
+    for x in [44, 52] {
+        canvas.fill_rect(x, 50, x + 2, 59, Tone::new(Ramp::Steel, 3).index());
+    }
+    canvas.fill_rect(58, 50, 61, 59, Tone::new(Ramp::Steel, 4).index());
+    gun_in_profile(&mut canvas, (12, 38), 46, 12, 38);
+    canvas.shaded_ellipse(30.0, 59.0, 5.0, 4.0, Tone::new(Ramp::Moss, 6));
+    // The handle over the body.
+    let handle = Tone::new(Ramp::Steel, 4).index();
+    canvas.fill_rect(18, 41, 34, 43, handle);
+    canvas.fill_rect(18, 43, 20, 46, handle);
+    canvas.fill_rect(32, 43, 34, 46, handle);
+    canvas.outline(OUTLINE);
+    canvas
+}
+
+/// Food: a roast chicken on a white plate.
+pub fn food() -> Canvas {
+    let mut canvas = Canvas::transparent();
+    let plate = Tone::new(Ramp::Grey, 13);
+    canvas.shaded_ellipse(32.0, 60.0, 17.0, 4.0, plate);
+    canvas.ellipse(32.0, 59.0, 12.5, 2.6, plate.shifted(-2).index());
+    let roast = Tone::new(Ramp::Orange, 7);
+    canvas.shaded_ellipse(31.0, 52.0, 11.0, 7.0, roast);
+    // The drumsticks, each ending in a bare bone.
+    for (side, bone_x) in [(-1.0, 16), (1.0, 46)] {
+        canvas.shaded_ellipse(31.0 + side * 9.0, 55.0, 5.0, 3.5, roast.shifted(1));
+        let bone = Tone::new(Ramp::Grey, 14).index();
+        canvas.fill_rect(
+            bone_x.min(bone_x + 2),
+            53,
+            bone_x.max(bone_x + 2) + 1,
+            55,
+            bone,
+        );
+    }
+    canvas.noise(&mut Rng::new(0xF00D), 18, 44, 46, 58, 60);
+    canvas.outline(OUTLINE);
+    canvas
+}
