@@ -1,16 +1,19 @@
 //! The head-up display: text in the pack's bitmap font, the status bar, a message line and a
 //! frame-rate counter.
 //!
-//! Everything is drawn through [`Screen::put_pixel`] and [`Screen::fill_column`], so the HUD
+//! Everything is drawn through [`Screen::fill_column`], so the HUD
 //! needs nothing from the platform beyond what the 3D view already uses. The art (a 6x8 font
-//! for ASCII 32..=127, four 16x16 icons and the colours of every HUD element) comes from the
-//! pack's `HUD ` section, copied into a [`HudArt`] of under 2 KiB so drawing never reads far
-//! memory. The colours are named roles ([`HudColours`]) chosen by the tools, so the core holds
-//! no palette indices of its own.
+//! for ASCII 32..=127, fourteen 16x16 icons and the colours of every HUD element) comes from
+//! the pack's `HUD ` section, copied into a [`HudArt`] of under 5 KiB so drawing never reads
+//! far memory. The colours are named roles ([`HudColours`]) chosen by the tools, so the core
+//! holds no palette indices of its own.
 //!
-//! The status bar fills rows [`STATUS_TOP`]..200, below the 3D view: level, score, health,
-//! keys held and, when switched on, frames per second. The game redraws it only when
-//! something on it changes; [`draw_fps`] redraws just the frame-rate panel.
+//! The status bar fills rows [`STATUS_TOP`]..200, below the 3D view, with panels from left to
+//! right: level, score, lives, the player's face (by health, [`Icon::face`]), health, ammo,
+//! the weapon in hand ([`Icon::weapon`]) and the keys held. Face and weapon are icons drawn
+//! at twice their size. The frame-rate counter, when switched on, takes the level panel's
+//! place ([`FPS_PANEL`]). The game redraws the bar only when something on it changes;
+//! [`draw_fps`] redraws just the frame-rate panel.
 
 use crate::pack::{ByteSource, Pack, PackError, TAG_HUD};
 use crate::screen::{HEIGHT, Screen, WIDTH};
@@ -40,22 +43,87 @@ pub const STATUS_TOP: u16 = VIEW_HEIGHT;
 /// The status bar's icons, in the order the pack stores them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Icon {
-    /// A first-aid kit, beside the health.
-    Health,
     /// The gold key.
     GoldKey,
     /// The silver key.
     SilverKey,
-    /// A treasure cup, beside the score.
-    Treasure,
+    /// The player's face at health 86..=100 (the first of [`Icon::FACES`]).
+    FaceUnhurt,
+    /// The face at health 72..=85: a scratch.
+    FaceScratched,
+    /// The face at health 58..=71: a bruise, a cut.
+    FaceBruised,
+    /// The face at health 43..=57: bleeding.
+    FaceBleeding,
+    /// The face at health 29..=42: badly hurt.
+    FaceBadlyHurt,
+    /// The face at health 15..=28: battered, one eye shut.
+    FaceBattered,
+    /// The face at health 1..=14: barely standing.
+    FaceNearDeath,
+    /// The face at health 0.
+    FaceDead,
+    /// The knife (weapon 0).
+    Knife,
+    /// The pistol (weapon 1).
+    Pistol,
+    /// The machine gun (weapon 2).
+    MachineGun,
+    /// The chain gun (weapon 3).
+    ChainGun,
 }
 
 impl Icon {
     /// How many icons there are.
-    pub const COUNT: usize = 4;
+    pub const COUNT: usize = 14;
     /// Every icon, in pack order.
-    pub const ALL: [Icon; Icon::COUNT] =
-        [Icon::Health, Icon::GoldKey, Icon::SilverKey, Icon::Treasure];
+    pub const ALL: [Icon; Icon::COUNT] = [
+        Icon::GoldKey,
+        Icon::SilverKey,
+        Icon::FaceUnhurt,
+        Icon::FaceScratched,
+        Icon::FaceBruised,
+        Icon::FaceBleeding,
+        Icon::FaceBadlyHurt,
+        Icon::FaceBattered,
+        Icon::FaceNearDeath,
+        Icon::FaceDead,
+        Icon::Knife,
+        Icon::Pistol,
+        Icon::MachineGun,
+        Icon::ChainGun,
+    ];
+    /// The faces of the living player, from unhurt to near death: seven bands of health.
+    pub const FACES: [Icon; 7] = [
+        Icon::FaceUnhurt,
+        Icon::FaceScratched,
+        Icon::FaceBruised,
+        Icon::FaceBleeding,
+        Icon::FaceBadlyHurt,
+        Icon::FaceBattered,
+        Icon::FaceNearDeath,
+    ];
+    /// The weapons, in the order of the weapon numbers (`things::WEAPON_COUNT` of them).
+    pub const WEAPONS: [Icon; 4] = [Icon::Knife, Icon::Pistol, Icon::MachineGun, Icon::ChainGun];
+
+    /// The face for `health` (percent; above 100 counts as 100): [`Icon::FaceDead`] at 0,
+    /// otherwise band `(100 - health) * 7 / 100` of [`Icon::FACES`], seven bands of about
+    /// 14 points each from 100 down to 1.
+    pub const fn face(health: u8) -> Icon {
+        if health == 0 {
+            return Icon::FaceDead;
+        }
+        let health = if health > 100 { 100 } else { health };
+        Icon::FACES[(100 - health as usize) * Icon::FACES.len() / 100]
+    }
+
+    /// The icon of weapon `weapon` (0 knife .. 3 chain gun; higher numbers show the chain
+    /// gun).
+    pub const fn weapon(weapon: u8) -> Icon {
+        let last = Icon::WEAPONS.len() - 1;
+        let index = weapon as usize;
+        Icon::WEAPONS[if index > last { last } else { index }]
+    }
 }
 
 /// The palette indices of every HUD element, as the tools chose them.
@@ -140,7 +208,7 @@ impl HudColours {
     }
 }
 
-/// The HUD's art in near memory (1808 bytes), filled by [`crate::pack::Pack::load_hud`].
+/// The HUD's art in near memory (4368 bytes), filled by [`crate::pack::Pack::load_hud`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct HudArt {
     /// The font: for each character from [`FIRST_GLYPH`], 8 rows top to bottom, bit 7 the
@@ -228,13 +296,6 @@ impl HudArt {
             b'?' - FIRST_GLYPH
         };
         &self.font[usize::from(index)]
-    }
-}
-
-/// Sets one pixel if it lies inside the frame (HUD drawing clips, unlike the renderer).
-fn plot<S: Screen + ?Sized>(screen: &mut S, x: i32, y: i32, colour: u8) {
-    if (0..WIDTH as i32).contains(&x) && (0..HEIGHT as i32).contains(&y) {
-        screen.put_pixel(x as u16, y as u16, colour);
     }
 }
 
@@ -370,20 +431,29 @@ pub fn decimal(value: u32, min_digits: usize, buffer: &mut [u8; 10]) -> &[u8] {
 pub struct Status {
     /// The level number, 1-based.
     pub level: u8,
-    /// The score from treasure, shown with six digits (at most [`MAX_SCORE`]).
+    /// The score, shown with six digits (at most [`MAX_SCORE`]).
     pub score: u32,
-    /// Health in percent, 0..=100.
+    /// Lives left, shown up to [`MAX_SHOWN`].
+    pub lives: u8,
+    /// Health in percent, 0..=100; it also chooses the face ([`Icon::face`]).
     pub health: u8,
+    /// Rounds of ammunition, shown up to [`MAX_SHOWN`].
+    pub ammo: u8,
+    /// The weapon in hand: 0 knife, 1 pistol, 2 machine gun, 3 chain gun (the order of the
+    /// `Weapon` sprites' frames).
+    pub weapon: u8,
     /// Whether the player holds the gold key.
     pub gold_key: bool,
     /// Whether the player holds the silver key.
     pub silver_key: bool,
-    /// Frames per second, when the counter is switched on.
+    /// Frames per second, when the counter is switched on (it takes the level's panel).
     pub fps: Option<u16>,
 }
 
 /// The largest score the bar shows; higher scores show as this.
 pub const MAX_SCORE: u32 = 999_999;
+/// The largest count of lives or ammunition the bar shows; more shows as this.
+pub const MAX_SHOWN: u8 = 99;
 
 /// A recessed panel of the bar: `x0..x1`, rows [`PANEL_TOP`]..[`PANEL_BOTTOM`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -399,22 +469,32 @@ pub const PANEL_TOP: u16 = STATUS_TOP + 3;
 /// One past the last row of every panel.
 pub const PANEL_BOTTOM: u16 = HEIGHT as u16 - 3;
 /// The panel of the level number.
-pub const LEVEL_PANEL: Panel = Panel { x0: 3, x1: 47 };
+pub const LEVEL_PANEL: Panel = Panel { x0: 2, x1: 35 };
 /// The panel of the score.
-pub const SCORE_PANEL: Panel = Panel { x0: 50, x1: 152 };
+pub const SCORE_PANEL: Panel = Panel { x0: 38, x1: 113 };
+/// The panel of the lives left.
+pub const LIVES_PANEL: Panel = Panel { x0: 116, x1: 149 };
+/// The panel of the face: the icon at twice its size fills the inside of the panel.
+pub const FACE_PANEL: Panel = Panel { x0: 152, x1: 186 };
 /// The panel of the health.
-pub const HEALTH_PANEL: Panel = Panel { x0: 155, x1: 231 };
-/// The panel of the keys.
-pub const KEYS_PANEL: Panel = Panel { x0: 234, x1: 278 };
-/// The panel of the frame rate.
-pub const FPS_PANEL: Panel = Panel { x0: 281, x1: 317 };
+pub const HEALTH_PANEL: Panel = Panel { x0: 189, x1: 228 };
+/// The panel of the ammunition.
+pub const AMMO_PANEL: Panel = Panel { x0: 231, x1: 258 };
+/// The panel of the weapon in hand, its icon at twice its size like the face's.
+pub const WEAPON_PANEL: Panel = Panel { x0: 261, x1: 295 };
+/// The panel of the keys: the gold key's icon above the silver key's.
+pub const KEYS_PANEL: Panel = Panel { x0: 298, x1: 318 };
+/// The panel of the frame rate: the level's, which it replaces while the counter is on.
+pub const FPS_PANEL: Panel = LEVEL_PANEL;
 
 /// The row of a panel's label.
 const LABEL_Y: u16 = PANEL_TOP + 3;
-/// The top row of a panel's value and icons.
+/// The top row of a panel's value.
 const VALUE_Y: u16 = PANEL_TOP + 15;
-/// Space between a panel's edge and its contents.
-const PANEL_MARGIN: u16 = 4;
+/// Space between a panel's edge and its label and value.
+const PANEL_MARGIN: u16 = 2;
+/// How many times the face and the weapon are magnified.
+const BIG_ICON_SCALE: u16 = 2;
 
 /// Draws a panel's recessed box and its label; returns the x where contents start.
 fn draw_panel<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, panel: Panel, label: &[u8]) -> u16 {
@@ -473,18 +553,69 @@ fn draw_panel<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, panel: Panel, la
     left
 }
 
-/// Draws `icon` with its top-left corner at (`x`, `y`); transparent pixels are skipped.
-pub fn draw_icon<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, icon: Icon, x: u16, y: u16) {
+/// Draws `icon` with its top-left corner at (`x`, `y`), each icon pixel `scale` x `scale`
+/// screen pixels, clipped to the frame; transparent pixels are skipped. Each run of one
+/// colour down a column of the icon is drawn as one [`Screen::fill_column`] a screen column.
+pub fn draw_icon<S: Screen + ?Sized>(
+    screen: &mut S,
+    art: &HudArt,
+    icon: Icon,
+    x: u16,
+    y: u16,
+    scale: u16,
+) {
     let pixels = &art.icons[icon as usize];
-    for (i, &colour) in pixels.iter().enumerate() {
-        if colour != ICON_TRANSPARENT {
-            let (dx, dy) = (
-                (i % ICON_SIDE as usize) as i32,
-                (i / ICON_SIDE as usize) as i32,
-            );
-            plot(screen, i32::from(x) + dx, i32::from(y) + dy, colour);
+    let side = usize::from(ICON_SIDE);
+    let scale = i32::from(scale.max(1));
+    for column in 0..side {
+        let left = i32::from(x) + column as i32 * scale;
+        let mut row = 0;
+        while row < side {
+            let colour = pixels[row * side + column];
+            let first = row;
+            while row < side && pixels[row * side + column] == colour {
+                row += 1;
+            }
+            if colour == ICON_TRANSPARENT {
+                continue;
+            }
+            let top = i32::from(y) + first as i32 * scale;
+            let bottom = i32::from(y) + row as i32 * scale;
+            for dx in 0..scale {
+                fill_clipped_column(screen, left + dx, top, bottom, colour);
+            }
         }
     }
+}
+
+/// Draws a panel with its label and a number at twice the font's size.
+fn draw_number_panel<S: Screen + ?Sized>(
+    screen: &mut S,
+    art: &HudArt,
+    panel: Panel,
+    label: &[u8],
+    value: u32,
+    min_digits: usize,
+) {
+    let left = draw_panel(screen, art, panel, label);
+    let mut digits = [0u8; 10];
+    let text = decimal(value, min_digits, &mut digits);
+    let (x, y) = (i32::from(left), i32::from(VALUE_Y));
+    draw_text(screen, art, x, y, text, art.colours.text, 2);
+}
+
+/// Draws a panel without a label holding one icon at twice its size, filling the inside
+/// of its recessed edges.
+fn draw_big_icon_panel<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, panel: Panel, icon: Icon) {
+    draw_panel(screen, art, panel, b"");
+    draw_icon(
+        screen,
+        art,
+        icon,
+        panel.x0 + 1,
+        PANEL_TOP + 1,
+        BIG_ICON_SCALE,
+    );
 }
 
 /// Draws the whole status bar, rows [`STATUS_TOP`]..200, for `status`.
@@ -508,59 +639,53 @@ pub fn draw_status_bar<S: Screen + ?Sized>(screen: &mut S, status: &Status, art:
         bottom,
         colours.bar_dark,
     );
-    let mut digits = [0u8; 10];
-    let value_y = i32::from(VALUE_Y);
 
-    let left = draw_panel(screen, art, LEVEL_PANEL, b"LEVEL");
-    let level = decimal(u32::from(status.level), 1, &mut digits);
-    draw_text(
-        screen,
-        art,
-        i32::from(left),
-        value_y,
-        level,
-        colours.text,
-        2,
-    );
+    if status.fps.is_some() {
+        draw_fps(screen, status.fps, art);
+    } else {
+        let level = u32::from(status.level);
+        draw_number_panel(screen, art, LEVEL_PANEL, b"LEVEL", level, 1);
+    }
+    let score = status.score.min(MAX_SCORE);
+    draw_number_panel(screen, art, SCORE_PANEL, b"SCORE", score, 6);
+    let lives = u32::from(status.lives.min(MAX_SHOWN));
+    draw_number_panel(screen, art, LIVES_PANEL, b"LIVES", lives, 1);
+    draw_big_icon_panel(screen, art, FACE_PANEL, Icon::face(status.health));
+    let health = u32::from(status.health.min(100));
+    draw_number_panel(screen, art, HEALTH_PANEL, b"HEALTH", health, 1);
+    let ammo = u32::from(status.ammo.min(MAX_SHOWN));
+    draw_number_panel(screen, art, AMMO_PANEL, b"AMMO", ammo, 1);
+    draw_big_icon_panel(screen, art, WEAPON_PANEL, Icon::weapon(status.weapon));
 
-    let left = draw_panel(screen, art, SCORE_PANEL, b"SCORE");
-    draw_icon(screen, art, Icon::Treasure, left, VALUE_Y);
-    let score = decimal(status.score.min(MAX_SCORE), 6, &mut digits);
-    let score_x = i32::from(left + ICON_SIDE + 3);
-    draw_text(screen, art, score_x, value_y, score, colours.text, 2);
-
-    let left = draw_panel(screen, art, HEALTH_PANEL, b"HEALTH");
-    draw_icon(screen, art, Icon::Health, left, VALUE_Y);
-    let health = decimal(u32::from(status.health.min(100)), 1, &mut digits);
-    let health_x = i32::from(left + ICON_SIDE + 3);
-    let after = draw_text(screen, art, health_x, value_y, health, colours.text, 2);
-    draw_text(screen, art, after, value_y, b"%", colours.text, 2);
-
-    let left = draw_panel(screen, art, KEYS_PANEL, b"KEYS");
-    for (held, icon, x) in [
-        (status.gold_key, Icon::GoldKey, left),
-        (status.silver_key, Icon::SilverKey, left + ICON_SIDE + 3),
+    draw_panel(screen, art, KEYS_PANEL, b"");
+    let x = KEYS_PANEL.x0 + PANEL_MARGIN;
+    for (held, icon, y) in [
+        (status.gold_key, Icon::GoldKey, PANEL_TOP + 1),
+        (
+            status.silver_key,
+            Icon::SilverKey,
+            PANEL_TOP + 1 + ICON_SIDE,
+        ),
     ] {
         if held {
-            draw_icon(screen, art, icon, x, VALUE_Y);
+            draw_icon(screen, art, icon, x, y, 1);
         } else {
             // An empty slot: a dark square where the key would be.
             fill_rect(
                 screen,
-                x + 2,
-                VALUE_Y + 2,
-                x + ICON_SIDE - 2,
-                VALUE_Y + ICON_SIDE - 2,
+                x + 3,
+                y + 3,
+                x + ICON_SIDE - 3,
+                y + ICON_SIDE - 3,
                 colours.bar_dark,
             );
         }
     }
-
-    draw_fps(screen, status.fps, art);
 }
 
-/// Draws the frame-rate panel: the rate when the counter is on, an empty panel when off.
-/// Cheap enough to call every frame without redrawing the rest of the bar.
+/// Draws the frame-rate panel in the level panel's place: the rate when the counter is on,
+/// an empty panel when off (the next whole bar puts the level back). Cheap enough to call
+/// every frame without redrawing the rest of the bar.
 pub fn draw_fps<S: Screen + ?Sized>(screen: &mut S, fps: Option<u16>, art: &HudArt) {
     let left = draw_panel(screen, art, FPS_PANEL, b"FPS");
     if let Some(fps) = fps {

@@ -120,7 +120,7 @@
 //!                       3 north), c = 1 if it patrols, else 0
 //! ```
 //!
-//! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (1808 bytes, copied whole
+//! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (4368 bytes, copied whole
 //! into a [`crate::hud::HudArt`] by [`Pack::load_hud`], which `src/hud.rs` defines: the pack
 //! finds a section, the module that owns its meaning reads it).
 //!

@@ -243,7 +243,11 @@ impl Session {
         Status {
             level: self.level,
             score: self.world.score,
+            // A new game's lives, ammunition and pistol, until the rules keep them.
+            lives: 3,
             health: self.world.health,
+            ammo: 8,
+            weapon: 1,
             gold_key: self.world.keys.has(crate::things::Key::Gold),
             silver_key: self.world.keys.has(crate::things::Key::Silver),
             fps: None,

@@ -8,8 +8,9 @@
 mod golden_check;
 
 use magic_rays::hud::{
-    self, FrameRate, GLYPH_ADVANCE, HudArt, ICON_SIDE, ICON_TRANSPARENT, Icon, KEYS_PANEL,
-    STATUS_TOP, Status,
+    self, AMMO_PANEL, FACE_PANEL, FPS_PANEL, FrameRate, GLYPH_ADVANCE, HEALTH_PANEL, HudArt,
+    ICON_SIDE, ICON_TRANSPARENT, Icon, KEYS_PANEL, LEVEL_PANEL, LIVES_PANEL, PANEL_BOTTOM,
+    PANEL_TOP, Panel, SCORE_PANEL, STATUS_TOP, Status, WEAPON_PANEL,
 };
 use magic_rays::map::Map;
 use magic_rays::mock_vga::MockVga;
@@ -22,7 +23,7 @@ use magic_rays_tools::art::font;
 use magic_rays_tools::{packer, preview};
 
 /// FNV-1a of each golden HUD frame's 64000 pixels.
-const GOLDEN: &[(&str, u32)] = &[("hud_status", 0x7dc07b80), ("hud_automap", 0xefc5bfed)];
+const GOLDEN: &[(&str, u32)] = &[("hud_status", 0xc3437b64), ("hud_automap", 0xb3bd6076)];
 
 fn default_pack() -> Vec<u8> {
     packer::default_pack_bytes().expect("the default pack builds")
@@ -143,10 +144,13 @@ fn status() -> Status {
     Status {
         level: 3,
         score: 12_345,
+        lives: 2,
         health: 76,
+        ammo: 37,
+        weapon: 2,
         gold_key: true,
         silver_key: false,
-        fps: Some(35),
+        fps: None,
     }
 }
 
@@ -178,6 +182,35 @@ fn region(vga: &MockVga, x0: u16, x1: u16, y0: u16, y1: u16) -> Vec<u8> {
         .collect()
 }
 
+/// The panels, left to right, as the bar lays them out.
+const PANELS: [(&str, Panel); 8] = [
+    ("level", LEVEL_PANEL),
+    ("score", SCORE_PANEL),
+    ("lives", LIVES_PANEL),
+    ("face", FACE_PANEL),
+    ("health", HEALTH_PANEL),
+    ("ammo", AMMO_PANEL),
+    ("weapon", WEAPON_PANEL),
+    ("keys", KEYS_PANEL),
+];
+
+#[test]
+fn the_panels_lie_left_to_right_inside_the_bar_without_overlapping() {
+    let mut last_end = 0;
+    for (name, panel) in PANELS {
+        assert!(panel.x0 > last_end, "{name} overlaps the panel before");
+        assert!(panel.x1 > panel.x0, "{name}");
+        last_end = panel.x1;
+    }
+    assert!(last_end < WIDTH as u16);
+    // The magnified icons fill the inside of their panels' recessed edges.
+    for panel in [FACE_PANEL, WEAPON_PANEL] {
+        assert_eq!(panel.x1 - panel.x0 - 2, 2 * ICON_SIDE);
+    }
+    assert_eq!(PANEL_BOTTOM - PANEL_TOP - 2, 2 * ICON_SIDE);
+    assert_eq!(FPS_PANEL, LEVEL_PANEL);
+}
+
 #[test]
 fn the_bar_shows_what_it_is_given() {
     let bytes = default_pack();
@@ -189,83 +222,208 @@ fn the_bar_shows_what_it_is_given() {
         screen
     };
     let base = draw(&status());
-    // Each field changes the bar, and only inside its own panel.
-    let panels = [
-        hud::LEVEL_PANEL,
-        hud::SCORE_PANEL,
-        hud::HEALTH_PANEL,
-        KEYS_PANEL,
-        hud::FPS_PANEL,
-    ];
-    let variants = [
+    // Each field changes the bar, and only inside its own panels.
+    let variants: [(&[&str], Status); 14] = [
         (
-            0,
+            &["level"],
             Status {
                 level: 4,
                 ..status()
             },
         ),
         (
-            1,
+            &["score"],
             Status {
                 score: 12_346,
                 ..status()
             },
         ),
         (
-            2,
+            &["lives"],
             Status {
-                health: 100,
+                lives: 3,
+                ..status()
+            },
+        ),
+        // 76 and 75 are in the same band of faces, 50 is not.
+        (
+            &["health"],
+            Status {
+                health: 75,
                 ..status()
             },
         ),
         (
-            3,
+            &["health", "face"],
+            Status {
+                health: 50,
+                ..status()
+            },
+        ),
+        (
+            &["health", "face"],
+            Status {
+                health: 0,
+                ..status()
+            },
+        ),
+        (
+            &["ammo"],
+            Status {
+                ammo: 36,
+                ..status()
+            },
+        ),
+        (
+            &["weapon"],
+            Status {
+                weapon: 0,
+                ..status()
+            },
+        ),
+        (
+            &["weapon"],
+            Status {
+                weapon: 1,
+                ..status()
+            },
+        ),
+        (
+            &["weapon"],
+            Status {
+                weapon: 3,
+                ..status()
+            },
+        ),
+        (
+            &["keys"],
             Status {
                 silver_key: true,
                 ..status()
             },
         ),
         (
-            3,
+            &["keys"],
             Status {
                 gold_key: false,
                 ..status()
             },
         ),
+        // The frame rate takes the level's panel.
         (
-            4,
-            Status {
-                fps: None,
-                ..status()
-            },
-        ),
-        (
-            4,
+            &["level"],
             Status {
                 fps: Some(70),
                 ..status()
             },
         ),
+        (
+            &["level"],
+            Status {
+                fps: Some(7),
+                ..status()
+            },
+        ),
     ];
-    for (panel, variant) in variants {
+    for (changed_panels, variant) in variants {
         let changed = draw(&variant);
-        for (index, other) in panels.iter().enumerate() {
-            let same = region(&base, other.x0, other.x1, STATUS_TOP, HEIGHT as u16)
-                == region(&changed, other.x0, other.x1, STATUS_TOP, HEIGHT as u16);
-            assert_eq!(same, index != panel, "{variant:?}: panel {index}");
+        for (name, panel) in PANELS {
+            let same = region(&base, panel.x0, panel.x1, STATUS_TOP, HEIGHT as u16)
+                == region(&changed, panel.x0, panel.x1, STATUS_TOP, HEIGHT as u16);
+            assert_eq!(same, !changed_panels.contains(&name), "{variant:?}: {name}");
         }
     }
-    // A held key shows its icon: the icon's opaque pixels appear where it is drawn.
+    // Counts beyond what the bar shows show as its largest.
+    assert!(
+        draw(&Status {
+            ammo: 200,
+            lives: 120,
+            ..status()
+        })
+        .pixels
+            == draw(&Status {
+                ammo: 99,
+                lives: 99,
+                ..status()
+            })
+            .pixels
+    );
+    assert!(
+        draw(&Status {
+            weapon: 9,
+            ..status()
+        })
+        .pixels
+            == draw(&Status {
+                weapon: 3,
+                ..status()
+            })
+            .pixels
+    );
+    // A held key shows its icon at its size: the icon's opaque pixels appear where it is
+    // drawn, the gold key above the silver.
     let icon = &art.icons[Icon::GoldKey as usize];
-    let (left, top) = (KEYS_PANEL.x0 + 4, hud::PANEL_TOP + 15);
+    let (left, top) = (KEYS_PANEL.x0 + 2, PANEL_TOP + 1);
     for (i, &colour) in icon.iter().enumerate() {
         if colour != ICON_TRANSPARENT {
             let (x, y) = (left + (i % 16) as u16, top + (i / 16) as u16);
             assert_eq!(base.pixel(x, y), colour);
         }
     }
-    assert_eq!(ICON_SIDE, 16);
+    // The face and the weapon are drawn at twice their size: each icon pixel is a 2x2
+    // block, transparent ones leaving the panel's colour.
+    for (panel, icon) in [
+        (FACE_PANEL, Icon::face(76)),
+        (WEAPON_PANEL, Icon::MachineGun),
+    ] {
+        let pixels = &art.icons[icon as usize];
+        for (i, &colour) in pixels.iter().enumerate() {
+            let (x, y) = (
+                panel.x0 + 1 + 2 * (i % 16) as u16,
+                PANEL_TOP + 1 + 2 * (i / 16) as u16,
+            );
+            let expected = if colour == ICON_TRANSPARENT {
+                art.colours.panel
+            } else {
+                colour
+            };
+            for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                assert_eq!(base.pixel(x + dx, y + dy), expected, "{icon:?} pixel {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_face_follows_health_in_seven_bands_and_dies_at_zero() {
+    assert_eq!(Icon::face(0), Icon::FaceDead);
+    assert_eq!(Icon::face(100), Icon::FaceUnhurt);
+    assert_eq!(Icon::face(255), Icon::FaceUnhurt);
+    assert_eq!(Icon::face(1), Icon::FaceNearDeath);
+    // Every band is used, in order, as health falls; each about 14 points wide.
+    let mut bands = Vec::new();
+    for health in (1..=100u8).rev() {
+        let face = Icon::face(health);
+        let band = Icon::FACES.iter().position(|&f| f == face).unwrap();
+        if bands.last().is_none_or(|&(last, _)| last != band) {
+            bands.push((band, health));
+        }
+    }
+    let starts: Vec<(usize, u8)> = bands;
+    assert_eq!(
+        starts,
+        [
+            (0, 100),
+            (1, 85),
+            (2, 71),
+            (3, 57),
+            (4, 42),
+            (5, 28),
+            (6, 14)
+        ]
+    );
+    assert_eq!(Icon::weapon(0), Icon::Knife);
+    assert_eq!(Icon::weapon(2), Icon::MachineGun);
 }
 
 #[test]
@@ -390,7 +548,7 @@ fn hud_frames_match_their_golden_pictures() {
     hud::draw_status_bar(
         &mut *map_frame,
         &Status {
-            fps: None,
+            fps: Some(35),
             ..status()
         },
         &art,

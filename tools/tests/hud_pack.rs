@@ -13,7 +13,7 @@ fn the_default_pack_has_the_generated_font_icons_and_colours() {
     let bytes = packer::default_pack_bytes().unwrap();
     let pack = Pack::open(bytes.as_slice()).unwrap();
     assert_eq!(pack.section(TAG_HUD).unwrap().len, HUD_LEN);
-    assert_eq!(HUD_LEN, 96 * 8 + 4 * 256 + 16);
+    assert_eq!(HUD_LEN, 96 * 8 + 14 * 256 + 16);
     let mut art = HudArt::new();
     pack.load_hud(&mut art).unwrap();
     assert_eq!(art.font, font::glyph_rows());

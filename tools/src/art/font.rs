@@ -1,11 +1,12 @@
 //! The HUD's art: an original 5x7 pixel font (with one row for descenders) for ASCII
-//! 32..=127, four 16x16 status-bar icons, and the colours of every HUD element.
+//! 32..=127, fourteen 16x16 status-bar icons (the keys, the player's face in eight states
+//! of health, the four weapons), and the colours of every HUD element.
 //!
 //! The font is drawn here as bit patterns, one string per character: eight rows of five
 //! cells, `#` for a pixel, separated by spaces. It is written as two 64x64 sheets of 8x8
 //! cells, white on black: `hud/font_lo.png` holds characters 32..=95 (eight rows of eight),
-//! `hud/font_hi.png` characters 96..=127 in its top four rows. The icons lie side by side in
-//! the top row of `hud/icons.png`, drawn in palette colours on black, which is their
+//! `hud/font_hi.png` characters 96..=127 in its top four rows. The icons lie in
+//! [`Icon`] order, four to a row, on `hud/icons.png`, drawn in palette colours on black, which is their
 //! background: the packer turns black into transparency (so icons use the palette's darkest
 //! grey, never pure black, for their own dark pixels). The sheets are 64x64 like every other
 //! piece of art, so they go through the same checks.
@@ -161,25 +162,38 @@ pub fn font_sheet(sheet: usize) -> Canvas {
     canvas
 }
 
-/// Where `icon` lies on the icon sheet: its top-left corner.
+/// Icons per row of the icon sheet.
+const ICONS_PER_ROW: i32 = SIDE / ICON_SIDE as i32;
+
+/// Where `icon` lies on the icon sheet: its top-left corner (four icons a row, in [`Icon`]
+/// order).
 pub const fn icon_origin(icon: Icon) -> (i32, i32) {
-    (icon as i32 * ICON_SIDE as i32, 0)
+    let number = icon as i32;
+    let side = ICON_SIDE as i32;
+    (number % ICONS_PER_ROW * side, number / ICONS_PER_ROW * side)
 }
 
-/// The icon sheet: the four status-bar icons side by side in its top row, on black.
+/// The icon sheet: the status-bar icons in rows of four, on black.
 pub fn icon_sheet() -> Canvas {
     let mut canvas = Canvas::filled(BACKGROUND);
     for icon in Icon::ALL {
         let (left, top) = icon_origin(icon);
         let mut pen = |x: i32, y: i32, index: u8| canvas.set(left + x, top + y, index);
         match icon {
-            Icon::Health => draw_health(&mut pen),
             Icon::GoldKey => draw_key(&mut pen, Ramp::Gold),
             Icon::SilverKey => draw_key(&mut pen, Ramp::Steel),
-            Icon::Treasure => draw_cup(&mut pen),
+            Icon::FaceDead => draw_face(&mut pen, None),
+            Icon::Knife => draw_knife(&mut pen),
+            Icon::Pistol => draw_pistol(&mut pen),
+            Icon::MachineGun => draw_machine_gun(&mut pen),
+            Icon::ChainGun => draw_chain_gun(&mut pen),
+            face => {
+                let band = Icon::FACES.iter().position(|&each| each == face);
+                draw_face(&mut pen, band);
+            }
         }
     }
-    debug_assert!(SIDE >= Icon::COUNT as i32 * ICON_SIDE as i32);
+    debug_assert!(Icon::COUNT as i32 <= ICONS_PER_ROW * ICONS_PER_ROW);
     canvas
 }
 
@@ -192,16 +206,111 @@ fn rect(pen: &mut impl FnMut(i32, i32, u8), x0: i32, y0: i32, x1: i32, y1: i32, 
     }
 }
 
-/// A first-aid kit: a white box with a red cross, a dark rim and a handle.
-fn draw_health(pen: &mut impl FnMut(i32, i32, u8)) {
-    let rim = ramp(Ramp::Grey, 2);
-    rect(pen, 5, 1, 11, 4, rim);
-    rect(pen, 7, 2, 9, 4, BACKGROUND);
-    rect(pen, 1, 3, 15, 15, rim);
-    rect(pen, 2, 4, 14, 14, ramp(Ramp::Grey, 14));
-    rect(pen, 2, 13, 14, 14, ramp(Ramp::Grey, 10));
-    rect(pen, 7, 5, 9, 13, Extra::BrightRed.index());
-    rect(pen, 4, 8, 12, 10, Extra::BrightRed.index());
+/// The player's face, looking out of the bar: `band` 0 (unhurt) to 6 (near death) of
+/// [`Icon::FACES`], each showing more harm than the one before; `None` dead (grey, eyes
+/// crossed out, mouth slack).
+fn draw_face(pen: &mut impl FnMut(i32, i32, u8), band: Option<usize>) {
+    let hurt = band.unwrap_or(7);
+    let skin_step = match band {
+        None => 0,
+        Some(band) => 10 - (band as u8 / 2),
+    };
+    let skin = if band.is_none() {
+        ramp(Ramp::Grey, 9)
+    } else {
+        ramp(Ramp::Flesh, skin_step)
+    };
+    let shadow = if band.is_none() {
+        ramp(Ramp::Grey, 6)
+    } else {
+        ramp(Ramp::Flesh, skin_step - 3)
+    };
+    let hair = ramp(Ramp::Tan, 7);
+    let blood = ramp(Ramp::Red, 7);
+    let dark = ramp(Ramp::Grey, 2);
+    // The head: rows of the oval, widest at the cheekbones, and the ears.
+    for (y, (x0, x1)) in [
+        (2, (5, 11)),
+        (3, (4, 12)),
+        (4, (3, 13)),
+        (5, (3, 13)),
+        (6, (3, 13)),
+        (7, (3, 13)),
+        (8, (3, 13)),
+        (9, (3, 13)),
+        (10, (3, 13)),
+        (11, (4, 12)),
+        (12, (4, 12)),
+        (13, (5, 11)),
+        (14, (6, 10)),
+    ] {
+        rect(pen, x0, y, x1, y + 1, skin);
+    }
+    rect(pen, 2, 7, 3, 10, shadow);
+    rect(pen, 13, 7, 14, 10, shadow);
+    rect(pen, 10, 11, 12, 13, shadow);
+    // Hair, and the brows.
+    rect(pen, 5, 1, 11, 2, hair);
+    rect(pen, 3, 2, 13, 4, hair);
+    rect(pen, 3, 4, 4, 6, hair);
+    rect(pen, 12, 4, 13, 6, hair);
+    rect(pen, 4, 5, 7, 6, hair);
+    rect(pen, 9, 5, 12, 6, hair);
+    // Eyes: white with a blue iris, shut when hurt badly; crossed out when dead.
+    for (left, shut_from) in [(4, 5), (9, 6)] {
+        if band.is_none() {
+            pen(left, 6, dark);
+            pen(left + 2, 6, dark);
+            pen(left + 1, 7, dark);
+            pen(left, 8, dark);
+            pen(left + 2, 8, dark);
+        } else if hurt >= shut_from {
+            rect(pen, left, 7, left + 3, 8, shadow);
+        } else {
+            rect(pen, left, 7, left + 3, 8, ramp(Ramp::Grey, 14));
+            pen(left + 1, 7, ramp(Ramp::Blue, 7));
+        }
+    }
+    // Nose and mouth: a smile when unhurt, a line, then gritted teeth, then slack.
+    rect(pen, 7, 8, 9, 10, shadow);
+    match hurt {
+        0 => {
+            rect(pen, 6, 12, 10, 13, ramp(Ramp::Red, 9));
+            pen(5, 11, ramp(Ramp::Red, 9));
+            pen(10, 11, ramp(Ramp::Red, 9));
+        }
+        1..=2 => rect(pen, 6, 12, 10, 13, ramp(Ramp::Red, 7)),
+        3..=5 => {
+            rect(pen, 6, 11, 10, 13, dark);
+            rect(pen, 7, 11, 9, 12, ramp(Ramp::Grey, 13));
+        }
+        _ => rect(pen, 6, 11, 10, 13, dark),
+    }
+    // The harm, growing band by band: a scratch, a bruise, blood from the brow, a cut lip,
+    // more blood down the face.
+    if hurt >= 1 {
+        pen(11, 9, blood);
+        pen(12, 10, blood);
+    }
+    if hurt >= 2 {
+        rect(pen, 4, 8, 6, 10, ramp(Ramp::Purple, 5));
+    }
+    if hurt >= 3 {
+        rect(pen, 6, 3, 8, 5, blood);
+        pen(6, 5, blood);
+    }
+    if hurt >= 4 {
+        pen(6, 13, blood);
+        pen(6, 14, blood);
+    }
+    if hurt >= 5 {
+        rect(pen, 3, 4, 5, 7, blood);
+        rect(pen, 11, 11, 12, 14, blood);
+    }
+    if hurt >= 6 {
+        rect(pen, 8, 2, 10, 5, blood);
+        rect(pen, 3, 9, 4, 12, blood);
+    }
 }
 
 /// A key: a ring bow, a shank and two teeth, in a metal ramp lit from the top left.
@@ -235,32 +344,66 @@ fn draw_key(pen: &mut impl FnMut(i32, i32, u8), metal: Ramp) {
     rect(pen, 14, 8, 15, 12, body);
 }
 
-/// A treasure cup: a gold bowl on a stem and foot, with a gem.
-fn draw_cup(pen: &mut impl FnMut(i32, i32, u8)) {
-    let dark = ramp(Ramp::Gold, 5);
-    let body = ramp(Ramp::Gold, 11);
-    let light = ramp(Ramp::Gold, 15);
-    for y in 1..8 {
-        // The bowl narrows towards its bottom: half-width 6 at the rim, 3 at row 7.
-        let half = 6 - (y - 1) / 2;
-        for x in 8 - half..8 + half {
-            let colour = if x < 8 - half + 2 {
-                light
-            } else if x >= 8 + half - 2 {
-                dark
-            } else {
-                body
-            };
-            pen(x, y, colour);
-        }
+/// A steel part of a weapon icon: the rectangle, its top row lit and its bottom row dark.
+fn steel(pen: &mut impl FnMut(i32, i32, u8), x0: i32, y0: i32, x1: i32, y1: i32) {
+    rect(pen, x0, y0, x1, y1, ramp(Ramp::Steel, 7));
+    rect(pen, x0, y0, x1, y0 + 1, ramp(Ramp::Steel, 11));
+    if y1 - y0 > 1 {
+        rect(pen, x0, y1 - 1, x1, y1, ramp(Ramp::Steel, 3));
     }
-    rect(pen, 2, 1, 14, 2, light);
-    pen(7, 4, Extra::BrightRed.index());
-    pen(8, 4, Extra::BrightRed.index());
-    rect(pen, 7, 8, 9, 12, body);
-    rect(pen, 7, 8, 8, 12, light);
-    rect(pen, 4, 12, 12, 14, body);
-    rect(pen, 3, 14, 13, 15, dark);
+}
+
+/// The knife in profile, point to the right: a blade, a brass guard and a wooden grip.
+fn draw_knife(pen: &mut impl FnMut(i32, i32, u8)) {
+    rect(pen, 6, 6, 14, 9, ramp(Ramp::Grey, 12));
+    rect(pen, 6, 6, 14, 7, ramp(Ramp::Grey, 15));
+    rect(pen, 6, 8, 15, 9, ramp(Ramp::Grey, 8));
+    pen(14, 7, ramp(Ramp::Grey, 12));
+    pen(15, 8, ramp(Ramp::Grey, 12));
+    rect(pen, 5, 4, 6, 11, ramp(Ramp::Gold, 10));
+    rect(pen, 1, 6, 5, 9, ramp(Ramp::Brown, 7));
+    rect(pen, 1, 8, 5, 9, ramp(Ramp::Brown, 4));
+}
+
+/// The pistol in profile, muzzle to the right.
+fn draw_pistol(pen: &mut impl FnMut(i32, i32, u8)) {
+    steel(pen, 3, 4, 15, 8);
+    rect(pen, 13, 3, 14, 4, ramp(Ramp::Steel, 5));
+    for y in 8..14 {
+        let left = 4 - (y - 8) / 3;
+        rect(pen, left, y, left + 4, y + 1, ramp(Ramp::Brown, 6));
+    }
+    rect(pen, 8, 8, 11, 9, ramp(Ramp::Steel, 4));
+    rect(pen, 10, 9, 11, 11, ramp(Ramp::Steel, 4));
+    rect(pen, 8, 10, 10, 11, ramp(Ramp::Steel, 4));
+}
+
+/// The machine gun in profile: stock struts, receiver, barrel, grip and magazine.
+fn draw_machine_gun(pen: &mut impl FnMut(i32, i32, u8)) {
+    steel(pen, 3, 5, 12, 8);
+    steel(pen, 12, 6, 16, 7);
+    rect(pen, 0, 5, 1, 10, ramp(Ramp::Steel, 5));
+    rect(pen, 1, 6, 3, 7, ramp(Ramp::Steel, 5));
+    rect(pen, 1, 9, 3, 10, ramp(Ramp::Steel, 5));
+    rect(pen, 3, 8, 4, 10, ramp(Ramp::Steel, 5));
+    rect(pen, 4, 8, 6, 12, ramp(Ramp::Brown, 6));
+    rect(pen, 8, 8, 10, 15, ramp(Ramp::Steel, 4));
+    rect(pen, 8, 8, 9, 15, ramp(Ramp::Steel, 6));
+}
+
+/// The chain gun in profile: a deep body with a handle and a bundle of barrels.
+fn draw_chain_gun(pen: &mut impl FnMut(i32, i32, u8)) {
+    for (y, step) in [(5, 11), (7, 8), (9, 6)] {
+        rect(pen, 9, y, 16, y + 2, ramp(Ramp::Steel, step));
+    }
+    rect(pen, 11, 4, 12, 12, ramp(Ramp::Steel, 3));
+    rect(pen, 14, 4, 15, 12, ramp(Ramp::Steel, 3));
+    steel(pen, 1, 4, 10, 12);
+    rect(pen, 2, 2, 8, 3, ramp(Ramp::Steel, 5));
+    rect(pen, 2, 3, 3, 4, ramp(Ramp::Steel, 5));
+    rect(pen, 7, 3, 8, 4, ramp(Ramp::Steel, 5));
+    rect(pen, 3, 12, 6, 15, ramp(Ramp::Brown, 6));
+    rect(pen, 6, 12, 9, 14, ramp(Ramp::Moss, 6));
 }
 
 /// The colours of every HUD element, in the game's palette.
