@@ -26,22 +26,25 @@ pub enum FrameStage {
     Walls = 1,
     /// The sprites.
     Sprites = 2,
+    /// The player's weapon over the view (`render::weapon`, which marks its own end).
+    Weapon = 3,
     /// The text over the view (titles, messages) and the automap.
-    Text = 3,
+    Text = 4,
     /// The status bar.
-    StatusBar = 4,
+    StatusBar = 5,
     /// Showing the frame (the page flip, and the wait for the retrace).
-    Present = 5,
+    Present = 6,
 }
 
 impl FrameStage {
     /// How many stages there are.
-    pub const COUNT: usize = 6;
+    pub const COUNT: usize = 7;
     /// Every stage, in order.
     pub const ALL: [Self; Self::COUNT] = [
         Self::Update,
         Self::Walls,
         Self::Sprites,
+        Self::Weapon,
         Self::Text,
         Self::StatusBar,
         Self::Present,
@@ -52,6 +55,7 @@ impl FrameStage {
             Self::Update => b"update",
             Self::Walls => b"walls",
             Self::Sprites => b"sprites",
+            Self::Weapon => b"weapon",
             Self::Text => b"text",
             Self::StatusBar => b"status_bar",
             Self::Present => b"present",

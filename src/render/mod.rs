@@ -8,12 +8,14 @@
 //!
 //! [`draw_world`] draws a level in play: the same two stages with the rays cast among the
 //! world's doors and push-wall, then the world's sprites ([`sprites`]) clipped against the
-//! walls' depth buffer.
+//! walls' depth buffer. Over all of it the game may draw the player's weapon
+//! ([`weapon::draw_weapon`]), with no depth test.
 
 pub mod automap;
 pub mod clear;
 pub mod sprites;
 pub mod walls;
+pub mod weapon;
 
 use crate::camera::Camera;
 use crate::fixed::Fixed;

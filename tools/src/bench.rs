@@ -126,10 +126,11 @@ pub struct TimedemoReport {
 }
 
 /// The stages of a frame, as `TIMEDEMO.TXT` names them (`pit_NAME`), in the frame's order.
-pub const STAGES: [&str; 6] = [
+pub const STAGES: [&str; 7] = [
     "update",
     "walls",
     "sprites",
+    "weapon",
     "text",
     "status_bar",
     "present",
@@ -448,7 +449,7 @@ mod tests {
 
     const TIMEDEMO: &str = "frame 0 hash=12345678\nframes=100\ntics=200\nfps_total=35.00\n\
         fps_worst_second=20.50\npit_hz=1193182\npit_total=3409080\npit_update=9080\n\
-        pit_walls=2000000\npit_sprites=1000000\npit_text=200000\npit_status_bar=100000\n\
+        pit_walls=2000000\npit_sprites=1000000\npit_weapon=0\npit_text=200000\npit_status_bar=100000\n\
         pit_present=100000\nlevel=2\n";
 
     #[test]
