@@ -39,10 +39,11 @@ const SLEEVE: Tone = Tone::new(Ramp::Moss, 4);
 /// The hand's colour.
 const SKIN: Tone = Tone::new(Ramp::Flesh, 10);
 
-/// A hand seen from behind round a grip at (`x`, `y`), its sleeve running down to the
-/// bottom edge, `width` pixels wide.
+/// A hand seen from behind round a grip at (`x`, `y`), `width` pixels wide: the back of
+/// the hand, four curled fingers across its top, the thumb over its left side, and the
+/// sleeve with a cuff running down to the bottom edge.
 fn hand(canvas: &mut Canvas, x: f64, y: f64, width: f64) {
-    let sleeve_top = (y + 3.0).floor() as i32;
+    let sleeve_top = (y + width * 0.2).floor() as i32;
     for row in sleeve_top..64 {
         let spread = f64::from(row - sleeve_top) * 0.25;
         canvas.cylinder(
@@ -53,11 +54,37 @@ fn hand(canvas: &mut Canvas, x: f64, y: f64, width: f64) {
             SLEEVE,
         );
     }
-    canvas.shaded_ellipse(x, y, width * 0.5, width * 0.42, SKIN);
-    // Knuckles: the curled fingers' darker creases across the back of the hand.
-    for dx in [-2, 0, 2] {
-        canvas.shift(x.floor() as i32 + dx, (y - width * 0.2).floor() as i32, -2);
+    let cuff = Tone::new(Ramp::Moss, 7);
+    canvas.cylinder(x, sleeve_top, sleeve_top + 2, width * 0.56, cuff);
+    canvas.shaded_ellipse(
+        x,
+        y + width * 0.05,
+        width * 0.46,
+        width * 0.34,
+        SKIN.shifted(-1),
+    );
+    // The fingers, curled round the grip: a row of knuckles, each a small lit ball with a
+    // dark crease between it and the next.
+    let finger = width / 4.0;
+    for number in 0..4 {
+        let cx = x - width * 0.375 + finger * (f64::from(number) + 0.5);
+        canvas.shaded_ellipse(cx, y - width * 0.16, finger * 0.55, width * 0.2, SKIN);
     }
+    for number in 1..4 {
+        let crease = (x - width * 0.375 + finger * f64::from(number)).floor() as i32;
+        let top = (y - width * 0.3).floor() as i32;
+        for row in top..top + (width * 0.25) as i32 {
+            canvas.shift(crease, row, -2);
+        }
+    }
+    // The thumb, pressed along the grip's left side.
+    canvas.shaded_ellipse(
+        x - width * 0.42,
+        y - width * 0.1,
+        width * 0.14,
+        width * 0.26,
+        SKIN,
+    );
 }
 
 /// The knife: a blade held upright, pulled back and then stabbed forward (smaller, higher,
