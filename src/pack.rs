@@ -58,8 +58,8 @@
 //! 0   count        u16, 0..=MAX_SPRITES
 //! 2   kinds        u16, must be SpriteKind::COUNT
 //! 4   table        kinds x { first u16, frames u16 }, in SpriteKind order
-//! 48  records      count x u16: sprite i's record starts 16 x this many bytes after the
-//!                  section's start (SPRITE_TABLE_AT; 48 for 11 kinds)
+//! 72  records      count x u16: sprite i's record starts 16 x this many bytes after the
+//!                  section's start (SPRITE_TABLE_AT, 4 + 4 x kinds: 72 for 17 kinds)
 //! ..  zero padding up to the next multiple of 16 (sprite_header_len)
 //! ..  the records, in sprite order: the first right after the header, each ending where
 //!     the next starts, the last at the section's end
@@ -87,8 +87,9 @@
 //! record once; [`PackTextures::new`] calls it, so a reader afterwards trusts the tables.
 //!
 //! A kind's frames are the sprites `first..first + frames`, in the order the packer lists
-//! them. The guard's are rotation-major, 8 rotations of 5 frames: rotation `r`, frame `f` is
-//! sprite `first + r * 5 + f`. A kind with no art has `frames` 0.
+//! them. The guard's (and the elite's) begin rotation-major, 8 rotations of 5 frames: rotation
+//! `r`, frame `f` is sprite `first + r * 5 + f`; `SpriteKind::frames` and the frame constants
+//! of `things` give every kind's layout. A kind with no art has `frames` 0.
 //!
 //! `LEVL` ([`TAG_LEVELS`]): the levels, in playing order.
 //!
@@ -147,7 +148,7 @@
 //!                       Difficulty it appears at (0 easy .. 3 hardest)
 //! ```
 //!
-//! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (1808 bytes, copied whole
+//! `HUD ` ([`TAG_HUD`]): the status bar's font, icons and colours (4368 bytes, copied whole
 //! into a [`crate::hud::HudArt`] by [`Pack::load_hud`], which `src/hud.rs` defines: the pack
 //! finds a section, the module that owns its meaning reads it).
 //!

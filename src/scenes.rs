@@ -22,7 +22,7 @@ use crate::pack::{Pack, PackError, TAG_SCENE_HASHES};
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
 use crate::texture::{SpriteSource, TextureSource};
-use crate::things::{DoorOrientation, EnemyKind, ObjectKind, PickupKind};
+use crate::things::{DoorOrientation, EnemyKind, ObjectKind, PickupKind, SpriteKind, weapon_frame};
 use crate::trig;
 use crate::view::VIEW_HEIGHT;
 use crate::world::enemies::State;
@@ -85,6 +85,9 @@ pub struct Extras {
     pub push: Option<Push>,
     /// The figures.
     pub figures: &'static [Figure],
+    /// The player's weapon drawn over the view: its frame of the weapons' art
+    /// ([`crate::things::weapon_frame`]).
+    pub weapon: Option<u16>,
 }
 
 /// Walls only.
@@ -92,6 +95,7 @@ pub const NO_EXTRAS: Extras = Extras {
     doors_open: Fixed::ZERO,
     push: None,
     figures: &[],
+    weapon: None,
 };
 
 /// A named map and camera.
@@ -376,11 +380,19 @@ pub const SCENES: &[Scene] = &[
     // The fight: a guard firing, one falling, one dead by its dropped clip, an elite.
     guard_scene(
         "guard_firing",
-        &[figure(85, 65, Look::Fighter(EnemyKind::Guard, State::Fire { shots: 0 }))],
+        &[figure(
+            85,
+            65,
+            Look::Fighter(EnemyKind::Guard, State::Fire { shots: 0 }),
+        )],
     ),
     guard_scene(
         "guard_dying",
-        &[figure(85, 65, Look::Fighter(EnemyKind::Guard, State::Dying(1)))],
+        &[figure(
+            85,
+            65,
+            Look::Fighter(EnemyKind::Guard, State::Dying(1)),
+        )],
     ),
     guard_scene(
         "guard_dead",
@@ -391,8 +403,27 @@ pub const SCENES: &[Scene] = &[
     ),
     guard_scene(
         "elite_standing",
-        &[figure(85, 65, Look::Fighter(EnemyKind::Elite, State::Stand))],
+        &[figure(
+            85,
+            65,
+            Look::Fighter(EnemyKind::Elite, State::Stand),
+        )],
     ),
+    // The pistol's shot at an aiming guard, over the view.
+    Scene {
+        name: "pistol_firing",
+        layout: Layout::Inline(ROOM),
+        camera: camera_x10000(6_5000, 6_5000, 0),
+        extras: Extras {
+            figures: &[figure(
+                95,
+                65,
+                Look::Fighter(EnemyKind::Guard, State::Aim { shots: 1 }),
+            )],
+            weapon: Some(weapon_frame(1, 2)),
+            ..NO_EXTRAS
+        },
+    },
 ];
 
 /// The scene called `name`.
@@ -519,6 +550,10 @@ pub fn render_scene<S, B, T>(
     let mut world = World::new(Art::from_pack(pack).unwrap_or(Art::NONE));
     scene.setup_world(map_buf, &mut world);
     render::draw_world(screen, map_buf, &world, &camera, textures);
+    let weapon = scene.extras.weapon;
+    if let Some(sprite) = weapon.and_then(|frame| world.art().sprite(SpriteKind::Weapon, frame)) {
+        render::weapon::draw_weapon(screen, textures, sprite);
+    }
     screen.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
 }
 

@@ -21,7 +21,7 @@ use crate::render::automap::{self, Seen};
 use crate::screen::{Screen, WIDTH};
 use crate::sound::Effect;
 use crate::texture::{SpriteSource, TextureSource};
-use crate::things::Difficulty;
+use crate::things::{Difficulty, SpriteKind, weapon_frame};
 use crate::view::VIEW_HEIGHT;
 use crate::world::{Arsenal, Art, DoorMotion, FULL_HEALTH, Keys, Tally, Weapon, World};
 
@@ -335,7 +335,10 @@ impl Session {
         Status {
             level: self.level,
             score: self.world.score,
+            lives: self.lives,
             health: self.world.health,
+            ammo: self.world.arsenal.ammo(),
+            weapon: self.world.arsenal.current() as u8,
             gold_key: self.world.keys.has(crate::things::Key::Gold),
             silver_key: self.world.keys.has(crate::things::Key::Silver),
             fps: None,
@@ -600,6 +603,13 @@ impl Session {
             return;
         }
         render::draw_world(screen, map, &self.world, &camera, textures);
+        if matches!(self.phase, Phase::Playing | Phase::Demo) {
+            let arsenal = &self.world.arsenal;
+            let frame = weapon_frame(arsenal.current() as u16, u16::from(arsenal.frame()));
+            if let Some(sprite) = self.world.art().sprite(SpriteKind::Weapon, frame) {
+                render::weapon::draw_weapon(screen, textures, sprite);
+            }
+        }
         let colour = art.colours.text;
         match self.phase {
             Phase::Title => {

@@ -40,6 +40,11 @@ const GOLDEN: &[(&str, u32)] = &[
     ("guard_r5", 0x08eccd98),
     ("guard_r6", 0xa7ecf9cd),
     ("guard_r7", 0x137aee40),
+    ("guard_firing", 0xb88382b6),
+    ("guard_dying", 0xdd8979c8),
+    ("guard_dead", 0x778e12c3),
+    ("elite_standing", 0x70b1fb28),
+    ("pistol_firing", 0x8bdab133),
 ];
 
 #[test]

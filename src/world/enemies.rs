@@ -38,25 +38,18 @@ use crate::game::{Player, highest_cell, lowest_cell};
 use crate::map::Map;
 use crate::random::Dice;
 use crate::raycast::{self, Obstacles};
-use crate::things::EnemyKind;
+use crate::things::{
+    EnemyKind, GUARD_AIM_FRAME, GUARD_DEAD_FRAME, GUARD_DYING_FRAME, GUARD_FIRE_FRAME,
+    GUARD_PAIN_A_FRAME, GUARD_WALK_FRAMES,
+};
+#[cfg(doc)]
+use crate::things::{GUARD_DYING_FRAMES, GUARD_ROTATIONS};
 use crate::trig;
 
 /// Patrol speed, 1/65536 tile a tic (Wolfenstein 3D's `SPDPATROL`).
 pub const PATROL_SPEED: Fixed = Fixed(512);
 /// Tics each walking frame is shown.
 pub const WALK_FRAME_TICS: u16 = 12;
-/// Frames of each rotation in the art: standing, then four walking.
-pub const FRAMES_PER_ROTATION: u16 = 5;
-/// The art's first frame facing the viewer: aiming (after 8 rotations of 5 frames).
-pub const AIM_FRAME: u16 = 8 * FRAMES_PER_ROTATION;
-/// The frame of the shot, with its muzzle flash.
-pub const FIRE_FRAME: u16 = AIM_FRAME + 1;
-/// The two pain frames (which one by the parity of the hit points left).
-pub const PAIN_FRAME: u16 = AIM_FRAME + 2;
-/// The first of the three dying frames.
-pub const DYING_FRAME: u16 = AIM_FRAME + 4;
-/// The corpse.
-pub const DEAD_FRAME: u16 = AIM_FRAME + 7;
 /// Tics an enemy stays in pain.
 pub const PAIN_TICS: u8 = 10;
 /// Tics each dying frame is shown.
@@ -146,7 +139,7 @@ pub enum State {
     },
     /// Hit, and staggering.
     Pain,
-    /// Falling: frame 0, 1 or 2 of the dying frames.
+    /// Falling: frame 0, 1 or 2 of the [`GUARD_DYING_FRAMES`] dying frames.
     Dying(u8),
     /// A corpse.
     Dead,
@@ -229,24 +222,25 @@ impl Enemy {
             && y <= highest_cell(self.y)
     }
 
-    /// The frame of its art the viewer at (x, y) sees: for standing and walking one of 8
-    /// rotations of [`FRAMES_PER_ROTATION`] frames, rotation-major; after them one frame
-    /// each for aiming, firing, pain, dying and death.
+    /// The frame of its art the viewer at (x, y) sees: for standing and walking one of
+    /// [`GUARD_ROTATIONS`] rotations of [`GUARD_WALK_FRAMES`] frames, rotation-major; after
+    /// them one frame each for aiming, firing, pain (two, by the parity of the hit points
+    /// left), dying and death (the layout `crate::things` gives).
     pub fn sprite_frame(&self, viewer_x: Fixed, viewer_y: Fixed) -> u16 {
         match self.state {
-            State::Aim { .. } => AIM_FRAME,
-            State::Fire { .. } => FIRE_FRAME,
-            State::Pain => PAIN_FRAME + (self.hit_points & 1) as u16,
-            State::Dying(frame) => DYING_FRAME + u16::from(frame),
-            State::Dead => DEAD_FRAME,
+            State::Aim { .. } => GUARD_AIM_FRAME,
+            State::Fire { .. } => GUARD_FIRE_FRAME,
+            State::Pain => GUARD_PAIN_A_FRAME + (self.hit_points & 1) as u16,
+            State::Dying(frame) => GUARD_DYING_FRAME + u16::from(frame),
+            State::Dead => GUARD_DEAD_FRAME,
             State::Stand | State::Patrol | State::Chase => {
                 let rotation = rotation(self.angle, viewer_x - self.x, viewer_y - self.y);
                 let frame = if self.walked_tics == 0 {
                     0
                 } else {
-                    1 + (self.walked_tics / WALK_FRAME_TICS) % (FRAMES_PER_ROTATION - 1)
+                    1 + (self.walked_tics / WALK_FRAME_TICS) % (GUARD_WALK_FRAMES - 1)
                 };
-                u16::from(rotation) * FRAMES_PER_ROTATION + frame
+                u16::from(rotation) * GUARD_WALK_FRAMES + frame
             }
         }
     }

@@ -156,7 +156,7 @@ impl World {
             State::Dying(frame) => {
                 enemy.state_tics = enemy.state_tics.saturating_sub(1);
                 if enemy.state_tics == 0 {
-                    enemy.state = if frame >= 2 {
+                    enemy.state = if u16::from(frame) + 1 >= crate::things::GUARD_DYING_FRAMES {
                         State::Dead
                     } else {
                         enemy.state_tics = DYING_TICS;

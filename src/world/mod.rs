@@ -52,8 +52,7 @@ use crate::random::Dice;
 use crate::raycast::{CellStops, DoorSlab, Obstacles, SlidingBlock};
 use crate::render::sprites::SpriteView;
 use crate::things::{
-    Difficulty, DoorOrientation, EnemyKind, Key, ObjectKind, PickupKind, SpriteKind, Thing,
-    ThingKind,
+    Difficulty, DoorOrientation, Key, ObjectKind, PickupKind, SpriteKind, Thing, ThingKind,
 };
 use crate::trig;
 
@@ -206,24 +205,8 @@ impl PropKind {
     /// The sprite kind that draws it.
     pub const fn sprite(self) -> SpriteKind {
         match self {
-            Self::Object(kind) => match kind {
-                ObjectKind::Pillar => SpriteKind::Pillar,
-                ObjectKind::Lamp => SpriteKind::Lamp,
-                ObjectKind::Plant => SpriteKind::Plant,
-                ObjectKind::Barrel => SpriteKind::Barrel,
-                ObjectKind::Table => SpriteKind::Table,
-            },
-            Self::Pickup(kind) => match kind {
-                PickupKind::Treasure => SpriteKind::Treasure,
-                PickupKind::Chest => SpriteKind::Chest,
-                PickupKind::Health => SpriteKind::Health,
-                PickupKind::KeyGold => SpriteKind::KeyGold,
-                PickupKind::KeySilver => SpriteKind::KeySilver,
-                // Drawn with the nearest art there is until the fight's own art lands.
-                PickupKind::Clip | PickupKind::MachineGun => SpriteKind::Treasure,
-                PickupKind::ChainGun => SpriteKind::Chest,
-                PickupKind::Food => SpriteKind::Health,
-            },
+            Self::Object(kind) => kind.sprite(),
+            Self::Pickup(kind) => kind.sprite(),
         }
     }
 
@@ -1078,12 +1061,7 @@ impl World {
         let (viewer_x, viewer_y) = (camera.x, camera.y);
         let enemies = self.enemies().iter().filter_map(move |enemy| {
             let frame = enemy.sprite_frame(viewer_x, viewer_y);
-            let kind = match enemy.kind {
-                EnemyKind::Guard => SpriteKind::Guard,
-                // Drawn as the guard until the elite's own art lands.
-                EnemyKind::Elite => SpriteKind::Guard,
-            };
-            let index = self.art.sprite(kind, frame)?;
+            let index = self.art.sprite(enemy.kind.sprite(), frame)?;
             Some(SpriteView {
                 x: enemy.x,
                 y: enemy.y,

@@ -9,6 +9,8 @@
 //! knife or the pistol). A gun uses a round a shot; with none left, the player holds the knife
 //! until a clip is picked up, and then the gun chosen before.
 
+use crate::things::WEAPON_SHOT_FRAME;
+
 /// A weapon, in the order of the keys 1 to 4 and of the art's frames.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Weapon {
@@ -170,11 +172,13 @@ impl Arsenal {
         let weapon = self.current;
         let repeats = matches!(weapon, Weapon::MachineGun | Weapon::ChainGun);
         self.frame = match self.frame {
-            3 if repeats && fire && self.ammo > 0 => 2,
+            3 if repeats && fire && self.ammo > 0 => WEAPON_SHOT_FRAME as u8,
             LAST_ATTACK_FRAME => 0,
             frame => frame + 1,
         };
-        let strikes = self.frame == 2 || (self.frame == 3 && weapon == Weapon::ChainGun);
+        let shot_frame = WEAPON_SHOT_FRAME as u8;
+        let strikes = self.frame == shot_frame
+            || (self.frame == shot_frame + 1 && weapon == Weapon::ChainGun);
         if self.frame == 0 && weapon.is_gun() && self.ammo == 0 {
             self.current = Weapon::Knife;
         }
