@@ -256,6 +256,6 @@ fn art_draws_no_progress_bar_when_stderr_is_not_a_terminal() {
     let output = tools(&["art", "--out", &out]);
     assert!(output.status.success(), "{output:?}");
     assert_eq!(stderr(&output), "", "progress leaked into a pipe");
-    assert!(stdout(&output).starts_with("wrote 65 images under "));
+    assert!(stdout(&output).starts_with("wrote 145 images under "));
     assert!(dir.join("textures").join("wall1.png").exists());
 }
