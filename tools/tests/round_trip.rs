@@ -319,9 +319,8 @@ fn the_bench_scene_reads_as_it_is_with_exact_cameras() {
 #[test]
 fn the_default_pack_builds_reads_back_and_stays_small() {
     let bytes = default_pack_bytes().unwrap();
-    // 130 raw 64x64 sprites (the fighting art) make it about 627 KiB until the sprites are
-    // stored compactly; the limit goes back down with that.
-    assert!(bytes.len() < 650 * 1024, "{} bytes", bytes.len());
+    // 130 sprites stored as their opaque runs make it about 250 KiB (raw they were 627).
+    assert!(bytes.len() < 300 * 1024, "{} bytes", bytes.len());
     let pack = Pack::open(bytes.as_slice()).unwrap();
     assert!(pack.level_count() >= 2);
     let mut map = Map::empty(1, 1).unwrap();
