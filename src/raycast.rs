@@ -761,7 +761,10 @@ pub struct RayCaster<'a, O: Obstacles + ?Sized> {
 
 impl<'a, O: Obstacles + ?Sized> RayCaster<'a, O> {
     /// Prepares rays from `origin` through `map` among `obstacles`, each followed up to
-    /// `max_distance` (in units of its direction's length).
+    /// `max_distance` (in units of its direction's length). Out of line: it runs once for a
+    /// frame's 320 rays, and inlined into the frame's loop it cost the walls' stage two
+    /// kilocycles a frame in DOS (docs/speed.md).
+    #[inline(never)]
     pub fn new(map: &'a Map, obstacles: &'a O, origin: Vector, max_distance: Fixed) -> Self {
         let mut x_start = AxisStart::new(origin.x, map.width(), 1);
         let mut y_start = AxisStart::new(origin.y, map.height(), Map::ROW);

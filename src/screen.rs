@@ -116,6 +116,23 @@ pub trait Screen {
         }
     }
 
+    /// Draws the pixels `y_start..y_end` of columns `x` and `x + 1` alike, as two
+    /// [`Screen::texture_column`]s with the same walk would: the weapon stage's columns,
+    /// magnified twice across. A display may do both at once (the DOS one writes two planes
+    /// with one store when `x` is even).
+    fn texture_column_pair(
+        &mut self,
+        x: u16,
+        y_start: u16,
+        y_end: u16,
+        texels: &TexelColumn,
+        v: u32,
+        v_step: u32,
+    ) {
+        self.texture_column(x, y_start, y_end, texels, v, v_step);
+        self.texture_column(x + 1, y_start, y_end, texels, v, v_step);
+    }
+
     /// Draws column `x` of a wall `2 * half` rows tall (`half >= 1`), centred on the view's
     /// horizon and clipped to the view, from a texture column: the rows and walk that
     /// [`span_of_half`] gives, drawn as [`Screen::texture_column`] draws them. Everything

@@ -676,6 +676,28 @@ impl Screen for BackBuffer {
             }
         }
     }
+
+    /// Columns `x` and `x + 1` with one store a pixel when they share an address (`x` even:
+    /// planes 0 and 1, or 2 and 3), in the view.
+    fn texture_column_pair(
+        &mut self,
+        x: u16,
+        y_start: u16,
+        y_end: u16,
+        texels: &TexelColumn,
+        v: u32,
+        v_step: u32,
+    ) {
+        let count = y_end.saturating_sub(y_start);
+        if x % 2 == 0 && y_end <= VIEW_HEIGHT && count > 0 {
+            let pen = self.pen();
+            pen.select_planes(plane_of(x) | plane_of(x + 1));
+            pen.walked_pixels(pen.offset(x, y_start), count, texels, v, v_step);
+        } else {
+            self.texture_column(x, y_start, y_end, texels, v, v_step);
+            self.texture_column(x + 1, y_start, y_end, texels, v, v_step);
+        }
+    }
 }
 
 /// Whether the run-length code can draw `count` (at least 1) rows ending before view row

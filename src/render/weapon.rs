@@ -6,7 +6,7 @@
 //! rows [`WEAPON_TOP`]..[`VIEW_HEIGHT`]. It lies wholly inside the view, so nothing is
 //! clipped, and there is no depth test: the weapon covers walls and sprites alike. Only its
 //! opaque texels are drawn, a run at a time, each run of each texture column as one
-//! [`Screen::texture_column`] per screen column (the runs of
+//! [`Screen::texture_column_pair`] for its two screen columns (the runs of
 //! [`SpriteSource::sprite_column_runs`], as the sprite stage draws them), so a display draws
 //! the weapon with the same fast column code as the sprites. The stage marks its end
 //! ([`FrameStage::Weapon`]) for a screen that times its frames.
@@ -16,7 +16,8 @@ use crate::screen::{FrameStage, Screen, WIDTH};
 use crate::texture::{OpaqueRuns, SpriteSource, TEXTURE_SIDE, TexelColumn};
 use crate::view::VIEW_HEIGHT;
 
-/// How many screen pixels each texel of the weapon covers, across and down.
+/// How many screen pixels each texel of the weapon covers, across and down: two, which
+/// [`Screen::texture_column_pair`] draws across.
 pub const WEAPON_SCALE: u16 = 2;
 /// The side of the weapon on the screen, in pixels.
 pub const WEAPON_SIDE: u16 = TEXTURE_SIDE as u16 * WEAPON_SCALE;
@@ -46,9 +47,7 @@ pub fn draw_weapon<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
             let top = WEAPON_TOP + u16::from(first) * WEAPON_SCALE;
             let bottom = WEAPON_TOP + u16::from(end) * WEAPON_SCALE;
             let v = u32::from(first) << FRACTION_BITS;
-            for x in left..left + WEAPON_SCALE {
-                screen.texture_column(x, top, bottom, &texels, v, V_STEP);
-            }
+            screen.texture_column_pair(left, top, bottom, &texels, v, V_STEP);
         }
     }
     screen.stage_done(FrameStage::Weapon);
