@@ -689,7 +689,7 @@ impl Screen for BackBuffer {
         v_step: u32,
     ) {
         let count = y_end.saturating_sub(y_start);
-        if x % 2 == 0 && y_end <= VIEW_HEIGHT && count > 0 {
+        if x.is_multiple_of(2) && y_end <= VIEW_HEIGHT && count > 0 {
             let pen = self.pen();
             pen.select_planes(plane_of(x) | plane_of(x + 1));
             pen.walked_pixels(pen.offset(x, y_start), count, texels, v, v_step);
