@@ -164,20 +164,14 @@ pub const fn highest_cell(centre: Fixed) -> i32 {
 /// when they ask for no movement (nothing held, or opposite keys cancelling out). Diagonals
 /// move at the same speed as straight lines.
 fn walking_offset(controls: &Controls) -> Option<u16> {
-    let ahead = i8::from(controls.forward) - i8::from(controls.backward);
-    let right = i8::from(controls.strafe_right) - i8::from(controls.strafe_left);
-    let eighths = match (ahead, right) {
-        (0, 0) => return None,
-        (1, 0) => 0,
-        (1, 1) => 1,
-        (0, 1) => 2,
-        (-1, 1) => 3,
-        (-1, 0) => 4,
-        (-1, -1) => 5,
-        (0, -1) => 6,
-        _ => 7,
-    };
-    Some(eighths * (trig::ANGLES / 8))
+    let ahead = i32::from(controls.forward) - i32::from(controls.backward);
+    let right = i32::from(controls.strafe_right) - i32::from(controls.strafe_left);
+    // Relative to the facing, ahead is "east" and right "south": the compass of the map.
+    if (ahead, right) == (0, 0) {
+        None
+    } else {
+        Some(trig::eighth_heading((ahead, right)))
+    }
 }
 
 /// The player's centre after moving from `position` by `delta` along one axis, stopped at

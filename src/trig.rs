@@ -113,6 +113,36 @@ pub const fn cardinal_step(angle: u16) -> (i32, i32) {
     }
 }
 
+/// The heading of a step of signs (x, y), one of the eight: east 0, south-east an eighth
+/// turn, and so on clockwise (y grows south); (0, 0) counts as north-east.
+pub const fn eighth_heading(step: (i32, i32)) -> u16 {
+    let eighths = match step {
+        (1, 0) => 0,
+        (1, 1) => 1,
+        (0, 1) => 2,
+        (-1, 1) => 3,
+        (-1, 0) => 4,
+        (-1, -1) => 5,
+        (0, -1) => 6,
+        _ => 7,
+    };
+    eighths * (ANGLES / 8)
+}
+
+/// The unit step (signs) nearest heading `angle`, of the eight.
+pub const fn eighth_step(angle: u16) -> (i32, i32) {
+    match ((angle % ANGLES + ANGLES / 16) / (ANGLES / 8)) % 8 {
+        0 => (1, 0),
+        1 => (1, 1),
+        2 => (0, 1),
+        3 => (-1, 1),
+        4 => (-1, 0),
+        5 => (-1, -1),
+        6 => (0, -1),
+        _ => (1, -1),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -318,7 +318,7 @@ impl Enemy {
         };
         let (dx, dy) = ((tx - self.x).0.signum(), (ty - self.y).0.signum());
         if (dx, dy) != (0, 0) {
-            self.angle = direction_angle((dx, dy));
+            self.angle = trig::eighth_heading((dx, dy));
         }
         self.x = towards(self.x, tx);
         self.y = towards(self.y, ty);
@@ -349,36 +349,6 @@ pub fn chase_directions(dx: i32, dy: i32, previous: (i32, i32)) -> [(i32, i32); 
         (-side.0, -side.1),
         (-previous.0, -previous.1),
     ]
-}
-
-/// The heading of a step of signs (x, y): east 0, south-east an eighth turn, and so on
-/// clockwise.
-pub const fn direction_angle(step: (i32, i32)) -> u16 {
-    let eighths = match step {
-        (1, 0) => 0,
-        (1, 1) => 1,
-        (0, 1) => 2,
-        (-1, 1) => 3,
-        (-1, 0) => 4,
-        (-1, -1) => 5,
-        (0, -1) => 6,
-        _ => 7,
-    };
-    eighths * (trig::ANGLES / 8)
-}
-
-/// The unit step (signs) nearest heading `angle`, of the eight.
-pub const fn direction_step(angle: u16) -> (i32, i32) {
-    match ((angle % trig::ANGLES + trig::ANGLES / 16) / (trig::ANGLES / 8)) % 8 {
-        0 => (1, 0),
-        1 => (1, 1),
-        2 => (0, 1),
-        3 => (-1, 1),
-        4 => (-1, 0),
-        5 => (-1, -1),
-        6 => (0, -1),
-        _ => (1, -1),
-    }
 }
 
 /// The eighth of a turn the vector (x, y) points in, rounded: 0 east, 1 south-east, 2

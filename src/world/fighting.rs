@@ -29,10 +29,10 @@ use crate::map::{EMPTY, MAX_SIDE, Map};
 use crate::render::sprites;
 use crate::screen::WIDTH;
 use crate::things::{Difficulty, EnemyKind, PickupKind};
+use crate::trig;
 
 use super::enemies::{
-    AIM_TICS, DYING_TICS, Enemy, PAIN_TICS, PATROL_SPEED, State, chase_directions, direction_step,
-    roll_reaction,
+    AIM_TICS, DYING_TICS, Enemy, PAIN_TICS, PATROL_SPEED, State, chase_directions, roll_reaction,
 };
 use super::weapons::{KNIFE_REACH, Weapon};
 use super::{CellSet, DoorMotion, PropKind, World};
@@ -130,7 +130,7 @@ impl World {
                             self.doors[door].motion = DoorMotion::Opening;
                         }
                         enemy.walked_tics = 0;
-                        enemy.angle = super::enemies::direction_angle(step);
+                        enemy.angle = trig::eighth_heading(step);
                         return;
                     }
                     Way::Blocked => {}
@@ -183,7 +183,7 @@ impl World {
                 }
                 if enemy.state == State::Patrol {
                     // On along its beat, or back at the end of it.
-                    let ahead = direction_step(enemy.angle);
+                    let ahead = trig::eighth_step(enemy.angle);
                     let back = (-ahead.0, -ahead.1);
                     self.walk(&mut enemy, map, player, PATROL_SPEED, &[ahead, back]);
                 }
@@ -205,7 +205,7 @@ impl World {
                 }
                 let (px, py) = (player.x.floor(), player.y.floor());
                 let (cx, cy) = enemy.cell();
-                let ways = chase_directions(px - cx, py - cy, direction_step(enemy.angle));
+                let ways = chase_directions(px - cx, py - cy, trig::eighth_step(enemy.angle));
                 self.walk(&mut enemy, map, player, kind.chase_speed(), &ways);
             }
             State::Aim { shots } => {
