@@ -17,16 +17,18 @@
 use crate::camera::Camera;
 use crate::fixed::Fixed;
 use crate::game::Player;
+use crate::hud::HudArt;
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::pack::{Pack, PackError, TAG_SCENE_HASHES};
 use crate::render;
 use crate::screen::{HEIGHT, Screen};
+use crate::session::TallyScreen;
 use crate::texture::{SpriteSource, TextureSource};
 use crate::things::{DoorOrientation, EnemyKind, ObjectKind, PickupKind, SpriteKind, weapon_frame};
 use crate::trig;
 use crate::view::VIEW_HEIGHT;
 use crate::world::enemies::State;
-use crate::world::{Art, Enemy, PropKind, World};
+use crate::world::{Art, Enemy, PropKind, Tally, World};
 
 /// Where a scene's map comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,6 +90,8 @@ pub struct Extras {
     /// The player's weapon drawn over the view: its frame of the weapons' art
     /// ([`crate::things::weapon_frame`]).
     pub weapon: Option<u16>,
+    /// The screen after a level, drawn over the view in the HUD's font.
+    pub tally: Option<TallyScreen>,
 }
 
 /// Walls only.
@@ -96,6 +100,7 @@ pub const NO_EXTRAS: Extras = Extras {
     push: None,
     figures: &[],
     weapon: None,
+    tally: None,
 };
 
 /// A named map and camera.
@@ -424,6 +429,30 @@ pub const SCENES: &[Scene] = &[
             ..NO_EXTRAS
         },
     },
+    // The tally after a level, over the view it ended on.
+    Scene {
+        name: "tally",
+        layout: Layout::Inline(ROOM),
+        camera: camera_x10000(6_5000, 6_5000, 0),
+        extras: Extras {
+            tally: Some(TallyScreen {
+                tally: Tally {
+                    kills: 3,
+                    kill_total: 4,
+                    secrets: 1,
+                    secret_total: 1,
+                    treasures: 7,
+                    treasure_total: 7,
+                    par_seconds: 90,
+                },
+                bonus: 40_500,
+                score: 42_300,
+                seconds: 71,
+                victory: false,
+            }),
+            ..NO_EXTRAS
+        },
+    },
 ];
 
 /// The scene called `name`.
@@ -530,10 +559,11 @@ impl Scene {
 pub const STATUS_BAR_COLOUR: u8 = 0;
 
 /// Sets up `scene` in `map_buf` and a world drawn with `pack`'s [`Art`] and draws it into
-/// `screen` with `textures` (the pack's, or a platform's faster way to them): the 3D view,
-/// and the status bar rows below it filled with [`STATUS_BAR_COLOUR`], so every pixel of the
-/// frame is set and its hash is the same wherever it is drawn. A pack whose art cannot be
-/// read draws with [`Art::NONE`].
+/// `screen` with `textures` (the pack's, or a platform's faster way to them) and the HUD's
+/// `art`: the 3D view, the weapon and the tally if the scene has them, and the status bar
+/// rows below filled with [`STATUS_BAR_COLOUR`], so every pixel of the frame is set and its
+/// hash is the same wherever it is drawn. A pack whose art cannot be read draws with
+/// [`Art::NONE`].
 pub fn render_scene<S, B, T>(
     scene: &Scene,
     bench: &Map,
@@ -541,6 +571,7 @@ pub fn render_scene<S, B, T>(
     screen: &mut S,
     pack: &Pack<B>,
     textures: &T,
+    art: &HudArt,
 ) where
     S: Screen + ?Sized,
     B: crate::pack::ByteSource + ?Sized,
@@ -553,6 +584,9 @@ pub fn render_scene<S, B, T>(
     let weapon = scene.extras.weapon;
     if let Some(sprite) = weapon.and_then(|frame| world.art().sprite(SpriteKind::Weapon, frame)) {
         render::weapon::draw_weapon(screen, textures, sprite);
+    }
+    if let Some(tally) = scene.extras.tally {
+        tally.draw(screen, art, false);
     }
     screen.fill_rows(VIEW_HEIGHT, HEIGHT as u16, STATUS_BAR_COLOUR);
 }

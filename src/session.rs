@@ -640,42 +640,80 @@ impl Session {
                 }
             }
             Phase::LevelComplete | Phase::Victory => {
-                let heading: &[u8] = if self.phase == Phase::Victory {
-                    b"YOU HAVE WON"
-                } else {
-                    b"LEVEL COMPLETE"
+                let screen_of_tally = TallyScreen {
+                    tally: self.last_tally,
+                    bonus: self.last_bonus,
+                    score: self.world.score,
+                    seconds: self.game.tics / TICS_PER_SECOND,
+                    victory: self.phase == Phase::Victory,
                 };
-                title_line(screen, art, 12, heading, 2, colour);
-                let tally = &self.last_tally;
-                let ratios: [(&[u8], u16, u16); 3] = [
-                    (b"KILLS    ", tally.kills, tally.kill_total),
-                    (b"SECRETS  ", tally.secrets, tally.secret_total),
-                    (b"TREASURE ", tally.treasures, tally.treasure_total),
-                ];
-                for (row, (label, done, total)) in ratios.into_iter().enumerate() {
-                    let mut line = Line::new();
-                    let percent = Tally::percent(done, total);
-                    line.text(label).number(u32::from(percent), 3).text(b"%");
-                    title_line(screen, art, 40 + 16 * row as i32, line.bytes(), 1, colour);
-                }
-                let seconds = self.game.tics / TICS_PER_SECOND;
-                let par = u32::from(tally.par_seconds);
-                let mut line = Line::new();
-                line.text(b"TIME ").minutes(seconds);
-                if par > 0 {
-                    line.text(b"  PAR ").minutes(par);
-                }
-                title_line(screen, art, 88, line.bytes(), 1, colour);
-                let mut line = Line::new();
-                line.text(b"BONUS ").number(self.last_bonus, 1);
-                title_line(screen, art, 104, line.bytes(), 1, colour);
-                let mut line = Line::new();
-                line.text(b"SCORE ").number(self.world.score, 1);
-                title_line(screen, art, 120, line.bytes(), 1, colour);
-                if self.phase_tics >= SCREEN_HOLD_TICS {
-                    title_line(screen, art, 144, b"PRESS A KEY", 1, colour);
-                }
+                screen_of_tally.draw(screen, art, self.phase_tics >= SCREEN_HOLD_TICS);
             }
+        }
+    }
+}
+
+/// The screen after a level, drawn over its last view: the tally's ratios, the time against
+/// the par, the bonus and the score.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TallyScreen {
+    /// The level's tally.
+    pub tally: Tally,
+    /// The bonus it gave.
+    pub bonus: u32,
+    /// The score with the bonus.
+    pub score: u32,
+    /// The time the level took, in seconds.
+    pub seconds: u32,
+    /// Whether it was the last level (the heading says the game is won).
+    pub victory: bool,
+}
+
+impl TallyScreen {
+    /// Draws it over the view, with "PRESS A KEY" when `prompt`.
+    pub fn draw<S: Screen + ?Sized>(&self, screen: &mut S, art: &HudArt, prompt: bool) {
+        let colour = art.colours.text;
+        let heading: &[u8] = if self.victory {
+            b"YOU HAVE WON"
+        } else {
+            b"LEVEL COMPLETE"
+        };
+        title_line(screen, art, 12, heading, 2, colour);
+        let tally = &self.tally;
+        let ratios: [(&[u8], u16, u16); 3] = [
+            (b"KILLS    ", tally.kills, tally.kill_total),
+            (b"SECRETS  ", tally.secrets, tally.secret_total),
+            (b"TREASURE ", tally.treasures, tally.treasure_total),
+        ];
+        for (row, (label, done, total)) in ratios.into_iter().enumerate() {
+            let mut line = Line::new();
+            let percent = Tally::percent(done, total);
+            let pad: &[u8] = match percent {
+                100.. => b"",
+                10..=99 => b" ",
+                _ => b"  ",
+            };
+            line.text(label)
+                .text(pad)
+                .number(u32::from(percent), 1)
+                .text(b"%");
+            title_line(screen, art, 40 + 16 * row as i32, line.bytes(), 1, colour);
+        }
+        let par = u32::from(tally.par_seconds);
+        let mut line = Line::new();
+        line.text(b"TIME ").minutes(self.seconds);
+        if par > 0 {
+            line.text(b"  PAR ").minutes(par);
+        }
+        title_line(screen, art, 88, line.bytes(), 1, colour);
+        let mut line = Line::new();
+        line.text(b"BONUS ").number(self.bonus, 1);
+        title_line(screen, art, 104, line.bytes(), 1, colour);
+        let mut line = Line::new();
+        line.text(b"SCORE ").number(self.score, 1);
+        title_line(screen, art, 120, line.bytes(), 1, colour);
+        if prompt {
+            title_line(screen, art, 144, b"PRESS A KEY", 1, colour);
         }
     }
 }

@@ -45,6 +45,7 @@ const GOLDEN: &[(&str, u32)] = &[
     ("guard_dead", 0x778e12c3),
     ("elite_standing", 0x70b1fb28),
     ("pistol_firing", 0x8bdab133),
+    ("tally", 0x50331fd2),
 ];
 
 #[test]
@@ -56,6 +57,8 @@ fn scenes_render_their_golden_frames() {
         .expect("the pack has the bench map");
     let textures = PackTextures::new(&pack).expect("the pack has textures");
     let palette = preview::pack_palette(&pack).expect("the pack has a palette");
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art).expect("the pack has the HUD's art");
     let mut map = Map::empty(1, 1).unwrap();
     let mut failures = Vec::new();
     for scene in SCENES {
@@ -74,7 +77,7 @@ fn scenes_render_their_golden_frames() {
             let mut vga = Box::new(MockVga::new());
             vga.palette = palette;
             vga.fill(background);
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures, &art);
             vga
         });
         assert!(

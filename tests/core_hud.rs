@@ -518,6 +518,7 @@ fn hud_frames_match_their_golden_pictures() {
         &mut *status_frame,
         &pack,
         &textures,
+        &art,
     );
     hud::draw_status_bar(&mut *status_frame, &status(), &art);
     hud::draw_message(&mut *status_frame, &art, b"saved SHOT0001.BMP");

@@ -105,7 +105,11 @@ fn rendered_frame() -> Box<MockVga> {
     let mut map = Map::empty(1, 1).unwrap();
     let mut vga = Box::new(MockVga::new());
     vga.palette = preview::pack_palette(&pack).unwrap();
-    scenes::render_scene(&SCENES[3], &bench, &mut map, &mut *vga, &pack, &textures);
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art).unwrap();
+    scenes::render_scene(
+        &SCENES[3], &bench, &mut map, &mut *vga, &pack, &textures, &art,
+    );
     // Mark the corners so a flipped or shifted image cannot pass.
     vga.pixels[0] = 1;
     vga.pixels[WIDTH - 1] = 2;

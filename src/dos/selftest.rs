@@ -157,6 +157,8 @@ fn render_scenes<const N: usize>(
     let mut bench = Map::empty(1, 1).map_err(|_| "no map")?;
     pack.load_bench_map(&mut bench).map_err(|e| e.message())?;
     let mut map = bench.clone();
+    let mut art = HudArt::new();
+    pack.load_hud(&mut art).map_err(|e| e.message())?;
     // Without memory for even the whole walls' scalers the game cannot run: nor can the
     // test of its frames, which says so as the game would (exit code 6).
     let mut frame = Scalers::generate()
@@ -173,7 +175,7 @@ fn render_scenes<const N: usize>(
     // Each scene's hash against the host's, which the tools put in the pack.
     let mut all_match = true;
     for (index, scene) in SCENES.iter().enumerate() {
-        scenes::render_scene(scene, &bench, &mut map, &mut frame, pack, &textures);
+        scenes::render_scene(scene, &bench, &mut map, &mut frame, pack, &textures, &art);
         frame.flip();
         let hash = frame.shown_hash();
         report.push_bytes(b"scene ");

@@ -15,11 +15,14 @@ pub fn host_scene_hashes(pack: &[u8]) -> Result<Vec<(&'static str, u32)>, String
     pack.load_bench_map(&mut bench)
         .map_err(|e| e.message().to_string())?;
     let mut map = bench.clone();
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art)
+        .map_err(|e| e.message().to_string())?;
     Ok(SCENES
         .iter()
         .map(|scene| {
             let mut vga = Box::new(MockVga::new());
-            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures);
+            scenes::render_scene(scene, &bench, &mut map, &mut *vga, &pack, &textures, &art);
             (scene.name, vga.hash())
         })
         .collect())
