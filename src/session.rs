@@ -586,6 +586,23 @@ impl Session {
         }
     }
 
+    /// Draws the 3D view (rows 0..160) as the frame shows it: the world from the player's
+    /// eye and, while he plays (or the demo does), the weapon in his hand over it.
+    pub fn draw_view<S, T>(&self, screen: &mut S, map: &Map, textures: &T)
+    where
+        S: Screen + ?Sized,
+        T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
+    {
+        render::draw_world(screen, map, &self.world, &self.camera(), textures);
+        if matches!(self.phase, Phase::Playing | Phase::Demo) {
+            let arsenal = &self.world.arsenal;
+            let frame = weapon_frame(arsenal.current() as u16, u16::from(arsenal.frame()));
+            if let Some(sprite) = self.world.art().sprite(SpriteKind::Weapon, frame) {
+                render::weapon::draw_weapon(screen, textures, sprite);
+            }
+        }
+    }
+
     /// Draws the frame's view (rows 0..160) and its messages. The status bar (rows
     /// 160..200) is drawn by [`hud::draw_status_bar`] from [`Session::status`], by the
     /// caller, when it changes.
@@ -602,14 +619,7 @@ impl Session {
             });
             return;
         }
-        render::draw_world(screen, map, &self.world, &camera, textures);
-        if matches!(self.phase, Phase::Playing | Phase::Demo) {
-            let arsenal = &self.world.arsenal;
-            let frame = weapon_frame(arsenal.current() as u16, u16::from(arsenal.frame()));
-            if let Some(sprite) = self.world.art().sprite(SpriteKind::Weapon, frame) {
-                render::weapon::draw_weapon(screen, textures, sprite);
-            }
-        }
+        self.draw_view(screen, map, textures);
         let colour = art.colours.text;
         match self.phase {
             Phase::Title => {

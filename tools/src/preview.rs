@@ -4,9 +4,10 @@
 //! map or a Tiled JSON map) is packed with the default art exactly as the game's pack is
 //! built, as the pack's one level, and read back through the core's pack reader into a
 //! [`Session`], which loads the level's doors (closed), push-walls, props, pickups and guards
-//! into its `World` as the game does when the level starts. The frame is then drawn as the
-//! game draws its first frame of the level, with the player standing at the camera: the view
-//! by `render::draw_world` (what `Session::draw` calls) and the status bar by
+//! into its `World` as the game does when the level starts, at the game's default
+//! difficulty. The frame is then drawn as the game draws its first frame of the level, with
+//! the player standing at the camera: the view and the pistol in hand by
+//! `Session::draw_view` (what `Session::draw` calls) and the status bar by
 //! `hud::draw_status_bar`, into a [`MockVga`]. Only the level's name, which the game shows
 //! over the view for its first two seconds, is left out.
 //!
@@ -235,13 +236,7 @@ fn render_level(map_file: &Path, camera: &Camera) -> Result<Box<MockVga>, String
     pack.load_hud(&mut art)
         .map_err(|error| format!("the pack's HUD art: {}", error.message()))?;
     let (mut vga, textures) = frame_for(&pack)?;
-    render::draw_world(
-        &mut *vga,
-        &map,
-        &session.world,
-        &session.camera(),
-        &textures,
-    );
+    session.draw_view(&mut *vga, &map, &textures);
     hud::draw_status_bar(&mut *vga, &session.status(), &art);
     Ok(vga)
 }

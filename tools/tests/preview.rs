@@ -15,6 +15,7 @@ use magic_rays::pack::{Pack, PackTextures};
 use magic_rays::render;
 use magic_rays::screen::WIDTH;
 use magic_rays::session::{Input, Session};
+use magic_rays::things::{SpriteKind, weapon_frame};
 use magic_rays::view::VIEW_HEIGHT;
 use magic_rays_tools::{packer, preview};
 
@@ -161,17 +162,23 @@ fn the_preview_from_elsewhere_is_the_games_frame_with_the_player_there() {
         differing.iter().all(|row| LEVEL_NAME_ROWS.contains(row)),
         "the preview and the game's frame differ outside the level's name, in rows {differing:?}"
     );
-    // And the view is exactly what the renderer draws of the world the game loaded.
+    // And the view is exactly what the renderer draws of the world the game loaded, with
+    // the pistol, ready, over it.
     let textures = PackTextures::new(&pack).unwrap();
     let mut level = Map::empty(1, 1).unwrap();
     let session = Session::new(&pack, &mut level).unwrap();
     let mut view = Box::new(MockVga::new());
     let camera = preview::parse_camera(camera).unwrap();
     render::draw_world(&mut *view, &level, &session.world, &camera, &textures);
+    let pistol = session
+        .world
+        .art()
+        .sprite(SpriteKind::Weapon, weapon_frame(1, 0));
+    render::weapon::draw_weapon(&mut *view, &textures, pistol.unwrap());
     let rows = WIDTH * usize::from(VIEW_HEIGHT);
     assert!(
         preview.pixels[..rows] == view.pixels[..rows],
-        "the view is not draw_world's"
+        "the view is not draw_world's with the pistol"
     );
 }
 
