@@ -809,7 +809,7 @@ impl<S: ByteSource + ?Sized> Pack<S> {
     }
 
     /// Checks the whole `SPRT` section: its header and its padding, the record table, and
-    /// every record ([`Pack::check_sprite_record`]). Returns the sprite count. Readers that
+    /// every record (`Pack::check_sprite_record`). Returns the sprite count. Readers that
     /// trust the tables afterwards ([`PackTextures`], the DOS renderer's) call it once.
     pub fn check_sprites(&self) -> Result<u16, PackError> {
         let layout = self.sprite_layout()?;

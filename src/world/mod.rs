@@ -29,8 +29,18 @@
 //! # Things
 //! Scenery and pickups stand at their cells' centres; pillars, plants, barrels and tables
 //! block their cell, lamps hang overhead and do not. Pickups are taken by walking into their
-//! cell: treasure and chests add to [`World::score`], a first-aid kit to [`World::health`]
-//! (only when below 100), keys to [`World::keys`]. Enemies are in [`enemies`].
+//! cell: treasure and chests add to [`World::score`], a first-aid kit (25) and food (10) to
+//! [`World::health`] (only when below 100), keys to [`World::keys`], clips and guns to the
+//! player's [`World::arsenal`] ([`weapons`]). Enemies are in [`enemies`]; the fight, tic by
+//! tic (the player's blows and shots, the enemies' states, walks and shots, the noise of a
+//! shot), in [`fighting`].
+//!
+//! # The fight's state
+//! Everything a fight changes is here too, so that one tic is a function of the world, the
+//! player and his controls: the dice ([`crate::random`]), the cells the enemies hold, the
+//! difficulty (which enemies [`World::load`] adds, how hard their shots hit), the tally, and
+//! what happened in the last tic ([`World::events`], for the sounds). [`World::update`] plays
+//! no tic once the player is dead ([`World::player_dead`]).
 //!
 //! # The exit
 //! The exit switch is a wall cell drawn with the pack's exit texture (its cell value is
