@@ -61,8 +61,9 @@
 //! when the column before showed the same (the buffer still holds it).
 //!
 //! Down the screen the texture row `v` grows by `v_step = 64 / (2 * half)` texels a pixel,
-//! in 16.16 ([`texture_step`](crate::view::texture_step)). `v` is anchored at the horizon, where it is exactly 32 (the
-//! middle of the texture), and each row samples at its centre: row `y` reads
+//! in 16.16 ([`texture_step`](crate::view::texture_step)). `v` is anchored at the horizon,
+//! where it is exactly 32 (the middle of the texture), and each row samples at its centre:
+//! row `y` reads
 //! `32 + (y + 1/2 - HORIZON) * v_step`. So a wall taller than the view is centred and its
 //! texture stays put as the view clips it. No walk leaves the texture: `v_step * half` is at
 //! most 32 texels, so a whole wall's first row reads at least `v_step / 2` (rounded down)
