@@ -40,7 +40,7 @@ use crate::random::Dice;
 use crate::raycast::{self, Obstacles};
 use crate::things::{
     EnemyKind, GUARD_AIM_FRAME, GUARD_DEAD_FRAME, GUARD_DYING_FRAME, GUARD_FIRE_FRAME,
-    GUARD_PAIN_A_FRAME, GUARD_WALK_FRAMES,
+    GUARD_PAIN_A_FRAME, GUARD_PAIN_B_FRAME, GUARD_WALK_FRAMES, guard_walk_frame,
 };
 #[cfg(doc)]
 use crate::things::{GUARD_DYING_FRAMES, GUARD_ROTATIONS};
@@ -230,7 +230,8 @@ impl Enemy {
         match self.state {
             State::Aim { .. } => GUARD_AIM_FRAME,
             State::Fire { .. } => GUARD_FIRE_FRAME,
-            State::Pain => GUARD_PAIN_A_FRAME + (self.hit_points & 1) as u16,
+            State::Pain if self.hit_points % 2 == 0 => GUARD_PAIN_A_FRAME,
+            State::Pain => GUARD_PAIN_B_FRAME,
             State::Dying(frame) => GUARD_DYING_FRAME + u16::from(frame),
             State::Dead => GUARD_DEAD_FRAME,
             State::Stand | State::Patrol | State::Chase => {
@@ -240,7 +241,7 @@ impl Enemy {
                 } else {
                     1 + (self.walked_tics / WALK_FRAME_TICS) % (GUARD_WALK_FRAMES - 1)
                 };
-                u16::from(rotation) * GUARD_WALK_FRAMES + frame
+                guard_walk_frame(u16::from(rotation), frame)
             }
         }
     }
