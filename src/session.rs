@@ -260,15 +260,7 @@ impl Session {
             lives: START_LIVES,
             next_life_at: EXTRA_LIFE_POINTS,
             difficulty: Difficulty::Medium,
-            last_tally: Tally {
-                kills: 0,
-                kill_total: 0,
-                secrets: 0,
-                secret_total: 0,
-                treasures: 0,
-                treasure_total: 0,
-                par_seconds: 0,
-            },
+            last_tally: Tally::NONE,
             last_bonus: 0,
             game: Game::new(Start {
                 x: 0,

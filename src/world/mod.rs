@@ -425,6 +425,18 @@ pub struct Events {
     pub player_hurt: bool,
 }
 
+impl Events {
+    /// A tic in which nothing happened.
+    pub const NONE: Self = Self {
+        attack: None,
+        alert: false,
+        enemy_fired: false,
+        enemy_hurt: false,
+        enemy_killed: false,
+        player_hurt: false,
+    };
+}
+
 /// What the end-of-level screen counts: kills, secrets found, treasure taken, each against
 /// the level's total.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -446,6 +458,17 @@ pub struct Tally {
 }
 
 impl Tally {
+    /// A level not yet begun: nothing done, nothing to do, no par.
+    pub const NONE: Self = Self {
+        kills: 0,
+        kill_total: 0,
+        secrets: 0,
+        secret_total: 0,
+        treasures: 0,
+        treasure_total: 0,
+        par_seconds: 0,
+    };
+
     /// `done` of `total` in whole percent, rounded down; 100 when there are none.
     pub const fn percent(done: u16, total: u16) -> u8 {
         if total == 0 {
@@ -505,23 +528,8 @@ impl World {
             difficulty: Difficulty::Hardest,
             occupied: CellSet::EMPTY,
             player_running: false,
-            events: Events {
-                attack: None,
-                alert: false,
-                enemy_fired: false,
-                enemy_hurt: false,
-                enemy_killed: false,
-                player_hurt: false,
-            },
-            tally: Tally {
-                kills: 0,
-                kill_total: 0,
-                secrets: 0,
-                secret_total: 0,
-                treasures: 0,
-                treasure_total: 0,
-                par_seconds: 0,
-            },
+            events: Events::NONE,
+            tally: Tally::NONE,
         }
     }
 
@@ -543,8 +551,8 @@ impl World {
         self.dice = Dice::new();
         self.occupied = CellSet::EMPTY;
         self.player_running = false;
-        self.events = Events::default();
-        self.tally = Tally::default();
+        self.events = Events::NONE;
+        self.tally = Tally::NONE;
     }
 
     /// How hard the game is.
@@ -863,7 +871,7 @@ impl World {
             if self.level_complete || self.player_dead() {
                 return;
             }
-            self.events = Events::default();
+            self.events = Events::NONE;
             game.player
                 .tic(&Surroundings { map, world: self }, controls);
             game.tics = game.tics.wrapping_add(1);
