@@ -359,17 +359,28 @@ impl Session {
         self.phase_tics = 0;
     }
 
-    /// Starts a new game at `level` (1-based), as the player.
+    /// Starts a new game at `level` (1-based), as the player, at the chosen difficulty.
     pub fn start_game<L: LevelSource + ?Sized>(
         &mut self,
         levels: &L,
         map: &mut Map,
         level: u8,
     ) -> Result<(), PackError> {
+        self.start_game_at(levels, map, level, self.difficulty)
+    }
+
+    /// Starts a new game at `level` (1-based) played at `difficulty`.
+    fn start_game_at<L: LevelSource + ?Sized>(
+        &mut self,
+        levels: &L,
+        map: &mut Map,
+        level: u8,
+        difficulty: Difficulty,
+    ) -> Result<(), PackError> {
         if level == 0 || level > self.level_count {
             return Err(PackError::NoSuchLevel(level));
         }
-        self.world.set_difficulty(self.difficulty);
+        self.world.set_difficulty(difficulty);
         self.carried_score = 0;
         self.carried_health = FULL_HEALTH;
         self.carried_arsenal = Arsenal::new();
@@ -389,11 +400,7 @@ impl Session {
         demo: &Demo<D>,
         demo_only: bool,
     ) -> Result<(), PackError> {
-        let chosen = self.difficulty;
-        self.difficulty = demo.difficulty();
-        let started = self.start_game(levels, map, demo.level());
-        self.difficulty = chosen;
-        started?;
+        self.start_game_at(levels, map, demo.level(), demo.difficulty())?;
         self.demo_only = demo_only;
         self.demo_tic = 0;
         self.enter(Phase::Demo);
