@@ -33,6 +33,7 @@ pub mod program_file;
 pub mod random;
 pub mod raycast;
 pub mod render;
+pub mod save;
 pub mod scenes;
 pub mod screen;
 pub mod screenshot;

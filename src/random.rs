@@ -41,6 +41,16 @@ impl Dice {
         Self { index: 0 }
     }
 
+    /// Where it is in the table: the index of the last byte rolled (0 before the first).
+    pub const fn place(&self) -> u8 {
+        self.index
+    }
+
+    /// The dice at `place` ([`Dice::place`]), as a saved game brings them back.
+    pub const fn at(place: u8) -> Self {
+        Self { index: place }
+    }
+
     /// The next byte, 0..=255.
     pub const fn roll(&mut self) -> u8 {
         self.index = self.index.wrapping_add(1);

@@ -8,6 +8,11 @@
 //!
 //! Play is tic by tic: a frame of `n` tics is `n` calls of the world's one-tic update, so a
 //! demo (one controls byte per tic) replays a run exactly whatever the frame rate was.
+//!
+//! A game in play can be saved and loaded again ([`Session::save_game`],
+//! [`Session::load_game`], in `session/save.rs`; the format is [`crate::save`]'s).
+
+mod save;
 
 use crate::camera::Camera;
 use crate::controls::Controls;
@@ -24,6 +29,8 @@ use crate::texture::{SpriteSource, TextureSource};
 use crate::things::{Difficulty, SpriteKind, weapon_frame};
 use crate::view::VIEW_HEIGHT;
 use crate::world::{Arsenal, Art, DoorMotion, FULL_HEALTH, Keys, Tally, Weapon, World};
+
+pub use save::{MAX_SAVE_BYTES, SESSION_MAX_LEN};
 
 /// How long the title waits for a key before the attract demo starts.
 pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
@@ -201,6 +208,7 @@ impl Observed {
 }
 
 /// The game in progress.
+#[derive(Debug)]
 pub struct Session {
     phase: Phase,
     phase_tics: u32,

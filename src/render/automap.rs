@@ -43,6 +43,16 @@ impl Seen {
         }
     }
 
+    /// The cells seen as rows of bits: bit x of row y is cell (x, y).
+    pub const fn rows(&self) -> &[u64; MAX_SIDE] {
+        &self.rows
+    }
+
+    /// The cells of `rows` ([`Seen::rows`]), as a saved game brings them back.
+    pub const fn from_rows(rows: [u64; MAX_SIDE]) -> Self {
+        Self { rows }
+    }
+
     /// Forgets every cell (for a new level).
     pub fn clear(&mut self) {
         self.rows = [0; MAX_SIDE];

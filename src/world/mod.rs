@@ -50,6 +50,7 @@
 
 pub mod enemies;
 pub mod fighting;
+pub mod save;
 pub mod weapons;
 
 use crate::camera::Camera;
@@ -67,7 +68,7 @@ use crate::things::{
 use crate::trig;
 
 pub use enemies::Enemy;
-pub use weapons::{Arsenal, Weapon};
+pub use weapons::{ARSENAL_LEN, Arsenal, Weapon};
 
 /// The most doors a world holds (Wolfenstein 3D's `MAXDOORS`; a cell's mark has room for
 /// door numbers up to 127).

@@ -60,6 +60,9 @@ pub const MAX_AMMO: u8 = 99;
 /// How far the knife reaches, in tiles (1.5).
 pub const KNIFE_REACH: crate::fixed::Fixed = crate::fixed::Fixed::from_ratio(3, 2);
 
+/// Bytes of an arsenal in a saved game ([`Arsenal::to_bytes`]).
+pub const ARSENAL_LEN: usize = 7;
+
 /// The weapons held, the rounds, and where the attack is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Arsenal {
@@ -143,6 +146,46 @@ impl Arsenal {
         if self.frame == 0 {
             self.current = self.chosen;
         }
+    }
+
+    /// The arsenal as a saved game keeps it: the weapons held (a bit each, [`Weapon`]
+    /// order), the weapon chosen, the one in hand, the rounds, the attack frame, its tics
+    /// left, and whether fire was held.
+    pub const fn to_bytes(&self) -> [u8; ARSENAL_LEN] {
+        [
+            self.owned,
+            self.chosen as u8,
+            self.current as u8,
+            self.ammo,
+            self.frame,
+            self.frame_tics,
+            self.fire_held as u8,
+        ]
+    }
+
+    /// The arsenal of [`Arsenal::to_bytes`]; `None` for bytes no arsenal has (an unknown
+    /// weapon, more than [`MAX_AMMO`], an attack frame past the last or out of tics).
+    pub const fn from_bytes(bytes: [u8; ARSENAL_LEN]) -> Option<Self> {
+        let [owned, chosen, current, ammo, frame, frame_tics, fire_held] = bytes;
+        let (Some(chosen), Some(current)) = (
+            Weapon::from_number(chosen.wrapping_add(1)),
+            Weapon::from_number(current.wrapping_add(1)),
+        ) else {
+            return None;
+        };
+        let attack_fits = frame == 0 || (frame <= LAST_ATTACK_FRAME && frame_tics > 0);
+        if owned >= 1 << Weapon::ALL.len() || ammo > MAX_AMMO || !attack_fits || fire_held > 1 {
+            return None;
+        }
+        Some(Self {
+            owned,
+            chosen,
+            current,
+            ammo,
+            frame,
+            frame_tics,
+            fire_held: fire_held == 1,
+        })
     }
 
     /// One tic with fire held or not and weapon key `select` (1..=4, 0 for none): the
