@@ -22,7 +22,7 @@
 //! 12  fingerprint  u32, FNV-1a of the pack's LEVL section (LevelsId)
 //! 16  level        u8, 1-based
 //! 17  name         u8 length, then 23 bytes: printable ASCII, zeros after the length
-//! 41  body         the session, the map, the world (see below)
+//! 41  body         the session's part, the map, the world's part
 //! end-4 checksum   u32, FNV-1a of every byte before it
 //! ```
 //!
@@ -30,17 +30,19 @@
 //! doors, props and enemies a level has rather than the arrays' capacities, and each set of
 //! cells (the automap's seen cells, the unpushed push-walls, the cells enemies hold) as bits,
 //! only the rows up to its last non-empty one and only the bytes of a row up to its last
-//! cell ([`Writer::cells`]). What can be worked out from the rest is worked out again, not
-//! stored: the doors' and the sliding wall's marks on the cells, the cells solid scenery
-//! blocks, the sound the last tic made.
+//! cell: a set of cells is a row count (u8), a byte count a row (u8), then each row's bytes
+//! from the north, cell x of a row in bit `x % 8` of its byte `x / 8`. What can be worked
+//! out from the rest is worked out again, not stored: the doors' and the sliding wall's
+//! marks on the cells, the cells solid scenery blocks, the sound the last tic made.
 //!
 //! The largest file, a 64x64 level with every array full, is
-//! [`crate::session::MAX_SAVE_BYTES`] = 14,264 bytes; level 1 of the default pack saves in
-//! about 2.3 KiB.
+//! [`MAX_SAVE_BYTES`] = 14,268 bytes; level 1 of the default pack saves in
+//! about 1.2 KB (1,150 to 1,240 bytes over its demo).
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
 use crate::pack::{ByteSource, Pack, PackError, TAG_LEVELS};
+use crate::world::{ARSENAL_LEN, MAX_DOORS, MAX_ENEMIES, MAX_PROPS};
 
 /// The first four bytes of a saved game.
 pub const MAGIC: [u8; 4] = *b"MRSG";
@@ -57,8 +59,40 @@ pub const SLOTS: u8 = 10;
 
 /// The most bytes one set of cells takes: its row count, its bytes a row, 64 rows of 8.
 pub const CELLS_MAX_LEN: usize = 2 + MAX_SIDE * 8;
-/// The map's part: size, colours, start, then its cells ([`Writer::map`]).
+/// The most bytes of the session's own part: phase tics, lives, next life, difficulty, the
+/// carried score, health and arsenal, the player and the tics, the seen cells.
+pub const SESSION_MAX_LEN: usize = 4 + 1 + 4 + 1 + 4 + 1 + ARSENAL_LEN + 14 + CELLS_MAX_LEN;
+/// The most bytes of the map's part: size, colours, start, then its `width x height` cells.
 pub const MAP_MAX_LEN: usize = 8 + MAX_SIDE * MAX_SIDE;
+/// Bytes of one door in the world's part.
+pub const DOOR_LEN: usize = 10;
+/// Bytes of the sliding push-wall's part, its flag included.
+pub const SLIDING_LEN: usize = 13;
+/// Bytes of one prop.
+pub const PROP_LEN: usize = 11;
+/// Bytes of one enemy.
+pub const ENEMY_LEN: usize = 23;
+/// Bytes of the rest of the world's part: score, health, keys, flags, exit, arsenal, dice,
+/// difficulty, the last tic's events, the tally.
+pub const WORLD_REST_LEN: usize = 4 + 1 + 1 + 1 + 2 + ARSENAL_LEN + 1 + 1 + 2 + 14;
+/// The most bytes of the world's part: every array full, both sets of cells at their
+/// largest.
+pub const WORLD_MAX_LEN: usize = 1
+    + MAX_DOORS * DOOR_LEN
+    + CELLS_MAX_LEN
+    + SLIDING_LEN
+    + 2
+    + MAX_PROPS * PROP_LEN
+    + 1
+    + MAX_ENEMIES * ENEMY_LEN
+    + WORLD_REST_LEN
+    + CELLS_MAX_LEN;
+/// The largest saved game, in bytes: 14,268, for a 64x64 level with every door, prop and
+/// enemy slot taken and every set of cells spread over the whole grid. A buffer this big
+/// holds any save; level 1 of the default pack takes about 1.2 KB (1,150 to 1,240 bytes
+/// over its demo).
+pub const MAX_SAVE_BYTES: usize =
+    HEADER_LEN + SESSION_MAX_LEN + MAP_MAX_LEN + WORLD_MAX_LEN + CHECKSUM_LEN;
 
 /// Why a game could not be saved, or a file not loaded. [`SaveError::message`] is a line
 /// for the menu.
@@ -67,8 +101,8 @@ pub enum SaveError {
     /// Saving asked for while no level is being played (the title, a demo, a screen
     /// between levels, a death).
     NotPlaying,
-    /// The caller's buffer is smaller than the file (one of
-    /// [`crate::session::MAX_SAVE_BYTES`] always holds it).
+    /// The caller's buffer is smaller than the file (one of [`MAX_SAVE_BYTES`] always
+    /// holds it).
     NoRoom,
     /// The file does not start as a saved game does.
     NotASave,

@@ -30,8 +30,6 @@ use crate::things::{Difficulty, SpriteKind, weapon_frame};
 use crate::view::VIEW_HEIGHT;
 use crate::world::{Arsenal, Art, DoorMotion, FULL_HEALTH, Keys, Tally, Weapon, World};
 
-pub use save::{MAX_SAVE_BYTES, SESSION_MAX_LEN};
-
 /// How long the title waits for a key before the attract demo starts.
 pub const TITLE_WAIT_TICS: u32 = 8 * TICS_PER_SECOND;
 /// How long a level's name is shown when it starts.

@@ -9,14 +9,17 @@ use std::sync::OnceLock;
 
 use magic_rays::controls::Controls;
 use magic_rays::demo::Demo;
+use magic_rays::fixed::Fixed;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::{self, HudArt};
-use magic_rays::map::Map;
+use magic_rays::map::{MAX_SIDE, Map};
 use magic_rays::mock_vga::MockVga;
 use magic_rays::pack::{Pack, PackTextures};
-use magic_rays::save::{self, HEADER_LEN, LevelsId, SaveError, SlotName};
-use magic_rays::session::{Input, MAX_SAVE_BYTES, Phase, Session};
+use magic_rays::save::{self, HEADER_LEN, LevelsId, MAX_SAVE_BYTES, SaveError, SlotName};
+use magic_rays::session::{Input, Phase, Session};
+use magic_rays::things::{DoorOrientation, EnemyKind, Key, PickupKind};
 use magic_rays::world::enemies::State;
+use magic_rays::world::{Enemy, MAX_DOORS, MAX_ENEMIES, MAX_PROPS, PropKind};
 use magic_rays_tools::packer;
 use proptest::prelude::*;
 
@@ -687,8 +690,84 @@ fn saving_is_for_play_and_for_a_buffer_big_enough() {
 fn saves_are_small() {
     let sizes: Vec<usize> = reference().1.iter().map(|s| s.file.len()).collect();
     eprintln!("level-1 saves: {sizes:?} bytes; the largest possible: {MAX_SAVE_BYTES}");
-    assert!(sizes.iter().all(|&len| len < 3000));
+    assert!(sizes.iter().all(|&len| len < 1300));
     assert_eq!(MAX_SAVE_BYTES, 14_268);
+}
+
+#[test]
+fn the_fullest_level_saves_in_max_save_bytes_exactly() {
+    let (mut map, mut session) = playing_the_demo();
+    map.reset(MAX_SIDE, MAX_SIDE).unwrap();
+    for y in 0..MAX_SIDE {
+        for x in 0..MAX_SIDE {
+            map.set(x, y, 1 + (x % 7) as u8);
+        }
+    }
+    // Room for a push-wall at (0, 0) to slide east.
+    map.set(1, 0, 0);
+    map.set(2, 0, 0);
+    let world = &mut session.world;
+    world.clear();
+    let centre = |cell: usize| Fixed(Fixed::from_int(cell as i32).0 + Fixed::HALF.0);
+    for x in 0..MAX_DOORS {
+        assert!(world.add_door(
+            x as u8,
+            10,
+            DoorOrientation::WestEast,
+            Some(Key::Silver),
+            Fixed::HALF
+        ));
+    }
+    for index in 0..MAX_PROPS {
+        let kind = PropKind::Pickup(PickupKind::Treasure);
+        assert!(world.add_prop(centre(index % 64), centre(20 + index / 64), kind));
+    }
+    // Enemies down the east column and along the south row: the cells they hold span the
+    // whole grid.
+    for index in 0..MAX_ENEMIES {
+        let (x, y) = if index < 64 {
+            (63, index)
+        } else {
+            (index - 64, 63)
+        };
+        let mut enemy = Enemy::new(EnemyKind::Elite, centre(x), centre(y), 0, false);
+        enemy.target = Some((x as u8, y as u8));
+        assert!(world.add_enemy(enemy));
+    }
+    for y in 0..MAX_SIDE as u8 {
+        for x in 0..MAX_SIDE as u8 {
+            assert!(world.add_push_wall(x, y));
+        }
+    }
+    let player = session.game.player;
+    assert!(world.push(&mut map, 0, 0, (1, 0)));
+    world.tic(&mut map, &player);
+    for y in 0..MAX_SIDE as i32 {
+        for x in 0..MAX_SIDE as i32 {
+            session.seen.mark(x, y);
+        }
+    }
+    let mut file = vec![0; MAX_SAVE_BYTES + 1];
+    let len = session
+        .save_game(
+            &map,
+            &levels(),
+            &SlotName::new(&[b'~'; 23]).unwrap(),
+            &mut file,
+        )
+        .unwrap();
+    assert_eq!(len, MAX_SAVE_BYTES);
+    let (mut loaded_map, mut loaded) = title();
+    loaded
+        .load_game(&mut loaded_map, &levels(), &file[..len])
+        .unwrap();
+    // (The session's record of the last tic's sounds is of the world before it was filled
+    // by hand; the loaded one's is of the world: the rest must be the same.)
+    let held = |session: &Session, map: &Map| {
+        let (world, game, seen) = (&session.world, &session.game, &session.seen);
+        format!("{world:?}\n{game:?}\n{seen:?}\n{map:?}")
+    };
+    assert!(held(&loaded, &loaded_map) == held(&session, &map));
 }
 
 proptest! {

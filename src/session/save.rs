@@ -9,40 +9,27 @@
 //! lives        u8
 //! next life    u32, the score at which the next extra life comes
 //! difficulty   u8, the session's choice, 0 (easy) to 3 (hardest)
-//! carried      the score (u32), health (u8) and arsenal the player entered the level with
+//! carried      the score (u32), health (u8) and arsenal (7 bytes, `Arsenal::to_bytes`)
+//!              the player entered the level with
 //! player       x, y (i32, 16.16), angle (u16), the tics played (u32)
 //! seen         the automap's seen cells (a set of cells)
 //! map          width, height, floor, ceiling, start x, y, angle (u16), width x height cells
 //! world        see world/save.rs
 //! ```
 //!
-//! What a tic of play leaves as it found it is not stored: the sound the last tic made
-//! ([`Observed`] of the world, worked out again), the automap's key (each frame's input), the
-//! demo's place (saving is for play, not demos) and the last level's tally (made anew when
-//! this level ends).
+//! Not stored, since nothing played from here on depends on it: what the last tic's sounds
+//! were judged against ([`Observed`], worked out again from the world), whether the
+//! automap is shown (each frame's input says), the demo's place (saving is for play, not
+//! demos) and the last level's tally (made anew when this level ends).
 
 use super::{Observed, Phase, Session};
 use crate::fixed::Fixed;
 use crate::game::{Game, Player};
 use crate::map::Map;
 use crate::render::automap::Seen;
-use crate::save::{
-    CELLS_MAX_LEN, CHECKSUM_LEN, HEADER_LEN, LevelsId, MAP_MAX_LEN, Reader, SaveError, SlotName,
-    Writer, read_header,
-};
+use crate::save::{LevelsId, Reader, SaveError, SlotName, Writer, read_header};
 use crate::things::Difficulty;
-use crate::world::save::WORLD_MAX_LEN;
 use crate::world::{ARSENAL_LEN, Arsenal, FULL_HEALTH, Tally};
-
-/// The session's own part of the body: phase tics, lives, next life, difficulty, the
-/// carried score, health and arsenal, the player and the tics, the seen cells.
-pub const SESSION_MAX_LEN: usize = 4 + 1 + 4 + 1 + 4 + 1 + ARSENAL_LEN + 14 + CELLS_MAX_LEN;
-
-/// The largest saved game, in bytes: 14,264, for a 64x64 level with every door, prop and
-/// enemy slot taken and every set of cells spread over the whole grid. A buffer this big
-/// holds any save; level 1 of the default pack takes about 2.3 KiB.
-pub const MAX_SAVE_BYTES: usize =
-    HEADER_LEN + SESSION_MAX_LEN + MAP_MAX_LEN + WORLD_MAX_LEN + CHECKSUM_LEN;
 
 /// The session's own part, as read: applied only once the whole file checked out.
 struct Saved {
@@ -93,10 +80,11 @@ fn read_session(input: &mut Reader) -> Result<Saved, SaveError> {
 
 impl Session {
     /// Saves the game into `out` as slot `name`, for the levels `levels` (the pack's, from
-    /// [`LevelsId::of_pack`]): the file's length, at most [`MAX_SAVE_BYTES`]. Only while a
-    /// level is being played ([`Phase::Playing`]); in any other phase (the title, a demo,
-    /// a screen between levels, a death) it is [`SaveError::NotPlaying`] and nothing is
-    /// written. [`SaveError::NoRoom`] if `out` is too small for the file.
+    /// [`LevelsId::of_pack`]): the file's length, at most [`crate::save::MAX_SAVE_BYTES`].
+    /// Only while a level is being played ([`Phase::Playing`]); in any other phase (the
+    /// title, a demo, a screen between levels, a death) it is [`SaveError::NotPlaying`] and
+    /// nothing is written. [`SaveError::NoRoom`] if `out` is too small for the file (what
+    /// it holds then is no file: the checksum is missing).
     pub fn save_game(
         &self,
         map: &Map,
@@ -152,6 +140,7 @@ impl Session {
         self.phase = Phase::Playing;
         self.phase_tics = saved.phase_tics;
         self.level = header.level;
+        self.level_count = levels.count.min(255) as u8;
         self.demo_only = false;
         self.demo_tic = 0;
         self.carried_score = saved.carried_score;

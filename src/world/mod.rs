@@ -50,7 +50,7 @@
 
 pub mod enemies;
 pub mod fighting;
-pub mod save;
+mod save;
 pub mod weapons;
 
 use crate::camera::Camera;

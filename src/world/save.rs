@@ -2,15 +2,15 @@
 //! world's private fields, in the order the fields are listed below.
 //!
 //! ```text
-//! doors       u8 count, then DOOR_LEN bytes each: x, y, kind (bit 0 north-south,
+//! doors       u8 count, then `save::DOOR_LEN` bytes each: x, y, kind (bit 0 north-south,
 //!             bits 1-2 the lock: 0 none, 1 gold, 2 silver), open (i32, 16.16),
 //!             motion (0 closed, 1 opening, 2 open, 3 closing), the open door's tics (u16)
 //! push-walls  the unpushed push-walls' cells (a set of cells)
 //! sliding     u8 0, or 1 and: its wall, its first cell's x and y, its step (0 east,
 //!             1 south, 2 west, 3 north), travelled and distance (i32, 16.16)
-//! props       u16 count, then PROP_LEN bytes each: x, y (i32, 16.16), its kind as a
+//! props       u16 count, then `save::PROP_LEN` bytes each: x, y (i32, 16.16), its kind as a
 //!             thing record's category and code, flags (1 taken, 2 dropped)
-//! enemies     u8 count, then ENEMY_LEN bytes each: kind, x, y (i32), angle (u16), state
+//! enemies     u8 count, then `save::ENEMY_LEN` bytes each: kind, x, y (i32), angle (u16), state
 //!             (0 stand, 1 patrol, 2 chase, 3 aim, 4 fire, 5 pain, 6 dying, 7 dead), the
 //!             state's shots or frame, state tics, hit points (i16), noticed, reaction,
 //!             walked tics (u16), u8 1 and the target cell's x and y or three zeros
@@ -26,7 +26,7 @@
 //! wall's path) and the cells solid scenery blocks are not stored: reading builds them again
 //! from the doors, the sliding wall and the props, as [`World::add_door`],
 //! [`World::push`] and [`World::add_prop`] built them. Reading checks every value first and
-//! changes the world only when told to apply ([`World::read_save`]).
+//! changes the world only when told to apply (`World::read_save`).
 
 use super::enemies::State;
 use super::{
@@ -41,30 +41,6 @@ use crate::things::{
     Difficulty, DoorOrientation, EnemyKind, GUARD_DYING_FRAMES, Key, THING_LEN, Thing, ThingKind,
 };
 use crate::world::weapons::{ARSENAL_LEN, Arsenal};
-
-/// Bytes of one door.
-pub const DOOR_LEN: usize = 10;
-/// Bytes of the sliding push-wall's part, the flag included.
-pub const SLIDING_LEN: usize = 13;
-/// Bytes of one prop.
-pub const PROP_LEN: usize = 11;
-/// Bytes of one enemy.
-pub const ENEMY_LEN: usize = 23;
-/// Bytes of the rest: score, health, keys, flags, exit, arsenal, dice, difficulty, events,
-/// tally.
-pub const REST_LEN: usize = 4 + 1 + 1 + 1 + 2 + ARSENAL_LEN + 1 + 1 + 2 + 14;
-/// The most bytes the world's part takes: every array full, both sets of cells at their
-/// largest.
-pub const WORLD_MAX_LEN: usize = 1
-    + MAX_DOORS * DOOR_LEN
-    + crate::save::CELLS_MAX_LEN
-    + SLIDING_LEN
-    + 2
-    + MAX_PROPS * PROP_LEN
-    + 1
-    + MAX_ENEMIES * ENEMY_LEN
-    + REST_LEN
-    + crate::save::CELLS_MAX_LEN;
 
 /// The four unit steps a push-wall slides along, by their codes.
 const STEPS: [(i32, i32); 4] = [(1, 0), (0, 1), (-1, 0), (0, -1)];
