@@ -481,6 +481,28 @@ mod tests {
     }
 
     #[test]
+    fn messages_fit_a_menu_line_in_the_font_at_twice_its_size() {
+        let errors = [
+            SaveError::NotPlaying,
+            SaveError::NoRoom,
+            SaveError::NotASave,
+            SaveError::OtherVersion,
+            SaveError::CutShort,
+            SaveError::Damaged,
+            SaveError::OtherLevels,
+        ];
+        for error in errors {
+            let message = error.message().as_bytes();
+            let width = crate::hud::text_width(message, 2);
+            assert!(
+                width <= crate::screen::WIDTH as u16,
+                "{error:?}: {width} pixels"
+            );
+            assert!(message.iter().all(|&byte| !byte.is_ascii_lowercase()));
+        }
+    }
+
+    #[test]
     fn names_are_short_and_printable() {
         assert_eq!(
             SlotName::new(b"CELLARS, HALF WAY").unwrap().as_bytes(),

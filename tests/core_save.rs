@@ -19,7 +19,7 @@ use magic_rays::save::{self, HEADER_LEN, LevelsId, MAX_SAVE_BYTES, SaveError, Sl
 use magic_rays::session::{Input, Phase, Session};
 use magic_rays::things::{DoorOrientation, EnemyKind, Key, PickupKind};
 use magic_rays::world::enemies::State;
-use magic_rays::world::{Enemy, MAX_DOORS, MAX_ENEMIES, MAX_PROPS, PropKind};
+use magic_rays::world::{Arsenal, Enemy, MAX_DOORS, MAX_ENEMIES, MAX_PROPS, PropKind, Weapon};
 use magic_rays_tools::packer;
 use proptest::prelude::*;
 
@@ -768,6 +768,31 @@ fn the_fullest_level_saves_in_max_save_bytes_exactly() {
         format!("{world:?}\n{game:?}\n{seen:?}\n{map:?}")
     };
     assert!(held(&loaded, &loaded_map) == held(&session, &map));
+}
+
+#[test]
+fn arsenals_come_back_from_their_bytes_and_nothing_else_does() {
+    let mut arsenal = Arsenal::new();
+    arsenal.add_weapon(Weapon::ChainGun);
+    arsenal.tic(true, 0);
+    arsenal.tic(true, 0);
+    for arsenal in [Arsenal::new(), arsenal] {
+        assert_eq!(Arsenal::from_bytes(arsenal.to_bytes()), Some(arsenal));
+    }
+    let good = arsenal.to_bytes();
+    let mut bad = Vec::new();
+    for (index, value) in [(0, 0x10), (1, 4), (2, 9), (3, 100), (4, 5), (6, 2)] {
+        let mut bytes = good;
+        bytes[index] = value;
+        bad.push(bytes);
+    }
+    // Mid-attack with no tics left of the frame.
+    let mut bytes = good;
+    bytes[5] = 0;
+    bad.push(bytes);
+    for bytes in bad {
+        assert_eq!(Arsenal::from_bytes(bytes), None, "{bytes:?}");
+    }
 }
 
 proptest! {
