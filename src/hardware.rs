@@ -1,4 +1,5 @@
-//! Hardware arithmetic the DOS platform needs, kept in the core so it is tested on the host.
+//! Hardware arithmetic the DOS platform needs, kept in the core so it is tested on the host:
+//! the PIT's divisors and the timer's count of tics, the DAC's levels, the VGA pages' ring.
 
 /// The VGA DAC takes 6 bits per colour component: the 8-bit palette's value scaled down.
 pub const fn dac_level(component: u8) -> u8 {
@@ -102,6 +103,89 @@ pub const fn speaker_divisor(hz: u16) -> u16 {
         hz
     };
     pit_divisor(hz as u32)
+}
+
+/// The timer's rate while AdLib music plays, in interrupts a second: Wolfenstein 3D's 700 Hz,
+/// ten to each 1/70 s tic, so one handler steps the music every interrupt and counts a tic
+/// every tenth.
+pub const MUSIC_TICKS_PER_SECOND: u32 = 700;
+/// Timer interrupts at [`MUSIC_TICKS_PER_SECOND`] in one tic of 1/70 s.
+pub const TIMER_TICKS_PER_TIC: u32 = 10;
+/// The PIT channel 0 divisor for [`MUSIC_TICKS_PER_SECOND`]: 1193182 / 700 = 1704.5, rounded
+/// to 1705, so the timer runs at 699.81 Hz and a tic lasts [`TIC_PIT_COUNTS`] PIT counts.
+pub const MUSIC_PIT_DIVISOR: u16 = pit_divisor(MUSIC_TICKS_PER_SECOND);
+/// PIT counts in one tic at the music's rate: ten interrupts of [`MUSIC_PIT_DIVISOR`] (17050,
+/// five more than the 70 Hz divisor's 17045; a tic is 0.03% longer, about a second an hour).
+pub const TIC_PIT_COUNTS: u32 = MUSIC_PIT_DIVISOR as u32 * TIMER_TICKS_PER_TIC;
+
+/// The rate of a PIT channel 0 divisor in millihertz: what the hardware really gives for it
+/// (0 stands for 65536, as the PIT reads it).
+pub const fn pit_rate_millihertz(divisor: u16) -> u32 {
+    let counts = if divisor == 0 {
+        0x10000
+    } else {
+        divisor as u64
+    };
+    ((PIT_CLOCK_HZ as u64 * 1000 + counts / 2) / counts) as u32
+}
+
+/// What one timer interrupt at the music's rate brings besides the music's step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TimerTick {
+    /// A tic of 1/70 s ended with this interrupt: the game's tic count went up by one.
+    pub tic: bool,
+    /// 65536 PIT counts have passed since the last BIOS tick: the BIOS's own handler must
+    /// have this interrupt, to keep the time of day.
+    pub bios_tick: bool,
+}
+
+/// The count the timer interrupt keeps at the music's rate: the game's tics (one every
+/// [`TIMER_TICKS_PER_TIC`] interrupts) and the BIOS's 18.2 Hz ticks.
+///
+/// Nothing is rounded away: the interrupts of a tic begun are kept in `ticks_into_tic`
+/// (0..10) until the tic is whole, so after `10 * n` interrupts there have been exactly `n`
+/// tics whatever the frames took (42000 interrupts, a minute at 700 Hz, make 4200 tics);
+/// and the PIT counts since the last BIOS tick are kept modulo 65536, the excess of each
+/// BIOS tick carried into the next, so the BIOS clock keeps the PIT's own time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TimerClock {
+    tics: u32,
+    ticks_into_tic: u8,
+    bios_counts: u16,
+}
+
+impl TimerClock {
+    /// No interrupt yet: no tic, no BIOS tick.
+    pub const fn new() -> Self {
+        Self {
+            tics: 0,
+            ticks_into_tic: 0,
+            bios_counts: 0,
+        }
+    }
+
+    /// One interrupt at [`MUSIC_PIT_DIVISOR`]: what it brings.
+    pub const fn tick(&mut self) -> TimerTick {
+        self.ticks_into_tic += 1;
+        let tic = self.ticks_into_tic as u32 == TIMER_TICKS_PER_TIC;
+        if tic {
+            self.ticks_into_tic = 0;
+            self.tics = self.tics.wrapping_add(1);
+        }
+        let (counts, bios_tick) = self.bios_counts.overflowing_add(MUSIC_PIT_DIVISOR);
+        self.bios_counts = counts;
+        TimerTick { tic, bios_tick }
+    }
+
+    /// Whole tics since [`TimerClock::new`]; wraps after about 2 years.
+    pub const fn tics(&self) -> u32 {
+        self.tics
+    }
+
+    /// The interrupts of the tic under way, 0..[`TIMER_TICKS_PER_TIC`].
+    pub const fn ticks_into_tic(&self) -> u8 {
+        self.ticks_into_tic
+    }
 }
 
 #[cfg(test)]

@@ -28,6 +28,7 @@ pub mod hash;
 pub mod hud;
 pub mod map;
 pub mod mock_vga;
+pub mod music;
 pub mod pack;
 pub mod program_file;
 pub mod random;

@@ -177,6 +177,19 @@
 //! order, the `u32` FNV-1a hash of its frame as the host core renders it from this pack, so
 //! that the DOS self-test can compare its own pixels with no host at hand.
 //! [`Pack::scene_hash`] reads it (in `src/scenes.rs`).
+//!
+//! `MUSC` ([`TAG_MUSIC`], optional: without it the game plays no music): the AdLib songs,
+//! the title screen's first, then one for each level in playing order.
+//!
+//! ```text
+//! 0   count        u16, 1..=MAX_SONGS
+//! 2   reserved     u16
+//! 4   offsets      count x u32: where each song starts, from the section start; increasing,
+//!                  and each song ends where the next starts (the last at the section's end)
+//! ..  the songs, each in the format of [`crate::music`] (header, then its events)
+//! ```
+//!
+//! [`Pack::song_bytes`] finds one; [`Pack::song`] (in `src/music.rs`) opens and checks it.
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
@@ -527,6 +540,8 @@ pub const TAG_HUD: [u8; 4] = *b"HUD ";
 pub const TAG_DEMO: [u8; 4] = *b"DEMO";
 /// The test scenes' hashes.
 pub const TAG_SCENE_HASHES: [u8; 4] = *b"SCNH";
+/// Tag of the music section (the AdLib songs).
+pub const TAG_MUSIC: [u8; 4] = *b"MUSC";
 
 /// Bytes of the palette section.
 pub const PALETTE_LEN: u32 = 768;
@@ -587,6 +602,10 @@ pub const BENCH_CAMERA_LEN: u32 = 12;
 pub const MAX_BENCH_CAMERAS: u16 = 1024;
 /// Fine angle steps in a full turn.
 pub const FINE_TURN: u16 = 4096;
+/// The most songs the `MUSC` section may hold: the title's and one for each level.
+pub const MAX_SONGS: u16 = 1 + MAX_LEVELS;
+/// Bytes before the `MUSC` section's song table.
+pub const MUSIC_HEADER_LEN: u32 = 4;
 
 /// The `WALL` section's header: how many textures, and which are the special ones.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1020,6 +1039,59 @@ impl<S: ByteSource + ?Sized> Pack<S> {
             Some(thing) if thing.x < record.width && thing.y < record.height => Ok(thing),
             _ => Err(bad),
         }
+    }
+
+    /// How many songs the `MUSC` section holds; 0 if it is missing or its header is
+    /// malformed.
+    pub fn song_count(&self) -> u16 {
+        self.music_table().map_or(0, |(_, count)| count)
+    }
+
+    fn music_table(&self) -> Result<(Section, u16), PackError> {
+        let section = self.section(TAG_MUSIC)?;
+        let bad = PackError::BadSection(TAG_MUSIC);
+        let mut head = [0u8; MUSIC_HEADER_LEN as usize];
+        self.read_section(section, 0, &mut head)?;
+        let count = read_u16(&head, 0);
+        if count == 0
+            || count > MAX_SONGS
+            || read_u16(&head, 2) != 0
+            || MUSIC_HEADER_LEN + 4 * u32::from(count) > section.len
+        {
+            return Err(bad);
+        }
+        Ok((section, count))
+    }
+
+    /// The bytes of song `index` (0 the title's, `n` level `n`'s) on their own, as the song
+    /// table places them: after the table, before the next song or the section's end. The
+    /// song's own format is checked by [`Pack::song`].
+    pub fn song_bytes(&self, index: u16) -> Result<SectionBytes<'_, S>, PackError> {
+        let (section, count) = self.music_table()?;
+        let bad = PackError::BadSection(TAG_MUSIC);
+        if index >= count {
+            return Err(bad);
+        }
+        let offset_of = |index: u16| -> Result<u32, PackError> {
+            let mut word = [0u8; 4];
+            let at = MUSIC_HEADER_LEN + 4 * u32::from(index);
+            self.read_section(section, at, &mut word)?;
+            Ok(read_u32(&word, 0))
+        };
+        let start = offset_of(index)?;
+        let end = if index + 1 < count {
+            offset_of(index + 1)?
+        } else {
+            section.len
+        };
+        if start < MUSIC_HEADER_LEN + 4 * u32::from(count) || end < start || end > section.len {
+            return Err(bad);
+        }
+        Ok(self.section_bytes(Section {
+            tag: TAG_MUSIC,
+            offset: section.offset + start,
+            len: end - start,
+        }))
     }
 
     fn bench_layout(&self) -> Result<(Section, u16), PackError> {

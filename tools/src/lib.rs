@@ -17,6 +17,7 @@ pub mod import;
 pub mod input_checks;
 pub mod level_checks;
 pub mod map_input;
+pub mod music;
 pub mod mz;
 pub mod npm;
 pub mod packer;

@@ -23,7 +23,9 @@
 //! - `tools/assets/demos/level1.dem`: the title screen's attract demo (made by `tools demo`,
 //!   see `autopilot`), packed as the `DEMO` section;
 //! - `tools/assets/hud/font_lo.png`, `font_hi.png` and `icons.png` (made by `tools art`, see
-//!   `art::font`): every pack gets its `HUD ` section from these, whatever its spec.
+//!   `art::font`): every pack gets its `HUD ` section from these, whatever its spec;
+//! - `tools/assets/music/SONGS`: the songs' scores in order, the title's first, then one for
+//!   each level (`crate::music` compiles them), packed as the `MUSC` section.
 
 use std::path::{Path, PathBuf};
 
@@ -38,7 +40,7 @@ use magic_rays::pack::{
     WALL_HEADER_LEN, sprite_header_len, wall_section_len,
 };
 use magic_rays::pack::{END_OF_POSTS, PAR_UNIT_SECONDS};
-use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_SCENE_HASHES};
+use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_MUSIC, TAG_SCENE_HASHES};
 use magic_rays::texture::{OpaqueRuns, TEXTURE_SIDE, TexelColumn};
 use magic_rays::things::{
     GUARD_ROTATIONS, GUARD_WALK_FRAMES, SpriteKind, WEAPON_COUNT, WEAPON_FRAMES,
@@ -128,6 +130,9 @@ pub struct PackSpec {
     pub bench: Option<(PathBuf, PathBuf)>,
     /// The attract demo (a `magic_rays::demo` file), packed as the `DEMO` section.
     pub demo: Option<PathBuf>,
+    /// The songs' scores (see [`crate::music`]), the title's first, then one for each level,
+    /// packed as the `MUSC` section; none, no section.
+    pub music: Vec<PathBuf>,
 }
 
 /// The default assets, `tools/assets/`, found from the tools crate's own location.
@@ -154,6 +159,11 @@ pub fn default_spec() -> Result<PackSpec, String> {
     let levels = read_list(&levels_dir.join("LEVELS"))?
         .into_iter()
         .map(|name| levels_dir.join(name))
+        .collect();
+    let music_dir = assets.join("music");
+    let music = read_list(&music_dir.join("SONGS"))?
+        .into_iter()
+        .map(|name| music_dir.join(name))
         .collect();
     let textures = assets.join("textures");
     let sprites_dir = assets.join("sprites");
@@ -183,6 +193,7 @@ pub fn default_spec() -> Result<PackSpec, String> {
             assets.join("bench").join("bench.path"),
         )),
         demo: Some(assets.join("demos").join("level1.dem")),
+        music,
     })
 }
 
@@ -654,6 +665,9 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
             .flat_map(|(_, hash)| hash.to_le_bytes())
             .collect();
         sections.push((TAG_SCENE_HASHES, bytes));
+    }
+    if !spec.music.is_empty() {
+        sections.push((TAG_MUSIC, crate::music::music_section(&spec.music)?));
     }
     Ok(assemble(&sections))
 }

@@ -102,6 +102,7 @@ pub fn spec_with_art(dir: &Path, levels: Vec<PathBuf>) -> PackSpec {
         ],
         bench: None,
         demo: None,
+        music: Vec::new(),
     }
 }
 
