@@ -2,7 +2,7 @@
 //! run on arbitrary bytes.
 //!
 //! Four readers take bytes from outside the program: the pack loader the game uses
-//! ([`magic_rays::pack`]), the text-map parser ([`crate::textmap`]), the Tiled reader
+//! ([`magic_rays::pack`], its songs through [`magic_rays::music`]), the text-map parser ([`crate::textmap`]), the Tiled reader
 //! ([`crate::tiled`], JSON maps; [`check_tmx`] checks its TMX side) and the PNG import ([`crate::import`]). Whatever the bytes, each must
 //! answer without panicking, refuse with a message that names the file, and give only results
 //! inside the limits the rest of the program relies on. The functions here feed bytes to a
@@ -13,9 +13,11 @@
 
 use std::path::Path;
 
+use magic_rays::hardware::MUSIC_TICKS_PER_SECOND;
 use magic_rays::hash::fnv1a;
 use magic_rays::hud::HudArt;
 use magic_rays::map::{MAX_SIDE, Map};
+use magic_rays::music::{MusicPlayer, Opl, register_allowed};
 use magic_rays::pack::{
     FINE_TURN, HEADER_LEN, MAX_PAR_SECONDS, MAX_THINGS, PAR_UNIT_SECONDS, Pack, PackError,
     PackTextures,
@@ -157,6 +159,7 @@ pub fn check_pack(bytes: &[u8]) -> Result<(), PackError> {
         assert!(pack.bench_camera(cameras).is_err());
     }
     check_sprites(&pack);
+    check_songs(&pack);
     if let Ok(textures) = PackTextures::new(&pack) {
         assert_eq!(textures.wall_count(), wall_count);
         let mut column = [0u8; 64];
@@ -169,6 +172,38 @@ pub fn check_pack(bytes: &[u8]) -> Result<(), PackError> {
         }
     }
     Ok(())
+}
+
+/// An OPL that checks each write the player makes is one a song may make.
+struct CheckedOpl;
+
+impl Opl for CheckedOpl {
+    fn write(&mut self, register: u8, _value: u8) {
+        assert!(
+            register_allowed(register),
+            "a write to register {register:#x}"
+        );
+    }
+}
+
+/// Every song the `MUSC` section's table names opens or is refused; one that opens plays
+/// through its first 10 s and stops writing only the registers a song may write; an index
+/// past the count is refused.
+fn check_songs<S: magic_rays::pack::ByteSource + ?Sized>(pack: &Pack<S>) {
+    let count = pack.song_count();
+    for index in 0..count {
+        if let Ok(song) = pack.song(index) {
+            let header = song.header();
+            assert!(header.loop_from < header.event_count && header.loop_ticks > 0);
+            let mut player = MusicPlayer::new();
+            player.play(song, &mut CheckedOpl);
+            for _ in 0..10 * MUSIC_TICKS_PER_SECOND {
+                player.step(&mut CheckedOpl);
+            }
+            assert!(player.stop(&mut CheckedOpl).is_some());
+        }
+    }
+    assert!(pack.song(count).is_err());
 }
 
 /// A map the pack loader filled: its size, its cells and its start are inside its limits.
