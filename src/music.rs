@@ -33,8 +33,9 @@
 //! writes the ports, a host test's records them). The timer interrupt calls
 //! [`MusicPlayer::step`] once an interrupt, at 700 Hz, with
 //! [`TimerClock::tick`](crate::hardware::TimerClock::tick) beside it for the game's tics: ten
-//! steps a tic, exactly. [`MusicPlayer::stop`] keys every channel off, at the pitch it last
-//! had, so that the notes die away on their release rather than sound on.
+//! steps a tic, exactly. [`MusicPlayer::stop`] keys off every channel the song keyed, at the
+//! pitch it last had, so that the notes die away on their release rather than sound on;
+//! [`MusicPlayer::set_volume`] makes the music quieter, 3 dB a step.
 //!
 //! # Pitches
 //!
@@ -333,7 +334,37 @@ pub trait Opl {
     fn write(&mut self, register: u8, value: u8);
 }
 
-/// Plays one song, a step a 700 Hz tick, over and over until stopped.
+/// The base of the operators' level registers (key scaling and attenuation).
+pub const OPL_LEVEL: u8 = 0x40;
+/// The attenuation bits of an [`OPL_LEVEL`] register, in steps of 0.75 dB.
+pub const OPL_ATTENUATION: u8 = 0x3F;
+/// The base of the channels' feedback and connection registers: bit 0 set, both operators
+/// are heard (added); clear, only the second (the first modulates it).
+pub const OPL_FEEDBACK_CONNECTION: u8 = 0xC0;
+/// The loudest [`MusicPlayer::set_volume`]: the song as written.
+pub const MAX_MUSIC_VOLUME: u8 = 15;
+/// The attenuation each volume step below [`MAX_MUSIC_VOLUME`] adds: 4 steps of 0.75 dB, 3 dB.
+const ATTENUATION_PER_VOLUME_STEP: u8 = 4;
+/// The OPL2's operators: two a channel.
+const OPL_OPERATORS: usize = 2 * OPL_CHANNELS as usize;
+
+/// The channel an operator's register offset (0x00..0x16 from a base such as
+/// [`OPL_LEVEL`]) belongs to, and whether it is the channel's second operator, the carrier;
+/// `None` for the offsets between the operators.
+pub const fn operator_channel(offset: u8) -> Option<(u8, bool)> {
+    let (group, slot) = (offset / 8, offset % 8);
+    if group > 2 || slot > 5 {
+        return None;
+    }
+    Some((group * 3 + slot % 3, slot >= 3))
+}
+
+/// Plays one song, a step a 700 Hz tick, over and over until stopped, at a volume.
+///
+/// It writes the song's events as they are but for the operators' attenuation: the
+/// operators that are heard (every carrier, and the modulator of a channel whose operators
+/// are added) are made quieter by the volume ([`MusicPlayer::set_volume`]). It touches only
+/// the channels the song uses, so the others stay free for sound effects.
 #[derive(Clone, Copy, Debug)]
 pub struct MusicPlayer<S: ByteSource> {
     song: Option<Song<S>>,
@@ -344,8 +375,19 @@ pub struct MusicPlayer<S: ByteSource> {
     /// The last value each channel's [`OPL_KEY_BLOCK`] register was given: its pitch's top
     /// bits, for keying it off where it was.
     key_blocks: [u8; OPL_CHANNELS as usize],
+    /// The channels whose [`OPL_KEY_BLOCK`] register the song wrote, a bit each.
+    keyed: u16,
     /// The last value the song gave [`OPL_RHYTHM`].
     rhythm: u8,
+    /// The [`OPL_LEVEL`] value the song gave each operator (channel `c`'s modulator at
+    /// `2c`, its carrier at `2c + 1`), before the volume.
+    levels: [u8; OPL_OPERATORS],
+    /// The operators whose level the song wrote, a bit each as in `levels`.
+    levels_written: u32,
+    /// The channels whose operators are added (both heard), a bit each.
+    additive: u16,
+    /// 0..=[`MAX_MUSIC_VOLUME`].
+    volume: u8,
 }
 
 impl<S: ByteSource> Default for MusicPlayer<S> {
@@ -355,14 +397,19 @@ impl<S: ByteSource> Default for MusicPlayer<S> {
 }
 
 impl<S: ByteSource> MusicPlayer<S> {
-    /// A player playing nothing.
+    /// A player playing nothing, at [`MAX_MUSIC_VOLUME`].
     pub const fn new() -> Self {
         Self {
             song: None,
             next_event: 0,
             wait: 0,
             key_blocks: [0; OPL_CHANNELS as usize],
+            keyed: 0,
             rhythm: 0,
+            levels: [0; OPL_OPERATORS],
+            levels_written: 0,
+            additive: 0,
+            volume: MAX_MUSIC_VOLUME,
         }
     }
 
@@ -371,47 +418,66 @@ impl<S: ByteSource> MusicPlayer<S> {
         self.song.is_some()
     }
 
+    /// The volume, 0..=[`MAX_MUSIC_VOLUME`].
+    pub const fn volume(&self) -> u8 {
+        self.volume
+    }
+
+    /// Sets the volume, from 0 (45 dB down, all but silent) to [`MAX_MUSIC_VOLUME`] (the
+    /// song as written), 3 dB a step; more than the most is the most. A song playing is
+    /// made louder or quieter at once: the heard operators' levels are written again.
+    pub fn set_volume(&mut self, volume: u8, opl: &mut impl Opl) {
+        self.volume = volume.min(MAX_MUSIC_VOLUME);
+        if self.song.is_none() {
+            return;
+        }
+        for operator in 0..OPL_OPERATORS {
+            if self.levels_written & 1 << operator != 0 {
+                self.write_level(operator, opl);
+            }
+        }
+    }
+
     /// Starts `song` from its first event, at the next [`MusicPlayer::step`]; a song playing
-    /// is stopped first ([`MusicPlayer::stop`]).
+    /// is stopped first ([`MusicPlayer::stop`]). The volume stays.
     pub fn play(&mut self, song: Song<S>, opl: &mut impl Opl) {
         self.stop(opl);
         self.song = Some(song);
     }
 
-    /// Stops: every channel keyed off at the pitch it had, and the rhythm section's drums
-    /// if the song used them. Gives the song back (`None` if none was playing, in which case
-    /// nothing is written).
+    /// Stops: every channel the song keyed is keyed off at the pitch it had, and the rhythm
+    /// section's drums if the song used them. Gives the song back (`None` if none was
+    /// playing, in which case nothing is written). The volume stays.
     pub fn stop(&mut self, opl: &mut impl Opl) -> Option<Song<S>> {
         let song = self.song.take()?;
         for (channel, key_block) in (0..OPL_CHANNELS).zip(self.key_blocks) {
-            opl.write(OPL_KEY_BLOCK + channel, key_block & !OPL_KEY_ON);
+            if self.keyed & 1 << channel != 0 {
+                opl.write(OPL_KEY_BLOCK + channel, key_block & !OPL_KEY_ON);
+            }
         }
         if self.rhythm & OPL_RHYTHM_DRUMS != 0 {
             opl.write(OPL_RHYTHM, self.rhythm & !OPL_RHYTHM_DRUMS);
         }
-        *self = Self::new();
+        *self = Self {
+            volume: self.volume,
+            ..Self::new()
+        };
         Some(song)
     }
 
     /// One 700 Hz tick: writes every event due at it, the song going on from its loop after
     /// its last event. Nothing when no song plays.
     pub fn step(&mut self, opl: &mut impl Opl) {
-        let Some(song) = &self.song else {
+        let Some(header) = self.song.as_ref().map(Song::header) else {
             return;
         };
-        let header = song.header();
         // `Song::open` checked that the loop's delays add up to more than 0, so this ends
         // within one pass through the song and one through its loop.
         while self.wait == 0 {
-            let event = song.event(self.next_event);
-            opl.write(event.register, event.value);
-            match event.register {
-                OPL_RHYTHM => self.rhythm = event.value,
-                register @ OPL_KEY_BLOCK..0xB9 => {
-                    self.key_blocks[usize::from(register - OPL_KEY_BLOCK)] = event.value;
-                }
-                _ => {}
-            }
+            let Some(event) = self.song.as_ref().map(|song| song.event(self.next_event)) else {
+                return;
+            };
+            self.write(event.register, event.value, opl);
             self.wait = event.delay;
             self.next_event += 1;
             if self.next_event == header.event_count {
@@ -419,5 +485,57 @@ impl<S: ByteSource> MusicPlayer<S> {
             }
         }
         self.wait -= 1;
+    }
+
+    /// Writes one of the song's events, noting what `stop` and the volume need.
+    fn write(&mut self, register: u8, value: u8, opl: &mut impl Opl) {
+        match register {
+            OPL_LEVEL..0x56 => {
+                if let Some((channel, carrier)) = operator_channel(register - OPL_LEVEL) {
+                    let operator = 2 * usize::from(channel) + usize::from(carrier);
+                    self.levels[operator] = value;
+                    self.levels_written |= 1 << operator;
+                    self.write_level(operator, opl);
+                }
+                return;
+            }
+            OPL_KEY_BLOCK..0xB9 => {
+                let channel = register - OPL_KEY_BLOCK;
+                self.key_blocks[usize::from(channel)] = value;
+                self.keyed |= 1 << channel;
+            }
+            OPL_RHYTHM => self.rhythm = value,
+            OPL_FEEDBACK_CONNECTION..0xC9 => {
+                let channel = register - OPL_FEEDBACK_CONNECTION;
+                let was = self.additive;
+                self.additive = self.additive & !(1 << channel) | u16::from(value & 1) << channel;
+                opl.write(register, value);
+                // The modulator is heard now, or no longer: its level with the volume or not.
+                let modulator = 2 * usize::from(channel);
+                if was != self.additive && self.levels_written & 1 << modulator != 0 {
+                    self.write_level(modulator, opl);
+                }
+                return;
+            }
+            _ => {}
+        }
+        opl.write(register, value);
+    }
+
+    /// Writes operator `operator`'s level as the song gave it, quieter by the volume if the
+    /// operator is heard.
+    fn write_level(&self, operator: usize, opl: &mut impl Opl) {
+        let channel = (operator / 2) as u8;
+        let heard = operator % 2 == 1 || self.additive & 1 << channel != 0;
+        let value = self.levels[operator];
+        let value = if heard {
+            let down = (MAX_MUSIC_VOLUME - self.volume) * ATTENUATION_PER_VOLUME_STEP;
+            let attenuation = ((value & OPL_ATTENUATION) + down).min(OPL_ATTENUATION);
+            value & !OPL_ATTENUATION | attenuation
+        } else {
+            value
+        };
+        let offset = OPL_OPERATOR_OFFSETS[usize::from(channel)] + 3 * (operator % 2) as u8;
+        opl.write(OPL_LEVEL + offset, value);
     }
 }

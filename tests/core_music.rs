@@ -9,9 +9,9 @@ use magic_rays::hardware::{
 };
 use magic_rays::hash::fnv1a;
 use magic_rays::music::{
-    Event, MAX_SONG_EVENTS, MusicPlayer, OPL_CHANNELS, OPL_KEY_BLOCK, OPL_MAX_BLOCK, OPL_MAX_FNUM,
-    OPL_RHYTHM, Opl, OplPitch, Song, SongError, SongHeader, level_song, note_millihertz,
-    register_allowed,
+    Event, MAX_MUSIC_VOLUME, MAX_SONG_EVENTS, MusicPlayer, OPL_CHANNELS, OPL_LEVEL, OPL_MAX_BLOCK,
+    OPL_MAX_FNUM, OPL_OPERATOR_OFFSETS, OPL_RHYTHM, Opl, OplPitch, Song, SongError, SongHeader,
+    level_song, note_millihertz, operator_channel, register_allowed,
 };
 use magic_rays::pack::{HEADER_LEN, MAGIC, Pack, PackError, TAG_MUSIC, VERSION};
 
@@ -349,7 +349,7 @@ fn after_n_tics_the_player_has_stepped_ten_times_n() {
 }
 
 #[test]
-fn stop_keys_every_channel_off_where_it_was() {
+fn stop_keys_off_every_channel_the_song_keyed_where_it_was() {
     let mut events = little_song();
     // The depth bits (0xC0), which must stay, the rhythm mode (0x20) and its bass drum on.
     events.insert(2, event(OPL_RHYTHM, 0xF0, 0));
@@ -359,13 +359,9 @@ fn stop_keys_every_channel_off_where_it_was() {
     let song = player.stop(&mut opl);
     assert!(song.is_some());
     assert!(!player.is_playing());
-    let mut expected: Vec<(u32, u8, u8)> = (0..OPL_CHANNELS)
-        .map(|channel| (7, OPL_KEY_BLOCK + channel, 0))
-        .collect();
-    // Channels 0 and 3 were keyed on with their pitches' top bits: off, keeping them.
-    expected[0].2 = 0x12;
-    expected[3].2 = 0x0D;
-    expected.push((7, OPL_RHYTHM, 0xE0));
+    // Channels 0 and 3, the ones the song keyed, off with their pitches' top bits; the
+    // other channels are left alone (sound effects may use them).
+    let expected = vec![(7, 0xB0, 0x12), (7, 0xB3, 0x0D), (7, OPL_RHYTHM, 0xE0)];
     assert_eq!(opl.writes, expected);
     // Stopped, it writes nothing: not on a step, not on a second stop.
     opl.writes.clear();
@@ -384,11 +380,109 @@ fn a_new_song_stops_the_one_playing_first() {
     let (mut player, mut opl) = play(&bytes, 1);
     opl.writes.clear();
     player.play(Song::open(bytes.as_slice()).unwrap(), &mut opl);
-    assert_eq!(opl.writes.len(), usize::from(OPL_CHANNELS));
-    assert_eq!(opl.writes[0], (0, 0xB0, 0x12));
-    assert!(opl.writes.iter().all(|&(_, register, value)| {
-        (OPL_KEY_BLOCK..OPL_KEY_BLOCK + OPL_CHANNELS).contains(&register) && value & 0x20 == 0
-    }));
+    // Channel 0 was keyed on at step 0 (channel 3 not yet): off, before anything new.
+    assert_eq!(opl.writes, [(0, 0xB0, 0x12)]);
+    player.step(&mut opl);
+    assert_eq!(opl.writes[1], (0, 0x01, 0x20));
+}
+
+#[test]
+fn the_volume_makes_the_heard_operators_quieter() {
+    let events = [
+        // Channel 0 modulated: its modulator (KSL bits kept) is not heard, its carrier is.
+        event(0x40, 0x50, 0),
+        event(0x43, 0x05, 0),
+        // Channel 1 added: both heard, once its connection says so.
+        event(0x41, 0x08, 0),
+        event(0x44, 0x3C, 0),
+        event(0xC1, 0x01, 0),
+        event(0xC0, 0x00, 0),
+        event(0xA0, 0x44, 0),
+        event(0xB0, 0x32, 10),
+    ];
+    let bytes = song_bytes(&events, 0);
+    let mut player = MusicPlayer::new();
+    let mut opl = Recording::default();
+    assert_eq!(player.volume(), MAX_MUSIC_VOLUME);
+    // Not playing: the volume is kept for the next song, and nothing is written.
+    player.set_volume(13, &mut opl);
+    assert!(opl.writes.is_empty());
+    player.play(Song::open(bytes.as_slice()).unwrap(), &mut opl);
+    player.step(&mut opl);
+    // Two volume steps down: 8 steps of 0.75 dB more on the heard operators, at most 63.
+    assert_eq!(
+        opl.writes,
+        [
+            (0, 0x40, 0x50),
+            (0, 0x43, 0x0D),
+            (0, 0x41, 0x08),
+            (0, 0x44, 0x3F),
+            (0, 0xC1, 0x01),
+            (0, 0x41, 0x10),
+            (0, 0xC0, 0x00),
+            (0, 0xA0, 0x44),
+            (0, 0xB0, 0x32),
+        ]
+    );
+    // Louder while it plays: every level the song wrote, again.
+    opl.writes.clear();
+    player.set_volume(200, &mut opl);
+    assert_eq!(player.volume(), MAX_MUSIC_VOLUME);
+    assert_eq!(
+        opl.writes,
+        [
+            (0, 0x40, 0x50),
+            (0, 0x43, 0x05),
+            (0, 0x41, 0x08),
+            (0, 0x44, 0x3C)
+        ]
+    );
+    opl.writes.clear();
+    player.set_volume(0, &mut opl);
+    assert_eq!(
+        opl.writes,
+        [
+            (0, 0x40, 0x50),
+            (0, 0x43, 0x3F),
+            (0, 0x41, 0x3F),
+            (0, 0x44, 0x3F)
+        ]
+    );
+    // The loop comes round: the levels as the song gives them, at the volume set.
+    opl.writes.clear();
+    for step in 1..=10 {
+        opl.step = step;
+        player.step(&mut opl);
+    }
+    assert_eq!(opl.writes[..2], [(10, 0x40, 0x50), (10, 0x43, 0x3F)]);
+    // The connection written again as it was: nothing more to write for it.
+    assert_eq!(opl.writes[4..6], [(10, 0xC1, 0x01), (10, 0xC0, 0x00)]);
+    // A stop keeps the volume.
+    player.stop(&mut opl);
+    assert_eq!(player.volume(), 0);
+}
+
+#[test]
+fn each_operator_offset_belongs_to_its_channel() {
+    let mut found = Vec::new();
+    for offset in 0..0x20u8 {
+        if let Some((channel, carrier)) = operator_channel(offset) {
+            let modulator = OPL_OPERATOR_OFFSETS[usize::from(channel)];
+            assert_eq!(
+                offset,
+                modulator + if carrier { 3 } else { 0 },
+                "{offset:#x}"
+            );
+            assert!(register_allowed(OPL_LEVEL + offset));
+            found.push(offset);
+        } else {
+            assert!(
+                !register_allowed(OPL_LEVEL + offset) || offset > 0x15,
+                "{offset:#x}"
+            );
+        }
+    }
+    assert_eq!(found.len(), 2 * usize::from(OPL_CHANNELS));
 }
 
 #[test]

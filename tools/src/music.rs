@@ -47,8 +47,9 @@ use std::path::{Path, PathBuf};
 
 use magic_rays::hardware::MUSIC_TICKS_PER_SECOND;
 use magic_rays::music::{
-    EVENT_LEN, Event, MAX_SONG_EVENTS, OPL_CHANNELS, OPL_FNUM_LOW, OPL_KEY_BLOCK,
-    OPL_OPERATOR_OFFSETS, OPL_RHYTHM, OplPitch, SONG_HEADER_LEN, Song, SongHeader, note_millihertz,
+    EVENT_LEN, Event, MAX_SONG_EVENTS, OPL_ATTENUATION, OPL_CHANNELS, OPL_FEEDBACK_CONNECTION,
+    OPL_FNUM_LOW, OPL_KEY_BLOCK, OPL_KEY_ON, OPL_LEVEL, OPL_OPERATOR_OFFSETS, OPL_RHYTHM, OplPitch,
+    SONG_HEADER_LEN, Song, SongHeader, note_millihertz,
 };
 use magic_rays::pack::{ByteSource, MAX_SONGS, MUSIC_HEADER_LEN};
 
@@ -82,17 +83,13 @@ pub struct Instrument {
 }
 
 /// The operator registers' bases, in [`Instrument::modulator`]'s order.
-const OPERATOR_REGISTERS: [u8; 5] = [0x20, 0x40, 0x60, 0x80, 0xE0];
-/// The register of channel 0's feedback and connection.
-const OPL_FEEDBACK_CONNECTION: u8 = 0xC0;
+const OPERATOR_REGISTERS: [u8; 5] = [0x20, OPL_LEVEL, 0x60, 0x80, 0xE0];
 /// The register whose bit 5 lets the operators have other waveforms than the sine.
 const OPL_WAVEFORM_ENABLE: u8 = 0x01;
 /// [`OPL_WAVEFORM_ENABLE`]'s bit.
 const WAVEFORM_SELECT: u8 = 0x20;
 /// The keyboard-split register.
 const OPL_KEYBOARD_SPLIT: u8 = 0x08;
-/// The attenuation bits of register 0x40.
-const ATTENUATION_BITS: u8 = 0x3F;
 
 /// The instruments a voice may name.
 pub const INSTRUMENTS: [Instrument; 8] = [
@@ -527,7 +524,7 @@ fn read_directive(
             let attenuation = attenuation
                 .parse()
                 .ok()
-                .filter(|&steps: &u8| steps <= ATTENUATION_BITS)
+                .filter(|&steps: &u8| steps <= OPL_ATTENUATION)
                 .ok_or_else(|| format!("`{attenuation}`: how much quieter is 0 to 63"))?;
             if voices.iter().any(|(voice, _)| voice.name == name) {
                 return Err(format!("a second voice named `{name}`"));
@@ -614,9 +611,9 @@ fn events_of(settings: &Settings, voices: &[Voice]) -> Result<CompiledSong, Stri
         ] {
             for (base, mut value) in OPERATOR_REGISTERS.into_iter().zip(registers) {
                 // The quieter voice: the attenuation of the operators that are heard.
-                if base == 0x40 && (op != modulator || additive) {
-                    let level = (value & ATTENUATION_BITS) + voice.attenuation;
-                    value = value & !ATTENUATION_BITS | level.min(ATTENUATION_BITS);
+                if base == OPL_LEVEL && (op != modulator || additive) {
+                    let level = (value & OPL_ATTENUATION) + voice.attenuation;
+                    value = value & !OPL_ATTENUATION | level.min(OPL_ATTENUATION);
                 }
                 setup.push((base + op, value));
             }
@@ -725,7 +722,7 @@ pub fn opening_notes<S: ByteSource>(song: &Song<S>, count: usize) -> Vec<Sounded
             register @ OPL_FNUM_LOW..0xA9 => {
                 fnum_lows[usize::from(register - OPL_FNUM_LOW)] = event.value;
             }
-            register @ OPL_KEY_BLOCK..0xB9 if event.value & magic_rays::music::OPL_KEY_ON != 0 => {
+            register @ OPL_KEY_BLOCK..0xB9 if event.value & OPL_KEY_ON != 0 => {
                 let channel = register - OPL_KEY_BLOCK;
                 let pitch = OplPitch::from_registers(fnum_lows[usize::from(channel)], event.value);
                 notes.push(SoundedNote {
