@@ -7,7 +7,7 @@
 use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
-use magic_rays_tools::{art, autopilot, bench, exe, packer, preview, soak, web};
+use magic_rays_tools::{art, autopilot, bench, exe, music, packer, preview, soak, web};
 
 /// Host tools for Magic Rays: build the game, pack and check maps, preview, run DOSBox.
 #[derive(Debug, Parser)]
@@ -29,6 +29,8 @@ enum Command {
     Pack(packer::PackArgs),
     /// Check maps and report every problem, with its line and a caret
     Check(packer::CheckArgs),
+    /// Compile song scores and report each one's length and first notes, or every problem
+    Song(music::SongArgs),
     /// Preview a view of a map with the game's own renderer, as a PNG
     Render(preview::RenderArgs),
     /// Regenerate the default art in tools/assets/, or draw a contact sheet of it
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Web(args) => web::cli(args),
         Command::Pack(args) => packer::cli_pack(args),
         Command::Check(args) => packer::cli_check(args),
+        Command::Song(args) => music::cli(args),
         Command::Render(args) => preview::cli(args),
         Command::Art(args) => art::cli(args),
         Command::Demo(args) => autopilot::cli(args),

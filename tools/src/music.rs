@@ -436,7 +436,8 @@ pub fn compile(text: &str, file: &str) -> Result<CompiledSong, String> {
                 ));
             }
         }
-        if first.length == 0 {
+        // Notes refused leave a voice empty: that is their problem, already reported.
+        if first.length == 0 && problems.is_empty() {
             problems.push((first.line, "the song has no notes".into()));
         }
     }
@@ -515,31 +516,36 @@ fn read_directive(
                     .collect::<Vec<_>>()
                     .join(", ")
             };
-            let instrument = instrument(instrument_name).ok_or_else(|| {
+            let found = instrument(instrument_name).ok_or_else(|| {
                 format!(
                     "`{instrument_name}` is not an instrument (there are {})",
                     names()
                 )
-            })?;
-            let attenuation = attenuation
+            });
+            let steps = attenuation
                 .parse()
                 .ok()
                 .filter(|&steps: &u8| steps <= OPL_ATTENUATION)
-                .ok_or_else(|| format!("`{attenuation}`: how much quieter is 0 to 63"))?;
-            if voices.iter().any(|(voice, _)| voice.name == name) {
-                return Err(format!("a second voice named `{name}`"));
-            }
+                .ok_or_else(|| format!("`{attenuation}`: how much quieter is 0 to 63"));
+            let duplicate = voices.iter().any(|(voice, _)| voice.name == name);
+            // The voice is kept even when its line is wrong, so that its notes are read (and
+            // their own problems found) rather than reported as notes without a voice.
             voices.push((
                 Voice {
                     name: name.to_owned(),
                     line,
-                    instrument,
-                    attenuation,
+                    instrument: found.as_ref().unwrap_or(&&INSTRUMENTS[0]),
+                    attenuation: *steps.as_ref().unwrap_or(&0),
                     notes: Vec::new(),
                     length: UNITS_PER_QUARTER,
                 },
                 Vec::new(),
             ));
+            found?;
+            steps?;
+            if duplicate {
+                return Err(format!("a second voice named `{name}`"));
+            }
         }
     }
     Ok(())
@@ -774,6 +780,60 @@ pub fn section_of(songs: &[Vec<u8>]) -> Vec<u8> {
         section.extend(song);
     }
     section
+}
+
+/// The arguments of `tools song`.
+#[derive(Debug, clap::Args)]
+pub struct SongArgs {
+    /// The song scores to compile (.song)
+    #[arg(value_name = "SCORE", required = true)]
+    pub scores: Vec<PathBuf>,
+}
+
+/// `tools song SCORE...`: compiles each score as the packer would and prints its name, its
+/// voices, how long its loop lasts, its events and bytes, and the first notes it keys on;
+/// or every problem of it, each with its line.
+pub fn cli(args: SongArgs) -> Result<(), String> {
+    let mut failed = 0;
+    for path in &args.scores {
+        match compile_file(path) {
+            Ok(song) => {
+                let bytes = song.to_bytes();
+                let opened = Song::open(bytes.as_slice()).map_err(|error| {
+                    format!(
+                        "{}: the compiled song is refused: {error:?}",
+                        path.display()
+                    )
+                })?;
+                let opening: Vec<String> = opening_notes(&opened, 8)
+                    .iter()
+                    .map(|note| format!("{:.2} Hz", f64::from(note.millihertz) / 1000.0))
+                    .collect();
+                let voices = song.events[..usize::from(song.header.loop_from)]
+                    .iter()
+                    .filter(|event| (OPL_FEEDBACK_CONNECTION..0xC9).contains(&event.register))
+                    .count();
+                println!(
+                    "{}: ok, `{}`, {voices} voices, a loop of {:.1} s, {} events, {} bytes; first notes {}",
+                    path.display(),
+                    song.name,
+                    song.loop_seconds(),
+                    song.events.len(),
+                    bytes.len(),
+                    opening.join(", ")
+                );
+            }
+            Err(problems) => {
+                failed += 1;
+                eprintln!("{problems}");
+            }
+        }
+    }
+    if failed == 0 {
+        Ok(())
+    } else {
+        Err(format!("{failed} score(s) with problems"))
+    }
 }
 
 /// Reads and compiles the score at `path`.

@@ -26,12 +26,13 @@ fn stderr(output: &Output) -> String {
 }
 
 /// Every command a user can see, with what its help must name.
-const COMMANDS: [(&str, &[&str]); 10] = [
+const COMMANDS: [(&str, &[&str]); 11] = [
     ("exe", &["Usage: tools exe"]),
     ("play", &["[GAME_ARGS]...", "--port <PORT>", "--no-browser"]),
     ("web", &["--serve [<PORT>]"]),
     ("pack", &["--out <FILE>", "-o", "[LEVEL]..."]),
     ("check", &["<MAP>...", "--scene"]),
+    ("song", &["<SCORE>..."]),
     (
         "render",
         &[
@@ -185,6 +186,38 @@ fn check_shows_the_line_and_a_caret_under_each_problem() {
     assert!(
         errors.ends_with("tools check: 2 problem(s) found\n"),
         "{errors}"
+    );
+}
+
+#[test]
+fn song_reports_each_score_or_its_problems() {
+    let title = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/music/title.song");
+    let output = tools(&["song", title]);
+    assert!(output.status.success(), "{output:?}");
+    let report = stdout(&output);
+    assert!(
+        report.starts_with(&format!(
+            "{title}: ok, `Magic Rays`, 6 voices, a loop of 32.0 s"
+        )),
+        "{report}"
+    );
+    assert!(
+        report.contains("first notes 439.99 Hz, 523.44 Hz, 659.23 Hz"),
+        "{report}"
+    );
+
+    let dir = scratch("cli_song");
+    let bad = dir.join("bad.song");
+    std::fs::write(&bad, "tempo: 120\nvoice: lead flute\na4 q4\n").unwrap();
+    let bad = bad.display().to_string();
+    let output = tools(&["song", title, &bad]);
+    assert_eq!(output.status.code(), Some(1), "{output:?}");
+    assert_eq!(
+        stderr(&output),
+        format!(
+            "{bad}:3: `q4` is not a note (c, d, e, f, g, a, b or r)\n\
+             tools song: 1 score(s) with problems\n"
+        )
     );
 }
 

@@ -305,6 +305,10 @@ fn bad_scores_are_refused_with_their_lines() {
             "bad.song: the song has only rests",
         ),
         (
+            "tempo: 120\nvoice: a flute\n",
+            "bad.song:2: the song has no notes",
+        ),
+        (
             "tempo: 120\nmeter: 4/4\nvoice: a flute\na4:2 | a4:1 |\n",
             "bad.song:4: voice `a`: this bar lasts 2 quarter notes, not 4",
         ),
@@ -330,6 +334,16 @@ fn bad_scores_are_refused_with_their_lines() {
         ten.push_str(&format!("voice: v{voice} organ\na4\n"));
     }
     assert!(refused(&ten).starts_with("bad.song:20: a song has at most 9 voices"));
+    // A voice whose line is wrong still owns its notes: their problems, not a cascade.
+    let problems = refused("tempo: 120\nvoice: a kazoo\nh4\n");
+    assert_eq!(problems.lines().count(), 2, "{problems}");
+    assert!(
+        problems
+            .lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("bad.song:3: `h4` is not a note")
+    );
     // Every problem at once, in line order.
     let problems = refused("tempo: 120\nvoice: a flute\nc4 h4 a4:3\nq2\n");
     assert_eq!(problems.lines().count(), 3, "{problems}");
