@@ -37,10 +37,10 @@
 //!
 //! The set-up comes first, all at tick 0 and written once: waveform selection enabled, the
 //! rhythm mode off, each voice's instrument into its channel. The song proper, which the
-//! player loops, follows: each note a write of its F-number's low byte and one of its key-on,
-//! block and F-number's top bits at its start (its pitch from
-//! `magic_rays::music::OplPitch`, equal temperament from `note_millihertz`), and a key-off at
-//! its end. Times are counted in 48ths of a quarter note and turned into 700 Hz ticks from
+//! player loops, follows: each note a write of its F-number's low byte (left out when its
+//! channel holds that byte from its previous note in the loop) and one of its key-on, block
+//! and F-number's top bits at its start (its pitch from `magic_rays::music::OplPitch`, equal
+//! temperament from `note_millihertz`), and a key-off at its end. Times are counted in 48ths of a quarter note and turned into 700 Hz ticks from
 //! the song's start, each rounded on its own, so that rounding never accumulates.
 
 use std::path::{Path, PathBuf};
@@ -62,7 +62,7 @@ pub const MIN_TEMPO: u32 = 30;
 pub const MAX_TEMPO: u32 = 300;
 /// The longest a note is keyed off before its end, in 700 Hz ticks (40 ms).
 const MAX_RELEASE_GAP: u32 = 28;
-/// The most a [`Repeat`](Token) may repeat.
+/// The most times `[` ... `]N` may repeat what it holds.
 const MAX_REPEAT: u32 = 64;
 
 /// A two-operator OPL2 patch: the modulator's and the carrier's registers and the channel's
@@ -648,6 +648,19 @@ fn events_of(settings: &Settings, voices: &[Voice]) -> Result<CompiledSong, Stri
         }
     }
     timed.sort_by_key(|&(tick, order, register, _)| (tick, order, register));
+    // A channel's F-number low byte stays until written again: a note that needs the one its
+    // channel already holds does not write it. The first note of each channel in the loop
+    // always does, for the register holds the loop's last note when the loop comes round.
+    let mut held: [Option<u8>; OPL_CHANNELS as usize] = [None; OPL_CHANNELS as usize];
+    timed.retain(|&(_, _, register, value)| {
+        if !(OPL_FNUM_LOW..OPL_FNUM_LOW + OPL_CHANNELS).contains(&register) {
+            return true;
+        }
+        let slot = &mut held[usize::from(register - OPL_FNUM_LOW)];
+        let needed = *slot != Some(value);
+        *slot = Some(value);
+        needed
+    });
     let Some(&(first_tick, ..)) = timed.first() else {
         return Err("the song has only rests".into());
     };

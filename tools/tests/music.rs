@@ -102,6 +102,32 @@ fn notes_are_keyed_on_and_off_at_their_ticks() {
 }
 
 #[test]
+fn a_pitch_its_channel_holds_is_not_written_again_but_the_loop_writes_it_afresh() {
+    let song = compiled("tempo: 120\nvoice: lead flute\na4:4 a4 c5 c5\n");
+    let writes: Vec<(u32, u8)> = played(&song, 1500)
+        .into_iter()
+        .map(|(step, register, _)| (step, register))
+        .collect();
+    assert_eq!(
+        writes,
+        [
+            (0, 0xA0),
+            (0, 0xB0),
+            (322, 0xB0),
+            (350, 0xB0),
+            (672, 0xB0),
+            (700, 0xA0),
+            (700, 0xB0),
+            (1022, 0xB0),
+            (1050, 0xB0),
+            (1372, 0xB0),
+            (1400, 0xA0),
+            (1400, 0xB0),
+        ]
+    );
+}
+
+#[test]
 fn a_song_that_starts_with_a_rest_waits_for_it_again_on_each_loop() {
     let song = compiled("tempo: 120\nvoice: lead flute\nr:4 a4\n");
     assert_eq!(song.header.loop_ticks, 700);
@@ -237,7 +263,15 @@ fn the_default_pack_holds_the_title_song_and_one_for_each_level() {
     }
     let section = pack.section(magic_rays::pack::TAG_MUSIC).unwrap();
     assert_eq!(section.len as usize, 4 + 4 * 4 + total);
-    println!("MUSC: {} bytes", section.len);
+    // The music's budget: the pack lives in conventional memory, and the four songs take
+    // 14,516 bytes of it (the section, its table entry and its alignment).
+    let mut without = spec.clone();
+    without.music.clear();
+    let added = bytes.len() - packer::build_pack(&without).unwrap().len();
+    assert!(
+        added < 16 * 1024,
+        "the music adds {added} bytes to the pack"
+    );
 }
 
 /// What the compiler says of `text`, which it must refuse.
