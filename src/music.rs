@@ -30,7 +30,7 @@
 //! # The player
 //!
 //! [`MusicPlayer`] is pure bookkeeping, its writes handed to an [`Opl`] (the DOS side's
-//! writes the ports, a host test's records them). The timer interrupt calls
+//! writes them to the AdLib's ports, a host test's records them). The timer interrupt calls
 //! [`MusicPlayer::step`] once an interrupt, at 700 Hz, with
 //! [`TimerClock::tick`](crate::hardware::TimerClock::tick) beside it for the game's tics: ten
 //! steps a tic, exactly. [`MusicPlayer::stop`] keys off every channel the song keyed, at the

@@ -172,14 +172,19 @@ struct Played {
 #[derive(Clone, Debug)]
 struct Voice {
     name: String,
+    /// The line of its `voice:`.
     line: usize,
     instrument: &'static Instrument,
+    /// Steps of 0.75 dB quieter than the instrument.
     attenuation: u8,
+    /// While its words are read: the length of a note that gives none, in units.
+    length_in_force: u32,
     notes: Vec<Played>,
+    /// How long it lasts, in units, once its notes are placed.
     length: u32,
 }
 
-/// A word of a voice's notes, with the line it is on.
+/// A word of a voice's notes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 enum Token {
     Played { note: Option<u8>, length: u32 },
@@ -351,6 +356,9 @@ fn without_comment(line: &str) -> &str {
 /// The song's settings as read.
 struct Settings {
     name: String,
+    /// Whether a `tempo:` line was read, right or wrong.
+    tempo_given: bool,
+    /// Quarter notes a minute; 0 until a right `tempo:` line.
     tempo: u32,
     /// Units in a bar, if a meter was given.
     bar_units: Option<u32>,
@@ -362,6 +370,7 @@ pub fn compile(text: &str, file: &str) -> Result<CompiledSong, String> {
     let mut problems: Vec<(usize, String)> = Vec::new();
     let mut settings = Settings {
         name: String::new(),
+        tempo_given: false,
         tempo: 0,
         bar_units: None,
     };
@@ -389,18 +398,16 @@ pub fn compile(text: &str, file: &str) -> Result<CompiledSong, String> {
                     problems.push((line, "notes before the first `voice:`".into()));
                     continue;
                 };
-                let mut length = voice.length;
                 for word in code.split_whitespace() {
-                    match parse_token(word, &mut length) {
+                    match parse_token(word, &mut voice.length_in_force) {
                         Ok(token) => tokens.push((line, token)),
                         Err(message) => problems.push((line, message)),
                     }
                 }
-                voice.length = length;
             }
         }
     }
-    if settings.tempo == 0 {
+    if !settings.tempo_given {
         problems.push((1, "the song has no `tempo:`".into()));
     }
     if voices.is_empty() {
@@ -473,6 +480,7 @@ fn read_directive(
     match key {
         "name" => settings.name = value.to_owned(),
         "tempo" => {
+            settings.tempo_given = true;
             settings.tempo = value
                 .parse()
                 .ok()
@@ -536,8 +544,9 @@ fn read_directive(
                     line,
                     instrument: found.as_ref().unwrap_or(&&INSTRUMENTS[0]),
                     attenuation: *steps.as_ref().unwrap_or(&0),
+                    length_in_force: UNITS_PER_QUARTER,
                     notes: Vec::new(),
-                    length: UNITS_PER_QUARTER,
+                    length: 0,
                 },
                 Vec::new(),
             ));

@@ -368,6 +368,9 @@ fn bad_scores_are_refused_with_their_lines() {
         ten.push_str(&format!("voice: v{voice} organ\na4\n"));
     }
     assert!(refused(&ten).starts_with("bad.song:20: a song has at most 9 voices"));
+    // A wrong tempo is one problem, not a missing one too.
+    let problems = refused("tempo: fast\nvoice: a flute\na4\n");
+    assert_eq!(problems.lines().count(), 1, "{problems}");
     // A voice whose line is wrong still owns its notes: their problems, not a cascade.
     let problems = refused("tempo: 120\nvoice: a kazoo\nh4\n");
     assert_eq!(problems.lines().count(), 2, "{problems}");
