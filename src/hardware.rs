@@ -111,7 +111,7 @@ pub const fn speaker_divisor(hz: u16) -> u16 {
 pub const MUSIC_TICKS_PER_SECOND: u32 = 700;
 /// Timer interrupts at [`MUSIC_TICKS_PER_SECOND`] in one tic of 1/70 s.
 pub const TIMER_TICKS_PER_TIC: u32 = 10;
-/// The PIT channel 0 divisor for [`MUSIC_TICKS_PER_SECOND`]: 1193182 / 700 = 1704.5, rounded
+/// The PIT channel 0 divisor for [`MUSIC_TICKS_PER_SECOND`]: 1193182 / 700 = 1704.55, rounded
 /// to 1705, so the timer runs at 699.81 Hz and a tic lasts [`TIC_PIT_COUNTS`] PIT counts.
 pub const MUSIC_PIT_DIVISOR: u16 = pit_divisor(MUSIC_TICKS_PER_SECOND);
 /// PIT counts in one tic at the music's rate: ten interrupts of [`MUSIC_PIT_DIVISOR`] (17050,

@@ -190,6 +190,8 @@
 //! ```
 //!
 //! [`Pack::song_bytes`] finds one; [`Pack::song`] (in `src/music.rs`) opens and checks it.
+//! The section came after version 4 without a new version, as `DEMO` and `SCNH` did: no
+//! other section changed, and a pack without it still reads, as a pack without music.
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
