@@ -8,7 +8,7 @@
 //   node tests/node/run-dosbox-x.mjs --dir DIR --cmd "MAGICRAY.EXE /selftest"
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
 //        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
-//        [--screenshot-at MS]
+//        [--screenshot-at MS] [--clock host|emulated]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -38,6 +38,8 @@
 //                   it, the frame is the last one shown before the runner saw the program
 //                   end, which is the DOS prompt's text screen if the program restored it.
 //
+// --clock NAME      What MS counts (see "Clock"): host (default) or emulated.
+//
 // GLFW key codes (what sendKeyEvent takes; the emulator turns them into PC scancodes):
 //   Right 262, Left 263, Down 264, Up 265, Escape 256, Enter 257, Tab 258, Space 32,
 //   Left Shift 340, Left Control 341, Left Alt 342, letters A-Z and digits 0-9 as their
@@ -50,8 +52,14 @@
 // emulator's start would drift with the host's speed. The generated batch file echoes a
 // start marker on the line just before the command; the key schedule's clock (and
 // --screenshot-at) starts when that marker reaches the runner through onStdout, a few
-// milliseconds before the program is loaded. Times are host wall-clock times; at
-// cycles=max the emulated clock keeps roughly in step with them.
+// milliseconds before the program is loaded. With --clock host, times are host wall-clock
+// times; at cycles=max the emulated clock keeps roughly in step with them, but a loaded
+// host slows the emulator and not its clock. With --clock emulated, times are emulated
+// milliseconds: the runner turns the mixer on and counts the samples the emulator hands to
+// onSoundPush (the mixer makes them per emulated millisecond, silence included, and pushes
+// them about every 11 ms), so a key lands at the same emulated time, within a push, however
+// slowly the host runs the emulator. The frame callback is no clock: it fires only when the
+// picture changes.
 //
 // Exit code: after the command, the batch file runs `ECHO 0 >>_MRRC.TXT` and then
 // `IF ERRORLEVEL n ECHO n >>_MRRC.TXT` for n = 1..255 in ascending order, so the file's last
@@ -113,6 +121,7 @@ function parseArgs(argv) {
     keys: [],
     screenshot: null,
     screenshotAtMs: null,
+    clock: "host",
   };
   for (let i = 0; i < argv.length; i += 2) {
     const flag = argv[i];
@@ -134,6 +143,12 @@ function parseArgs(argv) {
       case "--keys": options.keys = parseKeySchedule(value); break;
       case "--screenshot": options.screenshot = value; break;
       case "--screenshot-at": options.screenshotAtMs = parseMs(flag, value); break;
+      case "--clock":
+        if (value !== "host" && value !== "emulated") {
+          throw new UsageError(`--clock must be host or emulated, not "${value}"`);
+        }
+        options.clock = value;
+        break;
       default: throw new UsageError(`unknown option ${flag}`);
     }
   }
@@ -214,10 +229,10 @@ function batchFile(command) {
 
 /** The emulator's configuration: the runner's own settings, the --setting lines over them,
  *  and the [autoexec] that runs the batch file. */
-function dosboxConf(cycles, settings) {
+function dosboxConf(cycles, settings, clock) {
   const sections = new Map([
     ["cpu", new Map([["cycles", cycles]])],
-    ["mixer", new Map([["nosound", "true"]])],
+    ["mixer", new Map([["nosound", clock === "emulated" ? "false" : "true"]])],
   ]);
   for (const { section, key, value } of settings) {
     if (!sections.has(section)) sections.set(section, new Map());
@@ -324,7 +339,7 @@ async function main() {
       contents: ownBytes(inputs.get(relative.toUpperCase())),
     })),
     { path: BATCH_NAME, contents: ownBytes(Buffer.from(batchFile(options.cmd), "latin1")) },
-    { dosboxConf: dosboxConf(options.cycles, options.settings), jsdosConf: { version: emulators.version } },
+    { dosboxConf: dosboxConf(options.cycles, options.settings, options.clock), jsdosConf: { version: emulators.version } },
   ];
   const start = options.backend === "dosboxx" ? emulators.dosboxXNode : emulators.dosboxNode;
   const ci = await start.call(emulators, init);
@@ -356,15 +371,33 @@ async function main() {
       }
     }
   });
+  // The scheduled actions (key events, the screenshot), in time order, and the clock that
+  // fires them: host timers, or the emulated milliseconds the mixer's samples count.
+  const scheduled = options.keys.map((event) => ({
+    at: event.at,
+    run: () => ci.sendKeyEvent(event.code, event.pressed),
+  }));
+  if (options.screenshotAtMs !== null) {
+    scheduled.push({ at: options.screenshotAtMs, run: () => (shot = grabFrame()) });
+  }
+  scheduled.sort((a, b) => a.at - b.at);
+  let samplesSinceStart = null;
+  if (options.clock === "emulated") {
+    ci.events().onSoundPush((samples) => {
+      if (samplesSinceStart === null) return;
+      samplesSinceStart += samples.length;
+      const emulatedMs = (samplesSinceStart * 1000) / ci.soundFrequency();
+      while (scheduled.length > 0 && scheduled[0].at <= emulatedMs) scheduled.shift().run();
+    });
+  }
   ci.events().onStdout((message) => {
     consoleText += message;
     if (programStartedAt === null && consoleText.includes(START_MARKER)) {
       programStartedAt = Date.now();
-      for (const event of options.keys) {
-        timers.push(setTimeout(() => ci.sendKeyEvent(event.code, event.pressed), event.at));
-      }
-      if (options.screenshotAtMs !== null) {
-        timers.push(setTimeout(() => (shot = grabFrame()), options.screenshotAtMs));
+      if (options.clock === "emulated") {
+        samplesSinceStart = 0;
+      } else {
+        for (const action of scheduled) timers.push(setTimeout(action.run, action.at));
       }
     }
     if (consoleText.includes(DONE_MARKER)) finish(true);

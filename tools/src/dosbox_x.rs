@@ -42,6 +42,10 @@ const POLL_INTERVAL: Duration = Duration::from_millis(20);
 pub mod glfw {
     /// Space bar.
     pub const SPACE: u16 = 32;
+    /// `,`.
+    pub const COMMA: u16 = 44;
+    /// `.`.
+    pub const PERIOD: u16 = 46;
     /// Escape.
     pub const ESCAPE: u16 = 256;
     /// Enter (main keyboard).
@@ -126,12 +130,25 @@ impl KeyAction {
 /// after DOSBox-X's BIOS logo and just before the program is loaded).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct KeyEvent {
-    /// Milliseconds (host wall clock) after the program started.
+    /// Milliseconds after the program started, by the request's [`Clock`].
     pub at_ms: u32,
     /// GLFW key code, see [`glfw`].
     pub key: u16,
     /// Press, release or both.
     pub action: KeyAction,
+}
+
+/// What the times of a [`Request`]'s key events and screenshot count.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Clock {
+    /// Host wall-clock milliseconds: a loaded host slows the emulator and not this clock,
+    /// so a key can land many tics later in the game than it was meant to.
+    #[default]
+    Host,
+    /// Emulated milliseconds, counted by the samples the emulator's mixer makes (the runner
+    /// turns its sound on for this): a key lands at the same emulated time, within about
+    /// 11 ms (one push of samples), however slowly the host runs the emulator.
+    Emulated,
 }
 
 /// A screenshot to save: one frame as an RGB PNG, at the emulator's output size
@@ -166,11 +183,14 @@ pub struct Request {
     pub keys: Vec<KeyEvent>,
     /// A frame to save, if any.
     pub screenshot: Option<Screenshot>,
+    /// What the key events' and the screenshot's times count.
+    pub clock: Clock,
 }
 
 impl Request {
     /// A request with the defaults: DOSBox-X, cycles=max and the emulator's own other
-    /// settings, a 30 s timeout, no keys, no screenshot, written files going back into `dir`.
+    /// settings, a 30 s timeout, no keys, no screenshot, written files going back into `dir`,
+    /// times by the host's clock.
     pub fn new(dir: impl Into<PathBuf>, command: impl Into<String>) -> Self {
         Request {
             dir: dir.into(),
@@ -182,6 +202,7 @@ impl Request {
             timeout: Duration::from_secs(30),
             keys: Vec::new(),
             screenshot: None,
+            clock: Clock::Host,
         }
     }
 }
@@ -255,6 +276,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
     }
     if !request.keys.is_empty() {
         args.extend(["--keys".into(), key_schedule(&request.keys).into()]);
+    }
+    if request.clock == Clock::Emulated {
+        args.extend(["--clock".into(), "emulated".into()]);
     }
     if let Some(shot) = &request.screenshot {
         args.extend(["--screenshot".into(), shot.path.clone().into()]);

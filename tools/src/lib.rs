@@ -15,6 +15,7 @@ pub mod emulator;
 pub mod exe;
 pub mod import;
 pub mod input_checks;
+pub mod keyplan;
 pub mod level_checks;
 pub mod map_input;
 pub mod music;

@@ -7,7 +7,7 @@
 use std::process::ExitCode;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
-use magic_rays_tools::{art, autopilot, bench, exe, music, packer, preview, soak, web};
+use magic_rays_tools::{art, autopilot, bench, exe, keyplan, music, packer, preview, soak, web};
 
 /// Host tools for Magic Rays: build the game, pack and check maps, preview, run DOSBox.
 #[derive(Debug, Parser)]
@@ -37,6 +37,8 @@ enum Command {
     Art(art::ArtArgs),
     /// Play a level along a route with the autopilot and write the demo
     Demo(autopilot::DemoArgs),
+    /// Play a level with a key plan (a person's keys and how long each is held)
+    Keys(keyplan::KeysArgs),
     /// Time /bench in DOSBox and count the core's instructions per frame with callgrind
     Bench(bench::BenchArgs),
     /// Play a 100,000-tic demo in DOSBox and compare it with the host
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Command::Render(args) => preview::cli(args),
         Command::Art(args) => art::cli(args),
         Command::Demo(args) => autopilot::cli(args),
+        Command::Keys(args) => keyplan::cli(args),
         Command::Bench(args) => bench::cli(args),
         Command::Soak => soak::cli(),
         Command::BenchWorkload(args) => bench::cli_workload(args),
