@@ -7,12 +7,14 @@
 //! tic or so early or late, and the game's start-up takes a different time on each run. A
 //! plan is what a person at the keyboard does instead, keys held for a while, and a good
 //! plan is one that still works when each of its key changes lands a little off. So the
-//! host checks a plan not once but under many such shifts ([`Plan::controls_shifted`]),
+//! host checks a plan not once but under many such landings ([`Plan::controls_landing`]),
 //! and the emulator test sends the unshifted plan ([`Plan::key_events`]).
 //!
 //! # Format
-//! One step a line: the keys held, joined by `+`, then for how many tics (70 a second).
-//! `wait N` holds nothing. `#` starts a comment that runs to the end of the line.
+//! A step is the keys held, joined by `+`, then for how many tics (70 a second); `wait N`
+//! holds nothing. A line holds one step or more, and `Nx` before them repeats the line's
+//! steps N times (`6x ctrl 3 wait 27` fires six shots, one every 30 tics). `#` starts a
+//! comment that runs to the end of the line.
 //!
 //! | key | GLFW key | the game |
 //! |-----|----------|----------|
@@ -80,35 +82,56 @@ impl Plan {
     pub fn parse(text: &str) -> Result<Self, String> {
         let mut steps = Vec::new();
         for (number, line) in text.lines().enumerate() {
-            let line = line.split('#').next().unwrap_or("").trim();
-            if line.is_empty() {
-                continue;
-            }
             let at = |message: String| format!("line {}: {message}", number + 1);
-            let mut words = line.split_whitespace();
-            let (Some(keys_word), Some(tics_word), None) =
-                (words.next(), words.next(), words.next())
-            else {
-                return Err(at(format!("want KEYS TICS, not \"{line}\"")));
+            let mut words: Vec<&str> = line
+                .split('#')
+                .next()
+                .unwrap_or("")
+                .split_whitespace()
+                .collect();
+            let Some(&first) = words.first() else {
+                continue;
             };
-            let tics: u32 = tics_word
-                .parse()
-                .ok()
-                .filter(|&tics| tics > 0)
-                .ok_or_else(|| at(format!("\"{tics_word}\" is not a number of tics")))?;
-            let mut keys = 0u16;
-            if keys_word != "wait" {
-                for name in keys_word.split('+') {
-                    let index = KEYS
-                        .iter()
-                        .position(|&(known, _, _)| known == name)
-                        .ok_or_else(|| at(format!("unknown key \"{name}\"")))?;
-                    keys |= 1 << index;
-                }
+            let mut repeat = 1;
+            if let Some(count) = first.strip_suffix('x').and_then(|count| count.parse().ok()) {
+                repeat = count;
+                words.remove(0);
             }
-            steps.push(Step { keys, tics });
+            if words.is_empty() || !words.len().is_multiple_of(2) || repeat == 0 {
+                return Err(at(format!(
+                    "want [Nx] KEYS TICS [KEYS TICS ...], not \"{}\"",
+                    line.trim()
+                )));
+            }
+            let mut line_steps = Vec::new();
+            for pair in words.chunks(2) {
+                line_steps.push(Self::step(pair[0], pair[1]).map_err(at)?);
+            }
+            for _ in 0..repeat {
+                steps.extend_from_slice(&line_steps);
+            }
         }
         Ok(Self { steps })
+    }
+
+    /// One step from its keys (`up+sleft`, `wait`) and its tics.
+    fn step(keys_word: &str, tics_word: &str) -> Result<Step, String> {
+        let tics: u32 = tics_word
+            .parse()
+            .ok()
+            .filter(|&tics| tics > 0)
+            .ok_or_else(|| format!("\"{tics_word}\" is not a number of tics"))?;
+        let mut keys = 0u16;
+        if keys_word != "wait" {
+            for name in keys_word.split('+') {
+                let index = KEYS
+                    .iter()
+                    .position(|&(known, _, _)| known == name)
+                    .ok_or_else(|| format!("unknown key \"{name}\""))?;
+                keys |= 1 << index;
+            }
+        }
+        Ok(Step { keys, tics })
     }
 
     /// How many tics the plan lasts.
@@ -130,35 +153,30 @@ impl Plan {
     }
 
     /// The controls of every tic as the game takes them from the keys held
-    /// ([`Controls::from_keys`]), when the plan starts `delay` tics into the level and the
-    /// key changes between steps land `shifts[i]` tics off (negative: early; a step still
-    /// lasts a tic at least, as the game's key table latches a tap shorter than a frame). `shifts` has one entry per step boundary, or is empty.
-    pub fn controls_shifted(&self, delay: u32, shifts: &[i32]) -> Vec<Controls> {
+    /// ([`Controls::from_keys`]), with the key changes landing as `landing` says.
+    pub fn controls_landing(&self, landing: &Landing) -> Vec<Controls> {
+        let delay = i64::from(landing.delay);
+        let stretched =
+            |tic: u32| i64::from(tic) * (1000 + i64::from(landing.stretch_per_mille)) / 1000;
         let mut starts = vec![delay];
-        let mut previous = delay;
         for (index, boundary) in self.boundaries().into_iter().enumerate() {
-            let shift = shifts.get(index).copied().unwrap_or(0);
-            let at = (i64::from(delay + boundary) + i64::from(shift)).max(i64::from(previous) + 1);
-            previous = at as u32;
-            starts.push(previous);
+            let shift = landing.shifts.get(index).copied().unwrap_or(0);
+            let previous = starts[starts.len() - 1];
+            starts.push((delay + stretched(boundary) + i64::from(shift)).max(previous + 1));
         }
-        let end = delay + self.tics();
-        let mut controls = vec![Controls::default(); delay as usize];
+        let end = (delay + stretched(self.tics())).max(starts[starts.len() - 1] + 1);
+        let mut controls = vec![Controls::default(); landing.delay as usize];
         for (index, step) in self.steps.iter().enumerate() {
-            let until = starts
-                .get(index + 1)
-                .copied()
-                .unwrap_or(end)
-                .max(starts[index]);
+            let until = starts.get(index + 1).copied().unwrap_or(end);
             let held = Self::controls_of(step.keys);
             controls.extend(std::iter::repeat_n(held, (until - starts[index]) as usize));
         }
         controls
     }
 
-    /// The controls of every tic, unshifted, from the level's first tic.
+    /// The controls of every tic, each key change landing on its tic.
     pub fn controls(&self) -> Vec<Controls> {
-        self.controls_shifted(0, &[])
+        self.controls_landing(&Landing::default())
     }
 
     /// The controls a set of held keys gives, through the game's own key table.
@@ -178,27 +196,53 @@ impl Plan {
         let mut events = Vec::new();
         let mut held = 0u16;
         let mut at = 0;
-        let ms = |tic: u32| start_ms + tic * TIC_MS_NUMERATOR / TICS_PER_SECOND;
         let steps = self.steps.iter().map(|step| step.keys).chain([0]);
         for (index, keys) in steps.enumerate() {
-            for (bit, &(_, key, _)) in KEYS.iter().enumerate() {
-                let mask = 1 << bit;
-                let action = match (held & mask != 0, keys & mask != 0) {
-                    (true, false) => KeyAction::Up,
-                    (false, true) => KeyAction::Down,
-                    _ => continue,
-                };
-                events.push(KeyEvent {
-                    at_ms: ms(at),
-                    key,
-                    action,
-                });
+            let at_ms = start_ms + at * TIC_MS_NUMERATOR / TICS_PER_SECOND;
+            // Releases first, so two steps' keys are never down together by accident.
+            for (action, changed) in [
+                (KeyAction::Up, held & !keys),
+                (KeyAction::Down, keys & !held),
+            ] {
+                for (bit, &(_, key, _)) in KEYS.iter().enumerate() {
+                    if changed & (1 << bit) != 0 {
+                        events.push(KeyEvent { at_ms, key, action });
+                    }
+                }
             }
             held = keys;
             at += self.steps.get(index).map_or(0, |step| step.tics);
         }
         events
     }
+}
+
+/// The tics at which `controls` change (from none held before the first): the shape of a
+/// recording, to lay one made in the emulator over the plan's.
+pub fn control_changes(controls: &[Controls]) -> Vec<u32> {
+    let mut previous = Controls::default();
+    let mut changes = Vec::new();
+    for (tic, &now) in (0u32..).zip(controls) {
+        if now != previous {
+            changes.push(tic);
+            previous = now;
+        }
+    }
+    changes
+}
+
+/// Where a plan's key changes land in the game, against the plan: what the emulator does
+/// to a key schedule.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Landing {
+    /// The plan starts this many tics after the level does.
+    pub delay: u32,
+    /// The plan's clock runs this many thousandths fast against the game's tics (negative:
+    /// slow), so a change planned at tic `t` lands at `t * (1000 + stretch) / 1000`.
+    pub stretch_per_mille: i32,
+    /// Each change between steps lands this many tics off besides (negative: early); a step
+    /// still lasts a tic at least, as the game's key table latches a tap shorter than a frame.
+    pub shifts: Vec<i32>,
 }
 
 /// How a level went under a list of controls.
@@ -300,6 +344,8 @@ pub struct Slack {
     pub shift: u32,
     /// The plan starts up to this many tics after the level does.
     pub delay: u32,
+    /// The plan's clock runs up to this many thousandths fast or slow.
+    pub stretch_per_mille: u32,
     /// How many shifted plays to try (each with its own shifts, from a fixed seed).
     pub trials: u32,
 }
@@ -308,16 +354,17 @@ pub struct Slack {
 /// lands a key change within a tic of its time, and the game's start-up takes a few tics
 /// more or less from run to run; twice that, to be safe.
 pub const PLAYTHROUGH_SLACK: Slack = Slack {
-    shift: 2,
-    delay: 4,
-    trials: 40,
+    shift: 1,
+    delay: 8,
+    stretch_per_mille: 10,
+    trials: 100,
 };
 
-/// The start delay and the key changes' shifts of play `trial` (0: none), pseudo-random
-/// within `slack` from a fixed seed per trial.
-pub fn shifts_of_trial(plan: &Plan, slack: Slack, trial: u32) -> (u32, Vec<i32>) {
+/// How play `trial` lands the plan's key changes: exactly for trial 0, else pseudo-random
+/// within `slack`, from a fixed seed per trial (so the plays are the same on every run).
+pub fn landing_of_trial(plan: &Plan, slack: Slack, trial: u32) -> Landing {
     if trial == 0 {
-        return (0, Vec::new());
+        return Landing::default();
     }
     let mut seed: u32 = 0x2545_f491 ^ trial.wrapping_mul(0x9e37_79b9);
     let mut next = move || {
@@ -326,12 +373,14 @@ pub fn shifts_of_trial(plan: &Plan, slack: Slack, trial: u32) -> (u32, Vec<i32>)
         seed ^= seed << 5;
         seed
     };
-    let span = 2 * slack.shift + 1;
-    let delay = next() % (slack.delay + 1);
-    let shifts = (0..plan.steps.len().saturating_sub(1))
-        .map(|_| (next() % span) as i32 - slack.shift as i32)
-        .collect();
-    (delay, shifts)
+    let within = |roll: u32, limit: u32| (roll % (2 * limit + 1)) as i32 - limit as i32;
+    Landing {
+        delay: next() % (slack.delay + 1),
+        stretch_per_mille: within(next(), slack.stretch_per_mille),
+        shifts: (0..plan.steps.len().saturating_sub(1))
+            .map(|_| within(next(), slack.shift))
+            .collect(),
+    }
 }
 
 /// Plays `plan` through the level unshifted and then `slack.trials` times with its key
@@ -346,11 +395,10 @@ pub fn shifted_plays(
 ) -> Result<Vec<(String, Outcome)>, String> {
     let mut plays = Vec::new();
     for trial in 0..=slack.trials {
-        let (delay, shifts) = shifts_of_trial(plan, slack, trial);
-        let controls = plan.controls_shifted(delay, &shifts);
+        let landing = landing_of_trial(plan, slack, trial);
+        let controls = plan.controls_landing(&landing);
         let outcome = play(pack, level, difficulty, &controls, 0, &mut String::new())?;
-        let how = format!("play {trial}: {delay} tics late, key changes off by {shifts:?}");
-        plays.push((how, outcome));
+        plays.push((format!("play {trial}: {landing:?}"), outcome));
     }
     Ok(plays)
 }
@@ -395,12 +443,12 @@ pub fn cli(args: KeysArgs) -> Result<(), String> {
         shift: args.shift,
         ..PLAYTHROUGH_SLACK
     };
-    let (delay, shifts) = shifts_of_trial(&plan, slack, args.show);
+    let landing = landing_of_trial(&plan, slack, args.show);
     let outcome = play(
         &pack,
         args.level,
         args.difficulty,
-        &plan.controls_shifted(delay, &shifts),
+        &plan.controls_landing(&landing),
         args.trace,
         &mut trace,
     )?;
