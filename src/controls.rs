@@ -10,6 +10,12 @@
 //! short. Once a frame the main loop turns the table into [`Controls`], the only input the
 //! game's update sees. Keeping the decoding here, away from the hardware, lets host tests
 //! check it byte by byte.
+//!
+//! Which key does what is a table, [`Bindings`]: two keys for each [`Action`], which the
+//! options file (`crate::config`) and the menu's key page change. [`Bindings::DEFAULT`] is
+//! the game's own layout, the one [`Controls::from_keys`] reads. Keys are named by a table
+//! too ([`key_name`], [`key_by_name`]), and [`typed_character`] says what a key types, for
+//! the names the player gives saved games and high scores.
 
 /// Scancode set 1 make codes of the keys the game knows, as the plain (unprefixed) key.
 ///
@@ -18,8 +24,12 @@
 pub mod scancode {
     /// Esc.
     pub const ESC: u8 = 0x01;
+    /// Backspace.
+    pub const BACKSPACE: u8 = 0x0E;
     /// Tab.
     pub const TAB: u8 = 0x0F;
+    /// Y (the yes of a question).
+    pub const Y: u8 = 0x15;
     /// W.
     pub const W: u8 = 0x11;
     /// Enter (with the 0xE0 prefix: keypad Enter).
@@ -35,6 +45,8 @@ pub mod scancode {
     /// Left Shift. With the 0xE0 prefix it is a "fake shift" the controller wraps around
     /// grey keys, which is why only the plain code counts as Shift.
     pub const LEFT_SHIFT: u8 = 0x2A;
+    /// N (the no of a question).
+    pub const N: u8 = 0x31;
     /// `,` (and `<`).
     pub const COMMA: u8 = 0x33;
     /// `.` (and `>`).
@@ -265,8 +277,189 @@ const FIRE_BIT: u8 = 1 << 0;
 /// Bits of the second byte that hold [`Controls::weapon`].
 const WEAPON_BITS: u8 = 0b1110;
 
+/// What a key can be bound to: the controls a player moves and fights with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Walk forward.
+    Forward,
+    /// Walk backward.
+    Backward,
+    /// Turn left (strafe left while [`Action::Strafe`] is held).
+    TurnLeft,
+    /// Turn right (strafe right while [`Action::Strafe`] is held).
+    TurnRight,
+    /// Step sideways to the left.
+    StrafeLeft,
+    /// Step sideways to the right.
+    StrafeRight,
+    /// Held, the turning keys strafe.
+    Strafe,
+    /// Move and turn at running speed.
+    Run,
+    /// Open a door, push a wall, throw the switch.
+    Use,
+    /// Attack.
+    Fire,
+    /// Take the knife.
+    Knife,
+    /// Take the pistol.
+    Pistol,
+    /// Take the machine gun.
+    MachineGun,
+    /// Take the chain gun.
+    ChainGun,
+}
+
+impl Action {
+    /// How many actions there are.
+    pub const COUNT: usize = 14;
+    /// Every action, in the order of [`Bindings::keys`] and of the options file.
+    pub const ALL: [Self; Self::COUNT] = [
+        Self::Forward,
+        Self::Backward,
+        Self::TurnLeft,
+        Self::TurnRight,
+        Self::StrafeLeft,
+        Self::StrafeRight,
+        Self::Strafe,
+        Self::Run,
+        Self::Use,
+        Self::Fire,
+        Self::Knife,
+        Self::Pistol,
+        Self::MachineGun,
+        Self::ChainGun,
+    ];
+}
+
+/// The [`KeyTable`] index that stands for no key in a [`Bindings`] slot (0x00 is never a
+/// key's code: the decoder drops it).
+pub const NO_KEY: u8 = 0;
+
+/// Which keys do each [`Action`]: up to two for each action, each a [`KeyTable`] index or
+/// [`NO_KEY`]. A plain code of a key that has a grey twin on the 101-key keyboard (the
+/// arrows, Ctrl, Alt, Enter, the keypad's Home to Del) counts from either ([`key_is_down`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Bindings {
+    /// The keys of each action, in [`Action::ALL`]'s order.
+    pub keys: [[u8; 2]; Action::COUNT],
+}
+
+impl Default for Bindings {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl Bindings {
+    /// The game's layout: arrows and W, A, S, D; Alt, `,` and `.` strafe; Shift runs;
+    /// Space uses; Ctrl fires; 1 to 4 choose a weapon.
+    pub const DEFAULT: Self = {
+        use scancode::*;
+        Self {
+            keys: [
+                [UP, W],
+                [DOWN, S],
+                [LEFT, A],
+                [RIGHT, D],
+                [COMMA, NO_KEY],
+                [PERIOD, NO_KEY],
+                [ALT, NO_KEY],
+                [LEFT_SHIFT, RIGHT_SHIFT],
+                [SPACE, NO_KEY],
+                [CTRL, NO_KEY],
+                [ONE, NO_KEY],
+                [ONE + 1, NO_KEY],
+                [ONE + 2, NO_KEY],
+                [ONE + 3, NO_KEY],
+            ],
+        }
+    };
+
+    /// Whether either key of `action` is down this frame.
+    pub const fn is_down(&self, keys: &KeyTable, action: Action) -> bool {
+        let [first, second] = self.keys[action as usize];
+        key_is_down(keys, first) || key_is_down(keys, second)
+    }
+}
+
+/// Whether the key at `index` is down this frame ([`KeyTable::is_down`]); for a plain code
+/// with a grey twin, the twin counts too. [`NO_KEY`] is never down. The Shifts have no
+/// twin: the prefixed Shift is the controller's fake one.
+pub const fn key_is_down(keys: &KeyTable, index: u8) -> bool {
+    index != NO_KEY
+        && (keys.is_down(index) || (has_grey_twin(index) && keys.is_down(extended(index))))
+}
+
+/// Whether the plain code `index` has a grey twin sent after 0xE0 that does the same.
+pub const fn has_grey_twin(index: u8) -> bool {
+    use scancode::*;
+    matches!(
+        index,
+        ENTER | CTRL | ALT | 0x47 | UP | 0x49 | LEFT | RIGHT | 0x4F | DOWN | 0x51 | 0x52 | 0x53
+    )
+}
+
+/// The key a binding keeps for a key pressed at `index`: a grey twin's plain code (so that
+/// both keys count), any other index as it is.
+pub const fn bound_index(index: u8) -> u8 {
+    let plain = index & !RELEASE_BIT;
+    if index != plain && has_grey_twin(plain) {
+        plain
+    } else {
+        index
+    }
+}
+
+/// The names of the keys a binding can hold, one word for each plain code from 0x00, `-`
+/// for a code that cannot be bound (Esc opens the menu). The options file and the menu use
+/// them.
+const KEY_NAMES: &[u8] = b"- - 1 2 3 4 5 6 7 8 9 0 minus equals backspace tab q w e r t y u i \
+o p lbracket rbracket enter ctrl a s d f g h j k l semicolon quote backquote lshift \
+backslash z x c v b n m comma period slash rshift kpstar alt space capslock f1 f2 f3 f4 f5 \
+f6 f7 f8 f9 f10 numlock scrolllock home up pgup kpminus left kp5 right kpplus end down \
+pgdn ins del - - - f11 f12";
+
+/// The name of the key at `index` (a plain code), as the options file writes it; `None` for
+/// a key that cannot be bound, or an index past the table.
+pub fn key_name(index: u8) -> Option<&'static [u8]> {
+    KEY_NAMES
+        .split(|&byte| byte == b' ')
+        .nth(usize::from(index))
+        .filter(|&name| name != b"-")
+}
+
+/// The key named `name` ([`key_name`]'s names, in any case); `None` if there is none.
+pub fn key_by_name(name: &[u8]) -> Option<u8> {
+    if name == b"-" {
+        return None;
+    }
+    KEY_NAMES
+        .split(|&byte| byte == b' ')
+        .position(|known| known.eq_ignore_ascii_case(name))
+        .map(|index| index as u8)
+}
+
+/// What the keys 0x00..0x3A type without Shift: 0 where a key types nothing.
+const TYPED_PLAIN: &[u8; 0x3A] =
+    b"\x00\x001234567890-=\x00\x00qwertyuiop[]\x00\x00asdfghjkl;'`\x00\\zxcvbnm,./\x00*\x00 ";
+/// What the same keys type with Shift held.
+const TYPED_SHIFTED: &[u8; 0x3A] =
+    b"\x00\x00!@#$%^&*()_+\x00\x00QWERTYUIOP{}\x00\x00ASDFGHJKL:\"~\x00|ZXCVBNM<>?\x00*\x00 ";
+
+/// The character the key at `index` types on a US keyboard, with Shift held or not; `None`
+/// for a key that types nothing (and for every key sent after 0xE0).
+pub fn typed_character(index: u8, shifted: bool) -> Option<u8> {
+    let table = if shifted { TYPED_SHIFTED } else { TYPED_PLAIN };
+    table
+        .get(usize::from(index))
+        .copied()
+        .filter(|&character| character != 0)
+}
+
 impl Controls {
-    /// The controls the keys down this frame ask for ([`KeyTable::is_down`]).
+    /// The controls the keys down this frame ask for ([`KeyTable::is_down`]) in the game's
+    /// own layout, [`Bindings::DEFAULT`] (see [`Controls::from_bindings`]).
     ///
     /// Up/W and Down/S walk; Left/A and Right/D turn, or strafe while either Alt is held;
     /// `,` and `.` always strafe; either Shift runs; Space uses; either Ctrl fires; 1 to 4
@@ -274,29 +467,45 @@ impl Controls {
     /// the keypad and from the grey block alike. The prefixed ("fake") shifts the controller
     /// sends around grey keys do not count as Shift, or NumLock would make the arrows run.
     pub const fn from_keys(keys: &KeyTable) -> Self {
-        use scancode::*;
-        let strafing = keys.is_down_either(ALT);
-        let left = keys.is_down_either(LEFT) || keys.is_down(A);
-        let right = keys.is_down_either(RIGHT) || keys.is_down(D);
+        Self::from_bindings(keys, &Bindings::DEFAULT)
+    }
+
+    /// The controls the keys down this frame ask for, each action from its keys in
+    /// `bindings`: the turning actions strafe while [`Action::Strafe`] is down, the lowest
+    /// weapon held counts, and Esc (which no binding holds) quits.
+    pub const fn from_bindings(keys: &KeyTable, bindings: &Bindings) -> Self {
+        let strafing = bindings.is_down(keys, Action::Strafe);
+        let left = bindings.is_down(keys, Action::TurnLeft);
+        let right = bindings.is_down(keys, Action::TurnRight);
+        let weapons = [
+            Action::Knife,
+            Action::Pistol,
+            Action::MachineGun,
+            Action::ChainGun,
+        ];
         let mut weapon = 0;
-        while weapon < 4 {
-            if keys.is_down(ONE + weapon) {
+        while weapon < weapons.len() {
+            if bindings.is_down(keys, weapons[weapon]) {
                 break;
             }
             weapon += 1;
         }
         Self {
-            forward: keys.is_down_either(UP) || keys.is_down(W),
-            backward: keys.is_down_either(DOWN) || keys.is_down(S),
+            forward: bindings.is_down(keys, Action::Forward),
+            backward: bindings.is_down(keys, Action::Backward),
             turn_left: left && !strafing,
             turn_right: right && !strafing,
-            strafe_left: (left && strafing) || keys.is_down(COMMA),
-            strafe_right: (right && strafing) || keys.is_down(PERIOD),
-            run: keys.is_down(LEFT_SHIFT) || keys.is_down(RIGHT_SHIFT),
-            use_action: keys.is_down(SPACE),
-            fire: keys.is_down_either(CTRL),
-            weapon: if weapon < 4 { weapon + 1 } else { 0 },
-            quit: keys.is_down(ESC),
+            strafe_left: (left && strafing) || bindings.is_down(keys, Action::StrafeLeft),
+            strafe_right: (right && strafing) || bindings.is_down(keys, Action::StrafeRight),
+            run: bindings.is_down(keys, Action::Run),
+            use_action: bindings.is_down(keys, Action::Use),
+            fire: bindings.is_down(keys, Action::Fire),
+            weapon: if weapon < weapons.len() {
+                weapon as u8 + 1
+            } else {
+                0
+            },
+            quit: keys.is_down(scancode::ESC),
         }
     }
 

@@ -386,6 +386,31 @@ pub fn draw_shadowed_text<S: Screen + ?Sized>(
     draw_text(screen, art, x, y, text, colour, 1)
 }
 
+/// Draws `text` centred across the frame at row `y`, `scale` times the font's size, with a
+/// shadow `scale` pixels below and to the right so it reads over any picture.
+pub fn draw_centred_text<S: Screen + ?Sized>(
+    screen: &mut S,
+    art: &HudArt,
+    y: i32,
+    text: &[u8],
+    scale: u16,
+    colour: u8,
+) {
+    let x = (WIDTH as i32 - i32::from(text_width(text, scale))) / 2;
+    let shadow = i32::from(scale);
+    let shadow_colour = art.colours.text_shadow;
+    draw_text(
+        screen,
+        art,
+        x + shadow,
+        y + shadow,
+        text,
+        shadow_colour,
+        scale,
+    );
+    draw_text(screen, art, x, y, text, colour, scale);
+}
+
 /// The width in pixels of `text` drawn at `scale`, without the blank column after the last
 /// character.
 pub const fn text_width(text: &[u8], scale: u16) -> u16 {

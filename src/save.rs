@@ -157,12 +157,19 @@ impl SlotName {
 
     /// The name `text`; `None` if it is longer than [`NAME_LEN`] or has a byte that is not
     /// printable ASCII (space to `~`).
-    pub fn new(text: &[u8]) -> Option<Self> {
-        if text.len() > NAME_LEN || !text.iter().all(|&byte| is_printable(byte)) {
+    pub const fn new(text: &[u8]) -> Option<Self> {
+        if text.len() > NAME_LEN {
             return None;
         }
         let mut name = Self::EMPTY;
-        name.bytes[..text.len()].copy_from_slice(text);
+        let mut index = 0;
+        while index < text.len() {
+            if !is_printable(text[index]) {
+                return None;
+            }
+            name.bytes[index] = text[index];
+            index += 1;
+        }
         name.len = text.len() as u8;
         Some(name)
     }

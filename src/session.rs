@@ -781,19 +781,7 @@ fn title_line<S: Screen + ?Sized>(
     scale: u16,
     colour: u8,
 ) {
-    let width = i32::from(hud::text_width(text, scale));
-    let x = (crate::screen::WIDTH as i32 - width) / 2;
     if y + i32::from(scale * hud::GLYPH_HEIGHT) <= i32::from(VIEW_HEIGHT) {
-        let shadow = i32::from(scale);
-        hud::draw_text(
-            screen,
-            art,
-            x + shadow,
-            y + shadow,
-            text,
-            art.colours.text_shadow,
-            scale,
-        );
-        hud::draw_text(screen, art, x, y, text, colour, scale);
+        hud::draw_centred_text(screen, art, y, text, scale, colour);
     }
 }
