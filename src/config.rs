@@ -143,7 +143,7 @@ pub enum Problem {
     NotASetting,
     /// The name is not one of the game's settings.
     UnknownSetting,
-    /// The setting was given on an earlier line, which counts.
+    /// The setting was set by an earlier line, which counts.
     Repeated,
     /// Nothing after the `=`.
     NoValue,
@@ -241,7 +241,8 @@ pub fn parse(text: &[u8], mut report: impl FnMut(BadLine)) -> Options {
     options
 }
 
-/// Applies one `name = value` line to `options`, unless its setting is in `seen`.
+/// Applies one `name = value` line to `options`, unless an earlier line set its setting
+/// (`seen`, which a line used marks).
 fn parse_line(line: &[u8], options: &mut Options, seen: &mut [bool]) -> Result<(), Problem> {
     let equals = line
         .iter()
@@ -255,7 +256,6 @@ fn parse_line(line: &[u8], options: &mut Options, seen: &mut [bool]) -> Result<(
     if seen[setting_index(setting)] {
         return Err(Problem::Repeated);
     }
-    seen[setting_index(setting)] = true;
     if value.is_empty() {
         return Err(Problem::NoValue);
     }
@@ -268,6 +268,7 @@ fn parse_line(line: &[u8], options: &mut Options, seen: &mut [bool]) -> Result<(
         Setting::MouseSpeed => options.mouse_speed = number(value, 0, MOUSE_SPEED_MAX)?,
         Setting::Key(action) => options.bindings.keys[action as usize] = keys(value)?,
     }
+    seen[setting_index(setting)] = true;
     Ok(())
 }
 
