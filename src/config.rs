@@ -199,16 +199,9 @@ pub fn setting_by_name(name: &[u8]) -> Option<Setting> {
         .map(|index| OPTION_SETTINGS[index])
 }
 
-/// A setting's place among all of them: the options', then the keys'.
+/// A setting's place among all of them: the options' in [`OPTION_SETTINGS`], then the
+/// keys' in [`Action::ALL`]'s order.
 const fn setting_index(setting: Setting) -> usize {
-    match setting {
-        Setting::Key(action) => OPTION_SETTINGS.len() + action as usize,
-        other => other_index(other),
-    }
-}
-
-/// The index of a setting that is not a key in [`OPTION_SETTINGS`].
-const fn other_index(setting: Setting) -> usize {
     match setting {
         Setting::Sound => 0,
         Setting::Music => 1,
@@ -216,7 +209,7 @@ const fn other_index(setting: Setting) -> usize {
         Setting::ViewSize => 3,
         Setting::Mouse => 4,
         Setting::MouseSpeed => 5,
-        Setting::Key(_) => usize::MAX,
+        Setting::Key(action) => OPTION_SETTINGS.len() + action as usize,
     }
 }
 
@@ -352,7 +345,7 @@ pub fn write(options: &Options, out: &mut [u8]) -> Option<usize> {
                 writer.text(KEY_PREFIX.as_bytes());
                 ACTION_NAMES[*action as usize]
             }
-            other => OPTION_NAMES[other_index(*other)],
+            other => OPTION_NAMES[setting_index(*other)],
         };
         writer.text(name.as_bytes()).text(b" =");
         let mut digits = [0u8; 10];

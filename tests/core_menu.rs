@@ -31,7 +31,7 @@ const GOLDEN: &[(&str, u32)] = &[
     ("menu_options", 0xdb5a23df),
     ("menu_keys_rebinding", 0x0b258593),
     ("menu_read_this", 0xbd85df1c),
-    ("menu_quit", 0x3f2ad457),
+    ("menu_quit", 0x65dd8aeb),
 ];
 
 /// Presses each key (without Shift) and gives the actions, one a key.
@@ -503,7 +503,8 @@ fn the_cursors_item_alone_is_drawn_in_the_message_colour() {
 fn the_pages_look_as_kept() {
     let scene = scene();
     let mut failures = Vec::new();
-    let mut check = |name: &str, menu: &Menu| {
+    let mut check = |name: &str, menu: &Menu, page: Page| {
+        assert_eq!(menu.page(), page, "{name}");
         if let Err(failure) = golden_check::check(name, &scene.frame(menu), GOLDEN) {
             failures.push(failure);
         }
@@ -512,22 +513,24 @@ fn the_pages_look_as_kept() {
     menu.set_slot(0, SlotState::Named(name("Cellars, the gold key")));
     menu.set_slot(1, SlotState::Named(name("Courtyard")));
     menu.set_slot(5, SlotState::Refused(SaveError::Damaged));
-    check("menu_main", &menu);
+    check("menu_main", &menu, Page::Main);
     press(
         &mut menu,
         &[DOWN, ENTER, DOWN, DOWN, DOWN, DOWN, DOWN, ENTER],
     );
-    check("menu_load_refused", &menu);
+    assert_eq!(menu.message(), Some(SaveError::Damaged.message()));
+    check("menu_load_refused", &menu, Page::Load);
     press(&mut menu, &[ESC, DOWN, ENTER, DOWN, DOWN, ENTER]);
     type_text(&mut menu, b"Vaults");
-    check("menu_save_name", &menu);
+    check("menu_save_name", &menu, Page::SaveName);
     press(&mut menu, &[ESC, ESC, DOWN, ENTER]);
-    check("menu_options", &menu);
+    check("menu_options", &menu, Page::Options);
     press(&mut menu, &[UP, ENTER, DOWN, DOWN, ENTER]);
-    check("menu_keys_rebinding", &menu);
+    assert!(menu.rebinding());
+    check("menu_keys_rebinding", &menu, Page::Keys);
     press(&mut menu, &[ESC, ESC, ESC, DOWN, ENTER]);
-    check("menu_read_this", &menu);
-    press(&mut menu, &[ESC, UP, UP, UP, ENTER]);
-    check("menu_quit", &menu);
+    check("menu_read_this", &menu, Page::ReadThis);
+    press(&mut menu, &[ESC, DOWN, DOWN, DOWN, ENTER]);
+    check("menu_quit", &menu, Page::Quit);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -264,3 +264,36 @@ fn the_screen_shows_each_score_on_its_row() {
         panic!("{failure}");
     }
 }
+
+#[test]
+fn a_winners_name_is_typed_as_a_slots_name() {
+    use magic_rays::controls::{scancode, typed_character};
+    use magic_rays::typing::{NameEntry, Typing};
+    let mut table = Scores::DEFAULT;
+    let rank = table.insert(score("", 77_777, 2)).unwrap();
+    let mut entry = NameEntry::new();
+    // R with Shift, a, y, Shift+1, then Backspace and a space and 2.
+    let keys = [(0x13, true), (0x1E, false), (0x15, false), (0x02, true)];
+    for (index, shifted) in keys {
+        let character = typed_character(index, shifted).unwrap();
+        assert_eq!(entry.press(index, character), Typing::Editing);
+        table.set_name(rank, entry.name());
+    }
+    assert_eq!(table.scores()[rank].name.as_bytes(), b"Ray!");
+    assert_eq!(entry.press(scancode::BACKSPACE, 0), Typing::Editing);
+    assert_eq!(entry.press(scancode::SPACE, b' '), Typing::Editing);
+    assert_eq!(entry.press(0x03, b'2'), Typing::Editing);
+    assert_eq!(
+        entry.press(scancode::TAB, 0),
+        Typing::Editing,
+        "Tab types nothing"
+    );
+    assert_eq!(entry.name().as_bytes(), b"Ray 2");
+    assert_eq!(entry.press(scancode::ENTER, 0), Typing::Done);
+    assert_eq!(entry.press(scancode::ESC, 0), Typing::Cancelled);
+    assert_eq!(
+        entry.name().as_bytes(),
+        b"Ray 2",
+        "Enter and Esc type nothing"
+    );
+}
