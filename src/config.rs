@@ -79,7 +79,7 @@ impl Default for Options {
 
 /// One of the file's settings: an option of [`Options`] or an action's keys.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Setting {
+enum Setting {
     /// `sound`.
     Sound,
     /// `music`.
@@ -186,7 +186,7 @@ pub struct BadLine {
 }
 
 /// The setting named `name`, if the game has it.
-pub fn setting_by_name(name: &[u8]) -> Option<Setting> {
+fn setting_by_name(name: &[u8]) -> Option<Setting> {
     if let Some(action) = name.strip_prefix(KEY_PREFIX.as_bytes()) {
         return ACTION_NAMES
             .iter()
