@@ -4,8 +4,8 @@
 //! reach the exit, and the host, replaying the recording through the core, must land on the
 //! very state DOS reported.
 //!
-//! The keys are timed by the emulated clock (the mixer's samples), so they land in the game
-//! within about a tic of their plan; tools/tests/keyed_playthrough.rs checks on the host that
+//! The keys are timed by the emulated clock (the mixer's samples) from the game's mode
+//! switch, so they land in the game within about a tic of their plan; tools/tests/keyed_playthrough.rs checks on the host that
 //! the plan reaches the exit however they land within that slack. When the exit is not
 //! reached, the failure says how the keys landed against the plan, to tell a lost fight from
 //! an emulator that did not keep time.
@@ -19,7 +19,9 @@ use magic_rays::pack::Pack;
 use magic_rays::session::{Input, Phase, Session};
 use magic_rays::things::Difficulty;
 use magic_rays_tools::dosbox::scratch_dir;
-use magic_rays_tools::dosbox_x::{self, Clock, Cycles, KeyAction, KeyEvent, Request, glfw};
+use magic_rays_tools::dosbox_x::{
+    self, Clock, ClockZero, Cycles, KeyAction, KeyEvent, Request, glfw,
+};
 use magic_rays_tools::keyplan::{self, Plan};
 use magic_rays_tools::packer;
 
@@ -28,10 +30,10 @@ use magic_rays_tools::packer;
 /// so, as the plan's keys are read once a frame.
 const CYCLES: u32 = 12_000;
 
-/// When the plan's first tic is sent, after the runner's start marker: the game's start-up
-/// (the pack checked, the level loaded) takes about 560 ms at these cycles, and the first
-/// key must not go down before the level starts; the host check allows it up to 8 tics late.
-const LEVEL_START_MS: u32 = 620;
+/// When the plan's first tic is sent, after the game sets its graphics mode: its level
+/// starts about 30 ms later, and the first key must not go down before that; the host
+/// check allows it up to 8 tics late.
+const LEVEL_START_MS: u32 = 70;
 
 /// No attract demo: the replay plays the recorded tics itself.
 const NO_DEMO: Option<&Demo<&[u8]>> = None;
@@ -81,6 +83,7 @@ fn a_person_at_the_keyboard_reaches_the_exit_of_level_one_on_the_hardest_difficu
     let mut request = Request::new(&dir, "MAGICRAY.EXE /difficulty hardest /record DEMO.BIN");
     request.cycles = Cycles::Fixed(CYCLES);
     request.clock = Clock::Emulated;
+    request.clock_zero = ClockZero::Video;
     request.timeout = std::time::Duration::from_secs(300);
     request.keys = plan.key_events(LEVEL_START_MS);
     // Should the plan go wrong, Esc ends the game soon after its last key.

@@ -8,7 +8,7 @@
 //   node tests/node/run-dosbox-x.mjs --dir DIR --cmd "MAGICRAY.EXE /selftest"
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
 //        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
-//        [--screenshot-at MS] [--clock host|emulated]
+//        [--screenshot-at MS] [--clock host|emulated] [--clock-zero start|video]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -39,6 +39,9 @@
 //                   end, which is the DOS prompt's text screen if the program restored it.
 //
 // --clock NAME      What MS counts (see "Clock"): host (default) or emulated.
+// --clock-zero AT   Where MS counts from: start (default: the start marker) or video (the
+//                   first change of the emulator's output size after it, which is the
+//                   program setting its graphics mode).
 //
 // GLFW key codes (what sendKeyEvent takes; the emulator turns them into PC scancodes):
 //   Right 262, Left 263, Down 264, Up 265, Escape 256, Enter 257, Tab 258, Space 32,
@@ -52,13 +55,17 @@
 // emulator's start would drift with the host's speed. The generated batch file echoes a
 // start marker on the line just before the command; the key schedule's clock (and
 // --screenshot-at) starts when that marker reaches the runner through onStdout, a few
-// milliseconds before the program is loaded. With --clock host, times are host wall-clock
-// times; at cycles=max the emulated clock keeps roughly in step with them, but a loaded
-// host slows the emulator and not its clock. With --clock emulated, times are emulated
-// milliseconds: the runner turns the mixer on and counts the samples the emulator hands to
-// onSoundPush (the mixer makes them per emulated millisecond, silence included, and pushes
-// them about every 11 ms), so a key lands at the same emulated time, within a push, however
-// slowly the host runs the emulator. The frame callback is no clock: it fires only when the
+// milliseconds before the program is loaded (the marker reaches the runner a host's
+// moment late, longer on a loaded host; --clock-zero video starts the clock at the
+// program's mode switch instead, which the emulator reports the moment it happens). With
+// --clock host, times are host wall-clock times; at cycles=max the emulated clock keeps
+// roughly in step with them, but a loaded host slows the emulator and not its clock. With
+// --clock emulated, the runner turns the mixer on and counts the samples the emulator hands
+// to onSoundPush (pushed about every 11 ms, silence included): while the emulator keeps up
+// with real time they count its emulated milliseconds, within a push (measured: key holds
+// land within a tic of their length, the game's tics 0.6% behind); when it cannot keep up
+// (too many fixed cycles for the host) they follow the host's clock instead, and keys land
+// early in the emulated time. The frame callback is no clock: it fires only when the
 // picture changes.
 //
 // Exit code: after the command, the batch file runs `ECHO 0 >>_MRRC.TXT` and then
@@ -122,6 +129,7 @@ function parseArgs(argv) {
     screenshot: null,
     screenshotAtMs: null,
     clock: "host",
+    clockZero: "start",
   };
   for (let i = 0; i < argv.length; i += 2) {
     const flag = argv[i];
@@ -148,6 +156,12 @@ function parseArgs(argv) {
           throw new UsageError(`--clock must be host or emulated, not "${value}"`);
         }
         options.clock = value;
+        break;
+      case "--clock-zero":
+        if (value !== "start" && value !== "video") {
+          throw new UsageError(`--clock-zero must be start or video, not "${value}"`);
+        }
+        options.clockZero = value;
         break;
       default: throw new UsageError(`unknown option ${flag}`);
     }
@@ -390,15 +404,23 @@ async function main() {
       while (scheduled.length > 0 && scheduled[0].at <= emulatedMs) scheduled.shift().run();
     });
   }
+  let clockStarted = false;
+  const startClock = () => {
+    clockStarted = true;
+    if (options.clock === "emulated") {
+      samplesSinceStart = 0;
+    } else {
+      for (const action of scheduled) timers.push(setTimeout(action.run, action.at));
+    }
+  };
+  ci.events().onFrameSize(() => {
+    if (programStartedAt !== null && !clockStarted && options.clockZero === "video") startClock();
+  });
   ci.events().onStdout((message) => {
     consoleText += message;
     if (programStartedAt === null && consoleText.includes(START_MARKER)) {
       programStartedAt = Date.now();
-      if (options.clock === "emulated") {
-        samplesSinceStart = 0;
-      } else {
-        for (const action of scheduled) timers.push(setTimeout(action.run, action.at));
-      }
+      if (options.clockZero === "start") startClock();
     }
     if (consoleText.includes(DONE_MARKER)) finish(true);
   });

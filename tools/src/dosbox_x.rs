@@ -145,10 +145,23 @@ pub enum Clock {
     /// so a key can land many tics later in the game than it was meant to.
     #[default]
     Host,
-    /// Emulated milliseconds, counted by the samples the emulator's mixer makes (the runner
-    /// turns its sound on for this): a key lands at the same emulated time, within about
-    /// 11 ms (one push of samples), however slowly the host runs the emulator.
+    /// The samples the emulator's mixer makes (the runner turns its sound on for this):
+    /// emulated milliseconds, within about 11 ms (one push of samples), while the emulator
+    /// keeps up with real time (fixed cycles the host can run); the host's clock when it
+    /// cannot.
     Emulated,
+}
+
+/// Where a [`Request`]'s times count from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ClockZero {
+    /// The runner's start marker, echoed just before the program starts; it reaches the
+    /// runner a host's moment late (longer on a loaded host).
+    #[default]
+    Start,
+    /// The program's first change of graphics mode (the emulator's output size changing),
+    /// which the emulator reports as it happens.
+    Video,
 }
 
 /// A screenshot to save: one frame as an RGB PNG, at the emulator's output size
@@ -185,6 +198,8 @@ pub struct Request {
     pub screenshot: Option<Screenshot>,
     /// What the key events' and the screenshot's times count.
     pub clock: Clock,
+    /// Where they count from.
+    pub clock_zero: ClockZero,
 }
 
 impl Request {
@@ -203,6 +218,7 @@ impl Request {
             keys: Vec::new(),
             screenshot: None,
             clock: Clock::Host,
+            clock_zero: ClockZero::Start,
         }
     }
 }
@@ -279,6 +295,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
     }
     if request.clock == Clock::Emulated {
         args.extend(["--clock".into(), "emulated".into()]);
+    }
+    if request.clock_zero == ClockZero::Video {
+        args.extend(["--clock-zero".into(), "video".into()]);
     }
     if let Some(shot) = &request.screenshot {
         args.extend(["--screenshot".into(), shot.path.clone().into()]);
