@@ -42,6 +42,8 @@ pub struct Options<'a> {
     pub level: Option<u8>,
     /// `/nosound`: keep the PC speaker quiet.
     pub sound: bool,
+    /// `/nomusic`: play no AdLib music, even with an AdLib there.
+    pub music: bool,
     /// `/difficulty NAME` (`easy`, `medium`, `hard`, `hardest`): how hard the games started
     /// are (a demo plays at its own).
     pub difficulty: Option<Difficulty>,
@@ -74,6 +76,7 @@ pub const USAGE: &str = concat!(
     "  /play FILE    play the demo in FILE, write PLAY.TXT\r\n",
     "  /timedemo FILE  play the demo in FILE timed, write TIMEDEMO.TXT\r\n",
     "  /nosound      no PC speaker sound\r\n",
+    "  /nomusic      no AdLib music\r\n",
     "  /shot         save the first frame as SHOTnnnn.BMP\r\n",
     "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
     "  /probe        write PROBE.TXT (video mode, vectors)\r\n",
@@ -93,6 +96,7 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
         timedemo: None,
         level: None,
         sound: true,
+        music: true,
         difficulty: None,
     };
     let mut words = tail
@@ -132,6 +136,8 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
             options.difficulty = Some(difficulty.ok_or(CliError::BadValue(value))?);
         } else if is(b"nosound") {
             options.sound = false;
+        } else if is(b"nomusic") {
+            options.music = false;
         } else {
             let command = command_switch(name).ok_or(CliError::UnknownSwitch(word))?;
             if options.command != Command::Play {
@@ -195,6 +201,7 @@ mod tests {
         assert_eq!(options.record, None);
         assert_eq!(options.play, None);
         assert!(options.sound);
+        assert!(options.music);
         assert_eq!(command(b"   "), Ok(Command::Play));
     }
 
@@ -213,7 +220,11 @@ mod tests {
         assert_eq!(options.record, Some(&b"DEMO.BIN"[..]));
         assert_eq!(options.level, Some(2));
         assert!(!options.sound);
+        assert!(options.music);
         assert_eq!(options.command, Command::Play);
+        let options = parse(b"/NOMUSIC /timedemo T.DEM").unwrap();
+        assert!(!options.music);
+        assert!(options.sound);
         let options = parse(b"/play A:\\DEMO1.DEM").unwrap();
         assert_eq!(options.play, Some(&b"A:\\DEMO1.DEM"[..]));
         assert_eq!(command(b"/shot"), Ok(Command::Shot));

@@ -506,6 +506,13 @@ pub struct SectionBytes<'a, S: ByteSource + ?Sized> {
     section: Section,
 }
 
+impl<S: ByteSource + ?Sized> SectionBytes<'_, S> {
+    /// Where the bytes lie in the pack.
+    pub const fn section(&self) -> Section {
+        self.section
+    }
+}
+
 impl<S: ByteSource + ?Sized> ByteSource for SectionBytes<'_, S> {
     fn len(&self) -> u32 {
         self.section.len

@@ -11,26 +11,28 @@ use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicU32, Ordering};
 
 use magic_rays::cli::{self, Command};
-use magic_rays::hardware::PIT_CLOCK_HZ;
+use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
+use magic_rays::music::{Song, TITLE_SONG, level_song};
 use magic_rays::pack::Pack;
 use magic_rays::screen::FrameStage;
 use magic_rays::session::{LevelSource, Session};
 
 use super::exit::{self, ExitCode, pack_failure, require_vga};
+use super::far::{FarBlock, FarSpan};
 use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
-    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, NearLayout, OpenPackCall,
-    PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall, SERVICE_CHECK_FILE, SERVICE_DRAWING,
-    SERVICE_LEVELS, SERVICE_OPEN_PACK, SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE,
-    SERVICE_SCALERS, SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
+    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall, MusicWork,
+    NearLayout, OpenPackCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
+    SERVICE_CHECK_FILE, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_MUSIC, SERVICE_OPEN_PACK,
+    SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT,
+    STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
 };
 use super::text::Console;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
-use super::timer::TIC_DIVISOR;
-use super::{bench, breaks, file_check, selftest, shot};
+use super::{bench, breaks, file_check, selftest, shot, sound_cards};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
 #[unsafe(no_mangle)]
@@ -137,9 +139,30 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
             let call = unsafe { &mut *(argument as *mut FileCheckCall) };
             call.intact = file_check::program_file_is_intact(call.psp);
         }
+        SERVICE_MUSIC => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `MusicCall`, whose pack is the caller's live value.
+            let call = unsafe { &mut *(argument as *mut MusicCall<'_>) };
+            match call.work {
+                MusicWork::FindAdlib => call.adlib = sound_cards::adlib_present(),
+                MusicWork::Song => call.song = song_of(call.pack, call.level),
+            }
+        }
         _ => panic!("a service the cold segment does not have"),
     }
     STATUS_DONE
+}
+
+/// The song of `level` (from 1; 0 for the title's), checked whole, as a span of the pack's
+/// far memory that the main image's player reads in place.
+fn song_of(pack: &Pack<FarBlock>, level: u8) -> Option<Song<FarSpan>> {
+    let index = if level == 0 {
+        TITLE_SONG
+    } else {
+        level_song(level, pack.song_count())?
+    };
+    let section = pack.song_bytes(index).ok()?.section();
+    Song::open(FarSpan::new(*pack.source(), section.offset, section.len)?).ok()
 }
 
 /// Does a [`LevelCall`]'s work with the core's own level loader (`LevelSource` for the pack).
@@ -282,7 +305,7 @@ pub fn write_timedemo(text: &mut TextBuffer<REPORT_TAIL>, figures: &TimedemoFigu
     // counts a frame, which keeps to 32 bits: a frame is over 1,000 counts).
     let rate = |frames: u32, counts: u32| PIT_CLOCK_HZ * 100 / (counts / frames.max(1)).max(1);
     text.decimal(b"frames", frames);
-    text.decimal(b"tics", total / u32::from(TIC_DIVISOR));
+    text.decimal(b"tics", total / TIC_PIT_COUNTS);
     text.hundredths(b"fps_total", rate(frames, total));
     let worst = if frames > WORST_FRAMES {
         rate(WORST_FRAMES, figures.worst)

@@ -10,6 +10,8 @@ use core::sync::atomic::{AtomicU8, Ordering};
 use magic_rays::pack::PackError;
 
 #[cfg(not(feature = "cold"))]
+use super::music;
+#[cfg(not(feature = "cold"))]
 use super::text::Console;
 use super::{bios, breaks, int21, keyboard, sound, timer};
 
@@ -59,6 +61,8 @@ pub fn enter_mode_13h() {
 pub fn restore() {
     sound::silence();
     timer::unhook();
+    #[cfg(not(feature = "cold"))]
+    music::silence();
     keyboard::unhook();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
     if saved != MODE_UNCHANGED {

@@ -288,3 +288,38 @@ impl ByteSource for FarBlock {
         }
     }
 }
+
+/// Bytes of a far block from any offset, not only a paragraph's, as a [`ByteSource`] of
+/// their own: where a song lies in the pack, read in place by the music player. Reads past
+/// its end give zeros, never the bytes after it.
+#[derive(Clone, Copy, Debug)]
+pub struct FarSpan {
+    block: FarBlock,
+    start: u32,
+    len: u32,
+}
+
+impl FarSpan {
+    /// The `len` bytes of `block` from `start`; `None` if they do not lie inside it.
+    #[cfg_attr(
+        not(feature = "cold"),
+        expect(dead_code, reason = "the cold segment finds the songs")
+    )]
+    pub fn new(block: FarBlock, start: u32, len: u32) -> Option<Self> {
+        block.check(start, len as usize).ok()?;
+        Some(Self { block, start, len })
+    }
+}
+
+impl ByteSource for FarSpan {
+    fn len(&self) -> u32 {
+        self.len
+    }
+
+    fn read(&self, offset: u32, out: &mut [u8]) {
+        let inside = self.len.saturating_sub(offset).min(out.len() as u32) as usize;
+        let (inside, past) = out.split_at_mut(inside);
+        self.block.read(self.start.saturating_add(offset), inside);
+        past.fill(0);
+    }
+}

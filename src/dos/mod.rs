@@ -37,6 +37,8 @@ pub mod file_check;
 pub mod instruments;
 pub mod int21;
 pub mod keyboard;
+#[cfg(not(feature = "cold"))]
+pub mod music;
 pub mod panic;
 pub mod planar;
 #[cfg(not(feature = "cold"))]

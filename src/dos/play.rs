@@ -30,7 +30,7 @@ use super::far::FarBlock;
 use super::segments::{self, ColdLevels};
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
-use super::{keyboard, sound, stack, timer};
+use super::{keyboard, music, sound, stack, timer};
 
 /// Scancodes of the keys the platform handles itself.
 const F11: u8 = 0x57;
@@ -230,6 +230,8 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     // Pages still to draw the whole status bar, or its frame-rate panel, into.
     let (mut bar_pages_left, mut fps_pages_left) = (0, 0);
     let mut message = ([0u8; 20], 0usize, 0u32);
+    // Before the timer is hooked: the AdLib's test counts BIOS ticks.
+    music::enable(pack, options.music);
     run.frame.enter_mode();
     vga::set_palette(run.palette);
     keyboard::hook();
@@ -265,6 +267,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         if let Some(effect) = outcome.sound {
             sound::start(effect);
         }
+        music::follow(pack, run.session);
         sound::tick(elapsed);
         let played = tics_since(tics_before, run.session.game.tics);
         if instruments.played(run.session, &controls, played) {

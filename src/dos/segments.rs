@@ -47,11 +47,12 @@ use core::mem::{align_of, size_of};
 use magic_rays::cli::Options;
 use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
+use magic_rays::music::Song;
 use magic_rays::pack::{Pack, PackError};
 use magic_rays::session::Session;
 use magic_rays::world::{Art, World};
 
-use super::far::FarBlock;
+use super::far::{FarBlock, FarSpan};
 use super::figures::TimedemoFigures;
 use super::int21::DosError;
 use super::scalers::Scalers;
@@ -289,6 +290,36 @@ pub struct FileCheckCall {
     pub intact: bool,
 }
 
+/// The AdLib music's work: whether an AdLib answers, or a song; the argument is a
+/// [`MusicCall`].
+pub const SERVICE_MUSIC: u32 = 10;
+
+/// What a [`MusicCall`] asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum MusicWork {
+    /// Whether an AdLib answers its timer test: into [`MusicCall::adlib`].
+    FindAdlib = 1,
+    /// The song of [`MusicCall::level`], checked whole: into [`MusicCall::song`].
+    Song = 2,
+}
+
+/// The argument of [`SERVICE_MUSIC`].
+#[repr(C)]
+pub struct MusicCall<'a> {
+    /// What to do.
+    pub work: MusicWork,
+    /// The pack whose songs are read.
+    pub pack: &'a Pack<FarBlock>,
+    /// The level (from 1) whose song is asked for, or 0 for the title's.
+    pub level: u8,
+    /// Whether an AdLib answered, for [`MusicWork::FindAdlib`].
+    pub adlib: bool,
+    /// The song, read in place in the pack; `None` when the pack has none for the level or
+    /// it fails its checks.
+    pub song: Option<Song<FarSpan>>,
+}
+
 /// The call returned normally.
 #[cfg(feature = "cold")]
 pub const STATUS_DONE: u32 = 0;
@@ -322,6 +353,7 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<ParseCall<'_>>(), align_of::<ParseCall<'_>>()),
         (size_of::<Options<'_>>(), align_of::<Options<'_>>()),
         (size_of::<FileCheckCall>(), align_of::<FileCheckCall>()),
+        (size_of::<MusicCall<'_>>(), align_of::<MusicCall<'_>>()),
         (size_of::<Session>(), align_of::<Session>()),
         (size_of::<TimedemoFigures>(), align_of::<TimedemoFigures>()),
         (
@@ -511,6 +543,31 @@ mod main_side {
         let mut call = FileCheckCall { psp, intact: false };
         call_cold(SERVICE_CHECK_FILE, (&raw mut call) as u32);
         call.intact
+    }
+
+    /// Does `work` for the music in the cold segment, and gives the call back.
+    fn music_call<'a>(pack: &'a Pack<FarBlock>, work: MusicWork, level: u8) -> MusicCall<'a> {
+        let mut call = MusicCall {
+            work,
+            pack,
+            level,
+            adlib: false,
+            song: None,
+        };
+        call_cold(SERVICE_MUSIC, (&raw mut call) as u32);
+        call
+    }
+
+    /// Whether an AdLib answers its timer test (about 110 ms), in the cold segment, which
+    /// finds the sound cards.
+    pub fn adlib_present(pack: &Pack<FarBlock>) -> bool {
+        music_call(pack, MusicWork::FindAdlib, 0).adlib
+    }
+
+    /// The song of `level` (from 1; 0 for the title's), found and checked in the cold
+    /// segment; `None` when the pack has none.
+    pub fn song(pack: &Pack<FarBlock>, level: u8) -> Option<Song<FarSpan>> {
+        music_call(pack, MusicWork::Song, level).song
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

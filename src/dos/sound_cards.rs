@@ -138,7 +138,7 @@ fn write_opl(register: u8, value: u8) {
 
 /// The AdLib timer test: timer 1 started at 0xFF must run out (80 microseconds; the wait is
 /// a BIOS tick, at least one full one) and flag it, with no flag before.
-fn adlib_present() -> bool {
+pub fn adlib_present() -> bool {
     let status = Port::<u8>::new(ADLIB_STATUS);
     write_opl(OPL_TIMER_CONTROL, OPL_TIMERS_MASKED);
     write_opl(OPL_TIMER_CONTROL, OPL_RESET_FLAGS);

@@ -1,19 +1,40 @@
-//! The timer: the PIT at 70 Hz, counted by an INT 8 handler that keeps the BIOS clock right.
+//! The timer: an INT 8 handler that counts the game's tics of 1/70 s, steps the AdLib music
+//! and keeps the BIOS clock right.
 //!
-//! Movement is measured in tics of 1/70 s, whatever the frame rate. The handler adds one to a
-//! 32-bit tic count, and adds the PIT divisor to a 16-bit accumulator: each time that wraps,
-//! 65536 PIT counts have passed, which is one BIOS tick of 18.2 Hz, and the handler chains to
-//! the old handler (which counts the time of day and sends the end of interrupt itself).
-//! Otherwise it sends the end of interrupt. On exit the PIT gets its BIOS rate back.
+//! Movement is measured in tics of 1/70 s, whatever the frame rate. Each image has its own
+//! copy of this module (see [`super::segments`]) and its own handler:
+//! - the main image, which plays, runs the PIT at 700 Hz (Wolfenstein 3D's music rate,
+//!   [`MUSIC_PIT_DIVISOR`]). Its handler is a few lines of assembly around a Rust function,
+//!   [`timer_interrupt`]: they save every register (FS, which far reads load, included),
+//!   load the program's DS and ES, switch to a stack of the handler's own and clear the
+//!   direction flag, as Rust code needs. The function counts the interrupt on the core's
+//!   [`TimerClock`] (a tic every ten, exactly) and steps the [`MusicPlayer`] (nothing when
+//!   no song plays), whose writes go to the AdLib's ports ([`super::music`]);
+//! - the cold image (`/bench` and the modes that do not play) keeps 70 Hz and a handler of
+//!   assembly alone, which adds the divisor to a 16-bit accumulator.
+//!
+//! Both chain to the BIOS's handler (which counts the time of day and sends the end of
+//! interrupt itself) each time 65536 PIT counts have passed, one BIOS tick of 18.2 Hz, and
+//! otherwise send the end of interrupt. On exit the PIT gets its BIOS rate back.
 
 use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 
+#[cfg(feature = "cold")]
 use magic_rays::game::TICS_PER_SECOND;
+#[cfg(feature = "cold")]
 use magic_rays::hardware::pit_divisor;
+#[cfg(not(feature = "cold"))]
+use magic_rays::hardware::{MUSIC_PIT_DIVISOR, TimerClock};
+#[cfg(not(feature = "cold"))]
+use magic_rays::music::MusicPlayer;
 use magic_rays::screen::FrameStage;
 
+#[cfg(not(feature = "cold"))]
+use super::far::FarSpan;
 use super::int21;
+#[cfg(not(feature = "cold"))]
+use super::music::Adlib;
 use super::port::Port;
 
 /// The timer's interrupt vector (IRQ 0).
@@ -23,19 +44,27 @@ const PIT_COMMAND: Port<u8> = Port::new(0x43);
 /// PIT channel 0 data.
 const PIT_CHANNEL_0: Port<u8> = Port::new(0x40);
 /// Channel 0, low byte then high byte, mode 2 (rate generator), binary: the count runs down
-/// from the divisor to 1 once a period, so reading it tells where in a tic the time is
-/// ([`pit_time`]). The interrupt comes at the same rate as in the BIOS's mode 3.
+/// from the divisor to 1 once a period, so reading it tells where in an interrupt's period
+/// the time is ([`pit_time`]). The interrupt comes at the same rate as in the BIOS's mode 3.
 const CHANNEL_0_RATE_GENERATOR: u8 = 0x34;
 /// Channel 0's count latched, for reading it.
 const CHANNEL_0_LATCH: u8 = 0x00;
 
-/// The divisor for the game's tic rate: PIT counts in a tic.
-pub const TIC_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
+/// The PIT divisor this image's handler runs at: PIT counts between two interrupts.
+#[cfg(not(feature = "cold"))]
+pub const INTERRUPT_DIVISOR: u16 = MUSIC_PIT_DIVISOR;
+/// The PIT divisor this image's handler runs at: PIT counts between two interrupts.
+#[cfg(feature = "cold")]
+pub const INTERRUPT_DIVISOR: u16 = pit_divisor(TICS_PER_SECOND);
 
 /// Tics since the handler was installed.
 #[unsafe(no_mangle)]
 static TIMER_TICS: AtomicU32 = AtomicU32::new(0);
+/// Interrupts since the handler was installed (the tics, in the cold image).
+#[cfg(not(feature = "cold"))]
+static TIMER_INTERRUPTS: AtomicU32 = AtomicU32::new(0);
 /// PIT counts since the last BIOS tick, modulo 65536.
+#[cfg(feature = "cold")]
 #[unsafe(no_mangle)]
 static TIMER_BIOS_ACCUMULATOR: AtomicU16 = AtomicU16::new(0);
 /// The old handler, as the program read it (segment, offset), to put back on exit.
@@ -44,6 +73,8 @@ static OLD_OFFSET: AtomicU16 = AtomicU16::new(0);
 
 static HOOKED: AtomicBool = AtomicBool::new(false);
 
+// The cold image's handler: 70 Hz, assembly only.
+#[cfg(feature = "cold")]
 global_asm!(
     ".section .text.timer_isr, \"ax\"",
     ".globl timer_isr",
@@ -69,9 +100,126 @@ global_asm!(
     ".globl timer_chain_vector",
     "timer_chain_vector:",
     ".word 0, 0",
-    divisor = const TIC_DIVISOR,
+    divisor = const INTERRUPT_DIVISOR,
     options(att_syntax),
 );
+
+// The main image's handler: 700 Hz, around `timer_interrupt`. The interrupted code's SS:ESP
+// is kept in `timer_saved_stack` (ESP, then SS, as `lss` reads them back); the flags that
+// `testb` sets survive the pops, which leave them alone.
+#[cfg(not(feature = "cold"))]
+global_asm!(
+    ".section .text.timer_isr, \"ax\"",
+    ".globl timer_isr",
+    "timer_isr:",
+    "pushal",
+    "pushw %ds",
+    "pushw %es",
+    "pushw %fs",
+    "pushw %gs",
+    "movw %cs:isr_data_segment, %ax",
+    "movw %ax, %ds",
+    "movw %ax, %es",
+    "movl %esp, timer_saved_stack",
+    "movw %ss, timer_saved_stack + 4",
+    "movw %ax, %ss",
+    "movl $timer_stack_top, %esp",
+    "cld",
+    "calll {interrupt}",
+    "lssl timer_saved_stack, %esp",
+    "popw %gs",
+    "popw %fs",
+    "popw %es",
+    "testb %al, %al",
+    "jnz 2f",
+    "movb $0x20, %al",
+    "outb %al, $0x20",
+    "popw %ds",
+    "popal",
+    "iret",
+    "2:",
+    "popw %ds",
+    "popal",
+    "ljmpw *%cs:timer_chain_vector",
+    // The old handler as a far jump's operand (offset, segment), in the code segment because
+    // the jump happens after DS has been given back.
+    ".globl timer_chain_vector",
+    "timer_chain_vector:",
+    ".word 0, 0",
+    ".section .bss.timer_stack, \"aw\", @nobits",
+    ".balign 4",
+    "timer_saved_stack:",
+    ".skip 8",
+    "timer_stack:",
+    ".skip {stack_bytes}",
+    "timer_stack_top:",
+    interrupt = sym timer_interrupt,
+    stack_bytes = const HANDLER_STACK_BYTES,
+    options(att_syntax),
+);
+
+/// Bytes of the main image's handler's own stack: [`timer_interrupt`] and the music
+/// player's step under it need a few hundred.
+#[cfg(not(feature = "cold"))]
+const HANDLER_STACK_BYTES: usize = 768;
+
+/// What the main image's handler keeps: the clock and the music.
+#[cfg(not(feature = "cold"))]
+pub struct HandlerState {
+    /// The game's tics and the BIOS's ticks.
+    clock: TimerClock,
+    /// The AdLib music, stepped every interrupt.
+    pub music: MusicPlayer<FarSpan>,
+}
+
+/// The handler's state, which only the handler and code with interrupts off
+/// ([`with_handler_state`]) touch.
+#[cfg(not(feature = "cold"))]
+struct HandlerCell(core::cell::UnsafeCell<HandlerState>);
+
+// SAFETY: the state is touched only by the timer handler (which runs with interrupts off)
+// and by `with_handler_state`, which turns them off: never by two at once.
+#[cfg(not(feature = "cold"))]
+unsafe impl Sync for HandlerCell {}
+
+#[cfg(not(feature = "cold"))]
+static HANDLER_STATE: HandlerCell = HandlerCell(core::cell::UnsafeCell::new(HandlerState {
+    clock: TimerClock::new(),
+    music: MusicPlayer::new(),
+}));
+
+/// One timer interrupt of the main image, called by its handler on the handler's own stack
+/// with DS = ES = SS = the program's segment: counts it, steps the music, and says whether
+/// the BIOS's handler must have it (a BIOS tick is due).
+#[cfg(not(feature = "cold"))]
+extern "C" fn timer_interrupt() -> bool {
+    // SAFETY: interrupts are off while the handler runs, so nothing else holds the state
+    // (see `HandlerCell`).
+    let state = unsafe { &mut *HANDLER_STATE.0.get() };
+    let tick = state.clock.tick();
+    // Only the handler writes the count: a load and a store, no locked instruction.
+    let interrupts = TIMER_INTERRUPTS.load(Ordering::Relaxed).wrapping_add(1);
+    TIMER_INTERRUPTS.store(interrupts, Ordering::Release);
+    TIMER_TICS.store(state.clock.tics(), Ordering::Release);
+    state.music.step(&mut Adlib);
+    tick.bios_tick
+}
+
+/// Runs `work` on the handler's state with interrupts off, so that the handler cannot step
+/// the music halfway through (the interrupt flag is put back as it was).
+#[cfg(not(feature = "cold"))]
+pub fn with_handler_state<R>(work: impl FnOnce(&mut HandlerState) -> R) -> R {
+    let flags: u32;
+    // SAFETY: the flags are read (pushed and popped again, the stack as it was) and IF
+    // cleared, which only holds the interrupts back until the flags are put back below.
+    unsafe { asm!("pushfd", "pop {flags:e}", "cli", flags = out(reg) flags) };
+    // SAFETY: with interrupts off the handler cannot run, and nothing else takes the state
+    // (see `HandlerCell`).
+    let result = work(unsafe { &mut *HANDLER_STATE.0.get() });
+    // SAFETY: the flags read above, IF as it was, pushed and popped (the stack as it was).
+    unsafe { asm!("push {flags:e}", "popfd", flags = in(reg) flags) };
+    result
+}
 
 unsafe extern "C" {
     fn timer_isr();
@@ -87,7 +235,7 @@ fn program_pit(divisor: u16) {
     }
 }
 
-/// Installs the handler and sets the PIT to 70 Hz (once).
+/// Installs the handler and sets the PIT to its rate (once).
 pub fn hook() {
     if HOOKED.load(Ordering::Relaxed) {
         return;
@@ -110,7 +258,7 @@ pub fn hook() {
     // SAFETY: `timer_isr` keeps every register, ends with IRET or chains to the old handler
     // (which ends with IRET), and lives in the code segment; `unhook` restores the vector.
     unsafe { int21::set_vector_in_code(TIMER_VECTOR, timer_isr as *const () as usize as u16) };
-    program_pit(TIC_DIVISOR);
+    program_pit(INTERRUPT_DIVISOR);
 }
 
 /// Gives the PIT its BIOS rate back and puts the old handler back.
@@ -134,11 +282,20 @@ pub fn tics() -> u32 {
     TIMER_TICS.load(Ordering::Acquire)
 }
 
-/// The time since [`hook`] in PIT counts (1/[`PIT_CLOCK_HZ`](magic_rays::hardware::PIT_CLOCK_HZ) s): the tics so far and the count
-/// run down in this one. Wraps after about an hour; take differences with `wrapping_sub`.
+/// Interrupts since [`hook`].
+fn interrupts() -> u32 {
+    #[cfg(not(feature = "cold"))]
+    return TIMER_INTERRUPTS.load(Ordering::Acquire);
+    #[cfg(feature = "cold")]
+    return tics();
+}
+
+/// The time since [`hook`] in PIT counts (1/[`PIT_CLOCK_HZ`](magic_rays::hardware::PIT_CLOCK_HZ) s): the interrupts so far and the
+/// count run down in this one's period. Wraps after about an hour; take differences with
+/// `wrapping_sub`.
 pub fn pit_time() -> u32 {
     loop {
-        let before = tics();
+        let before = interrupts();
         // SAFETY: the documented sequence to read channel 0: latch its count, then read the
         // low and the high byte of the latched count.
         let count = unsafe {
@@ -147,12 +304,11 @@ pub fn pit_time() -> u32 {
             let high = PIT_CHANNEL_0.read();
             u16::from_le_bytes([low, high])
         };
-        // A tic that ended between the two reads makes the count belong to either: read
-        // again.
-        if tics() == before {
-            let run_down = u32::from(TIC_DIVISOR.saturating_sub(count));
+        // An interrupt between the two reads makes the count belong to either: read again.
+        if interrupts() == before {
+            let run_down = u32::from(INTERRUPT_DIVISOR.saturating_sub(count));
             return before
-                .wrapping_mul(u32::from(TIC_DIVISOR))
+                .wrapping_mul(u32::from(INTERRUPT_DIVISOR))
                 .wrapping_add(run_down);
         }
     }

@@ -8,7 +8,7 @@
 //   node tests/node/run-dosbox-x.mjs --dir DIR --cmd "MAGICRAY.EXE /selftest"
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
 //        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
-//        [--screenshot-at MS] [--clock host|emulated]
+//        [--screenshot-at MS] [--clock host|emulated] [--sound-out FILE]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -39,6 +39,10 @@
 //                   end, which is the DOS prompt's text screen if the program restored it.
 //
 // --clock NAME      What MS counts (see "Clock"): host (default) or emulated.
+// --sound-out FILE  Saves the sound the emulator makes from the program's start (the start
+//                   marker) to its end as raw mono 32-bit float samples, little-endian, at
+//                   the mixer's rate, which the result line gives as soundHz. Turns the mixer
+//                   on, as --clock emulated does.
 //
 // GLFW key codes (what sendKeyEvent takes; the emulator turns them into PC scancodes):
 //   Right 262, Left 263, Down 264, Up 265, Escape 256, Enter 257, Tab 258, Space 32,
@@ -122,6 +126,7 @@ function parseArgs(argv) {
     screenshot: null,
     screenshotAtMs: null,
     clock: "host",
+    soundOut: null,
   };
   for (let i = 0; i < argv.length; i += 2) {
     const flag = argv[i];
@@ -149,6 +154,7 @@ function parseArgs(argv) {
         }
         options.clock = value;
         break;
+      case "--sound-out": options.soundOut = value; break;
       default: throw new UsageError(`unknown option ${flag}`);
     }
   }
@@ -229,10 +235,10 @@ function batchFile(command) {
 
 /** The emulator's configuration: the runner's own settings, the --setting lines over them,
  *  and the [autoexec] that runs the batch file. */
-function dosboxConf(cycles, settings, clock) {
+function dosboxConf(cycles, settings, mixerOn) {
   const sections = new Map([
     ["cpu", new Map([["cycles", cycles]])],
-    ["mixer", new Map([["nosound", clock === "emulated" ? "false" : "true"]])],
+    ["mixer", new Map([["nosound", mixerOn ? "false" : "true"]])],
   ]);
   for (const { section, key, value } of settings) {
     if (!sections.has(section)) sections.set(section, new Map());
@@ -339,7 +345,11 @@ async function main() {
       contents: ownBytes(inputs.get(relative.toUpperCase())),
     })),
     { path: BATCH_NAME, contents: ownBytes(Buffer.from(batchFile(options.cmd), "latin1")) },
-    { dosboxConf: dosboxConf(options.cycles, options.settings, options.clock), jsdosConf: { version: emulators.version } },
+    { dosboxConf: dosboxConf(
+      options.cycles,
+      options.settings,
+      options.clock === "emulated" || options.soundOut !== null,
+    ), jsdosConf: { version: emulators.version } },
   ];
   const start = options.backend === "dosboxx" ? emulators.dosboxXNode : emulators.dosboxNode;
   const ci = await start.call(emulators, init);
@@ -382,8 +392,12 @@ async function main() {
   }
   scheduled.sort((a, b) => a.at - b.at);
   let samplesSinceStart = null;
-  if (options.clock === "emulated") {
+  const sound = [];
+  if (options.clock === "emulated" || options.soundOut !== null) {
     ci.events().onSoundPush((samples) => {
+      if (options.soundOut !== null && programStartedAt !== null) {
+        sound.push(Buffer.from(Float32Array.from(samples).buffer));
+      }
       if (samplesSinceStart === null) return;
       samplesSinceStart += samples.length;
       const emulatedMs = (samplesSinceStart * 1000) / ci.soundFrequency();
@@ -412,6 +426,8 @@ async function main() {
 
   const written = await copyWrittenFiles(ci, inputs, options.out);
   const exitCode = written.exitCode;
+  const soundHz = options.soundOut !== null ? ci.soundFrequency() : null;
+  if (options.soundOut !== null) fs.writeFileSync(options.soundOut, Buffer.concat(sound));
   if (options.screenshot !== null && shot !== null) {
     fs.writeFileSync(options.screenshot, encodePng(shot.width, shot.height, shot.rgb));
   }
@@ -441,6 +457,7 @@ async function main() {
     present: written.present,
     screenshot: options.screenshot !== null && shot !== null ? options.screenshot : null,
     elapsedMs: Date.now() - startedAt,
+    soundHz,
   };
   process.stdout.write(`${RESULT_PREFIX}${JSON.stringify(result)}\n`);
   process.exit(0);

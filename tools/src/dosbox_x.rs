@@ -185,6 +185,10 @@ pub struct Request {
     pub screenshot: Option<Screenshot>,
     /// What the key events' and the screenshot's times count.
     pub clock: Clock,
+    /// Where to save the sound the emulator makes from the program's start on, as raw
+    /// mono 32-bit float samples, little-endian, at [`RunOutcome::sound_hz`] (the runner
+    /// turns the mixer on for it); `None` saves none.
+    pub sound_out: Option<PathBuf>,
 }
 
 impl Request {
@@ -203,6 +207,7 @@ impl Request {
             keys: Vec::new(),
             screenshot: None,
             clock: Clock::Host,
+            sound_out: None,
         }
     }
 }
@@ -223,6 +228,8 @@ pub struct RunOutcome {
     pub screenshot: Option<PathBuf>,
     /// Wall time of the whole run, Node's start included.
     pub elapsed: Duration,
+    /// The sample rate of the sound saved to [`Request::sound_out`], if it was asked for.
+    pub sound_hz: Option<u32>,
 }
 
 /// The folder of the Node harness (package.json, the runner script).
@@ -279,6 +286,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
     }
     if request.clock == Clock::Emulated {
         args.extend(["--clock".into(), "emulated".into()]);
+    }
+    if let Some(sound_out) = &request.sound_out {
+        args.extend(["--sound-out".into(), sound_out.clone().into()]);
     }
     if let Some(shot) = &request.screenshot {
         args.extend(["--screenshot".into(), shot.path.clone().into()]);
@@ -386,6 +396,9 @@ pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
     let files_written = paths("files")?;
     let files_present = paths("present")?;
     let screenshot = result["screenshot"].as_str().map(PathBuf::from);
+    let sound_hz = result["soundHz"]
+        .as_u64()
+        .and_then(|hz| u32::try_from(hz).ok());
     Ok(RunOutcome {
         exit_code,
         files_written,
@@ -393,6 +406,7 @@ pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
         stdout: program_output.to_owned(),
         screenshot,
         elapsed: Duration::ZERO,
+        sound_hz,
     })
 }
 

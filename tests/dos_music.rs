@@ -1,0 +1,226 @@
+//! The AdLib music in DOSBox-X, heard and timed: the title's song sounds its first notes at
+//! their pitches and their times (the sound the emulator made, saved and looked at note by
+//! note); without an AdLib, or with `/nomusic`, the title is silent and the game still runs
+//! and exits cleanly; and the timer at 700 Hz still counts its 70 tics a second while the
+//! music plays, over a minute of emulated time.
+
+mod common;
+
+use std::path::Path;
+use std::time::Duration;
+
+use common::built;
+use magic_rays::controls::Controls;
+use magic_rays::demo::Demo;
+use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
+use magic_rays::pack::Pack;
+use magic_rays_tools::dosbox::{Cycles, scratch_dir};
+use magic_rays_tools::dosbox_x::{self, Clock, KeyAction, KeyEvent, Request, RunOutcome, glfw};
+use magic_rays_tools::music::{SoundedNote, opening_notes};
+
+/// The notes of the title's song checked: the lead's first bars, which it plays alone.
+const NOTES_CHECKED: usize = 8;
+/// The emulated PC's sound: a Sound Blaster 16 with an OPL2 at 0x388.
+const WITH_ADLIB: [(&str, &str); 2] = [("sblaster.sbtype", "sb16"), ("sblaster.oplmode", "opl2")];
+/// A PC with neither card.
+const WITHOUT_CARDS: [(&str, &str); 2] =
+    [("sblaster.sbtype", "none"), ("sblaster.oplmode", "none")];
+/// A sample louder than this is sound, not silence (the mixer's silence is exactly 0).
+const SOUND_LEVEL: f32 = 0.002;
+
+/// Runs `MAGICRAY args` on DOSBox-X with `settings`, Esc pressed `esc_ms` emulated
+/// milliseconds after the start, and gives back what it did and the sound it made.
+fn run_with_sound(
+    name: &str,
+    args: &str,
+    settings: &[(&str, &str)],
+    esc_ms: u32,
+) -> (RunOutcome, Vec<f32>, u32) {
+    let dir = scratch_dir(name).unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let sound_path = dir.with_extension("f32");
+    let mut request = Request::new(&dir, format!("MAGICRAY.EXE {args}"));
+    request.settings = settings
+        .iter()
+        .map(|&(key, value)| (key.to_owned(), value.to_owned()))
+        .collect();
+    request.clock = Clock::Emulated;
+    request.sound_out = Some(sound_path.clone());
+    request.timeout = Duration::from_secs(240);
+    request.keys = vec![KeyEvent {
+        at_ms: esc_ms,
+        key: glfw::ESCAPE,
+        action: KeyAction::Press,
+    }];
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("MAGICRAY {args}: {e}"));
+    let samples = read_samples(&sound_path);
+    let hz = outcome.sound_hz.expect("the runner gives the sound's rate");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_file(&sound_path);
+    (outcome, samples, hz)
+}
+
+/// Raw little-endian f32 samples.
+fn read_samples(path: &Path) -> Vec<f32> {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    bytes
+        .chunks_exact(4)
+        .map(|chunk| f32::from_le_bytes([chunk[0], chunk[1], chunk[2], chunk[3]]))
+        .collect()
+}
+
+/// The strength of `hz` in `samples` (taken at `rate`), by Goertzel's recurrence, per sample.
+fn goertzel(samples: &[f32], rate: u32, hz: f64) -> f64 {
+    let coefficient = 2.0 * (2.0 * std::f64::consts::PI * hz / f64::from(rate)).cos();
+    let (mut previous, mut before) = (0.0f64, 0.0f64);
+    for &sample in samples {
+        let next = f64::from(sample) + coefficient * previous - before;
+        before = previous;
+        previous = next;
+    }
+    let power = previous * previous + before * before - coefficient * previous * before;
+    power.sqrt() / samples.len() as f64
+}
+
+/// The strongest frequency of `samples` between `low` and `high` Hz, in steps of 0.5 Hz.
+fn peak(samples: &[f32], rate: u32, low: f64, high: f64) -> (f64, f64) {
+    let mut best = (low, 0.0);
+    let mut hz = low;
+    while hz <= high {
+        let strength = goertzel(samples, rate, hz);
+        if strength > best.1 {
+            best = (hz, strength);
+        }
+        hz += 0.5;
+    }
+    best
+}
+
+/// The title song's opening notes, from the pack inside the EXE that ran.
+fn title_notes() -> Vec<SoundedNote> {
+    let pack = Pack::open(built().pack.as_slice()).expect("the built pack opens");
+    let song = pack.song(0).expect("the pack has a title song");
+    opening_notes(&song, NOTES_CHECKED + 1)
+}
+
+#[test]
+fn the_title_music_plays_its_first_notes_at_their_pitches() {
+    let notes = title_notes();
+    assert!(
+        notes.iter().all(|note| note.channel == notes[0].channel),
+        "the opening notes are the lead's alone: {notes:?}"
+    );
+    let (outcome, samples, rate) = run_with_sound("music-title", "", &WITH_ADLIB, 6000);
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let onset = samples
+        .iter()
+        .position(|sample| sample.abs() > SOUND_LEVEL)
+        .expect("the title screen made a sound");
+    let seconds_of =
+        |ticks: u32| f64::from(ticks) * f64::from(TIC_PIT_COUNTS) / 10.0 / f64::from(PIT_CLOCK_HZ);
+    let mut heard = Vec::new();
+    for pair in notes.windows(2).take(NOTES_CHECKED) {
+        let (note, next) = (&pair[0], &pair[1]);
+        let length = seconds_of(next.tick - note.tick);
+        // The middle of the note: clear of its attack and of the next note's.
+        let from = onset + ((seconds_of(note.tick) + 0.2 * length) * f64::from(rate)) as usize;
+        let to = onset + ((seconds_of(note.tick) + 0.8 * length) * f64::from(rate)) as usize;
+        assert!(to <= samples.len(), "the sound stops before note {note:?}");
+        let window = &samples[from..to];
+        let expected = f64::from(note.millihertz) / 1000.0;
+        // Half an octave each way: the note's neighbours, not its overtones.
+        let (found, strength) = peak(window, rate, expected / 1.414, expected * 1.414);
+        let floor = goertzel(window, rate, expected * 1.2);
+        heard.push((expected, found, strength, floor));
+    }
+    eprintln!("the title's notes (expected, heard, strength, off-note): {heard:.4?}");
+    for &(expected, found, strength, floor) in &heard {
+        // A quarter of a semitone is 1.5%.
+        assert!(
+            (found / expected - 1.0).abs() < 0.015,
+            "a note of {expected:.1} Hz was heard at {found:.1} Hz; all (expected, heard, \
+             strength, off-note): {heard:.4?}"
+        );
+        assert!(
+            strength > 4.0 * floor,
+            "the note of {expected:.1} Hz stands out: {heard:.4?}"
+        );
+    }
+}
+
+#[test]
+fn without_an_adlib_or_with_nomusic_the_title_is_silent_and_the_game_runs() {
+    for (name, args, settings) in [
+        ("music-none", "", &WITHOUT_CARDS),
+        ("music-off", "/nomusic", &WITH_ADLIB),
+    ] {
+        let (outcome, samples, rate) = run_with_sound(name, args, settings, 3000);
+        assert_eq!(
+            outcome.exit_code, 0,
+            "{args} {settings:?}: {}",
+            outcome.stdout
+        );
+        assert!(
+            samples.len() as u32 > 2 * rate,
+            "{args} {settings:?}: the run lasted its three seconds"
+        );
+        let loudest = samples
+            .iter()
+            .fold(0.0f32, |most, sample| most.max(sample.abs()));
+        assert!(
+            loudest <= SOUND_LEVEL,
+            "{args} {settings:?}: the title is silent, but a sample reached {loudest}"
+        );
+    }
+}
+
+/// The first tic from `from` on at which `controls` turns right.
+fn first_turn(demo: &Demo<&[u8]>, from: u32) -> Option<u32> {
+    (from..demo.tics()).find(|&tic| {
+        let controls: Controls = demo.controls(tic);
+        controls.turn_right
+    })
+}
+
+#[test]
+fn a_minute_of_play_with_music_is_4200_tics() {
+    let dir = scratch_dir("music-minute").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /record RUN.DEM");
+    request.settings = WITH_ADLIB
+        .iter()
+        .map(|&(key, value)| (key.to_owned(), value.to_owned()))
+        .collect();
+    request.cycles = Cycles::Fixed(30_000);
+    request.clock = Clock::Emulated;
+    request.timeout = Duration::from_secs(400);
+    let (first, second) = (4_000, 64_000);
+    let tap = |at_ms, key| KeyEvent {
+        at_ms,
+        key,
+        action: KeyAction::Press,
+    };
+    request.keys = vec![
+        tap(first, glfw::RIGHT),
+        tap(second, glfw::RIGHT),
+        tap(second + 1_000, glfw::ESCAPE),
+    ];
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the minute's run: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let bytes = std::fs::read(dir.join("RUN.DEM")).expect("the run was recorded");
+    let demo = Demo::open(bytes.as_slice()).expect("the recording opens");
+    let start = first_turn(&demo, 0).expect("the first tap was recorded");
+    let released = (start..demo.tics())
+        .find(|&tic| !demo.controls(tic).turn_right)
+        .expect("the first tap ended");
+    let end = first_turn(&demo, released).expect("the second tap was recorded");
+    let tics = end - start;
+    // The 700 Hz divisor, 1705, makes a tic 17050 PIT counts: 60 s is 4198.9 tics of it.
+    let expected = 60.0 * f64::from(PIT_CLOCK_HZ) / f64::from(TIC_PIT_COUNTS);
+    eprintln!("a minute of emulated time: {tics} tics (the PIT's {expected:.2})");
+    assert!(
+        (f64::from(tics) - expected).abs() <= 1.0 && tics.abs_diff(4200) <= 1,
+        "a minute of emulated time made {tics} tics, not 4200 (the PIT's {expected:.2})"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
