@@ -7,6 +7,7 @@
 mod common;
 
 use std::path::Path;
+use std::sync::Mutex;
 use std::time::Duration;
 
 use common::built;
@@ -25,8 +26,21 @@ const WITH_ADLIB: [(&str, &str); 2] = [("sblaster.sbtype", "sb16"), ("sblaster.o
 /// A PC with neither card.
 const WITHOUT_CARDS: [(&str, &str); 2] =
     [("sblaster.sbtype", "none"), ("sblaster.oplmode", "none")];
+/// The emulated speed of the minute's run: 4000 cycles a millisecond, which the host keeps
+/// up with.
+const MINUTE_CYCLES: u32 = 4000;
+/// How far a minute's tics may be from the PIT's 4198.9: the emulated clock is the count of
+/// the mixer's samples, which keeps to emulated time within about 0.1% over a minute (runs
+/// of this test at 4000 and 8000 cycles counted 4195 to 4203 tics), and each tap lands on
+/// the frame after it. A timer that lost one interrupt in 500 (8 tics short) or counted
+/// nine interrupts a tic (4665) is outside.
+const MINUTE_SLACK_TICS: f64 = 6.0;
 /// A sample louder than this is sound, not silence (the mixer's silence is exactly 0).
 const SOUND_LEVEL: f32 = 0.002;
+
+/// Held through each run: one emulator at a time, so that the host keeps up with the
+/// minute's run (whose clock runs fast on a host that falls behind).
+static ONE_RUN_AT_A_TIME: Mutex<()> = Mutex::new(());
 
 /// Runs `MAGICRAY args` on DOSBox-X with `settings`, Esc pressed `esc_ms` emulated
 /// milliseconds after the start, and gives back what it did and the sound it made.
@@ -52,7 +66,12 @@ fn run_with_sound(
         key: glfw::ESCAPE,
         action: KeyAction::Press,
     }];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("MAGICRAY {args}: {e}"));
+    let outcome = {
+        let _one = ONE_RUN_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        dosbox_x::run(&request).unwrap_or_else(|e| panic!("MAGICRAY {args}: {e}"))
+    };
     let samples = read_samples(&sound_path);
     let hz = outcome.sound_hz.expect("the runner gives the sound's rate");
     let _ = std::fs::remove_dir_all(&dir);
@@ -191,7 +210,10 @@ fn a_minute_of_play_with_music_is_4200_tics() {
         .iter()
         .map(|&(key, value)| (key.to_owned(), value.to_owned()))
         .collect();
-    request.cycles = Cycles::Fixed(30_000);
+    // Slow enough that the host keeps up: a host that falls behind has the mixer make more
+    // samples than emulated time, and the clock that counts them runs fast (seen at 30000:
+    // 2% and 4% too few tics).
+    request.cycles = Cycles::Fixed(MINUTE_CYCLES);
     request.clock = Clock::Emulated;
     request.timeout = Duration::from_secs(400);
     let (first, second) = (4_000, 64_000);
@@ -205,7 +227,12 @@ fn a_minute_of_play_with_music_is_4200_tics() {
         tap(second, glfw::RIGHT),
         tap(second + 1_000, glfw::ESCAPE),
     ];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the minute's run: {e}"));
+    let outcome = {
+        let _one = ONE_RUN_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        dosbox_x::run(&request).unwrap_or_else(|e| panic!("the minute's run: {e}"))
+    };
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     let bytes = std::fs::read(dir.join("RUN.DEM")).expect("the run was recorded");
     let demo = Demo::open(bytes.as_slice()).expect("the recording opens");
@@ -219,7 +246,7 @@ fn a_minute_of_play_with_music_is_4200_tics() {
     let expected = 60.0 * f64::from(PIT_CLOCK_HZ) / f64::from(TIC_PIT_COUNTS);
     eprintln!("a minute of emulated time: {tics} tics (the PIT's {expected:.2})");
     assert!(
-        (f64::from(tics) - expected).abs() <= 1.0 && tics.abs_diff(4200) <= 1,
+        (f64::from(tics) - expected).abs() <= MINUTE_SLACK_TICS,
         "a minute of emulated time made {tics} tics, not 4200 (the PIT's {expected:.2})"
     );
     let _ = std::fs::remove_dir_all(&dir);
