@@ -1,10 +1,12 @@
-//! The BIOS clock keeps its time while the game runs its 70 Hz timer, midnight included.
+//! The BIOS clock keeps its time while the game runs its 700 Hz timer and plays its music,
+//! midnight included.
 //!
 //! In DOSBox-X the clock is set to ten seconds before midnight; the game plays for about six
 //! seconds, then a tiny program that only waits for a key (and hooks nothing) for about six
 //! more. Both stretches must advance the clock alike, and the clock must pass midnight. If the
 //! game's INT 8 handler did not hand the BIOS its 18.2 Hz ticks, the first stretch would come
-//! out too short (ticks lost) or too long (chained at 70 Hz). DOSBox-X's DOS does not advance
+//! out too short (ticks lost) or too long (chained at 70 or 700 Hz). The emulated PC has an
+//! AdLib (an OPL2 at 0x388), so the level's music plays through the first stretch. DOSBox-X's DOS does not advance
 //! the date at midnight even without the game (seen here), so only the time is checked.
 
 mod common;
@@ -26,6 +28,10 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
     request.timeout = std::time::Duration::from_secs(60);
+    request.settings = vec![
+        ("sblaster.sbtype".to_owned(), "sb16".to_owned()),
+        ("sblaster.oplmode".to_owned(), "opl2".to_owned()),
+    ];
     request.keys = vec![
         KeyEvent {
             at_ms: 6000,
