@@ -10,8 +10,6 @@ use core::sync::atomic::{AtomicU8, Ordering};
 use magic_rays::pack::PackError;
 
 #[cfg(not(feature = "cold"))]
-use super::music;
-#[cfg(not(feature = "cold"))]
 use super::text::Console;
 use super::{bios, breaks, int21, keyboard, sound, timer};
 
@@ -62,7 +60,7 @@ pub fn restore() {
     sound::silence();
     timer::unhook();
     #[cfg(not(feature = "cold"))]
-    music::silence();
+    timer::stop_music();
     keyboard::unhook();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
     if saved != MODE_UNCHANGED {

@@ -17,6 +17,8 @@
 //! one image needs are built into that one alone.
 
 #[cfg(not(feature = "cold"))]
+pub mod adlib;
+#[cfg(not(feature = "cold"))]
 pub mod app;
 #[cfg(feature = "cold")]
 pub mod bench;

@@ -9,7 +9,8 @@
 //!   load the program's DS and ES, switch to a stack of the handler's own and clear the
 //!   direction flag, as Rust code needs. The function counts the interrupt on the core's
 //!   [`TimerClock`] (a tic every ten, exactly) and steps the [`MusicPlayer`] (nothing when
-//!   no song plays), whose writes go to the AdLib's ports ([`super::music`]);
+//!   no song plays), whose writes go to the AdLib's ports ([`super::adlib`]; which song
+//!   plays is [`super::music`]'s);
 //! - the cold image (`/bench` and the modes that do not play) keeps 70 Hz and a handler of
 //!   assembly alone, which adds the divisor to a 16-bit accumulator.
 //!
@@ -31,10 +32,10 @@ use magic_rays::music::MusicPlayer;
 use magic_rays::screen::FrameStage;
 
 #[cfg(not(feature = "cold"))]
+use super::adlib::Adlib;
+#[cfg(not(feature = "cold"))]
 use super::far::FarSpan;
 use super::int21;
-#[cfg(not(feature = "cold"))]
-use super::music::Adlib;
 use super::port::Port;
 
 /// The timer's interrupt vector (IRQ 0).
@@ -219,6 +220,13 @@ pub fn with_handler_state<R>(work: impl FnOnce(&mut HandlerState) -> R) -> R {
     // SAFETY: the flags read above, IF as it was, pushed and popped (the stack as it was).
     unsafe { asm!("push {flags:e}", "popfd", flags = in(reg) flags) };
     result
+}
+
+/// Stops the music, its notes keyed off (nothing is written when none plays): the AdLib is
+/// silent. For every way out ([`super::exit::restore`]).
+#[cfg(not(feature = "cold"))]
+pub fn stop_music() {
+    with_handler_state(|state| state.music.stop(&mut Adlib));
 }
 
 unsafe extern "C" {
