@@ -10,13 +10,13 @@ use std::path::Path;
 use std::sync::Mutex;
 use std::time::Duration;
 
-use common::built;
+use common::{WAIT_FOR_KEY_COM, built};
 use magic_rays::controls::Controls;
 use magic_rays::demo::Demo;
 use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
 use magic_rays::pack::Pack;
 use magic_rays_tools::dosbox::{Cycles, scratch_dir};
-use magic_rays_tools::dosbox_x::{self, Clock, KeyAction, KeyEvent, Request, RunOutcome, glfw};
+use magic_rays_tools::dosbox_x::{self, Clock, KeyAction, KeyEvent, Request, glfw};
 use magic_rays_tools::music::{SoundedNote, opening_notes};
 
 /// The notes of the title's song checked: the lead's first bars, which it plays alone.
@@ -42,18 +42,37 @@ const SOUND_LEVEL: f32 = 0.002;
 /// minute's run (whose clock runs fast on a host that falls behind).
 static ONE_RUN_AT_A_TIME: Mutex<()> = Mutex::new(());
 
+/// How long a program that waits for a key runs after the game: the game's Esc and its
+/// own key this far apart.
+const AFTER_MS: u32 = 3000;
+
 /// Runs `MAGICRAY args` on DOSBox-X with `settings`, Esc pressed `esc_ms` emulated
-/// milliseconds after the start, and gives back what it did and the sound it made.
+/// milliseconds after the start, and gives back the sound it made. The game's exit code must
+/// be 0, unless `then_wait`: then a program that waits [`AFTER_MS`] for a key runs after it
+/// (and its exit code is the run's: DOSBox-X's `IF ERRORLEVEL` in a batch file called from
+/// another was seen true after a program that exited with 0).
 fn run_with_sound(
     name: &str,
     args: &str,
     settings: &[(&str, &str)],
     esc_ms: u32,
-) -> (RunOutcome, Vec<f32>, u32) {
+    then_wait: bool,
+) -> (Vec<f32>, u32) {
     let dir = scratch_dir(name).unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        format!("MAGICRAY.EXE {args}\r\nWAIT.COM\r\n"),
+    )
+    .unwrap();
     let sound_path = dir.with_extension("f32");
-    let mut request = Request::new(&dir, format!("MAGICRAY.EXE {args}"));
+    let command = if then_wait {
+        "CALL GO.BAT".to_owned()
+    } else {
+        format!("MAGICRAY.EXE {args}")
+    };
+    let mut request = Request::new(&dir, command);
     request.settings = settings
         .iter()
         .map(|&(key, value)| (key.to_owned(), value.to_owned()))
@@ -61,22 +80,33 @@ fn run_with_sound(
     request.clock = Clock::Emulated;
     request.sound_out = Some(sound_path.clone());
     request.timeout = Duration::from_secs(240);
-    request.keys = vec![KeyEvent {
-        at_ms: esc_ms,
-        key: glfw::ESCAPE,
-        action: KeyAction::Press,
-    }];
+    let keys: &[u32] = if then_wait {
+        &[esc_ms, esc_ms + AFTER_MS]
+    } else {
+        &[esc_ms]
+    };
+    request.keys = keys
+        .iter()
+        .map(|&at_ms| KeyEvent {
+            at_ms,
+            key: glfw::ESCAPE,
+            action: KeyAction::Press,
+        })
+        .collect();
     let outcome = {
         let _one = ONE_RUN_AT_A_TIME
             .lock()
             .unwrap_or_else(|poisoned| poisoned.into_inner());
         dosbox_x::run(&request).unwrap_or_else(|e| panic!("MAGICRAY {args}: {e}"))
     };
+    if !then_wait {
+        assert_eq!(outcome.exit_code, 0, "MAGICRAY {args}: {}", outcome.stdout);
+    }
     let samples = read_samples(&sound_path);
     let hz = outcome.sound_hz.expect("the runner gives the sound's rate");
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_file(&sound_path);
-    (outcome, samples, hz)
+    (samples, hz)
 }
 
 /// Raw little-endian f32 samples.
@@ -129,8 +159,8 @@ fn the_title_music_plays_its_first_notes_at_their_pitches() {
         notes.iter().all(|note| note.channel == notes[0].channel),
         "the opening notes are the lead's alone: {notes:?}"
     );
-    let (outcome, samples, rate) = run_with_sound("music-title", "", &WITH_ADLIB, 6000);
-    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let esc_ms = 6000;
+    let (samples, rate) = run_with_sound("music-title", "", &WITH_ADLIB, esc_ms, true);
     let onset = samples
         .iter()
         .position(|sample| sample.abs() > SOUND_LEVEL)
@@ -152,6 +182,23 @@ fn the_title_music_plays_its_first_notes_at_their_pitches() {
         let floor = goertzel(window, rate, expected * 1.2);
         heard.push((expected, found, strength, floor));
     }
+    // Esc silenced the AdLib: a second after it, its notes have died away, while the
+    // program after the game waits.
+    let at = |ms: u32| (u64::from(ms) * u64::from(rate) / 1000) as usize;
+    let after = &samples
+        [at(esc_ms + 1000).min(samples.len())..at(esc_ms + AFTER_MS - 200).min(samples.len())];
+    assert!(
+        after.len() as u32 > rate,
+        "the sound after the game lasted {} samples",
+        after.len()
+    );
+    let loudest_after = after
+        .iter()
+        .fold(0.0f32, |most, sample| most.max(sample.abs()));
+    assert!(
+        loudest_after <= SOUND_LEVEL,
+        "the music went on after the game's exit: a sample of {loudest_after}"
+    );
     eprintln!("the title's notes (expected, heard, strength, off-note): {heard:.4?}");
     for &(expected, found, strength, floor) in &heard {
         // A quarter of a semitone is 1.5%.
@@ -173,12 +220,7 @@ fn without_an_adlib_or_with_nomusic_the_title_is_silent_and_the_game_runs() {
         ("music-none", "", &WITHOUT_CARDS),
         ("music-off", "/nomusic", &WITH_ADLIB),
     ] {
-        let (outcome, samples, rate) = run_with_sound(name, args, settings, 3000);
-        assert_eq!(
-            outcome.exit_code, 0,
-            "{args} {settings:?}: {}",
-            outcome.stdout
-        );
+        let (samples, rate) = run_with_sound(name, args, settings, 3000, false);
         assert!(
             samples.len() as u32 > 2 * rate,
             "{args} {settings:?}: the run lasted its three seconds"
