@@ -151,7 +151,6 @@ global_asm!(
     ".balign 4",
     "timer_saved_stack:",
     ".skip 8",
-    "timer_stack:",
     ".skip {stack_bytes}",
     "timer_stack_top:",
     interrupt = sym timer_interrupt,
