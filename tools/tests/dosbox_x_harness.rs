@@ -11,6 +11,7 @@ use std::time::Duration;
 
 use magic_rays_tools::dosbox_x::{
     self, Backend, KeyAction, KeyEvent, Request, glfw, key_schedule, parse_runner_stdout,
+    runner_args,
 };
 
 /// Where DOS loads a .COM program in its segment.
@@ -291,4 +292,24 @@ fn runner_stdout_splits_into_program_output_and_result() {
     assert_eq!(outcome.files_present[0], PathBuf::from("HELLO.COM"));
     assert_eq!(outcome.screenshot, None);
     assert!(parse_runner_stdout("no result here").is_err());
+}
+
+#[test]
+fn a_request_for_the_sound_passes_its_file_and_the_result_gives_its_rate() {
+    let mut request = Request::new("/tmp/x", "GAME.EXE");
+    let without = runner_args(&request);
+    assert!(!without.iter().any(|arg| arg == "--sound-out"));
+    request.sound_out = Some(PathBuf::from("/tmp/x.f32"));
+    let args = runner_args(&request);
+    let at = args
+        .iter()
+        .position(|arg| arg == "--sound-out")
+        .expect("--sound-out is passed");
+    assert_eq!(args[at + 1], "/tmp/x.f32");
+    let stdout = "@@magic-rays-result {\"exitCode\":0,\"files\":[],\"present\":[],\
+                  \"screenshot\":null,\"elapsedMs\":9,\"soundHz\":48000}\n";
+    assert_eq!(parse_runner_stdout(stdout).unwrap().sound_hz, Some(48000));
+    let stdout = "@@magic-rays-result {\"exitCode\":0,\"files\":[],\"present\":[],\
+                  \"screenshot\":null,\"elapsedMs\":9,\"soundHz\":null}\n";
+    assert_eq!(parse_runner_stdout(stdout).unwrap().sound_hz, None);
 }
