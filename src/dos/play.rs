@@ -2,11 +2,11 @@
 //!
 //! One frame, as data: the keyboard ring is decoded into the table of keys held, the table
 //! becomes the core's session [`Input`] (controls, a key pressed, the tics since the last
-//! frame from the 70 Hz timer), the session plays those tics and draws the frame into the back
-//! buffer (a VGA page not on screen), the status bar is drawn into each page after it
-//! changed, and the page is shown from the next vertical retrace on; at most one frame a
-//! tic. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab shows the
-//! automap.
+//! frame from the timer, whose 700 Hz handler also plays the music), the session plays those
+//! tics and draws the frame into the back buffer (a VGA page not on screen), the status bar
+//! is drawn into each page after it changed, and the page is shown from the next vertical
+//! retrace on; at most one frame a tic. F12 saves the frame as a BMP, F11 switches the
+//! frame-rate counter, Tab shows the automap.
 //!
 //! What watches or steers a run from outside (replaying a demo, recording one, taking the
 //! first frame's picture) is an [`Instruments`] value (see [`super::instruments`]); a

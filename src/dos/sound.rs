@@ -3,9 +3,10 @@
 //! The play loop calls [`start`] when something happens and [`tick`] once a frame with the
 //! timer tics that passed; the core's [`Sequencer`] says which tone should sound and this
 //! module reprograms the PIT only when that changes. Nothing here runs in an interrupt
-//! handler (INT 8 only counts tics). [`silence`] turns the speaker off; the exit path calls
-//! it, so the speaker is quiet on every way out. [`set_enabled`] (`false` for a `/nosound`
-//! switch) silences everything and makes [`start`] do nothing.
+//! handler (INT 8 counts tics and steps the AdLib's music, never the speaker). [`silence`]
+//! turns the speaker off; the exit path calls it, so the speaker is quiet on every way out.
+//! [`set_enabled`] (`false` for a `/nosound` switch) silences everything and makes [`start`]
+//! do nothing.
 
 use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 
