@@ -29,12 +29,18 @@ const WITHOUT_CARDS: [(&str, &str); 2] =
 /// The emulated speed of the minute's run: 4000 cycles a millisecond, which the host keeps
 /// up with.
 const MINUTE_CYCLES: u32 = 4000;
-/// How far a minute's tics may be from the PIT's 4198.9: the emulated clock is the count of
-/// the mixer's samples, which keeps to emulated time within about 0.1% over a minute (runs
-/// of this test at 4000 and 8000 cycles counted 4195 to 4203 tics), and each tap lands on
-/// the frame after it. A timer that lost one interrupt in 500 (8 tics short) or counted
-/// nine interrupts a tic (4665) is outside.
-const MINUTE_SLACK_TICS: f64 = 6.0;
+/// How far a minute's tics, by the line through the taps, may be from 4200. The PIT's own
+/// count is 4198.9 (the 1705 divisor makes a tic 0.03% long); the emulated clock, the count
+/// of the mixer's samples, ran about 0.07% slow against the emulator's PIT in the runs of
+/// this test (4201.4 to 4201.8 tics; the first to the last tap alone, 4202, and 4193 to
+/// 4203 in runs with two taps and other emulators beside them). A timer that lost one
+/// interrupt in 1000 (4.2 tics short) or counted nine interrupts a tic (4665) is outside.
+const MINUTE_SLACK_TICS: f64 = 2.0;
+/// The minute's taps of Right: the first this long after the start, then one every
+/// [`TAP_EVERY_MS`], [`TAPS`] more, the last a minute after the first.
+const FIRST_TAP_MS: u32 = 4_000;
+const TAP_EVERY_MS: u32 = 2_000;
+const TAPS: u32 = 30;
 /// A sample louder than this is sound, not silence (the mixer's silence is exactly 0).
 const SOUND_LEVEL: f32 = 0.002;
 
@@ -235,12 +241,30 @@ fn without_an_adlib_or_with_nomusic_the_title_is_silent_and_the_game_runs() {
     }
 }
 
-/// The first tic from `from` on at which `controls` turns right.
-fn first_turn(demo: &Demo<&[u8]>, from: u32) -> Option<u32> {
-    (from..demo.tics()).find(|&tic| {
+/// The first tic of each tap of Right in `demo`: where a run of tics turning right begins.
+fn tap_starts(demo: &Demo<&[u8]>) -> Vec<u32> {
+    let turning = |tic: u32| {
         let controls: Controls = demo.controls(tic);
         controls.turn_right
-    })
+    };
+    (0..demo.tics())
+        .filter(|&tic| turning(tic) && (tic == 0 || !turning(tic - 1)))
+        .collect()
+}
+
+/// The slope of the least-squares line through `points` (x, y).
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let (mean_x, mean_y) = points.iter().fold((0.0, 0.0), |(x, y), point| {
+        (x + point.0 / n, y + point.1 / n)
+    });
+    let (covariance, variance) = points.iter().fold((0.0, 0.0), |(c, v), &(x, y)| {
+        (
+            c + (x - mean_x) * (y - mean_y),
+            v + (x - mean_x) * (x - mean_x),
+        )
+    });
+    covariance / variance
 }
 
 #[test]
@@ -258,17 +282,22 @@ fn a_minute_of_play_with_music_is_4200_tics() {
     request.cycles = Cycles::Fixed(MINUTE_CYCLES);
     request.clock = Clock::Emulated;
     request.timeout = Duration::from_secs(400);
-    let (first, second) = (4_000, 64_000);
-    let tap = |at_ms, key| KeyEvent {
-        at_ms,
-        key,
+    let taps: Vec<u32> = (0..=TAPS)
+        .map(|tap| FIRST_TAP_MS + tap * TAP_EVERY_MS)
+        .collect();
+    request.keys = taps
+        .iter()
+        .map(|&at_ms| KeyEvent {
+            at_ms,
+            key: glfw::RIGHT,
+            action: KeyAction::Press,
+        })
+        .collect();
+    request.keys.push(KeyEvent {
+        at_ms: taps[taps.len() - 1] + 1_000,
+        key: glfw::ESCAPE,
         action: KeyAction::Press,
-    };
-    request.keys = vec![
-        tap(first, glfw::RIGHT),
-        tap(second, glfw::RIGHT),
-        tap(second + 1_000, glfw::ESCAPE),
-    ];
+    });
     let outcome = {
         let _one = ONE_RUN_AT_A_TIME
             .lock()
@@ -278,18 +307,31 @@ fn a_minute_of_play_with_music_is_4200_tics() {
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     let bytes = std::fs::read(dir.join("RUN.DEM")).expect("the run was recorded");
     let demo = Demo::open(bytes.as_slice()).expect("the recording opens");
-    let start = first_turn(&demo, 0).expect("the first tap was recorded");
-    let released = (start..demo.tics())
-        .find(|&tic| !demo.controls(tic).turn_right)
-        .expect("the first tap ended");
-    let end = first_turn(&demo, released).expect("the second tap was recorded");
-    let tics = end - start;
+    let starts = tap_starts(&demo);
+    assert_eq!(
+        starts.len(),
+        taps.len(),
+        "every tap was recorded: {starts:?}"
+    );
+    let points: Vec<(f64, f64)> = taps
+        .iter()
+        .zip(&starts)
+        .map(|(&ms, &tic)| (f64::from(ms), f64::from(tic)))
+        .collect();
+    // Tics a minute: the line through every tap, which averages out the frame each tap waits
+    // for and the emulated clock's steps.
+    let per_minute = slope(&points) * 60_000.0;
+    let first_to_last = starts[starts.len() - 1] - starts[0];
     // The 700 Hz divisor, 1705, makes a tic 17050 PIT counts: 60 s is 4198.9 tics of it.
     let expected = 60.0 * f64::from(PIT_CLOCK_HZ) / f64::from(TIC_PIT_COUNTS);
-    eprintln!("a minute of emulated time: {tics} tics (the PIT's {expected:.2})");
+    eprintln!(
+        "a minute of emulated time: {per_minute:.2} tics by {} taps, {first_to_last} from the \
+         first to the last (the PIT's {expected:.2})",
+        taps.len()
+    );
     assert!(
-        (f64::from(tics) - expected).abs() <= MINUTE_SLACK_TICS,
-        "a minute of emulated time made {tics} tics, not 4200 (the PIT's {expected:.2})"
+        (per_minute - 4200.0).abs() <= MINUTE_SLACK_TICS,
+        "a minute of emulated time made {per_minute:.2} tics, not 4200 (the PIT's {expected:.2})"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
