@@ -59,6 +59,8 @@ pub fn enter_mode_13h() {
 pub fn restore() {
     sound::silence();
     timer::unhook();
+    #[cfg(not(feature = "cold"))]
+    timer::stop_music();
     keyboard::unhook();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
     if saved != MODE_UNCHANGED {

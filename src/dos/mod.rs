@@ -17,6 +17,8 @@
 //! one image needs are built into that one alone.
 
 #[cfg(not(feature = "cold"))]
+pub mod adlib;
+#[cfg(not(feature = "cold"))]
 pub mod app;
 #[cfg(feature = "cold")]
 pub mod bench;
@@ -37,6 +39,8 @@ pub mod file_check;
 pub mod instruments;
 pub mod int21;
 pub mod keyboard;
+#[cfg(not(feature = "cold"))]
+pub mod music;
 pub mod panic;
 pub mod planar;
 #[cfg(not(feature = "cold"))]

@@ -9,6 +9,7 @@
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
 //        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
 //        [--screenshot-at MS] [--clock host|emulated] [--clock-zero start|video]
+//        [--sound-out FILE]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -42,6 +43,10 @@
 // --clock-zero AT   Where MS counts from: start (default: the start marker) or video (the
 //                   first change of the emulator's output size after it, which is the
 //                   program setting its graphics mode).
+// --sound-out FILE  Saves the sound the emulator makes from the program's start (the start
+//                   marker) to its end as raw mono 32-bit float samples, little-endian, at
+//                   the mixer's rate, which the result line gives as soundHz. Turns the mixer
+//                   on, as --clock emulated does.
 //
 // GLFW key codes (what sendKeyEvent takes; the emulator turns them into PC scancodes):
 //   Right 262, Left 263, Down 264, Up 265, Escape 256, Enter 257, Tab 258, Space 32,
@@ -130,6 +135,7 @@ function parseArgs(argv) {
     screenshotAtMs: null,
     clock: "host",
     clockZero: "start",
+    soundOut: null,
   };
   for (let i = 0; i < argv.length; i += 2) {
     const flag = argv[i];
@@ -163,6 +169,7 @@ function parseArgs(argv) {
         }
         options.clockZero = value;
         break;
+      case "--sound-out": options.soundOut = value; break;
       default: throw new UsageError(`unknown option ${flag}`);
     }
   }
@@ -243,10 +250,10 @@ function batchFile(command) {
 
 /** The emulator's configuration: the runner's own settings, the --setting lines over them,
  *  and the [autoexec] that runs the batch file. */
-function dosboxConf(cycles, settings, clock) {
+function dosboxConf(cycles, settings, mixerOn) {
   const sections = new Map([
     ["cpu", new Map([["cycles", cycles]])],
-    ["mixer", new Map([["nosound", clock === "emulated" ? "false" : "true"]])],
+    ["mixer", new Map([["nosound", mixerOn ? "false" : "true"]])],
   ]);
   for (const { section, key, value } of settings) {
     if (!sections.has(section)) sections.set(section, new Map());
@@ -353,7 +360,11 @@ async function main() {
       contents: ownBytes(inputs.get(relative.toUpperCase())),
     })),
     { path: BATCH_NAME, contents: ownBytes(Buffer.from(batchFile(options.cmd), "latin1")) },
-    { dosboxConf: dosboxConf(options.cycles, options.settings, options.clock), jsdosConf: { version: emulators.version } },
+    { dosboxConf: dosboxConf(
+      options.cycles,
+      options.settings,
+      options.clock === "emulated" || options.soundOut !== null,
+    ), jsdosConf: { version: emulators.version } },
   ];
   const start = options.backend === "dosboxx" ? emulators.dosboxXNode : emulators.dosboxNode;
   const ci = await start.call(emulators, init);
@@ -396,8 +407,12 @@ async function main() {
   }
   scheduled.sort((a, b) => a.at - b.at);
   let samplesSinceStart = null;
-  if (options.clock === "emulated") {
+  const sound = [];
+  if (options.clock === "emulated" || options.soundOut !== null) {
     ci.events().onSoundPush((samples) => {
+      if (options.soundOut !== null && programStartedAt !== null) {
+        sound.push(Buffer.from(Float32Array.from(samples).buffer));
+      }
       if (samplesSinceStart === null) return;
       samplesSinceStart += samples.length;
       const emulatedMs = (samplesSinceStart * 1000) / ci.soundFrequency();
@@ -434,6 +449,8 @@ async function main() {
 
   const written = await copyWrittenFiles(ci, inputs, options.out);
   const exitCode = written.exitCode;
+  const soundHz = options.soundOut !== null ? ci.soundFrequency() : null;
+  if (options.soundOut !== null) fs.writeFileSync(options.soundOut, Buffer.concat(sound));
   if (options.screenshot !== null && shot !== null) {
     fs.writeFileSync(options.screenshot, encodePng(shot.width, shot.height, shot.rgb));
   }
@@ -463,6 +480,7 @@ async function main() {
     present: written.present,
     screenshot: options.screenshot !== null && shot !== null ? options.screenshot : null,
     elapsedMs: Date.now() - startedAt,
+    soundHz,
   };
   process.stdout.write(`${RESULT_PREFIX}${JSON.stringify(result)}\n`);
   process.exit(0);

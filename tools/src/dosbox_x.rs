@@ -200,6 +200,10 @@ pub struct Request {
     pub clock: Clock,
     /// Where they count from.
     pub clock_zero: ClockZero,
+    /// Where to save the sound the emulator makes from the program's start on, as raw
+    /// mono 32-bit float samples, little-endian, at [`RunOutcome::sound_hz`] (the runner
+    /// turns the mixer on for it); `None` saves none.
+    pub sound_out: Option<PathBuf>,
 }
 
 impl Request {
@@ -219,6 +223,7 @@ impl Request {
             screenshot: None,
             clock: Clock::Host,
             clock_zero: ClockZero::Start,
+            sound_out: None,
         }
     }
 }
@@ -239,6 +244,8 @@ pub struct RunOutcome {
     pub screenshot: Option<PathBuf>,
     /// Wall time of the whole run, Node's start included.
     pub elapsed: Duration,
+    /// The sample rate of the sound saved to [`Request::sound_out`], if it was asked for.
+    pub sound_hz: Option<u32>,
 }
 
 /// The folder of the Node harness (package.json, the runner script).
@@ -298,6 +305,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
     }
     if request.clock_zero == ClockZero::Video {
         args.extend(["--clock-zero".into(), "video".into()]);
+    }
+    if let Some(sound_out) = &request.sound_out {
+        args.extend(["--sound-out".into(), sound_out.clone().into()]);
     }
     if let Some(shot) = &request.screenshot {
         args.extend(["--screenshot".into(), shot.path.clone().into()]);
@@ -405,6 +415,9 @@ pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
     let files_written = paths("files")?;
     let files_present = paths("present")?;
     let screenshot = result["screenshot"].as_str().map(PathBuf::from);
+    let sound_hz = result["soundHz"]
+        .as_u64()
+        .and_then(|hz| u32::try_from(hz).ok());
     Ok(RunOutcome {
         exit_code,
         files_written,
@@ -412,6 +425,7 @@ pub fn parse_runner_stdout(stdout: &str) -> Result<RunOutcome, String> {
         stdout: program_output.to_owned(),
         screenshot,
         elapsed: Duration::ZERO,
+        sound_hz,
     })
 }
 

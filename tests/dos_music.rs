@@ -1,0 +1,337 @@
+//! The AdLib music in DOSBox-X, heard and timed: the title's song sounds its first notes at
+//! their pitches and their times (the sound the emulator made, saved and looked at note by
+//! note); without an AdLib, or with `/nomusic`, the title is silent and the game still runs
+//! and exits cleanly; and the timer at 700 Hz still counts its 70 tics a second while the
+//! music plays, over a minute of emulated time.
+
+mod common;
+
+use std::path::Path;
+use std::sync::Mutex;
+use std::time::Duration;
+
+use common::{WAIT_FOR_KEY_COM, built};
+use magic_rays::controls::Controls;
+use magic_rays::demo::Demo;
+use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
+use magic_rays::pack::Pack;
+use magic_rays_tools::dosbox::{Cycles, scratch_dir};
+use magic_rays_tools::dosbox_x::{self, Clock, KeyAction, KeyEvent, Request, glfw};
+use magic_rays_tools::music::{SoundedNote, opening_notes};
+
+/// The notes of the title's song checked: the lead's first bars, which it plays alone.
+const NOTES_CHECKED: usize = 8;
+/// The emulated PC's sound: a Sound Blaster 16 with an OPL2 at 0x388.
+const WITH_ADLIB: [(&str, &str); 2] = [("sblaster.sbtype", "sb16"), ("sblaster.oplmode", "opl2")];
+/// A PC with neither card.
+const WITHOUT_CARDS: [(&str, &str); 2] =
+    [("sblaster.sbtype", "none"), ("sblaster.oplmode", "none")];
+/// The emulated speed of the minute's run: 4000 cycles a millisecond, which the host keeps
+/// up with.
+const MINUTE_CYCLES: u32 = 4000;
+/// How far a minute's tics, by the line through the taps, may be from 4200. The PIT's own
+/// count is 4198.9 (the 1705 divisor makes a tic 0.03% long); the emulated clock, the count
+/// of the mixer's samples, ran about 0.07% slow against the emulator's PIT in the runs of
+/// this test (4201.4 to 4201.8 tics; the first to the last tap alone, 4202, and 4193 to
+/// 4203 in runs with two taps and other emulators beside them). A timer that lost one
+/// interrupt in 1000 (4.2 tics short) or counted nine interrupts a tic (4665) is outside.
+const MINUTE_SLACK_TICS: f64 = 2.0;
+/// The minute's taps of Right: the first this long after the start, then one every
+/// [`TAP_EVERY_MS`], [`TAPS`] more, the last a minute after the first.
+const FIRST_TAP_MS: u32 = 4_000;
+const TAP_EVERY_MS: u32 = 2_000;
+const TAPS: u32 = 30;
+/// A sample louder than this is sound, not silence (the mixer's silence is exactly 0).
+const SOUND_LEVEL: f32 = 0.002;
+
+/// Held through each run: one emulator at a time, so that the host keeps up with the
+/// minute's run (whose clock runs fast on a host that falls behind).
+static ONE_RUN_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+/// How long a program that waits for a key runs after the game: the game's Esc and its
+/// own key this far apart.
+const AFTER_MS: u32 = 3000;
+
+/// Runs `MAGICRAY args` on DOSBox-X with `settings`, Esc pressed `esc_ms` emulated
+/// milliseconds after the start, and gives back the sound it made. The game's exit code must
+/// be 0, unless `then_wait`: then a program that waits [`AFTER_MS`] for a key runs after it
+/// (and its exit code is the run's: DOSBox-X's `IF ERRORLEVEL` in a batch file called from
+/// another was seen true after a program that exited with 0).
+fn run_with_sound(
+    name: &str,
+    args: &str,
+    settings: &[(&str, &str)],
+    esc_ms: u32,
+    then_wait: bool,
+) -> (Vec<f32>, u32) {
+    let dir = scratch_dir(name).unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
+    std::fs::write(
+        dir.join("GO.BAT"),
+        format!("MAGICRAY.EXE {args}\r\nWAIT.COM\r\n"),
+    )
+    .unwrap();
+    let sound_path = dir.with_extension("f32");
+    let command = if then_wait {
+        "CALL GO.BAT".to_owned()
+    } else {
+        format!("MAGICRAY.EXE {args}")
+    };
+    let mut request = Request::new(&dir, command);
+    request.settings = settings
+        .iter()
+        .map(|&(key, value)| (key.to_owned(), value.to_owned()))
+        .collect();
+    request.clock = Clock::Emulated;
+    request.sound_out = Some(sound_path.clone());
+    request.timeout = Duration::from_secs(240);
+    let keys: &[u32] = if then_wait {
+        &[esc_ms, esc_ms + AFTER_MS]
+    } else {
+        &[esc_ms]
+    };
+    request.keys = keys
+        .iter()
+        .map(|&at_ms| KeyEvent {
+            at_ms,
+            key: glfw::ESCAPE,
+            action: KeyAction::Press,
+        })
+        .collect();
+    let outcome = {
+        let _one = ONE_RUN_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        dosbox_x::run(&request).unwrap_or_else(|e| panic!("MAGICRAY {args}: {e}"))
+    };
+    if !then_wait {
+        assert_eq!(outcome.exit_code, 0, "MAGICRAY {args}: {}", outcome.stdout);
+    }
+    let samples = read_samples(&sound_path);
+    let hz = outcome.sound_hz.expect("the runner gives the sound's rate");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_file(&sound_path);
+    (samples, hz)
+}
+
+/// Raw little-endian f32 samples.
+fn read_samples(path: &Path) -> Vec<f32> {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    bytes
+        .chunks_exact(4)
+        .map(|chunk| f32::from_le_bytes([chunk[0], chunk[1], chunk[2], chunk[3]]))
+        .collect()
+}
+
+/// The strength of `hz` in `samples` (taken at `rate`), by Goertzel's recurrence, per sample.
+fn goertzel(samples: &[f32], rate: u32, hz: f64) -> f64 {
+    let coefficient = 2.0 * (2.0 * std::f64::consts::PI * hz / f64::from(rate)).cos();
+    let (mut previous, mut before) = (0.0f64, 0.0f64);
+    for &sample in samples {
+        let next = f64::from(sample) + coefficient * previous - before;
+        before = previous;
+        previous = next;
+    }
+    let power = previous * previous + before * before - coefficient * previous * before;
+    power.sqrt() / samples.len() as f64
+}
+
+/// The strongest frequency of `samples` between `low` and `high` Hz, in steps of 0.5 Hz.
+fn peak(samples: &[f32], rate: u32, low: f64, high: f64) -> (f64, f64) {
+    let mut best = (low, 0.0);
+    let mut hz = low;
+    while hz <= high {
+        let strength = goertzel(samples, rate, hz);
+        if strength > best.1 {
+            best = (hz, strength);
+        }
+        hz += 0.5;
+    }
+    best
+}
+
+/// The title song's opening notes, from the pack inside the EXE that ran.
+fn title_notes() -> Vec<SoundedNote> {
+    let pack = Pack::open(built().pack.as_slice()).expect("the built pack opens");
+    let song = pack.song(0).expect("the pack has a title song");
+    opening_notes(&song, NOTES_CHECKED + 1)
+}
+
+#[test]
+fn the_title_music_plays_its_first_notes_at_their_pitches() {
+    let notes = title_notes();
+    assert!(
+        notes.iter().all(|note| note.channel == notes[0].channel),
+        "the opening notes are the lead's alone: {notes:?}"
+    );
+    let esc_ms = 6000;
+    let (samples, rate) = run_with_sound("music-title", "", &WITH_ADLIB, esc_ms, true);
+    let onset = samples
+        .iter()
+        .position(|sample| sample.abs() > SOUND_LEVEL)
+        .expect("the title screen made a sound");
+    let seconds_of =
+        |ticks: u32| f64::from(ticks) * f64::from(TIC_PIT_COUNTS) / 10.0 / f64::from(PIT_CLOCK_HZ);
+    let mut heard = Vec::new();
+    for pair in notes.windows(2).take(NOTES_CHECKED) {
+        let (note, next) = (&pair[0], &pair[1]);
+        let length = seconds_of(next.tick - note.tick);
+        // The middle of the note: clear of its attack and of the next note's.
+        let from = onset + ((seconds_of(note.tick) + 0.2 * length) * f64::from(rate)) as usize;
+        let to = onset + ((seconds_of(note.tick) + 0.8 * length) * f64::from(rate)) as usize;
+        assert!(to <= samples.len(), "the sound stops before note {note:?}");
+        let window = &samples[from..to];
+        let expected = f64::from(note.millihertz) / 1000.0;
+        // Half an octave each way: the note's neighbours, not its overtones.
+        let (found, strength) = peak(window, rate, expected / 1.414, expected * 1.414);
+        let floor = goertzel(window, rate, expected * 1.2);
+        heard.push((expected, found, strength, floor));
+    }
+    // Esc silenced the AdLib: a second after it, its notes have died away, while the
+    // program after the game waits.
+    let at = |ms: u32| (u64::from(ms) * u64::from(rate) / 1000) as usize;
+    let after = &samples
+        [at(esc_ms + 1000).min(samples.len())..at(esc_ms + AFTER_MS - 200).min(samples.len())];
+    assert!(
+        after.len() as u32 > rate,
+        "the sound after the game lasted {} samples",
+        after.len()
+    );
+    let loudest_after = after
+        .iter()
+        .fold(0.0f32, |most, sample| most.max(sample.abs()));
+    assert!(
+        loudest_after <= SOUND_LEVEL,
+        "the music went on after the game's exit: a sample of {loudest_after}"
+    );
+    eprintln!("the title's notes (expected, heard, strength, off-note): {heard:.4?}");
+    for &(expected, found, strength, floor) in &heard {
+        // A quarter of a semitone is 1.5%.
+        assert!(
+            (found / expected - 1.0).abs() < 0.015,
+            "a note of {expected:.1} Hz was heard at {found:.1} Hz; all (expected, heard, \
+             strength, off-note): {heard:.4?}"
+        );
+        assert!(
+            strength > 4.0 * floor,
+            "the note of {expected:.1} Hz stands out: {heard:.4?}"
+        );
+    }
+}
+
+#[test]
+fn without_an_adlib_or_with_nomusic_the_title_is_silent_and_the_game_runs() {
+    for (name, args, settings) in [
+        ("music-none", "", &WITHOUT_CARDS),
+        ("music-off", "/nomusic", &WITH_ADLIB),
+    ] {
+        let (samples, rate) = run_with_sound(name, args, settings, 3000, false);
+        assert!(
+            samples.len() as u32 > 2 * rate,
+            "{args} {settings:?}: the run lasted its three seconds"
+        );
+        let loudest = samples
+            .iter()
+            .fold(0.0f32, |most, sample| most.max(sample.abs()));
+        assert!(
+            loudest <= SOUND_LEVEL,
+            "{args} {settings:?}: the title is silent, but a sample reached {loudest}"
+        );
+    }
+}
+
+/// The first tic of each tap of Right in `demo`: where a run of tics turning right begins.
+fn tap_starts(demo: &Demo<&[u8]>) -> Vec<u32> {
+    let turning = |tic: u32| {
+        let controls: Controls = demo.controls(tic);
+        controls.turn_right
+    };
+    (0..demo.tics())
+        .filter(|&tic| turning(tic) && (tic == 0 || !turning(tic - 1)))
+        .collect()
+}
+
+/// The slope of the least-squares line through `points` (x, y).
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let (mean_x, mean_y) = points.iter().fold((0.0, 0.0), |(x, y), point| {
+        (x + point.0 / n, y + point.1 / n)
+    });
+    let (covariance, variance) = points.iter().fold((0.0, 0.0), |(c, v), &(x, y)| {
+        (
+            c + (x - mean_x) * (y - mean_y),
+            v + (x - mean_x) * (x - mean_x),
+        )
+    });
+    covariance / variance
+}
+
+#[test]
+fn a_minute_of_play_with_music_is_4200_tics() {
+    let dir = scratch_dir("music-minute").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /record RUN.DEM");
+    request.settings = WITH_ADLIB
+        .iter()
+        .map(|&(key, value)| (key.to_owned(), value.to_owned()))
+        .collect();
+    // Slow enough that the host keeps up: a host that falls behind has the mixer make more
+    // samples than emulated time, and the clock that counts them runs fast (seen at 30000:
+    // 2% and 4% too few tics).
+    request.cycles = Cycles::Fixed(MINUTE_CYCLES);
+    request.clock = Clock::Emulated;
+    request.timeout = Duration::from_secs(400);
+    let taps: Vec<u32> = (0..=TAPS)
+        .map(|tap| FIRST_TAP_MS + tap * TAP_EVERY_MS)
+        .collect();
+    request.keys = taps
+        .iter()
+        .map(|&at_ms| KeyEvent {
+            at_ms,
+            key: glfw::RIGHT,
+            action: KeyAction::Press,
+        })
+        .collect();
+    request.keys.push(KeyEvent {
+        at_ms: taps[taps.len() - 1] + 1_000,
+        key: glfw::ESCAPE,
+        action: KeyAction::Press,
+    });
+    let outcome = {
+        let _one = ONE_RUN_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        dosbox_x::run(&request).unwrap_or_else(|e| panic!("the minute's run: {e}"))
+    };
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let bytes = std::fs::read(dir.join("RUN.DEM")).expect("the run was recorded");
+    let demo = Demo::open(bytes.as_slice()).expect("the recording opens");
+    let starts = tap_starts(&demo);
+    assert_eq!(
+        starts.len(),
+        taps.len(),
+        "every tap was recorded: {starts:?}"
+    );
+    let points: Vec<(f64, f64)> = taps
+        .iter()
+        .zip(&starts)
+        .map(|(&ms, &tic)| (f64::from(ms), f64::from(tic)))
+        .collect();
+    // Tics a minute: the line through every tap, which averages out the frame each tap waits
+    // for and the emulated clock's steps.
+    let per_minute = slope(&points) * 60_000.0;
+    let first_to_last = starts[starts.len() - 1] - starts[0];
+    // The 700 Hz divisor, 1705, makes a tic 17050 PIT counts: 60 s is 4198.9 tics of it.
+    let expected = 60.0 * f64::from(PIT_CLOCK_HZ) / f64::from(TIC_PIT_COUNTS);
+    eprintln!(
+        "a minute of emulated time: {per_minute:.2} tics by {} taps, {first_to_last} from the \
+         first to the last (the PIT's {expected:.2})",
+        taps.len()
+    );
+    assert!(
+        (per_minute - 4200.0).abs() <= MINUTE_SLACK_TICS,
+        "a minute of emulated time made {per_minute:.2} tics, not 4200 (the PIT's {expected:.2})"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
