@@ -1,17 +1,24 @@
-//! The README's facts that the code decides, read from the README and compared with the
-//! code: the pack's version and the world's limits. A change of either fails here until the
-//! README says so too.
+//! The documents' facts that the code decides, read from them and compared with the code:
+//! the pack's version (docs/build.md, "The pack") and the world's limits (README.md). A
+//! change of either fails here until the document says so too.
 
 use magic_rays::world::{MAX_DOORS, MAX_ENEMIES, MAX_PROPS};
 
+fn document(path: &str) -> String {
+    std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
 fn readme() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap()
+    document("README.md")
 }
 
 #[test]
-fn the_readme_gives_the_packs_version() {
+fn the_build_notes_give_the_packs_version() {
     let line = format!("version    u16 = {}", magic_rays::pack::VERSION);
-    assert!(readme().contains(&line), "README.md lacks `{line}`");
+    assert!(
+        document("docs/build.md").contains(&line),
+        "docs/build.md lacks `{line}`"
+    );
 }
 
 #[test]
