@@ -3,7 +3,9 @@
 //! The DOS program is linked twice (see `src/dos/segments.rs`): the main image with
 //! `linker.ld`, its data placed after the cold image's data window, whose size `tools exe`
 //! passes in `MAGICRAY_COLD_WINDOW` (bytes, a multiple of 16); and the cold image (the `cold`
-//! feature) with `src/dos/cold.ld`.
+//! feature) with `src/dos/cold.ld`, and so is the menus image (the `menus` feature), whose
+//! data window overlaps the cold one's and is swapped in for each call
+//! (`src/dos/segments.rs`).
 fn main() {
     let target_os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let dir = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");

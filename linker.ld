@@ -10,7 +10,9 @@
  */
 ENTRY(_start)
 
-STACK_SIZE = 0xB000;   /* 44 KiB: checked by the stack canary and the deepest-use report */
+STACK_SIZE = 0xBC00;   /* 47 KiB: checked by the stack canary and the deepest-use report; the
+                          menus segment loads a saved game through a 14 KiB buffer on it,
+                          below the play loop's 28 KiB frame */
 
 SECTIONS
 {

@@ -32,6 +32,22 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
             key: glfw::ESCAPE,
             action: KeyAction::Press,
         },
+        // Esc opens the menu: up to Quit, Enter, Y.
+        KeyEvent {
+            at_ms: 6400,
+            key: glfw::UP,
+            action: KeyAction::Press,
+        },
+        KeyEvent {
+            at_ms: 6800,
+            key: glfw::ENTER,
+            action: KeyAction::Press,
+        },
+        KeyEvent {
+            at_ms: 7200,
+            key: glfw::letter(b'y'),
+            action: KeyAction::Press,
+        },
         KeyEvent {
             at_ms: 12000,
             key: glfw::ESCAPE,

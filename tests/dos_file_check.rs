@@ -112,7 +112,8 @@ fn a_file_cut_anywhere_is_refused_as_damaged() {
 fn a_flipped_byte_anywhere_is_refused_as_damaged() {
     let exe = &built().bytes;
     let (main_code, cold_code) = (built().code_ranges[0], built().code_ranges[1]);
-    let data_start = mz::paragraph_len(cold_code.1);
+    let data_start = mz::paragraph_len(built().menus_data_range.1);
+    let menus_code = built().code_ranges[2];
     let places = [
         ("the header's checksum word", 0x12),
         ("the header's overlay number", 0x1A),
@@ -132,6 +133,11 @@ fn a_flipped_byte_anywhere_is_refused_as_damaged() {
         (
             "the cold code's third quarter",
             cold_code.0 + (cold_code.1 - cold_code.0) * 3 / 4,
+        ),
+        ("the menus code's middle", (menus_code.0 + menus_code.1) / 2),
+        (
+            "the menus image's data block",
+            built().menus_data_range.0 + 16,
         ),
         ("the data's start", data_start + 8),
         (

@@ -27,8 +27,12 @@ fn the_exe_is_an_mz_file_whose_header_matches_its_length() {
     let sizes = built().sizes;
     assert_eq!(
         code_paragraphs,
-        sizes.code.div_ceil(16) + sizes.cold_code.div_ceil(16),
-        "the main and the cold code segment, each from a paragraph"
+        sizes.code.div_ceil(16)
+            + sizes.cold_code.div_ceil(16)
+            + sizes.menus_code.div_ceil(16)
+            + sizes.cold_window.div_ceil(16),
+        "the main, the cold and the menus code segment and the menus image's data block \
+         (as long as the cold window), each from a paragraph"
     );
     assert_eq!(
         u32::from(header.sp),
@@ -94,8 +98,11 @@ fn selftest_passes_in_dosbox_and_agrees_with_the_host() {
     let data = u32::from_str_radix(report.get("data_segment"), 16).unwrap();
     assert_eq!(
         data - code,
-        sizes.code.div_ceil(16) + sizes.cold_code.div_ceil(16),
-        "DS right after both code segments in memory"
+        sizes.code.div_ceil(16)
+            + sizes.cold_code.div_ceil(16)
+            + sizes.menus_code.div_ceil(16)
+            + sizes.cold_window.div_ceil(16),
+        "DS right after the code segments and the menus image's data block in memory"
     );
     let cold = u32::from_str_radix(report.get("cold_segment"), 16).unwrap();
     assert_eq!(
@@ -244,7 +251,11 @@ fn every_near_call_and_jump_stays_inside_its_own_code_segment() {
     // The segments meet only at the far call into the cold segment's entry
     // (src/dos/segments.rs): a near branch that left its segment would run the other's code.
     let ranges = &built().code_ranges;
-    assert_eq!(ranges.len(), 2, "the main and the cold code segment");
+    assert_eq!(
+        ranges.len(),
+        3,
+        "the main, the cold and the menus code segment"
+    );
     for &(start, end) in ranges {
         let listing = disassembly(start, end);
         let mut branches = 0;

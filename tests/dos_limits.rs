@@ -139,8 +139,8 @@ fn walk_demo() -> Vec<u8> {
 
 /// The game linked with `pack`, run with `args` (and the demo on C:).
 fn run_with_pack(pack: &[u8], args: &str) -> Outcome {
-    let (main, cold) = exe::compile_dos_program().unwrap_or_else(|e| panic!("{e}"));
-    let built = exe::link(&main, &cold, pack).unwrap_or_else(|e| panic!("{e}"));
+    let images = exe::compile_dos_program().unwrap_or_else(|e| panic!("{e}"));
+    let built = exe::link(&images, pack).unwrap_or_else(|e| panic!("{e}"));
     let mut run = Run::new("MAGICRAY.EXE", built.bytes, args);
     run.files.push(("WALK.DEM".into(), walk_demo()));
     run.cycles = Cycles::Max;

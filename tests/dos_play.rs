@@ -126,9 +126,10 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
 }
 
 #[test]
-fn a_tap_of_esc_shorter_than_a_frame_ends_the_game() {
+fn a_tap_of_esc_shorter_than_a_frame_opens_the_menu_whose_quit_ends_the_game() {
     // Esc pressed and let go in the same instant: at 3000 cycles a frame of play takes about
-    // a tenth of a second, so the press and the release reach the key ring in one frame.
+    // a tenth of a second, so the press and the release reach the key ring in one frame. It
+    // opens the menu, where Up (round to Quit), Enter and Y end the game.
     let dir = scratch_dir("tap").unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
     std::fs::write(
@@ -144,9 +145,12 @@ fn a_tap_of_esc_shorter_than_a_frame_ends_the_game() {
     request.keys = vec![
         key(8000, glfw::ESCAPE, KeyAction::Down),
         key(8000, glfw::ESCAPE, KeyAction::Up),
+        key(10_000, glfw::UP, KeyAction::Press),
+        key(12_000, glfw::ENTER, KeyAction::Press),
+        key(14_000, glfw::letter(b'y'), KeyAction::Press),
     ];
     let outcome = dosbox_x::run(&request)
-        .unwrap_or_else(|e| panic!("the game did not end on the tap of Esc: {e}"));
+        .unwrap_or_else(|e| panic!("the game did not end through the menu: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     assert!(
         dir.join("ALIVE.TXT").exists(),

@@ -6,6 +6,15 @@
 //! ESI, EDI, EBP) and the stack pointer, and calls [`dispatch`] with the [`FarCall`]; a
 //! normal return and a panic (which puts the saved stack pointer back) both leave through
 //! the same `lretw`.
+// The menus image has this entry and panic path, with its own services behind them: the
+// cold services' imports are unused there.
+#![cfg_attr(
+    feature = "menus",
+    allow(
+        unused_imports,
+        reason = "the cold services are not in the menus image"
+    )
+)]
 
 use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicU32, Ordering};
@@ -69,11 +78,22 @@ global_asm!(
     options(att_syntax),
 );
 
-/// Serves one far call; returns its status to the main image.
+/// Serves one far call; returns its status to the main image. The menus image (the `menus`
+/// feature) has this entry too, with its own services behind it (`super::menus`).
 extern "C" fn dispatch(call: *mut FarCall) -> u32 {
     CURRENT_CALL.store(call as u32, Ordering::Relaxed);
     // SAFETY: the main image passes a pointer to a live `FarCall` on its stack (DS = SS).
     let (service, argument) = unsafe { ((*call).service, (*call).argument) };
+    #[cfg(feature = "menus")]
+    super::menus::serve(service, argument);
+    #[cfg(not(feature = "menus"))]
+    serve(service, argument);
+    STATUS_DONE
+}
+
+/// Serves one of the cold image's services.
+#[cfg(not(feature = "menus"))]
+fn serve(service: u32, argument: u32) {
     match service {
         SERVICE_RUN_MODE => {
             // SAFETY: for this service the argument is a pointer to the caller's `Boot`.
@@ -139,7 +159,6 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
         }
         _ => panic!("a service the cold segment does not have"),
     }
-    STATUS_DONE
 }
 
 /// Does a [`LevelCall`]'s work with the core's own level loader (`LevelSource` for the pack).

@@ -11,7 +11,7 @@ use magic_rays::pack::PackError;
 
 #[cfg(not(feature = "cold"))]
 use super::text::Console;
-use super::{bios, breaks, int21, keyboard, sound, timer};
+use super::{bios, breaks, int21, keyboard, mouse, sound, timer};
 
 /// Exit codes, as a batch file sees them in ERRORLEVEL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,6 +60,7 @@ pub fn restore() {
     sound::silence();
     timer::unhook();
     keyboard::unhook();
+    mouse::release();
     let saved = SAVED_VIDEO_MODE.load(Ordering::Relaxed);
     if saved != MODE_UNCHANGED {
         bios::set_mode(saved);

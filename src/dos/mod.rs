@@ -13,8 +13,10 @@
 //! The program is two images of this crate, in two code segments ([`segments`] says why):
 //! the main image (start-up, the play loop and its instruments `/play`, `/record`, `/shot`)
 //! and the cold image (the `cold` feature: the test and measuring modes, and the set-up
-//! work the main image hands it: checking the pack, loading levels). The modules below that only
-//! one image needs are built into that one alone.
+//! work the main image hands it: checking the pack, loading levels); a third image, the
+//! menus one (the `menus` feature, which includes `cold`'s modules), serves the menus, the
+//! saved games, the options file and the high scores. The modules below that only one
+//! image needs are built into that one alone.
 
 #[cfg(not(feature = "cold"))]
 pub mod app;
@@ -37,7 +39,12 @@ pub mod file_check;
 pub mod instruments;
 pub mod int21;
 pub mod keyboard;
+#[cfg(feature = "menus")]
+pub mod menus;
+pub mod mouse;
 pub mod panic;
+#[cfg(not(feature = "cold"))]
+pub mod pause;
 pub mod planar;
 #[cfg(not(feature = "cold"))]
 pub mod play;

@@ -6,7 +6,8 @@
 //! buffer (a VGA page not on screen), the status bar is drawn into each page after it
 //! changed, and the page is shown from the next vertical retrace on; at most one frame a
 //! tic. F12 saves the frame as a BMP, F11 switches the frame-rate counter, Tab shows the
-//! automap.
+//! automap. In a player's run Esc opens the menus over the paused game instead of quitting,
+//! and F5 and F9 save and load ([`super::pause`]: while they are shown no tic is played).
 //!
 //! What watches or steers a run from outside (replaying a demo, recording one, taking the
 //! first frame's picture) is an [`Instruments`] value (see [`super::instruments`]); a
@@ -27,7 +28,8 @@ use magic_rays::session::{Input, LevelSource, Outcome, Session};
 use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};
 use super::far::FarBlock;
-use super::segments::{self, ColdLevels};
+use super::pause::{Pause, Pressed};
+use super::segments::{self, ColdLevels, MenuOutcome, NOTICE_LEN};
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, sound, stack, timer};
@@ -43,6 +45,11 @@ pub trait Instruments {
     /// pressed are not the player's, and frames are shown without waiting for the retrace.
     fn replay(&self) -> Option<&Demo<DemoBytes>> {
         None
+    }
+    /// Whether an instrument watches the run: then Esc ends it, as it always did, and
+    /// there are no menus (a player's run: false).
+    fn watched(&self) -> bool {
+        false
     }
     /// The level to start in, skipping the title (`/level`, or what the instrument needs).
     fn start_level(&self, options: &Options<'_>) -> Option<u8> {
@@ -77,6 +84,9 @@ pub trait Instruments {
 impl<I: Instruments> Instruments for Option<I> {
     fn replay(&self) -> Option<&Demo<DemoBytes>> {
         self.as_ref().and_then(I::replay)
+    }
+    fn watched(&self) -> bool {
+        self.is_some()
     }
     fn start_level(&self, options: &Options<'_>) -> Option<u8> {
         match self {
@@ -151,6 +161,7 @@ struct Edges {
     any: bool,
     screenshot: bool,
     frame_rate: bool,
+    pressed: Pressed,
 }
 
 /// Drains the keyboard ring into `keys` and reports the keys that went down.
@@ -159,6 +170,7 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
         any: false,
         screenshot: false,
         frame_rate: false,
+        pressed: Pressed::new(),
     };
     while let Some(byte) = keyboard::next_byte() {
         if let Some(event) = decoder.feed(byte) {
@@ -166,6 +178,7 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
                 edges.any = true;
                 edges.screenshot |= event.index == scancode::F12;
                 edges.frame_rate |= event.index == F11;
+                edges.pressed.push(event.index);
             }
             keys.apply(event);
         }
@@ -202,7 +215,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         art: &art,
         palette: &palette,
     };
-    sound::set_enabled(options.sound);
+    let mut pause = Pause::start(pack);
+    let menus = !instruments.watched();
+    sound::set_enabled(options.sound && pause.settings().sound);
     if let Some(difficulty) = options.difficulty {
         run.session.set_difficulty(difficulty);
     }
@@ -229,7 +244,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     let mut shown_status: Option<Status> = None;
     // Pages still to draw the whole status bar, or its frame-rate panel, into.
     let (mut bar_pages_left, mut fps_pages_left) = (0, 0);
-    let mut message = ([0u8; 20], 0usize, 0u32);
+    let mut message = ([0u8; NOTICE_LEN], 0usize, 0u32);
     run.frame.enter_mode();
     vga::set_palette(run.palette);
     keyboard::hook();
@@ -244,15 +259,40 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         let now = timer::tics();
         let elapsed = tics_since(last_tics, now);
         last_tics = now;
-        let controls = Controls::from_keys(&keys);
+        if let Some(outcome) = menus
+            .then(|| pause.frame(&mut run, &edges.pressed, &keys))
+            .flatten()
+        {
+            keys.end_frame();
+            // The menus covered the status bar: it is drawn anew when play goes on.
+            shown_status = None;
+            sound::set_enabled(options.sound && pause.settings().sound);
+            match outcome {
+                MenuOutcome::Quit => break,
+                MenuOutcome::NewGame(difficulty) => {
+                    run.session.set_difficulty(difficulty);
+                    run.session
+                        .start_game(run.levels, run.map, 1)
+                        .unwrap_or_else(|e| pack_failure(e));
+                }
+                MenuOutcome::Loaded | MenuOutcome::Stay => {}
+            }
+            run.frame.flip();
+            continue;
+        }
+        let tics = instruments.tics(elapsed);
+        let mut controls = pause.controls(&keys, tics);
+        // In a player's run Esc opens the menus (and Quit there ends the game).
+        controls.quit &= !menus;
         // A tap shorter than a frame counted for this one frame.
         keys.end_frame();
         let input = Input {
             controls,
             key_pressed: edges.any && !replaying,
-            tics: instruments.tics(elapsed),
+            tics,
             automap: keys.is_held(scancode::TAB),
         };
+        let phase_before = run.session.phase();
         let tics_before = run.session.game.tics;
         let demo = instruments.replay().or(attract.as_ref());
         let outcome = run
@@ -269,6 +309,14 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         let played = tics_since(tics_before, run.session.game.tics);
         if instruments.played(run.session, &controls, played) {
             break;
+        }
+        if menus {
+            if pause.after_play(&mut run, phase_before, &edges.pressed) == MenuOutcome::Loaded {
+                shown_status = None;
+            }
+        }
+        if let Some(len) = pause.take_notice(&mut message.0) {
+            message = (message.0, len, MESSAGE_TICS);
         }
         run.frame.stage_done(FrameStage::Update);
 

@@ -47,8 +47,13 @@ use core::mem::{align_of, size_of};
 use magic_rays::cli::Options;
 use magic_rays::hud::HudArt;
 use magic_rays::map::Map;
+use magic_rays::menu::Menu;
 use magic_rays::pack::{Pack, PackError};
+use magic_rays::save::LevelsId;
+use magic_rays::scores::Scores;
 use magic_rays::session::Session;
+use magic_rays::things::Difficulty;
+use magic_rays::typing::NameEntry;
 use magic_rays::world::{Art, World};
 
 use super::far::FarBlock;
@@ -289,6 +294,129 @@ pub struct FileCheckCall {
     pub intact: bool,
 }
 
+/// The menus segment: read the options file, the high scores and the slots' headers at the
+/// start of play; the argument is a [`MenusStartCall`].
+pub const SERVICE_MENUS_START: u32 = 20;
+
+/// The menus segment: one frame of the menu or the high scores (the keys pressed handled,
+/// a slot saved or loaded, the options file written, the page drawn over the view); the
+/// argument is a [`MenuFrameCall`].
+pub const SERVICE_MENU_FRAME: u32 = 21;
+
+/// The menus segment: a game ended with these points on this level: the high scores are
+/// shown, with the name to type if they rank; the argument is a [`MenuFrameCall`] (its
+/// session is the ended game's).
+pub const SERVICE_GAME_ENDED: u32 = 22;
+
+/// The menus segment: the quick keys, F5 saves to the last slot used (or slot 0) and F9
+/// loads it; the argument is a [`MenuFrameCall`] whose `quick` says which.
+pub const SERVICE_QUICK: u32 = 23;
+
+/// Bytes of the line the menus segment leaves for the status line ([`MenuState::notice`]).
+pub const NOTICE_LEN: usize = 48;
+
+/// What the menus show, if anything.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+#[allow(
+    dead_code,
+    reason = "the menus image makes the variants the main image reads"
+)]
+pub enum MenuScreen {
+    /// Nothing: the game plays.
+    Closed,
+    /// The menu, over the paused view.
+    Menu,
+    /// The high scores, a new one's name typed at `typing` if it ranked.
+    Scores,
+}
+
+/// The menus' state between frames: kept by the main image's play loop, worked by the
+/// menus segment.
+#[repr(C)]
+pub struct MenuState {
+    /// The menu, with the options as set and the slots as found.
+    pub menu: Menu,
+    /// What is shown.
+    pub screen: MenuScreen,
+    /// The high scores, as read from and written to `MAGICRAY.HI`.
+    pub scores: Scores,
+    /// Where a key on the high scores goes back to (when no name is being typed).
+    pub scores_return: MenuScreen,
+    /// The rank whose name is being typed on the high scores, if any.
+    pub typing: Option<u8>,
+    /// The name being typed there.
+    pub entry: NameEntry,
+    /// The pack's levels, which a saved game must be for.
+    pub levels: LevelsId,
+    /// The slot the quick keys use: the last one saved in or loaded from.
+    pub last_slot: u8,
+    /// A line for the status line (a bad line of the options file, a quick save's result),
+    /// [`MenuState::notice_len`] bytes of it; the play loop shows it and clears it.
+    pub notice: [u8; NOTICE_LEN],
+    /// Bytes of [`MenuState::notice`] in use (0: none).
+    pub notice_len: u8,
+}
+
+/// The argument of [`SERVICE_MENUS_START`].
+#[repr(C)]
+pub struct MenusStartCall<'a> {
+    /// Where the menus' state goes.
+    pub state: &'a mut MenuState,
+    /// The pack, for the levels a saved game must be for.
+    pub pack: &'a Pack<FarBlock>,
+}
+
+/// What the play loop must do after a frame of the menus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+#[allow(
+    dead_code,
+    reason = "the menus image makes the variants the main image reads"
+)]
+pub enum MenuOutcome {
+    /// Nothing: show the next frame of the menus (or play, when closed).
+    Stay,
+    /// Start a new game at this difficulty.
+    NewGame(Difficulty),
+    /// A saved game was loaded into the session and the map: draw everything anew.
+    Loaded,
+    /// End the program.
+    Quit,
+}
+
+/// The argument of [`SERVICE_MENU_FRAME`], [`SERVICE_GAME_ENDED`] and [`SERVICE_QUICK`]:
+/// the menus' state, the game they pause, and the frame's keys.
+#[repr(C)]
+pub struct MenuFrameCall<'a> {
+    /// The menus' state.
+    pub state: &'a mut MenuState,
+    /// The game (saved from, loaded into).
+    pub session: &'a mut Session,
+    /// Its level's grid.
+    pub map: &'a mut Map,
+    /// The page being drawn into (the view already in it).
+    pub frame: &'a mut BackBuffer,
+    /// The font and colours.
+    pub art: &'a HudArt,
+    /// The keys that went down this frame, as key-table indices, [`MenuFrameCall::count`]
+    /// of them.
+    pub pressed: [u8; PRESSED_KEYS],
+    /// How many of [`MenuFrameCall::pressed`] are in use.
+    pub count: u8,
+    /// Whether a Shift key is held (for the characters typed).
+    pub shifted: bool,
+    /// Whether the menu opens with this frame (on its main page).
+    pub opening: bool,
+    /// For [`SERVICE_QUICK`]: true saves, false loads.
+    pub quick_save: bool,
+    /// What the play loop must do.
+    pub outcome: MenuOutcome,
+}
+
+/// The most key presses one frame hands the menus.
+pub const PRESSED_KEYS: usize = 8;
+
 /// The call returned normally.
 #[cfg(feature = "cold")]
 pub const STATUS_DONE: u32 = 0;
@@ -322,6 +450,16 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<ParseCall<'_>>(), align_of::<ParseCall<'_>>()),
         (size_of::<Options<'_>>(), align_of::<Options<'_>>()),
         (size_of::<FileCheckCall>(), align_of::<FileCheckCall>()),
+        (size_of::<MenuState>(), align_of::<MenuState>()),
+        (
+            size_of::<MenusStartCall<'_>>(),
+            align_of::<MenusStartCall<'_>>(),
+        ),
+        (
+            size_of::<MenuFrameCall<'_>>(),
+            align_of::<MenuFrameCall<'_>>(),
+        ),
+        (size_of::<MenuOutcome>(), align_of::<MenuOutcome>()),
         (size_of::<Session>(), align_of::<Session>()),
         (size_of::<TimedemoFigures>(), align_of::<TimedemoFigures>()),
         (
@@ -369,7 +507,19 @@ mod main_side {
     /// file by `tools exe` (`0xFFFF` until then: an image run without its cold segment).
     #[unsafe(no_mangle)]
     #[unsafe(link_section = ".data.segment_table")]
-    pub static SEGMENT_TABLE: [AtomicU16; 1] = [AtomicU16::new(0xFFFF)];
+    pub static SEGMENT_TABLE: [AtomicU16; 3] = [const { AtomicU16::new(0xFFFF) }; 3];
+
+    /// [`SEGMENT_TABLE`]'s entry of the cold segment.
+    const COLD_SEGMENT: usize = 0;
+    /// [`SEGMENT_TABLE`]'s entry of the menus segment.
+    const MENUS_SEGMENT: usize = 1;
+    /// [`SEGMENT_TABLE`]'s entry of the menus image's data block: the bytes of its data
+    /// window while they are not swapped in.
+    const MENUS_DATA: usize = 2;
+
+    unsafe extern "C" {
+        static __cold_window: u8;
+    }
 
     unsafe extern "C" {
         static __text_end: u8;
@@ -403,10 +553,64 @@ mod main_side {
     /// Calls `service` of the cold segment with `argument` (a near pointer to the struct
     /// the service names). A panic on the far side ends the program here, with its message.
     pub fn call_cold(service: u32, argument: u32) {
+        call_far(COLD_SEGMENT, service, argument);
+    }
+
+    /// Calls `service` of the menus segment (`src/dos/menus.rs`) with `argument`, as
+    /// [`call_cold`] calls the cold one's. The menus image's data lies at the same DS
+    /// offsets as the cold image's (the data segment has no room for both): its bytes are
+    /// exchanged with the cold window's for the call, and back after it, so each image
+    /// finds its own statics.
+    pub fn call_menus(service: u32, argument: u32) {
+        exchange_menus_window();
+        call_far(MENUS_SEGMENT, service, argument);
+        exchange_menus_window();
+    }
+
+    /// Exchanges the cold window's bytes (DS offsets from 0) with the menus image's data
+    /// block, dword by dword.
+    fn exchange_menus_window() {
         let cs = super::code_segment();
-        let distance = SEGMENT_TABLE[0].load(Ordering::Relaxed);
+        let distance = SEGMENT_TABLE[MENUS_DATA].load(Ordering::Relaxed);
         if distance == 0xFFFF {
-            panic!("the cold segment is missing: build the EXE with `cargo exe`");
+            panic!("a code segment is missing: build the EXE with `cargo exe`");
+        }
+        let block = cs.wrapping_add(distance);
+        let window = (&raw const __cold_window) as u32;
+        // SAFETY: `tools exe` put the menus image's data block at `block`, as long as the
+        // cold window (it refuses a longer one), and the window is whole dwords (its end is
+        // aligned to 16). Only the main image's flow of control runs here: no cold or menus
+        // code runs while their bytes are exchanged, and no interrupt handler touches the
+        // window (they use the main image's data). ES is put back before the block ends.
+        unsafe {
+            asm!(
+                "push es",
+                "mov es, {block:x}",
+                "xor {at:e}, {at:e}",
+                "2:",
+                "cmp {at:e}, {window:e}",
+                "jae 3f",
+                "mov {word:e}, es:[{at:e}]",
+                "xchg {word:e}, [{at:e}]",
+                "mov es:[{at:e}], {word:e}",
+                "add {at:e}, 4",
+                "jmp 2b",
+                "3:",
+                "pop es",
+                block = in(reg) block,
+                window = in(reg) window,
+                at = out(reg) _,
+                word = out(reg) _,
+            );
+        }
+    }
+
+    /// The far call into the code segment `segment` of [`SEGMENT_TABLE`].
+    fn call_far(segment: usize, service: u32, argument: u32) {
+        let cs = super::code_segment();
+        let distance = SEGMENT_TABLE[segment].load(Ordering::Relaxed);
+        if distance == 0xFFFF {
+            panic!("a code segment is missing: build the EXE with `cargo exe`");
         }
         // The far pointer, as `lcall` reads it: offset 0 (the entry), then the segment.
         let target: [u16; 2] = [0, cs.wrapping_add(distance)];
@@ -417,12 +621,12 @@ mod main_side {
             panic_text: [0; PANIC_TEXT_LEN],
         };
         let status: u32;
-        // SAFETY: `tools exe` laid the cold image's code at `target` (its entry at offset 0)
-        // and its data in the window below this image's data, so the far call reaches code
+        // SAFETY: `tools exe` laid the other image's code at `target` (its entry at offset
+        // 0) and its data in a window below this image's data, so the far call reaches code
         // that uses only its own statics and the stack it is called on. The entry keeps EBX,
         // ESI, EDI and EBP, leaves the direction flag clear and returns with `lretw`; the
         // Rust code behind it follows the C convention (EAX, ECX, EDX are clobbered). `call`
-        // and `target` live on this stack, which the cold code shares (DS = SS).
+        // and `target` live on this stack, which the other image shares (DS = SS).
         unsafe {
             asm!(
                 "lcallw *(%ecx)",

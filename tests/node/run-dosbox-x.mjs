@@ -8,7 +8,7 @@
 //   node tests/node/run-dosbox-x.mjs --dir DIR --cmd "MAGICRAY.EXE /selftest"
 //        [--out OUTDIR] [--timeout-ms N] [--backend dosboxx|dosbox] [--cycles VALUE]
 //        [--setting SECTION.KEY=VALUE]... [--keys SCHEDULE] [--screenshot OUT.PNG]
-//        [--screenshot-at MS] [--clock host|emulated]
+//        [--screenshot-at MS] [--clock host|emulated] [--mouse SCHEDULE]
 //
 // --dir DIR         Every file under DIR (subfolders too) is put on drive C:. Use DOS 8.3
 //                   names. DIR must not hold _MRRUN.BAT or _MRRC.TXT (the runner's own).
@@ -32,6 +32,10 @@
 //                   Example: 262:down@500,262:up@1500,256:press@3000 holds Right for one
 //                   second, then taps Escape. Events at the same time go in the order given.
 //                   Events still pending when the program ends are dropped.
+// --mouse SCHEDULE  Mouse events on the same clock, comma-separated: move:DX:DY@MS sends a
+//                   relative motion (sendMouseRelativeMotion, in the emulator's units),
+//                   button:N:down@MS and button:N:up@MS press and release button N
+//                   (sendMouseButton; 0 is the left one, 1 the right one).
 // --screenshot F    Saves an RGB PNG of one frame, at the emulator's output size (mode 13h
 //                   is 640x400 on DOSBox-X, 320x200 on DOSBox).
 // --screenshot-at MS  Takes that frame MS milliseconds after the program started. Without
@@ -119,6 +123,7 @@ function parseArgs(argv) {
     cycles: "max",
     settings: [],
     keys: [],
+    mouse: [],
     screenshot: null,
     screenshotAtMs: null,
     clock: "host",
@@ -141,6 +146,7 @@ function parseArgs(argv) {
       case "--cycles": options.cycles = value; break;
       case "--setting": options.settings.push(parseSetting(value)); break;
       case "--keys": options.keys = parseKeySchedule(value); break;
+      case "--mouse": options.mouse = parseMouseSchedule(value); break;
       case "--screenshot": options.screenshot = value; break;
       case "--screenshot-at": options.screenshotAtMs = parseMs(flag, value); break;
       case "--clock":
@@ -194,6 +200,25 @@ function parseKeySchedule(text) {
     }
   }
   return events.sort((a, b) => a.at - b.at);
+}
+
+/** Turns "move:10:0@500,button:0:down@900" into mouse events, each with the call it makes. */
+function parseMouseSchedule(text) {
+  const events = [];
+  for (const item of text.split(",").map((part) => part.trim()).filter((part) => part !== "")) {
+    const move = /^move:(-?\d+):(-?\d+)@(\d+)$/.exec(item);
+    const button = /^button:(\d+):(down|up)@(\d+)$/.exec(item);
+    if (move !== null) {
+      const [, dx, dy, at] = move;
+      events.push({ at: Number(at), run: (ci) => ci.sendMouseRelativeMotion(Number(dx), Number(dy)) });
+    } else if (button !== null) {
+      const [, number, action, at] = button;
+      events.push({ at: Number(at), run: (ci) => ci.sendMouseButton(Number(number), action === "down") });
+    } else {
+      throw new UsageError(`bad mouse event "${item}" (want move:DX:DY@MS or button:N:down|up@MS)`);
+    }
+  }
+  return events;
 }
 
 /** Every file under `root`, as "/"-separated paths relative to it. */
@@ -377,6 +402,7 @@ async function main() {
     at: event.at,
     run: () => ci.sendKeyEvent(event.code, event.pressed),
   }));
+  for (const event of options.mouse) scheduled.push({ at: event.at, run: () => event.run(ci) });
   if (options.screenshotAtMs !== null) {
     scheduled.push({ at: options.screenshotAtMs, run: () => (shot = grabFrame()) });
   }

@@ -68,6 +68,10 @@ pub mod glfw {
     pub const LEFT_ALT: u16 = 342;
     /// Pause (Break with Control held), GLFW's published number.
     pub const PAUSE: u16 = 284;
+    /// F5 (GLFW's F1 is 290, the others follow it), the game's quick save.
+    pub const F5: u16 = 294;
+    /// F9, the game's quick load.
+    pub const F9: u16 = 298;
 
     /// The code of a letter or digit key: its uppercase ASCII code (`letter(b'w')` is 87).
     pub const fn letter(ascii: u8) -> u16 {
@@ -138,6 +142,49 @@ pub struct KeyEvent {
     pub action: KeyAction,
 }
 
+/// One mouse event, timed as the key events are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MouseEvent {
+    /// Milliseconds after the program started, by the request's [`Clock`].
+    pub at_ms: u32,
+    /// What happens.
+    pub action: MouseAction,
+}
+
+/// What a scheduled mouse event does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MouseAction {
+    /// A relative motion, in the emulator's units (`sendMouseRelativeMotion`).
+    Move {
+        /// Across, positive to the right.
+        dx: i32,
+        /// Down, positive downwards.
+        dy: i32,
+    },
+    /// Button `button` (0 the left one, 1 the right one) pressed or released.
+    Button {
+        /// The button's number.
+        button: u8,
+        /// Pressed (true) or released.
+        pressed: bool,
+    },
+}
+
+/// The `--mouse` argument for a list of events: `move:DX:DY@MS` and `button:N:down|up@MS`.
+pub fn mouse_schedule(events: &[MouseEvent]) -> String {
+    let items: Vec<String> = events
+        .iter()
+        .map(|event| match event.action {
+            MouseAction::Move { dx, dy } => format!("move:{dx}:{dy}@{}", event.at_ms),
+            MouseAction::Button { button, pressed } => {
+                let word = if pressed { "down" } else { "up" };
+                format!("button:{button}:{word}@{}", event.at_ms)
+            }
+        })
+        .collect();
+    items.join(",")
+}
+
 /// What the times of a [`Request`]'s key events and screenshot count.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Clock {
@@ -181,6 +228,8 @@ pub struct Request {
     pub timeout: Duration,
     /// Keys to press while it runs.
     pub keys: Vec<KeyEvent>,
+    /// Mouse motion and buttons while it runs.
+    pub mouse: Vec<MouseEvent>,
     /// A frame to save, if any.
     pub screenshot: Option<Screenshot>,
     /// What the key events' and the screenshot's times count.
@@ -201,6 +250,7 @@ impl Request {
             settings: Vec::new(),
             timeout: Duration::from_secs(30),
             keys: Vec::new(),
+            mouse: Vec::new(),
             screenshot: None,
             clock: Clock::Host,
         }
@@ -276,6 +326,9 @@ pub fn runner_args(request: &Request) -> Vec<OsString> {
     }
     if !request.keys.is_empty() {
         args.extend(["--keys".into(), key_schedule(&request.keys).into()]);
+    }
+    if !request.mouse.is_empty() {
+        args.extend(["--mouse".into(), mouse_schedule(&request.mouse).into()]);
     }
     if request.clock == Clock::Emulated {
         args.extend(["--clock".into(), "emulated".into()]);

@@ -4,7 +4,9 @@
 //! The build has four steps:
 //! 1. compile the DOS program's cold image (the `cold` feature, `src/dos/cold.ld`) for
 //!    `i386-dos.json` with `-Zbuild-std` (core and compiler_builtins built from the nightly's
-//!    `rust-src`, which is added when missing), and read the size of its data window;
+//!    `rust-src`, which is added when missing), and read the size of its data window; then
+//!    the menus image (the `menus` feature, linked by the same script: its data window
+//!    overlaps the cold one's, and the main image swaps it in for each call);
 //! 2. compile the main image, its data placed after that window (`MAGICRAY_COLD_WINDOW`);
 //! 3. build the pack from `tools/assets/` ([`crate::packer::default_pack_bytes`]);
 //! 4. take each image's code segment (.text) and data (.rodata, .data) out of its ELF file,
@@ -45,9 +47,14 @@ pub struct SizeReport {
     pub code: u32,
     /// The cold code segment: the test and measuring modes, `/record`, `/shot`.
     pub cold_code: u32,
+    /// The menus code segment: the menu's frame, saved games, the options, the scores.
+    pub menus_code: u32,
     /// The cold image's data window at the start of the data segment (its rodata, data and
     /// bss).
     pub cold_window: u32,
+    /// The menus image's data window: at the same offsets as the cold one's, its bytes kept
+    /// in a block of their own beside the code and swapped in for each call.
+    pub menus_window: u32,
     /// The data segment's offset past the initialised data: the cold window and the main
     /// image's rodata and data.
     pub data: u32,
@@ -77,6 +84,7 @@ impl SizeReport {
     pub const fn fits(&self) -> bool {
         self.code <= NEAR_LIMIT
             && self.cold_code <= NEAR_LIMIT
+            && self.menus_code <= NEAR_LIMIT
             && self.data_total <= NEAR_LIMIT - 16
     }
 }
@@ -97,8 +105,16 @@ impl fmt::Display for SizeReport {
         )?;
         writeln!(
             f,
-            "data segment: cold {} + data {} + bss {} + stack {} = {} of {NEAR_LIMIT} bytes ({})",
+            "menus segment: code {} of {NEAR_LIMIT} bytes ({})",
+            self.menus_code,
+            room(self.menus_code)
+        )?;
+        writeln!(
+            f,
+            "data segment: cold {} (menus {} swapped in) + data {} + bss {} + stack {} = {} \
+             of {NEAR_LIMIT} bytes ({})",
             self.cold_window,
+            self.menus_window,
             self.data - self.cold_window,
             self.bss,
             self.stack,
@@ -119,8 +135,11 @@ pub struct BuiltExe {
     /// Its sizes.
     pub sizes: SizeReport,
     /// Offsets in the file of each code segment's first byte and of its end: the main
-    /// segment, then the cold one.
+    /// segment, then the cold one, then the menus one.
     pub code_ranges: Vec<(usize, usize)>,
+    /// Offsets in the file of the menus image's data block (after the code segments) and
+    /// of its end.
+    pub menus_data_range: (usize, usize),
     /// The entry point's offset in the main code segment, which the load guard jumps to.
     pub entry: u16,
     /// The end marker's offset in the data segment, which the load guard checks.
@@ -173,16 +192,29 @@ pub fn ensure_rust_src() -> Result<(), String> {
     ))
 }
 
-/// One of the DOS program's two images (see `src/dos/segments.rs`).
+/// One of the DOS program's three images (see `src/dos/segments.rs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Image {
     /// The cold image: the `cold` feature, linked by `src/dos/cold.ld`.
     Cold,
+    /// The menus image: the `menus` feature, linked by `src/dos/cold.ld` too.
+    Menus,
     /// The main image, its data after a cold window of this many bytes.
     Main {
         /// The cold image's data window, a multiple of 16.
         cold_window: u32,
     },
+}
+
+/// The three linked images' ELF files.
+#[derive(Clone, Debug)]
+pub struct DosImages {
+    /// The main image.
+    pub main: Vec<u8>,
+    /// The cold image.
+    pub cold: Vec<u8>,
+    /// The menus image.
+    pub menus: Vec<u8>,
 }
 
 /// Compiles one image of the DOS program and returns the linked ELF file's bytes.
@@ -193,7 +225,7 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
     match image {
-        Image::Cold => command.env_remove("MAGICRAY_COLD_WINDOW"),
+        Image::Cold | Image::Menus => command.env_remove("MAGICRAY_COLD_WINDOW"),
         Image::Main { cold_window } => {
             command.env("MAGICRAY_COLD_WINDOW", format!("{cold_window:#x}"))
         }
@@ -225,10 +257,10 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
             "--target-dir",
         ])
         .arg(&target_dir)
-        .args(if image == Image::Cold {
-            &["--features", "cold"][..]
-        } else {
-            &[]
+        .args(match image {
+            Image::Cold => &["--features", "cold"][..],
+            Image::Menus => &["--features", "menus"][..],
+            Image::Main { .. } => &[],
         })
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
@@ -240,12 +272,14 @@ pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
     std::fs::read(&elf_path).map_err(|e| format!("cannot read {}: {e}", elf_path.display()))
 }
 
-/// Compiles both images: the cold one first, since the main one's data follows its window.
-pub fn compile_dos_program() -> Result<(Vec<u8>, Vec<u8>), String> {
+/// Compiles the three images: the cold and the menus ones first, then the main one, whose
+/// data follows the cold window.
+pub fn compile_dos_program() -> Result<DosImages, String> {
     let cold = compile_dos_image(Image::Cold)?;
+    let menus = compile_dos_image(Image::Menus)?;
     let cold_window = symbol_of(&cold, "__window_end")?;
     let main = compile_dos_image(Image::Main { cold_window })?;
-    Ok((main, cold))
+    Ok(DosImages { main, cold, menus })
 }
 
 /// The value of the symbol `name` in an ELF file.
@@ -315,8 +349,9 @@ impl LinkedImage {
     }
 }
 
-/// Links the two compiled images and the pack into an MZ executable.
-pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, String> {
+/// Links the three compiled images and the pack into an MZ executable.
+pub fn link(images: &DosImages, pack: &[u8]) -> Result<BuiltExe, String> {
+    let (main_elf, cold_elf, menus_elf) = (&images.main, &images.cold, &images.menus);
     let symbol = |name: &str| symbol_of(main_elf, name);
     let entry = symbol("_start")?;
     let image_end = symbol("__image_end")?;
@@ -324,10 +359,13 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
     let stack_top = symbol("__stack_top")?;
     let cold_window = symbol("__cold_window")?;
     let cold_window_end = symbol_of(cold_elf, "__window_end")?;
+    let menus_window = symbol_of(menus_elf, "__window_end")?;
     let sizes_without_far = SizeReport {
         code: symbol("__text_end")?,
         cold_code: symbol_of(cold_elf, "__text_end")?,
+        menus_code: symbol_of(menus_elf, "__text_end")?,
         cold_window,
+        menus_window,
         data: image_end,
         bss: symbol("__bss_end")? - symbol("__bss_start")?,
         stack: stack_top - stack_bottom,
@@ -343,29 +381,48 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
     if cold_window_end != cold_window {
         return Err(format!(
             "the main image leaves {cold_window} bytes for the cold image's data, which takes \
-             {cold_window_end}: build both with `tools exe`"
+             {cold_window_end}: build them with `tools exe`"
+        ));
+    }
+    if menus_window > cold_window {
+        return Err(format!(
+            "the menus image's data ({menus_window} bytes) is larger than the cold window it \
+             is swapped into ({cold_window} bytes)"
         ));
     }
     let main = LinkedImage::read(main_elf)?;
     let cold = LinkedImage::read(cold_elf)?;
-    let (main_layout, cold_layout) = (
-        main.data_word(main_elf, "SEGMENT_LAYOUT")?,
-        cold.data_word(cold_elf, "SEGMENT_LAYOUT")?,
-    );
-    if main_layout != cold_layout {
-        return Err(format!(
-            "the main and the cold image disagree on the layout of what crosses between them \
-             (fingerprints {main_layout:08x} and {cold_layout:08x}; src/dos/segments.rs)"
-        ));
+    let menus = LinkedImage::read(menus_elf)?;
+    let main_layout = main.data_word(main_elf, "SEGMENT_LAYOUT")?;
+    for (name, image, elf) in [("cold", &cold, cold_elf), ("menus", &menus, menus_elf)] {
+        let layout = image.data_word(elf, "SEGMENT_LAYOUT")?;
+        if layout != main_layout {
+            return Err(format!(
+                "the main and the {name} image disagree on the layout of what crosses between \
+                 them (fingerprints {main_layout:08x} and {layout:08x}; src/dos/segments.rs)"
+            ));
+        }
     }
     // The data segment: the cold window (its data, then zeros for its bss), then the main
-    // image's data, which starts at the window's end.
+    // image's data, which starts at the window's end. The menus image's window (its data,
+    // then zeros for its bss) goes in a block of its own after the code segments.
     let mut data = main.data;
     data[..cold.data.len()].copy_from_slice(&cold.data);
-    let code = [main.code.as_slice(), cold.code.as_slice()];
+    let mut menus_data = menus.data.clone();
+    // As long as the cold window: the two are exchanged whole.
+    menus_data.resize(cold_window as usize, 0);
+    let code = [
+        main.code.as_slice(),
+        cold.code.as_slice(),
+        menus.code.as_slice(),
+        menus_data.as_slice(),
+    ];
     let starts = mz::code_paragraphs(&code);
     let table = symbol("SEGMENT_TABLE")? as usize;
-    data[table..table + 2].copy_from_slice(&starts[1].to_le_bytes());
+    for (entry, start) in starts[1..].iter().enumerate() {
+        let at = table + 2 * entry;
+        data[at..at + 2].copy_from_slice(&start.to_le_bytes());
+    }
     let segments = mz::Segments {
         code: &code,
         data: &data,
@@ -377,7 +434,7 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
     let (entry, end_marker) = (segments.entry, segments.end_marker);
     let bytes = mz::build(pack, &segments);
     let code_start = mz::PACK_AT + mz::paragraph_len(pack.len());
-    let code_ranges = code
+    let mut code_ranges: Vec<(usize, usize)> = code
         .iter()
         .zip(&starts)
         .map(|(code, &start)| {
@@ -385,6 +442,7 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
             (at, at + code.len())
         })
         .collect();
+    let menus_data_range = code_ranges.pop().expect("four blocks");
     Ok(BuiltExe {
         sizes: SizeReport {
             far: pack.len() as u32,
@@ -394,6 +452,7 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
         bytes,
         pack: pack.to_vec(),
         code_ranges,
+        menus_data_range,
         entry,
         end_marker,
     })
@@ -401,9 +460,9 @@ pub fn link(main_elf: &[u8], cold_elf: &[u8], pack: &[u8]) -> Result<BuiltExe, S
 
 /// Builds the game: compiles, packs, links, and writes `target/dos/MAGICRAY.EXE`.
 pub fn build_exe() -> Result<BuiltExe, String> {
-    let (main, cold) = compile_dos_program()?;
+    let images = compile_dos_program()?;
     let pack = packer::default_pack_bytes()?;
-    let built = link(&main, &cold, &pack)?;
+    let built = link(&images, &pack)?;
     let path = exe_path();
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir)

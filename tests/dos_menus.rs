@@ -1,0 +1,288 @@
+//! The menus, the saved games, the options file and the mouse in DOSBox-X, driven as a
+//! player drives them: keys on the emulated clock, mouse motion through the emulator.
+//!
+//! Two runs of the game, one after the other on the same drive: the first turns and walks a little, saves in slot 3
+//! through the menu (Esc, down to Save, Enter, down to slot 3, Enter, a name, Enter),
+//! changes the mouse speed in the options and quits through the menu; the second loads
+//! slot 3 through the menu, quick-saves at once with F5 (the last slot used), switches the
+//! sound off and quits. The host then checks the files: the first save is whole and named;
+//! the options file of the first run holds its change, that of the second both changes (so
+//! the second run read the first's file); and the quick save equals what the host's own
+//! game gives, loaded from the first save and played on for the tics between the two.
+
+mod common;
+
+use common::built;
+use magic_rays::config;
+use magic_rays::demo::Demo;
+use magic_rays::map::Map;
+use magic_rays::pack::Pack;
+use magic_rays::save::{self, LevelsId, MAX_SAVE_BYTES, SlotName};
+use magic_rays::session::{Input, Session};
+use magic_rays_tools::dosbox::{Cycles, scratch_dir};
+use magic_rays_tools::dosbox_x::{
+    self, Clock, KeyAction, KeyEvent, MouseAction, MouseEvent, Request, glfw,
+};
+
+/// No attract demo for the host's games.
+const NO_DEMO: Option<&Demo<&[u8]>> = None;
+/// Milliseconds between two menu keys: several frames each.
+const STEP_MS: u32 = 400;
+
+/// Presses `keys` one after another from `at_ms`, [`STEP_MS`] apart; returns the time after.
+fn presses(events: &mut Vec<KeyEvent>, at_ms: u32, keys: &[u16]) -> u32 {
+    let mut at = at_ms;
+    for &key in keys {
+        events.push(KeyEvent {
+            at_ms: at,
+            key,
+            action: KeyAction::Press,
+        });
+        at += STEP_MS;
+    }
+    at
+}
+
+/// Holds `key` from `at_ms` for `held_ms`.
+fn hold(events: &mut Vec<KeyEvent>, at_ms: u32, held_ms: u32, key: u16) {
+    events.push(KeyEvent {
+        at_ms,
+        key,
+        action: KeyAction::Down,
+    });
+    events.push(KeyEvent {
+        at_ms: at_ms + held_ms,
+        key,
+        action: KeyAction::Up,
+    });
+}
+
+/// The keys of the first run. The main menu's items: new game, load, save, options, read
+/// this, high scores, back, quit; each page keeps its cursor within a run.
+fn first_keys() -> Vec<KeyEvent> {
+    use glfw::{DOWN, ENTER, ESCAPE, LEFT, UP};
+    let mut events = Vec::new();
+    // The first run: turn and walk, so that the save is not the level's start.
+    hold(&mut events, 1500, 600, glfw::RIGHT);
+    hold(&mut events, 2200, 500, UP);
+    // Esc, down to Save, Enter, down to slot 3, Enter, the name "te", Enter: saved, and
+    // the game goes on.
+    let at = presses(
+        &mut events,
+        3200,
+        &[
+            ESCAPE,
+            DOWN,
+            DOWN,
+            ENTER,
+            DOWN,
+            DOWN,
+            DOWN,
+            ENTER,
+            glfw::letter(b't'),
+            glfw::letter(b'e'),
+            ENTER,
+        ],
+    );
+    // The options (the main menu's cursor is still on Save): down to the mouse speed,
+    // Left lowers it from 5 to 4; Esc twice back to the game.
+    let at = presses(
+        &mut events,
+        at + STEP_MS,
+        &[
+            ESCAPE, DOWN, ENTER, DOWN, DOWN, DOWN, DOWN, DOWN, LEFT, ESCAPE, ESCAPE,
+        ],
+    );
+    // Quit: up from Options to Quit, Enter, Y.
+    presses(
+        &mut events,
+        at + STEP_MS,
+        &[ESCAPE, UP, UP, UP, UP, ENTER, glfw::letter(b'y')],
+    );
+    events
+}
+
+/// The keys of the second run.
+fn second_keys() -> Vec<KeyEvent> {
+    use glfw::{DOWN, ENTER, ESCAPE, UP};
+    let mut events = Vec::new();
+    // Load: down to Load, Enter, down to slot 3, Enter; then F5 at once.
+    let at = presses(
+        &mut events,
+        2500,
+        &[ESCAPE, DOWN, ENTER, DOWN, DOWN, DOWN, ENTER, glfw::F5],
+    );
+    // The options: down from Load to Options, Enter, Enter on Sound switches it off.
+    let at = presses(
+        &mut events,
+        at + STEP_MS,
+        &[ESCAPE, DOWN, DOWN, ENTER, ENTER, ESCAPE, ESCAPE],
+    );
+    presses(
+        &mut events,
+        at + STEP_MS,
+        &[ESCAPE, UP, UP, UP, UP, ENTER, glfw::letter(b'y')],
+    );
+    events
+}
+
+#[test]
+fn a_game_saved_through_the_menu_loads_in_the_next_run_and_the_options_are_kept() {
+    let dir = scratch_dir("menus").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let run = |keys: Vec<KeyEvent>| {
+        let mut request = Request::new(&dir, "MAGICRAY.EXE /level 1 /nosound");
+        request.cycles = Cycles::Fixed(20_000);
+        request.clock = Clock::Emulated;
+        request.timeout = std::time::Duration::from_secs(120);
+        request.keys = keys;
+        let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+        assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+        outcome
+    };
+    let read =
+        |name: &str| std::fs::read(dir.join(name)).unwrap_or_else(|_| panic!("{name} missing"));
+    run(first_keys());
+    let first = read("SAVEGAM3.MRS");
+    let first_config = read("MAGICRAY.CFG");
+    run(second_keys());
+
+    // The save made through the menu: whole, for these levels, on level 1, named "te".
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let levels = LevelsId::of_pack(&pack).unwrap();
+    let header = save::read_header(&first, &levels).expect("the first save is whole");
+    assert_eq!(header.level, 1);
+    assert_eq!(header.name.as_bytes(), b"te", "typed without Shift");
+
+    // The first run's options: its one change; the second run's: both, so it read the first.
+    let parse = |bytes: &[u8]| {
+        config::parse(bytes, |bad| {
+            panic!("the game wrote a bad line: {bad:?}");
+        })
+    };
+    let first_options = parse(&first_config);
+    let defaults = config::Options::DEFAULT;
+    assert_eq!(
+        first_options,
+        config::Options {
+            mouse_speed: defaults.mouse_speed - 1,
+            ..defaults
+        }
+    );
+    let second_options = parse(&read("MAGICRAY.CFG"));
+    assert_eq!(
+        second_options,
+        config::Options {
+            sound: false,
+            ..first_options
+        }
+    );
+
+    // The quick save after the load equals the host's game loaded from the first save and
+    // played on, with no keys, for the tics between the two saves.
+    let quick = read("SAVEGAM3.MRS");
+    assert_ne!(quick, first, "the quick save came later");
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    let mut later_map = Map::empty(1, 1).unwrap();
+    let mut later = Session::new(&pack, &mut later_map).unwrap();
+    session.load_game(&mut map, &levels, &first).unwrap();
+    later.load_game(&mut later_map, &levels, &quick).unwrap();
+    let (saved_at, quick_at) = (session.game.tics, later.game.tics);
+    assert!(
+        quick_at > saved_at && quick_at - saved_at < 10 * 70,
+        "tics {saved_at} then {quick_at}"
+    );
+    let mut start_map = Map::empty(1, 1).unwrap();
+    let mut fresh = Session::new(&pack, &mut start_map).unwrap();
+    fresh.start_game(&pack, &mut start_map, 1).unwrap();
+    assert_ne!(
+        session.game.player, fresh.game.player,
+        "the first save is not the level's start"
+    );
+    for _ in saved_at..quick_at {
+        let input = Input {
+            tics: 1,
+            ..Input::default()
+        };
+        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
+    }
+    let mut bytes = vec![0u8; MAX_SAVE_BYTES];
+    let name = SlotName::new(b"te").unwrap();
+    let len = session.save_game(&map, &levels, &name, &mut bytes).unwrap();
+    assert!(
+        bytes[..len] == quick[..],
+        "the host's game, played on from the first save, saves other bytes than DOS's quick \
+         save"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_controls() {
+    let dir = scratch_dir("mouse").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /record MOUSE.DEM /nosound");
+    request.clock = Clock::Emulated;
+    request.timeout = std::time::Duration::from_secs(60);
+    request.mouse = (0..20)
+        .map(|step| MouseEvent {
+            at_ms: 1500 + step * 25,
+            action: MouseAction::Move { dx: 10, dy: 0 },
+        })
+        .chain([
+            MouseEvent {
+                at_ms: 3000,
+                action: MouseAction::Button {
+                    button: 0,
+                    pressed: true,
+                },
+            },
+            MouseEvent {
+                at_ms: 3300,
+                action: MouseAction::Button {
+                    button: 0,
+                    pressed: false,
+                },
+            },
+        ])
+        .collect();
+    request.keys = vec![KeyEvent {
+        at_ms: 4500,
+        key: glfw::ESCAPE,
+        action: KeyAction::Press,
+    }];
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let read = |name: &str| {
+        std::fs::read(dir.join(name))
+            .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))
+    };
+    let demo_bytes = read("MOUSE.DEM");
+    let demo = Demo::open(&demo_bytes[..]).expect("MOUSE.DEM is a demo");
+    let recorded: Vec<_> = (0..demo.tics()).map(|tic| demo.controls(tic)).collect();
+    let right = recorded.iter().filter(|c| c.turn_right).count();
+    let left = recorded.iter().filter(|c| c.turn_left).count();
+    let fired = recorded.iter().filter(|c| c.fire).count();
+    assert!(right > 0, "the motion to the right turned no tic right");
+    assert_eq!(left, 0, "nothing turned left");
+    assert!(fired > 0, "the left button fired in no tic");
+
+    // The host, replaying the recorded tics, turns as DOS did and ends where DOS ended.
+    let state = common::Report::parse(&read("STATE.TXT"));
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    session.start_game(&pack, &mut map, 1).unwrap();
+    let start = session.game.player.angle;
+    for &controls in &recorded {
+        let input = Input {
+            controls,
+            tics: 1,
+            ..Input::default()
+        };
+        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
+    }
+    assert_ne!(session.game.player.angle, start, "the view turned");
+    assert_eq!(state.get("angle"), session.game.player.angle.to_string());
+    let _ = std::fs::remove_dir_all(&dir);
+}
