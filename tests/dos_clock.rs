@@ -28,28 +28,28 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
     request.timeout = std::time::Duration::from_secs(60);
     request.keys = vec![
         KeyEvent {
-            at_ms: 6000,
+            at_ms: 5000,
             key: glfw::ESCAPE,
             action: KeyAction::Press,
         },
-        // Esc opens the menu: up to Quit, Enter, Y.
+        // Esc opens the menu: up to Quit, Enter, Y end the game at about six seconds.
         KeyEvent {
-            at_ms: 6400,
+            at_ms: 5400,
             key: glfw::UP,
             action: KeyAction::Press,
         },
         KeyEvent {
-            at_ms: 6800,
+            at_ms: 5800,
             key: glfw::ENTER,
             action: KeyAction::Press,
         },
         KeyEvent {
-            at_ms: 7200,
+            at_ms: 6200,
             key: glfw::letter(b'y'),
             action: KeyAction::Press,
         },
         KeyEvent {
-            at_ms: 12000,
+            at_ms: 12_200,
             key: glfw::ESCAPE,
             action: KeyAction::Press,
         },
