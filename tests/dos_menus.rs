@@ -286,3 +286,60 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
     assert_eq!(state.get("angle"), session.game.player.angle.to_string());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_bad_line_of_the_options_file_takes_its_default_and_the_rest_is_kept() {
+    let dir = scratch_dir("badcfg").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    std::fs::write(
+        dir.join("MAGICRAY.CFG"),
+        "sound = off\r\nmouse_speed = 99\r\nkey_fire = f\r\n",
+    )
+    .unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /level 1 /nosound");
+    request.cycles = Cycles::Fixed(20_000);
+    request.clock = Clock::Emulated;
+    request.timeout = std::time::Duration::from_secs(60);
+    // The options: down to Options, Enter, down to the mouse speed, Left; then quit.
+    use glfw::{DOWN, ENTER, ESCAPE, LEFT, UP};
+    let mut keys = Vec::new();
+    presses(
+        &mut keys,
+        2500,
+        &[
+            ESCAPE,
+            DOWN,
+            DOWN,
+            DOWN,
+            ENTER,
+            DOWN,
+            DOWN,
+            DOWN,
+            DOWN,
+            DOWN,
+            LEFT,
+            ESCAPE,
+            UP,
+            UP,
+            UP,
+            UP,
+            ENTER,
+            glfw::letter(b'y'),
+        ],
+    );
+    request.keys = keys;
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let written = std::fs::read(dir.join("MAGICRAY.CFG")).unwrap();
+    let options = config::parse(&written, |bad| panic!("the game wrote a bad line: {bad:?}"));
+    // The bad speed took the default, which Left lowered; the good lines were kept, as the
+    // host's parser reads them without the bad one.
+    let good = config::parse(b"sound = off\r\nkey_fire = f\r\n", |bad| panic!("{bad:?}"));
+    let expected = config::Options {
+        mouse_speed: config::Options::DEFAULT.mouse_speed - 1,
+        ..good
+    };
+    assert!(!expected.sound);
+    assert_eq!(options, expected);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -135,14 +135,29 @@ fn slot_state(slot: u8, levels: &LevelsId, buffer: &mut [u8]) -> SlotState {
 /// status line), the high scores (missing or refused: the table's own), the levels a save
 /// must be for, and each slot's header.
 fn start(call: &mut MenusStartCall<'_>) {
-    let state = &mut *call.state;
+    let empty = MenuState {
+        menu: Menu::new(config::Options::DEFAULT, false),
+        screen: MenuScreen::Closed,
+        scores: Scores::DEFAULT,
+        scores_return: MenuScreen::Closed,
+        typing: None,
+        entry: NameEntry::new(),
+        levels: LevelsId {
+            count: 0,
+            fingerprint: 0,
+        },
+        last_slot: 0,
+        notice: [0; NOTICE_LEN],
+        notice_len: 0,
+    };
+    // SAFETY: the caller's place for the state, which it lends for the call and reads only
+    // after this service wrote it whole.
+    let state = unsafe {
+        call.state.write(empty);
+        &mut *call.state
+    };
     read_options(state);
-    state.screen = MenuScreen::Closed;
-    state.scores_return = MenuScreen::Closed;
     read_scores(state);
-    state.typing = None;
-    state.entry = NameEntry::new();
-    state.last_slot = 0;
     state.levels = LevelsId::of_pack(call.pack).unwrap_or(LevelsId {
         count: 0,
         fingerprint: 0,
@@ -165,7 +180,6 @@ fn read_options(state: &mut MenuState) {
         }),
         None => config::Options::DEFAULT,
     };
-    state.notice_len = 0;
     if let Some(bad) = first_bad {
         let mut digits = [0u8; 10];
         let line = magic_rays::hud::decimal(bad.line, 1, &mut digits);

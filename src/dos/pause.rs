@@ -12,13 +12,11 @@
 //! tic's worth, taking one tic's worth from it for each tic the frame plays. A recorded demo
 //! (two controls bytes a tic) therefore replays a mouse's turn exactly.
 
+use core::mem::MaybeUninit;
+
 use magic_rays::config::Options as Settings;
 use magic_rays::controls::{Controls, KeyTable, scancode};
-use magic_rays::menu::Menu;
-use magic_rays::save::LevelsId;
-use magic_rays::scores::Scores;
 use magic_rays::session::Phase;
-use magic_rays::typing::NameEntry;
 
 use magic_rays::pack::Pack;
 
@@ -67,7 +65,8 @@ impl Pressed {
 
 /// The menus' state and the mouse's, for the play loop.
 pub struct Pause {
-    state: MenuState,
+    /// Made by the menus segment ([`Pause::start`]), which holds the code that builds it.
+    state: MaybeUninit<MenuState>,
     mouse: bool,
     mouse_store: i32,
 }
@@ -77,56 +76,56 @@ impl Pause {
     /// the mouse.
     pub fn start(pack: &Pack<FarBlock>) -> Self {
         let mut pause = Self {
-            state: MenuState {
-                menu: Menu::new(Settings::DEFAULT, false),
-                screen: MenuScreen::Closed,
-                scores: Scores::DEFAULT,
-                scores_return: MenuScreen::Closed,
-                typing: None,
-                entry: NameEntry::new(),
-                levels: LevelsId {
-                    count: 0,
-                    fingerprint: 0,
-                },
-                last_slot: 0,
-                notice: [0; NOTICE_LEN],
-                notice_len: 0,
-            },
+            state: MaybeUninit::uninit(),
             mouse: mouse::detect(),
             mouse_store: 0,
         };
         let mut call = MenusStartCall {
-            state: &mut pause.state,
+            state: pause.state.as_mut_ptr(),
             pack,
         };
         segments::call_menus(SERVICE_MENUS_START, (&raw mut call) as u32);
         pause
     }
 
+    /// The menus' state.
+    fn state(&self) -> &MenuState {
+        // SAFETY: `start` had the menus segment write the whole state before it returned
+        // (a panic there ends the program), and nothing makes it uninitialised again.
+        unsafe { self.state.assume_init_ref() }
+    }
+
+    /// The menus' state, to change.
+    fn state_mut(&mut self) -> &mut MenuState {
+        // SAFETY: as in `state`.
+        unsafe { self.state.assume_init_mut() }
+    }
+
     /// The options as set.
     pub fn settings(&self) -> &Settings {
-        self.state.menu.options()
+        self.state().menu.options()
     }
 
     /// Whether the menus (or the high scores) are shown.
     pub fn shown(&self) -> bool {
-        self.state.screen != MenuScreen::Closed
+        self.state().screen != MenuScreen::Closed
     }
 
     /// Takes the status line's notice, if the menus left one: copied into `out`, its length.
     pub fn take_notice(&mut self, out: &mut [u8; NOTICE_LEN]) -> Option<usize> {
-        let len = usize::from(core::mem::take(&mut self.state.notice_len));
-        *out = self.state.notice;
+        let state = self.state_mut();
+        let len = usize::from(core::mem::take(&mut state.notice_len));
+        *out = state.notice;
         (len > 0).then_some(len)
     }
 
     /// The controls of this frame of `tics` tics: the keys through the options' bindings,
-    /// then the mouse (when it is on): its motion turns, its left button fires, its right
-    /// one walks forward.
-    pub fn controls(&mut self, keys: &KeyTable, tics: u32) -> Controls {
+    /// then, with `mouse` (not in a replay, whose controls are the demo's), the mouse when
+    /// it is on: its motion turns, its left button fires, its right one walks forward.
+    pub fn controls(&mut self, keys: &KeyTable, tics: u32, mouse: bool) -> Controls {
         let settings = *self.settings();
         let mut controls = Controls::from_bindings(keys, &settings.bindings);
-        if !(self.mouse && settings.mouse) {
+        if !(mouse && self.mouse && settings.mouse) {
             return controls;
         }
         let speed = i32::from(settings.mouse_speed) + 1;
@@ -158,7 +157,7 @@ impl Pause {
         quick_save: bool,
     ) -> MenuOutcome {
         let mut call = MenuFrameCall {
-            state: &mut self.state,
+            state: self.state_mut(),
             session: &mut *run.session,
             map: &mut *run.map,
             frame: &mut *run.frame,

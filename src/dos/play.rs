@@ -281,7 +281,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
             continue;
         }
         let tics = instruments.tics(elapsed);
-        let mut controls = pause.controls(&keys, tics);
+        let mut controls = pause.controls(&keys, tics, !replaying);
         // In a player's run Esc opens the menus (and Quit there ends the game).
         controls.quit &= !menus;
         // A tap shorter than a frame counted for this one frame.

@@ -1,4 +1,4 @@
-//! Code past one 64 KiB segment: the program as two images, joined by one far call.
+//! Code past one 64 KiB segment: the program as three images, joined by far calls.
 //!
 //! Why: real mode reaches 64 KiB of code through CS, and LLVM's `code16` emits near calls
 //! only, so code in one segment can never simply call code in another. The program is
@@ -21,7 +21,7 @@
 //! statics never overlap. What crosses the call is plain data passed by near pointer: the
 //! `#[repr(C)]` structs here, and core values (a `Map`, a `World`) whose layout both images
 //! take from the same compiled core; both images export [`SEGMENT_LAYOUT`], a fingerprint
-//! of every type that crosses, and `tools exe` refuses to build an EXE whose two images
+//! of every type that crosses, and `tools exe` refuses to build an EXE whose images
 //! disagree on it.
 //!
 //! Rules that keep it sound:
@@ -34,13 +34,26 @@
 //! - the main image finds the cold segment through [`SEGMENT_TABLE`], which `tools exe`
 //!   writes when it lays out the EXE: the segments follow each other after the main code.
 //!
-//! Adding a third segment takes the same steps, in order: a feature (`menus`, say) and a
-//! linker script like `cold`'s whose data starts where the cold window ends (an origin
-//! passed with `--defsym`), its build in `tools exe` after the cold one (the main image's
-//! `__cold_window` then covering both windows), a second entry in [`SEGMENT_TABLE`], which
-//! `link` fills from `mz::code_paragraphs` as it does the first, an entry thunk like
-//! `cold_entry`, and a `call_*` like [`call_cold`] that reads that entry. The disassembly
-//! test then checks the new segment's branches too, once `code_ranges` lists it.
+//! The **menus image** (the `menus` feature, which takes in `cold`'s modules, its entry and
+//! its panic path; its services are `src/dos/menus.rs`'s) is the third segment: the menu's
+//! frames, the saved games, the options file and the high scores, called through
+//! [`call_menus`] with the `MenuFrameCall` and `MenusStartCall` below. The data segment has
+//! no room for a third window, so the menus image is linked by `cold.ld` too, its data at
+//! the same DS offsets as the cold image's; `tools exe` puts its window's bytes (as long as
+//! the cold window) in a block after the code segments, the third entry of
+//! [`SEGMENT_TABLE`], and `call_menus` exchanges that block with the cold window before the
+//! far call and again after it. That is sound because only one image's code runs at a time
+//! and no interrupt handler reads either window (the main image's handlers use its own
+//! data): each image finds its own statics whenever it runs. What the menus keep between
+//! calls lives in the main image's `MenuState`; a `&'static str` the menus image stores
+//! there (a message) points into its window and is read only by it.
+//!
+//! Adding another segment takes the same steps, in order: a feature and a linker script
+//! (or the exchange above, when the data segment has no room for its window), its build in
+//! `tools exe`, an entry in [`SEGMENT_TABLE`], which `link` fills from `mz::code_paragraphs`
+//! as it does the others, an entry thunk like `cold_entry`, and a `call_*` like
+//! [`call_cold`] that reads that entry. The disassembly test then checks the new segment's
+//! branches too, once `code_ranges` lists it.
 
 use core::mem::{align_of, size_of};
 
@@ -361,8 +374,9 @@ pub struct MenuState {
 /// The argument of [`SERVICE_MENUS_START`].
 #[repr(C)]
 pub struct MenusStartCall<'a> {
-    /// Where the menus' state goes.
-    pub state: &'a mut MenuState,
+    /// Where the menus' state goes: the caller's place for it, not yet initialised; the
+    /// service writes all of it.
+    pub state: *mut MenuState,
     /// The pack, for the levels a saved game must be for.
     pub pack: &'a Pack<FarBlock>,
 }
@@ -485,7 +499,7 @@ const fn layout_fingerprint() -> u32 {
     hash
 }
 
-/// The layout fingerprint, exported for `tools exe` to compare between the two images.
+/// The layout fingerprint, exported for `tools exe` to compare between the images.
 #[unsafe(no_mangle)]
 #[used]
 pub static SEGMENT_LAYOUT: u32 = layout_fingerprint();
