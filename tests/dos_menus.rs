@@ -343,3 +343,49 @@ fn a_bad_line_of_the_options_file_takes_its_default_and_the_rest_is_kept() {
     assert_eq!(options, expected);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn new_game_from_the_title_menu_starts_at_the_chosen_difficulty_and_f5_saves_it_in_slot_0() {
+    let dir = scratch_dir("newgame").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
+    request.cycles = Cycles::Fixed(20_000);
+    request.clock = Clock::Emulated;
+    request.timeout = std::time::Duration::from_secs(60);
+    use glfw::{DOWN, ENTER, ESCAPE, UP};
+    // On the title: Esc, Enter on New game, down from Medium to Hard, Enter; F5; then quit
+    // (the main menu's cursor is still on New game: up goes round to Quit).
+    let mut keys = Vec::new();
+    presses(
+        &mut keys,
+        2500,
+        &[
+            ESCAPE,
+            ENTER,
+            DOWN,
+            ENTER,
+            glfw::F5,
+            ESCAPE,
+            UP,
+            ENTER,
+            glfw::letter(b'y'),
+        ],
+    );
+    request.keys = keys;
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let file = std::fs::read(dir.join("SAVEGAM0.MRS")).expect("F5 saved in slot 0");
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let levels = LevelsId::of_pack(&pack).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    let name = session.load_game(&mut map, &levels, &file).unwrap();
+    assert_eq!(name.as_bytes(), b"SLOT 0");
+    assert_eq!(session.level(), 1);
+    assert_eq!(
+        session.difficulty(),
+        magic_rays::things::Difficulty::Hard,
+        "the difficulty chosen in the menu"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
