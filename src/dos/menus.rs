@@ -14,8 +14,8 @@
 
 use magic_rays::config::{self, CONFIG_MAX_BYTES};
 use magic_rays::controls::typed_character;
-use magic_rays::menu::{Menu, MenuAction, MenuInput, SlotState};
-use magic_rays::save::{self, LevelsId, SLOTS, SaveError, SlotName};
+use magic_rays::menu::{EMPTY_SLOT_MESSAGE, Menu, MenuAction, MenuInput, SlotState};
+use magic_rays::save::{self, LevelsId, SLOTS, SlotName};
 use magic_rays::scores::{self, Score, Scores};
 use magic_rays::typing::{NameEntry, Typing};
 
@@ -215,33 +215,37 @@ fn read_slots(state: &mut MenuState) {
     }
 }
 
-/// Saves the game in `slot` as `name`.
+/// Saves the game in `slot` as `name`; a refusal's message for the menu.
 #[inline(never)]
-fn save_slot(call: &mut MenuFrameCall<'_>, slot: u8, name: &SlotName) -> Result<(), SaveError> {
+fn save_slot(call: &mut MenuFrameCall<'_>, slot: u8, name: &SlotName) -> Result<(), &'static str> {
     let mut buffer = [0u8; SAVE_BUFFER_BYTES];
     let state = &mut *call.state;
     let len = call
         .session
-        .save_game(call.map, &state.levels, name, &mut buffer)?;
-    write_file(&slot_file(slot), &buffer[..len]).map_err(|_| SaveError::NoRoom)?;
+        .save_game(call.map, &state.levels, name, &mut buffer)
+        .map_err(|error| error.message())?;
+    write_file(&slot_file(slot), &buffer[..len]).map_err(|_| WRITE_REFUSED)?;
     state.menu.set_slot(slot, SlotState::Named(*name));
     state.last_slot = slot;
     Ok(())
 }
 
-/// Loads the game in `slot` into the session and the map.
+/// Loads the game in `slot` into the session and the map; a refusal's message for the
+/// menu (a slot with no file: [`EMPTY_SLOT_MESSAGE`]).
 #[inline(never)]
-fn load_slot(call: &mut MenuFrameCall<'_>, slot: u8) -> Result<(), SaveError> {
+fn load_slot(call: &mut MenuFrameCall<'_>, slot: u8) -> Result<(), &'static str> {
     let mut buffer = [0u8; SAVE_BUFFER_BYTES];
     let state = &mut *call.state;
-    let file = read_file(&slot_file(slot), &mut buffer).ok_or(SaveError::CutShort)?;
+    let file = read_file(&slot_file(slot), &mut buffer).ok_or(EMPTY_SLOT_MESSAGE)?;
     let result = call.session.load_game(call.map, &state.levels, file);
     let found = match result {
         Ok(name) => SlotState::Named(name),
         Err(error) => SlotState::Refused(error),
     };
     state.menu.set_slot(slot, found);
-    result.map(|_| state.last_slot = slot)
+    result
+        .map(|_| state.last_slot = slot)
+        .map_err(|error| error.message())
 }
 
 /// One frame of the menus: the keys handled, then the page drawn over the view.
@@ -294,12 +298,11 @@ fn menu_key(call: &mut MenuFrameCall<'_>, key: u8) {
                 call.state.screen = MenuScreen::Closed;
                 call.outcome = MenuOutcome::Loaded;
             }
-            Err(error) => call.state.menu.show_message(error.message()),
+            Err(message) => call.state.menu.show_message(message),
         },
         MenuAction::Save { slot, name } => match save_slot(call, slot, &name) {
             Ok(()) => call.state.screen = MenuScreen::Closed,
-            Err(SaveError::NoRoom) => call.state.menu.show_message(WRITE_REFUSED),
-            Err(error) => call.state.menu.show_message(error.message()),
+            Err(message) => call.state.menu.show_message(message),
         },
         MenuAction::OptionsChanged => write_options(call.state),
         MenuAction::ShowScores => {
@@ -374,8 +377,7 @@ fn quick(call: &mut MenuFrameCall<'_>) {
     };
     let line: &[u8] = match result {
         Ok(line) => line,
-        Err(SaveError::NoRoom) if call.quick_save => WRITE_REFUSED.as_bytes(),
-        Err(error) => error.message().as_bytes(),
+        Err(message) => message.as_bytes(),
     };
     set_notice(call.state, &[line]);
 }
