@@ -10,7 +10,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use magic_rays_tools::dosbox_x::{
-    self, Backend, KeyAction, KeyEvent, Request, glfw, key_schedule, parse_runner_stdout,
+    self, Backend, KeyAction, KeyEvent, MouseAction, MouseEvent, Request, glfw, key_schedule,
+    mouse_schedule, parse_runner_stdout,
 };
 
 /// Where DOS loads a .COM program in its segment.
@@ -271,6 +272,34 @@ fn key_schedule_lists_events_in_the_runners_syntax() {
         "262:down@500,262:up@1500,256:press@3000"
     );
     assert_eq!(glfw::letter(b'w'), u16::from(b'W'));
+}
+
+#[test]
+fn mouse_schedule_lists_events_in_the_runners_syntax() {
+    let events = [
+        MouseEvent {
+            at_ms: 400,
+            action: MouseAction::Move { dx: 10, dy: -3 },
+        },
+        MouseEvent {
+            at_ms: 900,
+            action: MouseAction::Button {
+                button: 1,
+                pressed: true,
+            },
+        },
+        MouseEvent {
+            at_ms: 1200,
+            action: MouseAction::Button {
+                button: 1,
+                pressed: false,
+            },
+        },
+    ];
+    assert_eq!(
+        mouse_schedule(&events),
+        "move:10:-3@400,button:1:down@900,button:1:up@1200"
+    );
 }
 
 #[test]
