@@ -314,10 +314,9 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         if instruments.played(run.session, &controls, played) {
             break;
         }
-        if menus {
-            if pause.after_play(&mut run, phase_before, &edges.pressed) == MenuOutcome::Loaded {
-                shown_status = None;
-            }
+        if menus && pause.after_play(&mut run, phase_before, &edges.pressed) == MenuOutcome::Loaded
+        {
+            shown_status = None;
         }
         if let Some(len) = pause.take_notice(&mut message.0) {
             message = (message.0, len, MESSAGE_TICS);
