@@ -48,12 +48,16 @@ const SOUND_LEVEL: f32 = 0.002;
 /// minute's run (whose clock runs fast on a host that falls behind).
 static ONE_RUN_AT_A_TIME: Mutex<()> = Mutex::new(());
 
-/// How long a program that waits for a key runs after the game: the game's Esc and its
-/// own key this far apart.
+/// How long a program that waits for a key runs after the game: the game's end and that
+/// program's key this far apart.
 const AFTER_MS: u32 = 3000;
+/// Between the keys that quit through the menu (Esc, Up, Enter, Y).
+const QUIT_STEP_MS: u32 = 400;
+/// From Esc to the game's end through the menu: three more keys.
+const QUIT_MS: u32 = 3 * QUIT_STEP_MS;
 
-/// Runs `MAGICRAY args` on DOSBox-X with `settings`, Esc pressed `esc_ms` emulated
-/// milliseconds after the start, and gives back the sound it made. The game's exit code must
+/// Runs `MAGICRAY args` on DOSBox-X with `settings`, quit through the menu from Esc at
+/// `esc_ms` emulated milliseconds after the start, and gives back the sound it made. The game's exit code must
 /// be 0, unless `then_wait`: then a program that waits [`AFTER_MS`] for a key runs after it
 /// (and its exit code is the run's: DOSBox-X's `IF ERRORLEVEL` in a batch file called from
 /// another was seen true after a program that exited with 0).
@@ -86,16 +90,21 @@ fn run_with_sound(
     request.clock = Clock::Emulated;
     request.sound_out = Some(sound_path.clone());
     request.timeout = Duration::from_secs(240);
-    let keys: &[u32] = if then_wait {
-        &[esc_ms, esc_ms + AFTER_MS]
-    } else {
-        &[esc_ms]
-    };
+    // Esc opens the menu (at the title as in play): Up to Quit, Enter, Y end the game
+    // QUIT_MS after it.
+    let mut keys: Vec<(u32, u16)> = [glfw::ESCAPE, glfw::UP, glfw::ENTER, glfw::letter(b'y')]
+        .into_iter()
+        .enumerate()
+        .map(|(step, key)| (esc_ms + step as u32 * QUIT_STEP_MS, key))
+        .collect();
+    if then_wait {
+        keys.push((esc_ms + QUIT_MS + AFTER_MS, glfw::ESCAPE));
+    }
     request.keys = keys
-        .iter()
-        .map(|&at_ms| KeyEvent {
+        .into_iter()
+        .map(|(at_ms, key)| KeyEvent {
             at_ms,
-            key: glfw::ESCAPE,
+            key,
             action: KeyAction::Press,
         })
         .collect();
@@ -188,11 +197,11 @@ fn the_title_music_plays_its_first_notes_at_their_pitches() {
         let floor = goertzel(window, rate, expected * 1.2);
         heard.push((expected, found, strength, floor));
     }
-    // Esc silenced the AdLib: a second after it, its notes have died away, while the
-    // program after the game waits.
+    // Quitting silenced the AdLib: a second after the game's end its notes have died away,
+    // while the program after the game waits.
     let at = |ms: u32| (u64::from(ms) * u64::from(rate) / 1000) as usize;
-    let after = &samples
-        [at(esc_ms + 1000).min(samples.len())..at(esc_ms + AFTER_MS - 200).min(samples.len())];
+    let after = &samples[at(esc_ms + QUIT_MS + 1000).min(samples.len())
+        ..at(esc_ms + QUIT_MS + AFTER_MS - 200).min(samples.len())];
     assert!(
         after.len() as u32 > rate,
         "the sound after the game lasted {} samples",
