@@ -7,9 +7,10 @@ use magic_rays::demo::Demo;
 use magic_rays::session::{Outcome, Session};
 
 use super::demo_bytes::DemoBytes;
-use super::play::{Instruments, Run};
+use super::play::Instruments;
 use super::record::{FirstShot, Recorder};
 use super::replay::Replay;
+use super::run::Run;
 
 /// An instrument of the play loop.
 #[expect(

@@ -59,6 +59,8 @@ pub mod record;
 pub mod replay;
 #[cfg(not(feature = "cold"))]
 pub mod report;
+#[cfg(not(feature = "cold"))]
+pub mod run;
 pub mod scalers;
 pub mod segments;
 #[cfg(feature = "cold")]

@@ -22,7 +22,7 @@ use magic_rays::pack::Pack;
 
 use super::far::FarBlock;
 use super::mouse;
-use super::play::Run;
+use super::run::Run;
 use super::segments::{
     self, MenuFrameCall, MenuOutcome, MenuScreen, MenuState, MenusStartCall, NOTICE_LEN,
     PRESSED_KEYS, SERVICE_GAME_ENDED, SERVICE_MENU_FRAME, SERVICE_MENUS_START, SERVICE_QUICK,

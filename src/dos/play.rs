@@ -21,7 +21,7 @@ use magic_rays::game::{TICS_PER_SECOND, tics_since};
 use magic_rays::hardware::PageRing;
 use magic_rays::hud::{self, FrameRate, HudArt, Status};
 use magic_rays::map::Map;
-use magic_rays::pack::{Pack, PackError, TAG_DEMO};
+use magic_rays::pack::{Pack, TAG_DEMO};
 use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, LevelSource, Outcome, Session};
@@ -30,8 +30,8 @@ use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};
 use super::far::FarBlock;
 use super::pause::{Pause, Pressed};
+use super::run::Run;
 use super::segments::{self, ColdLevels, MenuOutcome, NOTICE_LEN};
-use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
 use super::{keyboard, music, sound, stack, timer};
 
@@ -121,39 +121,6 @@ impl<I: Instruments> Instruments for Option<I> {
         if let Some(instrument) = self {
             instrument.finish(session);
         }
-    }
-}
-
-/// What a run draws with, and the state it plays: the play loop's own values, lent to its
-/// instruments (by reference, so that none of them is copied on the stack).
-pub struct Run<'a> {
-    /// The levels, loaded by the cold segment (so that decoding a level takes none of the
-    /// main segment's room).
-    pub levels: &'a ColdLevels<'a>,
-    /// The game.
-    pub session: &'a mut Session,
-    /// The level's grid.
-    pub map: &'a mut Map,
-    /// The VGA pages.
-    pub frame: &'a mut BackBuffer,
-    /// The walls' texture columns.
-    pub textures: &'a WallColumns<'a>,
-    /// The status bar's and the text's art.
-    pub art: &'a HudArt,
-    /// The palette, 256 x RGB.
-    pub palette: &'a [u8; 768],
-}
-
-impl Run<'_> {
-    /// Draws the session's view into the page being made.
-    pub fn draw(&mut self) {
-        self.session
-            .draw(&mut *self.frame, self.map, self.textures, self.art);
-    }
-
-    /// Goes on to the next level from the level-complete screen; false in any other phase.
-    pub fn next_level(&mut self) -> Result<bool, PackError> {
-        self.session.next_level(self.levels, self.map)
     }
 }
 

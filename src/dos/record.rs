@@ -14,8 +14,9 @@ use magic_rays::things::Difficulty;
 use super::exit::{ExitCode, fail};
 use super::far::FarBlock;
 use super::int21::{self, AtomicFile, DosError};
-use super::play::{Instruments, Run};
+use super::play::Instruments;
 use super::report::{ReportFile, asciiz};
+use super::run::Run;
 use super::segments;
 
 /// `/record FILE`: plays one level and writes every tic's controls as a demo.

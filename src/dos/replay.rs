@@ -18,8 +18,9 @@ use magic_rays::session::{Outcome, Session};
 use super::demo_bytes::{DemoBytes, FileBytes};
 use super::exit::{ExitCode, fail, pack_failure};
 use super::figures::{TimedemoFigures, WORST_FRAMES};
-use super::play::{Instruments, Run};
+use super::play::Instruments;
 use super::report::{ReportFile, asciiz};
+use super::run::Run;
 use super::sound;
 use super::text::TextBuffer;
 
