@@ -269,19 +269,8 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
 
     // The host, replaying the recorded tics, turns as DOS did and ends where DOS ended.
     let state = common::Report::parse(&read("STATE.TXT"));
-    let pack = Pack::open(&built().pack[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
-    session.start_game(&pack, &mut map, 1).unwrap();
-    let start = session.game.player.angle;
-    for &controls in &recorded {
-        let input = Input {
-            controls,
-            tics: 1,
-            ..Input::default()
-        };
-        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
-    }
+    let (start, session) = common::replay_from_level_one(None, &recorded);
+    let start = start.angle;
     assert_ne!(session.game.player.angle, start, "the view turned");
     assert_eq!(state.get("angle"), session.game.player.angle.to_string());
     let _ = std::fs::remove_dir_all(&dir);

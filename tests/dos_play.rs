@@ -11,9 +11,6 @@ mod common;
 use common::{Report, built};
 use magic_rays::demo::Demo;
 use magic_rays::game::WALK_TURN_STEP;
-use magic_rays::map::Map;
-use magic_rays::pack::Pack;
-use magic_rays::session::{Input, Session};
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 
@@ -21,9 +18,6 @@ use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
 /// key events are timed by the host's clock, the game by the emulated PIT, which runs slower
 /// than the host's clock on a loaded machine.
 const TIC_SLACK: i64 = 45;
-
-/// No attract demo: the replay plays the recorded tics itself.
-const NO_DEMO: Option<&Demo<&[u8]>> = None;
 
 fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
     KeyEvent { at_ms, key, action }
@@ -59,19 +53,8 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     let demo = Demo::open(&demo_bytes[..]).expect("DEMO.BIN is a demo");
     assert_eq!(demo.level(), 1);
     let state = Report::parse(&read("PLAYED.TXT"));
-    let pack = Pack::open(&built().pack[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
-    session.start_game(&pack, &mut map, 1).unwrap();
-    let start = session.game.player;
-    for tic in 0..demo.tics() {
-        let input = Input {
-            controls: demo.controls(tic),
-            tics: 1,
-            ..Input::default()
-        };
-        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
-    }
+    let recorded: Vec<_> = (0..demo.tics()).map(|tic| demo.controls(tic)).collect();
+    let (start, session) = common::replay_from_level_one(None, &recorded);
     let game = session.game;
     assert_eq!(state.number("game_tics"), u64::from(demo.tics()));
     assert_eq!(u64::from(game.tics), u64::from(demo.tics()));

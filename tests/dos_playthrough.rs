@@ -14,9 +14,7 @@ mod common;
 
 use common::{Report, built};
 use magic_rays::demo::Demo;
-use magic_rays::map::Map;
-use magic_rays::pack::Pack;
-use magic_rays::session::{Input, Phase, Session};
+use magic_rays::session::Phase;
 use magic_rays::things::Difficulty;
 use magic_rays_tools::dosbox::scratch_dir;
 use magic_rays_tools::dosbox_x::{
@@ -34,9 +32,6 @@ const CYCLES: u32 = 12_000;
 /// starts about 30 ms later, and the first key must not go down before that; the host
 /// check allows it up to 8 tics late.
 const LEVEL_START_MS: u32 = 70;
-
-/// No attract demo: the replay plays the recorded tics itself.
-const NO_DEMO: Option<&Demo<&[u8]>> = None;
 
 fn plan() -> Plan {
     let path = packer::assets_dir()
@@ -120,19 +115,7 @@ fn a_person_at_the_keyboard_reaches_the_exit_of_level_one_on_the_hardest_difficu
 
     // The host, replaying what DOS recorded tic by tic, reaches the same exit in the same
     // state.
-    let pack = Pack::open(&built().pack[..]).unwrap();
-    let mut map = Map::empty(1, 1).unwrap();
-    let mut session = Session::new(&pack, &mut map).unwrap();
-    session.set_difficulty(Difficulty::Hardest);
-    session.start_game(&pack, &mut map, 1).unwrap();
-    for &controls in &recorded {
-        let input = Input {
-            controls,
-            tics: 1,
-            ..Input::default()
-        };
-        session.frame(&pack, &mut map, NO_DEMO, &input).unwrap();
-    }
+    let (_, session) = common::replay_from_level_one(Some(Difficulty::Hardest), &recorded);
     assert_eq!(
         session.phase(),
         Phase::LevelComplete,

@@ -122,3 +122,35 @@ pub fn seconds_after_midnight(text: &str) -> i64 {
         .collect();
     parts[0] * 3600 + parts[1] * 60 + parts[2]
 }
+
+/// The host's replay of a recording made in DOS: the default pack's level 1 started at
+/// `difficulty` (the game's default when `None`), then `controls` played one tic a frame,
+/// as the play loop plays them. Gives the player as the level started, and the session at
+/// the end.
+pub fn replay_from_level_one(
+    difficulty: Option<magic_rays::things::Difficulty>,
+    controls: &[magic_rays::controls::Controls],
+) -> (magic_rays::game::Player, magic_rays::session::Session) {
+    use magic_rays::demo::Demo;
+    use magic_rays::map::Map;
+    use magic_rays::pack::Pack;
+    use magic_rays::session::{Input, Session};
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    if let Some(difficulty) = difficulty {
+        session.set_difficulty(difficulty);
+    }
+    session.start_game(&pack, &mut map, 1).unwrap();
+    let start = session.game.player;
+    let no_demo: Option<&Demo<&[u8]>> = None;
+    for &controls in controls {
+        let input = Input {
+            controls,
+            tics: 1,
+            ..Input::default()
+        };
+        session.frame(&pack, &mut map, no_demo, &input).unwrap();
+    }
+    (start, session)
+}
