@@ -415,6 +415,7 @@ impl Session {
 
     /// One tic of play with `controls`; true when the level ended (the exit thrown, or the
     /// player killed: [`Session::finish_level`] or [`Phase::Died`] follow).
+    #[optimize(size)]
     fn play_tic(&mut self, map: &mut Map, controls: &Controls) -> (bool, Option<Effect>) {
         self.world.update(&mut self.game, map, controls, 1);
         let now = Observed::of(&self.world);
@@ -593,6 +594,7 @@ impl Session {
 
     /// Draws the 3D view (rows 0..160) as the frame shows it: the world from the player's
     /// eye and, while he plays (or the demo does), the weapon in his hand over it.
+    #[inline(never)]
     pub fn draw_view<S, T>(&self, screen: &mut S, map: &Map, textures: &T)
     where
         S: Screen + ?Sized,
@@ -616,15 +618,44 @@ impl Session {
         S: Screen + ?Sized,
         T: TextureSource<Place = S::Place> + SpriteSource + ?Sized,
     {
-        let camera = self.camera();
+        if !self.show_automap {
+            self.draw_view(screen, map, textures);
+        }
+        if self.has_overlay() {
+            self.draw_overlay(screen, map, art);
+        }
+    }
+
+    /// Whether the automap is shown this frame, instead of the view.
+    pub const fn show_automap(&self) -> bool {
+        self.show_automap
+    }
+
+    /// Whether [`Session::draw_overlay`] draws anything this frame: the automap instead of
+    /// the view, or a screen's lines over it (all but the plain play of a level once its
+    /// name is gone). A platform can keep the overlay's code out of its hot path by it.
+    pub const fn has_overlay(&self) -> bool {
+        self.show_automap
+            || !matches!(self.phase, Phase::Playing)
+            || self.phase_tics < LEVEL_NAME_TICS
+    }
+
+    /// The part of [`Session::draw`] that is not the 3D view: the automap (which stands in
+    /// for the view: [`Session::draw`] leaves the view out then), or the lines of the
+    /// title, the demo, the level's name, the red of a death, game over or the tally.
+    pub fn draw_overlay<S: Screen + ?Sized>(&self, screen: &mut S, map: &Map, art: &HudArt) {
         if self.show_automap {
             let world = &self.world;
-            automap::draw_automap(screen, map, &self.seen, &camera, &art.colours, |x, y| {
-                world.door_index(i32::from(x), i32::from(y)).is_some()
-            });
+            automap::draw_automap(
+                screen,
+                map,
+                &self.seen,
+                &self.camera(),
+                &art.colours,
+                |x, y| world.door_index(i32::from(x), i32::from(y)).is_some(),
+            );
             return;
         }
-        self.draw_view(screen, map, textures);
         let colour = art.colours.text;
         match self.phase {
             Phase::Title => {

@@ -33,10 +33,10 @@ use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
     Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall, MusicWork,
-    NearLayout, OpenPackCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
+    NearLayout, OpenPackCall, OverlayCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
     SERVICE_CHECK_FILE, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_MUSIC, SERVICE_OPEN_PACK,
-    SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS, SERVICE_SCREENSHOT,
-    STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
+    SERVICE_OVERLAY, SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS,
+    SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED, ScreenshotCall,
 };
 use super::text::Console;
 use super::text::TextBuffer;
@@ -95,6 +95,7 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
 
 /// Serves one of the cold image's services.
 #[cfg(not(feature = "menus"))]
+#[optimize(size)]
 fn serve(service: u32, argument: u32) {
     match service {
         SERVICE_RUN_MODE => {
@@ -167,6 +168,13 @@ fn serve(service: u32, argument: u32) {
                 MusicWork::FindAdlib => call.adlib = sound_cards::adlib_present(),
                 MusicWork::Song => call.song = song_of(call.pack, call.level),
             }
+        }
+        SERVICE_OVERLAY => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `OverlayCall`, whose references are the caller's live values; GS still holds
+            // VGA memory's segment, as the main image set it (no Rust code changes GS).
+            let call = unsafe { &mut *(argument as *mut OverlayCall<'_>) };
+            call.session.draw_overlay(call.frame, call.map, call.art);
         }
         _ => panic!("a service the cold segment does not have"),
     }

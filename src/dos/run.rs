@@ -7,7 +7,7 @@ use magic_rays::map::Map;
 use magic_rays::pack::PackError;
 use magic_rays::session::Session;
 
-use super::segments::ColdLevels;
+use super::segments::{self, ColdLevels};
 use super::textures::WallColumns;
 use super::vga::BackBuffer;
 
@@ -34,8 +34,13 @@ pub struct Run<'a> {
 impl Run<'_> {
     /// Draws the session's view into the page being made.
     pub fn draw(&mut self) {
-        self.session
-            .draw(&mut *self.frame, self.map, self.textures, self.art);
+        let session = &*self.session;
+        if !session.show_automap() {
+            session.draw_view(&mut *self.frame, self.map, self.textures);
+        }
+        if session.has_overlay() {
+            segments::draw_overlay(self.frame, session, self.map, self.art);
+        }
     }
 
     /// Goes on to the next level from the level-complete screen; false in any other phase.

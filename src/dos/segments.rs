@@ -459,6 +459,26 @@ pub struct MenuFrameCall<'a> {
     pub outcome: MenuOutcome,
 }
 
+/// Draw the session's overlay (`Session::draw_overlay`: the automap instead of the view,
+/// the lines of the title, the demo, a level's name, a death's red, game over, the tally)
+/// into the page being drawn, so that its code stays out of the main segment; the argument
+/// is an [`OverlayCall`]. The far call costs a few hundred cycles, on the frames that have
+/// an overlay only.
+pub const SERVICE_OVERLAY: u32 = 11;
+
+/// The argument of [`SERVICE_OVERLAY`].
+#[repr(C)]
+pub struct OverlayCall<'a> {
+    /// The frame drawn into.
+    pub frame: &'a mut BackBuffer,
+    /// The session whose overlay it is.
+    pub session: &'a Session,
+    /// The level's grid, for the automap.
+    pub map: &'a Map,
+    /// The text's art and the colours.
+    pub art: &'a HudArt,
+}
+
 /// The most key presses one frame hands the menus.
 pub const PRESSED_KEYS: usize = 8;
 
@@ -496,6 +516,8 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<Options<'_>>(), align_of::<Options<'_>>()),
         (size_of::<FileCheckCall>(), align_of::<FileCheckCall>()),
         (size_of::<MusicCall<'_>>(), align_of::<MusicCall<'_>>()),
+        (size_of::<OverlayCall<'_>>(), align_of::<OverlayCall<'_>>()),
+        (size_of::<HudArt>(), align_of::<HudArt>()),
         (size_of::<MenuState>(), align_of::<MenuState>()),
         (
             size_of::<MenusStartCall<'_>>(),
@@ -727,6 +749,17 @@ mod main_side {
         };
         call_cold(SERVICE_SCREENSHOT, (&raw mut call) as u32);
         call.result
+    }
+
+    /// Draws `session`'s overlay into `frame` in the cold segment (see [`SERVICE_OVERLAY`]).
+    pub fn draw_overlay(frame: &mut BackBuffer, session: &Session, map: &Map, art: &HudArt) {
+        let mut call = OverlayCall {
+            frame,
+            session,
+            map,
+            art,
+        };
+        call_cold(SERVICE_OVERLAY, (&raw mut call) as u32);
     }
 
     /// Appends a report's closing lines to `text`, formatted in the cold segment: the

@@ -147,6 +147,7 @@ pub fn run(startup: &Startup) -> ! {
 /// [`read_as_the_game_does`]: each holds a world and maps, and inlined into [`run`] their
 /// frames would be on the stack at once.
 #[inline(never)]
+#[optimize(size)]
 fn render_scenes<const N: usize>(
     pack: &Pack<FarBlock>,
     report: &mut TextBuffer<N>,
