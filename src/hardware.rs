@@ -106,17 +106,26 @@ pub const fn speaker_divisor(hz: u16) -> u16 {
 }
 
 /// The timer's rate while AdLib music plays, in interrupts a second: Wolfenstein 3D's 700 Hz,
-/// ten to each 1/70 s tic, so one handler steps the music every interrupt and counts a tic
-/// every tenth.
+/// about ten to each 1/70 s tic, so one handler steps the music every interrupt and counts
+/// the tics by the PIT's time ([`TimerClock`]).
 pub const MUSIC_TICKS_PER_SECOND: u32 = 700;
-/// Timer interrupts at [`MUSIC_TICKS_PER_SECOND`] in one tic of 1/70 s.
+/// Timer interrupts at [`MUSIC_TICKS_PER_SECOND`] in one tic of 1/70 s, as the rates are
+/// named (the PIT's own rate makes a tic 9.997 of them on average: [`TimerClock`]).
 pub const TIMER_TICKS_PER_TIC: u32 = 10;
 /// The PIT channel 0 divisor for [`MUSIC_TICKS_PER_SECOND`]: 1193182 / 700 = 1704.55, rounded
-/// to 1705, so the timer runs at 699.81 Hz and a tic lasts [`TIC_PIT_COUNTS`] PIT counts.
+/// to 1705, so the timer runs at 699.81 Hz.
 pub const MUSIC_PIT_DIVISOR: u16 = pit_divisor(MUSIC_TICKS_PER_SECOND);
-/// PIT counts in one tic at the music's rate: ten interrupts of [`MUSIC_PIT_DIVISOR`] (17050,
-/// five more than the 70 Hz divisor's 17045; a tic is 0.03% longer, about a second an hour).
-pub const TIC_PIT_COUNTS: u32 = MUSIC_PIT_DIVISOR as u32 * TIMER_TICKS_PER_TIC;
+/// What one interrupt at [`MUSIC_PIT_DIVISOR`] adds to a tic's phase, in PIT counts times the
+/// tic rate: a tic is whole when its phase reaches [`PIT_CLOCK_HZ`] (1/70 s of PIT counts,
+/// times 70), so that no fraction of a PIT count is rounded away.
+pub const TIC_PHASE_PER_INTERRUPT: u32 = MUSIC_PIT_DIVISOR as u32 * TIC_HZ;
+/// The tic rate, 70 Hz (the game's `TICS_PER_SECOND`, from the rates above).
+const TIC_HZ: u32 = MUSIC_TICKS_PER_SECOND / TIMER_TICKS_PER_TIC;
+
+/// Whole tics of 1/70 s in `counts` PIT counts.
+pub const fn tics_in_pit_counts(counts: u64) -> u64 {
+    counts * TIC_HZ as u64 / PIT_CLOCK_HZ as u64
+}
 
 /// The rate of a PIT channel 0 divisor in millihertz: what the hardware really gives for it
 /// (0 stands for 65536, as the PIT reads it).
@@ -139,17 +148,20 @@ pub struct TimerTick {
     pub bios_tick: bool,
 }
 
-/// The count the timer interrupt keeps at the music's rate: the game's tics (one every
-/// [`TIMER_TICKS_PER_TIC`] interrupts) and the BIOS's 18.2 Hz ticks.
+/// The count the timer interrupt keeps at the music's rate: the game's tics of 1/70 s by the
+/// PIT's own time, and the BIOS's 18.2 Hz ticks.
 ///
-/// Nothing is rounded away: the interrupts of a tic begun are kept in `ticks_into_tic`
-/// (0..10) until the tic is whole, so after `10 * n` interrupts there have been exactly `n`
-/// tics whatever the frames took (42000 interrupts, a minute at 700 Hz, make 4200 tics);
-/// and the PIT counts since the last BIOS tick are kept modulo 65536, the excess of each
-/// BIOS tick carried into the next, so the BIOS clock keeps the PIT's own time.
+/// Nothing is rounded away. Each interrupt adds its 1705 PIT counts, times 70, to the phase
+/// of the tic under way ([`TIC_PHASE_PER_INTERRUPT`]), and a tic ends when the phase reaches
+/// [`PIT_CLOCK_HZ`], the rest carried into the next: so after the interrupts of `t` seconds
+/// of PIT time there have been `70 * t` tics, less a fraction of one, whatever the frames took
+/// (a tic is ten interrupts, and one in about 374 is nine: 1705 counts make 699.81
+/// interrupts a second, not 700). The PIT counts since the last BIOS tick are kept modulo
+/// 65536 in the same way, so the BIOS clock keeps the PIT's time too.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct TimerClock {
     tics: u32,
+    tic_phase: u32,
     ticks_into_tic: u8,
     bios_counts: u16,
 }
@@ -159,6 +171,7 @@ impl TimerClock {
     pub const fn new() -> Self {
         Self {
             tics: 0,
+            tic_phase: 0,
             ticks_into_tic: 0,
             bios_counts: 0,
         }
@@ -166,11 +179,14 @@ impl TimerClock {
 
     /// One interrupt at [`MUSIC_PIT_DIVISOR`]: what it brings.
     pub const fn tick(&mut self) -> TimerTick {
-        self.ticks_into_tic += 1;
-        let tic = self.ticks_into_tic as u32 == TIMER_TICKS_PER_TIC;
+        self.tic_phase += TIC_PHASE_PER_INTERRUPT;
+        let tic = self.tic_phase >= PIT_CLOCK_HZ;
         if tic {
+            self.tic_phase -= PIT_CLOCK_HZ;
             self.ticks_into_tic = 0;
             self.tics = self.tics.wrapping_add(1);
+        } else {
+            self.ticks_into_tic += 1;
         }
         let (counts, bios_tick) = self.bios_counts.overflowing_add(MUSIC_PIT_DIVISOR);
         self.bios_counts = counts;
@@ -182,7 +198,7 @@ impl TimerClock {
         self.tics
     }
 
-    /// The interrupts of the tic under way, 0..[`TIMER_TICKS_PER_TIC`].
+    /// The interrupts of the tic under way since the last tic ended (0 to 9).
     pub const fn ticks_into_tic(&self) -> u8 {
         self.ticks_into_tic
     }

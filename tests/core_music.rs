@@ -5,7 +5,8 @@
 use magic_rays::game::TICS_PER_SECOND;
 use magic_rays::hardware::{
     MUSIC_PIT_DIVISOR, MUSIC_TICKS_PER_SECOND, PIT_CLOCK_HZ, PIT_COUNTS_PER_BIOS_TICK,
-    TIC_PIT_COUNTS, TIMER_TICKS_PER_TIC, TimerClock, pit_divisor, pit_rate_millihertz,
+    TIC_PHASE_PER_INTERRUPT, TIMER_TICKS_PER_TIC, TimerClock, pit_divisor, pit_rate_millihertz,
+    tics_in_pit_counts,
 };
 use magic_rays::hash::fnv1a;
 use magic_rays::music::{
@@ -69,7 +70,7 @@ fn little_song() -> Vec<Event> {
 }
 
 #[test]
-fn the_timer_runs_at_700_hz_and_ten_interrupts_make_a_tic() {
+fn the_timer_runs_at_700_hz_and_about_ten_interrupts_make_a_tic() {
     assert_eq!(
         MUSIC_TICKS_PER_SECOND,
         TIMER_TICKS_PER_TIC * TICS_PER_SECOND
@@ -77,54 +78,70 @@ fn the_timer_runs_at_700_hz_and_ten_interrupts_make_a_tic() {
     // 1193182 / 700 = 1704.55: rounded to nearest.
     assert_eq!(MUSIC_PIT_DIVISOR, 1705);
     assert_eq!(MUSIC_PIT_DIVISOR, pit_divisor(700));
-    assert_eq!(TIC_PIT_COUNTS, 17050);
+    assert_eq!(TIC_PHASE_PER_INTERRUPT, 1705 * 70);
     // What the PIT really gives: 699.813 Hz, within 0.03% of 700.
     assert_eq!(pit_rate_millihertz(MUSIC_PIT_DIVISOR), 699_813);
     assert_eq!(pit_rate_millihertz(0), 18_207);
-    let tic_millihertz = pit_rate_millihertz(MUSIC_PIT_DIVISOR) / TIMER_TICKS_PER_TIC;
-    assert!(
-        tic_millihertz.abs_diff(70_000) < 70_000 / 3000,
-        "{tic_millihertz}"
-    );
-    assert_eq!(
-        u64::from(PIT_CLOCK_HZ) * 1000 / u64::from(TIC_PIT_COUNTS),
-        u64::from(tic_millihertz)
-    );
+    assert_eq!(tics_in_pit_counts(u64::from(PIT_CLOCK_HZ)), 70);
+    assert_eq!(tics_in_pit_counts(u64::from(PIT_CLOCK_HZ) - 1), 69);
+    assert_eq!(tics_in_pit_counts(60 * u64::from(PIT_CLOCK_HZ)), 4200);
+}
+
+/// The interrupts in `seconds` of the PIT's time at the music's rate (whole ones).
+fn interrupts_in(seconds: u64) -> u64 {
+    seconds * u64::from(PIT_CLOCK_HZ) / u64::from(MUSIC_PIT_DIVISOR)
 }
 
 #[test]
-fn a_minute_of_interrupts_is_exactly_4200_tics_and_the_bios_keeps_its_time() {
+fn a_minute_of_the_pits_time_is_4200_tics_and_the_bios_keeps_its_time() {
     let mut clock = TimerClock::new();
-    let minute = 60 * MUSIC_TICKS_PER_SECOND;
-    let mut tics = 0;
+    let minute = interrupts_in(60);
+    // 60 s of 1705 counts: 41988.9 interrupts, not 42000.
+    assert_eq!(minute, 41_988);
+    let mut tics = 0u64;
     let mut bios_ticks = 0u64;
+    let mut since_tic = 0;
+    let mut short_tics = 0;
     for interrupt in 1..=minute {
         let tick = clock.tick();
-        assert_eq!(
-            tick.tic,
-            interrupt % TIMER_TICKS_PER_TIC == 0,
-            "{interrupt}"
-        );
-        tics += u32::from(tick.tic);
+        since_tic += 1;
+        tics += u64::from(tick.tic);
         bios_ticks += u64::from(tick.bios_tick);
-        assert_eq!(clock.tics(), interrupt / 10);
-        assert_eq!(u32::from(clock.ticks_into_tic()), interrupt % 10);
+        // At every interrupt the tics are the whole 1/70 s in the PIT counts so far.
+        let pit_counts = interrupt * u64::from(MUSIC_PIT_DIVISOR);
+        assert_eq!(u64::from(clock.tics()), tics_in_pit_counts(pit_counts));
+        if tick.tic {
+            assert!(
+                since_tic == 10 || since_tic == 9,
+                "a tic of {since_tic} interrupts"
+            );
+            short_tics += u32::from(since_tic == 9);
+            since_tic = 0;
+        }
+        assert_eq!(u32::from(clock.ticks_into_tic()), since_tic);
     }
-    assert_eq!(tics, 4200);
+    // The last whole tic ends 0.3 interrupts past the 41988th: 4199 here, the 4200th next.
+    assert_eq!(tics, 4199);
+    assert!(clock.tick().tic);
     assert_eq!(clock.tics(), 4200);
-    assert_eq!(clock.ticks_into_tic(), 0);
+    // Ten interrupts a tic but for the ones that catch up with the PIT: 11 of 4200.
+    assert_eq!(short_tics, 11);
     // A BIOS tick each time 65536 PIT counts have passed, none lost to rounding.
-    let pit_counts = u64::from(minute) * u64::from(MUSIC_PIT_DIVISOR);
+    let pit_counts = minute * u64::from(MUSIC_PIT_DIVISOR);
     assert_eq!(bios_ticks, pit_counts / u64::from(PIT_COUNTS_PER_BIOS_TICK));
     assert_eq!(bios_ticks, 1092);
-    // The interrupts of a tic begun are kept, not dropped: 7 more, then 3 make one tic.
-    for _ in 0..7 {
-        assert!(!clock.tick().tic);
+}
+
+#[test]
+fn an_hour_of_the_pits_time_is_252000_tics() {
+    let mut clock = TimerClock::new();
+    for _ in 0..interrupts_in(3600) {
+        clock.tick();
     }
-    assert_eq!((clock.tics(), clock.ticks_into_tic()), (4200, 7));
-    let last = [clock.tick(), clock.tick(), clock.tick()];
-    assert_eq!(last.map(|tick| tick.tic), [false, false, true]);
-    assert_eq!((clock.tics(), clock.ticks_into_tic()), (4201, 0));
+    // 3600 s: the interrupts end 0.5 of one short of the hour, less than a tic.
+    assert_eq!(clock.tics(), 251_999);
+    clock.tick();
+    assert_eq!(clock.tics(), 252_000);
 }
 
 #[test]

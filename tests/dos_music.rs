@@ -13,7 +13,8 @@ use std::time::Duration;
 use common::{WAIT_FOR_KEY_COM, built};
 use magic_rays::controls::Controls;
 use magic_rays::demo::Demo;
-use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
+use magic_rays::hardware::{MUSIC_PIT_DIVISOR, PIT_CLOCK_HZ, tics_in_pit_counts};
+use magic_rays::music::level_song;
 use magic_rays::pack::Pack;
 use magic_rays_tools::dosbox::{Cycles, scratch_dir};
 use magic_rays_tools::dosbox_x::{self, Clock, KeyAction, KeyEvent, Request, glfw};
@@ -29,12 +30,14 @@ const WITHOUT_CARDS: [(&str, &str); 2] =
 /// The emulated speed of the minute's run: 4000 cycles a millisecond, which the host keeps
 /// up with.
 const MINUTE_CYCLES: u32 = 4000;
-/// How far a minute's tics, by the line through the taps, may be from 4200. The PIT's own
-/// count is 4198.9 (the 1705 divisor makes a tic 0.03% long); the emulated clock, the count
-/// of the mixer's samples, ran about 0.07% slow against the emulator's PIT in the runs of
-/// this test (4201.4 to 4201.8 tics; the first to the last tap alone, 4202, and 4193 to
-/// 4203 in runs with two taps and other emulators beside them). A timer that lost one
-/// interrupt in 1000 (4.2 tics short) or counted nine interrupts a tic (4665) is outside.
+/// How far a minute of the PIT's time, by the line through the taps, may be from 4200 tics.
+/// The game's count is exact by the PIT (`TimerClock`, and `tests/core_music.rs` to the tic);
+/// what this run measures it by is not. The mixer's clock is timed against the PIT by the
+/// song's loop (to 0.0004%), but the taps land by that clock as the runner hands them over,
+/// and their line came out 1.0 and 1.9 tics over 4200 in two runs here (the ten-interrupt
+/// tic of before, 4198.9 by the PIT, would read about the same): so this bounds what the
+/// emulator can show, two tics. A timer that lost one interrupt in 1000 (4195.8) or counted
+/// nine interrupts a tic (4665) is outside.
 const MINUTE_SLACK_TICS: f64 = 2.0;
 /// The minute's taps of Right: the first this long after the start, then one every
 /// [`TAP_EVERY_MS`], [`TAPS`] more, the last a minute after the first.
@@ -181,7 +184,7 @@ fn the_title_music_plays_its_first_notes_at_their_pitches() {
         .position(|sample| sample.abs() > SOUND_LEVEL)
         .expect("the title screen made a sound");
     let seconds_of =
-        |ticks: u32| f64::from(ticks) * f64::from(TIC_PIT_COUNTS) / 10.0 / f64::from(PIT_CLOCK_HZ);
+        |ticks: u32| f64::from(ticks) * f64::from(MUSIC_PIT_DIVISOR) / f64::from(PIT_CLOCK_HZ);
     let mut heard = Vec::new();
     for pair in notes.windows(2).take(NOTES_CHECKED) {
         let (note, next) = (&pair[0], &pair[1]);
@@ -276,6 +279,106 @@ fn slope(points: &[(f64, f64)]) -> f64 {
     covariance / variance
 }
 
+/// Bins of the sound's loudness a second, for timing the song's loop.
+const LOUDNESS_BINS_HZ: u32 = 1000;
+/// The stretches of the loop compared with their repeats: this long, one this far after
+/// the other, as many as the capture holds.
+const LOOP_WINDOW_S: f64 = 8.0;
+const LOOP_WINDOW_EVERY_S: f64 = 4.0;
+/// How far a repeat is looked for either side of where the PIT puts it: 0.4%.
+const LOOP_SEARCH: f64 = 0.004;
+/// A stretch's best match must be at least this correlated (the song's own repeats reach
+/// 0.8 to 0.9; its neighbours' lags about half that).
+const LOOP_MATCH: f64 = 0.6;
+
+/// How long a second of the PIT's time is in the emulated clock's seconds (the mixer's
+/// samples, at `rate`), from level 1's song in `samples`. The music player steps the song at
+/// every timer interrupt, so its loop, `loop_ticks` interrupts of 1705 PIT counts, repeats
+/// the same sound after exactly that long in the PIT's time: each stretch of the loop's
+/// loudness (1 ms bins) is matched with the stretch a loop later by the best correlation,
+/// and the loop's length in the clock's seconds, averaged over the stretches, against its
+/// length in the PIT's gives the ratio.
+fn clock_seconds_per_pit_second(samples: &[f32], rate: u32) -> f64 {
+    let pack = Pack::open(built().pack.as_slice()).expect("the built pack opens");
+    let index = level_song(1, pack.song_count()).expect("the pack has a song for level 1");
+    let song = pack.song(index).expect("level 1's song opens");
+    let pit_seconds =
+        |ticks: u32| f64::from(ticks) * f64::from(MUSIC_PIT_DIVISOR) / f64::from(PIT_CLOCK_HZ);
+    let header = song.header();
+    let loop_pit_s = pit_seconds(header.loop_ticks);
+    let before_loop_s = pit_seconds(
+        (0..header.loop_from)
+            .map(|event| u32::from(song.event(event).delay))
+            .sum(),
+    );
+    let per_bin = (rate / LOUDNESS_BINS_HZ) as usize;
+    let loudness: Vec<f64> = samples
+        .chunks_exact(per_bin)
+        .map(|bin| {
+            bin.iter()
+                .map(|&x| f64::from(x) * f64::from(x))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
+    let bins_hz = f64::from(LOUDNESS_BINS_HZ);
+    let onset = loudness
+        .iter()
+        .position(|&level| level > f64::from(SOUND_LEVEL))
+        .expect("the level's song was heard");
+    let window = (LOOP_WINDOW_S * bins_hz) as usize;
+    let nominal = loop_pit_s * bins_hz;
+    let (low, high) = (
+        (nominal * (1.0 - LOOP_SEARCH)) as usize,
+        (nominal * (1.0 + LOOP_SEARCH)) as usize,
+    );
+    let correlation = |from: usize, lag: usize| {
+        let (a, b) = (
+            &loudness[from..from + window],
+            &loudness[from + lag..from + lag + window],
+        );
+        let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+        let (mean_a, mean_b) = (mean(a), mean(b));
+        let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+        for (&x, &y) in a.iter().zip(b) {
+            ab += (x - mean_a) * (y - mean_b);
+            aa += (x - mean_a) * (x - mean_a);
+            bb += (y - mean_b) * (y - mean_b);
+        }
+        ab / (aa * bb).sqrt()
+    };
+    // Stretches inside the loop: past the part before it, and a second more.
+    let first = onset + ((before_loop_s + 1.0) * bins_hz) as usize;
+    let mut loops_clock_s = Vec::new();
+    let mut from = first;
+    while from + high + window < loudness.len() {
+        let scores: Vec<f64> = (low..=high).map(|lag| correlation(from, lag)).collect();
+        let best = (0..scores.len())
+            .max_by(|&x, &y| scores[x].total_cmp(&scores[y]))
+            .expect("lags were tried");
+        assert!(
+            scores[best] > LOOP_MATCH && best > 0 && best + 1 < scores.len(),
+            "the song's loop repeats in the capture {} s in: best lag {} bins (the PIT's \
+             {nominal:.1}), correlation {:.3}",
+            (from - onset) / LOUDNESS_BINS_HZ as usize,
+            low + best,
+            scores[best]
+        );
+        // The peak between bins: the parabola through the best lag and its neighbours.
+        let (before, at, after) = (scores[best - 1], scores[best], scores[best + 1]);
+        let shift = 0.5 * (before - after) / (before - 2.0 * at + after);
+        loops_clock_s.push(((low + best) as f64 + shift) / bins_hz);
+        from += (LOOP_WINDOW_EVERY_S * bins_hz) as usize;
+    }
+    assert!(
+        !loops_clock_s.is_empty(),
+        "the capture ({} s) holds a loop of {loop_pit_s:.1} s and its repeat",
+        loudness.len() / LOUDNESS_BINS_HZ as usize
+    );
+    eprintln!("the loop of {loop_pit_s:.4} s of the PIT lasts, by the clock: {loops_clock_s:.4?}");
+    loops_clock_s.iter().sum::<f64>() / loops_clock_s.len() as f64 / loop_pit_s
+}
+
 #[test]
 fn a_minute_of_play_with_music_is_4200_tics() {
     let dir = scratch_dir("music-minute").unwrap();
@@ -290,6 +393,8 @@ fn a_minute_of_play_with_music_is_4200_tics() {
     // 2% and 4% too few tics).
     request.cycles = Cycles::Fixed(MINUTE_CYCLES);
     request.clock = Clock::Emulated;
+    let sound_path = dir.with_extension("f32");
+    request.sound_out = Some(sound_path.clone());
     request.timeout = Duration::from_secs(400);
     let taps: Vec<u32> = (0..=TAPS)
         .map(|tap| FIRST_TAP_MS + tap * TAP_EVERY_MS)
@@ -327,20 +432,30 @@ fn a_minute_of_play_with_music_is_4200_tics() {
         .zip(&starts)
         .map(|(&ms, &tic)| (f64::from(ms), f64::from(tic)))
         .collect();
-    // Tics a minute: the line through every tap, which averages out the frame each tap waits
-    // for and the emulated clock's steps.
-    let per_minute = slope(&points) * 60_000.0;
+    // Tics a minute of the emulated clock: the line through every tap, which averages out
+    // the frame each tap waits for and the emulated clock's steps.
+    let per_clock_minute = slope(&points) * 60_000.0;
     let first_to_last = starts[starts.len() - 1] - starts[0];
-    // The 700 Hz divisor, 1705, makes a tic 17050 PIT counts: 60 s is 4198.9 tics of it.
-    let expected = 60.0 * f64::from(PIT_CLOCK_HZ) / f64::from(TIC_PIT_COUNTS);
+    // That clock counts the mixer's samples, which runs a little off the emulator's PIT
+    // (0.06% to 0.09% fast in this test's runs: 2.5 to 4 tics a minute). The level's song
+    // times it against the PIT: its loop lasts `loop_ticks` interrupts of the PIT, and the
+    // sound repeats after that many of the mixer's samples.
+    let samples = read_samples(&sound_path);
+    let rate = outcome.sound_hz.expect("the runner gives the sound's rate");
+    let clock_per_pit = clock_seconds_per_pit_second(&samples, rate);
+    let per_minute = per_clock_minute * clock_per_pit;
+    // The game counts its tics by the PIT's time (`TimerClock`): 60 s of it are 4200.
+    let expected = tics_in_pit_counts(60 * u64::from(PIT_CLOCK_HZ)) as f64;
     eprintln!(
-        "a minute of emulated time: {per_minute:.2} tics by {} taps, {first_to_last} from the \
-         first to the last (the PIT's {expected:.2})",
+        "a minute of the emulated clock: {per_clock_minute:.2} tics by {} taps, \
+         {first_to_last} from the first to the last; the PIT's second is {clock_per_pit:.6} \
+         of the clock's, so a minute of the PIT is {per_minute:.2} tics (expected {expected})",
         taps.len()
     );
     assert!(
-        (per_minute - 4200.0).abs() <= MINUTE_SLACK_TICS,
-        "a minute of emulated time made {per_minute:.2} tics, not 4200 (the PIT's {expected:.2})"
+        (per_minute - expected).abs() <= MINUTE_SLACK_TICS,
+        "a minute of the PIT's time made {per_minute:.2} tics, not {expected}"
     );
+    let _ = std::fs::remove_file(&sound_path);
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -20,7 +20,7 @@ use core::arch::{asm, global_asm};
 use core::sync::atomic::{AtomicU32, Ordering};
 
 use magic_rays::cli::{self, Command};
-use magic_rays::hardware::{PIT_CLOCK_HZ, TIC_PIT_COUNTS};
+use magic_rays::hardware::{PIT_CLOCK_HZ, tics_in_pit_counts};
 use magic_rays::music::{Song, TITLE_SONG, level_song};
 use magic_rays::pack::Pack;
 use magic_rays::screen::FrameStage;
@@ -332,7 +332,7 @@ pub fn write_timedemo(text: &mut TextBuffer<REPORT_TAIL>, figures: &TimedemoFigu
     // counts a frame, which keeps to 32 bits: a frame is over 1,000 counts).
     let rate = |frames: u32, counts: u32| PIT_CLOCK_HZ * 100 / (counts / frames.max(1)).max(1);
     text.decimal(b"frames", frames);
-    text.decimal(b"tics", total / TIC_PIT_COUNTS);
+    text.decimal(b"tics", tics_in_pit_counts(u64::from(total)) as u32);
     text.hundredths(b"fps_total", rate(frames, total));
     let worst = if frames > WORST_FRAMES {
         rate(WORST_FRAMES, figures.worst)
