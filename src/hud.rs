@@ -1,7 +1,7 @@
 //! The head-up display: text in the pack's bitmap font, the status bar, a message line and a
 //! frame-rate counter.
 //!
-//! Everything is drawn through [`Screen::fill_column`], so the HUD
+//! Everything is drawn through [`Screen::fill_block`] (columns of one colour), so the HUD
 //! needs nothing from the platform beyond what the 3D view already uses. The art (a 6x8 font
 //! for ASCII 32..=127, fourteen 16x16 icons and the colours of every HUD element) comes from
 //! the pack's `HUD ` section, copied into a [`HudArt`] of under 5 KiB so drawing never reads
@@ -313,19 +313,22 @@ pub fn fill_rect<S: Screen + ?Sized>(
     colour: u8,
 ) {
     let (x1, y1) = (x1.min(WIDTH as u16), y1.min(HEIGHT as u16));
-    if y0 >= y1 {
-        return;
-    }
-    for x in x0..x1 {
-        screen.fill_column(x, y0, y1, colour);
+    if x0 < x1 && y0 < y1 {
+        screen.fill_block(x0, x1, y0, y1, colour);
     }
 }
 
-/// Fills the pixels `y0..y1` of column `x` with `colour`, clipped to the frame.
-fn fill_clipped_column<S: Screen + ?Sized>(screen: &mut S, x: i32, y0: i32, y1: i32, colour: u8) {
+/// Fills the pixels `y0..y1` of columns `x0..x1` with `colour`, clipped to the frame.
+fn fill_clipped_block<S: Screen + ?Sized>(
+    screen: &mut S,
+    (x0, x1): (i32, i32),
+    (y0, y1): (i32, i32),
+    colour: u8,
+) {
+    let (x0, x1) = (x0.max(0), x1.min(WIDTH as i32));
     let (y0, y1) = (y0.max(0), y1.min(HEIGHT as i32));
-    if (0..WIDTH as i32).contains(&x) && y0 < y1 {
-        screen.fill_column(x as u16, y0 as u16, y1 as u16, colour);
+    if x0 < x1 && y0 < y1 {
+        screen.fill_block(x0 as u16, x1 as u16, y0 as u16, y1 as u16, colour);
     }
 }
 
@@ -333,8 +336,9 @@ fn fill_clipped_column<S: Screen + ?Sized>(screen: &mut S, x: i32, y0: i32, y1: 
 /// screen pixels, clipped to the frame. Returns the x just after the last character.
 ///
 /// A glyph is drawn column by column, each run of set pixels in a column as one
-/// [`Screen::fill_column`] a screen column: a display draws a column run in a few
-/// instructions a pixel, where a pixel at a time costs it several times that.
+/// [`Screen::fill_block`], `scale` screen columns wide: a display draws a run in a few
+/// instructions a pixel (the DOS one a store for up to four columns), where a pixel at a
+/// time costs it several times that.
 pub fn draw_text<S: Screen + ?Sized>(
     screen: &mut S,
     art: &HudArt,
@@ -363,9 +367,7 @@ pub fn draw_text<S: Screen + ?Sized>(
                     row += 1;
                 }
                 let (top, bottom) = (y + first as i32 * scale, y + row as i32 * scale);
-                for dx in 0..scale {
-                    fill_clipped_column(screen, left + dx, top, bottom, colour);
-                }
+                fill_clipped_block(screen, (left, left + scale), (top, bottom), colour);
             }
         }
         pen += i32::from(GLYPH_ADVANCE) * scale;
@@ -584,7 +586,8 @@ fn draw_panel<S: Screen + ?Sized>(screen: &mut S, art: &HudArt, panel: Panel, la
 
 /// Draws `icon` with its top-left corner at (`x`, `y`), each icon pixel `scale` x `scale`
 /// screen pixels, clipped to the frame; transparent pixels are skipped. Each run of one
-/// colour down a column of the icon is drawn as one [`Screen::fill_column`] a screen column.
+/// colour down a column of the icon is drawn as one [`Screen::fill_block`], `scale` columns
+/// wide.
 pub fn draw_icon<S: Screen + ?Sized>(
     screen: &mut S,
     art: &HudArt,
@@ -610,9 +613,7 @@ pub fn draw_icon<S: Screen + ?Sized>(
             }
             let top = i32::from(y) + first as i32 * scale;
             let bottom = i32::from(y) + row as i32 * scale;
-            for dx in 0..scale {
-                fill_clipped_column(screen, left + dx, top, bottom, colour);
-            }
+            fill_clipped_block(screen, (left, left + scale), (top, bottom), colour);
         }
     }
 }

@@ -89,6 +89,15 @@ pub trait Screen {
         }
     }
 
+    /// Fills the pixels `y_start..y_end` of columns `x_start..x_end` with `colour`, as
+    /// [`Screen::fill_column`] on each column does. A display may fill several columns with
+    /// one store (the DOS one, whose bytes hold a pixel of four columns, one a plane).
+    fn fill_block(&mut self, x_start: u16, x_end: u16, y_start: u16, y_end: u16, colour: u8) {
+        for x in x_start..x_end {
+            self.fill_column(x, y_start, y_end, colour);
+        }
+    }
+
     /// Fills whole rows `y_start..y_end` with `colour` (floor and ceiling).
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
         for y in y_start..y_end {

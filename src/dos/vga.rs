@@ -597,6 +597,23 @@ impl Screen for BackBuffer {
         }
     }
 
+    /// Each group of four columns (one byte a row) at once: the group's columns in the block
+    /// are its planes enabled together, so a row of a whole group is one store.
+    fn fill_block(&mut self, x_start: u16, x_end: u16, y_start: u16, y_end: u16, colour: u8) {
+        let pen = self.pen();
+        let mut x = x_start;
+        while x < x_end {
+            let group_end = ((x | 3) + 1).min(x_end);
+            pen.select_planes(((1u8 << (group_end - x)) - 1) << (x % 4));
+            let mut offset = pen.offset(x, y_start);
+            for _ in y_start..y_end {
+                pen.store(offset, colour);
+                offset += ROW_BYTES;
+            }
+            x = group_end;
+        }
+    }
+
     fn fill_rows(&mut self, y_start: u16, y_end: u16, colour: u8) {
         let pen = self.pen();
         pen.select_planes(ALL_PLANES);
