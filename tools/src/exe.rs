@@ -217,11 +217,33 @@ pub struct DosImages {
     pub menus: Vec<u8>,
 }
 
+/// Held while an image is built and its ELF file read, by the threads of this process
+/// (`DOS_BUILD_LOCK_FILE` holds the other processes off).
+static DOS_BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
+/// The file in the DOS build's target directory that a build of an image locks.
+const DOS_BUILD_LOCK_FILE: &str = "image-build.lock";
+
 /// Compiles one image of the DOS program and returns the linked ELF file's bytes.
-pub fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
+///
+/// Every image is linked to the same path, so the build and the read of that file are one
+/// step that no other build may come between: two tests that build the program at once
+/// (the threads of one test binary, or two `cargo test`s) would otherwise each read
+/// whichever image was linked last, and an EXE could get the menus image as its cold
+/// segment (seen as "a service the menus segment does not have").
+fn compile_dos_image(image: Image) -> Result<Vec<u8>, String> {
     ensure_rust_src()?;
     let root = project_root();
     let target_dir = root.join("target/dos-build");
+    let _this_process = DOS_BUILD
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    std::fs::create_dir_all(&target_dir)
+        .map_err(|e| format!("cannot create {}: {e}", target_dir.display()))?;
+    let lock_path = target_dir.join(DOS_BUILD_LOCK_FILE);
+    let lock = std::fs::File::create(&lock_path)
+        .map_err(|e| format!("cannot create {}: {e}", lock_path.display()))?;
+    lock.lock()
+        .map_err(|e| format!("cannot lock {}: {e}", lock_path.display()))?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
     match image {
