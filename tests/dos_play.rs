@@ -12,12 +12,18 @@ use common::{Report, built};
 use magic_rays::demo::Demo;
 use magic_rays::game::WALK_TURN_STEP;
 use magic_rays_tools::dosbox::scratch_dir;
-use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
+use magic_rays_tools::dosbox_x::{
+    self, Clock, ClockZero, Cycles, KeyAction, KeyEvent, Request, glfw,
+};
 
-/// How far the tics a key was held may stray from the schedule (about 0.65 s of the 1 s held):
-/// key events are timed by the host's clock, the game by the emulated PIT, which runs slower
-/// than the host's clock on a loaded machine.
-const TIC_SLACK: i64 = 45;
+/// How far the tics a key was held may stray from the schedule's 70: the keys are timed in
+/// emulated time (the mixer's samples, counted from the game's switch to its video mode),
+/// as the game's tics are, so a key lands within a frame of its time, a frame being a tic
+/// or two at these cycles; and the mixer's clock is within 0.1% of the PIT's.
+const TIC_SLACK: i64 = 4;
+/// The emulated speed: fixed, so that the host keeps up and the emulated clock is the
+/// emulator's own time (as in `tests/dos_playthrough.rs`).
+const CYCLES: u32 = 12_000;
 
 fn key(at_ms: u32, key: u16, action: KeyAction) -> KeyEvent {
     KeyEvent { at_ms, key, action }
@@ -34,13 +40,17 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     )
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
-    request.timeout = std::time::Duration::from_secs(40);
+    request.timeout = std::time::Duration::from_secs(60);
+    request.cycles = Cycles::Fixed(CYCLES);
+    request.clock = Clock::Emulated;
+    // The probe before the game stays in text mode: the clock starts at the game's mode.
+    request.clock_zero = ClockZero::Video;
     request.keys = vec![
-        key(1500, glfw::RIGHT, KeyAction::Down),
-        key(2500, glfw::RIGHT, KeyAction::Up),
-        key(2500, glfw::UP, KeyAction::Down),
-        key(3500, glfw::UP, KeyAction::Up),
-        key(4000, glfw::ESCAPE, KeyAction::Press),
+        key(1000, glfw::RIGHT, KeyAction::Down),
+        key(2000, glfw::RIGHT, KeyAction::Up),
+        key(2000, glfw::UP, KeyAction::Down),
+        key(3000, glfw::UP, KeyAction::Up),
+        key(3500, glfw::ESCAPE, KeyAction::Press),
     ];
     let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed {e}"));
     let read = |name: &str| {
@@ -73,6 +83,11 @@ fn keys_sent_to_the_emulator_move_the_player_as_the_core_predicts() {
     let walking: Vec<u32> = (0..demo.tics())
         .filter(|&tic| demo.controls(tic).forward)
         .collect();
+    eprintln!(
+        "held: Right {} tics, Up {} tics (70 each by the schedule)",
+        turning.len(),
+        walking.len()
+    );
     assert!(
         (turning.len() as i64 - 70).abs() <= TIC_SLACK,
         "turned {} tics",
@@ -121,7 +136,7 @@ fn a_tap_of_esc_shorter_than_a_frame_opens_the_menu_whose_quit_ends_the_game() {
     )
     .unwrap();
     let mut request = Request::new(&dir, "CALL GO.BAT");
-    request.cycles = dosbox_x::Cycles::Fixed(3000);
+    request.cycles = Cycles::Fixed(3000);
     request.timeout = std::time::Duration::from_secs(45);
     // Well after the game is playing (its start-up takes about two seconds at 3000 cycles,
     // longer on a loaded host), and so long before the timeout that a lost tap shows.
