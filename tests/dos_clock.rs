@@ -13,7 +13,7 @@ mod common;
 
 use common::{WAIT_FOR_KEY_COM, built, seconds_after_midnight};
 use magic_rays_tools::dosbox::scratch_dir;
-use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
+use magic_rays_tools::dosbox_x::{KeyAction, KeyEvent, Request, glfw};
 
 #[test]
 fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
@@ -60,7 +60,11 @@ fn the_bios_clock_runs_true_through_the_game_and_past_midnight() {
             action: KeyAction::Press,
         },
     ];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed {e}"));
+    let outcome = common::run_dosbox_x(&request, || {
+        for name in ["AFTER1.TXT", "AFTER2.TXT"] {
+            let _ = std::fs::remove_file(dir.join(name));
+        }
+    });
     let read = |name: &str| {
         std::fs::read_to_string(dir.join(name))
             .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))

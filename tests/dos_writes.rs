@@ -16,7 +16,7 @@ mod common;
 
 use common::built;
 use magic_rays_tools::dosbox::{self, Outcome, Run, scratch_dir};
-use magic_rays_tools::dosbox_x::{self, KeyAction, KeyEvent, Request, glfw};
+use magic_rays_tools::dosbox_x::{KeyAction, KeyEvent, Request, glfw};
 use magic_rays_tools::packer;
 
 /// Bytes in a sector of the image.
@@ -250,21 +250,10 @@ fn record_on_full_disk(full: Full, esc_at_ms: u32) -> (u8, String, Vec<String>) 
         key: glfw::ESCAPE,
         action: KeyAction::Press,
     }];
-    // The WebAssembly DOSBox-X once stopped with `RuntimeError: unreachable` in this run (a
-    // crash of the emulator's own code, seen once in CI): such a crash, and only that, gets
-    // one more run, from the same floppy, and says so. The game's outcome is never retried.
-    let mut retried = false;
-    let outcome = loop {
+    // Each run from the same nearly full floppy (a crash of the emulator runs once more).
+    let outcome = common::run_dosbox_x(&request, || {
         std::fs::write(dir.join("FULL.IMG"), nearly_full_floppy(full)).unwrap();
-        match dosbox_x::run(&request) {
-            Ok(outcome) => break outcome,
-            Err(error) if error.contains("RuntimeError") && !retried => {
-                eprintln!("DOSBox-X crashed; running the test once more: {error:.300}");
-                retried = true;
-            }
-            Err(error) => panic!("DOSBox-X: {error}"),
-        }
-    };
+    });
     let read = |name: &str| std::fs::read(dir.join(name)).unwrap_or_default();
     let code = String::from_utf8_lossy(&read("RC.TXT")).trim().to_string();
     // The batch file writes 8 for exit code 8 and `other` for anything else (DOSBox-X's

@@ -154,3 +154,25 @@ pub fn replay_from_level_one(
     }
     (start, session)
 }
+
+/// Runs `request` on DOSBox-X. A crash of the WebAssembly emulator's own code (the runner
+/// reports a `RuntimeError`, such as `unreachable`: seen once in a while in CI, never the
+/// game's doing) gets one more run, after `reset` has put the run's files back as the test
+/// made them, and says so on stderr; any other failure, and the game's outcome, are never
+/// retried.
+pub fn run_dosbox_x(
+    request: &magic_rays_tools::dosbox_x::Request,
+    reset: impl Fn(),
+) -> magic_rays_tools::dosbox_x::RunOutcome {
+    reset();
+    match magic_rays_tools::dosbox_x::run(request) {
+        Ok(outcome) => outcome,
+        Err(error) if error.contains("RuntimeError") => {
+            eprintln!("DOSBox-X crashed; running it once more: {error:.300}");
+            reset();
+            magic_rays_tools::dosbox_x::run(request)
+                .unwrap_or_else(|error| panic!("DOSBox-X, run again: {error}"))
+        }
+        Err(error) => panic!("DOSBox-X: {error}"),
+    }
+}
