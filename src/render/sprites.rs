@@ -166,6 +166,12 @@ pub fn draw_sprites<S: Screen + ?Sized, T: SpriteSource + ?Sized>(
         u_start: 0,
         u_step: 0,
     };
+    // A world with no sprites at all (the bench's) does not pay for clearing the list's
+    // places, about 0.9 kc a frame in DOS.
+    let mut sprites = sprites.into_iter().peekable();
+    if sprites.peek().is_none() {
+        return;
+    }
     let mut order = [(unseen, 0u16); MAX_SPRITES_DRAWN];
     let mut count = 0;
     for sprite in sprites {
