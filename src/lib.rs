@@ -32,6 +32,7 @@ pub mod menu;
 pub mod mock_vga;
 pub mod music;
 pub mod pack;
+pub mod pointer;
 pub mod program_file;
 pub mod random;
 pub mod raycast;

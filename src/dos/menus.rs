@@ -13,13 +13,15 @@
 //! goes on.
 
 use magic_rays::config::{self, CONFIG_MAX_BYTES};
-use magic_rays::controls::typed_character;
+use magic_rays::controls::{scancode, typed_character};
 use magic_rays::menu::{EMPTY_SLOT_MESSAGE, Menu, MenuAction, MenuInput, SlotState};
+use magic_rays::pointer::Pointer;
 use magic_rays::save::{self, LevelsId, SLOTS, SlotName};
 use magic_rays::scores::{self, Score, Scores};
 use magic_rays::typing::{NameEntry, Typing};
 
 use super::int21::{self, AtomicFile};
+use super::mouse;
 use super::segments::{
     MenuFrameCall, MenuOutcome, MenuScreen, MenuState, MenusStartCall, NOTICE_LEN,
     SERVICE_GAME_ENDED, SERVICE_MENU_FRAME, SERVICE_MENUS_START, SERVICE_QUICK,
@@ -149,6 +151,7 @@ fn start(call: &mut MenusStartCall<'_>) {
         last_slot: 0,
         notice: [0; NOTICE_LEN],
         notice_len: 0,
+        pointer: Pointer::CENTRE,
     };
     // SAFETY: the caller's place for the state, which it lends for the call and reads only
     // after this service wrote it whole.
@@ -248,12 +251,22 @@ fn load_slot(call: &mut MenuFrameCall<'_>, slot: u8) -> Result<(), &'static str>
         .map_err(|error| error.message())
 }
 
-/// One frame of the menus: the keys handled, then the page drawn over the view.
+/// One frame of the menus: the keys handled, then the mouse, then the page drawn over the
+/// view (with the pointer over the menu).
 fn frame(call: &mut MenuFrameCall<'_>) {
     if call.opening {
         let in_game = call.session.phase() == magic_rays::session::Phase::Playing;
         call.state.menu.open(in_game);
         call.state.screen = MenuScreen::Menu;
+        call.state.pointer = Pointer::CENTRE;
+        if call.mouse {
+            // What moved and what was clicked in play is not the menu's.
+            let _ = (
+                mouse::pointer_motion(),
+                mouse::presses(0),
+                mouse::presses(1),
+            );
+        }
     }
     for index in 0..usize::from(call.count).min(call.pressed.len()) {
         let key = call.pressed[index];
@@ -266,9 +279,17 @@ fn frame(call: &mut MenuFrameCall<'_>) {
             break;
         }
     }
+    if call.mouse && call.outcome == MenuOutcome::Stay {
+        menu_mouse(call);
+    }
     let state = &*call.state;
     match state.screen {
-        MenuScreen::Menu => state.menu.draw(call.frame, call.art),
+        MenuScreen::Menu => {
+            state.menu.draw(call.frame, call.art);
+            if call.mouse {
+                state.pointer.draw(call.frame, &call.art.colours);
+            }
+        }
         MenuScreen::Scores => scores::draw(
             call.frame,
             call.art,
@@ -279,6 +300,33 @@ fn frame(call: &mut MenuFrameCall<'_>) {
     }
 }
 
+/// The mouse in the menus: its motion moves the pointer (over an item, the cursor goes
+/// there), the left button chooses the item under it, the right one is Esc; on the high
+/// scores, with no name being typed, either button goes back.
+fn menu_mouse(call: &mut MenuFrameCall<'_>) {
+    let (across, down) = mouse::pointer_motion();
+    let click = mouse::presses(0) > 0;
+    let back = mouse::presses(1) > 0;
+    match call.state.screen {
+        MenuScreen::Menu => {
+            let moved = (across, down) != (0, 0);
+            call.state.pointer = call.state.pointer.moved(across, down);
+            if moved || click {
+                let (x, y) = call.state.pointer.place();
+                let action = call.state.menu.handle(MenuInput::Pointer { x, y, click });
+                act(call, action);
+            }
+            if back && call.outcome == MenuOutcome::Stay && call.state.screen == MenuScreen::Menu {
+                menu_key(call, scancode::ESC);
+            }
+        }
+        MenuScreen::Scores if call.state.typing.is_none() && (click || back) => {
+            call.state.screen = call.state.scores_return;
+        }
+        _ => {}
+    }
+}
+
 /// A key pressed on the menu.
 fn menu_key(call: &mut MenuFrameCall<'_>, key: u8) {
     let character = typed_character(key, call.shifted).unwrap_or(0);
@@ -286,6 +334,11 @@ fn menu_key(call: &mut MenuFrameCall<'_>, key: u8) {
         index: key,
         character,
     });
+    act(call, action);
+}
+
+/// Does what the menu's `action` says.
+fn act(call: &mut MenuFrameCall<'_>, action: MenuAction) {
     match action {
         MenuAction::Nothing => {}
         MenuAction::Resume => call.state.screen = MenuScreen::Closed,

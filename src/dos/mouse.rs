@@ -5,7 +5,9 @@
 //! Why a driver call a frame rather than a handler: the play loop needs only what moved
 //! since the last frame (function 0Bh's mickey counter, which the driver keeps) and which
 //! buttons are down (function 3), and the game works without a mouse: with no driver (the
-//! vector is null) or a driver that says none is there, every read is zero.
+//! vector is null) or a driver that says none is there, every read is zero. The menus
+//! image reads both motion counters and the presses counted (function 5) for its pointer,
+//! when the main image says a mouse is there.
 
 use core::arch::asm;
 use core::sync::atomic::{AtomicBool, Ordering};
@@ -71,6 +73,39 @@ pub fn buttons() -> u16 {
         );
     }
     held
+}
+
+/// Both motion counters since the last read (function 0Bh), across and down, for the menus'
+/// pointer: the menus image's call, made only when the main image found a mouse (this
+/// image's copy of [`detect`]'s flag is never set).
+#[cfg(feature = "menus")]
+pub fn pointer_motion() -> (i16, i16) {
+    let (across, down): (u16, u16);
+    // SAFETY: as in `motion`.
+    unsafe {
+        asm!("int 0x33", inout("ax") 0x000Bu16 => _, out("cx") across, out("dx") down);
+    }
+    (across as i16, down as i16)
+}
+
+/// How many times `button` (0 the left, 1 the right) went down since the last call for it
+/// (function 5, which resets that count): a click between two frames is not missed. The
+/// menus image's call, as [`pointer_motion`].
+#[cfg(feature = "menus")]
+pub fn presses(button: u16) -> u16 {
+    let count: u16;
+    // SAFETY: INT 33h function 5 returns the button state in AX, the count of presses in BX
+    // and the last press's place in CX and DX; it reads no memory of the program.
+    unsafe {
+        asm!(
+            "int 0x33",
+            inout("ax") 0x0005u16 => _,
+            inout("bx") button => count,
+            out("cx") _,
+            out("dx") _,
+        );
+    }
+    count
 }
 
 /// Resets the driver again, as the program found it, if [`detect`] found a mouse.

@@ -4,7 +4,8 @@
 //! ([`super::timer::stop_music`]).
 //!
 //! Music plays only where an AdLib answered the timer test at start (the cold segment's
-//! `sound_cards`) and `/nomusic` was not given: the title's song on the title
+//! `sound_cards`), `/nomusic` was not given and the options (`MAGICRAY.CFG`, the menu) have
+//! it on, at the options' volume, both applied the frame they change: the title's song on the title
 //! screen (and after the game's end), each level's own in play, its demo and its tally. The
 //! player reads the song in place, in the pack's far memory ([`FarSpan`]), a few bytes an
 //! event.
@@ -13,6 +14,7 @@
 
 use core::sync::atomic::{AtomicBool, AtomicU8, Ordering};
 
+use magic_rays::config::Options as Settings;
 use magic_rays::pack::Pack;
 use magic_rays::session::{Phase, Session};
 
@@ -26,6 +28,9 @@ const NO_SONG: u8 = 0xFF;
 
 /// Whether music plays: an AdLib answered and `/nomusic` was not given.
 static ENABLED: AtomicBool = AtomicBool::new(false);
+/// The options' music as last applied by [`follow`]: bit 7 on, the volume below; no options
+/// ever have [`NO_SONG`].
+static APPLIED: AtomicU8 = AtomicU8::new(NO_SONG);
 /// The level whose song was last started (0: the title's), or [`NO_SONG`].
 static PLAYING_FOR: AtomicU8 = AtomicU8::new(NO_SONG);
 
@@ -35,11 +40,29 @@ pub fn enable(pack: &Pack<FarBlock>, wanted: bool) {
     ENABLED.store(wanted && segments::adlib_present(pack), Ordering::Relaxed);
 }
 
-/// Starts the song the session's part of the game plays, when it is not the one playing
-/// already: the title's on the title screen, after the last level and after the game's end,
-/// the level's own otherwise. A pack without that song stops the music.
-pub fn follow(pack: &Pack<FarBlock>, session: &Session) {
+/// Applies the options' music switch and volume when they changed (off: the song stopped,
+/// and nothing more is written to the AdLib), then, with the music on, starts the song the
+/// session's part of the game plays when it is not the one playing already: the title's on
+/// the title screen, after the last level and after the game's end, the level's own
+/// otherwise. A pack without that song stops the music.
+pub fn follow(pack: &Pack<FarBlock>, session: &Session, settings: &Settings) {
     if !ENABLED.load(Ordering::Relaxed) {
+        return;
+    }
+    let on = settings.music;
+    let applied = u8::from(on) << 7 | settings.music_volume;
+    if APPLIED.swap(applied, Ordering::Relaxed) != applied {
+        if !on {
+            PLAYING_FOR.store(NO_SONG, Ordering::Relaxed);
+        }
+        with_handler_state(|state| {
+            if !on {
+                state.music.stop(&mut Adlib);
+            }
+            state.music.set_volume(settings.music_volume, &mut Adlib);
+        });
+    }
+    if !on {
         return;
     }
     let wanted = match session.phase() {

@@ -156,6 +156,7 @@ impl Pause {
         opening: bool,
         quick_save: bool,
     ) -> MenuOutcome {
+        let mouse = self.mouse && self.settings().mouse;
         let mut call = MenuFrameCall {
             state: self.state_mut(),
             session: &mut *run.session,
@@ -167,6 +168,7 @@ impl Pause {
             shifted,
             opening,
             quick_save,
+            mouse,
             outcome: MenuOutcome::Stay,
         };
         segments::call_menus(service, (&raw mut call) as u32);

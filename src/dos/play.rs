@@ -237,6 +237,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
             // The menus covered the status bar: it is drawn anew when play goes on.
             shown_status = None;
             sound::set_enabled(options.sound && pause.settings().sound);
+            music::follow(pack, run.session, pause.settings());
             match outcome {
                 MenuOutcome::Quit => break,
                 MenuOutcome::NewGame(difficulty) => {
@@ -275,7 +276,7 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
         if let Some(effect) = outcome.sound {
             sound::start(effect);
         }
-        music::follow(pack, run.session);
+        music::follow(pack, run.session, pause.settings());
         sound::tick(elapsed);
         let played = tics_since(tics_before, run.session.game.tics);
         if instruments.played(run.session, &controls, played) {

@@ -63,6 +63,7 @@ use magic_rays::map::Map;
 use magic_rays::menu::Menu;
 use magic_rays::music::Song;
 use magic_rays::pack::{Pack, PackError};
+use magic_rays::pointer::Pointer;
 use magic_rays::save::LevelsId;
 use magic_rays::scores::Scores;
 use magic_rays::session::Session;
@@ -400,6 +401,8 @@ pub struct MenuState {
     pub notice: [u8; NOTICE_LEN],
     /// Bytes of [`MenuState::notice`] in use (0: none).
     pub notice_len: u8,
+    /// The mouse's pointer over the menu (put in the middle each time it opens).
+    pub pointer: Pointer,
 }
 
 /// The argument of [`SERVICE_MENUS_START`].
@@ -455,6 +458,8 @@ pub struct MenuFrameCall<'a> {
     pub opening: bool,
     /// For [`SERVICE_QUICK`]: true saves, false loads.
     pub quick_save: bool,
+    /// Whether the mouse works the menu: one was found and the options have it on.
+    pub mouse: bool,
     /// What the play loop must do.
     pub outcome: MenuOutcome,
 }
