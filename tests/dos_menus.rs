@@ -9,6 +9,12 @@
 //! the options file of the first run holds its change, that of the second both changes (so
 //! the second run read the first's file); and the quick save equals what the host's own
 //! game gives, loaded from the first save and played on for the tics between the two.
+//!
+//! The mouse in the menus: motion and clicks sent to the emulator choose New game and a
+//! difficulty (the right button going back between), and the game started is the one
+//! clicked. A saved game with a flipped byte is refused in the Load menu, and the menu's
+//! panel in the emulator's screenshot (pointer and message included) is the host's drawing
+//! of that menu, pixel for pixel.
 
 mod common;
 
@@ -375,6 +381,220 @@ fn new_game_from_the_title_menu_starts_at_the_chosen_difficulty_and_f5_saves_it_
         session.difficulty(),
         magic_rays::things::Difficulty::Hard,
         "the difficulty chosen in the menu"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Moves the mouse by (`dx`, `dy`) mickeys from `at_ms`, in steps of at most 16 each way
+/// 30 ms apart (several a frame); returns the time after.
+fn mouse_moves(events: &mut Vec<MouseEvent>, at_ms: u32, dx: i32, dy: i32) -> u32 {
+    let steps = (dx.abs().max(dy.abs()) + 15) / 16;
+    let mut at = at_ms;
+    let (mut done_x, mut done_y) = (0, 0);
+    for step in 1..=steps {
+        let (to_x, to_y) = (dx * step / steps, dy * step / steps);
+        events.push(MouseEvent {
+            at_ms: at,
+            action: MouseAction::Move {
+                dx: to_x - done_x,
+                dy: to_y - done_y,
+            },
+        });
+        (done_x, done_y) = (to_x, to_y);
+        at += 30;
+    }
+    at
+}
+
+/// Clicks `button` (0 the left, 1 the right) at `at_ms`, held 100 ms; returns the time
+/// after, [`STEP_MS`] on.
+fn click(events: &mut Vec<MouseEvent>, at_ms: u32, button: u8) -> u32 {
+    for (at, pressed) in [(at_ms, true), (at_ms + 100, false)] {
+        events.push(MouseEvent {
+            at_ms: at,
+            action: MouseAction::Button { button, pressed },
+        });
+    }
+    at_ms + STEP_MS
+}
+
+#[test]
+fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() {
+    let dir = scratch_dir("mousemenu").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
+    request.cycles = Cycles::Fixed(20_000);
+    request.clock = Clock::Emulated;
+    request.timeout = std::time::Duration::from_secs(60);
+    // Esc on the title opens the menu, the pointer in the middle (160, 100), two mickeys a
+    // pixel. Up 64 pixels to New game's row (32 to 41) and click: the difficulties. The
+    // right button goes back to the main menu, where a click on the same row opens them
+    // again (had the right button done nothing, that click would have chosen Easy, the row
+    // under the pointer). Down 30 pixels to Hardest's row (62 to 71) and click: a new game
+    // at Hardest, which F5 saves in slot 0.
+    let mut mouse = Vec::new();
+    let at = mouse_moves(&mut mouse, 3000, 20, -128);
+    let at = click(&mut mouse, at + 300, 0);
+    let at = click(&mut mouse, at, 1);
+    let at = click(&mut mouse, at, 0);
+    let at = mouse_moves(&mut mouse, at, 0, 60);
+    let at = click(&mut mouse, at + 300, 0);
+    request.mouse = mouse;
+    use glfw::{ENTER, ESCAPE, UP};
+    let mut keys = Vec::new();
+    presses(&mut keys, 2500, &[ESCAPE]);
+    // Then F5, and quit through the menu: its cursor is on New game (the pointer's last
+    // item there), Up goes round to Quit.
+    presses(
+        &mut keys,
+        at + 2 * STEP_MS,
+        &[glfw::F5, ESCAPE, UP, ENTER, glfw::letter(b'y')],
+    );
+    request.keys = keys;
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    let file = std::fs::read(dir.join("SAVEGAM0.MRS")).expect("a game was started and saved");
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let levels = LevelsId::of_pack(&pack).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    session.load_game(&mut map, &levels, &file).unwrap();
+    assert_eq!(session.level(), 1);
+    assert_eq!(
+        session.difficulty(),
+        magic_rays::things::Difficulty::Hardest,
+        "the difficulty clicked"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The 6-bit DAC levels of the panel's pixels (columns 16 to 303, rows 4 to 195) in a
+/// screenshot of mode 13h at twice its size each way (DOSBox-X's 640x400): the emulator's
+/// own widening of the DAC's six bits to eight is taken back by dropping the low two.
+fn shot_panel_levels(png: &[u8]) -> Vec<[u8; 3]> {
+    let (width, height, pixels) = magic_rays_tools::import::decode_rgba(png).unwrap();
+    assert_eq!((width, height), (640, 400), "mode 13h doubled");
+    panel_pixels()
+        .map(|(x, y)| {
+            let [r, g, b, _] = pixels[(2 * y * 640 + 2 * x) as usize];
+            [r >> 2, g >> 2, b >> 2]
+        })
+        .collect()
+}
+
+/// The panel's pixels, row by row.
+fn panel_pixels() -> impl Iterator<Item = (u32, u32)> {
+    use magic_rays::menu::{PANEL_X, PANEL_Y};
+    (u32::from(PANEL_Y.0)..u32::from(PANEL_Y.1))
+        .flat_map(|y| (u32::from(PANEL_X.0)..u32::from(PANEL_X.1)).map(move |x| (x, y)))
+}
+
+/// The same levels of the host's drawing `vga`, through the pack's palette.
+fn host_panel_levels(vga: &magic_rays::mock_vga::MockVga) -> Vec<[u8; 3]> {
+    panel_pixels()
+        .map(|(x, y)| {
+            let rgb = vga.palette[usize::from(vga.pixel(x as u16, y as u16))];
+            rgb.map(magic_rays::hardware::dac_level)
+        })
+        .collect()
+}
+
+/// FNV-1a of the levels, and how many pixels differ between two of them.
+fn compare_panels(dos: &[[u8; 3]], host: &[[u8; 3]]) -> (u32, u32, usize) {
+    let hash = |levels: &[[u8; 3]]| magic_rays::hash::fnv1a(levels.as_flattened());
+    let differ = dos.iter().zip(host).filter(|(a, b)| a != b).count();
+    (hash(dos), hash(host), differ)
+}
+
+#[test]
+fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_host_draws_it() {
+    use magic_rays::menu::{Menu, MenuInput, SlotState};
+    use magic_rays::mock_vga::MockVga;
+    use magic_rays::pointer::Pointer;
+    let dir = scratch_dir("refused").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    // A game saved on the host at level 1's start, one byte in its body flipped.
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let levels = LevelsId::of_pack(&pack).unwrap();
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(&pack, &mut map).unwrap();
+    session.start_game(&pack, &mut map, 1).unwrap();
+    let mut bytes = vec![0u8; MAX_SAVE_BYTES];
+    let name = SlotName::new(b"flipped").unwrap();
+    let len = session.save_game(&map, &levels, &name, &mut bytes).unwrap();
+    bytes.truncate(len);
+    bytes[len / 2] ^= 0x10;
+    let refusal = save::read_header(&bytes, &levels).expect_err("the host refuses it too");
+    std::fs::write(dir.join("SAVEGAM3.MRS"), &bytes).unwrap();
+
+    // On the title: Esc, down to Load, Enter, down to slot 3, Enter: the refusal's message.
+    let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
+    request.cycles = Cycles::Fixed(20_000);
+    request.clock = Clock::Emulated;
+    request.timeout = std::time::Duration::from_secs(60);
+    use glfw::{DOWN, ENTER, ESCAPE, UP};
+    let keys_in_menu = [DOWN, ENTER, DOWN, DOWN, DOWN, ENTER];
+    let mut keys = Vec::new();
+    let at = presses(&mut keys, 2500, &[ESCAPE]);
+    let at = presses(&mut keys, at, &keys_in_menu);
+    let shot_at = at + STEP_MS;
+    presses(
+        &mut keys,
+        shot_at + STEP_MS,
+        // Back to the main menu, its cursor on Load: up twice, round to Quit.
+        &[ESCAPE, UP, UP, ENTER, glfw::letter(b'y')],
+    );
+    request.keys = keys;
+    let shot_path = dir.join("REFUSED.PNG");
+    request.screenshot = Some(dosbox_x::Screenshot {
+        path: shot_path.clone(),
+        at_ms: Some(shot_at),
+    });
+    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    assert_eq!(
+        std::fs::read(dir.join("SAVEGAM3.MRS")).unwrap(),
+        bytes,
+        "the refused file is left as it was"
+    );
+
+    // The host's menu: the title's (no game), slot 3 refused, the same keys, and the
+    // mouse's pointer where the menu opens it (DOSBox-X has a mouse).
+    let mut menu = Menu::new(config::Options::DEFAULT, false);
+    menu.set_slot(3, SlotState::Refused(refusal));
+    use magic_rays::controls::scancode::{DOWN as D, ENTER as E};
+    for key in [D, E, D, D, D, E] {
+        menu.handle(MenuInput::key(key));
+    }
+    assert_eq!(menu.message(), Some(refusal.message()));
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art).unwrap();
+    let mut vga = Box::new(MockVga::new());
+    vga.palette = magic_rays_tools::preview::pack_palette(&pack).unwrap();
+    menu.draw(&mut *vga, &art);
+    Pointer::CENTRE.draw(&mut *vga, &art.colours);
+    let png = std::fs::read(&shot_path).expect("the screenshot was saved");
+    let shot = shot_panel_levels(&png);
+    let (dos, host, differ) = compare_panels(&shot, &host_panel_levels(&vga));
+    // The comparison sees the message: the same page without it is another picture.
+    let mut unrefused = Menu::new(config::Options::DEFAULT, false);
+    unrefused.set_slot(3, SlotState::Refused(refusal));
+    for key in [D, E, D, D, D] {
+        unrefused.handle(MenuInput::key(key));
+    }
+    let mut without = Box::new(MockVga::new());
+    without.palette = vga.palette;
+    unrefused.draw(&mut *without, &art);
+    Pointer::CENTRE.draw(&mut *without, &art.colours);
+    let (_, _, differ_without) = compare_panels(&shot, &host_panel_levels(&without));
+    assert!(
+        differ_without > 0,
+        "the hint instead of the message is drawn otherwise"
+    );
+    assert_eq!(
+        dos, host,
+        "the menu's panel in DOS (hash {dos:#010x}) and on the host ({host:#010x}): {differ} \
+         pixels differ"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

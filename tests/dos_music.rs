@@ -1,7 +1,8 @@
 //! The AdLib music in DOSBox-X, heard and timed: the title's song sounds its first notes at
 //! their pitches and their times (the sound the emulator made, saved and looked at note by
 //! note); without an AdLib, or with `/nomusic`, the title is silent and the game still runs
-//! and exits cleanly; and the timer at 700 Hz still counts its 70 tics a second while the
+//! and exits cleanly; with `music = off` in MAGICRAY.CFG it is silent too, and with a low
+//! `music_volume` it is much quieter than at full volume; and the timer at 700 Hz still counts its 70 tics a second while the
 //! music plays, over a minute of emulated time.
 
 mod common;
@@ -68,8 +69,23 @@ fn run_with_sound(
     esc_ms: u32,
     then_wait: bool,
 ) -> (Vec<f32>, u32) {
+    run_with_options(name, args, settings, None, esc_ms, then_wait)
+}
+
+/// [`run_with_sound`], with `config` as MAGICRAY.CFG when given.
+fn run_with_options(
+    name: &str,
+    args: &str,
+    settings: &[(&str, &str)],
+    config: Option<&str>,
+    esc_ms: u32,
+    then_wait: bool,
+) -> (Vec<f32>, u32) {
     let dir = scratch_dir(name).unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    if let Some(config) = config {
+        std::fs::write(dir.join("MAGICRAY.CFG"), config).unwrap();
+    }
     std::fs::write(dir.join("WAIT.COM"), WAIT_FOR_KEY_COM).unwrap();
     std::fs::write(
         dir.join("GO.BAT"),
@@ -248,6 +264,51 @@ fn without_an_adlib_or_with_nomusic_the_title_is_silent_and_the_game_runs() {
             "{args} {settings:?}: the title is silent, but a sample reached {loudest}"
         );
     }
+}
+
+/// The root mean square of `samples`.
+fn rms(samples: &[f32]) -> f64 {
+    let sum: f64 = samples.iter().map(|&s| f64::from(s) * f64::from(s)).sum();
+    (sum / samples.len().max(1) as f64).sqrt()
+}
+
+#[test]
+fn the_options_music_switch_silences_the_title_and_its_volume_makes_it_quieter() {
+    // The same window of the title's song in each run: from 1 s to 3.5 s after the start.
+    let window = |samples: &[f32], rate: u32| {
+        let at = |ms: u32| ((u64::from(ms) * u64::from(rate) / 1000) as usize).min(samples.len());
+        let (from, to) = (at(1000), at(3500));
+        assert!(to - from > rate as usize, "the run lasted into the window");
+        rms(&samples[from..to])
+    };
+    let mut heard = Vec::new();
+    for (name, config) in [
+        ("music-full", "music_volume = 15\r\n"),
+        ("music-low", "music_volume = 5\r\n"),
+        ("music-cfg-off", "music = off\r\n"),
+    ] {
+        let (samples, rate) = run_with_options(name, "", &WITH_ADLIB, Some(config), 4000, false);
+        let loudest = samples
+            .iter()
+            .fold(0.0f32, |most, sample| most.max(sample.abs()));
+        heard.push((name, window(&samples, rate), loudest));
+    }
+    eprintln!("(run, RMS from 1 s to 3.5 s, loudest sample): {heard:?}");
+    let (full, low, off) = (heard[0], heard[1], heard[2]);
+    assert!(
+        full.2 > SOUND_LEVEL,
+        "at full volume the title plays: {heard:?}"
+    );
+    assert!(low.2 > SOUND_LEVEL, "at volume 5 it still plays: {heard:?}");
+    // Ten steps of 3 dB down: the levels a tenth or less (30 dB is a 31.6th).
+    assert!(
+        low.1 < full.1 / 10.0,
+        "volume 5 is much quieter than 15: {heard:?}"
+    );
+    assert!(
+        off.2 <= SOUND_LEVEL,
+        "`music = off` leaves the title silent: {heard:?}"
+    );
 }
 
 /// The first tic of each tap of Right in `demo`: where a run of tics turning right begins.
