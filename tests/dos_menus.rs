@@ -468,31 +468,39 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The 6-bit DAC levels of the panel's pixels (columns 16 to 303, rows 4 to 195) in a
-/// screenshot of mode 13h at twice its size each way (DOSBox-X's 640x400): the emulator's
-/// own widening of the DAC's six bits to eight is taken back by dropping the low two.
-fn shot_panel_levels(png: &[u8]) -> Vec<[u8; 3]> {
-    let (width, height, pixels) = magic_rays_tools::import::decode_rgba(png).unwrap();
+/// The 6-bit DAC levels of `pixels` in a screenshot of mode 13h at twice its size each way
+/// (DOSBox-X's 640x400): the emulator's own widening of the DAC's six bits to eight is
+/// taken back by dropping the low two.
+fn shot_levels(png: &[u8], pixels: &[(u32, u32)]) -> Vec<[u8; 3]> {
+    let (width, height, rgba) = magic_rays_tools::import::decode_rgba(png).unwrap();
     assert_eq!((width, height), (640, 400), "mode 13h doubled");
-    panel_pixels()
-        .map(|(x, y)| {
-            let [r, g, b, _] = pixels[(2 * y * 640 + 2 * x) as usize];
+    pixels
+        .iter()
+        .map(|&(x, y)| {
+            let [r, g, b, _] = rgba[(2 * y * 640 + 2 * x) as usize];
             [r >> 2, g >> 2, b >> 2]
         })
         .collect()
 }
 
-/// The panel's pixels, row by row.
-fn panel_pixels() -> impl Iterator<Item = (u32, u32)> {
+/// The pixels of a rectangle (columns `x`, rows `y`, ends excluded), row by row.
+fn rectangle(x: (u16, u16), y: (u16, u16)) -> Vec<(u32, u32)> {
+    (u32::from(y.0)..u32::from(y.1))
+        .flat_map(|y| (u32::from(x.0)..u32::from(x.1)).map(move |x| (x, y)))
+        .collect()
+}
+
+/// The menu's panel (columns 16 to 303, rows 4 to 195).
+fn panel_pixels() -> Vec<(u32, u32)> {
     use magic_rays::menu::{PANEL_X, PANEL_Y};
-    (u32::from(PANEL_Y.0)..u32::from(PANEL_Y.1))
-        .flat_map(|y| (u32::from(PANEL_X.0)..u32::from(PANEL_X.1)).map(move |x| (x, y)))
+    rectangle(PANEL_X, PANEL_Y)
 }
 
 /// The same levels of the host's drawing `vga`, through the pack's palette.
-fn host_panel_levels(vga: &magic_rays::mock_vga::MockVga) -> Vec<[u8; 3]> {
-    panel_pixels()
-        .map(|(x, y)| {
+fn host_levels(vga: &magic_rays::mock_vga::MockVga, pixels: &[(u32, u32)]) -> Vec<[u8; 3]> {
+    pixels
+        .iter()
+        .map(|&(x, y)| {
             let rgb = vga.palette[usize::from(vga.pixel(x as u16, y as u16))];
             rgb.map(magic_rays::hardware::dac_level)
         })
@@ -574,8 +582,8 @@ fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_ho
     menu.draw(&mut *vga, &art);
     Pointer::CENTRE.draw(&mut *vga, &art.colours);
     let png = std::fs::read(&shot_path).expect("the screenshot was saved");
-    let shot = shot_panel_levels(&png);
-    let (dos, host, differ) = compare_panels(&shot, &host_panel_levels(&vga));
+    let shot = shot_levels(&png, &panel_pixels());
+    let (dos, host, differ) = compare_panels(&shot, &host_levels(&vga, &panel_pixels()));
     // The comparison sees the message: the same page without it is another picture.
     let mut unrefused = Menu::new(config::Options::DEFAULT, false);
     unrefused.set_slot(3, SlotState::Refused(refusal));
@@ -586,7 +594,7 @@ fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_ho
     without.palette = vga.palette;
     unrefused.draw(&mut *without, &art);
     Pointer::CENTRE.draw(&mut *without, &art.colours);
-    let (_, _, differ_without) = compare_panels(&shot, &host_panel_levels(&without));
+    let (_, _, differ_without) = compare_panels(&shot, &host_levels(&without, &panel_pixels()));
     assert!(
         differ_without > 0,
         "the hint instead of the message is drawn otherwise"
@@ -594,6 +602,165 @@ fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_ho
     assert_eq!(
         dos, host,
         "the menu's panel in DOS (hash {dos:#010x}) and on the host ({host:#010x}): {differ} \
+         pixels differ"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A host game on Hardest at level 1 with no lives left, `points` points and 1 health, the
+/// player put in an open cell near a guard, saved: the first place from which the host's
+/// own game, played on with no keys, reaches game over. Gives the file and the tics it
+/// takes there.
+fn game_over_save(pack: &Pack<&[u8]>, levels: &LevelsId, points: u32) -> (Vec<u8>, u32) {
+    use magic_rays::fixed::Fixed;
+    use magic_rays::session::{DEATH_TICS, Phase, START_LIVES};
+    let mut map = Map::empty(1, 1).unwrap();
+    let mut session = Session::new(pack, &mut map).unwrap();
+    session.set_difficulty(magic_rays::things::Difficulty::Hardest);
+    session.start_game(pack, &mut map, 1).unwrap();
+    let play = |session: &mut Session, map: &mut Map, tics: u32| {
+        let input = Input {
+            tics,
+            ..Input::default()
+        };
+        session.frame(pack, map, NO_DEMO, &input).unwrap();
+    };
+    for _ in 0..START_LIVES {
+        session.world.hurt_player(255);
+        play(&mut session, &mut map, 1);
+        play(&mut session, &mut map, DEATH_TICS);
+    }
+    assert_eq!((session.lives(), session.phase()), (0, Phase::Playing));
+    session.world.score = points;
+    session.world.health = 1;
+    let guards: Vec<(i32, i32)> = session
+        .world
+        .enemies()
+        .iter()
+        .map(|enemy| (enemy.x.floor(), enemy.y.floor()))
+        .collect();
+    let name = SlotName::new(b"last stand").unwrap();
+    let near = [
+        (2, 0),
+        (-2, 0),
+        (0, 2),
+        (0, -2),
+        (3, 0),
+        (-3, 0),
+        (0, 3),
+        (0, -3),
+    ];
+    for (gx, gy) in guards {
+        for (dx, dy) in near {
+            let (x, y) = (gx + dx, gy + dy);
+            if map.cell(x, y) != Some(0) {
+                continue;
+            }
+            session.game.player.x = Fixed::from_int(x) + Fixed::from_ratio(1, 2);
+            session.game.player.y = Fixed::from_int(y) + Fixed::from_ratio(1, 2);
+            let mut bytes = vec![0u8; MAX_SAVE_BYTES];
+            let len = session.save_game(&map, levels, &name, &mut bytes).unwrap();
+            bytes.truncate(len);
+            let mut trial_map = Map::empty(1, 1).unwrap();
+            let mut trial = Session::new(pack, &mut trial_map).unwrap();
+            trial.load_game(&mut trial_map, levels, &bytes).unwrap();
+            for tic in 1..=20 * 70 {
+                play(&mut trial, &mut trial_map, 1);
+                if trial.phase() == Phase::GameOver {
+                    assert_eq!(trial.world.score, points);
+                    return (bytes, tic);
+                }
+            }
+        }
+    }
+    panic!("no place near a guard on level 1 where the last life ends in 20 s");
+}
+
+#[test]
+fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
+    use magic_rays::mock_vga::MockVga;
+    use magic_rays::scores::{self, Scores};
+    use magic_rays::view::VIEW_HEIGHT;
+    let dir = scratch_dir("highscore").unwrap();
+    std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
+    let pack = Pack::open(&built().pack[..]).unwrap();
+    let levels = LevelsId::of_pack(&pack).unwrap();
+    // 5500 points: fourth in the table a first start has (10000, 8000, 6000, 5000, ...).
+    let points = 5500;
+    let (save, tics) = game_over_save(&pack, &levels, points);
+    std::fs::write(dir.join("SAVEGAM0.MRS"), &save).unwrap();
+    let run = |keys: Vec<KeyEvent>, shot: Option<(std::path::PathBuf, u32)>| {
+        let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
+        request.cycles = Cycles::Fixed(20_000);
+        request.clock = Clock::Emulated;
+        request.timeout = std::time::Duration::from_secs(90);
+        request.keys = keys;
+        request.screenshot = shot.map(|(path, at_ms)| dosbox_x::Screenshot {
+            path,
+            at_ms: Some(at_ms),
+        });
+        let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+        assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+    };
+    use glfw::{DOWN, ENTER, ESCAPE, SPACE, UP};
+    // The first start: F9 on the title loads slot 0 (the quick keys' slot before any other
+    // was used); the guard ends the last life; on the high scores the name "ace", Enter;
+    // Space leaves the table; then quit through the menu (its cursor on New game).
+    let mut keys = Vec::new();
+    let at = presses(&mut keys, 2500, &[glfw::F9]);
+    let over_ms = at + tics * 1000 / 70 + 2000;
+    presses(
+        &mut keys,
+        over_ms,
+        &[
+            glfw::letter(b'a'),
+            glfw::letter(b'c'),
+            glfw::letter(b'e'),
+            ENTER,
+            SPACE,
+            ESCAPE,
+            UP,
+            ENTER,
+            glfw::letter(b'y'),
+        ],
+    );
+    run(keys, None);
+    let file = std::fs::read(dir.join("MAGICRAY.HI")).expect("the high scores were written");
+    let table = Scores::from_bytes(&file).expect("a whole high-score file");
+    let entered = table.scores()[3];
+    assert_eq!(
+        (entered.name.as_bytes(), entered.points, entered.level),
+        (&b"ace"[..], points, 1),
+        "{table:?}"
+    );
+
+    // The second start: Esc, down to High scores, Enter: the table as the host draws it.
+    let mut keys = Vec::new();
+    let at = presses(
+        &mut keys,
+        2500,
+        &[ESCAPE, DOWN, DOWN, DOWN, DOWN, DOWN, ENTER],
+    );
+    let shot_at = at + STEP_MS;
+    presses(
+        &mut keys,
+        shot_at + STEP_MS,
+        &[ESCAPE, DOWN, DOWN, ENTER, glfw::letter(b'y')],
+    );
+    let shot_path = dir.join("SCORES.PNG");
+    run(keys, Some((shot_path.clone(), shot_at)));
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art).unwrap();
+    let mut vga = Box::new(MockVga::new());
+    vga.palette = magic_rays_tools::preview::pack_palette(&pack).unwrap();
+    scores::draw(&mut *vga, &art, &table, None);
+    let pixels = rectangle((0, 320), (0, VIEW_HEIGHT));
+    let png = std::fs::read(&shot_path).expect("the screenshot was saved");
+    let (dos, host, differ) =
+        compare_panels(&shot_levels(&png, &pixels), &host_levels(&vga, &pixels));
+    assert_eq!(
+        dos, host,
+        "the high scores in DOS (hash {dos:#010x}) and on the host ({host:#010x}): {differ} \
          pixels differ"
     );
     let _ = std::fs::remove_dir_all(&dir);
