@@ -523,11 +523,17 @@ impl<S: ByteSource> MusicPlayer<S> {
     }
 
     /// Writes operator `operator`'s level as the song gave it, quieter by the volume if the
-    /// operator is heard.
+    /// operator is heard (past the last operator, nothing: looked up with `get`, so that
+    /// the DOS program carries no panic path for it).
     fn write_level(&self, operator: usize, opl: &mut impl Opl) {
         let channel = (operator / 2) as u8;
         let heard = operator % 2 == 1 || self.additive & 1 << channel != 0;
-        let value = self.levels[operator];
+        let (Some(&value), Some(&base)) = (
+            self.levels.get(operator),
+            OPL_OPERATOR_OFFSETS.get(usize::from(channel)),
+        ) else {
+            return;
+        };
         let value = if heard {
             let down = (MAX_MUSIC_VOLUME - self.volume) * ATTENUATION_PER_VOLUME_STEP;
             let attenuation = ((value & OPL_ATTENUATION) + down).min(OPL_ATTENUATION);
@@ -535,7 +541,7 @@ impl<S: ByteSource> MusicPlayer<S> {
         } else {
             value
         };
-        let offset = OPL_OPERATOR_OFFSETS[usize::from(channel)] + 3 * (operator % 2) as u8;
+        let offset = base + 3 * (operator % 2) as u8;
         opl.write(OPL_LEVEL + offset, value);
     }
 }
