@@ -434,6 +434,8 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
     // at Hardest, which F5 saves in slot 0.
     let mut mouse = Vec::new();
     let at = mouse_moves(&mut mouse, 3000, 20, -128);
+    // Before the click, the frame: the pointer over New game, its cursor there.
+    let shot_at = at + 150;
     let at = click(&mut mouse, at + 300, 0);
     let at = click(&mut mouse, at, 1);
     let at = click(&mut mouse, at, 0);
@@ -451,10 +453,40 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
         &[glfw::F5, ESCAPE, UP, ENTER, glfw::letter(b'y')],
     );
     request.keys = keys;
+    let shot_path = dir.join("POINTER.PNG");
+    request.screenshot = Some(dosbox_x::Screenshot {
+        path: shot_path.clone(),
+        at_ms: Some(shot_at),
+    });
     let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
-    let file = std::fs::read(dir.join("SAVEGAM0.MRS")).expect("a game was started and saved");
+
+    // The host's main menu with the pointer moved as the emulator moved it.
+    let pointer = magic_rays::pointer::Pointer::CENTRE.moved(20, -128);
+    assert_eq!(pointer.place(), (170, 36));
+    let mut menu = magic_rays::menu::Menu::new(config::Options::DEFAULT, false);
+    let (x, y) = pointer.place();
+    let hover = magic_rays::menu::MenuInput::Pointer { x, y, click: false };
+    assert_eq!(menu.handle(hover), magic_rays::menu::MenuAction::Nothing);
     let pack = Pack::open(&built().pack[..]).unwrap();
+    let mut art = magic_rays::hud::HudArt::new();
+    pack.load_hud(&mut art).unwrap();
+    let mut vga = Box::new(magic_rays::mock_vga::MockVga::new());
+    vga.palette = magic_rays_tools::preview::pack_palette(&pack).unwrap();
+    menu.draw(&mut *vga, &art);
+    pointer.draw(&mut *vga, &art.colours);
+    let png = std::fs::read(&shot_path).expect("the screenshot was saved");
+    let (dos, host, differ) = compare_panels(
+        &shot_levels(&png, &panel_pixels()),
+        &host_levels(&vga, &panel_pixels()),
+    );
+    assert_eq!(
+        dos, host,
+        "the menu with the pointer in DOS (hash {dos:#010x}) and on the host ({host:#010x}): \
+         {differ} pixels differ"
+    );
+
+    let file = std::fs::read(dir.join("SAVEGAM0.MRS")).expect("a game was started and saved");
     let levels = LevelsId::of_pack(&pack).unwrap();
     let mut map = Map::empty(1, 1).unwrap();
     let mut session = Session::new(&pack, &mut map).unwrap();
