@@ -1,7 +1,8 @@
 //! The menus on the host: each page's moves and choices as sequences of inputs and the
 //! actions they give, typing a slot's name (Backspace, the length limit, only printable
 //! characters), rebinding a key, the question before quitting, the mouse hovering and
-//! clicking, and the pages' pictures as golden frames over the paused view of level 1.
+//! clicking, and the pages' pictures as golden frames over the paused view of level 1 (one
+//! with the mouse's pointer over the main menu).
 //!
 //! Re-bless after a deliberate change: `MAGIC_RAYS_BLESS=1 cargo test --test core_menu --
 //! --nocapture`, look at `tests/golden/menu_*.png`, paste the printed hashes below.
@@ -32,6 +33,7 @@ const GOLDEN: &[(&str, u32)] = &[
     ("menu_keys_rebinding", 0x0b258593),
     ("menu_read_this", 0xbd85df1c),
     ("menu_quit", 0x65dd8aeb),
+    ("menu_pointer", 0xfac2a311),
 ];
 
 /// Presses each key (without Shift) and gives the actions, one a key.
@@ -533,4 +535,23 @@ fn the_pages_look_as_kept() {
     press(&mut menu, &[ESC, DOWN, DOWN, DOWN, ENTER]);
     check("menu_quit", &menu, Page::Quit);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_pointer_over_the_main_menu_looks_as_kept() {
+    use magic_rays::pointer::Pointer;
+    let scene = scene();
+    let mut menu = in_game();
+    // From the middle, 30 pixels left and 35 up: over Options (rows 62 to 71).
+    let pointer = Pointer::CENTRE.moved(-60, -70);
+    let (x, y) = pointer.place();
+    assert_eq!(
+        menu.handle(MenuInput::Pointer { x, y, click: false }),
+        MenuAction::Nothing
+    );
+    assert_eq!(menu.cursor(), 3, "the cursor went to Options");
+    let mut frame = scene.frame(&menu);
+    pointer.draw(&mut *frame, &scene.art.colours);
+    golden_check::check("menu_pointer", &frame, GOLDEN)
+        .unwrap_or_else(|failure| panic!("{failure}"));
 }
