@@ -720,12 +720,13 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
     // 5500 points: fourth in the table a first start has (10000, 8000, 6000, 5000, ...).
     let points = 5500;
     let (save, tics) = game_over_save(&pack, &levels, points);
+    eprintln!("the host's game ends {tics} tics after the load");
     std::fs::write(dir.join("SAVEGAM0.MRS"), &save).unwrap();
     let run = |keys: Vec<KeyEvent>, shot: Option<(std::path::PathBuf, u32)>| {
         let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
         request.cycles = Cycles::Fixed(20_000);
         request.clock = Clock::Emulated;
-        request.timeout = std::time::Duration::from_secs(90);
+        request.timeout = std::time::Duration::from_secs(120);
         request.keys = keys;
         request.screenshot = shot.map(|(path, at_ms)| dosbox_x::Screenshot {
             path,
@@ -740,7 +741,9 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
     // Space leaves the table; then quit through the menu (its cursor on New game).
     let mut keys = Vec::new();
     let at = presses(&mut keys, 2500, &[glfw::F9]);
-    let over_ms = at + tics * 1000 / 70 + 2000;
+    // Twice the time the host's game takes, and 3 s more: room for an emulator that falls
+    // behind on a loaded host (the name waits for its keys, however late they come).
+    let over_ms = at + 2 * tics * 1000 / 70 + 3000;
     presses(
         &mut keys,
         over_ms,
