@@ -6,6 +6,10 @@
 //! once a frame while the menus are shown; what it must do afterwards (start a game, redraw
 //! everything after a load, quit) comes back as a [`MenuOutcome`].
 //!
+//! The mouse works the menu here too (when the main image found one and the options have it
+//! on): its motion moves the core's [`Pointer`], drawn over the page; over an item the
+//! cursor goes there, the left button chooses, the right one is Esc.
+//!
 //! Files, next to the program (the current directory): `SAVEGAMn.MRS` for slot n,
 //! `MAGICRAY.CFG` for the options, `MAGICRAY.HI` for the high scores. Each is written to a
 //! temporary name and renamed over the old one only when complete ([`AtomicFile`]), so a
@@ -399,6 +403,10 @@ fn scores_key(call: &mut MenuFrameCall<'_>, key: u8) {
 /// The game ended: its score goes into the table (then its name is typed) and the table is
 /// shown.
 fn game_ended(call: &mut MenuFrameCall<'_>) {
+    if call.mouse {
+        // The shots of the last fight are not clicks on the table.
+        let _ = (mouse::presses(0), mouse::presses(1));
+    }
     let state = &mut *call.state;
     let score = Score {
         name: SlotName::EMPTY,

@@ -10,7 +10,9 @@
 //! The mouse goes into the controls as turn keys held for whole tics: its motion (mickeys,
 //! times the speed option) fills a store, and each frame turns while the store holds a
 //! tic's worth, taking one tic's worth from it for each tic the frame plays. A recorded demo
-//! (two controls bytes a tic) therefore replays a mouse's turn exactly.
+//! (two controls bytes a tic) therefore replays a mouse's turn exactly. While the menus are
+//! shown the menus segment reads the mouse itself, for its pointer; the loop only says
+//! whether there is one to read.
 
 use core::mem::MaybeUninit;
 
