@@ -12,9 +12,10 @@
 //!
 //! The mouse in the menus: motion and clicks sent to the emulator choose New game and a
 //! difficulty (the right button going back between), and the game started is the one
-//! clicked. A saved game with a flipped byte is refused in the Load menu, and the menu's
-//! panel in the emulator's screenshot (pointer and message included) is the host's drawing
-//! of that menu, pixel for pixel.
+//! clicked, without a shot from the click held on into play. A saved game with a flipped
+//! byte is refused in the Load menu, and the menu's panel in the emulator's screenshot
+//! (pointer and message included) is the host's drawing of that menu, pixel for pixel. A
+//! game over with a high score asks for a name, kept in MAGICRAY.HI and shown next start.
 
 mod common;
 
@@ -229,23 +230,27 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
     let dir = scratch_dir("mouse").unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
     let mut request = Request::new(&dir, "MAGICRAY.EXE /record MOUSE.DEM /nosound");
+    // A fixed speed, as the other runs here: the start-up then takes the same emulated time
+    // on a loaded host, and the motion, a second after it, comes after the driver's reset
+    // (at 1.5 s on `max` it was seen lost while other emulators ran).
+    request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
     request.timeout = std::time::Duration::from_secs(60);
     request.mouse = (0..20)
         .map(|step| MouseEvent {
-            at_ms: 1500 + step * 25,
+            at_ms: 2500 + step * 25,
             action: MouseAction::Move { dx: 10, dy: 0 },
         })
         .chain([
             MouseEvent {
-                at_ms: 3000,
+                at_ms: 4000,
                 action: MouseAction::Button {
                     button: 0,
                     pressed: true,
                 },
             },
             MouseEvent {
-                at_ms: 3300,
+                at_ms: 4300,
                 action: MouseAction::Button {
                     button: 0,
                     pressed: false,
@@ -254,7 +259,7 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
         ])
         .collect();
     request.keys = vec![KeyEvent {
-        at_ms: 4500,
+        at_ms: 5500,
         key: glfw::ESCAPE,
         action: KeyAction::Press,
     }];
@@ -409,7 +414,12 @@ fn mouse_moves(events: &mut Vec<MouseEvent>, at_ms: u32, dx: i32, dy: i32) -> u3
 /// Clicks `button` (0 the left, 1 the right) at `at_ms`, held 100 ms; returns the time
 /// after, [`STEP_MS`] on.
 fn click(events: &mut Vec<MouseEvent>, at_ms: u32, button: u8) -> u32 {
-    for (at, pressed) in [(at_ms, true), (at_ms + 100, false)] {
+    click_held(events, at_ms, button, 100)
+}
+
+/// [`click`], the button held `held_ms`.
+fn click_held(events: &mut Vec<MouseEvent>, at_ms: u32, button: u8, held_ms: u32) -> u32 {
+    for (at, pressed) in [(at_ms, true), (at_ms + held_ms, false)] {
         events.push(MouseEvent {
             at_ms: at,
             action: MouseAction::Button { button, pressed },
@@ -440,7 +450,8 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
     let at = click(&mut mouse, at, 1);
     let at = click(&mut mouse, at, 0);
     let at = mouse_moves(&mut mouse, at, 0, 60);
-    let at = click(&mut mouse, at + 300, 0);
+    // The last click held for most of a second: the game it starts must not fire with it.
+    let at = click_held(&mut mouse, at + 300, 0, 800) + 800;
     request.mouse = mouse;
     use glfw::{ENTER, ESCAPE, UP};
     let mut keys = Vec::new();
@@ -496,6 +507,11 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
         session.difficulty(),
         magic_rays::things::Difficulty::Hardest,
         "the difficulty clicked"
+    );
+    assert_eq!(
+        session.world.arsenal.ammo(),
+        8,
+        "the click that started the game, held on into play, fired no shot"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

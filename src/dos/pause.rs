@@ -71,6 +71,9 @@ pub struct Pause {
     state: MaybeUninit<MenuState>,
     mouse: bool,
     mouse_store: i32,
+    /// The buttons held over from the menus (the click that closed them): ignored in play
+    /// until they are let go, so that choosing New game does not fire the first shot.
+    held_over: u16,
 }
 
 impl Pause {
@@ -81,6 +84,7 @@ impl Pause {
             state: MaybeUninit::uninit(),
             mouse: mouse::detect(),
             mouse_store: 0,
+            held_over: 0,
         };
         let mut call = MenusStartCall {
             state: pause.state.as_mut_ptr(),
@@ -123,7 +127,8 @@ impl Pause {
 
     /// The controls of this frame of `tics` tics: the keys through the options' bindings,
     /// then, with `mouse` (not in a replay, whose controls are the demo's), the mouse when
-    /// it is on: its motion turns, its left button fires, its right one walks forward.
+    /// it is on: its motion turns, its left button fires, its right one walks forward (a
+    /// button still held from the menus only once it was let go).
     pub fn controls(&mut self, keys: &KeyTable, tics: u32, mouse: bool) -> Controls {
         let settings = *self.settings();
         let mut controls = Controls::from_bindings(keys, &settings.bindings);
@@ -142,7 +147,9 @@ impl Pause {
             controls.turn_left |= !controls.turn_right;
             self.mouse_store = (self.mouse_store + spent).min(0);
         }
-        let buttons = mouse::buttons();
+        let held = mouse::buttons();
+        self.held_over &= held;
+        let buttons = held & !self.held_over;
         controls.fire |= buttons & mouse::LEFT_BUTTON != 0;
         controls.forward |= buttons & mouse::RIGHT_BUTTON != 0 && !controls.backward;
         controls
@@ -194,6 +201,7 @@ impl Pause {
         let shifted = keys.is_held(scancode::LEFT_SHIFT) || keys.is_held(scancode::RIGHT_SHIFT);
         // The key that opens the menu is not one of its keys.
         let keys_now = if opening { &Pressed::new() } else { pressed };
+        self.held_over = mouse::LEFT_BUTTON | mouse::RIGHT_BUTTON;
         run.draw();
         Some(self.call(SERVICE_MENU_FRAME, run, keys_now, shifted, opening, false))
     }
