@@ -35,6 +35,23 @@ use magic_rays_tools::dosbox_x::{
 const NO_DEMO: Option<&Demo<&[u8]>> = None;
 /// Milliseconds between two menu keys: several frames each.
 const STEP_MS: u32 = 400;
+/// How long one run may take: its ten to twenty seconds of emulated time, the emulator's
+/// start and a loaded host.
+const RUN_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(180);
+
+/// Held through each run: one emulator of this file at a time. The keys and the mouse come
+/// on the emulated clock only while the emulator keeps up with real time; seven of them on
+/// a host of two cores fell behind, and keys came early (a run past 60 s, a name typed
+/// before the game over it was for).
+static ONE_RUN_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// [`dosbox_x::run`], alone (see [`ONE_RUN_AT_A_TIME`]).
+fn run_alone(request: &Request) -> Result<dosbox_x::RunOutcome, String> {
+    let _alone = ONE_RUN_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    dosbox_x::run(request)
+}
 
 /// Presses `keys` one after another from `at_ms`, [`STEP_MS`] apart; returns the time after.
 fn presses(events: &mut Vec<KeyEvent>, at_ms: u32, keys: &[u16]) -> u32 {
@@ -141,9 +158,9 @@ fn a_game_saved_through_the_menu_loads_in_the_next_run_and_the_options_are_kept(
         let mut request = Request::new(&dir, "MAGICRAY.EXE /level 1 /nosound");
         request.cycles = Cycles::Fixed(20_000);
         request.clock = Clock::Emulated;
-        request.timeout = std::time::Duration::from_secs(120);
+        request.timeout = RUN_TIMEOUT;
         request.keys = keys;
-        let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+        let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
         assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
         outcome
     };
@@ -235,7 +252,7 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
     // (at 1.5 s on `max` it was seen lost while other emulators ran).
     request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = RUN_TIMEOUT;
     request.mouse = (0..20)
         .map(|step| MouseEvent {
             at_ms: 2500 + step * 25,
@@ -263,7 +280,7 @@ fn mouse_motion_turns_the_view_and_its_left_button_fires_in_the_recorded_control
         key: glfw::ESCAPE,
         action: KeyAction::Press,
     }];
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     let read = |name: &str| {
         std::fs::read(dir.join(name))
             .unwrap_or_else(|_| panic!("{name} missing; output: {}", outcome.stdout))
@@ -299,7 +316,7 @@ fn a_bad_line_of_the_options_file_takes_its_default_and_the_rest_is_kept() {
     let mut request = Request::new(&dir, "MAGICRAY.EXE /level 1 /nosound");
     request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = RUN_TIMEOUT;
     // The options: down to Options, Enter, down to the mouse speed, Left; then quit.
     use glfw::{DOWN, ENTER, ESCAPE, LEFT, UP};
     let mut keys = Vec::new();
@@ -328,7 +345,7 @@ fn a_bad_line_of_the_options_file_takes_its_default_and_the_rest_is_kept() {
         ],
     );
     request.keys = keys;
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     let written = std::fs::read(dir.join("MAGICRAY.CFG")).unwrap();
     let options = config::parse(&written, |bad| panic!("the game wrote a bad line: {bad:?}"));
@@ -351,7 +368,7 @@ fn new_game_from_the_title_menu_starts_at_the_chosen_difficulty_and_f5_saves_it_
     let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
     request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = RUN_TIMEOUT;
     use glfw::{DOWN, ENTER, ESCAPE, UP};
     // On the title: Esc, Enter on New game, down from Medium to Hard, Enter; F5; then quit
     // (the main menu's cursor is still on New game: up goes round to Quit).
@@ -372,7 +389,7 @@ fn new_game_from_the_title_menu_starts_at_the_chosen_difficulty_and_f5_saves_it_
         ],
     );
     request.keys = keys;
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     let file = std::fs::read(dir.join("SAVEGAM0.MRS")).expect("F5 saved in slot 0");
     let pack = Pack::open(&built().pack[..]).unwrap();
@@ -435,7 +452,7 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
     let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
     request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = RUN_TIMEOUT;
     // Esc on the title opens the menu, the pointer in the middle (160, 100), two mickeys a
     // pixel. Up 64 pixels to New game's row (32 to 41) and click: the difficulties. The
     // right button goes back to the main menu, where a click on the same row opens them
@@ -469,7 +486,7 @@ fn the_mouse_chooses_new_game_and_a_difficulty_and_its_right_button_goes_back() 
         path: shot_path.clone(),
         at_ms: Some(shot_at),
     });
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
 
     // The host's main menu with the pointer moved as the emulator moved it.
@@ -587,7 +604,7 @@ fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_ho
     let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
     request.cycles = Cycles::Fixed(20_000);
     request.clock = Clock::Emulated;
-    request.timeout = std::time::Duration::from_secs(60);
+    request.timeout = RUN_TIMEOUT;
     use glfw::{DOWN, ENTER, ESCAPE, UP};
     let keys_in_menu = [DOWN, ENTER, DOWN, DOWN, DOWN, ENTER];
     let mut keys = Vec::new();
@@ -606,7 +623,7 @@ fn a_saved_game_with_a_flipped_byte_shows_its_refusal_in_the_load_menu_as_the_ho
         path: shot_path.clone(),
         at_ms: Some(shot_at),
     });
-    let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+    let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
     assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     assert_eq!(
         std::fs::read(dir.join("SAVEGAM3.MRS")).unwrap(),
@@ -742,13 +759,13 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
         let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
         request.cycles = Cycles::Fixed(20_000);
         request.clock = Clock::Emulated;
-        request.timeout = std::time::Duration::from_secs(120);
+        request.timeout = RUN_TIMEOUT;
         request.keys = keys;
         request.screenshot = shot.map(|(path, at_ms)| dosbox_x::Screenshot {
             path,
             at_ms: Some(at_ms),
         });
-        let outcome = dosbox_x::run(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+        let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
         assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
     };
     use glfw::{DOWN, ENTER, ESCAPE, SPACE, UP};
