@@ -5,10 +5,10 @@
 //!
 //! Music plays only where an AdLib answered the timer test at start (the cold segment's
 //! `sound_cards`), `/nomusic` was not given and the options (`MAGICRAY.CFG`, the menu) have
-//! it on, at the options' volume, both applied the frame they change: the title's song on the title
-//! screen (and after the game's end), each level's own in play, its demo and its tally. The
-//! player reads the song in place, in the pack's far memory ([`FarSpan`]), a few bytes an
-//! event.
+//! it on, at the options' volume, both applied the frame they change: the title's song on
+//! the title screen (and after the game's end), each level's own in play, its demo and its
+//! tally. The player reads the song in place, in the pack's far memory ([`FarSpan`]), a few
+//! bytes an event.
 //!
 //! [`FarSpan`]: super::far::FarSpan
 
