@@ -15,7 +15,8 @@
 //! clicked, without a shot from the click held on into play. A saved game with a flipped
 //! byte is refused in the Load menu, and the menu's panel in the emulator's screenshot
 //! (pointer and message included) is the host's drawing of that menu, pixel for pixel. A
-//! game over with a high score asks for a name, kept in MAGICRAY.HI and shown next start.
+//! game over with a high score asks for a name, kept in MAGICRAY.HI and shown next start
+//! (and left there with the mouse's right button).
 
 mod common;
 
@@ -755,19 +756,21 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
     let (save, tics) = game_over_save(&pack, &levels, points);
     eprintln!("the host's game ends {tics} tics after the load");
     std::fs::write(dir.join("SAVEGAM0.MRS"), &save).unwrap();
-    let run = |keys: Vec<KeyEvent>, shot: Option<(std::path::PathBuf, u32)>| {
-        let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
-        request.cycles = Cycles::Fixed(20_000);
-        request.clock = Clock::Emulated;
-        request.timeout = RUN_TIMEOUT;
-        request.keys = keys;
-        request.screenshot = shot.map(|(path, at_ms)| dosbox_x::Screenshot {
-            path,
-            at_ms: Some(at_ms),
-        });
-        let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
-        assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
-    };
+    let run =
+        |keys: Vec<KeyEvent>, mouse: Vec<MouseEvent>, shot: Option<(std::path::PathBuf, u32)>| {
+            let mut request = Request::new(&dir, "MAGICRAY.EXE /nosound");
+            request.cycles = Cycles::Fixed(20_000);
+            request.clock = Clock::Emulated;
+            request.timeout = RUN_TIMEOUT;
+            request.keys = keys;
+            request.mouse = mouse;
+            request.screenshot = shot.map(|(path, at_ms)| dosbox_x::Screenshot {
+                path,
+                at_ms: Some(at_ms),
+            });
+            let outcome = run_alone(&request).unwrap_or_else(|e| panic!("the run failed: {e}"));
+            assert_eq!(outcome.exit_code, 0, "{}", outcome.stdout);
+        };
     use glfw::{DOWN, ENTER, ESCAPE, SPACE, UP};
     // The first start: F9 on the title loads slot 0 (the quick keys' slot before any other
     // was used); the guard ends the last life; on the high scores the name "ace", Enter;
@@ -792,7 +795,7 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
             glfw::letter(b'y'),
         ],
     );
-    run(keys, None);
+    run(keys, Vec::new(), None);
     let file = std::fs::read(dir.join("MAGICRAY.HI")).expect("the high scores were written");
     let table = Scores::from_bytes(&file).expect("a whole high-score file");
     let entered = table.scores()[3];
@@ -810,13 +813,14 @@ fn a_game_over_with_a_high_score_asks_for_a_name_and_the_next_start_shows_it() {
         &[ESCAPE, DOWN, DOWN, DOWN, DOWN, DOWN, ENTER],
     );
     let shot_at = at + STEP_MS;
-    presses(
-        &mut keys,
-        shot_at + STEP_MS,
-        &[ESCAPE, DOWN, DOWN, ENTER, glfw::letter(b'y')],
-    );
+    // The right button leaves the table, back to the menu (its cursor on High scores): down
+    // twice to Quit, Enter, Y. Had the click not left it, the first Down would, the second
+    // would go to Back to title, Enter would close the menu and the run would not end.
+    let mut mouse = Vec::new();
+    let at = click(&mut mouse, shot_at + STEP_MS, 1);
+    presses(&mut keys, at, &[DOWN, DOWN, ENTER, glfw::letter(b'y')]);
     let shot_path = dir.join("SCORES.PNG");
-    run(keys, Some((shot_path.clone(), shot_at)));
+    run(keys, mouse, Some((shot_path.clone(), shot_at)));
     let mut art = magic_rays::hud::HudArt::new();
     pack.load_hud(&mut art).unwrap();
     let mut vga = Box::new(MockVga::new());
