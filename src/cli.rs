@@ -40,10 +40,14 @@ pub struct Options<'a> {
     pub timedemo: Option<&'a [u8]>,
     /// `/level N`: skip the title and start at level N (1-based).
     pub level: Option<u8>,
-    /// `/nosound`: keep the PC speaker quiet.
+    /// `/nosound`: play no effects, on any device.
     pub sound: bool,
     /// `/nomusic`: play no AdLib music, even with an AdLib there.
     pub music: bool,
+    /// `/nosb`: play no effects on the Sound Blaster, even with one there.
+    pub blaster: bool,
+    /// `/noadlib`: play no effects on the AdLib (its music is `/nomusic`'s).
+    pub adlib_effects: bool,
     /// `/difficulty NAME` (`easy`, `medium`, `hard`, `hardest`): how hard the games started
     /// are (a demo plays at its own).
     pub difficulty: Option<Difficulty>,
@@ -75,8 +79,10 @@ pub const USAGE: &str = concat!(
     "  /record FILE  record the input of every tic to FILE\r\n",
     "  /play FILE    play the demo in FILE, write PLAY.TXT\r\n",
     "  /timedemo FILE  play the demo in FILE timed, write TIMEDEMO.TXT\r\n",
-    "  /nosound      no PC speaker sound\r\n",
+    "  /nosound      no sound effects\r\n",
     "  /nomusic      no AdLib music\r\n",
+    "  /nosb         no Sound Blaster effects\r\n",
+    "  /noadlib      no AdLib effects\r\n",
     "  /shot         save the first frame as SHOTnnnn.BMP\r\n",
     "  /selftest     run the self-test, write SELFTEST.TXT\r\n",
     "  /probe        write PROBE.TXT (video mode, vectors)\r\n",
@@ -97,6 +103,8 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
         level: None,
         sound: true,
         music: true,
+        blaster: true,
+        adlib_effects: true,
         difficulty: None,
     };
     let mut words = tail
@@ -138,6 +146,10 @@ pub fn parse(tail: &[u8]) -> Result<Options<'_>, CliError<'_>> {
             options.sound = false;
         } else if is(b"nomusic") {
             options.music = false;
+        } else if is(b"nosb") {
+            options.blaster = false;
+        } else if is(b"noadlib") {
+            options.adlib_effects = false;
         } else {
             let command = command_switch(name).ok_or(CliError::UnknownSwitch(word))?;
             if options.command != Command::Play {
@@ -225,6 +237,13 @@ mod tests {
         let options = parse(b"/NOMUSIC /timedemo T.DEM").unwrap();
         assert!(!options.music);
         assert!(options.sound);
+        assert!(options.blaster && options.adlib_effects);
+        let options = parse(b"/NoSB /play A.DEM").unwrap();
+        assert!(!options.blaster);
+        assert!(options.adlib_effects && options.sound && options.music);
+        let options = parse(b"-noadlib").unwrap();
+        assert!(!options.adlib_effects);
+        assert!(options.blaster && options.sound && options.music);
         let options = parse(b"/play A:\\DEMO1.DEM").unwrap();
         assert_eq!(options.play, Some(&b"A:\\DEMO1.DEM"[..]));
         assert_eq!(command(b"/shot"), Ok(Command::Shot));

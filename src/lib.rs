@@ -22,6 +22,7 @@ pub mod cli;
 pub mod config;
 pub mod controls;
 pub mod demo;
+pub mod digitised;
 pub mod fixed;
 pub mod game;
 pub mod hardware;

@@ -192,6 +192,11 @@
 //! [`Pack::song_bytes`] finds one; [`Pack::song`] (in `src/music.rs`) opens and checks it.
 //! The section came after version 4 without a new version, as `DEMO` and `SCNH` did: no
 //! other section changed, and a pack without it still reads, as a pack without music.
+//!
+//! `DIGI` ([`TAG_DIGITISED`], optional: without it the Sound Blaster plays no effects and
+//! the AdLib or the speaker does): the Sound Blaster's digitised effects, one for each
+//! effect, 8-bit unsigned mono PCM; the layout is [`crate::digitised`]'s module doc.
+//! [`Pack::digitised`] checks the table. It came with version 5.
 
 use crate::hash::Fnv1a;
 use crate::map::{MAX_SIDE, Map, Start};
@@ -203,8 +208,8 @@ use crate::things::{SpriteKind, THING_LEN, Thing, ThingKind};
 
 /// The first four bytes of every pack.
 pub const MAGIC: [u8; 4] = *b"MRAY";
-/// The pack format version this build reads (4: sprites stored as their posts alone).
-pub const VERSION: u16 = 4;
+/// The pack format version this build reads (5: the digitised effects' `DIGI` section).
+pub const VERSION: u16 = 5;
 /// Bytes before the section table.
 pub const HEADER_LEN: u32 = 16;
 /// Bytes of one section table entry.
@@ -551,6 +556,8 @@ pub const TAG_DEMO: [u8; 4] = *b"DEMO";
 pub const TAG_SCENE_HASHES: [u8; 4] = *b"SCNH";
 /// Tag of the music section (the AdLib songs).
 pub const TAG_MUSIC: [u8; 4] = *b"MUSC";
+/// Tag of the digitised effects' section (the Sound Blaster's sounds).
+pub const TAG_DIGITISED: [u8; 4] = *b"DIGI";
 
 /// Bytes of the palette section.
 pub const PALETTE_LEN: u32 = 768;

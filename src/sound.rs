@@ -230,3 +230,65 @@ impl Sequencer {
         }
     }
 }
+
+/// Which device plays the effects: the mixer's choice, made once at the start of play.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EffectsDevice {
+    /// None: sound is off.
+    Off,
+    /// The PC speaker, note by note ([`Sequencer`]).
+    Speaker,
+    /// An OPL channel of the AdLib, the same notes with an instrument for each effect.
+    Adlib,
+    /// The Sound Blaster's DSP, the pack's digitised sounds ([`crate::digitised`]).
+    Blaster,
+}
+
+/// What the player allowed: the command line's switches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EffectsAllowed {
+    /// Effects at all (`/nosound` turns them off).
+    pub sound: bool,
+    /// The Sound Blaster (`/nosb` turns it off).
+    pub blaster: bool,
+    /// The AdLib, for effects (`/noadlib` turns it off).
+    pub adlib: bool,
+}
+
+/// What was found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EffectsHardware {
+    /// A Sound Blaster's DSP answered at the `BLASTER` port.
+    pub dsp: bool,
+    /// An AdLib answered its timer test.
+    pub adlib: bool,
+    /// The pack has its digitised sounds (a well-formed `DIGI` section).
+    pub digitised: bool,
+}
+
+impl EffectsDevice {
+    /// The device for `allowed` with `found`: the Sound Blaster when its DSP answered and
+    /// the pack has the sounds, else the AdLib when it answered, else the speaker; nothing
+    /// when sound is off. A device switched off is passed over for the next.
+    pub const fn choose(allowed: EffectsAllowed, found: EffectsHardware) -> Self {
+        if !allowed.sound {
+            Self::Off
+        } else if allowed.blaster && found.dsp && found.digitised {
+            Self::Blaster
+        } else if allowed.adlib && found.adlib {
+            Self::Adlib
+        } else {
+            Self::Speaker
+        }
+    }
+
+    /// Its name in `/probe`'s report: `off`, `speaker`, `adlib` or `blaster`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Off => "off",
+            Self::Speaker => "speaker",
+            Self::Adlib => "adlib",
+            Self::Blaster => "blaster",
+        }
+    }
+}

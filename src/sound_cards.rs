@@ -104,3 +104,59 @@ impl BlasterSettings {
         })
     }
 }
+
+/// The DSP command that turns its speaker (its output) on.
+pub const DSP_SPEAKER_ON: u8 = 0xD1;
+/// The DSP command that turns its speaker off.
+pub const DSP_SPEAKER_OFF: u8 = 0xD3;
+/// The DSP command that halts the 8-bit DMA transfer playing.
+pub const DSP_HALT_DMA: u8 = 0xD0;
+/// The DSP command that sets the sample rate: a time constant byte follows
+/// ([`crate::digitised::time_constant`]).
+pub const DSP_TIME_CONSTANT: u8 = 0x40;
+/// The DSP command that plays one 8-bit DMA transfer (single cycle): the length minus one
+/// follows, low byte then high byte. The DSP interrupts at its end.
+pub const DSP_PLAY_8_BIT: u8 = 0x14;
+
+/// The 8-bit DMA controller's single-channel mask register: the channel, plus 4 to mask it.
+pub const DMA_MASK: u16 = 0x0A;
+/// [`DMA_MASK`]: the bit that masks the channel written with it.
+pub const DMA_MASK_ON: u8 = 0x04;
+/// The 8-bit DMA controller's mode register.
+pub const DMA_MODE: u16 = 0x0B;
+/// [`DMA_MODE`] (plus the channel): single transfer, no auto-initialisation, the address
+/// counting up, memory read to the device (playback).
+pub const DMA_MODE_PLAY: u8 = 0x48;
+/// The 8-bit DMA controller's byte-pointer flip-flop: any write clears it, so the next
+/// address or count byte written is the low one.
+pub const DMA_CLEAR_FLIP_FLOP: u16 = 0x0C;
+
+/// The address port of 8-bit DMA channel `channel` (0..=3); its count port is one on.
+pub const fn dma_address_port(channel: u8) -> u16 {
+    2 * (channel & 3) as u16
+}
+
+/// The page register of 8-bit DMA channel `channel` (0..=3): bits 16..24 of the address.
+pub const fn dma_page_port(channel: u8) -> u16 {
+    [0x87, 0x83, 0x81, 0x82][(channel & 3) as usize]
+}
+
+/// The first PIC's command port (end of interrupt) and, one on, its mask register.
+pub const PIC_1: u16 = 0x20;
+/// The second PIC's (IRQs 8..16).
+pub const PIC_2: u16 = 0xA0;
+/// The non-specific end of interrupt, written to a PIC's command port.
+pub const PIC_END_OF_INTERRUPT: u8 = 0x20;
+
+/// Where an IRQ line comes in on an AT: IRQ 2 is the second PIC's cascade, so a card
+/// wired to it interrupts as IRQ 9.
+pub const fn at_irq(irq: u8) -> u8 {
+    if irq == 2 { 9 } else { irq }
+}
+
+/// The interrupt vector of IRQ `irq` on an AT ([`at_irq`] first): 8 on for the first
+/// PIC's lines 0..8, 0x70 on for the second's 8..16.
+pub const fn irq_vector(irq: u8) -> u8 {
+    let irq = at_irq(irq);
+    if irq < 8 { 8 + irq } else { 0x70 + irq - 8 }
+}

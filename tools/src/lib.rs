@@ -11,6 +11,7 @@ pub mod autopilot;
 pub mod bench;
 pub mod dosbox;
 pub mod dosbox_x;
+pub mod effects;
 pub mod emulator;
 pub mod exe;
 pub mod import;

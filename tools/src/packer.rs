@@ -26,6 +26,9 @@
 //!   `art::font`): every pack gets its `HUD ` section from these, whatever its spec;
 //! - `tools/assets/music/SONGS`: the songs' scores in order, the title's first, then one for
 //!   each level (`crate::music` compiles them), packed as the `MUSC` section.
+//!
+//! Every pack also gets the Sound Blaster's digitised effects, the `DIGI` section, which
+//! `crate::effects` synthesises (no asset file: they are made from code alone).
 
 use std::path::{Path, PathBuf};
 
@@ -40,7 +43,7 @@ use magic_rays::pack::{
     WALL_HEADER_LEN, sprite_header_len, wall_section_len,
 };
 use magic_rays::pack::{END_OF_POSTS, PAR_UNIT_SECONDS};
-use magic_rays::pack::{TAG_DEMO, TAG_HUD, TAG_MUSIC, TAG_SCENE_HASHES};
+use magic_rays::pack::{TAG_DEMO, TAG_DIGITISED, TAG_HUD, TAG_MUSIC, TAG_SCENE_HASHES};
 use magic_rays::texture::{OpaqueRuns, TEXTURE_SIDE, TexelColumn};
 use magic_rays::things::{
     GUARD_ROTATIONS, GUARD_WALK_FRAMES, SpriteKind, WEAPON_COUNT, WEAPON_FRAMES,
@@ -669,6 +672,7 @@ pub fn build_pack(spec: &PackSpec) -> Result<Vec<u8>, String> {
     if !spec.music.is_empty() {
         sections.push((TAG_MUSIC, crate::music::music_section(&spec.music)?));
     }
+    sections.push((TAG_DIGITISED, crate::effects::effects_section()));
     Ok(assemble(&sections))
 }
 
