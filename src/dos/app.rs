@@ -52,7 +52,7 @@ pub fn run(startup: &Startup, memory_shrunk: bool) -> ! {
                     .record
                     .map(|name| Instrument::Record(Recorder::new(name)))
             };
-            play::run(&pack, &options, instrument)
+            play::run(&pack, &options, startup.psp, instrument)
         }
         // The test and measuring modes, the usage and its errors live in the cold segment.
         _ => {

@@ -25,6 +25,7 @@ use magic_rays::music::{Song, TITLE_SONG, level_song};
 use magic_rays::pack::Pack;
 use magic_rays::screen::FrameStage;
 use magic_rays::session::{LevelSource, Session};
+use magic_rays::sound::EffectsAllowed;
 
 use super::exit::{self, ExitCode, pack_failure, require_vga};
 use super::far::{FarBlock, FarSpan};
@@ -32,7 +33,7 @@ use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
-    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall, MusicWork,
+    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall,
     NearLayout, OpenPackCall, OverlayCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
     SERVICE_CHECK_FILE, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_MUSIC, SERVICE_OPEN_PACK,
     SERVICE_OVERLAY, SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS,
@@ -41,7 +42,7 @@ use super::segments::{
 use super::text::Console;
 use super::text::TextBuffer;
 use super::textures::WallColumns;
-use super::{bench, breaks, file_check, selftest, shot, sound_cards};
+use super::{bench, breaks, file_check, selftest, shot};
 
 /// The stack pointer at entry, after the saved registers: where a panic unwinds to.
 #[unsafe(no_mangle)]
@@ -164,11 +165,9 @@ fn serve(service: u32, argument: u32) {
             // SAFETY: for this service the argument is a pointer to the caller's
             // `MusicCall`, whose pack is the caller's live value.
             let call = unsafe { &mut *(argument as *mut MusicCall<'_>) };
-            match call.work {
-                MusicWork::FindAdlib => call.adlib = sound_cards::adlib_present(),
-                MusicWork::Song => call.song = song_of(call.pack, call.level),
-            }
+            call.song = song_of(call.pack, call.level);
         }
+
         SERVICE_OVERLAY => {
             // SAFETY: for this service the argument is a pointer to the caller's
             // `OverlayCall`, whose references are the caller's live values; GS still holds
@@ -190,6 +189,15 @@ fn song_of(pack: &Pack<FarBlock>, level: u8) -> Option<Song<FarSpan>> {
     };
     let section = pack.song_bytes(index).ok()?.section();
     Song::open(FarSpan::new(*pack.source(), section.offset, section.len)?).ok()
+}
+
+/// What the command line allows the effects.
+fn effects_allowed(options: &cli::Options<'_>) -> EffectsAllowed {
+    EffectsAllowed {
+        sound: options.sound,
+        blaster: options.blaster,
+        adlib: options.adlib_effects,
+    }
 }
 
 /// Does a [`LevelCall`]'s work with the core's own level loader (`LevelSource` for the pack).
@@ -266,7 +274,7 @@ fn run_mode(boot: &Boot) -> ! {
             let _half_written = int21::AtomicFile::create(b"PANIC.TXT\0");
             panic!("forced by the /panic switch")
         }
-        Command::Probe => selftest::probe(boot.startup.psp),
+        Command::Probe => selftest::probe(&boot.startup, effects_allowed(&options)),
         Command::SelfTest => selftest::run(&boot.startup),
         Command::Bench => {
             require_vga();

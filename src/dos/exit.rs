@@ -58,6 +58,8 @@ pub fn enter_mode_13h() {
 /// Puts back everything the program changed. Safe to call more than once.
 pub fn restore() {
     sound::silence();
+    #[cfg(not(feature = "cold"))]
+    super::blaster::release();
     timer::unhook();
     #[cfg(not(feature = "cold"))]
     timer::stop_music();

@@ -135,6 +135,49 @@ impl FarBlock {
         self.check(offset, len).ok().map(|()| self.locate(offset))
     }
 
+    /// Copies `len` bytes of the block from `offset` to `target`:0, far to far (the Sound
+    /// Blaster's sounds, from the pack to the DMA buffer).
+    ///
+    /// # Safety
+    /// `target`:0 must be memory of this program's for all of `len` bytes, overlapping no
+    /// part of the block that is read, and `len` at most 0xFFF0.
+    #[cfg(not(feature = "cold"))]
+    pub unsafe fn copy_to_segment(
+        &self,
+        offset: u32,
+        len: u16,
+        target: u16,
+    ) -> Result<(), OutOfBlock> {
+        self.check(offset, usize::from(len))?;
+        let (segment, source) = self.locate(offset);
+        // SAFETY: the source range lies inside the block (checked above) and starts below
+        // offset 16, so `len` bytes (at most 0xFFF0, as the caller vouches) do not wrap its
+        // segment; the target is the caller's. DS and ES are pointed at the two for the copy
+        // and put back before the block ends (no operand is read from memory while DS is
+        // changed); SI is saved.
+        unsafe {
+            asm!(
+                "push si",
+                "push ds",
+                "push es",
+                "mov es, {target:x}",
+                "mov si, {source:x}",
+                "mov ds, {segment:x}",
+                "xor di, di",
+                "rep movsb",
+                "pop es",
+                "pop ds",
+                "pop si",
+                target = in(reg) target,
+                source = in(reg) source,
+                segment = in(reg) segment,
+                out("di") _,
+                inout("cx") len => _,
+            );
+        }
+        Ok(())
+    }
+
     /// Copies `bytes` into the block at `offset`.
     pub fn copy_in(&self, offset: u32, bytes: &[u8]) -> Result<(), OutOfBlock> {
         self.check(offset, bytes.len())?;

@@ -21,9 +21,10 @@ use magic_rays::typing::{NameEntry, Typing};
 
 use super::int21::{self, AtomicFile};
 use super::segments::{
-    MenuFrameCall, MenuOutcome, MenuScreen, MenuState, MenusStartCall, NOTICE_LEN,
-    SERVICE_GAME_ENDED, SERVICE_MENU_FRAME, SERVICE_MENUS_START, SERVICE_QUICK,
+    EffectsCall, MenuFrameCall, MenuOutcome, MenuScreen, MenuState, MenusStartCall, NOTICE_LEN,
+    SERVICE_EFFECTS, SERVICE_GAME_ENDED, SERVICE_MENU_FRAME, SERVICE_MENUS_START, SERVICE_QUICK,
 };
+use super::sound_cards;
 
 /// The options file's name, NUL-terminated for DOS.
 const CONFIG_FILE: &[u8; 13] = b"MAGICRAY.CFG\0";
@@ -62,6 +63,12 @@ pub fn serve(service: u32, argument: u32) {
                 SERVICE_GAME_ENDED => game_ended(call),
                 _ => quick(call),
             }
+        }
+        SERVICE_EFFECTS => {
+            // SAFETY: for this service the argument is a pointer to the caller's
+            // `EffectsCall`, whose pack is the caller's live value.
+            let call = unsafe { &mut *(argument as *mut EffectsCall<'_>) };
+            sound_cards::set_up_effects(call);
         }
         _ => panic!("a service the menus segment does not have"),
     }

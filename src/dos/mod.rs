@@ -25,6 +25,8 @@ pub mod app;
 #[cfg(feature = "cold")]
 pub mod bench;
 pub mod bios;
+#[cfg(not(feature = "cold"))]
+pub mod blaster;
 pub mod breaks;
 #[cfg(feature = "cold")]
 pub mod cold;

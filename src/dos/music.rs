@@ -29,10 +29,10 @@ static ENABLED: AtomicBool = AtomicBool::new(false);
 /// The level whose song was last started (0: the title's), or [`NO_SONG`].
 static PLAYING_FOR: AtomicU8 = AtomicU8::new(NO_SONG);
 
-/// Turns the music on when `wanted` (no `/nomusic`) and an AdLib answers (the cold
-/// segment's timer test, about 110 ms): call before the timer is hooked.
-pub fn enable(pack: &Pack<FarBlock>, wanted: bool) {
-    ENABLED.store(wanted && segments::adlib_present(pack), Ordering::Relaxed);
+/// Turns the music on when `wanted`: an AdLib answered (the cold segment's timer test) and
+/// `/nomusic` was not given.
+pub fn enable(wanted: bool) {
+    ENABLED.store(wanted, Ordering::Relaxed);
 }
 
 /// Starts the song the session's part of the game plays, when it is not the one playing

@@ -15,6 +15,7 @@
 //! player's run has none.
 
 use magic_rays::cli::Options;
+use magic_rays::sound::EffectsAllowed;
 use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
 use magic_rays::demo::Demo;
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
@@ -33,7 +34,7 @@ use super::pause::{Pause, Pressed};
 use super::run::Run;
 use super::segments::{self, ColdLevels, MenuOutcome, NOTICE_LEN};
 use super::vga::{self, BackBuffer};
-use super::{keyboard, music, sound, stack, timer};
+use super::{blaster, keyboard, music, sound, stack, timer};
 
 /// Scancodes of the keys the platform handles itself.
 const F11: u8 = 0x57;
@@ -158,7 +159,12 @@ fn read_keys(decoder: &mut ScancodeDecoder, keys: &mut KeyTable) -> Edges {
 /// Built for size: the frame stages it calls are built for speed, and the code segment is
 /// the scarce resource.
 #[optimize(size)]
-pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut instruments: I) -> ! {
+pub fn run<I: Instruments>(
+    pack: &Pack<FarBlock>,
+    options: &Options<'_>,
+    psp: u16,
+    mut instruments: I,
+) -> ! {
     let mut palette = [0u8; 768];
     let mut art = HudArt::new();
     let textures =
@@ -213,8 +219,18 @@ pub fn run<I: Instruments>(pack: &Pack<FarBlock>, options: &Options<'_>, mut ins
     // Pages still to draw the whole status bar, or its frame-rate panel, into.
     let (mut bar_pages_left, mut fps_pages_left) = (0, 0);
     let mut message = ([0u8; NOTICE_LEN], 0usize, 0u32);
-    // Before the timer is hooked: the AdLib's test counts BIOS ticks.
-    music::enable(pack, options.music);
+    // Before the timer is hooked: the AdLib's test counts BIOS ticks. After the scalers,
+    // which the Sound Blaster's DMA buffer must not take memory from.
+    let allowed = EffectsAllowed {
+        sound: options.sound,
+        blaster: options.blaster,
+        adlib: options.adlib_effects,
+    };
+    let effects = segments::find_effects(pack, psp, allowed, blaster::handler_offset());
+    if let Some(card) = effects.blaster {
+        blaster::keep(card, *pack.source());
+    }
+    music::enable(options.music && effects.adlib);
     run.frame.enter_mode();
     vga::set_palette(run.palette);
     keyboard::hook();

@@ -66,6 +66,7 @@ use magic_rays::pack::{Pack, PackError};
 use magic_rays::save::LevelsId;
 use magic_rays::scores::Scores;
 use magic_rays::session::Session;
+use magic_rays::sound::{EffectsAllowed, EffectsDevice};
 use magic_rays::things::Difficulty;
 use magic_rays::typing::NameEntry;
 use magic_rays::world::{Art, World};
@@ -312,30 +313,62 @@ pub struct FileCheckCall {
 /// [`MusicCall`].
 pub const SERVICE_MUSIC: u32 = 10;
 
-/// What a [`MusicCall`] asks for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u32)]
-pub enum MusicWork {
-    /// Whether an AdLib answers its timer test: into [`MusicCall::adlib`].
-    FindAdlib = 1,
-    /// The song of [`MusicCall::level`], checked whole: into [`MusicCall::song`].
-    Song = 2,
-}
-
-/// The argument of [`SERVICE_MUSIC`].
+/// The argument of [`SERVICE_MUSIC`]: the song of a level.
 #[repr(C)]
 pub struct MusicCall<'a> {
-    /// What to do.
-    pub work: MusicWork,
     /// The pack whose songs are read.
     pub pack: &'a Pack<FarBlock>,
     /// The level (from 1) whose song is asked for, or 0 for the title's.
     pub level: u8,
-    /// Whether an AdLib answered, for [`MusicWork::FindAdlib`].
-    pub adlib: bool,
     /// The song, read in place in the pack; `None` when the pack has none for the level or
     /// it fails its checks.
     pub song: Option<Song<FarSpan>>,
+}
+
+/// The menus segment (which has the room; the set-up runs once, at the start of play):
+/// find the sound cards, choose the effects' device and set the Sound Blaster up for play
+/// (its DMA buffer allocated, its speaker on, its interrupt handler installed and its IRQ
+/// unmasked); the argument is an [`EffectsCall`].
+pub const SERVICE_EFFECTS: u32 = 24;
+
+/// What the main image keeps of a Sound Blaster set up for play, to start effects on it
+/// and to put everything back on the way out ([`super::blaster`]).
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub struct BlasterPlay {
+    /// The base port of the DSP.
+    pub base: u16,
+    /// The segment of the DMA buffer: room for the longest sound, inside one 64 KiB page.
+    pub buffer: u16,
+    /// Where the `DIGI` section starts in the pack.
+    pub digitised_at: u32,
+    /// The IRQ's vector as it was (segment, offset), to put back.
+    pub old_vector: (u16, u16),
+    /// The 8-bit DMA channel.
+    pub dma: u8,
+    /// The IRQ line, as an AT numbers it (IRQ 2 is 9).
+    pub irq: u8,
+    /// Whether the PIC masked the IRQ before: its mask bit is put back so.
+    pub was_masked: bool,
+}
+
+/// The argument of [`SERVICE_EFFECTS`].
+#[repr(C)]
+pub struct EffectsCall<'a> {
+    /// The pack, whose `DIGI` section the Sound Blaster plays.
+    pub pack: &'a Pack<FarBlock>,
+    /// The PSP's segment: its environment has the `BLASTER` variable.
+    pub psp: u16,
+    /// The main image's code segment and its Sound Blaster handler's offset there.
+    pub handler: (u16, u16),
+    /// What the command line allows.
+    pub allowed: EffectsAllowed,
+    /// Whether an AdLib answered its timer test (for the music too).
+    pub adlib: bool,
+    /// The device chosen.
+    pub device: EffectsDevice,
+    /// The Sound Blaster set up, when the device is [`EffectsDevice::Blaster`].
+    pub blaster: Option<BlasterPlay>,
 }
 
 /// The menus segment: read the options file, the high scores and the slots' headers at the
@@ -516,6 +549,8 @@ const fn layout_fingerprint() -> u32 {
         (size_of::<Options<'_>>(), align_of::<Options<'_>>()),
         (size_of::<FileCheckCall>(), align_of::<FileCheckCall>()),
         (size_of::<MusicCall<'_>>(), align_of::<MusicCall<'_>>()),
+        (size_of::<EffectsCall<'_>>(), align_of::<EffectsCall<'_>>()),
+        (size_of::<BlasterPlay>(), align_of::<BlasterPlay>()),
         (size_of::<OverlayCall<'_>>(), align_of::<OverlayCall<'_>>()),
         (size_of::<HudArt>(), align_of::<HudArt>()),
         (size_of::<MenuState>(), align_of::<MenuState>()),
@@ -796,29 +831,39 @@ mod main_side {
         call.intact
     }
 
-    /// Does `work` for the music in the cold segment, and gives the call back.
-    fn music_call<'a>(pack: &'a Pack<FarBlock>, work: MusicWork, level: u8) -> MusicCall<'a> {
-        let mut call = MusicCall {
-            work,
+    /// The sound cards found, the effects' device chosen for `allowed` and the Sound
+    /// Blaster set up for play, in the menus segment (about 110 ms, for the AdLib's timer
+    /// test): the call, its `adlib`, `device` and `blaster` filled in. The Blaster's
+    /// interrupt goes to `handler` (an offset in this code segment).
+    pub fn find_effects<'a>(
+        pack: &'a Pack<FarBlock>,
+        psp: u16,
+        allowed: EffectsAllowed,
+        handler: u16,
+    ) -> EffectsCall<'a> {
+        let mut call = EffectsCall {
             pack,
-            level,
+            psp,
+            handler: (super::code_segment(), handler),
+            allowed,
             adlib: false,
-            song: None,
+            device: EffectsDevice::Off,
+            blaster: None,
         };
-        call_cold(SERVICE_MUSIC, (&raw mut call) as u32);
+        call_menus(SERVICE_EFFECTS, (&raw mut call) as u32);
         call
-    }
-
-    /// Whether an AdLib answers its timer test (about 110 ms), in the cold segment, which
-    /// finds the sound cards.
-    pub fn adlib_present(pack: &Pack<FarBlock>) -> bool {
-        music_call(pack, MusicWork::FindAdlib, 0).adlib
     }
 
     /// The song of `level` (from 1; 0 for the title's), found and checked in the cold
     /// segment; `None` when the pack has none.
     pub fn song(pack: &Pack<FarBlock>, level: u8) -> Option<Song<FarSpan>> {
-        music_call(pack, MusicWork::Song, level).song
+        let mut call = MusicCall {
+            pack,
+            level,
+            song: None,
+        };
+        call_cold(SERVICE_MUSIC, (&raw mut call) as u32);
+        call.song
     }
 
     /// Generates the compiled scalers, in the cold segment: the main image keeps none of the

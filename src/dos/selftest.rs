@@ -11,6 +11,8 @@ use magic_rays::map::Map;
 use magic_rays::pack::{ByteSource, Pack, PackError, TAG_DEMO, TAG_LEVELS};
 use magic_rays::scenes::{self, SCENES};
 use magic_rays::session::LevelSource;
+use magic_rays::sound::EffectsAllowed;
+use magic_rays::sound_cards::{PIC_1, PIC_2};
 use magic_rays::world::World;
 
 use super::exit::{self, ExitCode};
@@ -18,7 +20,8 @@ use super::far::FarBlock;
 use super::int21::{self, MIN_DOS_MAJOR};
 use super::scalers::Scalers;
 use super::segments::{self, NearLayout, Startup};
-use super::sound_cards::SoundCards;
+use super::port::Port;
+use super::sound_cards::{self, SoundCards};
 use super::text::TextBuffer;
 use super::textures::WallColumns;
 use super::vga::{self, BackBuffer};
@@ -26,9 +29,10 @@ use super::{bios, stack};
 
 /// The report's capacity: far more than the lines it has.
 const REPORT_BYTES: usize = 4096;
-/// The interrupt vectors the program hooks: the timer (IRQ 0), the keyboard (IRQ 1),
-/// Ctrl-Break, Ctrl-C and critical errors (see [`super::breaks`]).
-pub const HOOKED_VECTORS: [u8; 5] = [0x08, 0x09, 0x1B, 0x23, 0x24];
+/// The interrupt vectors the program hooks: the timer (IRQ 0), the keyboard (IRQ 1), a
+/// Sound Blaster's IRQ 5 or 7 (`src/dos/blaster.rs`, in the main image), Ctrl-Break,
+/// Ctrl-C and critical errors (see [`super::breaks`]).
+pub const HOOKED_VECTORS: [u8; 7] = [0x08, 0x09, 0x0D, 0x0F, 0x1B, 0x23, 0x24];
 
 /// Hashes `len` bytes of a far block from its start, in chunks.
 fn far_hash(block: &FarBlock, len: u32) -> u32 {
@@ -212,10 +216,17 @@ fn read_as_the_game_does(pack: &Pack<FarBlock>) -> Result<(), PackError> {
     Ok(())
 }
 
-/// Writes `PROBE.TXT` (video mode, hooked vectors) and exits.
-pub fn probe(psp: u16) -> ! {
-    let mut report = TextBuffer::<256>::new();
+/// Writes `PROBE.TXT` (video mode, hooked vectors, the sound cards and the effects' device
+/// that play would choose for the command line's `allowed`) and exits.
+pub fn probe(startup: &Startup, allowed: EffectsAllowed) -> ! {
+    let psp = startup.psp;
+    let mut report = TextBuffer::<{ sound_cards::REPORT_BYTES }>::new();
     report.hex(b"video_mode", u32::from(bios::mode()), 2);
+    // SAFETY: reading the PICs' mask registers has no effect.
+    let masks = unsafe {
+        u32::from(Port::<u8>::new(PIC_1 + 1).read()) | u32::from(Port::<u8>::new(PIC_2 + 1).read()) << 8
+    };
+    report.hex(b"pic_masks", masks, 4);
     let speaker: &[u8] = if super::sound::is_sounding() {
         b"on"
     } else {
@@ -228,7 +239,9 @@ pub fn probe(psp: u16) -> ! {
         name[7..].copy_from_slice(super::text::hex_digits(u32::from(number), 2, &mut [0; 8]));
         report.hex(&name, u32::from(segment) << 16 | u32::from(offset), 8);
     }
-    report.push_bytes(SoundCards::find(psp).report().as_bytes());
+    let cards = SoundCards::find(psp);
+    report.push_bytes(cards.report().as_bytes());
+    sound_cards::report_effects(&mut report, &cards, allowed, startup.far_data);
     if int21::write_file(b"PROBE.TXT\0", report.as_bytes()).is_err() {
         exit::fail(ExitCode::WriteFailed, "cannot write PROBE.TXT");
     }

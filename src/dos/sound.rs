@@ -29,18 +29,28 @@ static SEQUENCER: AtomicU32 = AtomicU32::new(0xFF);
 /// The frequency the speaker is sounding, 0 when off.
 static SOUNDING: AtomicU16 = AtomicU16::new(0);
 
-/// Turns sound on or off; off silences the speaker at once.
+/// Turns sound on or off; off silences the speaker (and a Sound Blaster playing the
+/// effects) at once.
 pub fn set_enabled(enabled: bool) {
     ENABLED.store(enabled, Ordering::Relaxed);
     if !enabled {
         SEQUENCER.store(Sequencer::new().to_word(), Ordering::Relaxed);
         silence();
+        #[cfg(not(feature = "cold"))]
+        super::blaster::silence();
     }
 }
 
-/// Starts `effect`, cutting off the one playing; does nothing while sound is off.
+/// Starts `effect` on the effects' device (the Sound Blaster when one was set up for them,
+/// [`super::blaster`], else the speaker), cutting off the one playing; does nothing while
+/// sound is off.
 pub fn start(effect: Effect) {
     if !ENABLED.load(Ordering::Relaxed) {
+        return;
+    }
+    #[cfg(not(feature = "cold"))]
+    if super::blaster::playing_effects() {
+        super::blaster::play(effect);
         return;
     }
     let mut sequencer = Sequencer::new();

@@ -5,16 +5,27 @@
 //!
 //! `/probe` and `/selftest` report what was found. Nothing is left running: the OPL's timers
 //! are stopped and their flags reset again, and a reset DSP is silent.
+//!
+//! At the start of play the effects' device is chosen here too ([`set_up_effects`], the
+//! core's [`EffectsDevice::choose`]), and a Sound Blaster chosen is set up: its DMA buffer,
+//! its speaker, its interrupt. What is hooked, the main image keeps and puts back
+//! (`src/dos/blaster.rs`).
 
+use magic_rays::digitised::dma_half;
+use magic_rays::pack::Pack;
+use magic_rays::sound::{EffectsAllowed, EffectsDevice, EffectsHardware};
 use magic_rays::sound_cards::{
     ADLIB_DATA, ADLIB_STATUS, BlasterSettings, DSP_GET_VERSION, DSP_READ_DATA, DSP_READ_STATUS,
-    DSP_READY, DSP_RESET, DSP_WRITE, OPL_RESET_FLAGS, OPL_START_TIMER_1, OPL_TIMER_1_COUNT,
-    OPL_TIMER_CONTROL, OPL_TIMERS_MASKED, adlib_answered,
+    DSP_READY, DSP_RESET, DSP_SPEAKER_ON, DSP_WRITE, OPL_RESET_FLAGS, OPL_START_TIMER_1,
+    OPL_TIMER_1_COUNT, OPL_TIMER_CONTROL, OPL_TIMERS_MASKED, PIC_1, PIC_2, adlib_answered,
+    at_irq, irq_vector,
 };
 
 use super::environment;
 use super::far::FarBlock;
+use super::int21;
 use super::port::Port;
+use super::segments::{BlasterPlay, EffectsCall};
 use super::text::TextBuffer;
 
 /// Reads of the status port after selecting an OPL register, and after writing its value:
@@ -29,7 +40,7 @@ const BIOS_DATA_SEGMENT: u16 = 0x40;
 const BIOS_TICKS: u32 = 0x6C;
 /// Room for [`SoundCards::report`]'s lines: the probe's size, so that the text buffer's
 /// code is the probe's and not a copy of its own.
-pub const REPORT_BYTES: usize = 256;
+pub const REPORT_BYTES: usize = 512;
 
 /// What was found of a Sound Blaster.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -157,7 +168,6 @@ pub fn adlib_present() -> bool {
 fn dsp_version(base: u16) -> Option<(u8, u8)> {
     let reset = Port::<u8>::new(base + DSP_RESET);
     let read_status = Port::<u8>::new(base + DSP_READ_STATUS);
-    let write = Port::<u8>::new(base + DSP_WRITE);
     // SAFETY: the DSP reset sequence (1, at least 3 microseconds, 0): it stops whatever the
     // DSP was doing, which is nothing of this program's.
     unsafe { reset.write(1) };
@@ -167,17 +177,122 @@ fn dsp_version(base: u16) -> Option<(u8, u8)> {
     if dsp_answer(base)? != DSP_READY {
         return None;
     }
+    if !dsp_write(base, DSP_GET_VERSION) {
+        return None;
+    }
+    Some((dsp_answer(base)?, dsp_answer(base)?))
+}
+
+/// Gives the DSP at `base` `command` (or a command's byte) once it takes one; `false` if it
+/// stays busy.
+#[inline(never)]
+fn dsp_write(base: u16, command: u8) -> bool {
+    let write = Port::<u8>::new(base + DSP_WRITE);
     for _ in 0..DSP_PATIENCE {
-        // SAFETY: bit 7 of the write port reads 0 when the DSP takes a command; the command
-        // asked only makes it answer two bytes.
+        // SAFETY: bit 7 of the write port reads 0 when the DSP takes a command; the callers'
+        // commands ask for an answer, turn the speaker on or off.
         unsafe {
             if write.read() & 0x80 == 0 {
-                write.write(DSP_GET_VERSION);
-                return Some((dsp_answer(base)?, dsp_answer(base)?));
+                write.write(command);
+                return true;
             }
         }
     }
-    None
+    false
+}
+
+/// The cards found and the effects' device chosen for `allowed`, as `/probe` and play see
+/// them: a Sound Blaster counts when its DSP answered, the pack's sounds when `DIGI` reads.
+fn choose(
+    cards: &SoundCards,
+    allowed: EffectsAllowed,
+    pack: &Pack<FarBlock>,
+) -> (EffectsDevice, Option<(u32, u16)>) {
+    let digitised = pack.digitised().ok();
+    let found = EffectsHardware {
+        dsp: matches!(cards.blaster, Blaster::Found(..)),
+        adlib: cards.adlib,
+        digitised: digitised.is_some(),
+    };
+    (EffectsDevice::choose(allowed, found), digitised)
+}
+
+/// Appends to `report` the `/probe` line of the effects' device that play would choose for
+/// `allowed` with `cards` and the pack in `far_data` (checked as play checks it):
+/// `effects=off|speaker|adlib|blaster`.
+pub fn report_effects(
+    report: &mut TextBuffer<REPORT_BYTES>,
+    cards: &SoundCards,
+    allowed: EffectsAllowed,
+    far_data: FarBlock,
+) {
+    let device = Pack::open(far_data).map_or(EffectsDevice::Off, |pack| {
+        choose(cards, allowed, &pack).0
+    });
+    report.field(b"effects", device.name().as_bytes());
+}
+
+/// [`super::segments::SERVICE_EFFECTS`], in the menus image: finds the cards, chooses the device and, for the
+/// Sound Blaster, sets it up for play: a DOS block of twice the longest sound, of which the
+/// half inside one 64 KiB page is the DMA buffer; the DSP's speaker on; the main image's
+/// handler at the IRQ's vector (the old one kept) and the IRQ unmasked at its PIC. A
+/// Blaster that cannot be set up (no memory) leaves the effects to the next device.
+pub fn set_up_effects(call: &mut EffectsCall<'_>) {
+    let cards = SoundCards::find(call.psp);
+    call.adlib = cards.adlib;
+    let (device, digitised) = choose(&cards, call.allowed, call.pack);
+    call.device = device;
+    if let (EffectsDevice::Blaster, Blaster::Found(settings, ..), Some((at, longest))) =
+        (device, cards.blaster, digitised)
+    {
+        call.blaster = set_up_blaster(settings, at, longest, call.handler);
+        if call.blaster.is_none() {
+            let allowed = EffectsAllowed {
+                blaster: false,
+                ..call.allowed
+            };
+            call.device = choose(&cards, allowed, call.pack).0;
+        }
+    }
+}
+
+/// The Sound Blaster at `settings` made ready to play sounds of up to `longest` bytes from
+/// the `DIGI` section at `digitised_at`, its interrupt sent to `handler` (segment, offset);
+/// `None` when DOS has no memory for the DMA buffer.
+fn set_up_blaster(
+    settings: BlasterSettings,
+    digitised_at: u32,
+    longest: u16,
+    handler: (u16, u16),
+) -> Option<BlasterPlay> {
+    let half = longest.div_ceil(16) * 16;
+    let block = int21::allocate(half / 8).ok()?;
+    let irq = at_irq(settings.irq);
+    let vector = irq_vector(irq);
+    let mask = Port::<u8>::new(if irq < 8 { PIC_1 } else { PIC_2 } + 1);
+    let bit = 1 << (irq & 7);
+    dsp_write(settings.port, DSP_SPEAKER_ON);
+    let old_vector = int21::vector(vector);
+    // SAFETY: the main image's handler (acknowledges the DSP and the PIC, keeps every
+    // register, ends with IRET) in its code segment; the main image puts the old vector back
+    // on every way out (`blaster::release`, from `exit::restore`).
+    unsafe { int21::set_vector_far(vector, handler.0, handler.1) };
+    // SAFETY: the PIC's mask register read and written back with only this IRQ's bit
+    // cleared; the handler is in place, and the main image puts the bit back.
+    let was_masked = unsafe {
+        let before = mask.read();
+        mask.write(before & !bit);
+        before & bit != 0
+    };
+    Some(BlasterPlay {
+        base: settings.port,
+        buffer: dma_half(block, half),
+        digitised_at,
+        old_vector,
+        dma: settings.dma,
+        irq,
+        was_masked,
+    })
 }
 
 /// The DSP's next answer at `base`, when its status says one waits; `None` if none comes.
