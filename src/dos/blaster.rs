@@ -23,8 +23,8 @@ use magic_rays::digitised::{ENTRY_LEN, Sound, entry_offset, time_constant};
 use magic_rays::sound::Effect;
 use magic_rays::sound_cards::{
     DMA_CLEAR_FLIP_FLOP, DMA_MASK, DMA_MASK_ON, DMA_MODE, DMA_MODE_PLAY, DSP_HALT_DMA,
-    DSP_PLAY_8_BIT, DSP_READ_STATUS, DSP_SPEAKER_OFF, DSP_TIME_CONSTANT, DSP_WRITE, PIC_1,
-    PIC_2, dma_address_port, dma_page_port, irq_vector,
+    DSP_PLAY_8_BIT, DSP_READ_STATUS, DSP_SPEAKER_OFF, DSP_TIME_CONSTANT, DSP_WRITE, PIC_1, PIC_2,
+    dma_address_port, dma_page_port, irq_vector,
 };
 
 use super::far::FarBlock;

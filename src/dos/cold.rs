@@ -33,8 +33,8 @@ use super::figures::{TimedemoFigures, WORST_FRAMES};
 use super::int21::{self, DosError};
 use super::scalers::Scalers;
 use super::segments::{
-    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall,
-    NearLayout, OpenPackCall, OverlayCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
+    Boot, DrawingCall, FarCall, FileCheckCall, LevelCall, LevelWork, MusicCall, NearLayout,
+    OpenPackCall, OverlayCall, PANIC_TEXT_LEN, ParseCall, REPORT_TAIL, ReportCall,
     SERVICE_CHECK_FILE, SERVICE_DRAWING, SERVICE_LEVELS, SERVICE_MUSIC, SERVICE_OPEN_PACK,
     SERVICE_OVERLAY, SERVICE_PARSE, SERVICE_REPORT, SERVICE_RUN_MODE, SERVICE_SCALERS,
     SERVICE_SCREENSHOT, STATUS_DONE, STATUS_PANICKED, ScreenshotCall,

@@ -15,7 +15,6 @@
 //! player's run has none.
 
 use magic_rays::cli::Options;
-use magic_rays::sound::EffectsAllowed;
 use magic_rays::controls::{Controls, KeyTable, ScancodeDecoder, scancode};
 use magic_rays::demo::Demo;
 use magic_rays::game::{TICS_PER_SECOND, tics_since};
@@ -26,6 +25,7 @@ use magic_rays::pack::{Pack, TAG_DEMO};
 use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, LevelSource, Outcome, Session};
+use magic_rays::sound::EffectsAllowed;
 
 use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};

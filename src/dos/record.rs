@@ -52,7 +52,7 @@ impl Instruments for Recorder {
         // Exactly the tics the level played: all of the frame's, or up to the exit.
         let kept = self.recording.push(controls, tics);
         // A demo is one level: the recording ends where the level does, or where its
-        // memory does, after 7.8 minutes (the run ends there too; the frame that filled it
+        // memory does, after 3.9 minutes (the run ends there too; the frame that filled it
         // may have played up to 63 tics more than the demo holds).
         !kept || session.phase() != Phase::Playing
     }
@@ -91,8 +91,11 @@ impl Instruments for FirstShot {
     }
 }
 
-/// Paragraphs asked of DOS for a recording: 64 KiB, two bytes a tic, 7.8 minutes.
-const RECORDING_PARAGRAPHS: u16 = 0x1000;
+/// Paragraphs asked of DOS for a recording: 32 KiB, two bytes a tic, 3.9 minutes. (It was
+/// 64 KiB until the Sound Blaster's sounds came into the pack: with the pack, the program
+/// and the scalers, a recording's block must leave DOSBox-X's 607 KiB of free conventional
+/// memory room for them and the sounds' DMA buffer.)
+const RECORDING_PARAGRAPHS: u16 = 0x800;
 
 /// A far block of [`RECORDING_PARAGRAPHS`] from DOS.
 fn recording_block() -> FarBlock {

@@ -18,9 +18,9 @@ use magic_rays::world::World;
 use super::exit::{self, ExitCode};
 use super::far::FarBlock;
 use super::int21::{self, MIN_DOS_MAJOR};
+use super::port::Port;
 use super::scalers::Scalers;
 use super::segments::{self, NearLayout, Startup};
-use super::port::Port;
 use super::sound_cards::{self, SoundCards};
 use super::text::TextBuffer;
 use super::textures::WallColumns;
@@ -224,7 +224,8 @@ pub fn probe(startup: &Startup, allowed: EffectsAllowed) -> ! {
     report.hex(b"video_mode", u32::from(bios::mode()), 2);
     // SAFETY: reading the PICs' mask registers has no effect.
     let masks = unsafe {
-        u32::from(Port::<u8>::new(PIC_1 + 1).read()) | u32::from(Port::<u8>::new(PIC_2 + 1).read()) << 8
+        u32::from(Port::<u8>::new(PIC_1 + 1).read())
+            | u32::from(Port::<u8>::new(PIC_2 + 1).read()) << 8
     };
     report.hex(b"pic_masks", masks, 4);
     let speaker: &[u8] = if super::sound::is_sounding() {

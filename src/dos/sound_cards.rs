@@ -17,8 +17,8 @@ use magic_rays::sound::{EffectsAllowed, EffectsDevice, EffectsHardware};
 use magic_rays::sound_cards::{
     ADLIB_DATA, ADLIB_STATUS, BlasterSettings, DSP_GET_VERSION, DSP_READ_DATA, DSP_READ_STATUS,
     DSP_READY, DSP_RESET, DSP_SPEAKER_ON, DSP_WRITE, OPL_RESET_FLAGS, OPL_START_TIMER_1,
-    OPL_TIMER_1_COUNT, OPL_TIMER_CONTROL, OPL_TIMERS_MASKED, PIC_1, PIC_2, adlib_answered,
-    at_irq, irq_vector,
+    OPL_TIMER_1_COUNT, OPL_TIMER_CONTROL, OPL_TIMERS_MASKED, PIC_1, PIC_2, adlib_answered, at_irq,
+    irq_vector,
 };
 
 use super::environment;
@@ -226,9 +226,8 @@ pub fn report_effects(
     allowed: EffectsAllowed,
     far_data: FarBlock,
 ) {
-    let device = Pack::open(far_data).map_or(EffectsDevice::Off, |pack| {
-        choose(cards, allowed, &pack).0
-    });
+    let device =
+        Pack::open(far_data).map_or(EffectsDevice::Off, |pack| choose(cards, allowed, &pack).0);
     report.field(b"effects", device.name().as_bytes());
 }
 

@@ -4,7 +4,7 @@
 //!
 //! Nothing is recorded or taken from elsewhere: each sound is made from a few oscillators
 //! (sine, square, sawtooth), a seeded noise (xorshift, a seed for each effect, so the bytes
-//! are the same on every build) and envelopes, at [`RATE`] Hz. The sounds are this
+//! are the same on every build) and envelopes, at [`RATE`] Hz: 2.6 s in all, 18 KB. The sounds are this
 //! project's and dedicated to the public domain like the art (`tools/assets/LICENSE-ART.md`).
 //!
 //! What each is meant to sound like: the player's shot a sharp crack (a noise burst on a low
@@ -21,8 +21,10 @@ use magic_rays::digitised::{
 };
 use magic_rays::sound::Effect;
 
-/// The sample rate of every sound, in Hz.
-pub const RATE: u16 = 11025;
+/// The sample rate of every sound, in Hz: Wolfenstein 3D's digitised sounds' (about
+/// 7 kHz). The pack lives in conventional memory, where a recording, the pack and the
+/// scalers leave a few tens of KiB free, and the sounds and their DMA buffer must fit in it.
+pub const RATE: u16 = 7000;
 
 /// A seeded noise: xorshift32, giving values in -1..1.
 struct Noise(u32);
@@ -99,19 +101,19 @@ fn glide(from: f64, to: f64, t: f64, length: f64) -> f64 {
 /// How long each effect's sound is, in seconds.
 const fn seconds(effect: Effect) -> f64 {
     match effect {
-        Effect::Shot => 0.18,
-        Effect::Knife => 0.09,
-        Effect::EnemyShot => 0.20,
-        Effect::Door => 0.30,
-        Effect::PushWall => 0.36,
-        Effect::Alert => 0.28,
-        Effect::EnemyDeath => 0.36,
-        Effect::PlayerDeath => 0.60,
-        Effect::Hurt => 0.15,
-        Effect::Pickup => 0.13,
-        Effect::Key => 0.24,
-        Effect::Locked => 0.22,
-        Effect::Exit => 0.40,
+        Effect::Shot => 0.14,
+        Effect::Knife => 0.08,
+        Effect::EnemyShot => 0.15,
+        Effect::Door => 0.22,
+        Effect::PushWall => 0.25,
+        Effect::Alert => 0.22,
+        Effect::EnemyDeath => 0.28,
+        Effect::PlayerDeath => 0.42,
+        Effect::Hurt => 0.12,
+        Effect::Pickup => 0.10,
+        Effect::Key => 0.18,
+        Effect::Locked => 0.18,
+        Effect::Exit => 0.28,
     }
 }
 
@@ -156,10 +158,10 @@ pub fn synthesise(effect: Effect) -> Vec<u8> {
                 (grind + buzz) * shake * envelope(t, 0.03, 0.3)
             }
             Effect::Alert => {
-                let pitch = if t < 0.12 { 700.0 } else { 470.0 };
+                let pitch = if t < 0.1 { 700.0 } else { 470.0 };
                 let vibrato = 1.0 + 0.02 * second.sine(30.0);
                 let call = first.saw(pitch * vibrato);
-                let gate = if (0.11..0.14).contains(&t) { 0.0 } else { 1.0 };
+                let gate = if (0.09..0.115).contains(&t) { 0.0 } else { 1.0 };
                 (call * 1.6).clamp(-1.0, 1.0) * 0.7 * gate * envelope(t, 0.005, 0.2)
             }
             Effect::EnemyDeath => {
@@ -176,25 +178,25 @@ pub fn synthesise(effect: Effect) -> Vec<u8> {
                 (grunt * 0.7 + 0.2 * low.filter(noise.next())) * envelope(t, 0.005, 0.08)
             }
             Effect::Pickup => {
-                first.square(glide(900.0, 2100.0, t, length)) * 0.5 * envelope(t, 0.002, 0.1)
+                first.square(glide(900.0, 2100.0, t, length)) * 0.5 * envelope(t, 0.002, 0.07)
             }
             Effect::Key => {
-                let (pitch, start) = if t < 0.09 {
+                let (pitch, start) = if t < 0.07 {
                     (1319.0, 0.0)
                 } else {
-                    (1976.0, 0.09)
+                    (1976.0, 0.07)
                 };
                 let bell = first.sine(pitch) + 0.3 * second.sine(pitch * 2.0);
                 bell * 0.6 * envelope(t - start, 0.002, 0.08)
             }
             Effect::Locked => {
-                let on = t < 0.08 || (0.13..0.21).contains(&t);
+                let on = t < 0.07 || (0.11..0.18).contains(&t);
                 if on { first.square(147.0) * 0.5 } else { 0.0 }
             }
             Effect::Exit => {
                 let notes = [523.0, 659.0, 784.0, 1047.0];
-                let step = ((t / 0.09) as usize).min(notes.len() - 1);
-                let start = step as f64 * 0.09;
+                let step = ((t / 0.07) as usize).min(notes.len() - 1);
+                let start = step as f64 * 0.07;
                 let tone = first.square(notes[step]) * 0.3 + second.sine(notes[step]) * 0.3;
                 tone * envelope(t - start, 0.003, if step == 3 { 0.15 } else { 0.06 })
             }

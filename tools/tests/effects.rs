@@ -24,7 +24,7 @@ fn every_effect_has_a_sound_the_same_every_time() {
         let sound = synthesise(effect);
         assert_eq!(sound, synthesise(effect), "{effect:?}");
         let seconds = sound.len() as f64 / f64::from(RATE);
-        assert!((0.08..=0.8).contains(&seconds), "{effect:?}: {seconds} s");
+        assert!((0.08..=0.5).contains(&seconds), "{effect:?}: {seconds} s");
         assert!(peak(&sound) >= 40, "{effect:?}: peak {}", peak(&sound));
     }
     // The sounds differ from each other.
@@ -64,10 +64,11 @@ fn the_default_pack_holds_every_sound_as_synthesised() {
     assert_eq!(section.len as usize, 4 + 8 * Effect::COUNT + total);
     assert_eq!(effects_section().len(), section.len as usize);
     // The budget: the pack lives in conventional memory, and so does the DMA buffer of
-    // twice the longest sound.
-    assert!(total < 48 * 1024, "the sounds take {total} bytes");
+    // twice the longest sound; a recording in DOSBox-X, with the scalers of whole walls,
+    // leaves about 38 KiB for them and the code.
+    assert!(total < 20 * 1024, "the sounds take {total} bytes");
     assert!(
-        longest_made < 8 * 1024,
+        longest_made < 4 * 1024,
         "the longest sound is {longest_made} bytes"
     );
 }

@@ -320,8 +320,8 @@ fn the_bench_scene_reads_as_it_is_with_exact_cameras() {
 fn the_default_pack_builds_reads_back_and_stays_small() {
     let bytes = default_pack_bytes().unwrap();
     // 130 sprites stored as their opaque runs make it about 250 KiB (raw they were 627);
-    // the Sound Blaster's digitised effects add 38 KiB more.
-    assert!(bytes.len() < 320 * 1024, "{} bytes", bytes.len());
+    // the Sound Blaster's digitised effects add 18 KiB more.
+    assert!(bytes.len() < 300 * 1024, "{} bytes", bytes.len());
     let pack = Pack::open(bytes.as_slice()).unwrap();
     assert!(pack.level_count() >= 2);
     let mut map = Map::empty(1, 1).unwrap();
