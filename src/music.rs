@@ -91,16 +91,29 @@ pub const OPL_MAX_BLOCK: u8 = 7;
 pub const OPL_OPERATOR_OFFSETS: [u8; OPL_CHANNELS as usize] =
     [0x00, 0x01, 0x02, 0x08, 0x09, 0x0A, 0x10, 0x11, 0x12];
 
+/// The OPL channel the sound effects play on when the AdLib has them (see
+/// [`crate::sound::opl_patch`]): no song may write its registers ([`register_allowed`]), so
+/// the music player leaves it alone.
+pub const EFFECTS_CHANNEL: u8 = OPL_CHANNELS - 1;
+
+/// The channels a song may have: all but [`EFFECTS_CHANNEL`].
+pub const SONG_CHANNELS: u8 = OPL_CHANNELS - 1;
+
 /// Whether a song may write OPL register `register`: the waveform-select enable (0x01), the
-/// keyboard split (0x08), the five operator registers of each of the 18 operators (0x20,
-/// 0x40, 0x60, 0x80 and 0xE0 blocks, offsets 0x00..0x05, 0x08..0x0D and 0x10..0x15), the
-/// channels' F-number, key-on and feedback registers (0xA0, 0xB0, 0xC0 plus 0..9) and the
-/// rhythm register (0xBD). Not the timers (0x02..0x04) nor the test register (0x00).
+/// keyboard split (0x08), the five operator registers of each of the operators of channels
+/// 0..8 (0x20, 0x40, 0x60, 0x80 and 0xE0 blocks, offsets 0x00..0x05, 0x08..0x0D and 0x10,
+/// 0x11, 0x13, 0x14), those channels' F-number, key-on and feedback registers (0xA0, 0xB0,
+/// 0xC0 plus 0..8) and the rhythm register (0xBD). Not the timers (0x02..0x04), the test
+/// register (0x00), nor any of [`EFFECTS_CHANNEL`]'s (its operators at offsets 0x12 and
+/// 0x15).
 pub const fn register_allowed(register: u8) -> bool {
     match register {
         0x01 | 0x08 | OPL_RHYTHM => true,
-        0x20..=0x35 | 0x40..=0x55 | 0x60..=0x75 | 0x80..=0x95 | 0xE0..=0xF5 => register & 0x07 < 6,
-        0xA0..=0xA8 | 0xB0..=0xB8 | 0xC0..=0xC8 => true,
+        0x20..=0x35 | 0x40..=0x55 | 0x60..=0x75 | 0x80..=0x95 | 0xE0..=0xF5 => {
+            let offset = register & 0x1F;
+            register & 0x07 < 6 && offset != 0x12 && offset != 0x15
+        }
+        0xA0..=0xA7 | 0xB0..=0xB7 | 0xC0..=0xC7 => true,
         _ => false,
     }
 }
@@ -134,6 +147,32 @@ impl OplPitch {
                     fnum: fnum as u16,
                     block,
                 });
+            }
+            block += 1;
+        }
+        None
+    }
+
+    /// The pitch nearest `hz` whole hertz, as [`OplPitch::from_millihertz`] finds it but in
+    /// 32-bit arithmetic (the DOS program's effects use it as they play); `None` for 0 or
+    /// above about 6.2 kHz.
+    pub const fn from_hz(hz: u16) -> Option<Self> {
+        if hz == 0 {
+            return None;
+        }
+        let mut block = 0;
+        while block <= OPL_MAX_BLOCK {
+            // fnum = hz * 2^(20 - block) / 49716, rounded; the product fits 32 bits for
+            // every block whose F-number fits 10 bits.
+            let shift = 20 - block as u32;
+            if (hz as u32) < 1 << (32 - shift) {
+                let fnum = (((hz as u32) << shift) + OPL_SAMPLE_HZ / 2) / OPL_SAMPLE_HZ;
+                if fnum <= OPL_MAX_FNUM as u32 {
+                    return Some(Self {
+                        fnum: fnum as u16,
+                        block,
+                    });
+                }
             }
             block += 1;
         }

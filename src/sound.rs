@@ -231,6 +231,72 @@ impl Sequencer {
     }
 }
 
+/// An OPL2 instrument for the effects on the AdLib: the modulator's and the carrier's
+/// registers at 0x20 (tremolo, vibrato, sustain, key scaling, multiple), 0x40 (level),
+/// 0x60 (attack, decay), 0x80 (sustain level, release) and 0xE0 (waveform), and the
+/// channel's feedback and connection (0xC0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OplPatch {
+    /// The modulator's five registers.
+    pub modulator: [u8; 5],
+    /// The carrier's five registers.
+    pub carrier: [u8; 5],
+    /// Feedback (bits 1..4) and connection (bit 0).
+    pub feedback: u8,
+}
+
+/// The operator registers' bases, in [`OplPatch`]'s order.
+const OPL_OPERATOR_BASES: [u8; 5] = [0x20, 0x40, 0x60, 0x80, 0xE0];
+
+impl OplPatch {
+    /// The writes that put the patch on OPL channel `channel` (0..9): (register, value).
+    pub fn writes(&self, channel: u8) -> [(u8, u8); 11] {
+        let modulator = crate::music::OPL_OPERATOR_OFFSETS[usize::from(channel % 9)];
+        let mut writes = [(0xC0 + channel % 9, self.feedback); 11];
+        for (index, base) in OPL_OPERATOR_BASES.into_iter().enumerate() {
+            writes[2 * index] = (base + modulator, self.modulator[index]);
+            writes[2 * index + 1] = (base + modulator + 3, self.carrier[index]);
+        }
+        writes
+    }
+}
+
+/// A gun: a bright noisy crack (strong feedback, a high modulator), dying at once.
+const GUN: OplPatch = OplPatch {
+    modulator: [0x0C, 0x00, 0xF8, 0x0F, 0x00],
+    carrier: [0x01, 0x00, 0xF7, 0x0F, 0x00],
+    feedback: 0x0E,
+};
+/// A voice: a reedy held tone, for the calls, cries and grunts.
+const VOICE: OplPatch = OplPatch {
+    modulator: [0x21, 0x1A, 0xF2, 0x14, 0x00],
+    carrier: [0x21, 0x00, 0xF2, 0x24, 0x00],
+    feedback: 0x0A,
+};
+/// A machine: a low buzzing held rumble, for doors and walls.
+const MACHINE: OplPatch = OplPatch {
+    modulator: [0x31, 0x10, 0xF1, 0x1F, 0x00],
+    carrier: [0x21, 0x00, 0xF3, 0x1F, 0x00],
+    feedback: 0x0C,
+};
+/// A chime: a bell-like ring, for pickups, keys and the exit.
+const CHIME: OplPatch = OplPatch {
+    modulator: [0x07, 0x25, 0xF5, 0x25, 0x00],
+    carrier: [0x01, 0x00, 0xF4, 0x25, 0x00],
+    feedback: 0x06,
+};
+
+/// The instrument `effect` plays on the AdLib (its notes are [`notes`], as on the speaker):
+/// one of four, by what the effect is.
+pub const fn opl_patch(effect: Effect) -> &'static OplPatch {
+    match effect {
+        Effect::Shot | Effect::Knife | Effect::EnemyShot => &GUN,
+        Effect::Alert | Effect::EnemyDeath | Effect::Hurt | Effect::PlayerDeath => &VOICE,
+        Effect::Door | Effect::PushWall | Effect::Locked => &MACHINE,
+        Effect::Pickup | Effect::Key | Effect::Exit => &CHIME,
+    }
+}
+
 /// Which device plays the effects: the mixer's choice, made once at the start of play.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EffectsDevice {
@@ -238,7 +304,8 @@ pub enum EffectsDevice {
     Off,
     /// The PC speaker, note by note ([`Sequencer`]).
     Speaker,
-    /// An OPL channel of the AdLib, the same notes with an instrument for each effect.
+    /// An OPL channel of the AdLib ([`crate::music::EFFECTS_CHANNEL`]), the same notes with
+    /// an instrument for each effect ([`opl_patch`]).
     Adlib,
     /// The Sound Blaster's DSP, the pack's digitised sounds ([`crate::digitised`]).
     Blaster,

@@ -160,3 +160,25 @@ pub const fn irq_vector(irq: u8) -> u8 {
     let irq = at_irq(irq);
     if irq < 8 { 8 + irq } else { 0x70 + irq - 8 }
 }
+
+/// What the DOS program keeps of a Sound Blaster it set up for play, to start effects on it
+/// and to put everything back on the way out (`src/dos/blaster.rs`; the set-up hands it
+/// from one code segment to the other, so its layout is C's).
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub struct BlasterPlay {
+    /// The base port of the DSP.
+    pub base: u16,
+    /// The segment of the DMA buffer: room for the longest sound, inside one 64 KiB page.
+    pub buffer: u16,
+    /// Where the `DIGI` section starts in the pack.
+    pub digitised_at: u32,
+    /// The IRQ's vector as it was (segment, offset), to put back.
+    pub old_vector: (u16, u16),
+    /// The 8-bit DMA channel.
+    pub dma: u8,
+    /// The IRQ line, as an AT numbers it (IRQ 2 is 9).
+    pub irq: u8,
+    /// Whether the PIC masked the IRQ before: its mask bit is put back so.
+    pub was_masked: bool,
+}

@@ -9,9 +9,9 @@ use magic_rays::hardware::{
 };
 use magic_rays::hash::fnv1a;
 use magic_rays::music::{
-    Event, MAX_MUSIC_VOLUME, MAX_SONG_EVENTS, MusicPlayer, OPL_CHANNELS, OPL_LEVEL, OPL_MAX_BLOCK,
-    OPL_MAX_FNUM, OPL_OPERATOR_OFFSETS, OPL_RHYTHM, Opl, OplPitch, Song, SongError, SongHeader,
-    level_song, note_millihertz, operator_channel, register_allowed,
+    EFFECTS_CHANNEL, Event, MAX_MUSIC_VOLUME, MAX_SONG_EVENTS, MusicPlayer, OPL_CHANNELS,
+    OPL_LEVEL, OPL_MAX_BLOCK, OPL_MAX_FNUM, OPL_OPERATOR_OFFSETS, OPL_RHYTHM, Opl, OplPitch, Song,
+    SongError, SongHeader, level_song, note_millihertz, operator_channel, register_allowed,
 };
 use magic_rays::pack::{HEADER_LEN, MAGIC, Pack, PackError, TAG_MUSIC, VERSION};
 
@@ -253,6 +253,8 @@ fn malformed_songs_are_refused() {
     // The timers, the test register and the gaps between the operators' slots.
     for register in [
         0x00, 0x02, 0x03, 0x04, 0x26, 0x2E, 0x36, 0xA9, 0xB9, 0xBC, 0xC9, 0xF6,
+        // The effects' channel: its operators and its channel registers.
+        0x32, 0x35, 0x52, 0x75, 0x92, 0xF5, 0xA8, 0xB8, 0xC8,
     ] {
         assert!(!register_allowed(register), "{register:#x}");
         let mut events = little_song();
@@ -264,7 +266,7 @@ fn malformed_songs_are_refused() {
         );
     }
     for register in [
-        0x01, 0x08, 0x20, 0x35, 0x4D, 0xA8, 0xB8, 0xBD, 0xC8, 0xE0, 0xF5,
+        0x01, 0x08, 0x20, 0x34, 0x4D, 0x51, 0xA7, 0xB7, 0xBD, 0xC7, 0xE0, 0xF4,
     ] {
         assert!(register_allowed(register), "{register:#x}");
     }
@@ -473,7 +475,11 @@ fn each_operator_offset_belongs_to_its_channel() {
                 modulator + if carrier { 3 } else { 0 },
                 "{offset:#x}"
             );
-            assert!(register_allowed(OPL_LEVEL + offset));
+            assert_eq!(
+                register_allowed(OPL_LEVEL + offset),
+                channel != EFFECTS_CHANNEL,
+                "{offset:#x}"
+            );
             found.push(offset);
         } else {
             assert!(

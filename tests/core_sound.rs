@@ -104,3 +104,54 @@ fn the_state_survives_a_round_trip_through_a_word() {
         assert_eq!(Sequencer::from_word(word), Sequencer::new());
     }
 }
+
+#[test]
+fn the_adlib_effects_write_only_the_channel_no_song_may_touch() {
+    use magic_rays::music::{EFFECTS_CHANNEL, OPL_OPERATOR_OFFSETS, register_allowed};
+    use magic_rays::sound::opl_patch;
+    let modulator = OPL_OPERATOR_OFFSETS[usize::from(EFFECTS_CHANNEL)];
+    let mut expected: Vec<u8> = [0x20, 0x40, 0x60, 0x80, 0xE0]
+        .into_iter()
+        .flat_map(|base| [base + modulator, base + modulator + 3])
+        .collect();
+    expected.push(0xC0 + EFFECTS_CHANNEL);
+    expected.sort_unstable();
+    for effect in Effect::ALL {
+        let patch = opl_patch(effect);
+        let writes = patch.writes(EFFECTS_CHANNEL);
+        let mut registers: Vec<u8> = writes.iter().map(|&(register, _)| register).collect();
+        registers.sort_unstable();
+        assert_eq!(registers, expected, "{effect:?}");
+        for (register, _) in writes {
+            assert!(!register_allowed(register), "{effect:?}: {register:#x}");
+        }
+        // The values are the patch's, each operator's in its place.
+        assert!(writes.contains(&(0x20 + modulator, patch.modulator[0])));
+        assert!(writes.contains(&(0xE3 + modulator, patch.carrier[4])));
+        assert!(writes.contains(&(0xC0 + EFFECTS_CHANNEL, patch.feedback)));
+    }
+    // The guns, the chimes, the machines and the voices sound unlike each other.
+    assert_ne!(opl_patch(Effect::Shot), opl_patch(Effect::Pickup));
+    assert_ne!(opl_patch(Effect::Door), opl_patch(Effect::Alert));
+}
+
+#[test]
+fn the_32_bit_pitch_is_the_exact_one() {
+    use magic_rays::music::OplPitch;
+    for hz in 0..=7000u16 {
+        assert_eq!(
+            OplPitch::from_hz(hz),
+            OplPitch::from_millihertz(u32::from(hz) * 1000),
+            "{hz} Hz"
+        );
+    }
+    // Every effect's note has a pitch.
+    for effect in Effect::ALL {
+        for note in magic_rays::sound::notes(effect) {
+            assert!(
+                note.hz == 0 || OplPitch::from_hz(note.hz).is_some(),
+                "{effect:?}"
+            );
+        }
+    }
+}

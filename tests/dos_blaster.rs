@@ -3,7 +3,7 @@
 //! session says an effect plays, and loud within a couple of tics of each effect's tic (the
 //! first of them a shot); with neither card (`sbtype=none`, `oplmode=none`) the effects go
 //! to the PC speaker (which DOSBox-X's capture holds too) at the same tics and the game
-//! still runs; and the IRQ's vector and the PICs' masks are as they were after the game.
+//! still runs; with `/nosb` they go to the AdLib's effects channel, at the same tics; and the IRQ's vector and the PICs' masks are as they were after the game.
 //!
 //! The attract demo, not a recording: a recording's 64 KiB block, the pack and the scalers
 //! leave no room in DOSBox-X's conventional memory for the sounds' DMA buffer (the set-up
@@ -60,16 +60,19 @@ struct Heard {
     after: Report,
 }
 
-/// Runs the game with `/nomusic` on DOSBox-X with `settings` through the title and
+/// Runs the game with `/nomusic` and `switches` on DOSBox-X with `settings` through the
+/// title and
 /// [`DEMO_TICS`] of the attract demo, then quits through the menu; its sound captured, with
 /// `/probe` before and after it.
-fn attract_with_sound(name: &str, settings: &[(&str, &str)]) -> Heard {
+fn attract_with_sound(name: &str, settings: &[(&str, &str)], switches: &str) -> Heard {
     let dir = scratch_dir(name).unwrap();
     std::fs::write(dir.join("MAGICRAY.EXE"), &built().bytes).unwrap();
     std::fs::write(
         dir.join("GO.BAT"),
-        "MAGICRAY.EXE /probe\r\nCOPY PROBE.TXT BEFORE.TXT\r\n\
-         MAGICRAY.EXE /nomusic\r\nMAGICRAY.EXE /probe\r\n",
+        format!(
+            "MAGICRAY.EXE /probe {switches}\r\nCOPY PROBE.TXT BEFORE.TXT\r\n\
+             MAGICRAY.EXE /nomusic {switches}\r\nMAGICRAY.EXE /probe\r\n"
+        ),
     )
     .unwrap();
     let sound_path = dir.with_extension("f32");
@@ -265,7 +268,7 @@ fn attract_effects_with_a_shot() -> Vec<(u32, Effect)> {
 
 #[test]
 fn each_effect_of_the_attract_demo_sounds_on_the_sound_blaster_at_its_tic() {
-    let heard = attract_with_sound("blaster", &WITH_BLASTER);
+    let heard = attract_with_sound("blaster", &WITH_BLASTER, "");
     assert_eq!(
         heard.before.get("effects"),
         "blaster",
@@ -309,7 +312,7 @@ fn each_effect_of_the_attract_demo_sounds_on_the_sound_blaster_at_its_tic() {
 
 #[test]
 fn without_a_sound_blaster_the_effects_go_to_the_speaker_and_the_game_runs() {
-    let heard = attract_with_sound("no-blaster", &WITHOUT_CARDS);
+    let heard = attract_with_sound("no-blaster", &WITHOUT_CARDS, "");
     assert_eq!(heard.before.get("blaster"), "none");
     assert_eq!(heard.before.get("adlib"), "no");
     assert_eq!(heard.before.get("effects"), "speaker");
@@ -319,6 +322,25 @@ fn without_a_sound_blaster_the_effects_go_to_the_speaker_and_the_game_runs() {
     let effects = attract_effects_with_a_shot();
     check_heard_at_their_tics(&heard, &effects, |_| 0.0, false);
     for key in ["vector_08", "vector_09", "pic_masks"] {
+        assert_eq!(
+            heard.before.get(key),
+            heard.after.get(key),
+            "{key} restored"
+        );
+    }
+}
+
+#[test]
+fn with_the_sound_blaster_switched_off_the_effects_sound_on_the_adlib_at_their_tics() {
+    let heard = attract_with_sound("adlib-effects", &WITH_BLASTER, "/nosb");
+    assert_eq!(heard.before.get("blaster"), "found");
+    assert_eq!(heard.before.get("adlib"), "yes");
+    assert_eq!(heard.before.get("effects"), "adlib");
+    // The effects' notes on the AdLib's ninth channel, at their tics (with `/nomusic` the
+    // OPL plays nothing else; its notes ring on as they are released, not checked).
+    let effects = attract_effects_with_a_shot();
+    check_heard_at_their_tics(&heard, &effects, |_| 0.0, false);
+    for key in ["vector_08", "vector_09", "vector_0f", "pic_masks"] {
         assert_eq!(
             heard.before.get(key),
             heard.after.get(key),

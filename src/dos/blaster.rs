@@ -21,6 +21,7 @@ use core::sync::atomic::{AtomicU8, AtomicU16, Ordering};
 
 use magic_rays::digitised::{ENTRY_LEN, Sound, entry_offset, time_constant};
 use magic_rays::sound::Effect;
+use magic_rays::sound_cards::BlasterPlay;
 use magic_rays::sound_cards::{
     DMA_CLEAR_FLIP_FLOP, DMA_MASK, DMA_MASK_ON, DMA_MODE, DMA_MODE_PLAY, DSP_HALT_DMA,
     DSP_PLAY_8_BIT, DSP_READ_STATUS, DSP_SPEAKER_OFF, DSP_TIME_CONSTANT, DSP_WRITE, PIC_1, PIC_2,
@@ -30,7 +31,6 @@ use magic_rays::sound_cards::{
 use super::far::FarBlock;
 use super::int21;
 use super::port::Port;
-use super::segments::BlasterPlay;
 
 /// Reads of the DSP's write port before a byte is given up on (it takes one within a few
 /// microseconds; one that stays busy is not waited for).

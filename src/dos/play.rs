@@ -25,7 +25,7 @@ use magic_rays::pack::{Pack, TAG_DEMO};
 use magic_rays::screen::{FrameStage, Screen};
 use magic_rays::screenshot::shot_name;
 use magic_rays::session::{Input, LevelSource, Outcome, Session};
-use magic_rays::sound::EffectsAllowed;
+use magic_rays::sound::{EffectsAllowed, EffectsDevice};
 
 use super::demo_bytes::DemoBytes;
 use super::exit::{self, ExitCode, fail, pack_failure};
@@ -229,6 +229,9 @@ pub fn run<I: Instruments>(
     let effects = segments::find_effects(pack, psp, allowed, blaster::handler_offset());
     if let Some(card) = effects.blaster {
         blaster::keep(card, *pack.source());
+    }
+    if effects.device == EffectsDevice::Adlib {
+        sound::use_adlib();
     }
     music::enable(options.music && effects.adlib);
     run.frame.enter_mode();

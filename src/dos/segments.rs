@@ -67,6 +67,7 @@ use magic_rays::save::LevelsId;
 use magic_rays::scores::Scores;
 use magic_rays::session::Session;
 use magic_rays::sound::{EffectsAllowed, EffectsDevice};
+use magic_rays::sound_cards::BlasterPlay;
 use magic_rays::things::Difficulty;
 use magic_rays::typing::NameEntry;
 use magic_rays::world::{Art, World};
@@ -330,27 +331,6 @@ pub struct MusicCall<'a> {
 /// (its DMA buffer allocated, its speaker on, its interrupt handler installed and its IRQ
 /// unmasked); the argument is an [`EffectsCall`].
 pub const SERVICE_EFFECTS: u32 = 24;
-
-/// What the main image keeps of a Sound Blaster set up for play, to start effects on it
-/// and to put everything back on the way out ([`super::blaster`]).
-#[derive(Clone, Copy, Debug)]
-#[repr(C)]
-pub struct BlasterPlay {
-    /// The base port of the DSP.
-    pub base: u16,
-    /// The segment of the DMA buffer: room for the longest sound, inside one 64 KiB page.
-    pub buffer: u16,
-    /// Where the `DIGI` section starts in the pack.
-    pub digitised_at: u32,
-    /// The IRQ's vector as it was (segment, offset), to put back.
-    pub old_vector: (u16, u16),
-    /// The 8-bit DMA channel.
-    pub dma: u8,
-    /// The IRQ line, as an AT numbers it (IRQ 2 is 9).
-    pub irq: u8,
-    /// Whether the PIC masked the IRQ before: its mask bit is put back so.
-    pub was_masked: bool,
-}
 
 /// The argument of [`SERVICE_EFFECTS`].
 #[repr(C)]

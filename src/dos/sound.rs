@@ -1,4 +1,6 @@
-//! The PC speaker: PIT channel 2 as a square-wave generator, gated through port 0x61.
+//! The PC speaker: PIT channel 2 as a square-wave generator, gated through port 0x61; and
+//! the effects' other devices: the AdLib's effects channel, which plays the same notes, and
+//! the Sound Blaster ([`super::blaster`], in the main image).
 //!
 //! The play loop calls [`start`] when something happens and [`tick`] once a frame with the
 //! timer tics that passed; the core's [`Sequencer`] says which tone should sound and this
@@ -13,7 +15,16 @@ use core::sync::atomic::{AtomicBool, AtomicU16, AtomicU32, Ordering};
 use magic_rays::hardware::{PIT_CHANNEL_2_SQUARE_WAVE, SPEAKER_ENABLE_BITS, speaker_divisor};
 use magic_rays::sound::{Effect, Sequencer};
 
+#[cfg(not(feature = "cold"))]
+use magic_rays::music::{EFFECTS_CHANNEL, OPL_FNUM_LOW, OPL_KEY_BLOCK, OPL_KEY_ON, Opl, OplPitch};
+#[cfg(not(feature = "cold"))]
+use magic_rays::sound::opl_patch;
+
+#[cfg(not(feature = "cold"))]
+use super::adlib::Adlib;
 use super::port::Port;
+#[cfg(not(feature = "cold"))]
+use super::timer::with_handler_state;
 
 /// The PIT's mode/command register.
 const PIT_COMMAND: Port<u8> = Port::new(0x43);
@@ -24,6 +35,28 @@ const SPEAKER_CONTROL: Port<u8> = Port::new(0x61);
 
 /// Whether sound is on.
 static ENABLED: AtomicBool = AtomicBool::new(true);
+/// Whether the effects' notes go to the AdLib's effects channel instead of the speaker.
+#[cfg(not(feature = "cold"))]
+static ON_ADLIB: AtomicBool = AtomicBool::new(false);
+
+/// Sends the effects' notes to the AdLib's effects channel ([`EFFECTS_CHANNEL`], which the
+/// music leaves alone) from now on: for play, when the mixer chose the AdLib.
+#[cfg(not(feature = "cold"))]
+pub fn use_adlib() {
+    ON_ADLIB.store(true, Ordering::Relaxed);
+}
+
+/// Writes `writes` to the AdLib with interrupts off: the timer's handler writes the music's
+/// registers, and a write of its between a register's select and its value would land in
+/// the wrong one.
+#[cfg(not(feature = "cold"))]
+fn write_adlib(writes: &[(u8, u8)]) {
+    with_handler_state(|_| {
+        for &(register, value) in writes {
+            Adlib.write(register, value);
+        }
+    });
+}
 /// The sequencer's state ([`Sequencer::to_word`]).
 static SEQUENCER: AtomicU32 = AtomicU32::new(0xFF);
 /// The frequency the speaker is sounding, 0 when off.
@@ -53,6 +86,13 @@ pub fn start(effect: Effect) {
         super::blaster::play(effect);
         return;
     }
+    #[cfg(not(feature = "cold"))]
+    if ON_ADLIB.load(Ordering::Relaxed) {
+        // The note playing keyed off first: the new instrument starts from silence.
+        SOUNDING.store(0, Ordering::Relaxed);
+        write_adlib(&[(OPL_KEY_BLOCK + EFFECTS_CHANNEL, 0)]);
+        write_adlib(&opl_patch(effect).writes(EFFECTS_CHANNEL));
+    }
     let mut sequencer = Sequencer::new();
     sequencer.start(effect);
     SEQUENCER.store(sequencer.to_word(), Ordering::Relaxed);
@@ -80,6 +120,19 @@ fn sound(tone: Option<u16>) {
         silence();
         return;
     }
+    #[cfg(not(feature = "cold"))]
+    if ON_ADLIB.load(Ordering::Relaxed) {
+        if let Some(pitch) = OplPitch::from_hz(hz) {
+            write_adlib(&[
+                (OPL_FNUM_LOW + EFFECTS_CHANNEL, pitch.fnum as u8),
+                (
+                    OPL_KEY_BLOCK + EFFECTS_CHANNEL,
+                    OPL_KEY_ON | pitch.block << 2 | (pitch.fnum >> 8) as u8,
+                ),
+            ]);
+        }
+        return;
+    }
     let [low, high] = speaker_divisor(hz).to_le_bytes();
     // SAFETY: the command selects channel 2 (the speaker's, which nothing else here uses),
     // square wave, low then high byte; channel 0's rate is untouched. Port 0x61 is read,
@@ -92,9 +145,14 @@ fn sound(tone: Option<u16>) {
     }
 }
 
-/// Turns the speaker off (port 0x61 bits 0 and 1 cleared). Safe to call at any time.
+/// Turns the speaker off (port 0x61 bits 0 and 1 cleared), and the AdLib's effects channel
+/// when the effects play there. Safe to call at any time.
 pub fn silence() {
     SOUNDING.store(0, Ordering::Relaxed);
+    #[cfg(not(feature = "cold"))]
+    if ON_ADLIB.load(Ordering::Relaxed) {
+        write_adlib(&[(OPL_KEY_BLOCK + EFFECTS_CHANNEL, 0)]);
+    }
     // SAFETY: clearing the two speaker bits of port 0x61 only stops the speaker; the
     // other bits are read and written back unchanged.
     unsafe { SPEAKER_CONTROL.write(SPEAKER_CONTROL.read() & !SPEAKER_ENABLE_BITS) };

@@ -14,6 +14,7 @@
 use magic_rays::digitised::dma_half;
 use magic_rays::pack::Pack;
 use magic_rays::sound::{EffectsAllowed, EffectsDevice, EffectsHardware};
+use magic_rays::sound_cards::BlasterPlay;
 use magic_rays::sound_cards::{
     ADLIB_DATA, ADLIB_STATUS, BlasterSettings, DSP_GET_VERSION, DSP_READ_DATA, DSP_READ_STATUS,
     DSP_READY, DSP_RESET, DSP_SPEAKER_ON, DSP_WRITE, OPL_RESET_FLAGS, OPL_START_TIMER_1,
@@ -25,7 +26,7 @@ use super::environment;
 use super::far::FarBlock;
 use super::int21;
 use super::port::Port;
-use super::segments::{BlasterPlay, EffectsCall};
+use super::segments::EffectsCall;
 use super::text::TextBuffer;
 
 /// Reads of the status port after selecting an OPL register, and after writing its value:

@@ -28,8 +28,8 @@
 //! - `|`, a bar line (checked against the meter, if one is given);
 //! - `[` ... `]N`: what lies between played N times (2..=64); they may nest.
 //!
-//! Each voice gets an OPL2 channel of its own (at most 9) and plays one note at a time; every
-//! voice must last as long as the others, and the song loops when they end. A note is keyed
+//! Each voice gets an OPL2 channel of its own (at most 8: the ninth is the sound effects')
+//! and plays one note at a time; every voice must last as long as the others, and the song loops when they end. A note is keyed
 //! off an eighth of its length before it ends (at most 40 ms), so that notes are heard apart.
 //! The instruments are [`INSTRUMENTS`], two-operator patches made for these songs.
 //!
@@ -49,7 +49,7 @@ use magic_rays::hardware::MUSIC_TICKS_PER_SECOND;
 use magic_rays::music::{
     EVENT_LEN, Event, MAX_SONG_EVENTS, OPL_ATTENUATION, OPL_CHANNELS, OPL_FEEDBACK_CONNECTION,
     OPL_FNUM_LOW, OPL_KEY_BLOCK, OPL_KEY_ON, OPL_LEVEL, OPL_OPERATOR_OFFSETS, OPL_RHYTHM, OplPitch,
-    SONG_HEADER_LEN, Song, SongHeader, note_millihertz,
+    SONG_CHANNELS, SONG_HEADER_LEN, Song, SongHeader, note_millihertz,
 };
 use magic_rays::pack::{ByteSource, MAX_SONGS, MUSIC_HEADER_LEN};
 
@@ -413,10 +413,13 @@ pub fn compile(text: &str, file: &str) -> Result<CompiledSong, String> {
     if voices.is_empty() {
         problems.push((1, "the song has no `voice:`".into()));
     }
-    if voices.len() > usize::from(OPL_CHANNELS) {
+    if voices.len() > usize::from(SONG_CHANNELS) {
         problems.push((
-            voices[usize::from(OPL_CHANNELS)].0.line,
-            format!("a song has at most {OPL_CHANNELS} voices, one an OPL2 channel"),
+            voices[usize::from(SONG_CHANNELS)].0.line,
+            format!(
+                "a song has at most {SONG_CHANNELS} voices, one an OPL2 channel (the ninth \
+                 is the effects')"
+            ),
         ));
     }
     let mut voices: Vec<Voice> = voices
@@ -456,7 +459,7 @@ pub fn compile(text: &str, file: &str) -> Result<CompiledSong, String> {
             .collect::<Vec<_>>()
             .join("\n"));
     }
-    voices.truncate(usize::from(OPL_CHANNELS));
+    voices.truncate(usize::from(SONG_CHANNELS));
     events_of(&settings, &voices).map_err(|message| format!("{file}: {message}"))
 }
 

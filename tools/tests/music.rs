@@ -362,12 +362,14 @@ fn bad_scores_are_refused_with_their_lines() {
             "{text:?}: {problems:?}, not {expected:?}"
         );
     }
-    // Ten voices: one more than the OPL2 has channels.
-    let mut ten = String::from("tempo: 120\n");
-    for voice in 0..10 {
-        ten.push_str(&format!("voice: v{voice} organ\na4\n"));
+    // Nine voices: one more than the OPL2 has channels beside the effects'.
+    let mut nine = String::from("tempo: 120\n");
+    for voice in 0..9 {
+        nine.push_str(&format!("voice: v{voice} organ\na4\n"));
     }
-    assert!(refused(&ten).starts_with("bad.song:20: a song has at most 9 voices"));
+    assert!(refused(&nine).starts_with("bad.song:18: a song has at most 8 voices"));
+    let eight = nine.lines().take(17).collect::<Vec<_>>().join("\n");
+    compiled(&eight);
     // A wrong tempo is one problem, not a missing one too.
     let problems = refused("tempo: fast\nvoice: a flute\na4\n");
     assert_eq!(problems.lines().count(), 1, "{problems}");
