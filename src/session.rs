@@ -414,7 +414,8 @@ impl Session {
     }
 
     /// One tic of play with `controls`; true when the level ended (the exit thrown, or the
-    /// player killed: [`Session::finish_level`] or [`Phase::Died`] follow).
+    /// player killed: [`Session::finish_level`] or [`Phase::Died`] follow). Built for size:
+    /// it runs once a tic, and in DOS that made it 250 bytes smaller and no slower.
     #[optimize(size)]
     fn play_tic(&mut self, map: &mut Map, controls: &Controls) -> (bool, Option<Effect>) {
         self.world.update(&mut self.game, map, controls, 1);
@@ -593,7 +594,9 @@ impl Session {
     }
 
     /// Draws the 3D view (rows 0..160) as the frame shows it: the world from the player's
-    /// eye and, while he plays (or the demo does), the weapon in his hand over it.
+    /// eye and, while he plays (or the demo does), the weapon in his hand over it. Out of
+    /// line: inlined into the DOS play loop's drawing, its walls' stage compiled 1.1 kc a
+    /// frame slower (docs/speed.md).
     #[inline(never)]
     pub fn draw_view<S, T>(&self, screen: &mut S, map: &Map, textures: &T)
     where

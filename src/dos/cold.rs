@@ -94,7 +94,8 @@ extern "C" fn dispatch(call: *mut FarCall) -> u32 {
     STATUS_DONE
 }
 
-/// Serves one of the cold image's services.
+/// Serves one of the cold image's services. Built for size: a frame calls one at most (the
+/// overlay), and the cold segment is nearly full.
 #[cfg(not(feature = "menus"))]
 #[optimize(size)]
 fn serve(service: u32, argument: u32) {
@@ -167,7 +168,6 @@ fn serve(service: u32, argument: u32) {
             let call = unsafe { &mut *(argument as *mut MusicCall<'_>) };
             call.song = song_of(call.pack, call.level);
         }
-
         SERVICE_OVERLAY => {
             // SAFETY: for this service the argument is a pointer to the caller's
             // `OverlayCall`, whose references are the caller's live values; GS still holds
