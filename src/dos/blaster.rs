@@ -2,7 +2,7 @@
 //! into the DMA buffer and played once by the DSP, the interrupt handler that acknowledges
 //! its end, and everything put back on the way out.
 //!
-//! The cold segment finds the card and sets it up ([`segments::find_effects`]: the DMA
+//! The menus segment finds the card and sets it up ([`segments::find_effects`]: the DMA
 //! buffer allocated inside one 64 KiB page, the DSP's speaker on, [`blaster_isr`] at the
 //! IRQ's vector and the IRQ unmasked) and hands back a [`BlasterPlay`], which [`keep`]
 //! keeps. [`play`] then starts a sound: the DSP's transfer halted and the DMA channel masked
